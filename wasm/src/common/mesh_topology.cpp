@@ -1,0 +1,108 @@
+#include "common/mesh_topology.h"
+
+#include <algorithm>
+#include <numeric>
+#include <utility>
+#include <vector>
+
+namespace cagedeform {
+namespace {
+
+struct DirectedEdge {
+  int32_t from, to, triangle;
+  int64_t key() const {
+    const int32_t lo = std::min(from, to), hi = std::max(from, to);
+    return (static_cast<int64_t>(lo) << 32) | static_cast<uint32_t>(hi);
+  }
+};
+
+int findRoot(std::vector<int>& parent, int i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+// A vertex is manifold when the triangles around it, linked through shared edges that
+// contain it, form one connected fan.
+int countNonManifoldVertices(const int32_t* triangles, int triangleCount, int vertexCount) {
+  std::vector<std::vector<int>> fan(vertexCount);
+  for (int t = 0; t < triangleCount; ++t)
+    for (int k = 0; k < 3; ++k) fan[triangles[3 * t + k]].push_back(t);
+  int bad = 0;
+  std::vector<int> parent;
+  for (int v = 0; v < vertexCount; ++v) {
+    const auto& around = fan[v];
+    if (around.size() < 2) continue;
+    parent.resize(around.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    // Link fan triangles that share an edge (v, w).
+    std::vector<std::pair<int32_t, int>> others;  // (other vertex, fan slot)
+    for (size_t i = 0; i < around.size(); ++i)
+      for (int k = 0; k < 3; ++k) {
+        const int32_t w = triangles[3 * around[i] + k];
+        if (w != v) others.emplace_back(w, static_cast<int>(i));
+      }
+    std::sort(others.begin(), others.end());
+    for (size_t i = 1; i < others.size(); ++i)
+      if (others[i].first == others[i - 1].first) {
+        const int a = findRoot(parent, others[i].second), b = findRoot(parent, others[i - 1].second);
+        if (a != b) parent[a] = b;
+      }
+    int roots = 0;
+    for (size_t i = 0; i < around.size(); ++i) roots += findRoot(parent, static_cast<int>(i)) == static_cast<int>(i);
+    if (roots > 1) ++bad;
+  }
+  return bad;
+}
+
+}  // namespace
+
+TopologyReport analyzeTopology(const double* vertices, int vertexCount, const int32_t* triangles,
+                               int triangleCount) {
+  TopologyReport report;
+  std::vector<DirectedEdge> edges;
+  edges.reserve(static_cast<size_t>(triangleCount) * 3);
+  for (int t = 0; t < triangleCount; ++t) {
+    const int32_t* f = triangles + 3 * t;
+    if (f[0] == f[1] || f[1] == f[2] || f[2] == f[0]) {
+      ++report.degenerateTriangles;
+      continue;
+    }
+    for (int k = 0; k < 3; ++k) edges.push_back({f[k], f[(k + 1) % 3], t});
+    const double* a = vertices + 3 * f[0];
+    const double* b = vertices + 3 * f[1];
+    const double* c = vertices + 3 * f[2];
+    // a · (b × c) / 6 summed over faces is the enclosed volume.
+    report.signedVolume += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                            a[2] * (b[0] * c[1] - b[1] * c[0])) / 6.0;
+  }
+  std::sort(edges.begin(), edges.end(), [](const DirectedEdge& x, const DirectedEdge& y) {
+    return x.key() != y.key() ? x.key() < y.key() : x.from < y.from;
+  });
+
+  std::vector<int> parent(triangleCount);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (size_t i = 0; i < edges.size();) {
+    size_t j = i;
+    while (j < edges.size() && edges[j].key() == edges[i].key()) ++j;
+    const size_t uses = j - i;
+    if (uses == 1) ++report.boundaryEdges;
+    if (uses >= 3) ++report.nonManifoldEdges;
+    if (uses == 2 && edges[i].from == edges[i + 1].from) ++report.inconsistentEdges;
+    for (size_t k = i + 1; k < j; ++k) {
+      const int a = findRoot(parent, edges[k].triangle), b = findRoot(parent, edges[i].triangle);
+      if (a != b) parent[a] = b;
+    }
+    i = j;
+  }
+  std::vector<char> used(vertexCount, 0);
+  for (const auto& e : edges) used[e.from] = 1;
+  for (int t = 0; t < triangleCount; ++t) {
+    const int32_t* f = triangles + 3 * t;
+    if (f[0] == f[1] || f[1] == f[2] || f[2] == f[0]) continue;
+    report.components += findRoot(parent, t) == t;
+  }
+  report.nonManifoldVertices = countNonManifoldVertices(triangles, triangleCount, vertexCount);
+  return report;
+}
+
+}  // namespace cagedeform

@@ -1,0 +1,58 @@
+// Copy-in / call / copy-out helpers over the wasm heap. Every allocation made here is freed
+// in the same call, so JavaScript owns every result and nothing leaks across calls.
+// Heap views are re-read after each call because memory growth replaces the buffer.
+import type { CoreModule } from './wasm_module';
+import { CoreError, statusMessage } from './status';
+
+type Typed = Float64Array | Float32Array | Int32Array | Uint8Array;
+
+export class HeapScope {
+  private readonly pointers: number[] = [];
+  constructor(private readonly core: CoreModule) {}
+
+  /** Allocates `bytes` (at least 1) and remembers it for release(). */
+  alloc(bytes: number): number {
+    const pointer = this.core._malloc(Math.max(bytes, 1));
+    if (pointer === 0) throw new CoreError(6, 'allocating ' + bytes + ' bytes');
+    this.pointers.push(pointer);
+    return pointer;
+  }
+
+  /** Copies a typed array into a fresh heap block and returns its address. */
+  copyIn(data: Typed): number {
+    const pointer = this.alloc(data.byteLength);
+    this.core.HEAPU8.set(new Uint8Array(data.buffer, data.byteOffset, data.byteLength), pointer);
+    return pointer;
+  }
+
+  release(): void {
+    for (const pointer of this.pointers) this.core._free(pointer);
+    this.pointers.length = 0;
+  }
+}
+
+/** Runs `body` with a scope whose allocations are freed afterwards, even on error. */
+export function withHeap<T>(core: CoreModule, body: (heap: HeapScope) => T): T {
+  const heap = new HeapScope(core);
+  try {
+    return body(heap);
+  } finally {
+    heap.release();
+  }
+}
+
+export function readF64(core: CoreModule, pointer: number, count: number): Float64Array {
+  return new Float64Array(core.HEAPU8.buffer, pointer, count).slice();
+}
+export function readF32(core: CoreModule, pointer: number, count: number): Float32Array {
+  return new Float32Array(core.HEAPU8.buffer, pointer, count).slice();
+}
+export function readI32(core: CoreModule, pointer: number, count: number): Int32Array {
+  return new Int32Array(core.HEAPU8.buffer, pointer, count).slice();
+}
+
+/** Throws a CoreError with a readable message unless `status` is 0. */
+export function check(status: number, context: string): void {
+  if (status !== 0) throw new CoreError(status, context);
+}
+export { statusMessage };
