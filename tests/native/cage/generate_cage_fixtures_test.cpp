@@ -1,0 +1,73 @@
+// generateCage on every fixture mesh, by sparseness and by target face count: the cage must
+// be closed, manifold, outward, enclose every vertex and intersect neither the mesh nor itself.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "cage/generate_cage.h"
+#include "test_support.h"
+
+namespace cagedeform {
+namespace {
+
+struct Case {
+  std::string mesh;
+  double sparseness;
+  int targetFaces;
+};
+
+std::string caseName(const ::testing::TestParamInfo<Case>& info) {
+  std::string name = info.param.mesh;
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  if (info.param.targetFaces > 0) return name + "_faces" + std::to_string(info.param.targetFaces);
+  return name + "_sF" + std::to_string(static_cast<int>(info.param.sparseness * 10 + 0.5));
+}
+
+void expectValidCage(const TriangleMesh& mesh, const CageParams& params) {
+  TriangleMesh cage;
+  CageTimings timings;
+  ASSERT_EQ(generateCage(mesh, params, cage, timings), Status::Ok);
+  ASSERT_GT(cage.triangleCount(), 0);
+  CageQuality q;
+  ASSERT_EQ(evaluateCage(mesh, cage, q), Status::Ok);
+  EXPECT_TRUE(q.closed);
+  EXPECT_TRUE(q.manifold);
+  EXPECT_TRUE(q.outward);
+  EXPECT_EQ(q.insideFraction, 1.0);
+  EXPECT_EQ(q.intersections, 0);
+  EXPECT_EQ(q.selfIntersections, 0);
+  EXPECT_GT(q.meanDistanceRelative, 0.0);
+  if (params.targetFaces > 0) {
+    EXPECT_LE(cage.triangleCount(), params.targetFaces * 3) << "far above the target";
+  }
+  std::printf("    %d faces, %d vertices, mean distance %.4f, %.3f s\n", cage.triangleCount(), cage.vertexCount(),
+              q.meanDistanceRelative, timings.total);
+}
+
+class FixtureCage : public ::testing::TestWithParam<Case> {};
+
+TEST_P(FixtureCage, EnclosesWithoutIntersections) {
+  const Case& c = GetParam();
+  const TriangleMesh mesh = testing::readObj(testing::fixturePath(c.mesh));
+  CageParams params;
+  params.sparseness = c.sparseness;
+  params.targetFaces = c.targetFaces;
+  expectValidCage(mesh, params);
+}
+
+std::vector<Case> fixtureCases() {
+  std::vector<Case> cases;
+  for (const char* mesh : {"spot.obj", "cow.obj", "camel.obj", "man.obj", "diplodocus.obj", "bunny.obj",
+                           "bunny-small.obj", "chinese-dragon.obj"}) {
+    for (double s : {0.2, 0.5, 0.8}) cases.push_back({mesh, s, 0});
+    for (int f : {300, 1000}) cases.push_back({mesh, 0.5, f});
+  }
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(Fixtures, FixtureCage, ::testing::ValuesIn(fixtureCases()), caseName);
+
+}  // namespace
+}  // namespace cagedeform

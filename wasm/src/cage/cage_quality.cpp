@@ -1,0 +1,104 @@
+#include "cage/cage_quality.h"
+
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "cage/mesh_intersection.h"
+#include "cage/triangle_bvh.h"
+#include "cage/triangle_intersection.h"
+#include "cage/winding_number.h"
+#include "common/mesh_topology.h"
+
+namespace cagedeform {
+namespace {
+
+std::vector<Vec3> positions(const TriangleMesh& m) {
+  std::vector<Vec3> p(m.vertexCount());
+  for (int v = 0; v < m.vertexCount(); ++v) p[v] = Vec3(m.vertices[3 * v], m.vertices[3 * v + 1], m.vertices[3 * v + 2]);
+  return p;
+}
+
+std::vector<Triangle3> corners(const TriangleMesh& m, const std::vector<Vec3>& p) {
+  std::vector<Triangle3> t(m.triangleCount());
+  for (int f = 0; f < m.triangleCount(); ++f)
+    t[f] = {{p[m.triangles[3 * f]], p[m.triangles[3 * f + 1]], p[m.triangles[3 * f + 2]]}};
+  return t;
+}
+
+}  // namespace
+
+double touchTolerance(const TriangleMesh& mesh) {
+  Aabb box;
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+    box.extend(Vec3(mesh.vertices[3 * v], mesh.vertices[3 * v + 1], mesh.vertices[3 * v + 2]));
+  return 1e-9 * box.diagonal();
+}
+
+Status validateMesh(const TriangleMesh& mesh) {
+  if (mesh.vertices.size() % 3 != 0 || mesh.triangles.size() % 3 != 0) return Status::InvalidArgument;
+  if (mesh.vertices.empty() || mesh.triangles.empty()) return Status::EmptyMesh;
+  for (double x : mesh.vertices)
+    if (!std::isfinite(x)) return Status::NonFiniteInput;
+  const int32_t n = mesh.vertexCount();
+  for (int32_t i : mesh.triangles)
+    if (i < 0 || i >= n) return Status::InvalidArgument;
+  return Status::Ok;
+}
+
+Status evaluateCage(const TriangleMesh& mesh, const TriangleMesh& cage, CageQuality& quality) {
+  quality = CageQuality();
+  Status status = validateMesh(mesh);
+  if (status != Status::Ok) return status;
+  status = validateMesh(cage);
+  if (status != Status::Ok) return status;
+
+  const TopologyReport topo =
+      analyzeTopology(cage.vertices.data(), cage.vertexCount(), cage.triangles.data(), cage.triangleCount());
+  quality.closed = topo.closed();
+  quality.manifold = topo.manifold();
+  quality.outward = topo.outward();
+
+  const std::vector<Vec3> meshV = positions(mesh), cageV = positions(cage);
+  const std::vector<Triangle3> meshT = corners(mesh, meshV), cageT = corners(cage, cageV);
+  TriangleBvh meshBvh, cageBvh;
+  meshBvh.build(meshT);
+  cageBvh.build(cageT);
+  const double tol = touchTolerance(mesh);
+
+  for (const Triangle3& t : cageT) quality.intersections += countMeshHits(meshBvh, t, tol);
+  for (int a = 0; a < cage.triangleCount(); ++a) {
+    const Aabb box = triangleBounds(cageT[a]).inflated(tol);
+    cageBvh.traverse([&](const Aabb& node) { return node.overlaps(box); },
+                     [&](int32_t b, const Triangle3& tb) {
+                       if (b > a && triangleBounds(tb).overlaps(box) &&
+                           meshTrianglesIntersect(&cage.triangles[3 * a], cageT[a], &cage.triangles[3 * b], tb, tol))
+                         ++quality.selfIntersections;
+                       return true;
+                     });
+  }
+
+  // A ray's signed crossing count is the winding number of any closed, oriented 2-cycle.
+  const bool cycle = topo.closed() && topo.nonManifoldEdges == 0 && topo.consistentlyOriented() &&
+                     topo.degenerateTriangles == 0;
+  std::vector<std::array<int32_t, 3>> cageF(cage.triangleCount());
+  for (int f = 0; f < cage.triangleCount(); ++f)
+    cageF[f] = {cage.triangles[3 * f], cage.triangles[3 * f + 1], cage.triangles[3 * f + 2]};
+  int inside = 0;
+  for (const Vec3& q : meshV) {
+    int winding = 0;
+    const double w = cycle && windingNumberByRay(cageBvh, q, winding) ? winding : windingNumberDirect(cageV, cageF, q);
+    inside += w >= 0.5;
+  }
+  quality.insideFraction = static_cast<double>(inside) / mesh.vertexCount();
+
+  Aabb box;
+  for (const Vec3& p : meshV) box.extend(p);
+  double sum = 0.0;
+  for (const Vec3& p : cageV) sum += std::sqrt(meshBvh.squaredDistance(p));
+  const double diagonal = box.diagonal();
+  quality.meanDistanceRelative = diagonal > 0.0 ? sum / cage.vertexCount() / diagonal : 0.0;
+  return Status::Ok;
+}
+
+}  // namespace cagedeform

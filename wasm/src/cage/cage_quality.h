@@ -1,0 +1,35 @@
+// Quality of a cage for a mesh: topology, enclosure, intersections and tightness. Works for
+// any cage (also broken or hand-made ones), so reference cages can be compared with ours.
+#pragma once
+#include "common/status.h"
+#include "common/triangle_mesh.h"
+
+namespace cagedeform {
+
+struct CageQuality {
+  bool closed = false;    // no boundary edges
+  bool manifold = false;  // edge- and vertex-manifold, no degenerate triangles
+  bool outward = false;   // consistently oriented with positive volume
+  double insideFraction = 0.0;  // mesh vertices with cage winding number >= 0.5
+  int intersections = 0;        // intersecting (cage triangle, mesh triangle) pairs
+  int selfIntersections = 0;    // pairs of cage triangles meeting beyond shared corners/edges
+  double meanDistanceRelative = 0.0;  // mean distance cage vertex -> mesh surface / mesh bbox diagonal
+};
+
+// Distance (length) below which a cage and a mesh count as touching: 1e-9 of the mesh's
+// bounding-box diagonal. Generation and evaluation use the same value.
+double touchTolerance(const TriangleMesh& mesh);
+
+// Checks vertex/index ranges and finiteness of a mesh.
+// @return Ok, InvalidArgument (bad sizes or indices), NonFiniteInput or EmptyMesh
+Status validateMesh(const TriangleMesh& mesh);
+
+// Winding numbers by ray crossings through a BVH when the cage is closed and consistently
+// oriented, by summing solid angles otherwise; intersections through a BVH of the mesh.
+// @param[in]  mesh     the enclosed mesh
+// @param[in]  cage     the cage to rate
+// @param[out] quality  the figures above
+// @return Ok or the validation status of mesh or cage
+Status evaluateCage(const TriangleMesh& mesh, const TriangleMesh& cage, CageQuality& quality);
+
+}  // namespace cagedeform

@@ -1,0 +1,199 @@
+#include "cage/generate_cage.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+#include "cage/bridge_components.h"
+#include "cage/enclose_cage.h"
+#include "cage/extract_surface.h"
+#include "cage/flood_fill.h"
+#include "cage/manifold_voxels.h"
+#include "cage/mesh_components.h"
+#include "cage/pca_frame.h"
+#include "cage/simplify_cage.h"
+#include "cage/smooth_cage.h"
+#include "cage/voxelize.h"
+
+namespace cagedeform {
+namespace {
+
+constexpr double kMarginFraction = 0.02;  // box enlargement per side, relative to its longest side
+constexpr int kPadding = 2;               // empty cell layers around the box
+constexpr double kInflation = 1e-5;       // feature test slack, relative to the cell size
+constexpr int kTargetOversampling = 3;    // voxel cage faces per target face before simplifying
+constexpr int kMaxBridges = 256;
+
+class Stopwatch {
+ public:
+  Stopwatch() : start_(std::chrono::steady_clock::now()) {}
+  double lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(now - start_).count();
+    start_ = now;
+    return s;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+};
+
+struct VoxelInput {
+  std::vector<Vec3> local;  // mesh vertices in the PCA frame
+  Aabb bounds;              // their bounding box
+  const std::vector<int32_t>* triangles;
+};
+
+// Steps 2-4 at resolution n: a classified grid whose solid boundary is one closed manifold.
+VoxelGrid buildSolid(const VoxelInput& in, int n, CageTimings& timings) {
+  Stopwatch clock;
+  VoxelGrid grid = makeVoxelGrid(in.bounds, n, kMarginFraction, kPadding);
+  markFeatureVoxels(in.local, *in.triangles, kInflation * grid.cell, grid);
+  timings.voxelize += clock.lap();
+  floodFillOuter(grid);
+  for (int round = 0; round < 16; ++round) {
+    int64_t changed = makeVoxelSurfaceManifold(grid);
+    changed += floodFillOuter(grid);  // filling may enclose cavities
+    if (changed == 0 && bridgeSolidComponents(grid, kMaxBridges) == 0) break;
+  }
+  timings.floodFill += clock.lap();
+  return grid;
+}
+
+// Finest n in [2, kMaxCageCells] whose voxel surface has at most `goal` triangles (n = 2 when
+// even that has more): a secant guess on faces ~ n^2, then bisection.
+int resolutionForFaces(const VoxelInput& in, int64_t goal, CageTimings& timings, const Progress& progress,
+                       bool& cancelled) {
+  int lo = 1, hi = kMaxCageCells + 1;  // faces(lo) <= goal < faces(hi), by convention at the ends
+  int n = 16;
+  int evaluations = 0;
+  while (hi - lo > 1) {
+    if (!progress.report(std::min(0.9, 0.1 * evaluations))) {
+      cancelled = true;
+      return 2;
+    }
+    const VoxelGrid grid = buildSolid(in, n, timings);
+    const int64_t faces = countVoxelSurfaceTriangles(grid);
+    ++evaluations;
+    if (faces <= goal) {
+      lo = n;
+    } else {
+      hi = n;
+    }
+    if (hi - lo <= 1) break;
+    int next = static_cast<int>(std::lround(n * std::sqrt(static_cast<double>(goal) / std::max<int64_t>(faces, 1))));
+    if (evaluations > 3 || next <= lo || next >= hi) next = lo + (hi - lo) / 2;  // bisection
+    n = std::clamp(next, 2, kMaxCageCells);
+  }
+  return std::clamp(lo, 2, kMaxCageCells);
+}
+
+Status validateParams(const CageParams& p) {
+  if (p.targetFaces < 0 || p.smoothIterations < 0 || p.smoothIterations > 100) return Status::InvalidArgument;
+  if (!std::isfinite(p.lambda) || p.lambda < 0.0) return Status::InvalidArgument;
+  if (p.targetFaces == 0 && !(std::isfinite(p.sparseness) && p.sparseness > 0.0 && p.sparseness <= 100.0))
+    return Status::InvalidArgument;
+  return Status::Ok;
+}
+
+}  // namespace
+
+Status generateCage(const TriangleMesh& mesh, const CageParams& params, TriangleMesh& cage, CageTimings& timings,
+                    ProgressCallback callback, void* context) {
+  timings = CageTimings();
+  cage = TriangleMesh();
+  Status status = validateMesh(mesh);
+  if (status != Status::Ok) return status;
+  status = validateParams(params);
+  if (status != Status::Ok) return status;
+  Stopwatch total, clock;
+  Progress progress{callback, context, kStepPca};
+  const auto enter = [&](int step) {
+    progress.step = step;
+    return progress.report(0.0);
+  };
+
+  // 1. PCA frame.
+  if (!enter(kStepPca)) return Status::Cancelled;
+  const int nv = mesh.vertexCount();
+  const PcaFrame frame = computePcaFrame(mesh.vertices.data(), nv);
+  VoxelInput in;
+  in.triangles = &mesh.triangles;
+  in.local.resize(nv);
+  std::vector<Vec3> world(nv);
+  for (int v = 0; v < nv; ++v) {
+    world[v] = Vec3(mesh.vertices[3 * v], mesh.vertices[3 * v + 1], mesh.vertices[3 * v + 2]);
+    in.local[v] = frame.toLocal(world[v]);
+    in.bounds.extend(in.local[v]);
+  }
+  timings.pca = clock.lap();
+
+  // 2-4. Resolution, feature voxels, flood fill and topology fixes.
+  if (!enter(kStepVoxelize)) return Status::Cancelled;
+  int n;
+  if (params.targetFaces > 0) {
+    bool cancelled = false;
+    n = resolutionForFaces(in, static_cast<int64_t>(kTargetOversampling) * params.targetFaces, timings, progress,
+                           cancelled);
+    if (cancelled) return Status::Cancelled;
+  } else {
+    n = static_cast<int>(std::lround(std::sqrt(nv * params.sparseness / 6.0)));
+    n = std::clamp(n, 2, kMaxCageCells);
+  }
+  if (!enter(kStepFloodFill)) return Status::Cancelled;
+  const VoxelGrid grid = buildSolid(in, n, timings);
+  clock.lap();
+
+  // 5. Voxel surface, in world coordinates from here on.
+  if (!enter(kStepExtract)) return Status::Cancelled;
+  std::vector<Vec3> P0;
+  std::vector<std::array<int32_t, 3>> F;
+  extractVoxelSurface(grid, P0, F);
+  for (Vec3& p : P0) p = frame.toWorld(p);
+  std::vector<Triangle3> meshTriangles(mesh.triangleCount());
+  for (int f = 0; f < mesh.triangleCount(); ++f)
+    meshTriangles[f] = {{world[mesh.triangles[3 * f]], world[mesh.triangles[3 * f + 1]], world[mesh.triangles[3 * f + 2]]}};
+  TriangleBvh meshBvh;
+  meshBvh.build(std::move(meshTriangles));
+  std::vector<Vec3> representatives;
+  for (int32_t v : componentRepresentatives(nv, mesh.triangles)) representatives.push_back(world[v]);
+  const double tolerance = touchTolerance(mesh);
+  timings.extract = clock.lap();
+
+  // 6. Smoothing, then back-off until the cage truly encloses the mesh.
+  if (!enter(kStepSmooth)) return Status::Cancelled;
+  std::vector<Vec3> P1 = P0;
+  int reverted = 0;
+  status = smoothCage(P1, F, params.smoothIterations, params.lambda, meshBvh, tolerance, reverted);
+  if (status != Status::Ok) return status;
+  timings.smooth = clock.lap();
+  if (!enter(kStepEnclose)) return Status::Cancelled;
+  std::vector<Vec3> P;
+  EncloseStats enclose;
+  status = encloseCage(meshBvh, representatives, tolerance, F, P0, P1, P, enclose, progress);
+  if (status != Status::Ok) return status;
+  timings.enclose = clock.lap();
+
+  // 7. Simplification to the target face count.
+  if (!enter(kStepSimplify)) return Status::Cancelled;
+  if (params.targetFaces > 0) {
+    SimplifyStats simplify;
+    status = simplifyCage(meshBvh, representatives, tolerance, params.targetFaces, P, F, simplify, progress);
+    if (status != Status::Ok) return status;
+  }
+  timings.simplify = clock.lap();
+  if (!progress.report(1.0)) return Status::Cancelled;
+
+  cage.vertices.resize(3 * P.size());
+  for (size_t v = 0; v < P.size(); ++v)
+    for (int k = 0; k < 3; ++k) cage.vertices[3 * v + k] = P[v][k];
+  cage.triangles.resize(3 * F.size());
+  for (size_t f = 0; f < F.size(); ++f)
+    for (int k = 0; k < 3; ++k) cage.triangles[3 * f + k] = F[f][k];
+  timings.total = total.lap();
+  return Status::Ok;
+}
+
+}  // namespace cagedeform

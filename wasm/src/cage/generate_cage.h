@@ -1,0 +1,61 @@
+// Automatic coarse bounding cages (Xian, Lin, Gao 2009, "Automatic cage generation by
+// improved OBBs for mesh deformation"), made to truly enclose the mesh:
+//  1. PCA frame (pca_frame.h), box in that frame enlarged by 2 % plus 2 empty cell layers;
+//  2. cubic voxel grid with n = sqrt(#V * sparseness / 6) cells across the longest side, or,
+//     for a target face count, the finest n whose voxel surface has at most 3x the target;
+//  3. feature cells by exact triangle/box overlap (voxelize.h);
+//  4. outer cells by flood fill, enclosed cells made solid (flood_fill.h); pinching edge or
+//     corner contacts filled (manifold_voxels.h); solid pieces joined (bridge_components.h);
+//  5. the boundary of the solid as a closed, outward 2-manifold (extract_surface.h);
+//  6. implicit cotangent smoothing with the crossing guard (smooth_cage.h), then per-vertex
+//     back-off toward the voxel positions until no cage triangle touches the mesh or another
+//     cage triangle and every mesh vertex is inside (enclose_cage.h);
+//  7. with a target, edge collapses down to it that keep all of that (simplify_cage.h).
+// Deterministic: the same input gives a byte-identical cage. Timings use a steady clock and
+// never influence the result.
+#pragma once
+#include "cage/cage_quality.h"
+#include "cage/progress.h"
+#include "common/status.h"
+#include "common/triangle_mesh.h"
+
+namespace cagedeform {
+
+struct CageParams {
+  double sparseness = 0.5;  // s_F of the paper, used when targetFaces == 0; in (0, 100]
+  int targetFaces = 0;      // > 0: aim for this many cage triangles (e.g. 300-2000)
+  int smoothIterations = 2; // implicit smoothing steps, 0..100
+  double lambda = 0.5;      // smoothing step, >= 0
+};
+
+// Seconds per step, in this order across the C ABI.
+struct CageTimings {
+  double pca = 0, voxelize = 0, floodFill = 0, extract = 0, smooth = 0, enclose = 0, simplify = 0, total = 0;
+};
+
+// Step indices passed to the progress callback.
+enum CageStep : int {
+  kStepPca = 0,
+  kStepVoxelize = 1,
+  kStepFloodFill = 2,
+  kStepExtract = 3,
+  kStepSmooth = 4,
+  kStepEnclose = 5,
+  kStepSimplify = 6,
+};
+
+// Largest grid resolution (cells across the longest side); bounds memory and time.
+constexpr int kMaxCageCells = 256;
+
+// @param[in]  mesh      triangle mesh to enclose (open meshes and several pieces are fine)
+// @param[in]  params    see CageParams
+// @param[out] cage      closed, manifold, outward cage enclosing every mesh vertex, touching
+//                       neither the mesh nor itself
+// @param[out] timings   seconds per step
+// @param[in]  progress  optional; returning false cancels
+// @return Ok, EmptyMesh, NonFiniteInput, InvalidArgument (bad indices or parameters),
+//         Cancelled, or InternalError (a factorization failed)
+Status generateCage(const TriangleMesh& mesh, const CageParams& params, TriangleMesh& cage, CageTimings& timings,
+                    ProgressCallback progress = nullptr, void* context = nullptr);
+
+}  // namespace cagedeform

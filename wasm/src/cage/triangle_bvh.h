@@ -1,0 +1,61 @@
+// Bounding volume hierarchy over triangles: median split on the longest centroid axis, leaves
+// of up to 4 triangles, sibling nodes stored next to each other. The build is deterministic (ties are
+// broken by triangle id), so queries visit the same triangles in the same order every run.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "cage/aabb.h"
+
+namespace cagedeform {
+
+class TriangleBvh {
+ public:
+  struct Node {
+    Aabb box;
+    int32_t first = 0;  // leaf: first triangle slot; inner: index of the left child
+    int32_t count = 0;  // leaf: number of triangles; inner: 0 (right child = first + 1)
+  };
+
+  // @param[in] triangles  corner positions
+  // @param[in] ids        id reported for each triangle (empty = 0..n-1)
+  void build(std::vector<Triangle3> triangles, std::vector<int32_t> ids = {});
+
+  int size() const { return static_cast<int>(triangles_.size()); }
+  bool empty() const { return triangles_.empty(); }
+  const Aabb& bounds() const { return nodes_.front().box; }
+  const std::vector<Node>& nodes() const { return nodes_; }
+
+  // Visits every triangle in a leaf whose node boxes all pass `boxTest(const Aabb&)`;
+  // `visit(int32_t id, const Triangle3&)` returns false to stop early.
+  // @return false when a visit stopped the traversal
+  template <class BoxTest, class Visit>
+  bool traverse(BoxTest&& boxTest, Visit&& visit) const {
+    if (nodes_.empty()) return true;
+    int32_t stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+      const Node& node = nodes_[stack[--top]];
+      if (!boxTest(node.box)) continue;
+      if (node.count > 0) {
+        for (int32_t k = node.first; k < node.first + node.count; ++k)
+          if (!visit(ids_[k], triangles_[k])) return false;
+      } else {
+        stack[top++] = node.first + 1;
+        stack[top++] = node.first;
+      }
+    }
+    return true;
+  }
+
+  // Squared distance from q to the nearest triangle (infinity when empty).
+  double squaredDistance(const Vec3& q) const;
+
+ private:
+  std::vector<Node> nodes_;
+  std::vector<Triangle3> triangles_;
+  std::vector<int32_t> ids_;
+};
+
+}  // namespace cagedeform

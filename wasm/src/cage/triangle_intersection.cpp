@@ -1,0 +1,143 @@
+#include "cage/triangle_intersection.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cagedeform {
+namespace {
+
+// A convex hull of 1 to 3 points with its edge directions and (for a proper triangle) normal.
+struct Hull {
+  Vec3 p[3];
+  int count = 0;
+  Vec3 edge[3];
+  int edges = 0;
+  Vec3 normal = Vec3::Zero();
+  bool degenerate = true;
+};
+
+Hull makeTriangleHull(const Triangle3& t) {
+  Hull h;
+  h.count = 3;
+  for (int k = 0; k < 3; ++k) h.p[k] = t.p[k];
+  h.edges = 3;
+  for (int k = 0; k < 3; ++k) h.edge[k] = t.p[(k + 1) % 3] - t.p[k];
+  h.normal = h.edge[0].cross(h.edge[1]);
+  const double longest = std::max({h.edge[0].squaredNorm(), h.edge[1].squaredNorm(), h.edge[2].squaredNorm()});
+  // A sliver whose area is tiny next to its longest edge behaves like a segment.
+  h.degenerate = !(h.normal.squaredNorm() > 1e-18 * longest * longest);
+  return h;
+}
+
+Hull makeSegmentHull(const Vec3& p, const Vec3& q) {
+  Hull h;
+  h.count = 2;
+  h.p[0] = p;
+  h.p[1] = q;
+  h.edges = 1;
+  h.edge[0] = q - p;
+  return h;
+}
+
+// True when the projections onto `axis` are apart by more than tol (in length units).
+inline bool separatedAlong(const Vec3& axis, const Hull& a, const Hull& b, double tol) {
+  const double len2 = axis.squaredNorm();
+  if (!(len2 > 1e-300)) return false;
+  double minA = axis.dot(a.p[0]), maxA = minA;
+  for (int k = 1; k < a.count; ++k) {
+    const double d = axis.dot(a.p[k]);
+    minA = std::min(minA, d);
+    maxA = std::max(maxA, d);
+  }
+  double minB = axis.dot(b.p[0]), maxB = minB;
+  for (int k = 1; k < b.count; ++k) {
+    const double d = axis.dot(b.p[k]);
+    minB = std::min(minB, d);
+    maxB = std::max(maxB, d);
+  }
+  const double gap = std::max(minB - maxA, minA - maxB);
+  return gap > 0.0 && gap * gap > tol * tol * len2;
+}
+
+bool hullsIntersect(const Hull& a, const Hull& b, double tol) {
+  // Plane normals first: they reject most pairs.
+  if (separatedAlong(a.normal, a, b, tol) || separatedAlong(b.normal, a, b, tol)) return false;
+  for (int i = 0; i < a.edges; ++i)
+    for (int j = 0; j < b.edges; ++j)
+      if (separatedAlong(a.edge[i].cross(b.edge[j]), a, b, tol)) return false;
+  // In-plane edge normals (coplanar pairs) and the normal-edge products of thin prisms.
+  for (int i = 0; i < a.edges; ++i) {
+    if (separatedAlong(a.normal.cross(a.edge[i]), a, b, tol)) return false;
+    if (separatedAlong(a.edge[i].cross(b.normal), a, b, tol)) return false;
+  }
+  for (int j = 0; j < b.edges; ++j) {
+    if (separatedAlong(b.normal.cross(b.edge[j]), a, b, tol)) return false;
+    if (separatedAlong(a.normal.cross(b.edge[j]), a, b, tol)) return false;
+  }
+  if (!a.degenerate && !b.degenerate) return true;
+  // Segments and points: the candidate axes of lower-dimensional hulls.
+  Vec3 ca = Vec3::Zero(), cb = Vec3::Zero();
+  for (int k = 0; k < a.count; ++k) ca += a.p[k] / a.count;
+  for (int k = 0; k < b.count; ++k) cb += b.p[k] / b.count;
+  const Vec3 w = cb - ca;
+  if (separatedAlong(w, a, b, tol)) return false;
+  for (int i = 0; i < a.edges; ++i) {
+    if (separatedAlong(a.edge[i], a, b, tol)) return false;
+    if (separatedAlong(a.edge[i].cross(w.cross(a.edge[i])), a, b, tol)) return false;
+    for (int j = 0; j < b.edges; ++j) {
+      const Vec3 m = a.edge[i].cross(b.edge[j]);
+      if (separatedAlong(m.cross(a.edge[i]), a, b, tol)) return false;
+      if (separatedAlong(m.cross(b.edge[j]), a, b, tol)) return false;
+    }
+  }
+  for (int j = 0; j < b.edges; ++j) {
+    if (separatedAlong(b.edge[j], a, b, tol)) return false;
+    if (separatedAlong(b.edge[j].cross(w.cross(b.edge[j])), a, b, tol)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool trianglesIntersect(const Triangle3& a, const Triangle3& b, double tolerance) {
+  return hullsIntersect(makeTriangleHull(a), makeTriangleHull(b), tolerance);
+}
+
+bool segmentTriangleIntersect(const Vec3& p, const Vec3& q, const Triangle3& t, double tolerance) {
+  return hullsIntersect(makeSegmentHull(p, q), makeTriangleHull(t), tolerance);
+}
+
+bool meshTrianglesIntersect(const int32_t ia[3], const Triangle3& a, const int32_t ib[3], const Triangle3& b,
+                            double tolerance) {
+  int sharedA[3], sharedB[3], shared = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (ia[i] == ib[j]) {
+        sharedA[shared] = i;
+        sharedB[shared] = j;
+        ++shared;
+      }
+  if (shared == 0) return trianglesIntersect(a, b, tolerance);
+  if (shared >= 3) return true;  // the same triangle twice
+  if (shared == 1) {
+    // Both contain the shared corner v; they meet elsewhere iff the edge opposite v in one
+    // triangle touches the other (their intersection is convex and contains v).
+    const int i = sharedA[0], j = sharedB[0];
+    return segmentTriangleIntersect(a.p[(i + 1) % 3], a.p[(i + 2) % 3], b, tolerance) ||
+           segmentTriangleIntersect(b.p[(j + 1) % 3], b.p[(j + 2) % 3], a, tolerance);
+  }
+  // Shared edge (u, w): the triangles overlap beyond it only when folded flat onto each
+  // other, i.e. the opposite corner of b lies in a's plane on the same side as a's corner.
+  const int oa = 3 - sharedA[0] - sharedA[1], ob = 3 - sharedB[0] - sharedB[1];
+  const Vec3& u = a.p[sharedA[0]];
+  const Vec3 edge = a.p[sharedA[1]] - u;
+  const Vec3 n = edge.cross(a.p[oa] - u);
+  const double nLen = n.norm();
+  if (!(nLen > 0.0)) return true;  // a is degenerate
+  const Vec3 toB = b.p[ob] - u;
+  if (std::abs(n.dot(toB)) / nLen > tolerance) return false;  // b leaves a's plane
+  const Vec3 side = n.cross(edge);  // in a's plane, perpendicular to the edge
+  return side.dot(toB) * side.dot(a.p[oa] - u) > 0.0;
+}
+
+}  // namespace cagedeform
