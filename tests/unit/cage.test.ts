@@ -1,0 +1,107 @@
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { evaluateCage, generateCage } from '../../web/core/cage';
+import { analyzeTopology } from '../../web/core/topology';
+import { fixturePath, loadCoreForTests } from './support/load_core';
+
+// Plain `v`/`f` reader for the triangle fixtures (the product parser has its own tests).
+function readObj(name: string): { positions: Float64Array; triangles: Int32Array } {
+  const positions: number[] = [];
+  const triangles: number[] = [];
+  for (const line of readFileSync(fixturePath(name), 'utf8').split('\n')) {
+    const fields = line.trim().split(/\s+/);
+    if (fields[0] === 'v') positions.push(+fields[1], +fields[2], +fields[3]);
+    if (fields[0] === 'f') {
+      const corner = fields.slice(1).map((c) => parseInt(c, 10) - 1);
+      for (let k = 2; k < corner.length; ++k) triangles.push(corner[0], corner[k - 1], corner[k]);
+    }
+  }
+  return { positions: new Float64Array(positions), triangles: new Int32Array(triangles) };
+}
+
+describe('generateCage (wasm)', () => {
+  for (const [name, params] of [
+    ['spot.obj', { sparseness: 0.5 }],
+    ['spot.obj', { targetFaces: 300 }],
+    ['chinese-dragon.obj', { sparseness: 0.5 }],
+    ['chinese-dragon.obj', { targetFaces: 500 }],
+  ] as const) {
+    it(`encloses ${name} with ${JSON.stringify(params)}`, async () => {
+      const core = await loadCoreForTests();
+      const mesh = readObj(name);
+      const steps = new Set<string>();
+      const cage = generateCage(core, mesh.positions, mesh.triangles, params, (step, fraction) => {
+        expect(fraction).toBeGreaterThanOrEqual(0);
+        expect(fraction).toBeLessThanOrEqual(1);
+        steps.add(step);
+        return true;
+      });
+      expect(steps.has('voxelize') && steps.has('smooth') && steps.has('enclose')).toBe(true);
+      expect(cage.triangles.length / 3).toBeGreaterThan(0);
+      if ('targetFaces' in params) expect(cage.triangles.length / 3).toBeLessThanOrEqual(params.targetFaces);
+      const q = evaluateCage(core, mesh.positions, mesh.triangles, cage.positions, cage.triangles);
+      expect(q).toMatchObject({ closed: true, manifold: true, outward: true, insideFraction: 1, intersections: 0, selfIntersections: 0 });
+      expect(q.meanDistanceRelative).toBeGreaterThan(0);
+      expect(q.meanDistanceRelative).toBeLessThan(0.1);
+      // The topology check is independent of the cage module.
+      const topo = analyzeTopology(core, cage.positions, cage.triangles);
+      expect(topo).toMatchObject({ boundaryEdges: 0, nonManifoldEdges: 0, inconsistentEdges: 0, components: 1, volumeSign: 1 });
+      expect(Object.keys(cage.timings)).toEqual(['pca', 'voxelize', 'floodFill', 'extract', 'smooth', 'enclose', 'simplify', 'total']);
+      expect(cage.timings.total).toBeGreaterThanOrEqual(cage.timings.voxelize);
+    });
+  }
+
+  it('gives byte-identical cages for the same input', async () => {
+    const core = await loadCoreForTests();
+    const mesh = readObj('spot.obj');
+    const a = generateCage(core, mesh.positions, mesh.triangles, { targetFaces: 400 });
+    const b = generateCage(core, mesh.positions, mesh.triangles, { targetFaces: 400 });
+    expect(Buffer.from(b.positions.buffer).equals(Buffer.from(a.positions.buffer))).toBe(true);
+    expect(Array.from(b.triangles)).toEqual(Array.from(a.triangles));
+  });
+
+  it('sees a shrunken cage cut through the mesh', async () => {
+    const core = await loadCoreForTests();
+    const mesh = readObj('spot.obj');
+    const cage = generateCage(core, mesh.positions, mesh.triangles, { sparseness: 0.5 });
+    const shrunk = cage.positions.slice();
+    const n = shrunk.length / 3;
+    for (let axis = 0; axis < 3; ++axis) {
+      let c = 0;
+      for (let v = 0; v < n; ++v) c += shrunk[3 * v + axis] / n;
+      for (let v = 0; v < n; ++v) shrunk[3 * v + axis] = c + 0.8 * (shrunk[3 * v + axis] - c);
+    }
+    const q = evaluateCage(core, mesh.positions, mesh.triangles, shrunk, cage.triangles);
+    expect(q.intersections).toBeGreaterThan(0);
+    expect(q.insideFraction).toBeLessThan(1);
+  });
+
+  it('cancels when the progress callback says so', async () => {
+    const core = await loadCoreForTests();
+    const mesh = readObj('bunny-small.obj');
+    expect(() => generateCage(core, mesh.positions, mesh.triangles, {}, (step) => step !== 'smooth')).toThrow(/cancelled/);
+    // The hook is removed afterwards, and the module still works.
+    expect((core as unknown as Record<string, unknown>).onCageProgress).toBeUndefined();
+    expect(generateCage(core, mesh.positions, mesh.triangles).triangles.length).toBeGreaterThan(0);
+  });
+
+  it('refuses bad input with readable errors', async () => {
+    const core = await loadCoreForTests();
+    const tri = new Float64Array([0, 0, 0, 1, 0, 0, 0, 1, 0]);
+    expect(() => generateCage(core, tri, new Int32Array([0, 1, 3]))).toThrow(/generating a cage: .*index out of range/);
+    expect(() => generateCage(core, new Float64Array([0, 0, NaN, 1, 0, 0, 0, 1, 0]), new Int32Array([0, 1, 2]))).toThrow(/NaN/);
+    expect(() => generateCage(core, tri, new Int32Array([]))).toThrow(/no vertices or no triangles/);
+    expect(() => generateCage(core, tri, new Int32Array([0, 1, 2]), { sparseness: -1 })).toThrow(/invalid argument/);
+    expect(() => evaluateCage(core, tri, new Int32Array([0, 1, 2]), tri, new Int32Array([0, 1, 5]))).toThrow(/evaluating a cage/);
+  });
+
+  it('encloses a single triangle and two distant pieces with one closed cage', async () => {
+    const core = await loadCoreForTests();
+    const tri = new Float64Array([0, 0, 0, 1, 0, 0, 0, 1, 0, 5, 5, 5, 6, 5, 5, 5, 6, 5]);
+    const faces = new Int32Array([0, 1, 2, 3, 4, 5]);
+    const cage = generateCage(core, tri, faces, { sparseness: 8 });
+    const q = evaluateCage(core, tri, faces, cage.positions, cage.triangles);
+    expect(q).toMatchObject({ closed: true, manifold: true, outward: true, insideFraction: 1, intersections: 0 });
+    expect(analyzeTopology(core, cage.positions, cage.triangles).components).toBe(1);
+  });
+});

@@ -1,0 +1,130 @@
+// C ABI of the cage module (wasm/src/cage): automatic cage generation and cage quality.
+// A generated cage lives in a heap-allocated result addressed by an integer handle until
+// cd_cage_free. Statuses are cagedeform::Status as int.
+#include <emscripten/emscripten.h>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "cage/generate_cage.h"
+
+namespace {
+
+struct CageResult {
+  cagedeform::TriangleMesh cage;
+  double timings[8];
+};
+
+std::vector<std::unique_ptr<CageResult>> results;  // handle h -> results[h - 1]
+
+CageResult* lookup(int32_t handle) {
+  if (handle < 1 || handle > static_cast<int32_t>(results.size())) return nullptr;
+  return results[handle - 1].get();
+}
+
+cagedeform::TriangleMesh copyMesh(const double* V, int nV, const int32_t* F, int nF) {
+  cagedeform::TriangleMesh mesh;
+  mesh.vertices.assign(V, V + 3 * static_cast<size_t>(nV));
+  mesh.triangles.assign(F, F + 3 * static_cast<size_t>(nF));
+  return mesh;
+}
+
+}  // namespace
+
+// Calls Module.onCageProgress(step, fraction) when the page installed it; a falsy return
+// value cancels the generation.
+EM_JS(int, cd_js_cage_progress, (int step, double fraction), {
+  if (typeof Module.onCageProgress !== 'function') return 1;
+  return Module.onCageProgress(step, fraction) ? 1 : 0;
+});
+
+namespace {
+bool forwardProgress(void*, int step, double fraction) { return cd_js_cage_progress(step, fraction) != 0; }
+}  // namespace
+
+extern "C" {
+
+// Generates a cage of the mesh (V: nV x 3 doubles, F: nF x 3 indices). targetFaces > 0 picks
+// the resolution for about that many faces, otherwise sparseness is Xian et al.'s s_F.
+// On success *outHandle receives the result handle (free it with cd_cage_free).
+EMSCRIPTEN_KEEPALIVE int cd_generate_cage(const double* V, int nV, const int32_t* F, int nF, double sparseness,
+                                          int targetFaces, int32_t* outHandle) {
+  if (!outHandle) return static_cast<int>(cagedeform::Status::InvalidArgument);
+  *outHandle = 0;
+  if ((!V && nV > 0) || (!F && nF > 0) || nV < 0 || nF < 0)
+    return static_cast<int>(cagedeform::Status::InvalidArgument);
+  const cagedeform::TriangleMesh mesh = copyMesh(V, nV, F, nF);
+  cagedeform::CageParams params;
+  params.sparseness = sparseness;
+  params.targetFaces = targetFaces;
+  auto result = std::make_unique<CageResult>();
+  cagedeform::CageTimings t;
+  const cagedeform::Status status = cagedeform::generateCage(mesh, params, result->cage, t, forwardProgress, nullptr);
+  if (status != cagedeform::Status::Ok) return static_cast<int>(status);
+  const double order[8] = {t.pca, t.voxelize, t.floodFill, t.extract, t.smooth, t.enclose, t.simplify, t.total};
+  for (int k = 0; k < 8; ++k) result->timings[k] = order[k];
+  for (size_t h = 0; h < results.size(); ++h)
+    if (!results[h]) {
+      results[h] = std::move(result);
+      *outHandle = static_cast<int32_t>(h + 1);
+      return 0;
+    }
+  results.push_back(std::move(result));
+  *outHandle = static_cast<int32_t>(results.size());
+  return 0;
+}
+
+EMSCRIPTEN_KEEPALIVE int cd_cage_vertex_count(int32_t handle) {
+  const CageResult* r = lookup(handle);
+  return r ? r->cage.vertexCount() : -1;
+}
+
+EMSCRIPTEN_KEEPALIVE const double* cd_cage_vertices(int32_t handle) {
+  const CageResult* r = lookup(handle);
+  return r ? r->cage.vertices.data() : nullptr;
+}
+
+EMSCRIPTEN_KEEPALIVE int cd_cage_triangle_count(int32_t handle) {
+  const CageResult* r = lookup(handle);
+  return r ? r->cage.triangleCount() : -1;
+}
+
+EMSCRIPTEN_KEEPALIVE const int32_t* cd_cage_triangles(int32_t handle) {
+  const CageResult* r = lookup(handle);
+  return r ? r->cage.triangles.data() : nullptr;
+}
+
+// 8 doubles, seconds: pca, voxelize, floodFill, extract, smooth, enclose, simplify, total.
+EMSCRIPTEN_KEEPALIVE const double* cd_cage_timings(int32_t handle) {
+  const CageResult* r = lookup(handle);
+  return r ? r->timings : nullptr;
+}
+
+EMSCRIPTEN_KEEPALIVE void cd_cage_free(int32_t handle) {
+  if (lookup(handle)) results[handle - 1].reset();
+}
+
+// Writes 7 doubles: closed, manifold, outward (0/1), insideFraction, intersections,
+// meanDistanceRelative, selfIntersections.
+EMSCRIPTEN_KEEPALIVE int cd_evaluate_cage(const double* meshV, int nV, const int32_t* meshF, int nF,
+                                          const double* cageV, int nCV, const int32_t* cageF, int nCF,
+                                          double* out) {
+  if (!out || (!meshV && nV > 0) || (!meshF && nF > 0) || (!cageV && nCV > 0) || (!cageF && nCF > 0) || nV < 0 ||
+      nF < 0 || nCV < 0 || nCF < 0)
+    return static_cast<int>(cagedeform::Status::InvalidArgument);
+  cagedeform::CageQuality q;
+  const cagedeform::Status status =
+      cagedeform::evaluateCage(copyMesh(meshV, nV, meshF, nF), copyMesh(cageV, nCV, cageF, nCF), q);
+  if (status != cagedeform::Status::Ok) return static_cast<int>(status);
+  out[0] = q.closed;
+  out[1] = q.manifold;
+  out[2] = q.outward;
+  out[3] = q.insideFraction;
+  out[4] = q.intersections;
+  out[5] = q.meanDistanceRelative;
+  out[6] = q.selfIntersections;
+  return 0;
+}
+
+}  // extern "C"

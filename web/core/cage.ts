@@ -1,0 +1,122 @@
+// Automatic cage generation and cage quality through the wasm core (wasm/src/cage,
+// wasm/bindings/cage_api.cpp).
+import type { CoreModule } from './wasm_module';
+import { CoreError } from './status';
+import { check, readF64, readI32, withHeap } from './wasm_heap';
+
+export interface CageGenerationParams {
+  /** Xian et al.'s s_F (default 0.5): n = sqrt(#V · s_F / 6) voxels across the longest side. */
+  sparseness?: number;
+  /** When > 0, the resolution is chosen and the cage simplified to about this many faces. */
+  targetFaces?: number;
+}
+
+export interface GeneratedCageResult {
+  positions: Float64Array;
+  triangles: Int32Array;
+  /** Seconds per step, keys as in CAGE_TIMING_KEYS. */
+  timings: Record<string, number>;
+}
+
+export interface CageQuality {
+  closed: boolean;
+  manifold: boolean;
+  outward: boolean;
+  /** Fraction of mesh vertices where the cage's winding number is >= 0.5. */
+  insideFraction: number;
+  /** Intersecting (cage triangle, mesh triangle) pairs. */
+  intersections: number;
+  /** Pairs of cage triangles that meet beyond shared corners or edges. */
+  selfIntersections: number;
+  /** Mean distance of the cage vertices to the mesh surface over the mesh's bbox diagonal. */
+  meanDistanceRelative: number;
+}
+
+/** Step names, by the index the core reports progress with (CageStep in generate_cage.h). */
+export const CAGE_STEPS = ['pca', 'voxelize', 'floodFill', 'extract', 'smooth', 'enclose', 'simplify'] as const;
+/** Order of cd_cage_timings. */
+export const CAGE_TIMING_KEYS = [...CAGE_STEPS, 'total'] as const;
+
+type ProgressHook = { onCageProgress?: (step: number, fraction: number) => boolean };
+
+/**
+ * Generates a closed, manifold, outward cage that encloses every mesh vertex and intersects
+ * neither the mesh nor itself. `onProgress` returning false cancels (throws a CoreError with
+ * status 7). Throws a CoreError with a readable message on bad input.
+ */
+export function generateCage(
+  core: CoreModule,
+  positions: Float64Array,
+  triangles: Int32Array,
+  params: CageGenerationParams = {},
+  onProgress?: (step: string, fraction: number) => boolean,
+): GeneratedCageResult {
+  const sparseness = params.sparseness ?? 0.5;
+  const targetFaces = params.targetFaces ?? 0;
+  if (positions.length % 3 !== 0 || triangles.length % 3 !== 0) {
+    throw new CoreError(1, 'generating a cage (array lengths must be multiples of 3)');
+  }
+  if (!Number.isInteger(targetFaces)) throw new CoreError(1, 'generating a cage (targetFaces must be an integer)');
+  const hooks = core as unknown as ProgressHook;
+  if (onProgress) hooks.onCageProgress = (step, fraction) => onProgress(CAGE_STEPS[step] ?? String(step), fraction);
+  try {
+    return withHeap(core, (heap) => {
+      const handleSlot = heap.alloc(4);
+      check(
+        core._cd_generate_cage(
+          heap.copyIn(positions), positions.length / 3, heap.copyIn(triangles), triangles.length / 3,
+          sparseness, targetFaces, handleSlot,
+        ),
+        'generating a cage',
+      );
+      const handle = readI32(core, handleSlot, 1)[0];
+      try {
+        const vertexCount = core._cd_cage_vertex_count(handle);
+        const triangleCount = core._cd_cage_triangle_count(handle);
+        const seconds = readF64(core, core._cd_cage_timings(handle), CAGE_TIMING_KEYS.length);
+        const timings: Record<string, number> = {};
+        CAGE_TIMING_KEYS.forEach((key, k) => (timings[key] = seconds[k]));
+        return {
+          positions: readF64(core, core._cd_cage_vertices(handle), 3 * vertexCount),
+          triangles: readI32(core, core._cd_cage_triangles(handle), 3 * triangleCount),
+          timings,
+        };
+      } finally {
+        core._cd_cage_free(handle);
+      }
+    });
+  } finally {
+    if (onProgress) delete hooks.onCageProgress;
+  }
+}
+
+/** Topology, enclosure, intersections and tightness of any cage for a mesh. */
+export function evaluateCage(
+  core: CoreModule,
+  meshPositions: Float64Array,
+  meshTriangles: Int32Array,
+  cagePositions: Float64Array,
+  cageTriangles: Int32Array,
+): CageQuality {
+  return withHeap(core, (heap) => {
+    const out = heap.alloc(7 * 8);
+    check(
+      core._cd_evaluate_cage(
+        heap.copyIn(meshPositions), meshPositions.length / 3, heap.copyIn(meshTriangles), meshTriangles.length / 3,
+        heap.copyIn(cagePositions), cagePositions.length / 3, heap.copyIn(cageTriangles), cageTriangles.length / 3,
+        out,
+      ),
+      'evaluating a cage',
+    );
+    const r = readF64(core, out, 7);
+    return {
+      closed: r[0] !== 0,
+      manifold: r[1] !== 0,
+      outward: r[2] !== 0,
+      insideFraction: r[3],
+      intersections: r[4],
+      meanDistanceRelative: r[5],
+      selfIntersections: r[6],
+    };
+  });
+}
