@@ -86,6 +86,7 @@ function isBlank(c: number): boolean {
 export class TextScanner {
   pos: number;
   line = 1;
+  private text?: string;
   constructor(
     readonly name: string,
     readonly b: Uint8Array,
@@ -265,10 +266,10 @@ export class TextScanner {
     if (significant <= 15 && exponent >= -22 && exponent <= 22) {
       value = exponent < 0 ? mantissa / POW10[-exponent] : mantissa * POW10[exponent];
     } else {
-      // Long mantissas or big exponents: let the engine round correctly.
-      let s = '';
-      for (let q = start; q < p; q++) s += String.fromCharCode(b[q]);
-      value = Math.abs(Number(s));
+      // Long mantissas or big exponents: let the engine round correctly, reading the token from
+      // a one-byte-per-character copy of the file made on first need (digits are ASCII).
+      this.text ??= new TextDecoder('latin1').decode(b);
+      value = Math.abs(Number(this.text.slice(start, p)));
     }
     if (!Number.isFinite(value)) return this.fail(`the ${what} '${this.tokenText()}' is too large (not a finite number)`);
     this.pos = p;
