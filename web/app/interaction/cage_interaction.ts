@@ -1,0 +1,542 @@
+// Wires pointer and keyboard input to the cage: joint and group handles, vertex and group drags,
+// box selection, undo/redo, help. Gestures (see help_overlay.ts for the list):
+//   J + press           joint := nearest cage vertex to the pick (again on it: cleared)
+//   S + press [+ drag]  selection := group around the pick; a drag turns/scales it about the joint
+//   press on a marker   drag that vertex (or the selection, if it is in it) in the view plane
+//   Shift + drag/click  add a rectangle to the selection / toggle one vertex
+// Anything else goes to the orbit controls. Our listener runs in the capture phase on the
+// viewport, so a press we take never reaches OrbitControls; controls stay disabled until release.
+import * as THREE from 'three';
+import type { App } from '../app';
+import type { PoseSnapshot } from '../cage_pose';
+import { PendingEdit, PoseHistory } from '../pose_history';
+import { growGroup, vertexAdjacency, type Vec3, type VertexAdjacency } from './joint_group_selection';
+import { dragRotationScale, rotateScaleAboutJoint } from './drag_rotation';
+import { intersectRayPlane, translateVertices, viewPlaneOffset } from './vertex_drag';
+import { normalizeRect, toggled, united, verticesInRect } from './box_selection';
+import { ModeKeys, isTextEntry, shortcutOf } from './keyboard_modes';
+import { Picker, type Pick } from './picking';
+import { CursorControl } from './cursor';
+import { HandleToolbar, HelpOverlay } from './help_overlay';
+
+type Scene = NonNullable<App['scene']>;
+
+interface SceneState {
+  scene: Scene;
+  picker: Picker;
+  adjacency: VertexAdjacency;
+  joint: number | null;
+  selection: number[];
+}
+
+/** A drag that moves cage vertices: from `source` (displayed positions at the press) to `out`. */
+interface MoveGesture {
+  kind: 'group' | 'translate';
+  pointerId: number;
+  x: number;
+  y: number;
+  moved: boolean;
+  /** Unit view direction at the press (the drag plane's normal). */
+  n: Vec3;
+  /** Group: the click point C_S. Translate: the pressed vertex. */
+  start: Vec3;
+  /** Group: the joint C_J. */
+  joint: Vec3;
+  indices: Int32Array;
+  source: Float64Array;
+  out: Float64Array;
+  before: PoseSnapshot;
+}
+
+interface BoxGesture {
+  kind: 'box';
+  pointerId: number;
+  x: number;
+  y: number;
+  moved: boolean;
+}
+
+/** A press that did its work (e.g. set the joint); swallow the rest of it. */
+interface HeldGesture {
+  kind: 'held';
+  pointerId: number;
+}
+
+type Gesture = MoveGesture | BoxGesture | HeldGesture;
+
+/** Pointer travel (CSS px) before a press becomes a drag, so a click never nudges the cage. */
+const DRAG_THRESHOLD_PX = 3;
+
+export class CageInteraction {
+  readonly keys = new ModeKeys();
+  readonly history = new PoseHistory();
+  private readonly stretchEdit: PendingEdit;
+  private current: SceneState | null = null;
+  private gesture: Gesture | null = null;
+  private lastPickValue: Pick | null = null;
+  private readonly canvas: HTMLCanvasElement;
+  private readonly cursor: CursorControl;
+  private readonly help: HelpOverlay;
+  private readonly toolbar: HandleToolbar;
+  private readonly box: HTMLElement;
+  private idleQueued = false;
+  private overVertex = false;
+
+  constructor(private readonly app: App) {
+    const viewer = app.viewer;
+    this.canvas = viewer.renderer.domElement;
+    this.cursor = new CursorControl(this.canvas);
+    this.help = new HelpOverlay(document.body);
+    this.toolbar = new HandleToolbar(document.body, {
+      toggleMode: (mode) => {
+        this.keys.toggleLatch(mode);
+        this.modeChanged();
+      },
+      undo: () => this.undo(),
+      redo: () => this.redo(),
+      help: () => this.help.toggle(),
+    });
+    this.box = document.createElement('div');
+    this.box.id = 'selection-box';
+    this.box.hidden = true;
+    document.body.appendChild(this.box);
+    this.stretchEdit = new PendingEdit(this.history, () => this.current!.scene.deformer.pose.snapshot());
+
+    const container = viewer.container;
+    container.addEventListener('pointerdown', this.onPointerDown, { capture: true });
+    container.addEventListener('pointermove', this.onPointerMove, { capture: true });
+    container.addEventListener('pointerup', this.onPointerUp, { capture: true });
+    container.addEventListener('pointercancel', this.onPointerCancel, { capture: true });
+    this.canvas.addEventListener('lostpointercapture', this.onPointerUp);
+    window.addEventListener('keydown', this.onKeyDown);
+    window.addEventListener('keyup', this.onKeyUp);
+    window.addEventListener('blur', this.onBlur);
+  }
+
+  // ---- state read by the app and the automation hook -------------------------------------
+
+  get joint(): number | null {
+    return this.state()?.joint ?? null;
+  }
+
+  get selection(): number[] {
+    return [...(this.state()?.selection ?? [])];
+  }
+
+  /** The last press's pick (point and cage vertex), or null. */
+  get lastPick(): Pick | null {
+    return this.lastPickValue;
+  }
+
+  get dragging(): boolean {
+    return this.gesture?.kind === 'group' || this.gesture?.kind === 'translate' ? this.gesture.moved : false;
+  }
+
+  /** A new mesh or cage is shown: handles and history belong to the old one. */
+  sceneChanged(): void {
+    this.state();
+  }
+
+  // ---- edits -----------------------------------------------------------------------------
+
+  /** A stretch slider moved; the edit is recorded once the slider is released (`final`). */
+  stretchChanged(axis: 0 | 1 | 2, value: number, final: boolean): void {
+    if (!this.state()) return;
+    this.stretchEdit.begin();
+    this.app.setStretch(axis, value);
+    if (final) this.stretchEdit.commit('stretch ' + 'xyz'[axis]);
+  }
+
+  /** Reset pose, as an undoable edit. */
+  reset(): void {
+    const state = this.state();
+    if (!state || this.gesture) return;
+    this.stretchEdit.commit('stretch');
+    const before = state.scene.deformer.pose.snapshot();
+    this.app.resetPose();
+    if (this.history.record('reset', before, state.scene.deformer.pose.snapshot())) this.app.status.note('Pose reset (Ctrl+Z to undo).');
+    this.queueIdleUpdate();
+  }
+
+  undo(): boolean {
+    const state = this.state();
+    if (!state || this.gesture) return false;
+    this.stretchEdit.commit('stretch');
+    const edit = this.history.undo();
+    if (!edit) {
+      this.app.status.note('Nothing to undo.');
+      return false;
+    }
+    this.apply(state, edit.before);
+    this.app.status.note('Undid ' + edit.label + '.');
+    return true;
+  }
+
+  redo(): boolean {
+    const state = this.state();
+    if (!state || this.gesture) return false;
+    const edit = this.history.redo();
+    if (!edit) {
+      this.app.status.note('Nothing to redo.');
+      return false;
+    }
+    this.apply(state, edit.after);
+    this.app.status.note('Redid ' + edit.label + '.');
+    return true;
+  }
+
+  private apply(state: SceneState, snapshot: PoseSnapshot): void {
+    const deformer = state.scene.deformer;
+    deformer.pose.restore(snapshot);
+    deformer.invalidate();
+    this.app.panel.showStretch(deformer.pose.stretch);
+    this.app.viewer.requestFrame();
+    this.queueIdleUpdate();
+  }
+
+  // ---- scene tracking --------------------------------------------------------------------
+
+  private state(): SceneState | null {
+    const scene = this.app.scene;
+    if (this.current?.scene === scene) return this.current;
+    this.abandonGesture();
+    this.current?.picker.dispose();
+    this.current = null;
+    this.history.clear();
+    this.stretchEdit.cancel();
+    this.lastPickValue = null;
+    if (!scene) return null;
+    const positions = scene.deformer.pose.display;
+    const picker = new Picker({
+      camera: this.app.viewer.camera,
+      canvas: this.canvas,
+      meshGeometry: scene.meshView.geometry,
+      cageGeometry: scene.cageView.faces.geometry,
+      cagePositions: () => scene.deformer.pose.display,
+      cageVisible: () => scene.cageView.object.visible,
+    });
+    this.current = {
+      scene,
+      picker,
+      adjacency: vertexAdjacency(scene.cage.triangles, positions.length / 3),
+      joint: null,
+      selection: [],
+    };
+    this.queueIdleUpdate();
+    return this.current;
+  }
+
+  /** Builds or refits the picking trees when the page is idle, so the next click is instant. */
+  private queueIdleUpdate(): void {
+    if (this.idleQueued) return;
+    this.idleQueued = true;
+    const run = () => {
+      this.idleQueued = false;
+      if (this.gesture) return; // positions change every frame while dragging; refit after
+      this.current?.scene.deformer.flush();
+      this.current?.picker.update();
+    };
+    if (typeof requestIdleCallback === 'function') requestIdleCallback(run, { timeout: 500 });
+    else setTimeout(run, 50);
+  }
+
+  private highlight(state: SceneState): void {
+    state.scene.cageView.highlight(state.joint, state.selection);
+    this.app.viewer.requestFrame();
+  }
+
+  private viewDirection(): Vec3 {
+    const d = this.app.viewer.camera.getWorldDirection(new THREE.Vector3());
+    return [d.x, d.y, d.z];
+  }
+
+  // ---- pointer ---------------------------------------------------------------------------
+
+  private readonly onPointerDown = (e: PointerEvent) => {
+    if (this.gesture) {
+      // Another finger during our gesture: keep it from starting an orbit underneath.
+      if (e.pointerId !== this.gesture.pointerId) e.stopPropagation();
+      return;
+    }
+    if (e.target !== this.canvas || e.button !== 0 || !e.isPrimary) return;
+    const state = this.state();
+    if (!state) return;
+    this.app.scene?.deformer.flush(); // pick against what is drawn
+    const mode = this.keys.mode;
+    let gesture: Gesture | null;
+    if (mode === 'joint') gesture = this.pressJoint(e, state);
+    else if (mode === 'group') gesture = this.pressGroup(e, state);
+    else if (e.shiftKey) gesture = { kind: 'box', pointerId: e.pointerId, x: e.clientX, y: e.clientY, moved: false };
+    else gesture = this.pressVertex(e, state);
+    if (!gesture) return;
+    e.stopPropagation();
+    this.gesture = gesture;
+    this.app.viewer.controls.enabled = false;
+    try {
+      this.canvas.setPointerCapture(e.pointerId);
+    } catch {
+      // Synthetic events (automation) have no capturable pointer; the container still sees them.
+    }
+    this.showCursor();
+  };
+
+  private pressJoint(e: PointerEvent, state: SceneState): Gesture {
+    const pick = state.picker.pick(e.clientX, e.clientY);
+    this.lastPickValue = pick;
+    if (!pick) {
+      this.app.status.note('Joint: nothing under the pointer. Click on the mesh or next to a cage vertex.');
+    } else if (pick.vertex === state.joint) {
+      state.joint = null;
+      this.app.status.note('Joint cleared.');
+    } else {
+      state.joint = pick.vertex;
+      state.selection = state.selection.filter((v) => v !== pick.vertex);
+      this.app.status.note(`Joint: cage vertex ${pick.vertex}. Hold S and click to select a group.`);
+    }
+    this.highlight(state);
+    return { kind: 'held', pointerId: e.pointerId };
+  }
+
+  private pressGroup(e: PointerEvent, state: SceneState): Gesture {
+    const held: HeldGesture = { kind: 'held', pointerId: e.pointerId };
+    if (state.joint === null) {
+      this.app.status.note('Set a joint first: hold J and click a cage vertex (it turns blue), then hold S and click.');
+      return held;
+    }
+    const display = state.scene.deformer.pose.display;
+    const joint: Vec3 = [display[3 * state.joint], display[3 * state.joint + 1], display[3 * state.joint + 2]];
+    const n = this.viewDirection();
+    const pick = state.picker.pick(e.clientX, e.clientY);
+    this.lastPickValue = pick;
+    let start: Vec3 | null = pick ? pick.point : null;
+    if (!start) {
+      // Nothing hit: the pointer on the plane through the joint parallel to the view.
+      const ray = state.picker.ray(e.clientX, e.clientY);
+      start = intersectRayPlane(ray.origin.toArray() as unknown as Vec3, ray.direction.toArray() as unknown as Vec3, joint, n);
+      if (!start) return held;
+    }
+    const group = growGroup(display, state.adjacency, state.joint, start);
+    state.selection = group.vertices;
+    this.highlight(state);
+    if (group.vertices.length === 0) {
+      this.app.status.note('No cage vertex is closer to the click than the joint is. Click farther from the joint.');
+      return held;
+    }
+    this.app.status.note(`Group: ${group.vertices.length} cage vertices (joint ${state.joint}). Drag with S held to turn and scale it.`);
+    return this.moveGesture('group', e, state, group.vertices, start, joint, n);
+  }
+
+  private pressVertex(e: PointerEvent, state: SceneState): Gesture | null {
+    const v = state.picker.markerAt(e.clientX, e.clientY);
+    if (v < 0) return null;
+    const display = state.scene.deformer.pose.display;
+    const indices = state.selection.includes(v) ? state.selection : [v];
+    const grab: Vec3 = [display[3 * v], display[3 * v + 1], display[3 * v + 2]];
+    this.lastPickValue = { point: grab, vertex: v, on: 'marker' };
+    return this.moveGesture('translate', e, state, indices, grab, grab, this.viewDirection());
+  }
+
+  private moveGesture(kind: 'group' | 'translate', e: PointerEvent, state: SceneState, indices: number[], start: Vec3, joint: Vec3, n: Vec3): MoveGesture {
+    const deformer = state.scene.deformer;
+    return {
+      kind,
+      pointerId: e.pointerId,
+      x: e.clientX,
+      y: e.clientY,
+      moved: false,
+      n,
+      start,
+      joint,
+      indices: Int32Array.from(indices),
+      source: deformer.pose.display.slice(),
+      out: new Float64Array(3 * indices.length),
+      before: deformer.pose.snapshot(),
+    };
+  }
+
+  private readonly onPointerMove = (e: PointerEvent) => {
+    const g = this.gesture;
+    if (!g) {
+      this.hover(e);
+      return;
+    }
+    if (e.pointerId !== g.pointerId || g.kind === 'held') return;
+    if (!g.moved && Math.hypot(e.clientX - g.x, e.clientY - g.y) < DRAG_THRESHOLD_PX) return;
+    const state = this.state();
+    if (!state) return;
+    if (g.kind === 'box') {
+      g.moved = true;
+      this.showBox(g, e.clientX, e.clientY);
+      this.showCursor();
+      return;
+    }
+    const ray = state.picker.ray(e.clientX, e.clientY);
+    const origin = ray.origin.toArray() as unknown as Vec3;
+    const direction = ray.direction.toArray() as unknown as Vec3;
+    let note: string;
+    if (g.kind === 'group') {
+      const pointer = intersectRayPlane(origin, direction, g.start, g.n);
+      if (!pointer) return;
+      const t = dragRotationScale(g.joint, g.start, pointer, g.n);
+      rotateScaleAboutJoint(g.source, g.indices, g.joint, g.n, t, g.out);
+      note = `Turning ${g.indices.length} vertices about the joint: ${THREE.MathUtils.radToDeg(t.angle).toFixed(1)}°, scale ${t.scale.toFixed(3)}`;
+    } else {
+      translateVertices(g.source, g.indices, viewPlaneOffset(g.start, g.n, origin, direction), g.out);
+      note = `Moving ${g.indices.length} cage vertex${g.indices.length === 1 ? '' : 'es'}`;
+    }
+    const deformer = state.scene.deformer;
+    if (!g.moved) {
+      g.moved = true;
+      deformer.beginDrag(g.indices);
+      this.showCursor();
+    }
+    for (let i = 0; i < g.indices.length; i++) deformer.pose.setDisplayed(g.indices[i], g.out[3 * i], g.out[3 * i + 1], g.out[3 * i + 2]);
+    deformer.dragged();
+    this.app.viewer.requestFrame();
+    this.app.status.note(note);
+  };
+
+  private readonly onPointerUp = (e: PointerEvent) => {
+    if (this.gesture && e.pointerId === this.gesture.pointerId) this.finish(true, e);
+  };
+
+  private readonly onPointerCancel = (e: PointerEvent) => {
+    if (this.gesture && e.pointerId === this.gesture.pointerId) this.finish(false, e);
+  };
+
+  /** Ends the gesture: commits it (recording an undo step) or puts everything back. */
+  private finish(commit: boolean, e?: PointerEvent): void {
+    const g = this.gesture;
+    if (!g) return;
+    this.gesture = null;
+    this.app.viewer.controls.enabled = true;
+    try {
+      if (this.canvas.hasPointerCapture(g.pointerId)) this.canvas.releasePointerCapture(g.pointerId);
+    } catch {
+      // Nothing captured.
+    }
+    const state = this.current;
+    if (state && (g.kind === 'group' || g.kind === 'translate') && g.moved) {
+      const deformer = state.scene.deformer;
+      if (!commit) deformer.pose.restore(g.before);
+      deformer.endDrag();
+      this.app.viewer.requestFrame();
+      if (commit) this.history.record(g.kind === 'group' ? 'group drag' : 'vertex drag', g.before, deformer.pose.snapshot());
+      else this.app.status.note('Drag cancelled.');
+      this.queueIdleUpdate();
+    } else if (state && g.kind === 'box' && commit && e) {
+      this.selectBox(state, g, e);
+    }
+    this.box.hidden = true;
+    this.showCursor();
+  }
+
+  /** Drops a gesture of a scene that is gone (no deformer calls: that deformer is disposed). */
+  private abandonGesture(): void {
+    if (!this.gesture) return;
+    this.gesture = null;
+    this.app.viewer.controls.enabled = true;
+    this.box.hidden = true;
+  }
+
+  private selectBox(state: SceneState, g: BoxGesture, e: PointerEvent): void {
+    if (!g.moved) {
+      const v = state.picker.markerAt(e.clientX, e.clientY);
+      if (v < 0) return;
+      state.selection = toggled(state.selection, v);
+    } else {
+      if (!state.scene.cageView.object.visible) return;
+      const inside = verticesInRect(state.picker.projectCage(), { x0: g.x, y0: g.y, x1: e.clientX, y1: e.clientY });
+      state.selection = united(state.selection, inside);
+    }
+    this.app.status.note(`Selection: ${state.selection.length} cage vertices.`);
+    this.highlight(state);
+  }
+
+  private showBox(g: BoxGesture, x: number, y: number): void {
+    const r = normalizeRect({ x0: g.x, y0: g.y, x1: x, y1: y });
+    Object.assign(this.box.style, { left: r.x0 + 'px', top: r.y0 + 'px', width: r.x1 - r.x0 + 'px', height: r.y1 - r.y0 + 'px' });
+    this.box.hidden = false;
+  }
+
+  private hover(e: PointerEvent): void {
+    const state = this.current;
+    if (e.buttons !== 0 || e.target !== this.canvas || !state || state.scene !== this.app.scene) return;
+    // Markers only (no occlusion test), so hovering never triggers a refit.
+    this.overVertex = state.picker.markerAt(e.clientX, e.clientY, undefined, false) >= 0;
+    this.showCursor();
+  }
+
+  private showCursor(): void {
+    this.cursor.show({
+      mode: this.keys.mode,
+      dragging: this.dragging,
+      boxSelecting: this.gesture?.kind === 'box',
+      overVertex: this.overVertex,
+    });
+  }
+
+  // ---- keyboard --------------------------------------------------------------------------
+
+  private readonly onKeyDown = (e: KeyboardEvent) => {
+    if (isTextEntry(e.target)) return;
+    const shortcut = shortcutOf(e);
+    if (shortcut) {
+      e.preventDefault();
+      if (e.repeat && shortcut !== 'undo' && shortcut !== 'redo') return;
+      if (shortcut === 'undo') this.undo();
+      else if (shortcut === 'redo') this.redo();
+      else if (shortcut === 'help') this.help.toggle();
+      else this.escape();
+      return;
+    }
+    if (this.keys.keyDown(e)) this.modeChanged();
+  };
+
+  private readonly onKeyUp = (e: KeyboardEvent) => {
+    if (this.keys.keyUp(e)) this.modeChanged();
+  };
+
+  private readonly onBlur = () => {
+    this.keys.releaseAll();
+    this.modeChanged();
+  };
+
+  private escape(): void {
+    if (this.gesture) {
+      this.finish(false);
+      return;
+    }
+    if (this.help.shown) {
+      this.help.hide();
+      return;
+    }
+    const state = this.state();
+    if (!state || (state.joint === null && state.selection.length === 0)) return;
+    state.joint = null;
+    state.selection = [];
+    this.highlight(state);
+    this.app.status.note('Joint and selection cleared.');
+  }
+
+  private modeChanged(): void {
+    this.toolbar.showMode(this.keys.mode);
+    this.showCursor();
+  }
+
+  dispose(): void {
+    const container = this.app.viewer.container;
+    container.removeEventListener('pointerdown', this.onPointerDown, { capture: true });
+    container.removeEventListener('pointermove', this.onPointerMove, { capture: true });
+    container.removeEventListener('pointerup', this.onPointerUp, { capture: true });
+    container.removeEventListener('pointercancel', this.onPointerCancel, { capture: true });
+    this.canvas.removeEventListener('lostpointercapture', this.onPointerUp);
+    window.removeEventListener('keydown', this.onKeyDown);
+    window.removeEventListener('keyup', this.onKeyUp);
+    window.removeEventListener('blur', this.onBlur);
+    this.current?.picker.dispose();
+    this.help.dispose();
+    this.toolbar.dispose();
+    this.box.remove();
+  }
+}
