@@ -1,0 +1,213 @@
+// Optimized MVC kernel. Per batch of L points (SIMD lanes) and normalized coordinates:
+//
+//   per cage vertex v:  u_v = (p_v − x)/d_v, 1/d_v
+//   per cage edge (a,b): N = u_a × u_b (|N| = sin θ), S = |u_a − u_b|/2 = sin(θ/2),
+//                        K = |u_a + u_b|/2 = cos(θ/2), and f = θ/(2 sin θ)
+//   per triangle (0,1,2) with N_i = u_{i+1} × u_{i+2}:
+//                        m = Σ_i f_i N_i                (mean vector ½ Σ θ_i n̂_i)
+//                        λ_i = m·N_i / det[u_0 u_1 u_2], w_i += λ_i / d_i
+//
+// This is the vector form of Ju et al.'s formula (m = Σ λ_i u_i solved with the dual basis).
+// Only f needs a transcendental, and it is evaluated without calling one, from z = S²:
+//   θ ≤ π/3 (z ≤ 1/4, almost every edge): θ/sin θ = 1 + z Q(z), one polynomial
+//            (fast_math.h), no square root, no division;
+//   wider:   with x = min(S, K) ≤ 1/√2, asin(x) = x(1 + x² R(x²)) and
+//            θ ≤ π/2:  θ = 2 asin(S),      θ/sin θ − 1 = S² (R(1+K) + 1) / (K (1+K))
+//            θ > π/2:  θ = π − 2 asin(K),  θ/sin θ − 1 = (θ − 2SK) / (2SK).
+// None of these forms cancels, so the polynomial error enters relative to θ/sin θ − 1 ≈ θ²/6
+// rather than to θ; that matters because Σ_i f_i N_i cancels to O(θ²) for small (distant)
+// triangles.
+//
+// Points closer than the tolerances to a vertex or a triangle plane, and any lane whose sum
+// of weights is not finite, are redone by the scalar robust path (mvc_robust.h).
+#include "mvc/mean_value_coordinates.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "mvc/fast_math.h"
+#include "mvc/mvc_cage.h"
+#include "mvc/mvc_robust.h"
+#include "mvc/simd.h"
+
+namespace cagedeform {
+namespace {
+
+using namespace simd;
+
+template <class V> struct VertexTerms { V ux, uy, uz, invd; };
+template <class V> struct EdgeTerms { V nx, ny, nz, f; };
+
+template <class V>
+class Kernel {
+ public:
+  static constexpr int L = Traits<V>::lanes;
+  using M = typename Traits<V>::Mask;
+
+  explicit Kernel(const MvcCage& cage)
+      : cage_(cage), vertices_(cage.vertexIds.size()), edges_(cage.edgeA.size()),
+        accumulators_(cage.vertexIds.size()), robust_(cage.vertexIds.size()) {}
+
+  // Points [first, first + L) (clamped to the range), written to weights[c * stride + p].
+  void run(const double* points, int pointCount, int first, float* weights) {
+    const int last = std::min(first + L, pointCount);
+    V px, py, pz;
+    for (int l = 0; l < L; ++l) {
+      const double* p = points + 3 * std::min(first + l, pointCount - 1);
+      px[l] = (p[0] - cage_.centre[0]) * cage_.scale;
+      py[l] = (p[1] - cage_.centre[1]) * cage_.scale;
+      pz[l] = (p[2] - cage_.centre[2]) * cage_.scale;
+    }
+    const M bad = evaluate(px, py, pz);
+
+    V total = splat<V>(0.0);
+    for (const V& a : accumulators_) total += a;
+    const int n = static_cast<int>(cage_.vertexIds.size());
+    for (int l = 0; l < last - first; ++l) {
+      const int p = first + l;
+      bool ok = !bad[l] && std::isfinite(total[l]) && total[l] != 0;
+      const double inverse = ok ? 1.0 / total[l] : 0.0;
+      if (ok) {
+        double check = 0;
+        for (int v = 0; v < n; ++v) check += std::abs(accumulators_[v][l]);
+        ok = check * inverse < kMvcMaxWeightMagnitude;  // also false for NaN
+      }
+      if (ok) {
+        for (int v = 0; v < n; ++v)
+          weights[static_cast<size_t>(cage_.vertexIds[v]) * pointCount + p] =
+              static_cast<float>(accumulators_[v][l] * inverse);
+      } else {
+        robustMeanValueWeights(cage_, points + 3 * p, robust_.data());
+        for (int v = 0; v < n; ++v)
+          weights[static_cast<size_t>(cage_.vertexIds[v]) * pointCount + p] = static_cast<float>(robust_[v]);
+      }
+    }
+  }
+
+ private:
+  // Fills accumulators_ with the unnormalized weights; returns lanes that need the robust path.
+  M evaluate(V px, V py, V pz) {
+    M bad = {};
+    const V vertexTolerance = splat<V>(kMvcVertexTolerance);
+    const int n = static_cast<int>(vertices_.size());
+    for (int v = 0; v < n; ++v) {
+      const V ex = cage_.x[v] - px, ey = cage_.y[v] - py, ez = cage_.z[v] - pz;
+      const V d = sqrt(ex * ex + ey * ey + ez * ez);
+      const V invd = 1.0 / d;
+      bad |= (M)(d < vertexTolerance);
+      vertices_[v] = {ex * invd, ey * invd, ez * invd, invd};
+      accumulators_[v] = splat<V>(0.0);
+    }
+
+    const int edgeCount = static_cast<int>(edges_.size());
+    const int32_t* edgeA = cage_.edgeA.data();
+    const int32_t* edgeB = cage_.edgeB.data();
+    for (int e = 0; e < edgeCount; ++e) {
+      const VertexTerms<V>& a = vertices_[edgeA[e]];
+      const VertexTerms<V>& b = vertices_[edgeB[e]];
+      const V dx = a.ux - b.ux, dy = a.uy - b.uy, dz = a.uz - b.uz;
+      const V z = 0.25 * (dx * dx + dy * dy + dz * dz);  // sin²(θ/2)
+      V f = 0.5 + 0.5 * z * fastmath::thetaOverSinQ(z);
+      const M wide = (M)(z > 0.25);  // θ > π/3: only edges close to the point (a few %)
+      if (any(wide)) f = select(wide, wideAngleF(a, b, z), f);
+      edges_[e] = {a.uy * b.uz - a.uz * b.uy, a.uz * b.ux - a.ux * b.uz, a.ux * b.uy - a.uy * b.ux, f};
+    }
+
+    triangles<0>(bad), triangles<1>(bad), triangles<2>(bad), triangles<3>(bad);
+    triangles<4>(bad), triangles<5>(bad), triangles<6>(bad), triangles<7>(bad);
+    return bad;
+  }
+
+  // Triangles whose edges e[i] are stored reversed where bit i of Pattern is set: N_i is
+  // ±(stored N), so m = Σ ±f_i N_i and λ_i = ±m·N_i / (±u_0·N_0), signs known at compile time.
+  template <int Pattern>
+  void triangles(M& bad) {
+    constexpr double s0 = Pattern & 1 ? -1.0 : 1.0, s1 = Pattern & 2 ? -1.0 : 1.0, s2 = Pattern & 4 ? -1.0 : 1.0;
+    const MvcTriangle* begin = cage_.triangles.data() + cage_.patternStart[Pattern];
+    const MvcTriangle* end = cage_.triangles.data() + cage_.patternStart[Pattern + 1];
+    for (const MvcTriangle* t = begin; t != end; ++t) {
+      const VertexTerms<V>& u0 = vertices_[t->v[0]];
+      const VertexTerms<V>& u1 = vertices_[t->v[1]];
+      const VertexTerms<V>& u2 = vertices_[t->v[2]];
+      const EdgeTerms<V>& e0 = edges_[t->e[0]];
+      const EdgeTerms<V>& e1 = edges_[t->e[1]];
+      const EdgeTerms<V>& e2 = edges_[t->e[2]];
+      // The compiler folds the ±1 factors into additions and subtractions.
+      const V f0 = s0 * e0.f, f1 = s1 * e1.f, f2 = s2 * e2.f;
+      const V mx = f0 * e0.nx + f1 * e1.nx + f2 * e2.nx;
+      const V my = f0 * e0.ny + f1 * e1.ny + f2 * e2.ny;
+      const V mz = f0 * e0.nz + f1 * e1.nz + f2 * e2.nz;
+      // s0 · det[u0 u1 u2]; |det| d0 d1 d2 / (2 area) is the distance to the triangle's plane.
+      const V det = u0.ux * e0.nx + u0.uy * e0.ny + u0.uz * e0.nz;
+      bad |= (M)(abs(det) < t->planeTol * (u0.invd * u1.invd * u2.invd));
+      const V inverse = (s0 * 1.0) / det;
+      const V l0 = (mx * e0.nx + my * e0.ny + mz * e0.nz) * (s0 * inverse);
+      const V l1 = (mx * e1.nx + my * e1.ny + mz * e1.nz) * (s1 * inverse);
+      const V l2 = (mx * e2.nx + my * e2.ny + mz * e2.nz) * (s2 * inverse);
+      accumulators_[t->v[0]] += l0 * u0.invd;
+      accumulators_[t->v[1]] += l1 * u1.invd;
+      accumulators_[t->v[2]] += l2 * u2.invd;
+    }
+  }
+
+  // θ/(2 sin θ) for any θ in [0, π] from z = sin²(θ/2) = S²; K = cos(θ/2) comes from
+  // |u_a + u_b| so that it stays accurate as θ → π.
+  static V wideAngleF(const VertexTerms<V>& a, const VertexTerms<V>& b, V z) {
+    const V sx = a.ux + b.ux, sy = a.uy + b.uy, sz = a.uz + b.uz;
+    const V s = sqrt(z);
+    const V k = 0.5 * sqrt(sx * sx + sy * sy + sz * sz);
+    const M acute = (M)(s <= k);
+    const V x = min(s, k);
+    const V x2 = x * x;
+    const V r = fastmath::asinCoreR(x2);
+    const V onePlusK = 1.0 + k;
+    const V sinTheta = 2.0 * s * k;
+    const V obtuseTheta = 3.14159265358979323846 - 2.0 * (x + x * x2 * r);
+    const V numerator = select(acute, x2 * (r * onePlusK + 1.0), obtuseTheta - sinTheta);
+    const V denominator = select(acute, k * onePlusK, sinTheta);
+    return 0.5 * (numerator + denominator) / denominator;
+  }
+
+  const MvcCage& cage_;
+  std::vector<VertexTerms<V>> vertices_;
+  std::vector<EdgeTerms<V>> edges_;
+  std::vector<V> accumulators_;
+  std::vector<double> robust_;
+};
+
+// Two lanes (one f64x2 / v128 per operation) are fastest in wasm and with SSE2; with AVX the
+// four-lane type maps to single 256-bit instructions. CD_MVC_BATCH overrides (experiments).
+#ifndef CD_MVC_BATCH
+#if defined(__AVX__)
+#define CD_MVC_BATCH f64x4
+#else
+#define CD_MVC_BATCH f64x2
+#endif
+#endif
+using Batch = CD_MVC_BATCH;
+
+}  // namespace
+
+Status meanValueCoordinates(const double* points, int pointCount, const double* cageVertices,
+                            int cageVertexCount, const int32_t* cageTriangles, int cageTriangleCount,
+                            float* weights) {
+  Status status = validateMvcArguments(points, pointCount, cageVertices, cageVertexCount, cageTriangles,
+                                       cageTriangleCount, weights);
+  if (status != Status::Ok) return status;
+  MvcCage cage;
+  status = prepareMvcCage(cageVertices, cageVertexCount, cageTriangles, cageTriangleCount, cage);
+  if (status != Status::Ok || pointCount == 0) return status;
+
+  // Rows of vertices that no usable triangle references stay 0.
+  std::vector<char> used(cageVertexCount, 0);
+  for (int32_t id : cage.vertexIds) used[id] = 1;
+  for (int c = 0; c < cageVertexCount; ++c)
+    if (!used[c]) std::fill(weights + static_cast<size_t>(c) * pointCount, weights + static_cast<size_t>(c + 1) * pointCount, 0.0f);
+
+  Kernel<Batch> kernel(cage);
+  for (int first = 0; first < pointCount; first += Kernel<Batch>::L) kernel.run(points, pointCount, first, weights);
+  return Status::Ok;
+}
+
+}  // namespace cagedeform
