@@ -1,10 +1,11 @@
 import { existsSync, readFileSync, readdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
-import { MeshFormatError } from '../../web/core/mesh_types';
+import { MAX_FACES, MAX_MESH_FILE_BYTES, MAX_VERTICES, MeshFormatError } from '../../web/core/mesh_types';
 import { parseMeshFile } from '../../web/core/parse_mesh';
 import { malformedCases, malformedDir } from './support/malformed_corpus';
 
+const text = (s: string): Uint8Array => new TextEncoder().encode(s);
 const assimpDir = fileURLToPath(new URL('../../../shared/data/malformed/', import.meta.url));
 
 interface Expected { about: string; message: string; line?: number }
@@ -108,5 +109,27 @@ describe.skipIf(!existsSync(assimpDir))('assimp OBJ edge cases (../shared/data/m
     const spaces = read('multiple_spaces.obj');
     expect(Array.from(spaces.positions)).toEqual([1, 2, 3, 2, 3, 1, 3, 1, 2, 1, 2, 3]);
     expect(Array.from(spaces.obj!.texcoordOffsets)).toEqual([0, 3, 6, 9, 12]);
+  });
+});
+
+describe('size limits', () => {
+  it('refuses files above MAX_MESH_FILE_BYTES before reading them', () => {
+    const big = new Uint8Array(16);
+    Object.defineProperty(big, 'length', { value: MAX_MESH_FILE_BYTES + 1 }); // no need to allocate 256 MiB
+    for (const name of ['huge.obj', 'huge.ply', 'huge.off']) {
+      expect(refusal(name, big).reason).toBe('the file is 256.0 MiB, more than the 256 MiB limit');
+    }
+  });
+
+  it('refuses vertex and face counts above the limits (MAX_VERTICES by default, or lower ones)', () => {
+    const tri = text('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 3 2\n');
+    expect(() => parseMeshFile('t.obj', tri, { maxVertices: 2 })).toThrow('t.obj, line 3: the mesh has more than 2 vertices (the limit)');
+    expect(() => parseMeshFile('t.obj', tri, { maxFaces: 1 })).toThrow('t.obj, line 5: the mesh has more than 1 faces (the limit)');
+    expect(parseMeshFile('t.obj', tri, { maxVertices: 3, maxFaces: 2 }).polygonCount).toBe(2);
+    const plyHeader = (v: number, f: number) => text(`ply\nformat ascii 1.0\nelement vertex ${v}\nproperty float x\nproperty float y\n` +
+      `property float z\nelement face ${f}\nproperty list uchar int vertex_indices\nend_header\n`);
+    expect(refusal('a.ply', plyHeader(MAX_VERTICES + 1, 1)).reason).toBe('the mesh has 5,000,001 vertices, more than the limit of 5,000,000');
+    expect(refusal('a.ply', plyHeader(3, MAX_FACES + 1)).reason).toBe('the mesh has 10,000,001 faces, more than the limit of 10,000,000');
+    expect(refusal('a.off', text(`OFF\n${MAX_VERTICES + 1} 1 0\n`)).reason).toBe('the header declares 5,000,001 vertices, more than the limit of 5,000,000');
   });
 });

@@ -8,6 +8,12 @@ export const MAX_VERTICES = 5_000_000;
 /** Largest face count the readers accept (10,000,000, twice MAX_VERTICES as in a closed mesh). */
 export const MAX_FACES = 10_000_000;
 
+/** Limits a reader enforces; the defaults are MAX_VERTICES and MAX_FACES. */
+export interface MeshReadLimits {
+  maxVertices?: number;
+  maxFaces?: number;
+}
+
 /**
  * A non-OBJ statement kept for export (`g`, `o`, `s`, `usemtl`, `mtllib`), with its place in the
  * face sequence: it stood after `beforeFace` faces of the file.

@@ -11,7 +11,7 @@
 // Refused with MeshFormatError: see the messages below and tests/fixtures/malformed/EXPECTED.json.
 import {
   MAX_FACES, MAX_MESH_FILE_BYTES, MAX_VERTICES, MeshFormatError,
-  type ObjRecords, type ObjStatement, type ParsedMesh,
+  type MeshReadLimits, type ObjRecords, type ObjStatement, type ParsedMesh,
 } from './mesh_types';
 import { overusedVertex, triangulatePolygon } from './polygon_triangulation';
 
@@ -372,11 +372,14 @@ function resolveIndex(s: TextScanner, raw: number, count: number, max: MaxRef, w
 /**
  * Reads a Wavefront OBJ file.
  * @param[in] name  file name, used in error messages
- * @param[in] text  the file's text or bytes
+ * @param[in] text    the file's text or bytes
+ * @param[in] limits  optional lower vertex / face limits (defaults MAX_VERTICES, MAX_FACES)
  * @returns positions, triangles (polygons triangulated) and the records for faithful export
  * @throws MeshFormatError naming the file, the reason and the line
  */
-export function parseObj(name: string, text: string | Uint8Array): ParsedMesh {
+export function parseObj(name: string, text: string | Uint8Array, limits: MeshReadLimits = {}): ParsedMesh {
+  const maxVertices = Math.min(limits.maxVertices ?? MAX_VERTICES, MAX_VERTICES);
+  const maxFaces = Math.min(limits.maxFaces ?? MAX_FACES, MAX_FACES);
   const bytes = toBytes(text);
   const s: TextScanner = new TextScanner(name, bytes, checkTextBytes(name, bytes));
   const b = bytes;
@@ -405,8 +408,8 @@ export function parseObj(name: string, text: string | Uint8Array): ParsedMesh {
         positions.push(s.readNumber('coordinate'));
       }
       for (s.skipBlanks(); !s.atLineEnd(); s.skipBlanks()) s.readNumber('vertex value'); // w or colour
-      if (++vertexCount > MAX_VERTICES) {
-        s.fail(`the mesh has more than ${MAX_VERTICES.toLocaleString('en-US')} vertices (the limit)`);
+      if (++vertexCount > maxVertices) {
+        s.fail(`the mesh has more than ${maxVertices.toLocaleString('en-US')} vertices (the limit)`);
       }
     } else if (c0 === 118 && kLen === 2 && b[k + 1] === 116) { // vt
       let n = 0;
@@ -446,7 +449,7 @@ export function parseObj(name: string, text: string | Uint8Array): ParsedMesh {
       const overused = overusedVertex(cornerVertex.data, first, n);
       if (overused >= 0) s.fail(`the face visits vertex ${overused + 1} more than twice (not a polygon)`, line);
       faceOffsets.push(cornerVertex.length);
-      if (++faceCount > MAX_FACES) s.fail(`the mesh has more than ${MAX_FACES.toLocaleString('en-US')} faces (the limit)`);
+      if (++faceCount > maxFaces) s.fail(`the mesh has more than ${maxFaces.toLocaleString('en-US')} faces (the limit)`);
     } else if (c0 === HASH) {
       s.pos = k;
       s.skipBlanks(); // comment

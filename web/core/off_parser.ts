@@ -3,7 +3,7 @@
 // polygon faces `n i1 .. in [colour]` with 0-based indices. Refused with MeshFormatError: other
 // headers (4OFF, nOFF, binary OFF), counts that do not match the data, indices out of range,
 // non-finite or unreadable numbers, faces with fewer than 3 vertices, no faces.
-import { MAX_FACES, MAX_VERTICES, MeshFormatError, type ParsedMesh } from './mesh_types';
+import { MAX_FACES, MAX_VERTICES, MeshFormatError, type MeshReadLimits, type ParsedMesh } from './mesh_types';
 import { TextScanner, checkTextBytes, toBytes } from './obj_parser';
 import { overusedVertex, triangulatePolygon } from './polygon_triangulation';
 
@@ -23,22 +23,23 @@ function skipRest(s: TextScanner): void {
   s.endLine();
 }
 
-function readCount(s: TextScanner, what: string, limit: number): number {
+function readCount(s: TextScanner, what: string, limit: number, plural = what + 's'): number {
   if (!nextToken(s)) throw new MeshFormatError(s.name, `the file ends before the ${what} count`);
   const value = s.readNumber(what + ' count');
   if (!Number.isInteger(value) || value < 0) s.fail(`the ${what} count ${value} is not a whole number`);
-  if (value > limit) s.fail(`the header declares ${value.toLocaleString('en-US')} ${what}s, more than the limit of ${limit.toLocaleString('en-US')}`);
+  if (value > limit) s.fail(`the header declares ${value.toLocaleString('en-US')} ${plural}, more than the limit of ${limit.toLocaleString('en-US')}`);
   return value;
 }
 
 /**
  * Reads an OFF file.
  * @param[in] name  file name, used in error messages
- * @param[in] text  the file's text or bytes
+ * @param[in] text    the file's text or bytes
+ * @param[in] limits  optional lower vertex / face limits (defaults MAX_VERTICES, MAX_FACES)
  * @returns positions and triangles (polygons triangulated); no `obj` records
  * @throws MeshFormatError naming the file, the reason and the line
  */
-export function parseOff(name: string, text: string | Uint8Array): ParsedMesh {
+export function parseOff(name: string, text: string | Uint8Array, limits: MeshReadLimits = {}): ParsedMesh {
   const bytes = toBytes(text);
   if (/^\s*(ST)?C?N?4?n?OFF[ \t]+BINARY/.test(String.fromCharCode(...bytes.subarray(0, 64)))) {
     throw new MeshFormatError(name, 'binary OFF files are not supported; save it as text OFF, PLY or OBJ', 1);
@@ -52,8 +53,8 @@ export function parseOff(name: string, text: string | Uint8Array): ParsedMesh {
   s.pos = s.tokenEnd();
   s.skipBlanks();
   if (!s.atLineEnd() && s.tokenText() === 'BINARY') s.fail('binary OFF files are not supported; save it as text OFF, PLY or OBJ');
-  const vertexCount = readCount(s, 'vertex', MAX_VERTICES);
-  const faceCount = readCount(s, 'face', MAX_FACES);
+  const vertexCount = readCount(s, 'vertex', Math.min(limits.maxVertices ?? MAX_VERTICES, MAX_VERTICES), 'vertices');
+  const faceCount = readCount(s, 'face', Math.min(limits.maxFaces ?? MAX_FACES, MAX_FACES));
   s.skipBlanks();
   if (!s.atLineEnd()) readCount(s, 'edge', Number.MAX_SAFE_INTEGER); // not used; some writers omit it
   // Every vertex needs at least "0 0 0\n": refuse impossible counts before allocating.

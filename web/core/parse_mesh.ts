@@ -1,7 +1,7 @@
 // Reads a mesh file of any supported format (OBJ, PLY, OFF). The content decides when it is
 // recognisable (a PLY magic line, an OFF header), else the extension; formats the app does not
 // read (STL, glTF, FBX, compressed archives) get a message saying so.
-import { MAX_MESH_FILE_BYTES, MeshFormatError, type ParsedMesh } from './mesh_types';
+import { MAX_MESH_FILE_BYTES, MeshFormatError, type MeshReadLimits, type ParsedMesh } from './mesh_types';
 import { parseObj } from './obj_parser';
 import { parseOff } from './off_parser';
 import { parsePly } from './ply_parser';
@@ -56,16 +56,17 @@ export function detectMeshFormat(name: string, bytes: Uint8Array): MeshFormat {
 /**
  * Reads a mesh file: OBJ, PLY (ASCII or binary) or OFF.
  * @param[in] name   file name, used for the format hint and in error messages
- * @param[in] bytes  the whole file
+ * @param[in] bytes   the whole file
+ * @param[in] limits  optional lower vertex / face limits (defaults MAX_VERTICES, MAX_FACES)
  * @throws MeshFormatError naming the file and the reason
  */
-export function parseMeshFile(name: string, bytes: Uint8Array): ParsedMesh {
+export function parseMeshFile(name: string, bytes: Uint8Array, limits: MeshReadLimits = {}): ParsedMesh {
   if (bytes.length > MAX_MESH_FILE_BYTES) {
     throw new MeshFormatError(name, `the file is ${(bytes.length / 1048576).toFixed(1)} MiB, more than the ${MAX_MESH_FILE_BYTES / 1048576} MiB limit`);
   }
   switch (detectMeshFormat(name, bytes)) {
-    case 'ply': return parsePly(name, bytes);
-    case 'off': return parseOff(name, bytes);
-    case 'obj': return parseObj(name, bytes);
+    case 'ply': return parsePly(name, bytes, limits);
+    case 'off': return parseOff(name, bytes, limits);
+    case 'obj': return parseObj(name, bytes, limits);
   }
 }

@@ -6,7 +6,7 @@
 // Polygons are triangulated by polygon_triangulation.ts. Refused with MeshFormatError: a bad
 // header, data that ends early, an index out of range, a non-finite coordinate, a face with fewer
 // than 3 vertices, no faces.
-import { MAX_FACES, MAX_VERTICES, MAX_MESH_FILE_BYTES, MeshFormatError, type ParsedMesh } from './mesh_types';
+import { MAX_FACES, MAX_VERTICES, MAX_MESH_FILE_BYTES, MeshFormatError, type MeshReadLimits, type ParsedMesh } from './mesh_types';
 import { TextScanner, decodeText } from './obj_parser';
 import { overusedVertex, triangulatePolygon } from './polygon_triangulation';
 
@@ -151,7 +151,7 @@ interface Layout {
   faceList: number;
 }
 
-function findLayout(name: string, elements: Element[]): Layout {
+function findLayout(name: string, elements: Element[], maxVertices: number, maxFaces: number): Layout {
   const vertex = elements.find((e) => e.name === 'vertex');
   if (!vertex) throw new MeshFormatError(name, "bad PLY header: no 'vertex' element");
   const xyz = ['x', 'y', 'z'].map((axis) => {
@@ -160,8 +160,8 @@ function findLayout(name: string, elements: Element[]): Layout {
     if (vertex.properties[i].countType) throw new MeshFormatError(name, `bad PLY header: vertex '${axis}' is a list`);
     return i;
   }) as [number, number, number];
-  if (vertex.count > MAX_VERTICES) {
-    throw new MeshFormatError(name, `the mesh has ${vertex.count.toLocaleString('en-US')} vertices, more than the limit of ${MAX_VERTICES.toLocaleString('en-US')}`);
+  if (vertex.count > maxVertices) {
+    throw new MeshFormatError(name, `the mesh has ${vertex.count.toLocaleString('en-US')} vertices, more than the limit of ${maxVertices.toLocaleString('en-US')}`);
   }
   const face = elements.find((e) => e.name === 'face');
   let faceList = -1;
@@ -172,8 +172,8 @@ function findLayout(name: string, elements: Element[]): Layout {
     if (indexType === 'float32' || indexType === 'float64') {
       throw new MeshFormatError(name, `bad PLY header: face vertex indices cannot be of type ${indexType}`);
     }
-    if (face.count > MAX_FACES) {
-      throw new MeshFormatError(name, `the mesh has ${face.count.toLocaleString('en-US')} faces, more than the limit of ${MAX_FACES.toLocaleString('en-US')}`);
+    if (face.count > maxFaces) {
+      throw new MeshFormatError(name, `the mesh has ${face.count.toLocaleString('en-US')} faces, more than the limit of ${maxFaces.toLocaleString('en-US')}`);
     }
   }
   return { vertex, xyz, face, faceList };
@@ -313,17 +313,19 @@ function readAscii(name: string, bytes: Uint8Array, header: Header, layout: Layo
 /**
  * Reads a PLY file.
  * @param[in] name   file name, used in error messages
- * @param[in] bytes  the whole file
+ * @param[in] bytes   the whole file
+ * @param[in] limits  optional lower vertex / face limits (defaults MAX_VERTICES, MAX_FACES)
  * @returns positions and triangles (polygons triangulated); no `obj` records
  * @throws MeshFormatError naming the file and the reason
  */
-export function parsePly(name: string, bytes: Uint8Array): ParsedMesh {
+export function parsePly(name: string, bytes: Uint8Array, limits: MeshReadLimits = {}): ParsedMesh {
   if (bytes.length > MAX_MESH_FILE_BYTES) {
     throw new MeshFormatError(name, `the file is ${(bytes.length / 1048576).toFixed(1)} MiB, more than the ${MAX_MESH_FILE_BYTES / 1048576} MiB limit`);
   }
   if (bytes.length === 0) throw new MeshFormatError(name, 'the file is empty (0 bytes)');
   const header = readHeader(name, bytes);
-  const layout = findLayout(name, header.elements);
+  const layout = findLayout(name, header.elements,
+    Math.min(limits.maxVertices ?? MAX_VERTICES, MAX_VERTICES), Math.min(limits.maxFaces ?? MAX_FACES, MAX_FACES));
   const { positions, offsets, corners } =
     header.format === 'ascii' ? readAscii(name, bytes, header, layout) : readBinary(name, bytes, header, layout);
   const vertexCount = layout.vertex.count;

@@ -459,7 +459,8 @@ export async function sealPayload(payload: Uint8Array, version = SHARE_LINK_VERS
 
 /** Checks the envelope of a fragment and returns its payload bytes (see sealPayload). */
 export async function openPayload(fragment: string): Promise<Uint8Array> {
-  const text = fragment.startsWith('#') ? fragment.slice(1) : fragment;
+  const trimmed = fragment.trim();
+  const text = trimmed.startsWith('#') ? trimmed.slice(1) : trimmed;
   if (text.trim() === '') fail('the link has no pose in it (the part after # is empty)');
   if (text.length > MAX_SHARE_LINK_CHARS) fail(`the link is too large (${text.length} characters)`);
   const head = /^v(\d{1,9})\./.exec(text);
