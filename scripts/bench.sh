@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Benchmarks (not tests): native and wasm MVC, interpolation, cage generation, drag frames.
+# Prints one JSON object per benchmark, each on its own line, and writes them all to
+# bench/results/latest.json. Medians over repetitions; ratios are taken within one run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh test >&2
+mkdir -p bench/results
+cmake -S wasm -B build/bench -G Ninja -DCMAKE_BUILD_TYPE=Release -DCAGEDEFORM_NATIVE_ARCH=ON >/dev/null
+ninja -C build/bench -j2 >&2
+out=bench/results/latest.json
+: >"$out"
+run() { # run NAME COMMAND...: keeps the last stdout line (the JSON) of each benchmark
+  local name="$1"; shift
+  echo "bench: $name" >&2
+  local line
+  if line=$("$@" | tail -n 1); then
+    echo "{\"$name\": $line}" | tee -a "$out"
+  else
+    echo "{\"$name\": {\"error\": \"failed\"}}" | tee -a "$out"
+  fi
+}
+for exe in build/bench/bench_*; do
+  run "native_${exe##*/bench_}" "$exe"
+done
+for script in bench/*.bench.ts; do
+  name=${script##*/}
+  if [[ "$name" == drag_frame* ]]; then npx vite build --logLevel warn >&2; fi
+  run "${name%.bench.ts}" npx tsx "$script"
+done
+echo "bench: results in $out" >&2

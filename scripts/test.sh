@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# The whole test suite: type check, Vitest (TS + wasm in Node), GoogleTest (native core),
+# then Playwright against the production build in Debian's chromium.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh test
+
+echo "== type check"
+npx tsc --noEmit
+echo "== vitest"
+npx vitest run
+echo "== native (ctest)"
+bash scripts/test-native.sh
+echo "== build"
+npx vite build --logLevel warn
+echo "== playwright"
+npx playwright test

@@ -1,0 +1,38 @@
+// Shared steps for browser tests: open the app, wait for it, read its state through the hook.
+import { expect, type Page } from '@playwright/test';
+
+export async function openApp(page: Page, query = ''): Promise<void> {
+  const errors: string[] = [];
+  page.on('pageerror', (error) => errors.push(error.message));
+  await page.goto('/' + query);
+  await page.waitForFunction(() => 'cageApp' in window);
+  await page.evaluate(() => window.cageApp.ready());
+  expect(errors, 'uncaught page errors').toEqual([]);
+}
+
+export function appState(page: Page) {
+  return page.evaluate(() => window.cageApp.state());
+}
+
+export async function positions(page: Page, kind: 'mesh' | 'cage'): Promise<number[]> {
+  return page.evaluate((k) => Array.from(k === 'mesh' ? window.cageApp.meshPositions() : window.cageApp.cagePositions()), kind);
+}
+
+/** Fraction of canvas pixels that differ from the background colour. */
+export async function nonBackgroundFraction(page: Page): Promise<number> {
+  return page.evaluate(() => {
+    const source = document.querySelector('#viewport canvas') as HTMLCanvasElement;
+    const copy = document.createElement('canvas');
+    copy.width = source.width;
+    copy.height = source.height;
+    const context = copy.getContext('2d')!;
+    context.drawImage(source, 0, 0);
+    const { data } = context.getImageData(0, 0, copy.width, copy.height);
+    const [r0, g0, b0] = [data[0], data[1], data[2]];
+    let differing = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      if (Math.abs(data[i] - r0) + Math.abs(data[i + 1] - g0) + Math.abs(data[i + 2] - b0) > 24) differing++;
+    }
+    return differing / (data.length / 4);
+  });
+}

@@ -1,0 +1,444 @@
+// The application: what is loaded (mesh, cage, pose), how it gets there (parse, generate, bind
+// in workers), and what is shown. A new mesh or cage replaces the current one only once it is
+// fully ready; until then, and on any failure, the user keeps what they had.
+import * as THREE from 'three';
+import type { CoreModule } from '../core/wasm_module';
+import type { ParsedMesh } from '../core/mesh_types';
+import type { CageParameters, CageQualityReport } from '../core/worker_protocol';
+import { CancelledError, CoreWorkerPool } from '../core/worker_pool';
+import { Interpolator } from '../core/interpolator';
+import { analyzeTopology } from '../core/topology';
+import { cageProblem, orientOutward } from '../core/cage_checks';
+import { Viewer } from './viewer';
+import { MeshView } from './mesh_view';
+import { CageView } from './cage_view';
+import { CagePose } from './cage_pose';
+import { Deformer } from './deformer';
+import { StatusLine, formatMilliseconds } from './status_line';
+import { MessageBanner } from './message_banner';
+import { Panel } from './panel';
+import { sampleById, type Sample } from './samples';
+import { FileInput } from './file_input';
+import { SessionSaver, type SavedSession } from './persistence';
+
+/** Weights above this many bytes are refused before binding (4 bytes per mesh × cage vertex). */
+export const WEIGHT_BUDGET_BYTES = 1024 * 1024 * 1024;
+
+export type CageSource = 'sample' | 'file' | 'generated';
+
+export interface MeshDocument {
+  mesh: ParsedMesh;
+  /** Where it came from: a built-in sample, or a file whose bytes are kept for saving. */
+  origin: { kind: 'sample'; id: string } | { kind: 'file'; bytes: ArrayBuffer };
+}
+
+export interface CageDocument {
+  name: string;
+  positions: Float64Array;
+  triangles: Int32Array;
+  source: CageSource;
+  params?: CageParameters;
+  quality?: CageQualityReport;
+  timings?: Record<string, number>;
+}
+
+interface Scene {
+  mesh: MeshDocument;
+  cage: CageDocument;
+  meshView: MeshView;
+  cageView: CageView;
+  interpolator: Interpolator;
+  deformer: Deformer;
+}
+
+export class App {
+  readonly viewer: Viewer;
+  readonly status: StatusLine;
+  readonly banner: MessageBanner;
+  readonly panel: Panel;
+  readonly fileInput: FileInput;
+  readonly saver = new SessionSaver();
+  scene: Scene | null = null;
+  private busyCount = 0;
+  private readyWaiters: (() => void)[] = [];
+  /** Incremented by every user action that supersedes work in flight. */
+  private epoch = 0;
+  private cageVisible = true;
+
+  constructor(
+    readonly core: CoreModule,
+    readonly pool: CoreWorkerPool,
+    container: HTMLElement,
+    statusElement: HTMLElement,
+    messageElement: HTMLElement,
+    dropHint: HTMLElement,
+  ) {
+    this.viewer = new Viewer(container);
+    this.status = new StatusLine(statusElement);
+    this.banner = new MessageBanner(messageElement);
+    this.viewer.beforeRender = () => {
+      const scene = this.scene;
+      if (scene?.deformer.flush() && !scene.deformer.dragging) this.saveSoon();
+    };
+    this.viewer.controls.addEventListener('end', () => this.saveSoon());
+    this.saver.onError = (message) => this.banner.warning(message);
+    this.fileInput = new FileInput(
+      {
+        hasMesh: () => this.scene !== null,
+        open: (name, bytes, role) => void this.loadFile(name, bytes, role),
+        error: (message) => this.banner.error(message),
+      },
+      dropHint,
+    );
+    this.pool.onWorkerDied = (reason) =>
+      this.banner.error('A computation worker failed (' + reason + '). A fresh one was started; your mesh, cage and pose are kept.');
+    this.panel = new Panel({
+      loadSample: (id) => void this.loadSample(id),
+      openFile: (role) => this.fileInput.pick(role),
+      generateCage: () => void this.generateCage(),
+      stretchChanged: (axis, value) => this.setStretch(axis, value),
+      reset: () => this.resetPose(),
+      cageVisibility: (on) => {
+        this.cageVisible = on;
+        if (this.scene) this.scene.cageView.visible = on;
+        this.viewer.requestFrame();
+      },
+    });
+  }
+
+  get busy(): boolean {
+    return this.busyCount > 0;
+  }
+
+  /** Resolves once nothing is in flight and a mesh with a bound cage is shown. */
+  ready(): Promise<void> {
+    if (!this.busy && this.scene) return Promise.resolve();
+    return new Promise((resolve) => this.readyWaiters.push(resolve));
+  }
+
+  // ---- loading ---------------------------------------------------------------------------
+
+  async loadSample(id: string): Promise<boolean> {
+    const sample = sampleById(id);
+    if (!sample) {
+      this.banner.error('Unknown sample "' + id + '".');
+      return false;
+    }
+    return this.run('Loading sample ' + sample.label, async (epoch) => {
+      const [meshBytes, cageBytes] = await Promise.all([fetchBytes(sample.mesh), fetchBytes(sample.cage)]);
+      const mesh = await this.parse(fileName(sample.mesh), meshBytes);
+      const cageMesh = await this.parse(fileName(sample.cage), cageBytes);
+      this.checkEpoch(epoch);
+      const cage = this.prepareCage(cageMesh, 'sample');
+      await this.install({ mesh, origin: { kind: 'sample', id: sample.id } }, cage, epoch);
+      this.panel.showSample(sample.id);
+    });
+  }
+
+  /** Loads a mesh (a cage is then generated for it) or a cage for the current mesh. */
+  async loadFile(name: string, bytes: Uint8Array, role: 'mesh' | 'cage'): Promise<boolean> {
+    return this.run('Opening ' + name, async (epoch) => {
+      const parsed = await this.parse(name, bytes);
+      this.checkEpoch(epoch);
+      if (role === 'cage') {
+        if (!this.scene) throw new Error('Open a mesh before its cage.');
+        await this.install(this.scene.mesh, this.prepareCage(parsed, 'file'), epoch);
+      } else {
+        const mesh: MeshDocument = { mesh: parsed, origin: { kind: 'file', bytes: bytes.slice().buffer } };
+        const cage = await this.generate(parsed, this.cageParameters(), epoch);
+        await this.install(mesh, cage, epoch);
+      }
+    });
+  }
+
+  /** Reopens a saved session: its mesh, its cage as saved, its pose and camera. */
+  async restoreSession(saved: SavedSession): Promise<boolean> {
+    return this.run('Restoring your last session', async (epoch) => {
+      let mesh: MeshDocument;
+      if (saved.mesh.kind === 'sample') {
+        const sample = sampleById(saved.mesh.id);
+        if (!sample) throw new Error('The saved session names an unknown sample.');
+        mesh = { mesh: await this.parse(fileName(sample.mesh), await fetchBytes(sample.mesh)), origin: { kind: 'sample', id: sample.id } };
+      } else {
+        const bytes = new Uint8Array(saved.mesh.bytes);
+        mesh = { mesh: await this.parse(saved.mesh.name, bytes), origin: { kind: 'file', bytes: saved.mesh.bytes } };
+      }
+      this.checkEpoch(epoch);
+      const cage: CageDocument = {
+        name: saved.cage.name,
+        positions: saved.cage.positions,
+        triangles: saved.cage.triangles,
+        source: saved.cage.source,
+        params: saved.cage.params,
+      };
+      await this.install(mesh, cage, epoch);
+      const scene = this.scene!;
+      if (saved.pose.pose.length === cage.positions.length) {
+        scene.deformer.pose.restore(saved.pose);
+        scene.deformer.invalidate();
+        this.panel.showStretch(saved.pose.stretch);
+      }
+      if (saved.camera) this.setCamera(saved.camera);
+      this.viewer.requestFrame();
+    });
+  }
+
+  setCamera(camera: { position: number[]; target: number[]; up?: number[] }): void {
+    this.viewer.camera.position.fromArray(camera.position);
+    if (camera.up) this.viewer.camera.up.fromArray(camera.up);
+    this.viewer.controls.target.fromArray(camera.target);
+    this.viewer.controls.update();
+    this.viewer.requestFrame();
+  }
+
+  /** The state worth keeping across a reload, or null when nothing is loaded. */
+  sessionState(): SavedSession | null {
+    const scene = this.scene;
+    if (!scene) return null;
+    const origin = scene.mesh.origin;
+    const camera = this.viewer.camera;
+    return {
+      version: 1,
+      mesh: origin.kind === 'sample' ? origin : { kind: 'file', name: scene.mesh.mesh.name, bytes: origin.bytes },
+      cage: {
+        name: scene.cage.name,
+        source: scene.cage.source,
+        positions: scene.cage.positions,
+        triangles: scene.cage.triangles,
+        params: scene.cage.params,
+      },
+      pose: scene.deformer.pose.snapshot(),
+      camera: {
+        position: camera.position.toArray() as [number, number, number],
+        target: this.viewer.controls.target.toArray() as [number, number, number],
+        up: camera.up.toArray() as [number, number, number],
+      },
+      savedAt: Date.now(),
+    };
+  }
+
+  saveSoon(): void {
+    this.saver.schedule(() => this.sessionState());
+  }
+
+  async generateCage(params: CageParameters = this.cageParameters()): Promise<boolean> {
+    const current = this.scene;
+    if (!current) {
+      this.banner.error('Open a mesh first.');
+      return false;
+    }
+    return this.run('Generating a cage', async (epoch) => {
+      const cage = await this.generate(current.mesh.mesh, params, epoch);
+      await this.install(current.mesh, cage, epoch);
+    });
+  }
+
+  private cageParameters(): CageParameters {
+    const { sparseness, targetFaces } = this.panel.values;
+    return targetFaces > 0 ? { targetFaces } : { sparseness };
+  }
+
+  private async parse(name: string, bytes: Uint8Array): Promise<ParsedMesh> {
+    const start = performance.now();
+    const copy = bytes.slice().buffer;
+    const mesh = await this.pool.request('parse', { name, bytes: copy });
+    this.status.done(
+      `${name}: ${mesh.positions.length / 3} vertices, ${mesh.triangles.length / 3} triangles`,
+      performance.now() - start,
+    );
+    return mesh;
+  }
+
+  private async generate(mesh: ParsedMesh, params: CageParameters, epoch: number): Promise<CageDocument> {
+    const start = performance.now();
+    const result = await this.pool.request(
+      'generateCage',
+      { positions: mesh.positions.slice(), triangles: mesh.triangles.slice(), params },
+      { onProgress: (p) => this.status.progress('Generating cage' + (p.step ? ' (' + p.step + ')' : ''), p.fraction) },
+    );
+    this.checkEpoch(epoch);
+    this.status.done(`cage generated: ${result.triangles.length / 3} faces`, performance.now() - start);
+    return {
+      name: 'generated cage',
+      positions: result.positions,
+      triangles: result.triangles,
+      source: 'generated',
+      params,
+      timings: result.timings,
+    };
+  }
+
+  /** Checks a loaded cage: closed and manifold, or refused; inward-oriented ones are flipped. */
+  private prepareCage(parsed: ParsedMesh, source: CageSource): CageDocument {
+    const topology = analyzeTopology(this.core, parsed.positions, parsed.triangles);
+    const problem = cageProblem(parsed.name, topology);
+    if (problem) throw new Error(problem);
+    return { name: parsed.name, positions: parsed.positions.slice(), triangles: orientOutward(parsed.triangles, topology), source };
+  }
+
+  /** Binds the mesh to the cage and, once everything is ready, replaces what is shown. */
+  private async install(meshDoc: MeshDocument, cage: CageDocument, epoch: number): Promise<void> {
+    const mesh = meshDoc.mesh;
+    const pointCount = mesh.positions.length / 3;
+    const cageCount = cage.positions.length / 3;
+    const bytes = 4 * pointCount * cageCount;
+    if (bytes > WEIGHT_BUDGET_BYTES) {
+      throw new Error(
+        `Binding ${pointCount.toLocaleString('en')} vertices to ${cageCount} cage vertices needs ` +
+          `${(bytes / 2 ** 20).toFixed(0)} MiB of weights, over the ${WEIGHT_BUDGET_BYTES / 2 ** 20} MiB budget. ` +
+          `Use a coarser cage (fewer target faces).`,
+      );
+    }
+    const start = performance.now();
+    const quality = this.pool.request('evaluateCage', {
+      meshPositions: mesh.positions.slice(),
+      meshTriangles: mesh.triangles.slice(),
+      cagePositions: cage.positions.slice(),
+      cageTriangles: cage.triangles.slice(),
+    });
+    const blocks = await this.pool.bind(mesh.positions, cage.positions, cage.triangles, (fraction, eta) =>
+      this.status.progress(`Binding ${pointCount.toLocaleString('en')} vertices to ${cageCount} cage vertices`, fraction, eta),
+    );
+    this.checkEpoch(epoch);
+    const interpolator = new Interpolator(this.core, pointCount, cageCount);
+    for (const block of blocks) interpolator.setWeightColumns(block.firstPoint, block.weights, block.pointCount);
+    this.status.done(`bound ${pointCount}×${cageCount} (${(bytes / 2 ** 20).toFixed(1)} MiB)`, performance.now() - start);
+    cage.quality = await quality;
+    this.checkEpoch(epoch);
+
+    const triangles = Uint32Array.from(mesh.triangles);
+    const pose = new CagePose(cage.positions);
+    const meshView = new MeshView(interpolator.full(pose.display), triangles);
+    const cageView = new CageView(cage.positions, cage.triangles);
+    cageView.visible = this.cageVisible;
+    const deformer = new Deformer(interpolator, pose, meshView, cageView);
+
+    const previous = this.scene;
+    const sameMesh = previous?.mesh === meshDoc;
+    if (previous) this.dispose(previous);
+    this.scene = { mesh: meshDoc, cage, meshView, cageView, interpolator, deformer };
+    this.viewer.scene.add(meshView.object, cageView.object);
+    if (!sameMesh) this.frameAll();
+    this.panel.showStretch(pose.stretch);
+    this.panel.showReport(describeCage(cage, pointCount));
+    this.viewer.requestFrame();
+    this.saveSoon();
+    const outside = Math.round((1 - cage.quality.insideFraction) * pointCount);
+    if (outside > 0)
+      this.banner.warning(`${outside} mesh vertices lie outside the cage ${cage.name}; they still follow it, less smoothly.`);
+  }
+
+  private dispose(scene: Scene) {
+    this.viewer.scene.remove(scene.meshView.object, scene.cageView.object);
+    scene.meshView.dispose();
+    scene.cageView.dispose();
+    scene.interpolator.dispose();
+  }
+
+  frameAll(): void {
+    if (!this.scene) return;
+    const box = new THREE.Box3().setFromBufferAttribute(
+      this.scene.meshView.geometry.getAttribute('position') as THREE.BufferAttribute,
+    );
+    const sphere = box.getBoundingSphere(new THREE.Sphere());
+    this.viewer.frame(sphere.center, sphere.radius);
+  }
+
+  // ---- editing ---------------------------------------------------------------------------
+
+  setStretch(axis: 0 | 1 | 2, value: number): void {
+    const scene = this.scene;
+    if (!scene || !(value > 0)) return;
+    scene.deformer.pose.stretch[axis] = value;
+    scene.deformer.invalidate();
+    this.viewer.requestFrame();
+  }
+
+  resetPose(): void {
+    const scene = this.scene;
+    if (!scene) return;
+    scene.deformer.pose.restore({ pose: scene.deformer.pose.rest, stretch: [1, 1, 1] });
+    scene.deformer.invalidate();
+    this.panel.showStretch([1, 1, 1]);
+    this.viewer.requestFrame();
+  }
+
+  // ---- running work ----------------------------------------------------------------------
+
+  /**
+   * Runs one user action: supersedes any action in flight (its workers are stopped), shows
+   * progress, reports failure without touching the current state.
+   */
+  private async run(what: string, body: (epoch: number) => Promise<void>): Promise<boolean> {
+    const epoch = ++this.epoch;
+    if (this.busyCount > 0) this.pool.cancelAll('superseded by: ' + what);
+    this.busyCount++;
+    this.status.reset();
+    this.status.progress(what + '…');
+    const start = performance.now();
+    try {
+      await body(epoch);
+      if (epoch === this.epoch) {
+        this.banner.clearError();
+        this.status.done('ready', performance.now() - start);
+      }
+      return true;
+    } catch (error) {
+      if (!(error instanceof CancelledError) && epoch === this.epoch) {
+        const message = error instanceof Error ? error.message : String(error);
+        this.banner.error(message);
+        this.status.done('failed: ' + message);
+        console.warn(what + ' failed:', error);
+      }
+      return false;
+    } finally {
+      this.busyCount--;
+      if (!this.busy && this.scene) {
+        for (const resolve of this.readyWaiters.splice(0)) resolve();
+      }
+    }
+  }
+
+  private checkEpoch(epoch: number) {
+    if (epoch !== this.epoch) throw new CancelledError('superseded');
+  }
+}
+
+function describeCage(cage: CageDocument, meshVertices: number): string {
+  const q = cage.quality;
+  const lines = [
+    `${cage.name} (${cage.source})`,
+    `${cage.positions.length / 3} vertices, ${cage.triangles.length / 3} triangles`,
+  ];
+  if (q) {
+    lines.push(
+      `closed ${yes(q.closed)} · manifold ${yes(q.manifold)} · outward ${yes(q.outward)}`,
+      `inside: ${(q.insideFraction * 100).toFixed(2)}% of ${meshVertices} mesh vertices`,
+      `cage–mesh intersecting pairs: ${q.intersections}`,
+    );
+  }
+  if (cage.timings) {
+    lines.push(
+      Object.entries(cage.timings)
+        .map(([step, s]) => `${step} ${formatMilliseconds(s * 1000)}`)
+        .join(', '),
+    );
+  }
+  return lines.join('\n');
+}
+
+function yes(b: boolean): string {
+  return b ? 'yes' : 'NO';
+}
+
+async function fetchBytes(url: string): Promise<Uint8Array> {
+  const response = await fetch(url);
+  if (!response.ok) throw new Error(`Could not load ${url}: HTTP ${response.status}`);
+  return new Uint8Array(await response.arrayBuffer());
+}
+
+function fileName(path: string): string {
+  return path.slice(path.lastIndexOf('/') + 1);
+}
+
+export type { Sample };

@@ -1,0 +1,63 @@
+// window.cageApp: the automation hook for tests and tools (documented in the README).
+// Read-only views of the state plus a few actions; keep it stable, later features extend it.
+import * as THREE from 'three';
+import type { App } from './app';
+
+export interface CageAppHook {
+  ready(): Promise<void>;
+  state(): {
+    mesh: { name: string; vertexCount: number; triangleCount: number } | null;
+    cage: { name: string; vertexCount: number; triangleCount: number; source: string } | null;
+    busy: boolean;
+    error: string | null;
+  };
+  meshPositions(): Float32Array;
+  cagePositions(): Float32Array;
+  project(kind: 'mesh' | 'cage', index: number): { x: number; y: number };
+}
+
+/**
+ * The hook exists from the first script run; ready() waits for the app to start.
+ * The synchronous calls need a started app (await ready() first).
+ */
+export function createAutomationHook(started: Promise<App>): CageAppHook {
+  let app!: App;
+  void started.then((a) => (app = a));
+  return {
+    ready: async () => (await started).ready(),
+    state: () => {
+      const scene = app.scene;
+      return {
+        mesh: scene && {
+          name: scene.mesh.mesh.name,
+          vertexCount: scene.mesh.mesh.positions.length / 3,
+          triangleCount: scene.mesh.mesh.triangles.length / 3,
+        },
+        cage: scene && {
+          name: scene.cage.name,
+          vertexCount: scene.cage.positions.length / 3,
+          triangleCount: scene.cage.triangles.length / 3,
+          source: scene.cage.source,
+        },
+        busy: app.busy,
+        error: app.banner.lastErrorText,
+      };
+    },
+    meshPositions: () => {
+      app.scene?.deformer.flush();
+      return app.scene ? app.scene.meshView.current.slice() : new Float32Array();
+    },
+    cagePositions: () => {
+      app.scene?.deformer.flush();
+      return app.scene ? Float32Array.from(app.scene.deformer.pose.display) : new Float32Array();
+    },
+    project: (kind, index) => {
+      const scene = app.scene;
+      if (!scene) throw new Error('nothing is loaded');
+      scene.deformer.flush();
+      const source = kind === 'mesh' ? scene.meshView.current : scene.deformer.pose.display;
+      if (!Number.isInteger(index) || index < 0 || 3 * index >= source.length) throw new Error(`no ${kind} vertex ${index}`);
+      return app.viewer.project(new THREE.Vector3(source[3 * index], source[3 * index + 1], source[3 * index + 2]));
+    },
+  };
+}

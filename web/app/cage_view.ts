@@ -1,0 +1,94 @@
+// The cage as drawn: translucent faces, a wireframe of its edges, and vertex markers whose
+// colour shows their role (plain, joint = blue, selected group = green).
+import * as THREE from 'three';
+
+const PLAIN = new THREE.Color(0xffb347);
+const JOINT = new THREE.Color(0x2f7bff);
+const SELECTED = new THREE.Color(0x33dd66);
+
+export class CageView {
+  readonly object = new THREE.Group();
+  readonly faces: THREE.Mesh;
+  private readonly positions: Float32Array;
+  private readonly colors: Float32Array;
+  private readonly geometry = new THREE.BufferGeometry();
+  private readonly edgeGeometry = new THREE.BufferGeometry();
+  private readonly pointGeometry = new THREE.BufferGeometry();
+
+  constructor(
+    positions: Float64Array,
+    readonly triangles: Int32Array,
+  ) {
+    this.positions = Float32Array.from(positions);
+    const position = new THREE.BufferAttribute(this.positions, 3).setUsage(THREE.DynamicDrawUsage);
+    this.colors = new Float32Array(this.positions.length);
+
+    this.geometry.setAttribute('position', position);
+    this.geometry.setIndex(new THREE.BufferAttribute(Uint32Array.from(triangles), 1));
+    this.faces = new THREE.Mesh(
+      this.geometry,
+      new THREE.MeshBasicMaterial({ color: 0x7aa7ff, transparent: true, opacity: 0.12, depthWrite: false, side: THREE.DoubleSide }),
+    );
+    this.faces.renderOrder = 2;
+
+    this.edgeGeometry.setAttribute('position', position);
+    this.edgeGeometry.setIndex(new THREE.BufferAttribute(uniqueEdges(triangles), 1));
+    const edges = new THREE.LineSegments(this.edgeGeometry, new THREE.LineBasicMaterial({ color: 0x9fc0ff, transparent: true, opacity: 0.75 }));
+    edges.renderOrder = 3;
+
+    this.pointGeometry.setAttribute('position', position);
+    this.pointGeometry.setAttribute('color', new THREE.BufferAttribute(this.colors, 3));
+    const points = new THREE.Points(this.pointGeometry, new THREE.PointsMaterial({ size: 7, sizeAttenuation: false, vertexColors: true }));
+    points.renderOrder = 4;
+
+    this.object.add(this.faces, edges, points);
+    this.highlight(null, []);
+    this.geometry.computeBoundingSphere();
+  }
+
+  update(positions: Float64Array): void {
+    for (let i = 0; i < positions.length; i++) this.positions[i] = positions[i];
+    this.geometry.attributes.position.needsUpdate = true;
+    this.geometry.computeBoundingSphere();
+    this.pointGeometry.computeBoundingSphere();
+    this.edgeGeometry.computeBoundingSphere();
+  }
+
+  /** Colours the joint blue and the selected vertices green. */
+  highlight(joint: number | null, selected: Iterable<number>): void {
+    for (let v = 0; v < this.positions.length / 3; v++) PLAIN.toArray(this.colors, 3 * v);
+    for (const v of selected) SELECTED.toArray(this.colors, 3 * v);
+    if (joint !== null) JOINT.toArray(this.colors, 3 * joint);
+    this.pointGeometry.attributes.color.needsUpdate = true;
+  }
+
+  set visible(on: boolean) {
+    this.object.visible = on;
+  }
+
+  dispose(): void {
+    for (const child of this.object.children) {
+      const drawable = child as THREE.Mesh;
+      drawable.geometry.dispose();
+      (drawable.material as THREE.Material).dispose();
+    }
+  }
+}
+
+/** Each undirected edge of the triangles once, as index pairs. */
+export function uniqueEdges(triangles: Int32Array): Uint32Array {
+  const seen = new Set<number>();
+  const out: number[] = [];
+  for (let t = 0; t < triangles.length; t += 3) {
+    for (let k = 0; k < 3; k++) {
+      const a = triangles[t + k], b = triangles[t + ((k + 1) % 3)];
+      const lo = Math.min(a, b), hi = Math.max(a, b);
+      const key = lo * 0x200000 + hi;
+      if (!seen.has(key)) {
+        seen.add(key);
+        out.push(lo, hi);
+      }
+    }
+  }
+  return Uint32Array.from(out);
+}

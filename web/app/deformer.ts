@@ -1,0 +1,70 @@
+// Drives the dense mesh from the cage every frame: a full W·cage when everything may have
+// moved, or the moved-columns update during a drag (cost follows the moved count). A drag
+// ends with a full recompute, so every resting state is exactly W·cage and undo is exact.
+import type { Interpolator } from '../core/interpolator';
+import type { CagePose } from './cage_pose';
+import type { MeshView } from './mesh_view';
+import type { CageView } from './cage_view';
+
+export class Deformer {
+  private pendingFull = false;
+  private dragIndices: Int32Array | null = null;
+  private pendingDrag = false;
+  /** Milliseconds of the last interpolation (for the status line and benchmarks). */
+  lastInterpolationMs = 0;
+
+  constructor(
+    private readonly interpolator: Interpolator,
+    readonly pose: CagePose,
+    private readonly meshView: MeshView,
+    private readonly cageView: CageView,
+  ) {}
+
+  /** Everything may have changed: recompute from pose and stretch on the next frame. */
+  invalidate(): void {
+    this.pendingFull = true;
+  }
+
+  beginDrag(indices: Iterable<number>): void {
+    this.flush();
+    this.dragIndices = Int32Array.from(indices);
+    this.interpolator.beginMoved(this.pose.display);
+  }
+
+  /** The dragged vertices' displayed positions changed (already written into pose). */
+  dragged(): void {
+    this.pendingDrag = true;
+  }
+
+  endDrag(): void {
+    this.dragIndices = null;
+    this.pendingDrag = false;
+    this.pendingFull = true;
+    this.flush();
+  }
+
+  get dragging(): boolean {
+    return this.dragIndices !== null;
+  }
+
+  /** Applies what changed since the last frame; returns whether anything was drawn anew. */
+  flush(): boolean {
+    const start = performance.now();
+    if (this.pendingFull) {
+      this.pendingFull = false;
+      this.pendingDrag = false;
+      this.pose.updateDisplay();
+      this.meshView.update(this.interpolator.full(this.pose.display));
+      // A drag in progress continues from the freshly computed state.
+      if (this.dragIndices) this.interpolator.beginMoved(this.pose.display);
+    } else if (this.pendingDrag && this.dragIndices) {
+      this.pendingDrag = false;
+      this.meshView.update(this.interpolator.moved(this.dragIndices, this.pose.display));
+    } else {
+      return false;
+    }
+    this.cageView.update(this.pose.display);
+    this.lastInterpolationMs = performance.now() - start;
+    return true;
+  }
+}

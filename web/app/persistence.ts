@@ -1,0 +1,101 @@
+// Keeps the user's work across reloads: the mesh (a sample id or the file's bytes), the cage
+// (sample, file or generated, with its positions) and the pose, in IndexedDB. Saved as they
+// change (debounced); read once at start-up.
+import type { PoseSnapshot } from './cage_pose';
+
+export interface SavedCamera {
+  position: [number, number, number];
+  target: [number, number, number];
+  up: [number, number, number];
+}
+
+export interface SavedSession {
+  version: 1;
+  mesh: { kind: 'sample'; id: string } | { kind: 'file'; name: string; bytes: ArrayBuffer };
+  cage: {
+    name: string;
+    source: 'sample' | 'file' | 'generated';
+    positions: Float64Array;
+    triangles: Int32Array;
+    params?: { sparseness?: number; targetFaces?: number };
+  };
+  pose: PoseSnapshot;
+  camera?: SavedCamera;
+  savedAt: number;
+}
+
+const DATABASE = 'cagedeform';
+const STORE = 'session';
+const KEY = 'current';
+
+function openDatabase(): Promise<IDBDatabase> {
+  return new Promise((resolve, reject) => {
+    const request = indexedDB.open(DATABASE, 1);
+    request.onupgradeneeded = () => request.result.createObjectStore(STORE);
+    request.onsuccess = () => resolve(request.result);
+    request.onerror = () => reject(request.error ?? new Error('IndexedDB is not available'));
+    request.onblocked = () => reject(new Error('IndexedDB is blocked by another tab'));
+  });
+}
+
+async function transact<T>(mode: IDBTransactionMode, body: (store: IDBObjectStore) => IDBRequest<T>): Promise<T> {
+  const db = await openDatabase();
+  try {
+    return await new Promise<T>((resolve, reject) => {
+      const transaction = db.transaction(STORE, mode);
+      const request = body(transaction.objectStore(STORE));
+      transaction.oncomplete = () => resolve(request.result);
+      transaction.onerror = () => reject(transaction.error ?? new Error('IndexedDB transaction failed'));
+      transaction.onabort = () => reject(transaction.error ?? new Error('IndexedDB transaction aborted'));
+    });
+  } finally {
+    db.close();
+  }
+}
+
+/** The saved session, or null when there is none or it cannot be read. */
+export async function loadSession(): Promise<SavedSession | null> {
+  try {
+    const saved = await transact<SavedSession | undefined>('readonly', (store) => store.get(KEY));
+    return saved && saved.version === 1 ? saved : null;
+  } catch (error) {
+    console.warn('could not read the saved session:', error);
+    return null;
+  }
+}
+
+export async function clearSession(): Promise<void> {
+  await transact('readwrite', (store) => store.delete(KEY));
+}
+
+/** Saves at most every `delayMs`, always the latest state; `flush()` writes now. */
+export class SessionSaver {
+  private timer: ReturnType<typeof setTimeout> | null = null;
+  private latest: (() => SavedSession | null) | null = null;
+  private writing: Promise<void> = Promise.resolve();
+  /** Called when saving fails (quota, private mode), with a readable reason. */
+  onError: ((message: string) => void) | null = null;
+
+  constructor(private readonly delayMs = 400) {}
+
+  schedule(state: () => SavedSession | null): void {
+    this.latest = state;
+    if (this.timer === null) this.timer = setTimeout(() => void this.flush(), this.delayMs);
+  }
+
+  async flush(): Promise<void> {
+    if (this.timer !== null) clearTimeout(this.timer);
+    this.timer = null;
+    const make = this.latest;
+    this.latest = null;
+    const session = make?.();
+    if (!session) return this.writing;
+    this.writing = this.writing.then(() =>
+      transact('readwrite', (store) => store.put(session, KEY)).then(
+        () => undefined,
+        (error) => this.onError?.('Your work could not be saved in this browser: ' + String(error?.message ?? error)),
+      ),
+    );
+    return this.writing;
+  }
+}

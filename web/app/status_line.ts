@@ -1,0 +1,55 @@
+// The status line at the bottom: what is happening now, with a progress bar and ETA, and how
+// long each finished step took.
+export class StatusLine {
+  private readonly steps: string[] = [];
+
+  constructor(private readonly element: HTMLElement) {}
+
+  /** Shows a step in progress; `fraction` in 0..1 draws a bar, `etaSeconds` a remaining time. */
+  progress(what: string, fraction?: number, etaSeconds?: number | null): void {
+    const done = this.steps.length ? this.steps.join(' · ') + '\n' : '';
+    this.element.textContent = done + what;
+    if (fraction !== undefined) {
+      const bar = document.createElement('span');
+      bar.className = 'progress';
+      const fill = document.createElement('span');
+      fill.style.width = (Math.max(0, Math.min(1, fraction)) * 100).toFixed(1) + '%';
+      bar.appendChild(fill);
+      this.element.appendChild(bar);
+      let tail = (fraction * 100).toFixed(0) + '%';
+      if (etaSeconds != null && Number.isFinite(etaSeconds)) tail += ', ' + formatSeconds(etaSeconds) + ' left';
+      this.element.appendChild(document.createTextNode(tail));
+    }
+    this.element.dataset.state = 'busy';
+  }
+
+  /** Starts a new list of finished steps (e.g. for a new file). */
+  reset(): void {
+    this.steps.length = 0;
+  }
+
+  /** Records a finished step with its duration and shows the list. */
+  done(what: string, milliseconds?: number): void {
+    this.steps.push(milliseconds === undefined ? what : what + ' in ' + formatMilliseconds(milliseconds));
+    this.element.textContent = this.steps.join(' · ');
+    this.element.dataset.state = 'idle';
+  }
+
+  /** Replaces the line with a plain note (e.g. hints), keeping the step list. */
+  note(text: string): void {
+    this.element.textContent = (this.steps.length ? this.steps.join(' · ') + '\n' : '') + text;
+    this.element.dataset.state = 'idle';
+  }
+
+  get text(): string {
+    return this.element.textContent ?? '';
+  }
+}
+
+export function formatMilliseconds(ms: number): string {
+  return ms < 1000 ? ms.toFixed(0) + ' ms' : (ms / 1000).toFixed(2) + ' s';
+}
+
+function formatSeconds(s: number): string {
+  return s < 60 ? Math.ceil(s) + ' s' : Math.floor(s / 60) + ' min ' + Math.ceil(s % 60) + ' s';
+}

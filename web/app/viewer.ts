@@ -1,0 +1,79 @@
+// The three.js scene: renderer, orbit camera, lights, and on-demand rendering (a frame is drawn
+// only when something changed, so an idle page costs nothing).
+import * as THREE from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+
+export class Viewer {
+  readonly renderer: THREE.WebGLRenderer;
+  readonly scene = new THREE.Scene();
+  readonly camera = new THREE.PerspectiveCamera(40, 1, 0.01, 1000);
+  readonly controls: OrbitControls;
+  /** Called before each drawn frame (per-frame deformation updates go here). */
+  beforeRender: (() => void) | null = null;
+  private frameRequested = false;
+  private framesDrawn = 0;
+
+  constructor(readonly container: HTMLElement) {
+    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    this.renderer.setClearColor(0x26272d);
+    container.appendChild(this.renderer.domElement);
+
+    this.scene.add(new THREE.HemisphereLight(0xeef2ff, 0x3a3530, 1.6));
+    const key = new THREE.DirectionalLight(0xffffff, 1.8);
+    key.position.set(1, 1.4, 1.2);
+    this.camera.add(key); // the light follows the camera so every side is lit when orbiting
+    this.scene.add(this.camera);
+
+    this.controls = new OrbitControls(this.camera, this.renderer.domElement);
+    this.controls.enableDamping = false;
+    this.controls.addEventListener('change', () => this.requestFrame());
+
+    new ResizeObserver(() => this.resize()).observe(container);
+    this.resize();
+  }
+
+  requestFrame(): void {
+    if (this.frameRequested) return;
+    this.frameRequested = true;
+    requestAnimationFrame(() => {
+      this.frameRequested = false;
+      this.beforeRender?.();
+      this.renderer.render(this.scene, this.camera);
+      this.framesDrawn++;
+    });
+  }
+
+  get frameCount(): number {
+    return this.framesDrawn;
+  }
+
+  /** Frames the camera on a bounding sphere, looking from the front-right and slightly above. */
+  frame(center: THREE.Vector3, radius: number): void {
+    const distance = radius / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2)) * 1.05;
+    const direction = new THREE.Vector3(0.55, 0.35, 1).normalize();
+    this.camera.position.copy(center).addScaledVector(direction, distance);
+    this.camera.near = distance / 100;
+    this.camera.far = distance * 100;
+    this.camera.updateProjectionMatrix();
+    this.controls.target.copy(center);
+    this.controls.update();
+    this.requestFrame();
+  }
+
+  /** Client-pixel position of a world point. */
+  project(world: THREE.Vector3): { x: number; y: number } {
+    const p = world.clone().project(this.camera);
+    const rect = this.renderer.domElement.getBoundingClientRect();
+    return { x: rect.left + ((p.x + 1) / 2) * rect.width, y: rect.top + ((1 - p.y) / 2) * rect.height };
+  }
+
+  private resize() {
+    const { clientWidth: w, clientHeight: h } = this.container;
+    if (w === 0 || h === 0) return;
+    this.renderer.setSize(w, h, false);
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+    this.requestFrame();
+  }
+}

@@ -1,0 +1,78 @@
+// Mean value coordinates over Node worker_threads for the CLI: the mesh is cut into chunks
+// that are handed to the workers in turn and delivered back in order, so the caller can stream
+// them to disk without ever holding the whole matrix.
+import { Worker } from 'node:worker_threads';
+import { fileURLToPath } from 'node:url';
+
+export interface Chunk {
+  firstPoint: number;
+  pointCount: number;
+  /** Cage-vertex-major: weights[c * pointCount + p]. */
+  weights: Float32Array;
+}
+
+const WORKER_URL = new URL('./bind_worker.ts', import.meta.url);
+
+/**
+ * Computes the weights of all points, `chunkPoints` at a time over `workerCount` threads, and
+ * calls `consume` for each chunk in point order (awaited, so writing applies back-pressure).
+ */
+export async function bindInChunks(
+  points: Float64Array,
+  cageVertices: Float64Array,
+  cageTriangles: Int32Array,
+  workerCount: number,
+  chunkPoints: number,
+  consume: (chunk: Chunk) => Promise<void> | void,
+): Promise<void> {
+  const pointCount = points.length / 3;
+  const chunkCount = Math.ceil(pointCount / chunkPoints);
+  const workers = Array.from(
+    { length: Math.min(workerCount, Math.max(1, chunkCount)) },
+    () => new Worker(fileURLToPath(WORKER_URL), { execArgv: ['--import', 'tsx'] }),
+  );
+  try {
+    // Each worker owns chunks w, w + n, w + 2n, ...; results wait in `ready` until their turn.
+    const ready = new Map<number, Chunk>();
+    let nextToConsume = 0;
+    let failure: Error | null = null;
+    let wake: (() => void) | null = null;
+    const jobs = workers.map(async (worker, w) => {
+      for (let chunk = w; chunk < chunkCount && !failure; chunk += workers.length) {
+        const first = chunk * chunkPoints;
+        const count = Math.min(chunkPoints, pointCount - first);
+        const weights = await new Promise<Float32Array>((resolve, reject) => {
+          worker.once('message', (m: { weights?: Float32Array; error?: string }) =>
+            m.error ? reject(new Error(m.error)) : resolve(m.weights!),
+          );
+          worker.once('error', reject);
+          worker.postMessage({ points: points.subarray(3 * first, 3 * (first + count)), cageVertices, cageTriangles });
+        });
+        ready.set(chunk, { firstPoint: first, pointCount: count, weights });
+        wake?.();
+        // Keep at most a couple of chunks per worker waiting, so memory stays bounded.
+        while (!failure && chunk - nextToConsume >= 2 * workers.length) await new Promise<void>((r) => setTimeout(r, 5));
+      }
+    });
+    const all = Promise.all(jobs).catch((error) => {
+      failure = error instanceof Error ? error : new Error(String(error));
+      wake?.();
+    });
+    while (nextToConsume < chunkCount) {
+      if (failure) throw failure;
+      const chunk = ready.get(nextToConsume);
+      if (!chunk) {
+        await new Promise<void>((resolve) => (wake = resolve));
+        wake = null;
+        continue;
+      }
+      ready.delete(nextToConsume);
+      await consume(chunk);
+      nextToConsume++;
+    }
+    await all;
+    if (failure) throw failure;
+  } finally {
+    await Promise.all(workers.map((w) => w.terminate()));
+  }
+}

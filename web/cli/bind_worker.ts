@@ -1,0 +1,17 @@
+// One worker thread of the CLI's bind pool: loads the wasm core and computes weight chunks.
+import { parentPort } from 'node:worker_threads';
+import { readFileSync } from 'node:fs';
+import { loadCoreModule } from '../core/wasm_module';
+import { computeWeights } from '../core/mvc';
+import { WASM_PATH } from './node_core';
+
+const core = await loadCoreModule({ wasmBinary: readFileSync(WASM_PATH) });
+
+parentPort!.on('message', (m: { points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array }) => {
+  try {
+    const weights = computeWeights(core, m.points, m.cageVertices, m.cageTriangles);
+    parentPort!.postMessage({ weights }, [weights.buffer]);
+  } catch (error) {
+    parentPort!.postMessage({ error: error instanceof Error ? error.message : String(error) });
+  }
+});

@@ -1,0 +1,39 @@
+// Loading for the CLI: the wasm core from disk (emcc 3.1.6 cannot fetch it itself in Node 20)
+// and mesh files with readable one-line errors.
+import { readFileSync, statSync } from 'node:fs';
+import { basename } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { loadCoreModule, type CoreModule } from '../core/wasm_module';
+import { parseMeshFile } from '../core/parse_mesh';
+import type { ParsedMesh } from '../core/mesh_types';
+
+export const WASM_PATH = fileURLToPath(new URL('../core/generated/cagedeform_core.wasm', import.meta.url));
+
+/** An error to print as one line, exiting with status 1. */
+export class CliError extends Error {}
+
+export async function loadNodeCore(): Promise<CoreModule> {
+  let bytes: Buffer;
+  try {
+    bytes = readFileSync(WASM_PATH);
+  } catch {
+    throw new CliError(`the wasm core is not built (${WASM_PATH} is missing): run npm run build:wasm`);
+  }
+  return loadCoreModule({ wasmBinary: bytes });
+}
+
+export function readMesh(path: string): ParsedMesh {
+  let bytes: Buffer;
+  try {
+    if (statSync(path).isDirectory()) throw new CliError(`${path} is a directory, not a mesh file`);
+    bytes = readFileSync(path);
+  } catch (error) {
+    if (error instanceof CliError) throw error;
+    throw new CliError(`cannot read ${path}: ${(error as NodeJS.ErrnoException).code ?? String(error)}`);
+  }
+  try {
+    return parseMeshFile(basename(path), new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength));
+  } catch (error) {
+    throw new CliError(error instanceof Error ? error.message : String(error));
+  }
+}

@@ -1,0 +1,37 @@
+// Worker entry: loads the wasm core once, then answers protocol requests in order.
+// A failure inside wasm (abort, out of memory) leaves the module unusable, so such errors are
+// reported as fatal and the pool replaces this worker.
+import { loadCoreModule, type CoreModule } from './wasm_module';
+import { handleRequest } from './core_handlers';
+import { transferablesOf, type CoreReply, type CoreRequest } from './worker_protocol';
+
+/** Progress messages at least this far apart, so the page is not flooded. */
+const PROGRESS_INTERVAL_MS = 50;
+
+const scope = self as unknown as DedicatedWorkerGlobalScope;
+let corePromise: Promise<CoreModule> | undefined;
+
+function post(reply: CoreReply, transfer: Transferable[] = []) {
+  scope.postMessage(reply, transfer);
+}
+
+scope.onmessage = async (event: MessageEvent<CoreRequest>) => {
+  const request = event.data;
+  let lastProgress = 0;
+  try {
+    corePromise ??= loadCoreModule();
+    const core = await corePromise;
+    const value = await handleRequest(core, request, (progress) => {
+      const now = performance.now();
+      if (now - lastProgress < PROGRESS_INTERVAL_MS && progress.fraction < 1) return;
+      lastProgress = now;
+      post({ type: 'progress', id: request.id, progress });
+    });
+    post({ type: 'result', id: request.id, value }, transferablesOf(value));
+  } catch (error) {
+    const e = error instanceof Error ? error : new Error(String(error));
+    const fatal = e instanceof WebAssembly.RuntimeError || /out of memory|abort/i.test(e.message);
+    post({ type: 'error', id: request.id, name: e.name, message: e.message, fatal });
+    if (fatal) scope.close();
+  }
+};

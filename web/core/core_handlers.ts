@@ -1,0 +1,92 @@
+// One handler per request type of the worker protocol. Pure functions over a loaded core:
+// the worker calls them, and so do Node tests and the CLI, without a worker.
+import type { CoreModule } from './wasm_module';
+import type { CoreRequest, ProgressInfo, ResultOf } from './worker_protocol';
+import { parseMeshFile } from './parse_mesh';
+import { computeWeights } from './mvc';
+import { evaluateCage, generateCage } from './cage';
+
+/** Points per wasm call when binding: small enough for frequent progress, large enough to amortize the call. */
+const MVC_SLICE_POINTS = 256;
+
+export type ProgressSink = (progress: ProgressInfo) => void;
+
+/** How long a handler computes before yielding, so the worker still receives messages. */
+const YIELD_INTERVAL_MS = 20;
+
+export async function handleRequest(
+  core: CoreModule,
+  request: CoreRequest,
+  progress: ProgressSink,
+): Promise<ResultOf[CoreRequest['type']]> {
+  switch (request.type) {
+    case 'parse':
+      return parseMeshFile(request.name, new Uint8Array(request.bytes));
+    case 'mvc':
+      return bindPoints(core, request.points, request.cageVertices, request.cageTriangles, progress);
+    case 'generateCage':
+      return generateCage(core, request.positions, request.triangles, request.params, (step, fraction) => {
+        progress({ step, fraction });
+        return true;
+      });
+    case 'evaluateCage':
+      return evaluateCage(core, request.meshPositions, request.meshTriangles, request.cagePositions, request.cageTriangles);
+    case 'crash':
+      return crash(core, request.how);
+  }
+}
+
+/**
+ * Weights of `points` against the cage, in slices so progress can be reported.
+ * Returns the cage-vertex-major block for all the points: block[c * pointCount + p].
+ */
+export async function bindPoints(
+  core: CoreModule,
+  points: Float64Array,
+  cageVertices: Float64Array,
+  cageTriangles: Int32Array,
+  progress: ProgressSink,
+): Promise<Float32Array> {
+  const pointCount = points.length / 3;
+  const cageCount = cageVertices.length / 3;
+  const block = new Float32Array(pointCount * cageCount);
+  let lastYield = performance.now();
+  for (let first = 0; first < pointCount; first += MVC_SLICE_POINTS) {
+    if (performance.now() - lastYield > YIELD_INTERVAL_MS) {
+      await nextTask();
+      lastYield = performance.now();
+    }
+    const count = Math.min(MVC_SLICE_POINTS, pointCount - first);
+    const slice = computeWeights(core, points.subarray(3 * first, 3 * (first + count)), cageVertices, cageTriangles);
+    for (let c = 0; c < cageCount; c++) {
+      block.set(slice.subarray(c * count, (c + 1) * count), c * pointCount + first);
+    }
+    progress({ fraction: (first + count) / pointCount, step: 'bind' });
+  }
+  return block;
+}
+
+/**
+ * Resolves on a later task (not a microtask), so queued messages and timers run first.
+ * A MessageChannel round trip is used because nested setTimeout(0) is clamped to 4 ms.
+ */
+function nextTask(): Promise<void> {
+  return new Promise((resolve) => {
+    const channel = new MessageChannel();
+    channel.port1.onmessage = () => {
+      channel.port1.close();
+      resolve();
+    };
+    channel.port2.postMessage(null);
+  });
+}
+
+/** Deliberate failures, so tests can check that the page survives a dying worker. */
+function crash(core: CoreModule, how: 'abort' | 'throw' | 'oom'): never {
+  if (how === 'oom') {
+    // Ask the allocator for more than wasm32 can ever address.
+    for (;;) if (core._malloc(1 << 30) === 0) throw new Error('out of memory');
+  }
+  if (how === 'abort') throw new WebAssembly.RuntimeError('unreachable');
+  throw new Error('deliberate failure');
+}

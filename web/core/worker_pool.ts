@@ -1,0 +1,182 @@
+// A pool of core workers: request-id → promise map per worker, binding split over all of them,
+// cancellation by terminating (a wasm call cannot be interrupted), and replacement of a worker
+// that died so the next request finds a fresh one.
+import { transferablesOf, type CoreReply, type CoreRequest, type ProgressInfo, type RequestType, type ResultOf } from './worker_protocol';
+
+type Payload<T extends RequestType> = Omit<Extract<CoreRequest, { type: T }>, 'type' | 'id'>;
+
+/** The request was dropped because the user started something else (or asked to stop). */
+export class CancelledError extends Error {
+  constructor(reason: string) {
+    super(reason);
+    this.name = 'CancelledError';
+  }
+}
+
+/** The worker running the request died (wasm abort, out of memory, uncaught exception). */
+export class WorkerCrashError extends Error {
+  constructor(message: string) {
+    super(message);
+    this.name = 'WorkerCrashError';
+  }
+}
+
+interface Pending {
+  resolve(value: unknown): void;
+  reject(error: Error): void;
+  onProgress?: (progress: ProgressInfo) => void;
+}
+
+interface Slot {
+  worker: Worker;
+  pending: Map<number, Pending>;
+}
+
+export interface BindBlock {
+  firstPoint: number;
+  pointCount: number;
+  /** Cage-vertex-major: weights[c * pointCount + p]. */
+  weights: Float32Array;
+}
+
+export class CoreWorkerPool {
+  private readonly slots: (Slot | null)[];
+  private nextId = 1;
+  private nextSlot = 0;
+  /** Called when a worker dies, with a readable reason; the pool has already replaced it. */
+  onWorkerDied: ((reason: string) => void) | null = null;
+
+  constructor(
+    private readonly createWorker: () => Worker,
+    readonly size: number,
+  ) {
+    this.slots = new Array(size).fill(null);
+  }
+
+  /** Sends one request to a worker (round robin unless `slot` is given). */
+  request<T extends RequestType>(
+    type: T,
+    payload: Payload<T>,
+    options: { onProgress?: (progress: ProgressInfo) => void; slot?: number } = {},
+  ): Promise<ResultOf[T]> {
+    const index = options.slot ?? this.nextSlot++ % this.size;
+    const slot = this.slot(index);
+    const id = this.nextId++;
+    const message = { ...payload, type, id } as unknown as CoreRequest;
+    return new Promise<ResultOf[T]>((resolve, reject) => {
+      slot.pending.set(id, { resolve: resolve as (v: unknown) => void, reject, onProgress: options.onProgress });
+      slot.worker.postMessage(message, transferablesOf(payload));
+    });
+  }
+
+  /**
+   * Mean value coordinates of every point, split into one contiguous range per worker.
+   * `onProgress` gets the overall fraction and an ETA in seconds (null until measurable).
+   */
+  async bind(
+    points: Float64Array,
+    cageVertices: Float64Array,
+    cageTriangles: Int32Array,
+    onProgress?: (fraction: number, etaSeconds: number | null) => void,
+  ): Promise<BindBlock[]> {
+    const pointCount = points.length / 3;
+    const parts = Math.max(1, Math.min(this.size, Math.ceil(pointCount / 512)));
+    const fractions = new Array(parts).fill(0);
+    const started = performance.now();
+    const report = () => {
+      if (!onProgress) return;
+      const fraction = fractions.reduce((a, b) => a + b, 0) / parts;
+      const elapsed = (performance.now() - started) / 1000;
+      onProgress(fraction, fraction > 0.02 ? (elapsed * (1 - fraction)) / fraction : null);
+    };
+    const jobs: Promise<BindBlock>[] = [];
+    for (let part = 0; part < parts; part++) {
+      const first = Math.floor((part * pointCount) / parts);
+      const end = Math.floor(((part + 1) * pointCount) / parts);
+      const slice = points.slice(3 * first, 3 * end);
+      jobs.push(
+        this.request(
+          'mvc',
+          { points: slice, cageVertices: cageVertices.slice(), cageTriangles: cageTriangles.slice() },
+          {
+            slot: part,
+            onProgress: (p) => {
+              fractions[part] = p.fraction;
+              report();
+            },
+          },
+        ).then((weights) => ({ firstPoint: first, pointCount: end - first, weights })),
+      );
+    }
+    return Promise.all(jobs);
+  }
+
+  /** Stops everything in flight: the workers are terminated and replaced on next use. */
+  cancelAll(reason: string): void {
+    for (let i = 0; i < this.size; i++) this.retire(i, new CancelledError(reason));
+  }
+
+  dispose(): void {
+    this.cancelAll('closed');
+  }
+
+  /** How many requests are in flight. */
+  get busy(): number {
+    return this.slots.reduce((n, s) => n + (s?.pending.size ?? 0), 0);
+  }
+
+  private slot(index: number): Slot {
+    const existing = this.slots[index];
+    if (existing) return existing;
+    const slot: Slot = { worker: this.createWorker(), pending: new Map() };
+    slot.worker.onmessage = (event: MessageEvent<CoreReply>) => this.receive(index, slot, event.data);
+    slot.worker.onerror = (event: ErrorEvent) => {
+      event.preventDefault();
+      this.died(index, slot, event.message || 'the worker stopped unexpectedly');
+    };
+    slot.worker.onmessageerror = () => this.died(index, slot, 'a message from the worker could not be read');
+    this.slots[index] = slot;
+    return slot;
+  }
+
+  private receive(index: number, slot: Slot, reply: CoreReply) {
+    const pending = slot.pending.get(reply.id);
+    if (!pending) return;
+    if (reply.type === 'progress') {
+      pending.onProgress?.(reply.progress);
+      return;
+    }
+    slot.pending.delete(reply.id);
+    if (reply.type === 'result') {
+      pending.resolve(reply.value);
+    } else if (reply.fatal) {
+      pending.reject(new WorkerCrashError(reply.message));
+      this.died(index, slot, reply.message);
+    } else {
+      const error = new Error(reply.message);
+      error.name = reply.name;
+      pending.reject(error);
+    }
+  }
+
+  private died(index: number, slot: Slot, reason: string) {
+    if (this.slots[index] !== slot) return;
+    this.retire(index, new WorkerCrashError('the computation worker failed: ' + reason));
+    this.onWorkerDied?.(reason);
+  }
+
+  private retire(index: number, error: Error) {
+    const slot = this.slots[index];
+    if (!slot) return;
+    this.slots[index] = null;
+    slot.worker.terminate();
+    for (const pending of slot.pending.values()) pending.reject(error);
+    slot.pending.clear();
+  }
+}
+
+/** Workers for this machine: one per core, at least 1, at most 8. */
+export function defaultPoolSize(): number {
+  const cores = typeof navigator !== 'undefined' ? navigator.hardwareConcurrency || 2 : 2;
+  return Math.max(1, Math.min(8, cores));
+}

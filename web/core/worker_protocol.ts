@@ -1,0 +1,83 @@
+// The one message protocol between the page and the core workers (web/core/core.worker.ts).
+// Requests carry `type` and `id`; every reply names the same id. Large arrays are
+// transferred, never copied.
+import type { ParsedMesh } from './mesh_types';
+
+export interface CageParameters {
+  /** Xian et al.'s s_F: voxels on the longest axis n = sqrt(N·s_F/6). */
+  sparseness?: number;
+  /** When > 0, the resolution is chosen to give about this many cage faces. */
+  targetFaces?: number;
+}
+
+export interface CageQualityReport {
+  closed: boolean;
+  manifold: boolean;
+  outward: boolean;
+  insideFraction: number;
+  intersections: number;
+  meanDistanceRelative: number;
+}
+
+export interface GeneratedCage {
+  positions: Float64Array;
+  triangles: Int32Array;
+  timings: Record<string, number>;
+}
+
+export type CoreRequest =
+  | { type: 'parse'; id: number; name: string; bytes: ArrayBuffer }
+  | { type: 'mvc'; id: number; points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array }
+  | { type: 'generateCage'; id: number; positions: Float64Array; triangles: Int32Array; params: CageParameters }
+  | {
+      type: 'evaluateCage';
+      id: number;
+      meshPositions: Float64Array;
+      meshTriangles: Int32Array;
+      cagePositions: Float64Array;
+      cageTriangles: Int32Array;
+    }
+  | { type: 'crash'; id: number; how: 'abort' | 'throw' | 'oom' };
+
+export type RequestType = CoreRequest['type'];
+
+/** What each request type resolves to. */
+export interface ResultOf {
+  parse: ParsedMesh;
+  /** Cage-vertex-major block for the request's points: weights[c * pointCount + p]. */
+  mvc: Float32Array;
+  generateCage: GeneratedCage;
+  evaluateCage: CageQualityReport;
+  crash: never;
+}
+
+export interface ProgressInfo {
+  /** 0..1 */
+  fraction: number;
+  /** What is being done, e.g. 'voxelize'. */
+  step?: string;
+}
+
+export type CoreReply =
+  | { type: 'progress'; id: number; progress: ProgressInfo }
+  | { type: 'result'; id: number; value: unknown }
+  | { type: 'error'; id: number; name: string; message: string; fatal: boolean };
+
+/** Buffers to transfer with a value, so large arrays move instead of being copied. */
+export function transferablesOf(value: unknown): Transferable[] {
+  const out = new Set<Transferable>();
+  const visit = (v: unknown, depth: number) => {
+    if (depth > 3 || v === null || typeof v !== 'object') return;
+    if (ArrayBuffer.isView(v)) {
+      if (v.buffer instanceof ArrayBuffer) out.add(v.buffer);
+      return;
+    }
+    if (v instanceof ArrayBuffer) {
+      out.add(v);
+      return;
+    }
+    for (const item of Object.values(v)) visit(item, depth + 1);
+  };
+  visit(value, 0);
+  return [...out];
+}
