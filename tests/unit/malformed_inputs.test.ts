@@ -1,5 +1,6 @@
 import { existsSync, readFileSync, readdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { MAX_FACES, MAX_MESH_FILE_BYTES, MAX_VERTICES, MeshFormatError } from '../../web/core/mesh_types';
 import { parseMeshFile } from '../../web/core/parse_mesh';
@@ -131,5 +132,52 @@ describe('size limits', () => {
     expect(refusal('a.ply', plyHeader(MAX_VERTICES + 1, 1)).reason).toBe('the mesh has 5,000,001 vertices, more than the limit of 5,000,000');
     expect(refusal('a.ply', plyHeader(3, MAX_FACES + 1)).reason).toBe('the mesh has 10,000,001 faces, more than the limit of 10,000,000');
     expect(refusal('a.off', text(`OFF\n${MAX_VERTICES + 1} 1 0\n`)).reason).toBe('the header declares 5,000,001 vertices, more than the limit of 5,000,000');
+  });
+});
+
+describe('random damage', () => {
+  // Any damaged file is either read into a valid mesh or refused with a MeshFormatError: never
+  // another exception, never NaN, never an index out of range.
+  const cube = 'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\nvt 0 0\nvt 1 0\n' +
+    'f 1/1 4/2 3/1 2/2\nf 5 6 7 8\nf 1 2 6 5\nf -7 -6 -2 -3\nf 3 4 8 7\nf 4 1 5 8\n';
+  const plyAscii = 'ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n' +
+    'element face 2\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n';
+  const off = 'OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n4 0 1 2 3\n';
+  const plyBinary = (() => {
+    const head = text('ply\nformat binary_big_endian 1.0\nelement vertex 4\nproperty double x\nproperty double y\nproperty double z\n' +
+      'element face 2\nproperty list uchar uint vertex_indices\nend_header\n');
+    const body = new DataView(new ArrayBuffer(96 + 2 * 13));
+    [0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0].forEach((x, i) => body.setFloat64(8 * i, x));
+    [[0, 1, 2], [0, 2, 3]].forEach((f, k) => { body.setUint8(96 + 13 * k, 3); f.forEach((i, j) => body.setUint32(97 + 13 * k + 4 * j, i)); });
+    return new Uint8Array([...head, ...new Uint8Array(body.buffer)]);
+  })();
+  const sources: Array<[string, Uint8Array]> = [['c.obj', text(cube)], ['p.ply', text(plyAscii)], ['o.off', text(off)], ['b.ply', plyBinary]];
+
+  it('reads each damaged file correctly or refuses it with a MeshFormatError', () => {
+    fc.assert(fc.property(
+      fc.integer({ min: 0, max: sources.length - 1 }),
+      fc.array(fc.tuple(fc.nat(), fc.integer({ min: 0, max: 255 }), fc.integer({ min: 0, max: 2 })), { minLength: 1, maxLength: 4 }),
+      (which, edits) => {
+        const [name, source] = sources[which];
+        let bytes = source.slice();
+        for (const [at, value, op] of edits) {
+          const i = at % (bytes.length + 1);
+          if (op === 0 && i < bytes.length) bytes[i] = value; // replace
+          else if (op === 1) bytes = new Uint8Array([...bytes.subarray(0, i), value, ...bytes.subarray(i)]); // insert
+          else bytes = bytes.subarray(0, i); // truncate
+        }
+        let mesh;
+        try {
+          mesh = parseMeshFile(name, bytes);
+        } catch (e) {
+          expect(e).toBeInstanceOf(MeshFormatError);
+          expect((e as MeshFormatError).message.startsWith(name)).toBe(true);
+          return;
+        }
+        const n = mesh.positions.length / 3;
+        for (const x of mesh.positions) expect(Number.isFinite(x)).toBe(true);
+        for (const i of mesh.triangles) expect(Number.isInteger(i) && i >= 0 && i < n).toBe(true);
+        expect(mesh.triangles.length).toBeGreaterThan(0);
+      }), { numRuns: 3000 });
   });
 });

@@ -1,4 +1,5 @@
 import { readFileSync } from 'node:fs';
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { parseObj } from '../../web/core/obj_parser';
 import {
@@ -200,5 +201,17 @@ describe('share link refusals', () => {
       'the link moves a cage of 162 vertices, but this cage has 161');
     expect(await reason(() => applyDisplacement(rest.map((x) => 2 * x), d))).toContain('the cage is not the one the link was made with');
     expect(await reason(() => applyDisplacement(rest, { ...d, steps: d.steps.subarray(1) }))).toContain('3 numbers per vertex');
+  });
+
+  it('refuses every randomly edited link with a ShareLinkError', async () => {
+    const { moved } = rotateBeyondPlane(0.75, 30);
+    const good = await encodeShareLink(pose(moved));
+    const alphabet = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_.*# ';
+    await fc.assert(fc.asyncProperty(fc.nat(), fc.integer({ min: 0, max: alphabet.length - 1 }), fc.boolean(), async (at, c, insert) => {
+      const i = at % good.length;
+      const edited = insert ? good.slice(0, i) + alphabet[c] + good.slice(i) : good.slice(0, i) + alphabet[c] + good.slice(i + 1);
+      if (edited === good || edited.trim() === good) return;
+      expect((await reason(decodeShareLink(edited))).length).toBeGreaterThan(10);
+    }), { numRuns: 500 });
   });
 });
