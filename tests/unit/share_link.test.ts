@@ -210,7 +210,7 @@ describe('share link refusals', () => {
     await fc.assert(fc.asyncProperty(fc.nat(), fc.integer({ min: 0, max: alphabet.length - 1 }), fc.boolean(), async (at, c, insert) => {
       const i = at % good.length;
       const edited = insert ? good.slice(0, i) + alphabet[c] + good.slice(i) : good.slice(0, i) + alphabet[c] + good.slice(i + 1);
-      if (edited === good || edited.trim() === good) return;
+      if (edited.trim().replace(/^#/, '') === good) return; // a leading '#' or blank is allowed
       expect((await reason(decodeShareLink(edited))).length).toBeGreaterThan(10);
     }), { numRuns: 500 });
   });
