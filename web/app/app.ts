@@ -19,6 +19,13 @@ import { MessageBanner } from './message_banner';
 import { Panel } from './panel';
 import { sampleById, type Sample } from './samples';
 import { FileInput } from './file_input';
+import { sha256Hex } from '../core/sha256';
+import { fetchLimited } from '../core/fetch_limited';
+import { MAX_MESH_FILE_BYTES } from '../core/mesh_types';
+import { applyDisplacement, decodeShareLink, type DecodedSharePose } from '../core/share_link';
+import { writeCageObj, writeObj } from '../core/obj_writer';
+import { copyToClipboard, shareFragment } from './sharing';
+import { derivedName, downloadText } from './download';
 import { SessionSaver, type SavedSession } from './persistence';
 
 /** Weights above this many bytes are refused before binding (4 bytes per mesh × cage vertex). */
@@ -29,7 +36,7 @@ export type CageSource = 'sample' | 'file' | 'generated';
 export interface MeshDocument {
   mesh: ParsedMesh;
   /** Where it came from: a built-in sample, or a file whose bytes are kept for saving. */
-  origin: { kind: 'sample'; id: string } | { kind: 'file'; bytes: ArrayBuffer };
+  origin: { kind: 'sample'; id: string } | { kind: 'url'; url: string } | { kind: 'file'; bytes: ArrayBuffer };
 }
 
 export interface CageDocument {
@@ -38,6 +45,8 @@ export interface CageDocument {
   triangles: Int32Array;
   source: CageSource;
   params?: CageParameters;
+  /** SHA-256 of the file a user's cage came from, so a share link can ask for it. */
+  sha256?: string;
   quality?: CageQualityReport;
   timings?: Record<string, number>;
 }
@@ -95,6 +104,8 @@ export class App {
     this.panel = new Panel({
       loadSample: (id) => void this.loadSample(id),
       openFile: (role) => this.fileInput.pick(role),
+      exportObj: (kind) => this.download(kind),
+      copyLink: () => void this.copyLink(),
       generateCage: () => void this.generateCage(),
       stretchChanged: (axis, value) => this.setStretch(axis, value),
       reset: () => this.resetPose(),
@@ -118,13 +129,14 @@ export class App {
 
   // ---- loading ---------------------------------------------------------------------------
 
-  async loadSample(id: string): Promise<boolean> {
+  /** Loads a sample; `keepMessage` leaves the banner's error up (a fallback after a failure). */
+  async loadSample(id: string, keepMessage = false): Promise<boolean> {
     const sample = sampleById(id);
     if (!sample) {
       this.banner.error('Unknown sample "' + id + '".');
       return false;
     }
-    return this.run('Loading sample ' + sample.label, async (epoch) => {
+    return this.run('Loading sample ' + sample.label, keepMessage, async (epoch) => {
       const [meshBytes, cageBytes] = await Promise.all([fetchBytes(sample.mesh), fetchBytes(sample.cage)]);
       const mesh = await this.parse(fileName(sample.mesh), meshBytes);
       const cageMesh = await this.parse(fileName(sample.cage), cageBytes);
@@ -137,12 +149,14 @@ export class App {
 
   /** Loads a mesh (a cage is then generated for it) or a cage for the current mesh. */
   async loadFile(name: string, bytes: Uint8Array, role: 'mesh' | 'cage'): Promise<boolean> {
-    return this.run('Opening ' + name, async (epoch) => {
+    return this.run('Opening ' + name, false, async (epoch) => {
       const parsed = await this.parse(name, bytes);
       this.checkEpoch(epoch);
       if (role === 'cage') {
         if (!this.scene) throw new Error('Open a mesh before its cage.');
-        await this.install(this.scene.mesh, this.prepareCage(parsed, 'file'), epoch);
+        const cage = this.prepareCage(parsed, 'file');
+        cage.sha256 = await sha256Hex(bytes).catch(() => undefined);
+        await this.install(this.scene.mesh, cage, epoch);
       } else {
         const mesh: MeshDocument = { mesh: parsed, origin: { kind: 'file', bytes: bytes.slice().buffer } };
         const cage = await this.generate(parsed, this.cageParameters(), epoch);
@@ -151,14 +165,140 @@ export class App {
     });
   }
 
+  /**
+   * Opens a share link: the mesh and cage it names (files are asked for and checked by their
+   * SHA-256), then its cage displacement and camera.
+   */
+  async openShareLink(fragment: string): Promise<boolean> {
+    return this.run('Opening the shared pose', false, async (epoch) => {
+      const link = await decodeShareLink(fragment);
+      const mesh = await this.linkedMesh(link);
+      this.checkEpoch(epoch);
+      let cage: CageDocument;
+      if (link.cage.kind === 'sample') {
+        const sample = sampleById(link.cage.id);
+        if (!sample) throw new Error(`The link names a sample cage "${link.cage.id}" that this version does not have.`);
+        cage = this.prepareCage(await this.parse(fileName(sample.cage), await fetchBytes(sample.cage)), 'sample');
+      } else if (link.cage.kind === 'generated') {
+        const { sparseness, targetFaces } = link.cage;
+        cage = await this.generate(mesh.mesh, targetFaces ? { targetFaces } : { sparseness: sparseness ?? 0.5 }, epoch);
+      } else {
+        const bytes = await this.askForFile(link.cage.name, link.cage.sha256, 'cage');
+        cage = this.prepareCage(await this.parse(link.cage.name, bytes), 'file');
+        cage.sha256 = link.cage.sha256;
+      }
+      this.checkEpoch(epoch);
+      // Checked before anything is replaced, so a link that does not fit leaves the scene alone.
+      const posed = applyDisplacement(cage.positions, link.displacement);
+      await this.install(mesh, cage, epoch);
+      const scene = this.scene!;
+      scene.deformer.pose.restore({ pose: posed, stretch: [1, 1, 1] });
+      scene.deformer.invalidate();
+      this.panel.showStretch([1, 1, 1]);
+      this.setCamera(link.camera);
+      if (link.camera.fov) {
+        this.viewer.camera.fov = link.camera.fov;
+        this.viewer.camera.updateProjectionMatrix();
+      }
+      this.viewer.requestFrame();
+    });
+  }
+
+  private async linkedMesh(link: DecodedSharePose): Promise<MeshDocument> {
+    const ref = link.mesh;
+    if (ref.kind === 'sample') {
+      const sample = sampleById(ref.id);
+      if (!sample) throw new Error(`The link names a sample "${ref.id}" that this version does not have.`);
+      return { mesh: await this.parse(fileName(sample.mesh), await fetchBytes(sample.mesh)), origin: { kind: 'sample', id: sample.id } };
+    }
+    if (ref.kind === 'url') {
+      this.status.progress('Fetching ' + ref.url);
+      const bytes = await fetchLimited(ref.url, MAX_MESH_FILE_BYTES);
+      const name = decodeURIComponent(new URL(ref.url).pathname.split('/').pop() || 'mesh.obj');
+      return { mesh: await this.parse(name, bytes), origin: { kind: 'url', url: ref.url } };
+    }
+    const bytes = await this.askForFile(ref.name, ref.sha256, 'mesh');
+    return { mesh: await this.parse(ref.name, bytes), origin: { kind: 'file', bytes: bytes.slice().buffer } };
+  }
+
+  /** Waits for the user to drop (or pick) the file a link names, and checks its fingerprint. */
+  private askForFile(name: string, sha256: string, role: 'mesh' | 'cage'): Promise<Uint8Array> {
+    this.banner.warning(`This link uses your own ${role} file ${name}. Drop it on the page (or pick it) to continue.`);
+    this.status.progress(`Waiting for ${name} (SHA-256 ${sha256.slice(0, 12)}…)`);
+    return new Promise((resolve, reject) => {
+      this.fileInput.intercept = async (droppedName, bytes) => {
+        const actual = await sha256Hex(bytes);
+        if (actual !== sha256) {
+          this.banner.error(`${droppedName} is not the file this link was made with (its SHA-256 differs). Drop ${name}.`);
+          return true; // keep waiting
+        }
+        this.fileInput.intercept = null;
+        resolve(bytes);
+        return true;
+      };
+      this.cancelWaiting = () => {
+        this.fileInput.intercept = null;
+        reject(new CancelledError('stopped waiting for ' + name));
+      };
+    });
+  }
+
+  private cancelWaiting: (() => void) | null = null;
+
+  /** The share link of what is shown (the page URL with the pose in its fragment). */
+  async shareLink(): Promise<string> {
+    const scene = this.scene;
+    if (!scene) throw new Error('Nothing to share yet.');
+    scene.deformer.flush();
+    const fragment = await shareFragment(scene.mesh, scene.cage, scene.deformer.pose.display, this.viewer);
+    const url = location.href.split('#')[0] + '#' + fragment;
+    history.replaceState(null, '', url);
+    return url;
+  }
+
+  async copyLink(): Promise<void> {
+    try {
+      const url = await this.shareLink();
+      const copied = await copyToClipboard(url);
+      this.status.note(
+        copied ? `Link copied (${url.length} characters).` : `The browser did not allow copying; the link is in the address bar (${url.length} characters).`,
+      );
+      this.banner.clearError();
+    } catch (error) {
+      this.banner.error('Could not make a link: ' + (error instanceof Error ? error.message : String(error)));
+    }
+  }
+
+  /** OBJ text of the deformed mesh (original order, faces and texture coordinates) or the cage. */
+  exportObj(kind: 'mesh' | 'cage'): string {
+    const scene = this.scene;
+    if (!scene) throw new Error('Nothing to export yet.');
+    scene.deformer.flush();
+    if (kind === 'mesh') return writeObj(scene.mesh.mesh, scene.meshView.current, { normals: true });
+    return writeCageObj(scene.deformer.pose.display, scene.cage.triangles, `cage of ${scene.mesh.mesh.name} (${scene.cage.name})`);
+  }
+
+  private download(kind: 'mesh' | 'cage') {
+    try {
+      const scene = this.scene;
+      const text = this.exportObj(kind);
+      const base = kind === 'mesh' ? scene!.mesh.mesh.name : scene!.mesh.mesh.name.replace(/\.[^.]*$/, '') + '-cage.obj';
+      downloadText(derivedName(base, 'deformed'), text);
+    } catch (error) {
+      this.banner.error('Could not export: ' + (error instanceof Error ? error.message : String(error)));
+    }
+  }
+
   /** Reopens a saved session: its mesh, its cage as saved, its pose and camera. */
   async restoreSession(saved: SavedSession): Promise<boolean> {
-    return this.run('Restoring your last session', async (epoch) => {
+    return this.run('Restoring your last session', false, async (epoch) => {
       let mesh: MeshDocument;
       if (saved.mesh.kind === 'sample') {
         const sample = sampleById(saved.mesh.id);
         if (!sample) throw new Error('The saved session names an unknown sample.');
         mesh = { mesh: await this.parse(fileName(sample.mesh), await fetchBytes(sample.mesh)), origin: { kind: 'sample', id: sample.id } };
+      } else if (saved.mesh.kind === 'url') {
+        mesh = await this.linkedMesh({ mesh: saved.mesh } as DecodedSharePose);
       } else {
         const bytes = new Uint8Array(saved.mesh.bytes);
         mesh = { mesh: await this.parse(saved.mesh.name, bytes), origin: { kind: 'file', bytes: saved.mesh.bytes } };
@@ -170,6 +310,7 @@ export class App {
         triangles: saved.cage.triangles,
         source: saved.cage.source,
         params: saved.cage.params,
+        sha256: saved.cage.sha256,
       };
       await this.install(mesh, cage, epoch);
       const scene = this.scene!;
@@ -199,13 +340,14 @@ export class App {
     const camera = this.viewer.camera;
     return {
       version: 1,
-      mesh: origin.kind === 'sample' ? origin : { kind: 'file', name: scene.mesh.mesh.name, bytes: origin.bytes },
+      mesh: origin.kind === 'file' ? { kind: 'file', name: scene.mesh.mesh.name, bytes: origin.bytes } : origin,
       cage: {
         name: scene.cage.name,
         source: scene.cage.source,
         positions: scene.cage.positions,
         triangles: scene.cage.triangles,
         params: scene.cage.params,
+        sha256: scene.cage.sha256,
       },
       pose: scene.deformer.pose.snapshot(),
       camera: {
@@ -227,7 +369,7 @@ export class App {
       this.banner.error('Open a mesh first.');
       return false;
     }
-    return this.run('Generating a cage', async (epoch) => {
+    return this.run('Generating a cage', false, async (epoch) => {
       const cage = await this.generate(current.mesh.mesh, params, epoch);
       await this.install(current.mesh, cage, epoch);
     });
@@ -369,9 +511,11 @@ export class App {
    * Runs one user action: supersedes any action in flight (its workers are stopped), shows
    * progress, reports failure without touching the current state.
    */
-  private async run(what: string, body: (epoch: number) => Promise<void>): Promise<boolean> {
+  private async run(what: string, keepMessage: boolean, body: (epoch: number) => Promise<void>): Promise<boolean> {
     const epoch = ++this.epoch;
     if (this.busyCount > 0) this.pool.cancelAll('superseded by: ' + what);
+    this.cancelWaiting?.();
+    this.cancelWaiting = null;
     this.busyCount++;
     this.status.reset();
     this.status.progress(what + '…');
@@ -379,7 +523,7 @@ export class App {
     try {
       await body(epoch);
       if (epoch === this.epoch) {
-        this.banner.clearError();
+        if (!keepMessage) this.banner.clearError();
         this.status.done('ready', performance.now() - start);
       }
       return true;

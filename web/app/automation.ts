@@ -14,6 +14,12 @@ export interface CageAppHook {
   meshPositions(): Float32Array;
   cagePositions(): Float32Array;
   project(kind: 'mesh' | 'cage', index: number): { x: number; y: number };
+  /** The page URL with the current pose in its fragment (also put in the address bar). */
+  shareLink(): Promise<string>;
+  /** Opens file bytes as the mesh or as a cage for the current mesh; resolves true on success. */
+  loadFile(name: string, bytes: Uint8Array | ArrayBuffer | number[], role: 'mesh' | 'cage'): Promise<boolean>;
+  /** OBJ text of the deformed mesh or of the current cage, as the export buttons save it. */
+  exportObj(kind: 'mesh' | 'cage'): string;
 }
 
 /**
@@ -51,6 +57,9 @@ export function createAutomationHook(started: Promise<App>): CageAppHook {
       app.scene?.deformer.flush();
       return app.scene ? Float32Array.from(app.scene.deformer.pose.display) : new Float32Array();
     },
+    shareLink: async () => (await started).shareLink(),
+    loadFile: async (name, bytes, role) => (await started).loadFile(name, bytes instanceof Uint8Array ? bytes : new Uint8Array(bytes), role),
+    exportObj: (kind) => app.exportObj(kind),
     project: (kind, index) => {
       const scene = app.scene;
       if (!scene) throw new Error('nothing is loaded');

@@ -11,6 +11,8 @@ export interface FileInputOptions {
 }
 
 export class FileInput {
+  /** When set, gets every dropped or picked file first (e.g. a file a share link asks for). */
+  intercept: ((name: string, bytes: Uint8Array) => Promise<boolean>) | null = null;
   private readonly picker = document.createElement('input');
   private pickerRole: FileRole = 'mesh';
 
@@ -49,7 +51,7 @@ export class FileInput {
       this.dropHint.hidden = true;
       const file = e.dataTransfer?.files[0];
       if (!file) return;
-      if (!this.options.hasMesh()) void this.read(file, 'mesh');
+      if (this.intercept || !this.options.hasMesh()) void this.read(file, 'mesh');
       else void this.askRole(file.name).then((role) => role && this.read(file, role));
     });
   }
@@ -68,6 +70,7 @@ export class FileInput {
       this.options.error(`Could not read ${file.name}: ${error instanceof Error ? error.message : String(error)}`);
       return;
     }
+    if (this.intercept && (await this.intercept(file.name, bytes))) return;
     this.options.open(file.name, bytes, role);
   }
 

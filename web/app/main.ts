@@ -27,12 +27,21 @@ async function start(): Promise<App> {
   );
   const app = new App(core, pool, element('viewport'), element('status'), element('message'), element('drop-hint'));
   const requested = new URLSearchParams(location.search).get('sample');
-  const saved = requested ? null : await loadSession();
+  const fragment = location.hash.slice(1);
+  const saved = requested || fragment ? null : await loadSession();
   void (async () => {
-    // A saved session that cannot be reopened falls back to the default sample.
+    // A link comes first, then the saved session; what cannot be reopened falls back to the
+    // default sample (the message saying why stays on screen).
+    if (fragment && (await app.openShareLink(fragment))) return;
     if (saved && (await app.restoreSession(saved))) return;
-    await app.loadSample(requested ?? DEFAULT_SAMPLE.id);
+    await app.loadSample(requested ?? DEFAULT_SAMPLE.id, Boolean(fragment || saved));
   })();
+  // A link pasted into the address bar of an open page (our own links use replaceState,
+  // which fires no hashchange).
+  window.addEventListener('hashchange', () => {
+    const next = location.hash.slice(1);
+    if (next) void app.openShareLink(next);
+  });
   return app;
 }
 

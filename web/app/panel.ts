@@ -6,6 +6,8 @@ import { SAMPLES } from './samples';
 export interface PanelActions {
   loadSample(id: string): void;
   openFile(role: 'mesh' | 'cage'): void;
+  exportObj(kind: 'mesh' | 'cage'): void;
+  copyLink(): void;
   generateCage(): void;
   stretchChanged(axis: 0 | 1 | 2, value: number, final: boolean): void;
   reset(): void;
@@ -18,6 +20,9 @@ export class Panel {
     sample: SAMPLES[0].id,
     openMesh: () => this.actions.openFile('mesh'),
     openCage: () => this.actions.openFile('cage'),
+    exportMesh: () => this.actions.exportObj('mesh'),
+    exportCage: () => this.actions.exportObj('cage'),
+    copyLink: () => this.actions.copyLink(),
     sparseness: 0.5,
     targetFaces: 0,
     generate: () => this.actions.generateCage(),
@@ -37,6 +42,9 @@ export class Panel {
     this.sampleController = file.add(this.values, 'sample', choices).name('Sample').onChange((id: string) => actions.loadSample(id));
     file.add(this.values, 'openMesh').name('Open mesh…');
     file.add(this.values, 'openCage').name('Open cage…');
+    file.add(this.values, 'exportMesh').name('Export deformed mesh (OBJ)');
+    file.add(this.values, 'exportCage').name('Export cage (OBJ)');
+    file.add(this.values, 'copyLink').name('Copy link');
 
     const cage = this.gui.addFolder('Cage');
     cage.add(this.values, 'sparseness', 0.05, 1, 0.01).name('Sparseness s_F');

@@ -11,13 +11,14 @@ export interface SavedCamera {
 
 export interface SavedSession {
   version: 1;
-  mesh: { kind: 'sample'; id: string } | { kind: 'file'; name: string; bytes: ArrayBuffer };
+  mesh: { kind: 'sample'; id: string } | { kind: 'url'; url: string } | { kind: 'file'; name: string; bytes: ArrayBuffer };
   cage: {
     name: string;
     source: 'sample' | 'file' | 'generated';
     positions: Float64Array;
     triangles: Int32Array;
     params?: { sparseness?: number; targetFaces?: number };
+    sha256?: string;
   };
   pose: PoseSnapshot;
   camera?: SavedCamera;
