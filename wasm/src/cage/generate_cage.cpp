@@ -47,11 +47,17 @@ struct VoxelInput {
 };
 
 // Steps 2-4 at resolution n: a classified grid whose solid boundary is one closed manifold.
-VoxelGrid buildSolid(const VoxelInput& in, int n, CageTimings& timings) {
+// `progress`, when given, is moved to the flood-fill step between the two halves.
+VoxelGrid buildSolid(const VoxelInput& in, int n, CageTimings& timings, Progress* progress, bool& cancelled) {
   Stopwatch clock;
   VoxelGrid grid = makeVoxelGrid(in.bounds, n, kMarginFraction, kPadding);
   markFeatureVoxels(in.local, *in.triangles, kInflation * grid.cell, grid);
   timings.voxelize += clock.lap();
+  if (progress) {
+    progress->step = kStepFloodFill;
+    cancelled = !progress->report(0.0);
+    if (cancelled) return grid;
+  }
   floodFillOuter(grid);
   for (int round = 0; round < 16; ++round) {
     int64_t changed = makeVoxelSurfaceManifold(grid);
@@ -63,31 +69,32 @@ VoxelGrid buildSolid(const VoxelInput& in, int n, CageTimings& timings) {
 }
 
 // Finest n in [2, kMaxCageCells] whose voxel surface has at most `goal` triangles (n = 2 when
-// even that has more): a secant guess on faces ~ n^2, then bisection.
+// even that has more), with its grid: secant guesses on faces ~ n^2 kept inside the bracket,
+// then bisection.
 int resolutionForFaces(const VoxelInput& in, int64_t goal, CageTimings& timings, const Progress& progress,
-                       bool& cancelled) {
+                       VoxelGrid& best, bool& cancelled) {
   int lo = 1, hi = kMaxCageCells + 1;  // faces(lo) <= goal < faces(hi), by convention at the ends
   int n = 16;
-  int evaluations = 0;
-  while (hi - lo > 1) {
+  for (int evaluations = 1; hi - lo > 1; ++evaluations) {
     if (!progress.report(std::min(0.9, 0.1 * evaluations))) {
       cancelled = true;
       return 2;
     }
-    const VoxelGrid grid = buildSolid(in, n, timings);
+    VoxelGrid grid = buildSolid(in, n, timings, nullptr, cancelled);
     const int64_t faces = countVoxelSurfaceTriangles(grid);
-    ++evaluations;
-    if (faces <= goal) {
+    if (faces <= goal || n == 2) {
       lo = n;
+      best = std::move(grid);
     } else {
       hi = n;
     }
     if (hi - lo <= 1) break;
-    int next = static_cast<int>(std::lround(n * std::sqrt(static_cast<double>(goal) / std::max<int64_t>(faces, 1))));
-    if (evaluations > 3 || next <= lo || next >= hi) next = lo + (hi - lo) / 2;  // bisection
-    n = std::clamp(next, 2, kMaxCageCells);
+    const double ratio = static_cast<double>(goal) / static_cast<double>(std::max<int64_t>(faces, 1));
+    int next = static_cast<int>(std::lround(n * std::sqrt(ratio)));
+    if (evaluations >= 6) next = lo + (hi - lo) / 2;  // guesses converge slowly: bisect
+    n = std::clamp(next, std::max(lo + 1, 2), std::min(hi - 1, kMaxCageCells));
   }
-  return std::clamp(lo, 2, kMaxCageCells);
+  return lo;
 }
 
 Status validateParams(const CageParams& p) {
@@ -132,18 +139,19 @@ Status generateCage(const TriangleMesh& mesh, const CageParams& params, Triangle
 
   // 2-4. Resolution, feature voxels, flood fill and topology fixes.
   if (!enter(kStepVoxelize)) return Status::Cancelled;
-  int n;
+  VoxelGrid grid;
   if (params.targetFaces > 0) {
     bool cancelled = false;
-    n = resolutionForFaces(in, static_cast<int64_t>(kTargetOversampling) * params.targetFaces, timings, progress,
-                           cancelled);
-    if (cancelled) return Status::Cancelled;
+    resolutionForFaces(in, static_cast<int64_t>(kTargetOversampling) * params.targetFaces, timings, progress, grid,
+                       cancelled);
+    if (cancelled || !enter(kStepFloodFill)) return Status::Cancelled;  // the search did both steps
   } else {
-    n = static_cast<int>(std::lround(std::sqrt(nv * params.sparseness / 6.0)));
-    n = std::clamp(n, 2, kMaxCageCells);
+    const int n = static_cast<int>(std::lround(std::sqrt(nv * params.sparseness / 6.0)));
+    bool cancelled = false;
+    grid = buildSolid(in, std::clamp(n, 2, kMaxCageCells), timings, &progress, cancelled);
+    if (cancelled) return Status::Cancelled;
   }
-  if (!enter(kStepFloodFill)) return Status::Cancelled;
-  const VoxelGrid grid = buildSolid(in, n, timings);
+  if (!progress.report(1.0)) return Status::Cancelled;
   clock.lap();
 
   // 5. Voxel surface, in world coordinates from here on.

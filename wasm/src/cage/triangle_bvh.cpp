@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <utility>
 
 #include "cage/point_triangle_distance.h"
 
@@ -10,8 +11,10 @@ namespace {
 
 constexpr int kLeafSize = 4;
 
+constexpr int kMaxMiddleSplitDepth = 48;  // deeper nodes split at the median: depth stays < 48 + 32
+
 struct BuildTask {
-  int32_t node, begin, end;
+  int32_t node, begin, end, depth;
 };
 
 }  // namespace
@@ -35,7 +38,8 @@ void TriangleBvh::build(std::vector<Triangle3> triangles, std::vector<int32_t> i
   nodes_.reserve(n > 0 ? 2 * (n / kLeafSize + 1) : 1);
   nodes_.push_back(Node());
   std::vector<BuildTask> stack;
-  stack.push_back({0, 0, n});
+  std::vector<std::pair<double, int32_t>> keys;
+  stack.push_back({0, 0, n, 0});
   while (!stack.empty()) {
     const BuildTask task = stack.back();
     stack.pop_back();
@@ -54,19 +58,25 @@ void TriangleBvh::build(std::vector<Triangle3> triangles, std::vector<int32_t> i
     int axis = 0;
     if (extent.y() > extent[axis]) axis = 1;
     if (extent.z() > extent[axis]) axis = 2;
-    const int32_t mid = task.begin + (task.end - task.begin) / 2;
-    std::nth_element(order.begin() + task.begin, order.begin() + mid, order.begin() + task.end,
-                     [&](int32_t x, int32_t y) {
-                       const double cx = centroid[x][axis], cy = centroid[y][axis];
-                       return cx != cy ? cx < cy : x < y;
-                     });
+    // Split at the middle of the centroid bounds (cheap, keeps boxes compact); when that
+    // leaves a side empty, split at the median instead (ties by id).
+    keys.clear();
+    for (int32_t k = task.begin; k < task.end; ++k) keys.emplace_back(centroid[order[k]][axis], order[k]);
+    const double middle = 0.5 * (centers.lo[axis] + centers.hi[axis]);
+    auto split = std::partition(keys.begin(), keys.end(), [&](const std::pair<double, int32_t>& key) { return key.first < middle; });
+    if (task.depth >= kMaxMiddleSplitDepth || split == keys.begin() || split == keys.end()) {
+      split = keys.begin() + keys.size() / 2;
+      std::nth_element(keys.begin(), split, keys.end());
+    }
+    const int32_t mid = task.begin + static_cast<int32_t>(split - keys.begin());
+    for (int32_t k = task.begin; k < task.end; ++k) order[k] = keys[k - task.begin].second;
     const int32_t left = static_cast<int32_t>(nodes_.size());
     nodes_.push_back(Node());
     nodes_.push_back(Node());
     nodes_[task.node].first = left;
     nodes_[task.node].count = 0;
-    stack.push_back({left + 1, mid, task.end});
-    stack.push_back({left, task.begin, mid});
+    stack.push_back({left + 1, mid, task.end, task.depth + 1});
+    stack.push_back({left, task.begin, mid, task.depth + 1});
   }
   ids_.resize(n);
   std::vector<Triangle3> sorted(n);

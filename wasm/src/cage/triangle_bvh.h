@@ -1,4 +1,4 @@
-// Bounding volume hierarchy over triangles: median split on the longest centroid axis, leaves
+// Bounding volume hierarchy over triangles: split at the middle of the longest centroid axis, leaves
 // of up to 4 triangles, sibling nodes stored next to each other. The build is deterministic (ties are
 // broken by triangle id), so queries visit the same triangles in the same order every run.
 #pragma once

@@ -1,0 +1,129 @@
+// Automatic cage generation in WebAssembly under Node: seconds per step (median of 3 runs)
+// at s_F = 0.5 for every fixture mesh, and for bunny.obj Loop-subdivided once (~151k
+// vertices), the >= 100k-vertex case whose target is <= 1 s. Also checks each cage (closed,
+// manifold, outward, inside, intersections). Prints one JSON object.
+//
+//   bash wasm/build.sh && npx tsx bench/cage_wasm.bench.ts [--runs 3] [--sparseness 0.5]
+import { readFileSync, readdirSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { evaluateCage, generateCage } from '../web/core/cage';
+import { loadCoreModule } from '../web/core/wasm_module';
+
+const args = new Map<string, string>();
+for (let i = 2; i < process.argv.length; i += 2) args.set(process.argv[i].replace(/^--/, ''), process.argv[i + 1]);
+const runs = Number(args.get('runs') ?? 3);
+const sparseness = Number(args.get('sparseness') ?? 0.5);
+const fixtures = fileURLToPath(new URL('../tests/fixtures/', import.meta.url));
+
+interface Mesh {
+  positions: Float64Array;
+  triangles: Int32Array;
+}
+
+function readObj(path: string): Mesh {
+  const positions: number[] = [];
+  const triangles: number[] = [];
+  for (const line of readFileSync(path, 'utf8').split('\n')) {
+    const f = line.trim().split(/\s+/);
+    if (f[0] === 'v') positions.push(+f[1], +f[2], +f[3]);
+    if (f[0] === 'f') {
+      const c = f.slice(1).map((s) => parseInt(s, 10) - 1);
+      for (let k = 2; k < c.length; ++k) triangles.push(c[0], c[k - 1], c[k]);
+    }
+  }
+  return { positions: new Float64Array(positions), triangles: new Int32Array(triangles) };
+}
+
+/** One step of Loop subdivision (boundary edges and their vertices: midpoints / kept). */
+function loopSubdivide(mesh: Mesh): Mesh {
+  const P = mesh.positions, T = mesh.triangles;
+  const nv = P.length / 3, nt = T.length / 3;
+  const edgeId = new Map<number, number>();
+  const edgeEnds: number[] = [], edgeOpposite: number[][] = [];
+  const key = (a: number, b: number) => Math.min(a, b) * nv + Math.max(a, b);
+  for (let t = 0; t < nt; ++t)
+    for (let k = 0; k < 3; ++k) {
+      const a = T[3 * t + k], b = T[3 * t + ((k + 1) % 3)], c = T[3 * t + ((k + 2) % 3)];
+      let e = edgeId.get(key(a, b));
+      if (e === undefined) {
+        e = edgeEnds.length / 2;
+        edgeId.set(key(a, b), e);
+        edgeEnds.push(a, b);
+        edgeOpposite.push([]);
+      }
+      edgeOpposite[e].push(c);
+    }
+  const ne = edgeEnds.length / 2;
+  const out = new Float64Array(3 * (nv + ne));
+  const neighbours: number[][] = Array.from({ length: nv }, () => []);
+  const boundary = new Uint8Array(nv);
+  for (let e = 0; e < ne; ++e) {
+    const a = edgeEnds[2 * e], b = edgeEnds[2 * e + 1];
+    neighbours[a].push(b);
+    neighbours[b].push(a);
+    const opp = edgeOpposite[e];
+    for (let x = 0; x < 3; ++x) {
+      out[3 * (nv + e) + x] =
+        opp.length === 2 ? 0.375 * (P[3 * a + x] + P[3 * b + x]) + 0.125 * (P[3 * opp[0] + x] + P[3 * opp[1] + x]) : 0.5 * (P[3 * a + x] + P[3 * b + x]);
+    }
+    if (opp.length !== 2) boundary[a] = boundary[b] = 1;
+  }
+  for (let v = 0; v < nv; ++v) {
+    const n = neighbours[v].length;
+    const beta = boundary[v] || n === 0 ? 0 : n === 3 ? 3 / 16 : 3 / (8 * n);
+    for (let x = 0; x < 3; ++x) {
+      let sum = 0;
+      for (const w of neighbours[v]) sum += P[3 * w + x];
+      out[3 * v + x] = (1 - n * beta) * P[3 * v + x] + beta * sum;
+    }
+  }
+  const tris = new Int32Array(12 * nt);
+  for (let t = 0; t < nt; ++t) {
+    const [a, b, c] = [T[3 * t], T[3 * t + 1], T[3 * t + 2]];
+    const ab = nv + edgeId.get(key(a, b))!, bc = nv + edgeId.get(key(b, c))!, ca = nv + edgeId.get(key(c, a))!;
+    tris.set([a, ab, ca, ab, b, bc, ca, bc, c, ab, bc, ca], 12 * t);
+  }
+  return { positions: out, triangles: tris };
+}
+
+const median = (xs: number[]) => [...xs].sort((p, q) => p - q)[Math.floor(xs.length / 2)];
+
+const core = await loadCoreModule({ wasmBinary: readFileSync(new URL('../web/core/generated/cagedeform_core.wasm', import.meta.url)) });
+const cases: { name: string; mesh: Mesh }[] = readdirSync(fixtures)
+  .filter((f) => f.endsWith('.obj') && !f.includes('cage'))
+  .sort()
+  .map((f) => ({ name: f.replace(/\.obj$/, ''), mesh: readObj(fixtures + f) }));
+cases.push({ name: 'bunny-loop1', mesh: loopSubdivide(readObj(fixtures + 'bunny.obj')) });
+
+const results = [];
+for (const { name, mesh } of cases) {
+  const steps: Record<string, number[]> = {};
+  const wall: number[] = [];
+  let cage = generateCage(core, mesh.positions, mesh.triangles, { sparseness });  // warm-up, also the checked cage
+  for (let r = 0; r < runs; ++r) {
+    const start = performance.now();
+    cage = generateCage(core, mesh.positions, mesh.triangles, { sparseness });
+    wall.push((performance.now() - start) / 1000);
+    for (const [k, v] of Object.entries(cage.timings)) (steps[k] ??= []).push(v);
+  }
+  const q = evaluateCage(core, mesh.positions, mesh.triangles, cage.positions, cage.triangles);
+  const seconds: Record<string, number> = {};
+  for (const [k, v] of Object.entries(steps)) seconds[k] = Number(median(v).toFixed(5));
+  results.push({
+    mesh: name,
+    vertices: mesh.positions.length / 3,
+    cageVertices: cage.positions.length / 3,
+    cageFaces: cage.triangles.length / 3,
+    wallSeconds: Number(median(wall).toFixed(4)),
+    seconds,
+    closed: q.closed,
+    manifold: q.manifold,
+    outward: q.outward,
+    inside: q.insideFraction,
+    intersections: q.intersections,
+    selfIntersections: q.selfIntersections,
+    meanDistanceRelative: Number(q.meanDistanceRelative.toFixed(5)),
+  });
+  console.error(`${name}: ${median(wall).toFixed(3)} s`);
+}
+console.log(JSON.stringify({ bench: 'cage_wasm', sparseness, runs, node: process.version, results }, null, 2));

@@ -1,0 +1,152 @@
+// Automatic cage generation, native: for each mesh (tests/fixtures, or every mesh of
+// ../shared/data/meshes when present) at s_F 0.2 / 0.5 / 0.8 and at 300 / 1000 target faces:
+// cage size, seconds per step (median of 3 runs), enclosure, intersections and tightness
+// (mean distance of the cage vertices to the mesh over the bbox diagonal), next to the same
+// figures for the reference cages (<mesh>_cage<N>.obj, <mesh>_lazycage<N>.obj).
+// Prints one JSON object. Usage: bench_cage [runs] [mesh name filter...]
+#include <dirent.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "cage/generate_cage.h"
+#include "test_support.h"
+
+using namespace cagedeform;
+
+namespace {
+
+std::vector<std::string> listObj(const std::string& dir) {
+  std::vector<std::string> names;
+  if (DIR* d = opendir(dir.c_str())) {
+    while (dirent* e = readdir(d)) {
+      const std::string n = e->d_name;
+      if (n.size() > 4 && n.compare(n.size() - 4, 4, ".obj") == 0) names.push_back(n);
+    }
+    closedir(d);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+void printQuality(const CageQuality& q) {
+  std::printf("\"closed\": %s, \"manifold\": %s, \"outward\": %s, \"inside\": %.6f, \"intersections\": %d, "
+              "\"selfIntersections\": %d, \"meanDistanceRelative\": %.5f",
+              q.closed ? "true" : "false", q.manifold ? "true" : "false", q.outward ? "true" : "false",
+              q.insideFraction, q.intersections, q.selfIntersections, q.meanDistanceRelative);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int runs = 3;
+  std::vector<std::string> filters;
+  for (int a = 1; a < argc; ++a) {
+    if (a == 1 && std::atoi(argv[a]) > 0) runs = std::atoi(argv[a]);
+    else filters.push_back(argv[a]);
+  }
+  const std::string sharedMeshes = testing::sharedDataPath("meshes");
+  const std::string sharedCages = testing::sharedDataPath("cages");
+  std::vector<std::string> names = listObj(sharedMeshes);
+  const bool shared = !names.empty();
+  std::string meshDir = sharedMeshes, cageDir = sharedCages;
+  std::vector<std::string> cageFiles = listObj(sharedCages);
+  if (!shared) {
+    meshDir = testing::fixturePath("");
+    cageDir = meshDir;
+    names.clear();
+    for (const std::string& n : listObj(meshDir))
+      if (n.find("cage") == std::string::npos) names.push_back(n);
+    cageFiles = listObj(meshDir);
+  }
+
+  struct Setting {
+    const char* label;
+    double sparseness;
+    int targetFaces;
+  };
+  const Setting settings[] = {{"sF0.2", 0.2, 0}, {"sF0.5", 0.5, 0}, {"sF0.8", 0.8, 0}, {"faces300", 0.5, 300},
+                              {"faces1000", 0.5, 1000}};
+
+  std::printf("{\n  \"bench\": \"cage\",\n  \"runs\": %d,\n  \"meshSource\": \"%s\",\n  \"meshes\": [", runs,
+              shared ? "../shared/data/meshes" : "tests/fixtures");
+  bool firstMesh = true;
+  for (const std::string& name : names) {
+    if (!filters.empty() && std::none_of(filters.begin(), filters.end(), [&](const std::string& f) {
+          return name.find(f) != std::string::npos;
+        }))
+      continue;
+    const std::string stem = name.substr(0, name.size() - 4);
+    const TriangleMesh mesh = testing::readObj(meshDir + "/" + name);
+    std::fprintf(stderr, "%s (%d vertices)\n", name.c_str(), mesh.vertexCount());
+    std::printf("%s\n    {\"mesh\": \"%s\", \"vertices\": %d, \"triangles\": %d,\n     \"cages\": [", firstMesh ? "" : ",",
+                stem.c_str(), mesh.vertexCount(), mesh.triangleCount());
+    firstMesh = false;
+    bool firstSetting = true;
+    for (const Setting& s : settings) {
+      CageParams params;
+      params.sparseness = s.sparseness;
+      params.targetFaces = s.targetFaces;
+      std::vector<std::vector<double>> steps(8);
+      TriangleMesh cage;
+      bool deterministic = true;
+      Status status = Status::Ok;
+      for (int r = 0; r < runs && status == Status::Ok; ++r) {
+        TriangleMesh out;
+        CageTimings t;
+        status = generateCage(mesh, params, out, t);
+        const double values[8] = {t.pca, t.voxelize, t.floodFill, t.extract, t.smooth, t.enclose, t.simplify, t.total};
+        for (int k = 0; k < 8; ++k) steps[k].push_back(values[k]);
+        if (r > 0)
+          deterministic &= out.vertices.size() == cage.vertices.size() &&
+                           std::memcmp(out.vertices.data(), cage.vertices.data(), out.vertices.size() * 8) == 0;
+        cage = std::move(out);
+      }
+      std::printf("%s\n       {\"setting\": \"%s\", ", firstSetting ? "" : ",", s.label);
+      firstSetting = false;
+      if (status != Status::Ok) {
+        std::printf("\"status\": %d}", static_cast<int>(status));
+        continue;
+      }
+      CageQuality q;
+      evaluateCage(mesh, cage, q);
+      const char* keys[8] = {"pca", "voxelize", "floodFill", "extract", "smooth", "enclose", "simplify", "total"};
+      std::printf("\"vertices\": %d, \"faces\": %d, \"deterministic\": %s, ", cage.vertexCount(), cage.triangleCount(),
+                  deterministic ? "true" : "false");
+      printQuality(q);
+      std::printf(",\n        \"seconds\": {");
+      for (int k = 0; k < 8; ++k) std::printf("%s\"%s\": %.5f", k ? ", " : "", keys[k], median(steps[k]));
+      std::printf("}}");
+    }
+    std::printf("],\n     \"referenceCages\": [");
+    bool firstRef = true;
+    for (const std::string& file : cageFiles) {
+      if (file.rfind(stem + "_cage", 0) != 0 && file.rfind(stem + "_lazycage", 0) != 0) continue;
+      const TriangleMesh ref = testing::readObj(cageDir + "/" + file);
+      CageQuality q;
+      const Status st = evaluateCage(mesh, ref, q);
+      std::printf("%s\n       {\"file\": \"%s\", \"vertices\": %d, \"faces\": %d, ", firstRef ? "" : ",", file.c_str(),
+                  ref.vertexCount(), ref.triangleCount());
+      firstRef = false;
+      if (st != Status::Ok) {
+        std::printf("\"status\": %d}", static_cast<int>(st));
+        continue;
+      }
+      printQuality(q);
+      std::printf("}");
+    }
+    std::printf("]}");
+    std::fflush(stdout);
+  }
+  std::printf("\n  ]\n}\n");
+  return 0;
+}
