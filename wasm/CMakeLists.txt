@@ -59,4 +59,6 @@ foreach(src ${BENCH_SOURCES})
   add_executable(bench_${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/../tests/native/test_support.cpp)
   target_include_directories(bench_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../tests/native)
   target_link_libraries(bench_${name} PRIVATE cd_mvc cd_cage cd_common)
+  target_compile_definitions(bench_${name} PRIVATE
+    CD_FIXTURES="${CD_FIXTURES}" CD_SHARED_DATA="${CD_SHARED_DATA}")
 endforeach()

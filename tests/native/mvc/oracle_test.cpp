@@ -10,7 +10,7 @@
 namespace cagedeform::testing {
 namespace {
 
-enum class Kind { Box, OnVertex, OnEdge, OnFace, PlaneOutsideFace, Outside, FarAway };
+enum class Kind { Box, OnVertex, OnEdge, OnFace, PlaneOutsideFace, NearPlaneOutsideFace, Outside, FarAway };
 
 // Points of one kind for `cage`, from a fixed seed.
 std::vector<double> samplePoints(const TriangleMesh& cage, Kind kind, int count, uint32_t seed) {
@@ -46,11 +46,22 @@ std::vector<double> samplePoints(const TriangleMesh& cage, Kind kind, int count,
         for (int k = 0; k < 3; ++k) x[k] = a[k] + u * (b[k] - a[k]) + v * (c[k] - a[k]);
         break;
       }
-      case Kind::PlaneOutsideFace: {
+      case Kind::PlaneOutsideFace:
+      case Kind::NearPlaneOutsideFace: {
         // Beyond edge (b, c): barycentric (1 − u − v, u, v) with u + v in (1.05, 1.5).
         const double sum = 1.05 + 0.45 * unit(rng), share = unit(rng);
         const double u = sum * share, v = sum * (1 - share);
         for (int k = 0; k < 3; ++k) x[k] = a[k] + u * (b[k] - a[k]) + v * (c[k] - a[k]);
+        if (kind == Kind::NearPlaneOutsideFace) {
+          // Then off the plane by 2e-8 to 2e-5 diagonals: just above the kernel's tolerance,
+          // where the edge angles cancel and their errors are amplified the most.
+          double n[3] = {(b[1] - a[1]) * (c[2] - a[2]) - (b[2] - a[2]) * (c[1] - a[1]),
+                         (b[2] - a[2]) * (c[0] - a[0]) - (b[0] - a[0]) * (c[2] - a[2]),
+                         (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])};
+          const double h = diagonal * 2e-8 * std::pow(10.0, 3 * unit(rng)) * (unit(rng) < 0.5 ? -1 : 1);
+          const double norm = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+          for (int k = 0; k < 3; ++k) x[k] += h * n[k] / norm;
+        }
         break;
       }
       case Kind::Outside:
@@ -101,6 +112,9 @@ TEST(MvcOracle, PointsExactlyOnCageVerticesSeed202) { expectAgreement(Kind::OnVe
 TEST(MvcOracle, PointsOnCageEdgesSeed303) { expectAgreement(Kind::OnEdge, 300, 303, 5e-7); }
 TEST(MvcOracle, PointsOnCageFacesSeed404) { expectAgreement(Kind::OnFace, 300, 404, 5e-7); }
 TEST(MvcOracle, PointsInFacePlanesOutsideTheFaceSeed505) { expectAgreement(Kind::PlaneOutsideFace, 300, 505, 5e-7); }
+TEST(MvcOracle, PointsNearFacePlanesOutsideTheFaceSeed909) {
+  expectAgreement(Kind::NearPlaneOutsideFace, 600, 909, 5e-7);
+}
 TEST(MvcOracle, PointsOutsideTheCageSeed606) { expectAgreement(Kind::Outside, 1000, 606, 5e-7); }
 // 5–15 diagonals away. Further out the problem itself is ill-conditioned: front and back
 // faces cancel, and rounding p − x already perturbs the geometry by ε·distance, so the

@@ -1,43 +1,47 @@
-// Polynomial arcsine kernels for the MVC kernel, written for scalars and vector-extension types.
-//
-// asin(x) = x + x·z·R(z) with z = x², for 0 ≤ x ≤ 1/√2. R is a degree-10 polynomial
-// (Chebyshev interpolant of (asin(√z)/√z − 1)/z on [0, 1/2], fitted in long double):
-// max relative error 2.7e-10 on R and 2.7e-11 on asin. The kernel uses R directly, not only
-// asin, to evaluate θ/sin θ − 1 without cancellation for small angles (see
-// mean_value_coordinates.cpp), so the error that matters is R's relative error.
+// Polynomial arcsine kernels for the MVC kernel, written for scalars and vector-extension
+// types. Both are Chebyshev interpolants fitted in long double and accurate to about one
+// double rounding: the kernel needs near-double accuracy because, for a point close to a
+// triangle's plane but outside the triangle, the three edge angles cancel
+// (θ_c ≈ θ_a + θ_b) and any error in them is amplified by 1 / (distance to the plane).
 #pragma once
 #include "mvc/simd.h"  // (for its GCC ABI-note pragma; the templates take any V)
 
 namespace cagedeform::fastmath {
 
-// R(z) for z in [0, 1/2]; V is double or a vector of doubles.
+// asin(x) = x + x·z·R(z) with z = x², for 0 ≤ x ≤ 1/√2: R on [0, 1/2], degree 17, max
+// relative error 1.5e-16 on asin(x). The kernel also uses R directly, to evaluate
+// θ/sin θ − 1 without cancellation (see mean_value_coordinates.cpp).
 template <class V> inline V asinCoreR(V z) {
-  V r = z * 0.1516779207458967 + -0.24878661427254656;
-  r = r * z + 0.22079267841255756;
-  r = r * z + -0.087814209483242145;
-  r = r * z + 0.042815858569322796;
-  r = r * z + 0.012104973902119023;
-  r = r * z + 0.0229573293791977;
-  r = r * z + 0.030344346025627841;
-  r = r * z + 0.044644083987431617;
-  r = r * z + 0.074999984516978285;
-  r = r * z + 0.16666666669871685;
+  V r = z * 0.6625646352767944 + -2.276261180639267;
+  r = r * z + 3.7280681002885103;
+  r = r * z + -3.7371005383320153;
+  r = r * z + 2.5696734263619874;
+  r = r * z + -1.2563365724126925;
+  r = r * z + 0.4647496644402054;
+  r = r * z + -0.11711718051083153;
+  r = r * z + 0.033730776820512176;
+  r = r * z + 0.005910172231876842;
+  r = r * z + 0.011982885181973879;
+  r = r * z + 0.013930114985012565;
+  r = r * z + 0.0173547078192139;
+  r = r * z + 0.022372087557243816;
+  r = r * z + 0.030381946032534444;
+  r = r * z + 0.04464285712458568;
+  r = r * z + 0.07500000000007853;
+  r = r * z + 0.16666666666666663;
   return r;
 }
 
 // Q(z) = (asin(√z) / (√z √(1 − z)) − 1) / z for z in [0, 1/4], so that for an angle θ ≤ π/3
 // with z = sin²(θ/2):  θ / sin θ = 1 + z Q(z)  — no square root, no division, no cancellation.
-// Degree 8 Chebyshev interpolant (long double fit): max relative error 4.1e-11.
+// Degree 12, max relative error 1.1e-15 on Q, so 1.3e-16 absolute on θ / (2 sin θ).
+// Estrin's scheme: the kernel's edge loop is bound by this chain's latency, not its length.
 template <class V> inline V thetaOverSinQ(V z) {
-  V q = z * 0.92922206030561938 + -0.070505013891306589;
-  q = q * z + 0.42138417536034467;
-  q = q * z + 0.32491013956952486;
-  q = q * z + 0.37085106789209887;
-  q = q * z + 0.40627742686121382;
-  q = q * z + 0.4571446304089638;
-  q = q * z + 0.53333331658297689;
-  q = q * z + 0.66666666669255437;
-  return q;
+  const V z2 = z * z, z4 = z2 * z2, z8 = z4 * z4;
+  const V a = (0.6666666666666673 + 0.5333333333325433 * z) + z2 * (0.45714285731919174 + 0.40634919093512856 * z);
+  const V b = (0.36940906693165554 + 0.3409736380059334 * z) + z2 * (0.31857964116019843 + 0.29589378187665716 * z);
+  const V d = (0.31187867686821846 + 0.1238106696982868 * z) + z2 * (0.760089535266161 + -0.8033023923635483 * z) + z4 * 1.3588733673095703;
+  return a + z4 * b + z8 * d;
 }
 
 // asin(x) for x in [0, 1/√2].

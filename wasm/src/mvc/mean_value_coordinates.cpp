@@ -36,7 +36,7 @@ namespace {
 
 using namespace simd;
 
-template <class V> struct VertexTerms { V ux, uy, uz, invd; };
+template <class V> struct VertexTerms { V ux, uy, uz, invd, w; };  // w: accumulated weight
 template <class V> struct EdgeTerms { V nx, ny, nz, f; };
 
 template <class V>
@@ -46,12 +46,21 @@ class Kernel {
   using M = typename Traits<V>::Mask;
 
   explicit Kernel(const MvcCage& cage)
-      : cage_(cage), vertices_(cage.vertexIds.size()), edges_(cage.edgeA.size()),
-        accumulators_(cage.vertexIds.size()), robust_(cage.vertexIds.size()) {}
+      : cage_(cage), vertices_(cage.vertexIds.size()), edges_(cage.edgeA.size()), edgeRefs_(cage.edgeA.size()),
+        triangleRefs_(cage.triangles.size()), wideEdges_(cage.edgeA.size() + 1), robust_(cage.vertexIds.size()) {
+    // Direct references instead of indices: the loops then do no index arithmetic.
+    for (size_t e = 0; e < edgeRefs_.size(); ++e) edgeRefs_[e] = {&vertices_[cage.edgeA[e]], &vertices_[cage.edgeB[e]]};
+    for (size_t t = 0; t < triangleRefs_.size(); ++t) {
+      const MvcTriangle& tri = cage.triangles[t];
+      triangleRefs_[t] = {{&vertices_[tri.v[0]], &vertices_[tri.v[1]], &vertices_[tri.v[2]]},
+                          {&edges_[tri.e[0]], &edges_[tri.e[1]], &edges_[tri.e[2]]},
+                          tri.planeTol};
+    }
+  }
 
-  // Points [first, first + L) (clamped to the range), written to weights[c * stride + p].
+  // Points [first, first + L) (clamped to the range), written to weights[c * pointCount + p].
   void run(const double* points, int pointCount, int first, float* weights) {
-    const int last = std::min(first + L, pointCount);
+    const int count = std::min(L, pointCount - first);
     V px, py, pz;
     for (int l = 0; l < L; ++l) {
       const double* p = points + 3 * std::min(first + l, pointCount - 1);
@@ -61,22 +70,25 @@ class Kernel {
     }
     const M bad = evaluate(px, py, pz);
 
-    V total = splat<V>(0.0);
-    for (const V& a : accumulators_) total += a;
-    const int n = static_cast<int>(cage_.vertexIds.size());
-    for (int l = 0; l < last - first; ++l) {
+    const int n = static_cast<int>(vertices_.size());
+    V total = splat<V>(0.0), magnitude = splat<V>(0.0);
+    for (const VertexTerms<V>& v : vertices_) total += v.w, magnitude += abs(v.w);
+    const V inverse = 1.0 / total;
+    // Comparisons are false for NaN, so non-finite lanes fail too.
+    const M ok = ~bad & (M)(abs(total) > 0.0) & (M)(magnitude * abs(inverse) < kMvcMaxWeightMagnitude);
+    bool all = count == L;
+    for (int l = 0; l < L; ++l) all = all && ok[l];
+    if (all) {
+      for (int v = 0; v < n; ++v)
+        storeFloats(weights + static_cast<size_t>(cage_.vertexIds[v]) * pointCount + first, vertices_[v].w * inverse);
+      return;
+    }
+    for (int l = 0; l < count; ++l) {
       const int p = first + l;
-      bool ok = !bad[l] && std::isfinite(total[l]) && total[l] != 0;
-      const double inverse = ok ? 1.0 / total[l] : 0.0;
-      if (ok) {
-        double check = 0;
-        for (int v = 0; v < n; ++v) check += std::abs(accumulators_[v][l]);
-        ok = check * inverse < kMvcMaxWeightMagnitude;  // also false for NaN
-      }
-      if (ok) {
+      if (ok[l]) {
         for (int v = 0; v < n; ++v)
           weights[static_cast<size_t>(cage_.vertexIds[v]) * pointCount + p] =
-              static_cast<float>(accumulators_[v][l] * inverse);
+              static_cast<float>(vertices_[v].w[l] * inverse[l]);
       } else {
         robustMeanValueWeights(cage_, points + 3 * p, robust_.data());
         for (int v = 0; v < n; ++v)
@@ -86,7 +98,14 @@ class Kernel {
   }
 
  private:
-  // Fills accumulators_ with the unnormalized weights; returns lanes that need the robust path.
+  struct EdgeRefs { const VertexTerms<V>*a, *b; };
+  struct TriangleRefs {
+    VertexTerms<V>* u[3];
+    const EdgeTerms<V>* e[3];
+    double planeTol;
+  };
+
+  // Fills the vertices' w with the unnormalized weights; returns lanes that need the robust path.
   M evaluate(V px, V py, V pz) {
     M bad = {};
     const V vertexTolerance = splat<V>(kMvcVertexTolerance);
@@ -96,22 +115,30 @@ class Kernel {
       const V d = sqrt(ex * ex + ey * ey + ez * ez);
       const V invd = 1.0 / d;
       bad |= (M)(d < vertexTolerance);
-      vertices_[v] = {ex * invd, ey * invd, ez * invd, invd};
-      accumulators_[v] = splat<V>(0.0);
+      vertices_[v] = {ex * invd, ey * invd, ez * invd, invd, splat<V>(0.0)};
     }
 
     const int edgeCount = static_cast<int>(edges_.size());
-    const int32_t* edgeA = cage_.edgeA.data();
-    const int32_t* edgeB = cage_.edgeB.data();
+    int wideCount = 0;
     for (int e = 0; e < edgeCount; ++e) {
-      const VertexTerms<V>& a = vertices_[edgeA[e]];
-      const VertexTerms<V>& b = vertices_[edgeB[e]];
+      const VertexTerms<V>& a = *edgeRefs_[e].a;
+      const VertexTerms<V>& b = *edgeRefs_[e].b;
       const V dx = a.ux - b.ux, dy = a.uy - b.uy, dz = a.uz - b.uz;
       const V z = 0.25 * (dx * dx + dy * dy + dz * dz);  // sin²(θ/2)
-      V f = 0.5 + 0.5 * z * fastmath::thetaOverSinQ(z);
-      const M wide = (M)(z > 0.25);  // θ > π/3: only edges close to the point (a few %)
-      if (any(wide)) f = select(wide, wideAngleF(a, b, z), f);
+      const V f = 0.5 + 0.5 * z * fastmath::thetaOverSinQ(z);
       edges_[e] = {a.uy * b.uz - a.uz * b.uy, a.uz * b.ux - a.ux * b.uz, a.ux * b.uy - a.uy * b.ux, f};
+      // θ > π/3 in some lane: only edges close to the point (a few %), redone below. A
+      // branch-free append keeps this loop short and free of the wide path's registers.
+      wideEdges_[wideCount] = e;
+      wideCount += any((M)(z > 0.25));
+    }
+    for (int i = 0; i < wideCount; ++i) {
+      const int e = wideEdges_[i];
+      const VertexTerms<V>& a = *edgeRefs_[e].a;
+      const VertexTerms<V>& b = *edgeRefs_[e].b;
+      const V dx = a.ux - b.ux, dy = a.uy - b.uy, dz = a.uz - b.uz;
+      const V z = 0.25 * (dx * dx + dy * dy + dz * dz);
+      edges_[e].f = select((M)(z > 0.25), wideAngleF(a, b, z), edges_[e].f);
     }
 
     triangles<0>(bad), triangles<1>(bad), triangles<2>(bad), triangles<3>(bad);
@@ -124,15 +151,15 @@ class Kernel {
   template <int Pattern>
   void triangles(M& bad) {
     constexpr double s0 = Pattern & 1 ? -1.0 : 1.0, s1 = Pattern & 2 ? -1.0 : 1.0, s2 = Pattern & 4 ? -1.0 : 1.0;
-    const MvcTriangle* begin = cage_.triangles.data() + cage_.patternStart[Pattern];
-    const MvcTriangle* end = cage_.triangles.data() + cage_.patternStart[Pattern + 1];
-    for (const MvcTriangle* t = begin; t != end; ++t) {
-      const VertexTerms<V>& u0 = vertices_[t->v[0]];
-      const VertexTerms<V>& u1 = vertices_[t->v[1]];
-      const VertexTerms<V>& u2 = vertices_[t->v[2]];
-      const EdgeTerms<V>& e0 = edges_[t->e[0]];
-      const EdgeTerms<V>& e1 = edges_[t->e[1]];
-      const EdgeTerms<V>& e2 = edges_[t->e[2]];
+    const TriangleRefs* begin = triangleRefs_.data() + cage_.patternStart[Pattern];
+    const TriangleRefs* end = triangleRefs_.data() + cage_.patternStart[Pattern + 1];
+    for (const TriangleRefs* t = begin; t != end; ++t) {
+      VertexTerms<V>& u0 = *t->u[0];
+      VertexTerms<V>& u1 = *t->u[1];
+      VertexTerms<V>& u2 = *t->u[2];
+      const EdgeTerms<V>& e0 = *t->e[0];
+      const EdgeTerms<V>& e1 = *t->e[1];
+      const EdgeTerms<V>& e2 = *t->e[2];
       // The compiler folds the ±1 factors into additions and subtractions.
       const V f0 = s0 * e0.f, f1 = s1 * e1.f, f2 = s2 * e2.f;
       const V mx = f0 * e0.nx + f1 * e1.nx + f2 * e2.nx;
@@ -141,13 +168,10 @@ class Kernel {
       // s0 · det[u0 u1 u2]; |det| d0 d1 d2 / (2 area) is the distance to the triangle's plane.
       const V det = u0.ux * e0.nx + u0.uy * e0.ny + u0.uz * e0.nz;
       bad |= (M)(abs(det) < t->planeTol * (u0.invd * u1.invd * u2.invd));
-      const V inverse = (s0 * 1.0) / det;
-      const V l0 = (mx * e0.nx + my * e0.ny + mz * e0.nz) * (s0 * inverse);
-      const V l1 = (mx * e1.nx + my * e1.ny + mz * e1.nz) * (s1 * inverse);
-      const V l2 = (mx * e2.nx + my * e2.ny + mz * e2.nz) * (s2 * inverse);
-      accumulators_[t->v[0]] += l0 * u0.invd;
-      accumulators_[t->v[1]] += l1 * u1.invd;
-      accumulators_[t->v[2]] += l2 * u2.invd;
+      const V inverse = s0 / det;
+      u0.w += (mx * e0.nx + my * e0.ny + mz * e0.nz) * (s0 * inverse) * u0.invd;
+      u1.w += (mx * e1.nx + my * e1.ny + mz * e1.nz) * (s1 * inverse) * u1.invd;
+      u2.w += (mx * e2.nx + my * e2.ny + mz * e2.nz) * (s2 * inverse) * u2.invd;
     }
   }
 
@@ -172,7 +196,9 @@ class Kernel {
   const MvcCage& cage_;
   std::vector<VertexTerms<V>> vertices_;
   std::vector<EdgeTerms<V>> edges_;
-  std::vector<V> accumulators_;
+  std::vector<EdgeRefs> edgeRefs_;
+  std::vector<TriangleRefs> triangleRefs_;
+  std::vector<int32_t> wideEdges_;  // edges with θ > π/3 in some lane (one spare slot)
   std::vector<double> robust_;
 };
 

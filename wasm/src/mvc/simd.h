@@ -93,6 +93,13 @@ inline f64x4 join(f64x2 a, f64x2 b) {
   return r;
 }
 
+// Stores the lanes as float32 (rounded to nearest), L consecutive floats.
+inline void storeFloats(float* out, f64x2 a) {
+  typedef float f32x2 __attribute__((vector_size(8)));
+  const f32x2 f = __builtin_convertvector(a, f32x2);
+  std::memcpy(out, &f, sizeof f);
+}
+
 inline f64x4 sqrt(f64x4 a) { return join(sqrt(lo(a)), sqrt(hi(a))); }
 inline f64x4 min(f64x4 a, f64x4 b) { return join(min(lo(a), lo(b)), min(hi(a), hi(b))); }
 inline f64x4 abs(f64x4 a) {
@@ -103,5 +110,9 @@ inline f64x4 select(i64x4 mask, f64x4 a, f64x4 b) {
   return (f64x4)((mask & (i64x4)a) | (~mask & (i64x4)b));
 }
 inline bool any(i64x4 mask) { return any(lo(mask) | hi(mask)); }
+inline void storeFloats(float* out, f64x4 a) {
+  const f32x4 f = __builtin_convertvector(a, f32x4);
+  std::memcpy(out, &f, sizeof f);
+}
 
 }  // namespace cagedeform::simd
