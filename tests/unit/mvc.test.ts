@@ -1,0 +1,224 @@
+// Mean value coordinates and the Interpolator through the wasm module, on spot + spot_cage200:
+// the key invariants, the optimized kernel against the reference loop, and full/moved
+// consistency of the per-frame interpolation.
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { Interpolator } from '../../web/core/interpolator';
+import { computeWeights, computeWeightsReference } from '../../web/core/mvc';
+import { fixturePath, loadCoreForTests } from './support/load_core';
+
+/** Minimal OBJ reader: `v` and fan-triangulated `f` records. */
+function readObj(name: string): { positions: Float64Array; triangles: Int32Array } {
+  const positions: number[] = [];
+  const triangles: number[] = [];
+  for (const line of readFileSync(fixturePath(name), 'utf8').split('\n')) {
+    const fields = line.trim().split(/\s+/);
+    if (fields[0] === 'v') positions.push(+fields[1], +fields[2], +fields[3]);
+    if (fields[0] === 'f') {
+      const corners = fields.slice(1).map((f) => parseInt(f, 10) - 1);
+      for (let k = 2; k < corners.length; k++) triangles.push(corners[0], corners[k - 1], corners[k]);
+    }
+  }
+  return { positions: new Float64Array(positions), triangles: new Int32Array(triangles) };
+}
+
+const mesh = readObj('spot.obj');
+const cage = readObj('spot_cage200.obj');
+const n = mesh.positions.length / 3;
+const c = cage.positions.length / 3;
+
+function diagonal(xyz: Float64Array): number {
+  const lo = [Infinity, Infinity, Infinity];
+  const hi = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < xyz.length; i++) {
+    lo[i % 3] = Math.min(lo[i % 3], xyz[i]);
+    hi[i % 3] = Math.max(hi[i % 3], xyz[i]);
+  }
+  return Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+}
+const meshDiagonal = diagonal(mesh.positions);
+
+/** Σ_c w[c][p] · cage_c for every point, in double. */
+function combine(w: ArrayLike<number>, points: number, cageXyz: Float64Array): Float64Array {
+  const out = new Float64Array(3 * points);
+  for (let v = 0; v < cageXyz.length / 3; v++) {
+    for (let p = 0; p < points; p++) {
+      const wi = w[v * points + p];
+      for (let k = 0; k < 3; k++) out[3 * p + k] += wi * cageXyz[3 * v + k];
+    }
+  }
+  return out;
+}
+
+function maxAbsDifference(a: ArrayLike<number>, b: ArrayLike<number>): number {
+  let worst = 0;
+  for (let i = 0; i < a.length; i++) worst = Math.max(worst, Math.abs(a[i] - b[i]));
+  return worst;
+}
+
+/** Small seeded PRNG (mulberry32), so failures reproduce. */
+function random(seed: number): () => number {
+  let s = seed >>> 0;
+  return () => {
+    s = (s + 0x6d2b79f5) >>> 0;
+    let t = s;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+describe('computeWeights (wasm) on spot + spot_cage200', () => {
+  it('gives finite weights that sum to one and reproduce every mesh vertex', async () => {
+    const core = await loadCoreForTests();
+    const w = computeWeights(core, mesh.positions, cage.positions, cage.triangles);
+    expect(w.length).toBe(n * c);
+    let worstSum = 0;
+    let nonFinite = 0;
+    for (let p = 0; p < n; p++) {
+      let sum = 0;
+      for (let v = 0; v < c; v++) {
+        if (!Number.isFinite(w[v * n + p])) nonFinite++;
+        sum += w[v * n + p];
+      }
+      worstSum = Math.max(worstSum, Math.abs(sum - 1));
+    }
+    expect(nonFinite).toBe(0);
+    expect(worstSum).toBeLessThan(1e-5);
+    expect(maxAbsDifference(combine(w, n, cage.positions), mesh.positions)).toBeLessThan(1e-5 * meshDiagonal);
+  });
+
+  it('moves the mesh by the same affine map as the cage', async () => {
+    const core = await loadCoreForTests();
+    const w = computeWeights(core, mesh.positions, cage.positions, cage.triangles);
+    const map = (x: number, y: number, z: number) => [0.8 * x - 0.6 * y + 0.3 * z + 12, 0.6 * x + 0.8 * y - 5, 1.5 * z + 0.2 * x];
+    const mapAll = (xyz: Float64Array) => {
+      const out = new Float64Array(xyz.length);
+      for (let i = 0; i < xyz.length; i += 3) out.set(map(xyz[i], xyz[i + 1], xyz[i + 2]), i);
+      return out;
+    };
+    expect(maxAbsDifference(combine(w, n, mapAll(cage.positions)), mapAll(mesh.positions))).toBeLessThan(1e-5 * meshDiagonal);
+  });
+
+  it('gives each cage vertex weight one at itself', async () => {
+    const core = await loadCoreForTests();
+    const w = computeWeights(core, cage.positions, cage.positions, cage.triangles);
+    let wrong = 0;
+    for (let p = 0; p < c; p++) for (let v = 0; v < c; v++) if (w[v * c + p] !== (v === p ? 1 : 0)) wrong++;
+    expect(wrong).toBe(0);
+  });
+
+  it('does not depend on the orientation of the cage', async () => {
+    const core = await loadCoreForTests();
+    const flipped = cage.triangles.slice();
+    for (let t = 0; t < flipped.length; t += 3) [flipped[t + 1], flipped[t + 2]] = [flipped[t + 2], flipped[t + 1]];
+    const a = computeWeights(core, mesh.positions, cage.positions, cage.triangles);
+    const b = computeWeights(core, mesh.positions, cage.positions, flipped);
+    expect(maxAbsDifference(a, b)).toBeLessThan(1e-6);
+  });
+
+  it('agrees with the reference loop on random points, seed 4242', async () => {
+    const core = await loadCoreForTests();
+    const next = random(4242);
+    const lo = [Infinity, Infinity, Infinity];
+    const hi = [-Infinity, -Infinity, -Infinity];
+    for (let i = 0; i < cage.positions.length; i++) {
+      lo[i % 3] = Math.min(lo[i % 3], cage.positions[i]);
+      hi[i % 3] = Math.max(hi[i % 3], cage.positions[i]);
+    }
+    const points: number[] = [];
+    const corner = (t: number, i: number, k: number) => cage.positions[3 * cage.triangles[3 * t + i] + k];
+    for (let s = 0; s < 400; s++) {
+      const t = Math.floor(next() * (cage.triangles.length / 3));
+      const kind = s % 4;
+      let u = next();
+      let v = next();
+      if (u + v > 1) [u, v] = [1 - u, 1 - v];
+      for (let k = 0; k < 3; k++) {
+        const a = corner(t, 0, k);
+        const b = corner(t, 1, k);
+        const cc = corner(t, 2, k);
+        if (kind === 0) points.push(lo[k] + (3 * next() - 1) * (hi[k] - lo[k])); // in and around the cage
+        else if (kind === 1) points.push(a); // on a vertex
+        else if (kind === 2) points.push(a + u * (b - a)); // on an edge
+        else points.push(a + u * (b - a) + v * (cc - a)); // on a face
+      }
+    }
+    const p = new Float64Array(points);
+    const count = p.length / 3;
+    const fast = computeWeights(core, p, cage.positions, cage.triangles);
+    const reference = computeWeightsReference(core, p, cage.positions, cage.triangles);
+    let worst = 0;
+    for (let q = 0; q < count; q++) {
+      let scale = 0;
+      let diff = 0;
+      for (let v = 0; v < c; v++) {
+        scale += Math.abs(reference[v * count + q]);
+        diff = Math.max(diff, Math.abs(fast[v * count + q] - reference[v * count + q]));
+      }
+      worst = Math.max(worst, diff / scale);
+    }
+    expect(worst).toBeLessThan(5e-7);
+  });
+
+  it('refuses bad input with a readable error', async () => {
+    const core = await loadCoreForTests();
+    const bad = cage.triangles.slice();
+    bad[7] = c;
+    expect(() => computeWeights(core, mesh.positions, cage.positions, bad)).toThrow(/index out of range/);
+    const nan = mesh.positions.slice(0, 9);
+    nan[4] = NaN;
+    expect(() => computeWeights(core, nan, cage.positions, cage.triangles)).toThrow(/NaN or infinite/);
+    expect(() => computeWeightsReference(core, nan, cage.positions, new Int32Array(0))).toThrow(/no vertices or no triangles|NaN/);
+  });
+});
+
+describe('Interpolator (wasm)', () => {
+  it('assembles blocks from point ranges and reproduces the rest pose', async () => {
+    const core = await loadCoreForTests();
+    const interpolator = new Interpolator(core, n, c);
+    try {
+      // Two ranges, as two workers would bind them.
+      const split = 1234;
+      for (const [first, count] of [[0, split], [split, n - split]]) {
+        const block = computeWeights(core, mesh.positions.subarray(3 * first, 3 * (first + count)), cage.positions, cage.triangles);
+        interpolator.setWeightColumns(first, block, count);
+      }
+      const rest = interpolator.full(cage.positions);
+      expect(rest.length).toBe(3 * n);
+      expect(maxAbsDifference(rest, mesh.positions)).toBeLessThan(1e-5 * meshDiagonal);
+      expect(interpolator.heapBytes).toBeGreaterThanOrEqual(4 * n * c);
+    } finally {
+      interpolator.dispose();
+    }
+  });
+
+  it('moved() after beginMoved() matches full() of the moved cage', async () => {
+    const core = await loadCoreForTests();
+    const weights = computeWeights(core, mesh.positions, cage.positions, cage.triangles);
+    const interpolator = new Interpolator(core, n, c);
+    try {
+      interpolator.setWeightColumns(0, weights, n);
+      const next = random(77);
+      const indices = new Int32Array([3, 10, 11, 57, 99, 10]); // 10 twice: counts once
+      interpolator.beginMoved(cage.positions);
+      const posed = cage.positions.slice();
+      for (let frame = 0; frame < 3; frame++) {
+        for (const v of indices) for (let k = 0; k < 3; k++) posed[3 * v + k] += 0.05 * (next() - 0.5) * meshDiagonal;
+        const moved = interpolator.moved(indices, posed).slice();
+        const expected = combine(weights, n, posed);
+        expect(maxAbsDifference(moved, expected)).toBeLessThan(2e-6 * meshDiagonal);
+      }
+      const full = interpolator.full(posed).slice();
+      expect(maxAbsDifference(full, combine(weights, n, posed))).toBeLessThan(2e-6 * meshDiagonal);
+      // A new drag from the posed cage starts from the current positions.
+      interpolator.beginMoved(posed);
+      const again = interpolator.moved(new Int32Array([5]), posed);
+      expect(maxAbsDifference(again, full)).toBe(0);
+      expect(() => interpolator.moved(new Int32Array([c]), posed)).toThrow(RangeError);
+    } finally {
+      interpolator.dispose();
+    }
+    expect(() => interpolator.full(cage.positions)).toThrow(/dispose/);
+  });
+});
