@@ -39,6 +39,7 @@ TEST_P(TriangleBoxOracle, SampledPointInsideImpliesOverlap) {
     const Vec3 h(size(rng), size(rng), size(rng));
     const Vec3 a = randomPoint(rng, 3.0), b = randomPoint(rng, 3.0), d = randomPoint(rng, 3.0);
     const bool sat = triangleBoxOverlap(c, h, a, b, d);
+    EXPECT_EQ(TriangleBoxTester(a, b, d).overlaps(c, h), sat) << "trial " << trial;  // the batched form
     const bool sampled = sampledOverlap(c, h, a, b, d, 60);
     sampledHits += sampled;
     satHits += sat;
@@ -68,6 +69,7 @@ TEST_P(TriangleBoxOracle, SeparatedByAPlaneMeansNoOverlap) {
       p = q;
     }
     EXPECT_FALSE(triangleBoxOverlap(c, h, corner[0], corner[1], corner[2])) << "trial " << trial;
+    EXPECT_FALSE(TriangleBoxTester(corner[0], corner[1], corner[2]).overlaps(c, h)) << "trial " << trial;
   }
 }
 

@@ -15,6 +15,7 @@
 #include "cage/pca_frame.h"
 #include "cage/simplify_cage.h"
 #include "cage/smooth_cage.h"
+#include "cage/tighten_cage.h"
 #include "cage/voxelize.h"
 
 namespace cagedeform {
@@ -25,6 +26,8 @@ constexpr int kPadding = 2;               // empty cell layers around the box
 constexpr double kInflation = 1e-5;       // feature test slack, relative to the cell size
 constexpr int kTargetOversampling = 3;    // voxel cage faces per target face before simplifying
 constexpr int kMaxBridges = 256;
+constexpr double kClearance = 0.1;  // shrink-wrap clearance, relative to the mean cage edge
+constexpr int kTightenSweeps = 4;
 
 class Stopwatch {
  public:
@@ -189,6 +192,15 @@ Status generateCage(const TriangleMesh& mesh, const CageParams& params, Triangle
   if (params.targetFaces > 0) {
     SimplifyStats simplify;
     status = simplifyCage(meshBvh, representatives, tolerance, params.targetFaces, P, F, simplify, progress);
+    if (status != Status::Ok) return status;
+    // Coarse cages sit a voxel or so off the mesh: shrink-wrap them, keeping a clearance of a
+    // fraction of their mean edge length.
+    double edges = 0.0;
+    for (const auto& f : F)
+      for (int k = 0; k < 3; ++k) edges += (P[f[k]] - P[f[(k + 1) % 3]]).norm();
+    const double clearance = kClearance * edges / std::max<size_t>(1, 3 * F.size());
+    TightenStats tighten;
+    status = tightenCage(meshBvh, representatives, tolerance, clearance, kTightenSweeps, P, F, tighten, progress);
     if (status != Status::Ok) return status;
   }
   timings.simplify = clock.lap();

@@ -10,10 +10,9 @@ template <class OnHit>
 void forEachHit(const TriangleBvh& mesh, const Triangle3& t, double tolerance, OnHit&& onHit) {
   const Aabb box = triangleBounds(t).inflated(tolerance);
   const Vec3 slack = Vec3::Constant(tolerance);
+  const TriangleBoxTester tester(t.p[0], t.p[1], t.p[2]);
   mesh.traverse(
-      [&](const Aabb& node) {
-        return node.overlaps(box) && triangleBoxOverlap(node.center(), node.halfSize() + slack, t.p[0], t.p[1], t.p[2]);
-      },
+      [&](const Aabb& node) { return node.overlaps(box) && tester.overlaps(node.center(), node.halfSize() + slack); },
       [&](int32_t, const Triangle3& m) {
         if (!triangleBounds(m).overlaps(box)) return true;
         if (trianglesIntersect(t, m, tolerance)) return onHit();

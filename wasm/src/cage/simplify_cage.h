@@ -1,15 +1,9 @@
 // Edge-collapse simplification of a valid cage down to a target triangle count (quadric error
-// priority, Garland & Heckbert), keeping every property the cage was built with. A collapse
-// of edge (a, b) to a position x (quadric optimum, midpoint or an endpoint, cheapest first)
-// is rejected when it would
-//  - break manifoldness (link condition) or leave fewer than 5 vertices,
-//  - flip, degenerate or badly squash a triangle (keeps the outward orientation),
-//  - make a new triangle touch the mesh (mesh BVH, exact-plus-tolerance SAT test),
-//  - make a new triangle intersect another cage triangle (cage BVH rebuilt now and then,
-//    plus the triangles changed since),
-//  - move a mesh piece's representative across the cage (winding-number change of the
-//    modified patch).
-// Ties in the queue are broken by vertex ids, so the result is deterministic.
+// priority, Garland & Heckbert). A collapse of edge (a, b) to a position x (quadric optimum,
+// midpoint or an endpoint, cheapest first) is applied only when CageEditor accepts it (link
+// condition, no flip or sliver, no contact with the mesh or the rest of the cage, no mesh
+// piece crossing sides); so the cage stays closed, manifold, outward, enclosing and free of
+// intersections. Ties in the queue are broken by vertex ids, so the result is deterministic.
 #pragma once
 #include <array>
 #include <cstdint>

@@ -39,4 +39,35 @@ bool triangleBoxOverlap(const Vec3& center, const Vec3& h, const Vec3& a, const 
   return true;
 }
 
+TriangleBoxTester::TriangleBoxTester(const Vec3& a, const Vec3& b, const Vec3& c) {
+  lo_ = a.cwiseMin(b).cwiseMin(c);
+  hi_ = a.cwiseMax(b).cwiseMax(c);
+  const Vec3 e[3] = {b - a, c - b, a - c};
+  axis_[0] = e[0].cross(e[1]);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      Vec3 axis = Vec3::Zero();
+      axis[(i + 1) % 3] = -e[j][(i + 2) % 3];
+      axis[(i + 2) % 3] = e[j][(i + 1) % 3];
+      axis_[1 + 3 * i + j] = axis;
+    }
+  for (int k = 0; k < 10; ++k) {
+    absAxis_[k] = axis_[k].cwiseAbs();
+    const double p0 = axis_[k].dot(a), p1 = axis_[k].dot(b), p2 = axis_[k].dot(c);
+    min_[k] = std::min({p0, p1, p2});
+    max_[k] = std::max({p0, p1, p2});
+  }
+}
+
+bool TriangleBoxTester::overlaps(const Vec3& center, const Vec3& h) const {
+  for (int k = 0; k < 3; ++k)
+    if (lo_[k] > center[k] + h[k] || hi_[k] < center[k] - h[k]) return false;
+  for (int k = 0; k < 10; ++k) {
+    // Box projection: center . axis +- h . |axis|.
+    const double m = axis_[k].dot(center), r = absAxis_[k].dot(h);
+    if (min_[k] > m + r || max_[k] < m - r) return false;
+  }
+  return true;
+}
+
 }  // namespace cagedeform

@@ -25,14 +25,19 @@ int64_t markFeatureVoxels(const std::vector<Vec3>& local, const std::vector<int3
       lo[k] = cellFloor(box.lo[k] - inflation, grid, k);
       hi[k] = cellFloor(box.hi[k] + inflation, grid, k);
     }
-    const bool single = lo[0] == hi[0] && lo[1] == hi[1] && lo[2] == hi[2];
+    if (lo[0] == hi[0] && lo[1] == hi[1] && lo[2] == hi[2]) {
+      // The triangle lies inside one cell's box, so it overlaps that cell.
+      uint8_t& s = grid.state[grid.index(lo[0], lo[1], lo[2])];
+      marked += s != kFeature;
+      s = kFeature;
+      return;
+    }
+    const TriangleBoxTester tester(a, b, c);
     for (int k = lo[2]; k <= hi[2]; ++k)
       for (int j = lo[1]; j <= hi[1]; ++j)
         for (int i = lo[0]; i <= hi[0]; ++i) {
           uint8_t& s = grid.state[grid.index(i, j, k)];
-          if (s == kFeature) continue;
-          // A triangle inside one cell's box overlaps it; otherwise run the exact test.
-          if (single || triangleBoxOverlap(grid.corner(i, j, k) + Vec3::Constant(0.5 * grid.cell), half, a, b, c)) {
+          if (s != kFeature && tester.overlaps(grid.corner(i, j, k) + Vec3::Constant(0.5 * grid.cell), half)) {
             s = kFeature;
             ++marked;
           }

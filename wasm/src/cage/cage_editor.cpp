@@ -1,0 +1,233 @@
+#include "cage/cage_editor.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cage/enclose_cage.h"
+#include "cage/mesh_intersection.h"
+#include "cage/triangle_intersection.h"
+#include "cage/winding_number.h"
+
+namespace cagedeform {
+namespace {
+
+constexpr double kMinQuality = 0.03;  // 4 sqrt(3) area / sum of squared edges; 1 = equilateral
+
+double quality(const Triangle3& t) {
+  const double area2 = (t.p[1] - t.p[0]).cross(t.p[2] - t.p[0]).norm();  // twice the area
+  const double edges = (t.p[1] - t.p[0]).squaredNorm() + (t.p[2] - t.p[1]).squaredNorm() +
+                       (t.p[0] - t.p[2]).squaredNorm();
+  return edges > 0.0 ? 2.0 * std::sqrt(3.0) * area2 / edges : 0.0;
+}
+
+}  // namespace
+
+CageEditor::CageEditor(const TriangleBvh& mesh, const std::vector<Vec3>& representatives, double tolerance,
+                       std::vector<Vec3>& V, std::vector<std::array<int32_t, 3>>& F)
+    : mesh_(mesh), reps_(representatives), tol_(tolerance), V_(V), F_(F) {
+  const int n = static_cast<int>(V_.size());
+  const int m = static_cast<int>(F_.size());
+  vertexAlive_.assign(n, 1);
+  triangleAlive_.assign(m, 1);
+  triangleStamp_.assign(m, 1);
+  builtStamp_.assign(m, 0);
+  inRecent_.assign(m, 0);
+  inPatch_.assign(m, 0);
+  star_.assign(n, {});
+  for (int32_t f = 0; f < m; ++f)
+    for (int32_t v : F_[f]) star_[v].push_back(f);
+  aliveVertices_ = n;
+  aliveTriangles_ = m;
+  rebuildCageBvh();
+}
+
+void CageEditor::ring(int32_t v, std::vector<int32_t>& out) const {
+  out.clear();
+  for (int32_t f : star_[v])
+    for (int32_t w : F_[f])
+      if (w != v) out.push_back(w);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+}
+
+void CageEditor::rebuildCageBvh() {
+  std::vector<Triangle3> tris;
+  std::vector<int32_t> ids;
+  for (int32_t f = 0; f < static_cast<int32_t>(F_.size()); ++f) {
+    if (!triangleAlive_[f]) continue;
+    tris.push_back(corners(f));
+    ids.push_back(f);
+    builtStamp_[f] = triangleStamp_[f];
+    inRecent_[f] = 0;
+  }
+  recent_.clear();
+  cageBvh_.build(std::move(tris), std::move(ids));
+}
+
+void CageEditor::touch(int32_t f) {
+  ++triangleStamp_[f];
+  if (!inRecent_[f]) {
+    inRecent_[f] = 1;
+    recent_.push_back(f);
+  }
+}
+
+bool CageEditor::replacementIsValid() {
+  Aabb region;
+  for (size_t i = 0; i < newTri_.size(); ++i) {
+    const Triangle3 before = corners(survivor_[i]);
+    const Triangle3& after = newTri_[i];
+    const Vec3 nOld = (before.p[1] - before.p[0]).cross(before.p[2] - before.p[0]);
+    const Vec3 nNew = (after.p[1] - after.p[0]).cross(after.p[2] - after.p[0]);
+    if (!(nNew.dot(nOld) > 0.0) || degenerateTriangle(after) || quality(after) < kMinQuality) return false;
+  }
+  for (const Triangle3& t : newTri_)
+    if (triangleHitsMesh(mesh_, t, tol_)) return false;
+  for (size_t i = 0; i < newTri_.size(); ++i)
+    for (size_t j = i + 1; j < newTri_.size(); ++j)
+      if (meshTrianglesIntersect(newIdx_[i].data(), newTri_[i], newIdx_[j].data(), newTri_[j], tol_)) return false;
+  for (int32_t f : patch_) inPatch_[f] = 1;
+  bool clear = true;
+  for (size_t i = 0; i < newTri_.size() && clear; ++i) {
+    const Triangle3& t = newTri_[i];
+    const Aabb box = triangleBounds(t).inflated(tol_);
+    const auto test = [&](int32_t g, const Triangle3& tg) {
+      if (triangleBounds(tg).overlaps(box) && meshTrianglesIntersect(newIdx_[i].data(), t, F_[g].data(), tg, tol_))
+        clear = false;
+      return clear;
+    };
+    // BVH entries are current unless the triangle changed since the build (then it is in recent_).
+    cageBvh_.traverse([&](const Aabb& node) { return node.overlaps(box); },
+                      [&](int32_t g, const Triangle3& tg) {
+                        if (!triangleAlive_[g] || inPatch_[g] || builtStamp_[g] != triangleStamp_[g]) return true;
+                        return test(g, tg);
+                      });
+    for (size_t r = 0; r < recent_.size() && clear; ++r) {
+      const int32_t g = recent_[r];
+      if (triangleAlive_[g] && !inPatch_[g]) test(g, corners(g));
+    }
+  }
+  for (int32_t f : patch_) inPatch_[f] = 0;
+  if (!clear) return false;
+  // Outside the box of both patches the closed surface (new - old) has winding number 0.
+  for (int32_t f : patch_)
+    for (const Vec3& p : corners(f).p) region.extend(p);
+  for (const Triangle3& t : newTri_)
+    for (const Vec3& p : t.p) region.extend(p);
+  region = region.inflated(tol_);
+  for (const Vec3& q : reps_) {
+    if (!region.contains(q)) continue;
+    double delta = 0.0;
+    for (const Triangle3& t : newTri_) delta += solidAngle(t, q);
+    for (int32_t f : patch_) delta -= solidAngle(corners(f), q);
+    if (std::abs(delta) > 2.0 * M_PI) return false;
+  }
+  return true;
+}
+
+bool CageEditor::moveIsValid(int32_t v, const Vec3& x) {
+  patch_ = star_[v];
+  survivor_ = patch_;
+  newIdx_.clear();
+  newTri_.clear();
+  for (int32_t f : patch_) {
+    Triangle3 t = corners(f);
+    for (int k = 0; k < 3; ++k)
+      if (F_[f][k] == v) t.p[k] = x;
+    newIdx_.push_back(F_[f]);
+    newTri_.push_back(t);
+  }
+  return replacementIsValid();
+}
+
+void CageEditor::applyMove(int32_t v, const Vec3& x) {
+  V_[v] = x;
+  for (int32_t f : star_[v]) touch(f);
+  if (static_cast<int>(recent_.size()) > std::max(32, aliveTriangles_ / 16)) rebuildCageBvh();
+}
+
+bool CageEditor::linkCondition(int32_t a, int32_t b, int32_t& shared0, int32_t& shared1) {
+  shared0 = shared1 = -1;
+  int sharedCount = 0;
+  for (int32_t f : star_[a])
+    if (F_[f][0] == b || F_[f][1] == b || F_[f][2] == b) (sharedCount++ == 0 ? shared0 : shared1) = f;
+  if (sharedCount != 2) return false;
+  ring(a, scratchA_);
+  ring(b, scratchB_);
+  int common = 0;
+  for (size_t i = 0, j = 0; i < scratchA_.size() && j < scratchB_.size();) {
+    if (scratchA_[i] < scratchB_[j]) {
+      ++i;
+    } else if (scratchB_[j] < scratchA_[i]) {
+      ++j;
+    } else {
+      ++common;
+      ++i;
+      ++j;
+    }
+  }
+  return common == 2;  // only the two vertices opposite the edge
+}
+
+bool CageEditor::collapseIsValid(int32_t a, int32_t b, const Vec3& x) {
+  if (aliveVertices_ <= 4 || !linkCondition(a, b, shared0_, shared1_)) return false;
+  patch_.clear();
+  for (int32_t f : star_[a]) patch_.push_back(f);
+  for (int32_t f : star_[b])
+    if (f != shared0_ && f != shared1_) patch_.push_back(f);
+  std::sort(patch_.begin(), patch_.end());
+  survivor_.clear();
+  newIdx_.clear();
+  newTri_.clear();
+  for (int32_t f : patch_) {
+    if (f == shared0_ || f == shared1_) continue;
+    std::array<int32_t, 3> idx;
+    Triangle3 t;
+    for (int k = 0; k < 3; ++k) {
+      idx[k] = F_[f][k] == b ? a : F_[f][k];
+      t.p[k] = idx[k] == a ? x : V_[idx[k]];
+    }
+    survivor_.push_back(f);
+    newIdx_.push_back(idx);
+    newTri_.push_back(t);
+  }
+  return replacementIsValid();
+}
+
+void CageEditor::applyCollapse(int32_t a, int32_t b, const Vec3& x) {
+  for (int32_t f : {shared0_, shared1_}) {
+    triangleAlive_[f] = 0;
+    --aliveTriangles_;
+    for (int32_t v : F_[f]) {
+      auto& s = star_[v];
+      s.erase(std::find(s.begin(), s.end(), f));
+    }
+  }
+  for (int32_t f : star_[b]) {
+    for (int32_t& v : F_[f])
+      if (v == b) v = a;
+    star_[a].push_back(f);
+  }
+  star_[b].clear();
+  std::sort(star_[a].begin(), star_[a].end());
+  vertexAlive_[b] = 0;
+  --aliveVertices_;
+  applyMove(a, x);
+}
+
+void CageEditor::compact() {
+  std::vector<int32_t> remap(V_.size(), -1);
+  std::vector<Vec3> V;
+  for (size_t v = 0; v < V_.size(); ++v)
+    if (vertexAlive_[v]) {
+      remap[v] = static_cast<int32_t>(V.size());
+      V.push_back(V_[v]);
+    }
+  std::vector<std::array<int32_t, 3>> F;
+  for (size_t f = 0; f < F_.size(); ++f)
+    if (triangleAlive_[f]) F.push_back({remap[F_[f][0]], remap[F_[f][1]], remap[F_[f][2]]});
+  V_ = std::move(V);
+  F_ = std::move(F);
+}
+
+}  // namespace cagedeform

@@ -1,0 +1,78 @@
+// Local edits of a valid cage (vertex moves, edge collapses) that keep it valid: every edit
+// replaces a patch of triangles, and is accepted only when the replacement
+//  - neither flips, degenerates nor badly squashes a triangle (orientation and quality),
+//  - does not touch the mesh (mesh BVH, SAT test with tolerance),
+//  - does not intersect the rest of the cage (a cage BVH rebuilt now and then, plus the
+//    triangles changed since the last rebuild) or itself,
+//  - does not move a mesh piece's representative across the cage (the winding number of
+//    the closed surface "new patch minus old patch" must stay 0 there).
+// Shared by simplify_cage (collapses) and tighten_cage (moves).
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "cage/triangle_bvh.h"
+
+namespace cagedeform {
+
+class CageEditor {
+ public:
+  // @param[in]     mesh             BVH of the mesh triangles
+  // @param[in]     representatives  points that must stay inside
+  // @param[in]     tolerance        clearance (length) counted as touching
+  // @param[in,out] V, F             the cage (closed, manifold, outward, valid); edited in place,
+  //                                 dead elements are dropped by compact()
+  CageEditor(const TriangleBvh& mesh, const std::vector<Vec3>& representatives, double tolerance,
+             std::vector<Vec3>& V, std::vector<std::array<int32_t, 3>>& F);
+
+  const std::vector<int32_t>& star(int32_t v) const { return star_[v]; }
+  bool vertexAlive(int32_t v) const { return vertexAlive_[v] != 0; }
+  int aliveVertices() const { return aliveVertices_; }
+  int aliveTriangles() const { return aliveTriangles_; }
+  const Vec3& position(int32_t v) const { return V_[v]; }
+  const std::array<int32_t, 3>& triangle(int32_t f) const { return F_[f]; }
+  Triangle3 corners(int32_t f) const { return {{V_[F_[f][0]], V_[F_[f][1]], V_[F_[f][2]]}}; }
+
+  // Sorted distinct neighbours of v.
+  void ring(int32_t v, std::vector<int32_t>& out) const;
+
+  // Moving v to x keeps the cage valid.
+  bool moveIsValid(int32_t v, const Vec3& x);
+  void applyMove(int32_t v, const Vec3& x);
+
+  // Collapsing edge (a, b) into a at x keeps the cage manifold (link condition, > 4 vertices)
+  // and valid.
+  bool collapseIsValid(int32_t a, int32_t b, const Vec3& x);
+  // Removes b and the two triangles on the edge; a moves to x. Only after collapseIsValid.
+  void applyCollapse(int32_t a, int32_t b, const Vec3& x);
+
+  // Drops dead vertices and triangles, keeping the order of the survivors. The editor must
+  // not be used afterwards.
+  void compact();
+
+ private:
+  bool linkCondition(int32_t a, int32_t b, int32_t& shared0, int32_t& shared1);
+  // Patch triangles (patch_) become newTri_/newIdx_ (replacing survivor_[i]); the rest vanish.
+  bool replacementIsValid();
+  void touch(int32_t f);
+  void rebuildCageBvh();
+
+  const TriangleBvh& mesh_;
+  const std::vector<Vec3>& reps_;
+  const double tol_;
+  std::vector<Vec3>& V_;
+  std::vector<std::array<int32_t, 3>>& F_;
+
+  std::vector<char> vertexAlive_, triangleAlive_, inRecent_, inPatch_;
+  std::vector<uint32_t> triangleStamp_, builtStamp_;
+  std::vector<std::vector<int32_t>> star_;
+  TriangleBvh cageBvh_;
+  std::vector<int32_t> recent_, patch_, survivor_, scratchA_, scratchB_;
+  std::vector<std::array<int32_t, 3>> newIdx_;
+  std::vector<Triangle3> newTri_;
+  int32_t shared0_ = -1, shared1_ = -1;
+  int aliveVertices_ = 0, aliveTriangles_ = 0;
+};
+
+}  // namespace cagedeform
