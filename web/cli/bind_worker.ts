@@ -10,7 +10,7 @@ const core = await loadCoreModule({ wasmBinary: readFileSync(WASM_PATH) });
 parentPort!.on('message', (m: { points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array }) => {
   try {
     const weights = computeWeights(core, m.points, m.cageVertices, m.cageTriangles);
-    parentPort!.postMessage({ weights }, [weights.buffer]);
+    parentPort!.postMessage({ weights }, [weights.buffer as ArrayBuffer]);
   } catch (error) {
     parentPort!.postMessage({ error: error instanceof Error ? error.message : String(error) });
   }
