@@ -2,7 +2,8 @@
 // reference loop (mvc_reference.h) and of the optimized kernel (mean_value_coordinates.h),
 // per mesh/cage pair (tests/fixtures, plus ../shared/data pairs when present).
 // Each measurement repeats the kernel on a point subset for ≥ 0.25 s; medians of 5.
-// Prints one JSON object. Usage: bench_mvc [seconds per measurement]
+// Prints one JSON object on one line (scripts/bench.sh keeps the last line); progress goes to
+// stderr. Usage: bench_mvc [seconds per measurement]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -75,15 +76,14 @@ int main(int argc, char** argv) {
     if (testing::fileExists(testing::sharedDataPath(s.mesh)) && testing::fileExists(testing::sharedDataPath(s.cage)))
       pairs.push_back({s.label, testing::sharedDataPath(s.mesh), testing::sharedDataPath(s.cage)});
 
-  std::printf("{\n  \"benchmark\": \"mvc_native\",\n  \"unit\": \"ns per point-triangle pair (median of %d)\",\n",
-              repetitions);
-  std::printf("  \"seconds_per_measurement\": %.2f,\n", budget);
+  std::string json = "{\"benchmark\": \"mvc_native\", \"unit\": \"ns per point-triangle pair (median of " +
+                     std::to_string(repetitions) + ")\", ";
 #if defined(__AVX__)
-  std::printf("  \"simd\": \"avx (f64x4)\",\n");
+  json += "\"simd\": \"avx (f64x4)\", ";
 #else
-  std::printf("  \"simd\": \"sse2 (f64x2)\",\n");
+  json += "\"simd\": \"sse2 (f64x2)\", ";
 #endif
-  std::printf("  \"pairs\": [\n");
+  json += "\"seconds_per_measurement\": " + std::to_string(budget) + ", \"pairs\": [";
   std::vector<double> ratios;
   for (size_t i = 0; i < pairs.size(); ++i) {
     const TriangleMesh mesh = testing::readObj(pairs[i].meshPath);
@@ -121,15 +121,20 @@ int main(int argc, char** argv) {
     double worst = 0;
     for (size_t k = 0; k < referenceOut.size(); ++k) worst = std::max(worst, std::abs(fastWeights[k] - referenceOut[k]));
     ratios.push_back(fastNs / referenceNs);
-    std::printf("    {\"pair\": \"%s\", \"mesh_vertices\": %d, \"cage_vertices\": %d, \"cage_triangles\": %d, "
-                "\"reference_points\": %d, \"optimized_points\": %d, \"reference_ns_per_pair\": %.2f, "
-                "\"optimized_ns_per_pair\": %.2f, \"optimized_over_reference\": %.3f, "
-                "\"max_abs_weight_difference\": %.2e}%s\n",
-                pairs[i].label.c_str(), mesh.vertexCount(), c, t, referenceCount, fastCount, referenceNs, fastNs,
-                fastNs / referenceNs, worst, i + 1 < pairs.size() ? "," : "");
-    std::fflush(stdout);
+    char line[640];
+    std::snprintf(line, sizeof line,
+                  "{\"pair\": \"%s\", \"mesh_vertices\": %d, \"cage_vertices\": %d, \"cage_triangles\": %d, "
+                  "\"reference_points\": %d, \"optimized_points\": %d, \"reference_ns_per_pair\": %.2f, "
+                  "\"optimized_ns_per_pair\": %.2f, \"optimized_over_reference\": %.3f, "
+                  "\"max_abs_weight_difference\": %.2e}",
+                  pairs[i].label.c_str(), mesh.vertexCount(), c, t, referenceCount, fastCount, referenceNs, fastNs,
+                  fastNs / referenceNs, worst);
+    json += std::string(i ? ", " : "") + line;
+    std::fprintf(stderr, "%s\n", line);
   }
   std::sort(ratios.begin(), ratios.end());
-  std::printf("  ],\n  \"median_optimized_over_reference\": %.3f\n}\n", ratios[ratios.size() / 2]);
+  char tail[96];
+  std::snprintf(tail, sizeof tail, "], \"median_optimized_over_reference\": %.3f}", ratios[ratios.size() / 2]);
+  std::printf("%s%s\n", json.c_str(), tail);
   return 0;
 }

@@ -42,7 +42,7 @@ void accumulateGroup(const float* const* columns, const float* x, const float* y
 }
 
 // Accumulates the columns listed in `ids` (or 0..count-1 when ids is null) over one block.
-constexpr int kGroup = 4;
+constexpr int kGroup = 8;  // columns per pass: measured best of 2, 4, 6, 8 in wasm
 template <class Column>
 void accumulateColumns(int columnCount, Column column, int count, float* ax, float* ay, float* az) {
   std::fill(ax, ax + count, 0.0f);

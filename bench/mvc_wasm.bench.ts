@@ -1,0 +1,275 @@
+// Mean value coordinates and per-frame interpolation in WebAssembly under Node (one module
+// instance per thread). Prints one JSON object on one line (progress on stderr):
+//   - per mesh/cage pair (tests/fixtures, plus ../shared/data pairs when present): median ns
+//     per point–triangle pair of the optimized kernel on 1 thread and of the reference loop,
+//     and the throughput of 2 worker_threads (points split in halves) relative to 1 worker;
+//   - interpolation of 100k points × 300 cage vertices (random normalized weights): full
+//     frame and a 10%-moved frame, median ms.
+//
+//   bash wasm/build.sh && npx tsx bench/mvc_wasm.bench.ts [--seconds 0.25] [--reps 5]
+import { existsSync, readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { Worker, isMainThread, parentPort, workerData } from 'node:worker_threads';
+import { Interpolator } from '../web/core/interpolator';
+import { loadCoreModule, type CoreModule } from '../web/core/wasm_module';
+
+const wasmPath = fileURLToPath(new URL('../web/core/generated/cagedeform_core.wasm', import.meta.url));
+
+interface Problem {
+  points: Float64Array;
+  cage: Float64Array;
+  triangles: Int32Array;
+}
+
+/** Heap copies of one problem, and a call of the kernel on them. */
+function prepare(core: CoreModule, problem: Problem, reference = false): { run(): void; free(): void } {
+  const n = problem.points.length / 3;
+  const c = problem.cage.length / 3;
+  const t = problem.triangles.length / 3;
+  const copy = (a: Float64Array | Int32Array) => {
+    const p = core._malloc(a.byteLength) >>> 0;
+    core.HEAPU8.set(new Uint8Array(a.buffer, a.byteOffset, a.byteLength), p);
+    return p;
+  };
+  const points = copy(problem.points);
+  const cage = copy(problem.cage);
+  const triangles = copy(problem.triangles);
+  const out = core._malloc(n * c * (reference ? 8 : 4)) >>> 0;
+  const kernel = reference ? core._cd_mvc_weights_reference : core._cd_mvc_weights;
+  return {
+    run() {
+      const status = kernel(points, n, cage, c, triangles, t, out);
+      if (status !== 0) throw new Error('mvc status ' + status);
+    },
+    free() {
+      for (const p of [points, cage, triangles, out]) core._free(p);
+    },
+  };
+}
+
+if (!isMainThread) {
+  // Worker: own module instance; runs its share `calls` times when told to, reports seconds.
+  const { problem, calls } = workerData as { problem: Problem; calls: number };
+  const core = await loadCoreModule({ wasmBinary: readFileSync(wasmPath) });
+  const job = prepare(core, problem);
+  job.run(); // warm up
+  parentPort!.postMessage('ready');
+  parentPort!.on('message', () => {
+    const start = performance.now();
+    for (let i = 0; i < calls; i++) job.run();
+    parentPort!.postMessage((performance.now() - start) / 1000);
+  });
+} else {
+  await main();
+}
+
+function readObj(path: string): { positions: Float64Array; triangles: Int32Array } {
+  const positions: number[] = [];
+  const triangles: number[] = [];
+  for (const line of readFileSync(path, 'utf8').split('\n')) {
+    const f = line.trim().split(/\s+/);
+    if (f[0] === 'v') positions.push(+f[1], +f[2], +f[3]);
+    if (f[0] === 'f') {
+      const c = f.slice(1).map((s) => parseInt(s, 10) - 1);
+      for (let k = 2; k < c.length; ++k) triangles.push(c[0], c[k - 1], c[k]);
+    }
+  }
+  return { positions: new Float64Array(positions), triangles: new Int32Array(triangles) };
+}
+
+/** `count` mesh vertices, evenly spread over the mesh (cycling when it is smaller). */
+function subsample(positions: Float64Array, count: number): Float64Array {
+  const n = positions.length / 3;
+  const step = Math.max(1, Math.floor(n / count));
+  const out = new Float64Array(3 * count);
+  for (let i = 0; i < count; i++) {
+    const v = (i * step + Math.floor(i / n)) % n;
+    out.set(positions.subarray(3 * v, 3 * v + 3), 3 * i);
+  }
+  return out;
+}
+
+function median(values: number[]): number {
+  const s = [...values].sort((a, b) => a - b);
+  return s[Math.floor(s.length / 2)];
+}
+
+/** Median over `reps` of seconds per call, each measurement repeating for >= `budget` s. */
+function timePerCall(run: () => void, budget: number, reps: number): number {
+  const samples: number[] = [];
+  for (let r = 0; r < reps; r++) {
+    let calls = 0;
+    const start = performance.now();
+    let now = start;
+    do {
+      run();
+      calls++;
+      now = performance.now();
+    } while (now - start < budget * 1000);
+    samples.push((now - start) / 1000 / calls);
+  }
+  return median(samples);
+}
+
+function startWorker(problem: Problem, calls: number): Promise<{ worker: Worker; go(): Promise<number> }> {
+  return new Promise((resolve, reject) => {
+    // The worker runs this same file; it registers tsx's loader first (workers do not inherit it).
+    const bootstrap = `import('tsx/esm/api').then((tsx) => { tsx.register(); return import(${JSON.stringify(import.meta.url)}); })`;
+    const worker = new Worker(bootstrap, { eval: true, workerData: { problem, calls } });
+    worker.once('error', reject);
+    worker.once('message', () =>
+      resolve({
+        worker,
+        go: () => new Promise<number>((done) => {
+          worker.once('message', (seconds: number) => done(seconds));
+          worker.postMessage('go');
+        }),
+      }),
+    );
+  });
+}
+
+/** Wall seconds for the given workers to each run their share, started together. */
+async function parallelSeconds(workers: { go(): Promise<number> }[]): Promise<number> {
+  const start = performance.now();
+  await Promise.all(workers.map((w) => w.go()));
+  return (performance.now() - start) / 1000;
+}
+
+async function main(): Promise<void> {
+  const args = new Map<string, string>();
+  for (let i = 2; i < process.argv.length; i += 2) args.set(process.argv[i].replace(/^--/, ''), process.argv[i + 1]);
+  const budget = Number(args.get('seconds') ?? 0.25);
+  const reps = Number(args.get('reps') ?? 5);
+  const core = await loadCoreModule({ wasmBinary: readFileSync(wasmPath) });
+
+  const fixtures = fileURLToPath(new URL('../tests/fixtures/', import.meta.url));
+  const shared = fileURLToPath(new URL('../../shared/data/', import.meta.url));
+  const pairs: { label: string; mesh: string; cage: string }[] = [
+    ['spot', 'spot_cage200'], ['cow', 'cow_lazycage200'], ['camel', 'camel_lazycage500'],
+    ['man', 'man_cage320'], ['diplodocus', 'diplodocus_cage200'], ['bunny', 'bunny_cage200'],
+  ].map(([m, c]) => ({ label: `${m}+${c}`, mesh: fixtures + m + '.obj', cage: fixtures + c + '.obj' }));
+  for (const [label, m, c] of [
+    ['seed Horse_2+Horse_2_Cage', 'seed/Horse_2.obj', 'seed/Horse_2_Cage.obj'],
+    ['armadillo+armadillo_cage500', 'meshes/armadillo.obj', 'cages/armadillo_cage500.obj'],
+  ]) {
+    if (existsSync(shared + m) && existsSync(shared + c)) pairs.push({ label, mesh: shared + m, cage: shared + c });
+  }
+
+  const results: Record<string, unknown>[] = [];
+  for (const pair of pairs) {
+    const mesh = readObj(pair.mesh);
+    const cage = readObj(pair.cage);
+    const t = cage.triangles.length / 3;
+    const meshVertices = mesh.positions.length / 3;
+    // Probe the speed, then size the point sets so one call takes ~1/10 of the budget.
+    const probe = (count: number, reference: boolean) => {
+      const job = prepare(core, { points: subsample(mesh.positions, count), cage: cage.positions, triangles: cage.triangles }, reference);
+      const start = performance.now();
+      job.run();
+      const seconds = (performance.now() - start) / 1000;
+      job.free();
+      return seconds / (count * t);
+    };
+    probe(256, false); // compile/warm up
+    const fastCount = Math.max(64, Math.min(meshVertices, Math.round((0.1 * budget) / (probe(1024, false) * t))));
+    const referenceCount = Math.max(16, Math.round((0.1 * budget) / (probe(32, true) * t)));
+    const problem: Problem = { points: subsample(mesh.positions, fastCount), cage: cage.positions, triangles: cage.triangles };
+
+    const fast = prepare(core, problem);
+    const fastNs = (timePerCall(() => fast.run(), budget, reps) * 1e9) / (fastCount * t);
+    fast.free();
+    const reference = prepare(core, { ...problem, points: subsample(mesh.positions, referenceCount) }, true);
+    const referenceNs = (timePerCall(() => reference.run(), budget, reps) * 1e9) / (referenceCount * t);
+    reference.free();
+
+    // 1 worker with all the points vs 2 workers with half each, same number of calls.
+    const calls = Math.max(1, Math.round(budget / ((fastNs * 1e-9 * fastCount * t))));
+    const half = Math.floor(fastCount / 2) * 3;
+    const one = [await startWorker(problem, calls)];
+    const two = [
+      await startWorker({ ...problem, points: problem.points.slice(0, half) }, calls),
+      await startWorker({ ...problem, points: problem.points.slice(half) }, calls),
+    ];
+    const oneSeconds: number[] = [];
+    const twoSeconds: number[] = [];
+    for (let r = 0; r < reps; r++) {
+      oneSeconds.push(await parallelSeconds(one));
+      twoSeconds.push(await parallelSeconds(two));
+    }
+    for (const w of [...one, ...two]) await w.worker.terminate();
+    const pairsPerRun = calls * fastCount * t;
+    const oneWorkerNs = (median(oneSeconds) * 1e9) / pairsPerRun;
+    const twoWorkersNs = (median(twoSeconds) * 1e9) / pairsPerRun;
+    const row = {
+      pair: pair.label,
+      cage_vertices: cage.positions.length / 3,
+      cage_triangles: t,
+      points: fastCount,
+      optimized_ns_per_pair: round(fastNs),
+      reference_wasm_ns_per_pair: round(referenceNs),
+      one_worker_ns_per_pair: round(oneWorkerNs),
+      two_workers_ns_per_pair: round(twoWorkersNs),
+      two_worker_speedup: round(oneWorkerNs / twoWorkersNs, 3),
+    };
+    console.error(JSON.stringify(row));
+    results.push(row);
+  }
+
+  const interpolation = benchInterpolation(core, 100_000, 300, reps);
+  console.error(JSON.stringify(interpolation));
+  const byOptimized = results.map((r) => r.optimized_ns_per_pair as number);
+  console.log(JSON.stringify({
+    benchmark: 'mvc_wasm',
+    unit: `ns per point-triangle pair (median of ${reps}); interpolation in ms`,
+    node: process.version,
+    pairs: results,
+    median_optimized_ns_per_pair: median(byOptimized),
+    interpolation,
+  }));
+}
+
+/** Median ms of full and 10%-moved frames for n points × c cage vertices. */
+function benchInterpolation(core: CoreModule, n: number, c: number, reps: number): Record<string, number> {
+  let seed = 12345;
+  const next = () => ((seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0) / 4294967296);
+  const weights = new Float32Array(n * c);
+  const sums = new Float64Array(n);
+  for (let v = 0; v < c; v++) for (let p = 0; p < n; p++) sums[p] += weights[v * n + p] = next();
+  for (let v = 0; v < c; v++) for (let p = 0; p < n; p++) weights[v * n + p] /= sums[p];
+  const cage = new Float64Array(3 * c).map(() => next() * 10);
+  const interpolator = new Interpolator(core, n, c);
+  interpolator.setWeightColumns(0, weights, n);
+  const frames = Math.max(15, 3 * reps);
+  const fullMs: number[] = [];
+  interpolator.full(cage);
+  for (let i = 0; i < frames; i++) {
+    cage[0] += 1e-3;
+    const start = performance.now();
+    interpolator.full(cage);
+    fullMs.push(performance.now() - start);
+  }
+  const moved = new Int32Array(Math.round(0.1 * c)).map((_, i) => (i * 7) % c);
+  interpolator.beginMoved(cage);
+  const movedMs: number[] = [];
+  for (let i = 0; i < 3 * frames; i++) {
+    for (const v of moved) cage[3 * v] += 1e-3;
+    const start = performance.now();
+    interpolator.moved(moved, cage);
+    movedMs.push(performance.now() - start);
+  }
+  interpolator.dispose();
+  return {
+    points: n,
+    cage_vertices: c,
+    moved_vertices: moved.length,
+    full_ms: round(median(fullMs), 3),
+    moved_10pct_ms: round(median(movedMs), 3),
+    weights_mb: round((4 * n * c) / 1e6, 1),
+  };
+}
+
+function round(x: number, digits = 2): number {
+  const f = 10 ** digits;
+  return Math.round(x * f) / f;
+}
