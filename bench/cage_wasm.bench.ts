@@ -3,7 +3,8 @@
 // vertices), the >= 100k-vertex case whose target is <= 1 s. Also checks each cage (closed,
 // manifold, outward, inside, intersections). Prints one JSON object.
 //
-//   bash wasm/build.sh && npx tsx bench/cage_wasm.bench.ts [--runs 3] [--sparseness 0.5]
+//   bash wasm/build.sh && npx tsx bench/cage_wasm.bench.ts [--runs 3] [--sparseness 0.5] [--faces N]
+//   --faces N   target face count mode instead of s_F
 import { readFileSync, readdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { evaluateCage, generateCage } from '../web/core/cage';
@@ -13,6 +14,8 @@ const args = new Map<string, string>();
 for (let i = 2; i < process.argv.length; i += 2) args.set(process.argv[i].replace(/^--/, ''), process.argv[i + 1]);
 const runs = Number(args.get('runs') ?? 3);
 const sparseness = Number(args.get('sparseness') ?? 0.5);
+const targetFaces = Number(args.get('faces') ?? 0);
+const params = targetFaces > 0 ? { targetFaces } : { sparseness };
 const fixtures = fileURLToPath(new URL('../tests/fixtures/', import.meta.url));
 
 interface Mesh {
@@ -99,10 +102,10 @@ const results = [];
 for (const { name, mesh } of cases) {
   const steps: Record<string, number[]> = {};
   const wall: number[] = [];
-  let cage = generateCage(core, mesh.positions, mesh.triangles, { sparseness });  // warm-up, also the checked cage
+  let cage = generateCage(core, mesh.positions, mesh.triangles, params);  // warm-up, also the checked cage
   for (let r = 0; r < runs; ++r) {
     const start = performance.now();
-    cage = generateCage(core, mesh.positions, mesh.triangles, { sparseness });
+    cage = generateCage(core, mesh.positions, mesh.triangles, params);
     wall.push((performance.now() - start) / 1000);
     for (const [k, v] of Object.entries(cage.timings)) (steps[k] ??= []).push(v);
   }
@@ -126,4 +129,4 @@ for (const { name, mesh } of cases) {
   });
   console.error(`${name}: ${median(wall).toFixed(3)} s`);
 }
-console.log(JSON.stringify({ bench: 'cage_wasm', sparseness, runs, node: process.version, results }, null, 2));
+console.log(JSON.stringify({ bench: 'cage_wasm', ...params, runs, node: process.version, results }, null, 2));

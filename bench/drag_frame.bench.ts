@@ -27,7 +27,7 @@ async function startPreview(): Promise<{ url: string; server: ChildProcess | nul
   if (args.get('url')) return { url: args.get('url')!, server: null };
   const url = `http://127.0.0.1:${port}`;
   const root = fileURLToPath(new URL('..', import.meta.url));
-  const server = spawn('npx', ['vite', 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort'], { cwd: root, stdio: 'ignore' });
+  const server = spawn('npx', ['vite', 'preview', '--bypass-lock', '--host', '127.0.0.1', '--port', String(port), '--strictPort'], { cwd: root, stdio: 'ignore' });
   for (let i = 0; i < 120; i++) {
     try {
       if ((await fetch(url)).ok) return { url, server };

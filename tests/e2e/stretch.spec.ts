@@ -19,11 +19,6 @@ function stretchError(mesh: number[], rest: number[], bx: number, s: number): nu
   return worst;
 }
 
-async function blurPanel(page: Page) {
-  // Keys typed into the panel's number fields stay text edits; shortcuts need the page focused.
-  await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
-}
-
 test.beforeEach(async ({ page }) => {
   await openApp(page);
 });
@@ -45,14 +40,13 @@ test('typing a Stretch x factor stretches the mesh about the cage barycentre; un
   // Not trivially equal: the mesh did widen.
   expect(stretchError(await positions(page, 'mesh'), rest, bx, 1)).toBeGreaterThan(0.05 * diag);
 
-  await blurPanel(page);
   await page.keyboard.press('Control+z');
   expect(await positions(page, 'mesh')).toEqual(rest);
   expect(await positions(page, 'cage')).toEqual(cage);
-  await expect(field).toHaveValue('1');
+  await expect.poll(async () => Number(await field.inputValue())).toBe(1);
   await page.keyboard.press('Control+Shift+z');
   expect(stretchError(await positions(page, 'mesh'), rest, bx, 1.5)).toBeLessThan(1e-4 * diag);
-  await expect(field).toHaveValue('1.5');
+  await expect.poll(async () => Number(await field.inputValue())).toBe(1.5);
 });
 
 test('dragging the Stretch x slider is one undoable edit', async ({ page }) => {
@@ -79,10 +73,9 @@ test('dragging the Stretch x slider is one undoable edit', async ({ page }) => {
   expect(stretchError(await positions(page, 'mesh'), rest, bx, value)).toBeLessThan(1e-4 * diag);
 
   // One drag with many intermediate values is one undo step back to the rest pose.
-  await blurPanel(page);
   await page.keyboard.press('Control+z');
   expect(await positions(page, 'mesh')).toEqual(rest);
-  await expect(controller(page, 'Stretch x').locator('input')).toHaveValue('1');
+  await expect.poll(async () => Number(await controller(page, 'Stretch x').locator('input').inputValue())).toBe(1);
   await page.keyboard.press('Control+z');
   expect(await positions(page, 'mesh')).toEqual(rest);
   await expect(page.locator('#status')).toContainText('Nothing to undo');

@@ -108,8 +108,10 @@ export class CageInteraction {
     container.addEventListener('pointerup', this.onPointerUp, { capture: true });
     container.addEventListener('pointercancel', this.onPointerCancel, { capture: true });
     this.canvas.addEventListener('lostpointercapture', this.onPointerUp);
-    window.addEventListener('keydown', this.onKeyDown);
-    window.addEventListener('keyup', this.onKeyUp);
+    // Capture phase: lil-gui stops key events inside its controllers (after a click on a panel
+    // button, Ctrl+Z would otherwise never arrive); text fields are still left alone below.
+    window.addEventListener('keydown', this.onKeyDown, { capture: true });
+    window.addEventListener('keyup', this.onKeyUp, { capture: true });
     window.addEventListener('blur', this.onBlur);
   }
 
@@ -382,7 +384,7 @@ export class CageInteraction {
       note = `Turning ${g.indices.length} vertices about the joint: ${THREE.MathUtils.radToDeg(t.angle).toFixed(1)}°, scale ${t.scale.toFixed(3)}`;
     } else {
       translateVertices(g.source, g.indices, viewPlaneOffset(g.start, g.n, origin, direction), g.out);
-      note = `Moving ${g.indices.length} cage vertex${g.indices.length === 1 ? '' : 'es'}`;
+      note = `Moving ${g.indices.length} cage vert${g.indices.length === 1 ? 'ex' : 'ices'}`;
     }
     const deformer = state.scene.deformer;
     if (!g.moved) {
@@ -421,8 +423,9 @@ export class CageInteraction {
       if (!commit) deformer.pose.restore(g.before);
       deformer.endDrag();
       this.app.viewer.requestFrame();
-      if (commit) this.history.record(g.kind === 'group' ? 'group drag' : 'vertex drag', g.before, deformer.pose.snapshot());
-      else this.app.status.note('Drag cancelled.');
+      if (!commit) this.app.status.note('Drag cancelled.');
+      else if (this.history.record(g.kind === 'group' ? 'group drag' : 'vertex drag', g.before, deformer.pose.snapshot()))
+        this.app.status.note(`Moved ${g.indices.length} cage vert${g.indices.length === 1 ? 'ex' : 'ices'} (Ctrl+Z to undo).`);
       this.queueIdleUpdate();
     } else if (state && g.kind === 'box' && commit && e) {
       this.selectBox(state, g, e);
@@ -479,10 +482,10 @@ export class CageInteraction {
   // ---- keyboard --------------------------------------------------------------------------
 
   private readonly onKeyDown = (e: KeyboardEvent) => {
-    if (isTextEntry(e.target)) return;
+    if (isTextEntry(e.target) || inDialog(e.target)) return;
     const shortcut = shortcutOf(e);
     if (shortcut) {
-      e.preventDefault();
+      if (shortcut !== 'escape') e.preventDefault();
       if (e.repeat && shortcut !== 'undo' && shortcut !== 'redo') return;
       if (shortcut === 'undo') this.undo();
       else if (shortcut === 'redo') this.redo();
@@ -531,12 +534,18 @@ export class CageInteraction {
     container.removeEventListener('pointerup', this.onPointerUp, { capture: true });
     container.removeEventListener('pointercancel', this.onPointerCancel, { capture: true });
     this.canvas.removeEventListener('lostpointercapture', this.onPointerUp);
-    window.removeEventListener('keydown', this.onKeyDown);
-    window.removeEventListener('keyup', this.onKeyUp);
+    window.removeEventListener('keydown', this.onKeyDown, { capture: true });
+    window.removeEventListener('keyup', this.onKeyUp, { capture: true });
     window.removeEventListener('blur', this.onBlur);
     this.current?.picker.dispose();
     this.help.dispose();
     this.toolbar.dispose();
     this.box.remove();
   }
+}
+
+/** Keys pressed in a modal dialog (e.g. the file-role question) belong to it. */
+function inDialog(target: EventTarget | null): boolean {
+  const element = target as Element | null;
+  return typeof element?.closest === 'function' && element.closest('dialog') !== null;
 }
