@@ -4,6 +4,20 @@ import { appState, openApp, positions } from './support/page';
 import { dropFile, fixture, relativeDifference } from './support/files';
 import { parseObj } from '../../web/core/obj_parser';
 import { sealPayload } from '../../web/core/share_link';
+import { clickableVertices, projectCage, view } from './support/cage_gestures';
+
+/** Drags one cage vertex (the nearest clickable one) by (dx, dy) pixels with the mouse. */
+async function dragOneCageVertex(page: Page, dx: number, dy: number) {
+  const cage = await positions(page, 'cage');
+  const screen = await projectCage(page);
+  const { eye } = await view(page);
+  const size = page.viewportSize()!;
+  const v = clickableVertices(cage, screen, eye, size.width, size.height)[0];
+  await page.mouse.move(screen[v].x, screen[v].y);
+  await page.mouse.down();
+  for (let i = 1; i <= 5; i++) await page.mouse.move(screen[v].x + (dx * i) / 5, screen[v].y + (dy * i) / 5);
+  await page.mouse.up();
+}
 
 async function stretchX(page: Page, value: string) {
   const input = page.locator('.lil-controller', { hasText: 'Stretch x' }).locator('input');
@@ -22,8 +36,9 @@ test('drop a mesh, get a generated cage, pose it, share the link, reopen it else
   expect(state.cage?.source).toBe('generated');
   expect(state.error).toBeNull();
 
-  await stretchX(page, '1.6');
-  await expect.poll(async () => (await appState(page)).busy).toBe(false);
+  const restCage = await positions(page, 'cage');
+  await dragOneCageVertex(page, 40, -30);
+  await expect.poll(async () => (await positions(page, 'cage')).some((x, i) => x !== restCage[i])).toBe(true);
   const mesh = await positions(page, 'mesh');
   const cage = await positions(page, 'cage');
   const link = await page.evaluate(() => window.cageApp.shareLink());
@@ -109,7 +124,7 @@ test('malformed, tampered and oversized links are refused and the scene stays', 
     ['v1.', /too short|empty|missing/],
     ['hello', /not a pose link/],
     ['v9.' + body, /newer version/],
-    ['v1.' + body.slice(0, 12) + '*' + body.slice(12), /not a base64url character/],
+    ['v1.' + body.slice(0, 12) + '*' + body.slice(13), /not a base64url character/],
     ['v1.' + body.slice(0, body.length - 6), /checksum|missing/],
     ['v1.' + flip(body, Math.floor(body.length / 2)), /checksum/],
     ['v1.' + flip(body, 3), /checksum/],

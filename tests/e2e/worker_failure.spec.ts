@@ -24,7 +24,7 @@ test('a worker dying mid-binding leaves the shown mesh, cage and pose intact', a
       };
     });
   }
-  await page.locator('.lil-controller', { hasText: 'Sample' }).locator('select').selectOption('man');
+  await page.locator('.lil-controller', { hasText: 'Sample' }).locator('select').selectOption({ label: 'Man (17,495 vertices)' });
 
   await expect(page.locator('#message')).toContainText(/worker failed.*injected failure/);
   await page.evaluate(() => window.cageApp.ready());
@@ -36,7 +36,7 @@ test('a worker dying mid-binding leaves the shown mesh, cage and pose intact', a
   expect(await positions(page, 'mesh')).toEqual(meshBefore);
 
   // Fresh workers replace the dead ones: the same request now succeeds.
-  await page.locator('.lil-controller', { hasText: 'Sample' }).locator('select').selectOption('camel');
+  await page.locator('.lil-controller', { hasText: 'Sample' }).locator('select').selectOption({ label: 'Camel (9,770 vertices)' });
   await page.waitForFunction(() => window.cageApp.state().mesh?.name === 'camel.obj');
   await page.evaluate(() => window.cageApp.ready());
   expect((await appState(page)).error).toBeNull();

@@ -23,7 +23,7 @@ export async function bindCommand(args: string[]): Promise<object> {
   const cageVertices = cage.positions.length / 3;
 
   const file = await open(values.out, 'w');
-  const start = performance.now();
+  let start = performance.now();
   try {
     const rows = new Float32Array(CHUNK_POINTS * cageVertices);
     await bindInChunks(mesh.positions, cage.positions, cage.triangles, Math.floor(workers), CHUNK_POINTS, async (chunk) => {
@@ -34,7 +34,7 @@ export async function bindCommand(args: string[]): Promise<object> {
       }
       const bytes = new Uint8Array(rows.buffer, 0, n * cageVertices * 4);
       await file.write(bytes, 0, bytes.length, chunk.firstPoint * cageVertices * 4);
-    });
+    }, () => (start = performance.now()));
   } finally {
     await file.close();
   }

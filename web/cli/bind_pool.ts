@@ -11,7 +11,7 @@ export interface Chunk {
   weights: Float32Array;
 }
 
-const WORKER_URL = new URL('./bind_worker.ts', import.meta.url);
+const WORKER_URL = new URL('./bind_worker_entry.mjs', import.meta.url);
 
 /**
  * Computes the weights of all points, `chunkPoints` at a time over `workerCount` threads, and
@@ -24,14 +24,26 @@ export async function bindInChunks(
   workerCount: number,
   chunkPoints: number,
   consume: (chunk: Chunk) => Promise<void> | void,
+  /** Called once every worker has loaded the core, when the computing starts. */
+  onReady?: () => void,
 ): Promise<void> {
   const pointCount = points.length / 3;
   const chunkCount = Math.ceil(pointCount / chunkPoints);
   const workers = Array.from(
     { length: Math.min(workerCount, Math.max(1, chunkCount)) },
-    () => new Worker(fileURLToPath(WORKER_URL), { execArgv: ['--import', 'tsx'] }),
+    () => new Worker(fileURLToPath(WORKER_URL)),
   );
   try {
+    await Promise.all(
+      workers.map(
+        (worker) =>
+          new Promise<void>((resolve, reject) => {
+            worker.once('message', () => resolve());
+            worker.once('error', reject);
+          }),
+      ),
+    );
+    onReady?.();
     // Each worker owns chunks w, w + n, w + 2n, ...; results wait in `ready` until their turn.
     const ready = new Map<number, Chunk>();
     let nextToConsume = 0;

@@ -6,6 +6,7 @@ import { computeWeights } from '../core/mvc';
 import { WASM_PATH } from './node_core';
 
 const core = await loadCoreModule({ wasmBinary: readFileSync(WASM_PATH) });
+parentPort!.postMessage({ ready: true });
 
 parentPort!.on('message', (m: { points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array }) => {
   try {

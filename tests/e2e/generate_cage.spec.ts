@@ -1,0 +1,34 @@
+import { expect, test } from '@playwright/test';
+import { appState, openApp, positions } from './support/page';
+
+test('Generate cage builds an enclosing cage, binds it, and the mesh deforms with it', async ({ page }) => {
+  await openApp(page);
+  const rest = await positions(page, 'mesh');
+  const targetFaces = page.locator('.lil-controller', { hasText: 'Target faces' }).locator('input');
+  await targetFaces.fill('300');
+  await targetFaces.press('Enter');
+  await page.locator('.lil-controller', { hasText: 'Generate cage' }).locator('button').click();
+  // The previous cage stays until the new one is ready.
+  expect((await appState(page)).cage?.name).toBe('spot_cage200.obj');
+  await page.waitForFunction(() => window.cageApp.state().cage?.source === 'generated');
+  await page.evaluate(() => window.cageApp.ready());
+  const state = await appState(page);
+  expect(state.error).toBeNull();
+  expect(state.cage!.triangleCount).toBeGreaterThan(150);
+  expect(state.cage!.triangleCount).toBeLessThan(600);
+
+  const report = page.locator('.cage-report');
+  await expect(report).toContainText('closed yes · manifold yes · outward yes');
+  await expect(report).toContainText('inside: 100.00% of 2930 mesh vertices');
+  await expect(report).toContainText('cage–mesh intersecting pairs: 0');
+
+  // At rest the new binding reproduces the mesh; a stretch then moves it.
+  const bound = await positions(page, 'mesh');
+  let worst = 0;
+  for (let i = 0; i < rest.length; i++) worst = Math.max(worst, Math.abs(rest[i] - bound[i]));
+  expect(worst).toBeLessThan(1e-5 * 2);
+  const stretch = page.locator('.lil-controller', { hasText: 'Stretch y' }).locator('input');
+  await stretch.fill('1.5');
+  await stretch.press('Enter');
+  await expect.poll(async () => (await positions(page, 'mesh'))[1]).not.toBe(bound[1]);
+});
