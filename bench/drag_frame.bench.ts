@@ -61,14 +61,30 @@ function instrument() {
   const gl = (canvas.getContext('webgl2') ?? canvas.getContext('webgl')) as WebGLRenderingContext;
   const pixel = new Uint8Array(4);
   const raf = window.requestAnimationFrame.bind(window);
-  window.requestAnimationFrame = (cb) =>
+  const timed = (cb: FrameRequestCallback) =>
     raf((ts) => {
       const t0 = performance.now();
       cb(ts);
       gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
       w.__frames.push({ t: t0, work: performance.now() - t0 });
     });
+  // While paused, frames are held back (so a measurement can flush the deformation itself).
+  const held: FrameRequestCallback[] = [];
+  const control = window as unknown as { __pauseFrames: (on: boolean) => void };
+  let paused = false;
+  control.__pauseFrames = (on) => {
+    paused = on;
+    if (!on) for (const cb of held.splice(0)) timed(cb);
+  };
+  window.requestAnimationFrame = (cb) => (paused ? (held.push(cb), 0) : timed(cb));
   let started = 0;
+  // A press the interaction layer takes ends with setPointerCapture (and stops propagation), so
+  // its handler time (pick, group growth, highlight) is read there.
+  const capture = canvas.setPointerCapture.bind(canvas);
+  canvas.setPointerCapture = (id) => {
+    w.__pointer.push({ type: 'press', ms: performance.now() - started });
+    capture(id);
+  };
   for (const type of ['pointerdown', 'pointermove', 'pointerup']) {
     window.addEventListener(type, () => (started = performance.now()), { capture: true });
     window.addEventListener(type, () => w.__pointer.push({ type, ms: performance.now() - started }));
@@ -102,6 +118,13 @@ async function main() {
       const dense = refine(spot.positions, spot.triangles, k);
       const vertexCount = dense.positions.length / 3;
       console.log(`mesh: spot refined ${k}×${k}: ${vertexCount} vertices, ${dense.triangles.length / 3} triangles`);
+      // Opening a mesh generates a cage for it first: ask for a coarse one (the default
+      // sparseness would make a cage far too fine to bind 100k vertices to).
+      const targetFaces = page.locator('.lil-controller', { hasText: 'Target faces' }).locator('input');
+      await targetFaces.click();
+      await targetFaces.press('Control+a');
+      await targetFaces.pressSequentially('200');
+      await targetFaces.press('Enter');
       const t0 = Date.now();
       await page.setInputFiles('input[data-testid=file-picker]', { name: 'spot_dense.obj', mimeType: 'text/plain', buffer: Buffer.from(toObj(dense)) });
       await waitFor(page, 'opening the dense mesh', `(() => { const s = window.cageApp.state(); return !s.busy && s.mesh && s.mesh.vertexCount === ${vertexCount}; })()`);
@@ -131,41 +154,105 @@ async function main() {
         if (size >= 8 && size <= cage.length / 9) pair = { j, c, size };
       }
     if (!pair) throw new Error('no joint / group pair on screen');
+    // tsx keeps function names with a __name helper that page-side code does not have.
+    await page.evaluate('window.__name = (f) => f');
+    await page.evaluate(instrument);
     await page.keyboard.down('j');
     await page.mouse.click(screen[pair.j].x, screen[pair.j].y);
     await page.keyboard.up('j');
-
-    await page.evaluate(instrument);
     const sc = screen[pair.c], sj = screen[pair.j];
+    const arc = (i: number) => {
+      const a = (Math.PI / 4) * Math.sin((2 * Math.PI * i) / moves);
+      const s = 1 + 0.2 * Math.sin((4 * Math.PI * i) / moves);
+      const dx = sc.x - sj.x, dy = sc.y - sj.y;
+      return { x: sj.x + s * (Math.cos(a) * dx - Math.sin(a) * dy), y: sj.y + s * (Math.sin(a) * dx + Math.cos(a) * dy) };
+    };
+    type Recorded = { frames: { t: number; work: number }[]; pointer: { type: string; ms: number }[] };
+    const take = () =>
+      page.evaluate(() => {
+        const w = window as unknown as Recorded & { __frames: unknown[]; __pointer: unknown[] };
+        const out = { frames: w.__frames, pointer: w.__pointer } as Recorded;
+        w.__frames = [];
+        w.__pointer = [];
+        return out;
+      });
+    const now = () => page.evaluate(() => performance.now());
+
+    // 1. The drag as the user sees it: each move is drawn (interpolation, normals, upload, draw).
     await page.keyboard.down('s');
     await page.mouse.move(sc.x, sc.y);
     await page.mouse.down();
     const selected = await page.evaluate(() => window.cageApp.selection().length);
-    const dragStart = await page.evaluate(() => performance.now());
+    const presses = (await take()).pointer.filter((p) => p.type === 'press').map((p) => p.ms);
+    const dragStart = await now();
     for (let i = 1; i <= moves; i++) {
-      const a = (Math.PI / 4) * Math.sin((2 * Math.PI * i) / moves);
-      const s = 1 + 0.2 * Math.sin((4 * Math.PI * i) / moves);
-      const dx = sc.x - sj.x, dy = sc.y - sj.y;
-      await page.mouse.move(sj.x + s * (Math.cos(a) * dx - Math.sin(a) * dy), sj.y + s * (Math.sin(a) * dx + Math.cos(a) * dy));
+      const p = arc(i);
+      await page.mouse.move(p.x, p.y);
       await new Promise((r) => setTimeout(r, 8));
     }
-    const dragEnd = await page.evaluate(() => performance.now());
+    const dragEnd = await now();
     await page.mouse.up();
     await page.keyboard.up('s');
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r(null))));
-    const result = await page.evaluate(() => {
-      const w = window as unknown as { __frames: { t: number; work: number }[]; __pointer: { type: string; ms: number }[] };
-      return { frames: w.__frames, pointer: w.__pointer };
-    });
-    const frames = result.frames.filter((f) => f.t >= dragStart && f.t <= dragEnd);
+    const drag = await take();
+
+    // 2. The deformation alone: after each move, flush through the hook (moved-columns update and
+    //    normals, before any drawing); a second call, with nothing left to update, is subtracted.
+    await page.keyboard.down('s');
+    await page.mouse.move(sc.x, sc.y);
+    await page.mouse.down();
+    const flushes: number[] = [];
+    await page.evaluate(() => (window as unknown as { __pauseFrames: (on: boolean) => void }).__pauseFrames(true));
+    for (let i = 1; i <= Math.min(moves, 40); i++) {
+      const p = arc(i);
+      await page.mouse.move(p.x, p.y);
+      flushes.push(
+        await page.evaluate(() => {
+          const t0 = performance.now();
+          window.cageApp.meshPositions();
+          const t1 = performance.now();
+          window.cageApp.meshPositions();
+          return t1 - t0 - (performance.now() - t1);
+        }),
+      );
+    }
+    await page.evaluate(() => (window as unknown as { __pauseFrames: (on: boolean) => void }).__pauseFrames(false));
+    await page.mouse.up();
+    await page.keyboard.up('s');
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r(null))));
+    const pressAfterDrag = (await take()).pointer.filter((p) => p.type === 'press').map((p) => p.ms);
+
+    // 3. Drawing alone: orbit the camera (nothing deforms) from a spot without cage markers.
+    let empty: { x: number; y: number } | null = null;
+    for (let y = 150; y < HEIGHT - 150 && !empty; y += 25)
+      for (let x = 150; x < WIDTH - 400 && !empty; x += 25) if (screen.every((p) => Math.hypot(p.x - x, p.y - y) > 30)) empty = { x, y };
+    let orbitFrames: number[] = [];
+    if (empty) {
+      await page.mouse.move(empty.x, empty.y);
+      await page.mouse.down();
+      const orbitStart = await now();
+      for (let i = 1; i <= Math.min(moves, 40); i++) {
+        await page.mouse.move(empty.x + 3 * i, empty.y + (i % 2));
+        await new Promise((r) => setTimeout(r, 8));
+      }
+      const orbitEnd = await now();
+      await page.mouse.up();
+      orbitFrames = (await take()).frames.filter((f) => f.t >= orbitStart && f.t <= orbitEnd).map((f) => f.work);
+    }
+
+    const frames = drag.frames.filter((f) => f.t >= dragStart && f.t <= dragEnd);
     const intervals = frames.slice(1).map((f, i) => f.t - frames[i].t);
-    const moveHandlers = result.pointer.filter((p) => p.type === 'pointermove').map((p) => p.ms);
-    const release = result.pointer.filter((p) => p.type === 'pointerup').map((p) => p.ms);
+    const moveHandlers = drag.pointer.filter((p) => p.type === 'pointermove').map((p) => p.ms);
+    const release = drag.pointer.filter((p) => p.type === 'pointerup').map((p) => p.ms);
     console.log(`group: ${selected} of ${state.cage!.vertexCount} cage vertices (joint ${pair.j}, click ${pair.c})`);
-    console.log(`frame work (handlers excluded, GPU finished): ${stats(frames.map((f) => f.work))}`);
-    console.log(`pointermove handlers:                       ${stats(moveHandlers)}`);
-    console.log(`frame interval while dragging:              ${stats(intervals)}`);
-    console.log(`release (full recompute):                   ${stats(release)}`);
+    console.log(`drag frame (all main-thread work, GPU finished): ${stats(frames.map((f) => f.work))}`);
+    console.log(`  of which deformation (interpolate + normals): ${stats(flushes)}`);
+    console.log(`  drawing alone (orbit frame, same view):        ${stats(orbitFrames)}`);
+    console.log(`J+click, then S+press (pick, group):            ${presses.map((ms) => ms.toFixed(1) + ' ms').join(', ')}`);
+    console.log(`S+press after a drag (refit if stale, pick):    ${pressAfterDrag.map((ms) => ms.toFixed(1) + ' ms').join(', ')}`);
+    console.log(`pointermove handler:                            ${stats(moveHandlers)}`);
+    console.log(`interval between drawn frames while dragging:   ${stats(intervals)}`);
+    console.log(`release (full W·cage recompute):                ${stats(release)}`);
     console.log(`${frames.length} frames drawn for ${moves} pointer moves in ${((dragEnd - dragStart) / 1000).toFixed(2)} s`);
   } finally {
     await browser.close();

@@ -276,3 +276,43 @@ test('the help overlay opens with ? or the ? button and closes with Esc', async 
   await help.getByRole('button', { name: 'Close help' }).click();
   await expect(help).toBeHidden();
 });
+
+test.describe('on a touch screen', () => {
+  test.use({ hasTouch: true });
+
+  test('the J and S buttons switch the mode; a tap sets the joint, a touch drag turns the group, the undo button reverts it', async ({ page }) => {
+    const h = await chooseHandles(page);
+    await page.locator('#handle-toolbar button', { hasText: 'J' }).tap();
+    await expect(page.locator('#handle-toolbar button', { hasText: 'J' })).toHaveAttribute('aria-pressed', 'true');
+    await page.touchscreen.tap(h.screen[h.joint].x, h.screen[h.joint].y);
+    expect(await joint(page)).toBe(h.joint);
+
+    await page.locator('#handle-toolbar button', { hasText: 'S' }).tap();
+    await expect(page.locator('#handle-toolbar button', { hasText: 'S' })).toHaveAttribute('aria-pressed', 'true');
+    const sc = h.screen[h.click], sj = h.screen[h.joint];
+    let target = turned(sc, sj, 20, 1.15);
+    if (!safeOnScreen(target, WIDTH, HEIGHT)) target = turned(sc, sj, -20, 0.85);
+    const touch = await page.context().newCDPSession(page);
+    await touch.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: sc.x, y: sc.y }] });
+    for (let i = 1; i <= 6; i++) {
+      const x = sc.x + ((target.x - sc.x) * i) / 6, y = sc.y + ((target.y - sc.y) * i) / 6;
+      await touch.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x, y }] });
+    }
+    await touch.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    expect(await selection(page)).toEqual(h.group);
+
+    const cage = await positions(page, 'cage');
+    const inGroup = new Set(h.group);
+    for (let v = 0; v < cage.length / 3; v++) {
+      if (inGroup.has(v)) continue;
+      expect(at(cage, v)).toEqual(at(h.cage, v));
+    }
+    const p = await page.evaluate((c) => window.cageApp.project('cage', c), h.click);
+    expect(Math.hypot(p.x - target.x, p.y - target.y)).toBeLessThan(1);
+
+    await page.locator('#handle-toolbar button[aria-label^="Undo"]').tap();
+    expect(await positions(page, 'cage')).toEqual(h.cage);
+    await page.locator('#handle-toolbar button[aria-label^="Redo"]').tap();
+    expect(await positions(page, 'cage')).toEqual(cage);
+  });
+});
