@@ -17,6 +17,7 @@ import { Deformer } from './deformer';
 import { StatusLine, formatMilliseconds } from './status_line';
 import { MessageBanner } from './message_banner';
 import { Panel } from './panel';
+import { CageInteraction } from './interaction/cage_interaction';
 import { sampleById, type Sample } from './samples';
 import { FileInput } from './file_input';
 import { sha256Hex } from '../core/sha256';
@@ -67,6 +68,8 @@ export class App {
   readonly panel: Panel;
   readonly fileInput: FileInput;
   readonly saver = new SessionSaver();
+  /** Handles, drags, selection and undo/redo of cage edits (web/app/interaction). */
+  readonly interaction: CageInteraction;
   scene: Scene | null = null;
   private busyCount = 0;
   private readyWaiters: (() => void)[] = [];
@@ -107,14 +110,15 @@ export class App {
       exportObj: (kind) => this.download(kind),
       copyLink: () => void this.copyLink(),
       generateCage: () => void this.generateCage(),
-      stretchChanged: (axis, value) => this.setStretch(axis, value),
-      reset: () => this.resetPose(),
+      stretchChanged: (axis, value, final) => this.interaction.stretchChanged(axis, value, final),
+      reset: () => this.interaction.reset(),
       cageVisibility: (on) => {
         this.cageVisible = on;
         if (this.scene) this.scene.cageView.visible = on;
         this.viewer.requestFrame();
       },
     });
+    this.interaction = new CageInteraction(this);
   }
 
   get busy(): boolean {
@@ -459,6 +463,7 @@ export class App {
     const sameMesh = previous?.mesh === meshDoc;
     if (previous) this.dispose(previous);
     this.scene = { mesh: meshDoc, cage, meshView, cageView, interpolator, deformer };
+    this.interaction.sceneChanged();
     this.viewer.scene.add(meshView.object, cageView.object);
     if (!sameMesh) this.frameAll();
     this.panel.showStretch(pose.stretch);

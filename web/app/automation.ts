@@ -20,6 +20,17 @@ export interface CageAppHook {
   loadFile(name: string, bytes: Uint8Array | ArrayBuffer | number[], role: 'mesh' | 'cage'): Promise<boolean>;
   /** OBJ text of the deformed mesh or of the current cage, as the export buttons save it. */
   exportObj(kind: 'mesh' | 'cage'): string;
+  /** The joint cage vertex (J+click), or null. */
+  joint(): number | null;
+  /** Selected cage vertices (S+click group, box selection), ascending. */
+  selection(): number[];
+  /** Undo / redo the last cage edit (drag, stretch, reset) like Ctrl+Z / Ctrl+Shift+Z; false when there is none. */
+  undo(): boolean;
+  redo(): boolean;
+  /** Reset pose, as an undoable edit (like the Reset pose button). */
+  reset(): void;
+  /** Camera position and unit view direction, world coordinates. */
+  view(): { eye: [number, number, number]; direction: [number, number, number] };
 }
 
 /**
@@ -60,6 +71,18 @@ export function createAutomationHook(started: Promise<App>): CageAppHook {
     shareLink: async () => (await started).shareLink(),
     loadFile: async (name, bytes, role) => (await started).loadFile(name, bytes instanceof Uint8Array ? bytes : new Uint8Array(bytes), role),
     exportObj: (kind) => app.exportObj(kind),
+    joint: () => app.interaction.joint,
+    selection: () => app.interaction.selection,
+    undo: () => app.interaction.undo(),
+    redo: () => app.interaction.redo(),
+    reset: () => app.interaction.reset(),
+    view: () => {
+      const camera = app.viewer.camera;
+      camera.updateMatrixWorld();
+      const eye = new THREE.Vector3().setFromMatrixPosition(camera.matrixWorld);
+      const direction = camera.getWorldDirection(new THREE.Vector3());
+      return { eye: [eye.x, eye.y, eye.z], direction: [direction.x, direction.y, direction.z] };
+    },
     project: (kind, index) => {
       const scene = app.scene;
       if (!scene) throw new Error('nothing is loaded');

@@ -35,7 +35,8 @@ export class CagePose {
   updateDisplay(): void {
     for (let i = 0; i < this.pose.length; i++) {
       const k = i % 3;
-      this.display[i] = this.barycentre[k] + this.stretch[k] * (this.pose[i] - this.barycentre[k]);
+      // An unstretched axis is copied, not recomputed, so it is exact (undo compares bits).
+      this.display[i] = this.stretch[k] === 1 ? this.pose[i] : this.barycentre[k] + this.stretch[k] * (this.pose[i] - this.barycentre[k]);
     }
   }
 
@@ -44,7 +45,7 @@ export class CagePose {
     const world = [x, y, z];
     for (let k = 0; k < 3; k++) {
       this.display[3 * v + k] = world[k];
-      this.pose[3 * v + k] = this.barycentre[k] + (world[k] - this.barycentre[k]) / this.stretch[k];
+      this.pose[3 * v + k] = this.stretch[k] === 1 ? world[k] : this.barycentre[k] + (world[k] - this.barycentre[k]) / this.stretch[k];
     }
   }
 
