@@ -1,7 +1,8 @@
 // Automatic cage generation in WebAssembly under Node: seconds per step (median of 3 runs)
 // at s_F = 0.5 for every fixture mesh, and for bunny.obj Loop-subdivided once (~151k
 // vertices), the >= 100k-vertex case whose target is <= 1 s. Also checks each cage (closed,
-// manifold, outward, inside, intersections). Prints one JSON object.
+// manifold, outward, inside, intersections). Prints one JSON object; `cpuSeconds` (process CPU
+// time) is the figure to trust on a busy machine, `seconds` are the core's steady-clock steps.
 //
 //   bash wasm/build.sh && npx tsx bench/cage_wasm.bench.ts [--runs 3] [--sparseness 0.5] [--faces N]
 //   --faces N   target face count mode instead of s_F
@@ -101,12 +102,14 @@ cases.push({ name: 'bunny-loop1', mesh: loopSubdivide(readObj(fixtures + 'bunny.
 const results = [];
 for (const { name, mesh } of cases) {
   const steps: Record<string, number[]> = {};
-  const wall: number[] = [];
+  const wall: number[] = [], cpu: number[] = [];
   let cage = generateCage(core, mesh.positions, mesh.triangles, params);  // warm-up, also the checked cage
   for (let r = 0; r < runs; ++r) {
-    const start = performance.now();
+    const start = performance.now(), cpuStart = process.cpuUsage();
     cage = generateCage(core, mesh.positions, mesh.triangles, params);
     wall.push((performance.now() - start) / 1000);
+    const used = process.cpuUsage(cpuStart);
+    cpu.push((used.user + used.system) / 1e6);
     for (const [k, v] of Object.entries(cage.timings)) (steps[k] ??= []).push(v);
   }
   const q = evaluateCage(core, mesh.positions, mesh.triangles, cage.positions, cage.triangles);
@@ -118,6 +121,7 @@ for (const { name, mesh } of cases) {
     cageVertices: cage.positions.length / 3,
     cageFaces: cage.triangles.length / 3,
     wallSeconds: Number(median(wall).toFixed(4)),
+    cpuSeconds: Number(median(cpu).toFixed(4)),
     seconds,
     closed: q.closed,
     manifold: q.manifold,
@@ -127,6 +131,6 @@ for (const { name, mesh } of cases) {
     selfIntersections: q.selfIntersections,
     meanDistanceRelative: Number(q.meanDistanceRelative.toFixed(5)),
   });
-  console.error(`${name}: ${median(wall).toFixed(3)} s`);
+  console.error(`${name}: ${median(wall).toFixed(3)} s wall, ${median(cpu).toFixed(3)} s cpu`);
 }
 console.log(JSON.stringify({ bench: 'cage_wasm', ...params, runs, node: process.version, results }, null, 2));

@@ -46,12 +46,17 @@ Status encloseCage(const TriangleBvh& mesh, const std::vector<Vec3>& representat
   for (int32_t f = 0; f < triangleCount; ++f) dirtyList[f] = f;
   std::vector<char> dirty(triangleCount, 1), bad(n, 0);
   TriangleBvh cage;
+  std::vector<Triangle3> tris(triangleCount);
   for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
     stats.iterations = iteration + 1;
     if (!progress.report(std::min(0.95, 0.1 * iteration))) return Status::Cancelled;
-    std::vector<Triangle3> tris(triangleCount);
     for (int32_t f = 0; f < triangleCount; ++f) tris[f] = corners(P, F[f]);
-    cage.build(tris);
+    // Later passes move few vertices a little: refitting keeps the tree valid and is cheap.
+    if (iteration == 0) {
+      cage.build(tris);
+    } else {
+      cage.refit([&](int32_t f) { return tris[f]; });
+    }
     std::fill(bad.begin(), bad.end(), 0);
     bool violated = false, stuck = false;
     const auto blame = [&](int32_t f) {

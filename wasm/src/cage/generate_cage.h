@@ -10,7 +10,8 @@
 //  6. implicit cotangent smoothing with the crossing guard (smooth_cage.h), then per-vertex
 //     back-off toward the voxel positions until no cage triangle touches the mesh or another
 //     cage triangle and every mesh vertex is inside (enclose_cage.h);
-//  7. with a target, edge collapses down to it that keep all of that (simplify_cage.h).
+//  7. with a target, edge collapses down to it that keep all of that (simplify_cage.h), then
+//     a shrink-wrap toward the mesh under the same checks (tighten_cage.h).
 // Deterministic: the same input gives a byte-identical cage. Timings use a steady clock and
 // never influence the result.
 #pragma once
@@ -28,7 +29,9 @@ struct CageParams {
   double lambda = 0.5;      // smoothing step, >= 0
 };
 
-// Seconds per step, in this order across the C ABI.
+// Seconds per step, in this order across the C ABI. `extract` includes building the mesh BVH,
+// `voxelize`/`floodFill` sum over the resolutions tried for a target, `simplify` includes the
+// shrink-wrap.
 struct CageTimings {
   double pca = 0, voxelize = 0, floodFill = 0, extract = 0, smooth = 0, enclose = 0, simplify = 0, total = 0;
 };

@@ -55,14 +55,29 @@ int64_t makeVoxelSurfaceManifold(VoxelGrid& grid) {
   std::vector<int64_t> queue;
   int64_t filled = 0;
 
+  // Manifold test per pattern, computed once.
+  uint8_t manifold[256];
+  for (int b = 0; b < 256; ++b) manifold[b] = manifoldVoxelBlock(static_cast<uint8_t>(b));
+  const int64_t sy = grid.dims[0], sz = static_cast<int64_t>(grid.dims[0]) * grid.dims[1];
+  const int64_t offset[8] = {0, 1, sy, sy + 1, sz, sz + 1, sz + sy, sz + sy + 1};
   const auto process = [&](int i, int j, int k) {
     uint8_t block = 0, allowed = 0;
-    for (int b = 0; b < 8; ++b) {
-      const int x = i - 1 + (b & 1), y = j - 1 + ((b >> 1) & 1), z = k - 1 + ((b >> 2) & 1);
-      if (grid.inside(x, y, z)) allowed |= static_cast<uint8_t>(1u << b);
-      if (grid.solid(x, y, z)) block |= static_cast<uint8_t>(1u << b);
+    if (i > 0 && j > 0 && k > 0 && i < vx - 1 && j < vy - 1 && k < vz - 1) {
+      // Interior vertex: all 8 cells exist.
+      const uint8_t* base = &grid.state[grid.index(i - 1, j - 1, k - 1)];
+      for (int b = 0; b < 8; ++b) {
+        const uint8_t s = base[offset[b]];
+        block |= static_cast<uint8_t>((s == kFeature || s == kFilled) << b);
+      }
+      allowed = 255;
+    } else {
+      for (int b = 0; b < 8; ++b) {
+        const int x = i - 1 + (b & 1), y = j - 1 + ((b >> 1) & 1), z = k - 1 + ((b >> 2) & 1);
+        if (grid.inside(x, y, z)) allowed |= static_cast<uint8_t>(1u << b);
+        if (grid.solid(x, y, z)) block |= static_cast<uint8_t>(1u << b);
+      }
     }
-    if (manifoldVoxelBlock(block)) return;
+    if (manifold[block]) return;
     uint8_t fill;
     if (allowed == 255) {
       if (table[block] < 0) table[block] = minimalFill(block, 255);

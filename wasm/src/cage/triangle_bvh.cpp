@@ -13,10 +13,6 @@ constexpr int kLeafSize = 4;
 
 constexpr int kMaxMiddleSplitDepth = 48;  // deeper nodes split at the median: depth stays < 48 + 32
 
-struct BuildTask {
-  int32_t node, begin, end, depth;
-};
-
 }  // namespace
 
 void TriangleBvh::build(std::vector<Triangle3> triangles, std::vector<int32_t> ids) {
@@ -25,67 +21,83 @@ void TriangleBvh::build(std::vector<Triangle3> triangles, std::vector<int32_t> i
     ids.resize(n);
     std::iota(ids.begin(), ids.end(), 0);
   }
-  std::vector<Vec3> centroid(n);
-  std::vector<Aabb> bounds(n);
+  // Items are partitioned in place, so every pass reads memory sequentially.
+  struct Item {
+    Vec3 centroid;
+    int32_t slot;  // index into `triangles`
+  };
+  std::vector<Item> items(n);
+  Aabb rootCenters;
   for (int32_t i = 0; i < n; ++i) {
-    bounds[i] = triangleBounds(triangles[i]);
-    centroid[i] = (triangles[i].p[0] + triangles[i].p[1] + triangles[i].p[2]) / 3.0;
+    items[i] = {(triangles[i].p[0] + triangles[i].p[1] + triangles[i].p[2]) / 3.0, i};
+    rootCenters.extend(items[i].centroid);
   }
-  std::vector<int32_t> order(n);
-  std::iota(order.begin(), order.end(), 0);
-
   nodes_.clear();
   nodes_.reserve(n > 0 ? 2 * (n / kLeafSize + 1) : 1);
   nodes_.push_back(Node());
-  std::vector<BuildTask> stack;
-  std::vector<std::pair<double, int32_t>> keys;
-  stack.push_back({0, 0, n, 0});
+  struct Task {
+    int32_t node, begin, end, depth;
+    Aabb centers;  // bounds of the centroids in [begin, end)
+  };
+  std::vector<Task> stack;
+  stack.push_back({0, 0, n, 0, rootCenters});
   while (!stack.empty()) {
-    const BuildTask task = stack.back();
+    const Task task = stack.back();
     stack.pop_back();
-    Aabb box, centers;
-    for (int32_t k = task.begin; k < task.end; ++k) {
-      box.extend(bounds[order[k]]);
-      centers.extend(centroid[order[k]]);
-    }
-    nodes_[task.node].box = box;
     if (task.end - task.begin <= kLeafSize) {
       nodes_[task.node].first = task.begin;
       nodes_[task.node].count = task.end - task.begin;
       continue;
     }
-    const Vec3 extent = centers.hi - centers.lo;
+    const Vec3 extent = task.centers.hi - task.centers.lo;
     int axis = 0;
     if (extent.y() > extent[axis]) axis = 1;
     if (extent.z() > extent[axis]) axis = 2;
     // Split at the middle of the centroid bounds (cheap, keeps boxes compact); when that
-    // leaves a side empty, split at the median instead (ties by id).
-    keys.clear();
-    for (int32_t k = task.begin; k < task.end; ++k) keys.emplace_back(centroid[order[k]][axis], order[k]);
-    const double middle = 0.5 * (centers.lo[axis] + centers.hi[axis]);
-    auto split = std::partition(keys.begin(), keys.end(), [&](const std::pair<double, int32_t>& key) { return key.first < middle; });
-    if (task.depth >= kMaxMiddleSplitDepth || split == keys.begin() || split == keys.end()) {
-      split = keys.begin() + keys.size() / 2;
-      std::nth_element(keys.begin(), split, keys.end());
+    // leaves a side empty, or the tree gets deep, split at the median (ties by slot).
+    const auto first = items.begin() + task.begin, last = items.begin() + task.end;
+    const double middle = 0.5 * (task.centers.lo[axis] + task.centers.hi[axis]);
+    auto split = std::partition(first, last, [&](const Item& it) { return it.centroid[axis] < middle; });
+    if (task.depth >= kMaxMiddleSplitDepth || split == first || split == last) {
+      split = first + (last - first) / 2;
+      std::nth_element(first, split, last, [&](const Item& x, const Item& y) {
+        return x.centroid[axis] != y.centroid[axis] ? x.centroid[axis] < y.centroid[axis] : x.slot < y.slot;
+      });
     }
-    const int32_t mid = task.begin + static_cast<int32_t>(split - keys.begin());
-    for (int32_t k = task.begin; k < task.end; ++k) order[k] = keys[k - task.begin].second;
+    const int32_t mid = static_cast<int32_t>(split - items.begin());
+    Aabb leftCenters, rightCenters;
+    for (auto it = first; it != split; ++it) leftCenters.extend(it->centroid);
+    for (auto it = split; it != last; ++it) rightCenters.extend(it->centroid);
     const int32_t left = static_cast<int32_t>(nodes_.size());
     nodes_.push_back(Node());
     nodes_.push_back(Node());
     nodes_[task.node].first = left;
     nodes_[task.node].count = 0;
-    stack.push_back({left + 1, mid, task.end, task.depth + 1});
-    stack.push_back({left, task.begin, mid, task.depth + 1});
+    stack.push_back({left + 1, mid, task.end, task.depth + 1, rightCenters});
+    stack.push_back({left, task.begin, mid, task.depth + 1, leftCenters});
   }
+  triangles_.resize(n);
   ids_.resize(n);
-  std::vector<Triangle3> sorted(n);
   for (int32_t k = 0; k < n; ++k) {
-    sorted[k] = triangles[order[k]];
-    ids_[k] = ids[order[k]];
+    triangles_[k] = triangles[items[k].slot];
+    ids_[k] = ids[items[k].slot];
   }
-  triangles_ = std::move(sorted);
-  if (n == 0) nodes_.front().box = Aabb();
+  computeBoxes();
+}
+
+void TriangleBvh::computeBoxes() {
+  // Children are stored after their parent: a reverse sweep sees children first.
+  for (size_t i = nodes_.size(); i-- > 0;) {
+    Node& node = nodes_[i];
+    Aabb box;
+    if (node.count > 0) {
+      for (int32_t k = node.first; k < node.first + node.count; ++k) box.extend(triangleBounds(triangles_[k]));
+    } else if (!triangles_.empty()) {
+      box = nodes_[node.first].box;
+      box.extend(nodes_[node.first + 1].box);
+    }
+    node.box = box;
+  }
 }
 
 double TriangleBvh::squaredDistance(const Vec3& q) const {

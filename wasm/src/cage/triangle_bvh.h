@@ -21,6 +21,14 @@ class TriangleBvh {
   // @param[in] ids        id reported for each triangle (empty = 0..n-1)
   void build(std::vector<Triangle3> triangles, std::vector<int32_t> ids = {});
 
+  // Replaces every triangle's corners by `corners(id)` (same ids, new positions) and updates
+  // the boxes, keeping the tree: cheap when only some triangles moved a little.
+  template <class Corners>
+  void refit(Corners&& corners) {
+    for (size_t k = 0; k < triangles_.size(); ++k) triangles_[k] = corners(ids_[k]);
+    computeBoxes();
+  }
+
   int size() const { return static_cast<int>(triangles_.size()); }
   bool empty() const { return triangles_.empty(); }
   const Aabb& bounds() const { return nodes_.front().box; }
@@ -31,7 +39,7 @@ class TriangleBvh {
   // @return false when a visit stopped the traversal
   template <class BoxTest, class Visit>
   bool traverse(BoxTest&& boxTest, Visit&& visit) const {
-    if (nodes_.empty()) return true;
+    if (triangles_.empty()) return true;
     int32_t stack[128];
     int top = 0;
     stack[top++] = 0;
@@ -53,6 +61,8 @@ class TriangleBvh {
   double squaredDistance(const Vec3& q) const;
 
  private:
+  void computeBoxes();
+
   std::vector<Node> nodes_;
   std::vector<Triangle3> triangles_;
   std::vector<int32_t> ids_;

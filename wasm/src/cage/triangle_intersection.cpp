@@ -97,6 +97,15 @@ bool hullsIntersect(const Hull& a, const Hull& b, double tol) {
   return true;
 }
 
+// Both p and q are farther than tol from the plane of t, on the same side.
+bool strictlyOneSide(const Triangle3& t, const Vec3& p, const Vec3& q, double tol) {
+  const Vec3 n = (t.p[1] - t.p[0]).cross(t.p[2] - t.p[0]);
+  const double len = n.norm();
+  if (!(len > 0.0)) return false;
+  const double dp = n.dot(p - t.p[0]) / len, dq = n.dot(q - t.p[0]) / len;
+  return (dp > tol && dq > tol) || (dp < -tol && dq < -tol);
+}
+
 }  // namespace
 
 bool trianglesIntersect(const Triangle3& a, const Triangle3& b, double tolerance) {
@@ -120,9 +129,14 @@ bool meshTrianglesIntersect(const int32_t ia[3], const Triangle3& a, const int32
   if (shared == 0) return trianglesIntersect(a, b, tolerance);
   if (shared >= 3) return true;  // the same triangle twice
   if (shared == 1) {
+    const int i = sharedA[0], j = sharedB[0];
+    // Quick exit: when both far corners of one triangle lie strictly on one side of the other's
+    // plane, the first meets that plane only at v.
+    if (strictlyOneSide(a, b.p[(j + 1) % 3], b.p[(j + 2) % 3], tolerance) ||
+        strictlyOneSide(b, a.p[(i + 1) % 3], a.p[(i + 2) % 3], tolerance))
+      return false;
     // Both contain the shared corner v; they meet elsewhere iff the edge opposite v in one
     // triangle touches the other (their intersection is convex and contains v).
-    const int i = sharedA[0], j = sharedB[0];
     return segmentTriangleIntersect(a.p[(i + 1) % 3], a.p[(i + 2) % 3], b, tolerance) ||
            segmentTriangleIntersect(b.p[(j + 1) % 3], b.p[(j + 2) % 3], a, tolerance);
   }
