@@ -1,8 +1,9 @@
 // Mean value coordinates and per-frame interpolation in WebAssembly under Node (one module
 // instance per thread). Prints one JSON object on one line (progress on stderr):
 //   - per mesh/cage pair (tests/fixtures, plus ../shared/data pairs when present): median ns
-//     per point–triangle pair of the optimized kernel on 1 thread and of the reference loop,
-//     and the throughput of 2 worker_threads (points split in halves) relative to 1 worker;
+//     per point–triangle pair of the optimized kernel on 1 thread and of the reference loop
+//     (both wasm; compare with bench_mvc for the native reference), and the throughput of 2
+//     worker_threads (points split in halves) relative to 1 worker;
 //   - interpolation of 100k points × 300 cage vertices (random normalized weights): full
 //     frame and a 10%-moved frame, median ms.
 //
@@ -208,6 +209,7 @@ async function main(): Promise<void> {
       points: fastCount,
       optimized_ns_per_pair: round(fastNs),
       reference_wasm_ns_per_pair: round(referenceNs),
+      optimized_over_reference_wasm: round(fastNs / referenceNs, 3),
       one_worker_ns_per_pair: round(oneWorkerNs),
       two_workers_ns_per_pair: round(twoWorkersNs),
       two_worker_speedup: round(oneWorkerNs / twoWorkersNs, 3),

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <type_traits>
 
 #include "mvc/simd.h"
 
@@ -41,25 +42,26 @@ void accumulateGroup(const float* const* columns, const float* x, const float* y
     }
 }
 
-// Accumulates the columns listed in `ids` (or 0..count-1 when ids is null) over one block.
-constexpr int kGroup = 8;  // columns per pass: measured best of 2, 4, 6, 8 in wasm
+// Zeroes the block's accumulators, then adds columnCount columns: column(k, x, y, z) returns
+// the block's slice of column k and sets the (x, y, z) it is multiplied by. Eight columns per
+// pass (measured best of 2, 4, 6, 8 in wasm), then four, then single columns.
 template <class Column>
 void accumulateColumns(int columnCount, Column column, int count, float* ax, float* ay, float* az) {
   std::fill(ax, ax + count, 0.0f);
   std::fill(ay, ay + count, 0.0f);
   std::fill(az, az + count, 0.0f);
   int c = 0;
-  for (; c + kGroup <= columnCount; c += kGroup) {
-    const float* columns[kGroup];
-    float x[kGroup], y[kGroup], z[kGroup];
-    for (int g = 0; g < kGroup; ++g) columns[g] = column(c + g, x[g], y[g], z[g]);
-    accumulateGroup<kGroup>(columns, x, y, z, count, ax, ay, az);
-  }
-  for (; c < columnCount; ++c) {
-    float x, y, z;
-    const float* columns[1] = {column(c, x, y, z)};
-    accumulateGroup<1>(columns, &x, &y, &z, count, ax, ay, az);
-  }
+  auto pass = [&](auto group) {
+    constexpr int G = decltype(group)::value;
+    const float* columns[G];
+    float x[G], y[G], z[G];
+    for (int g = 0; g < G; ++g) columns[g] = column(c + g, x[g], y[g], z[g]);
+    accumulateGroup<G>(columns, x, y, z, count, ax, ay, az);
+    c += G;
+  };
+  while (c + 8 <= columnCount) pass(std::integral_constant<int, 8>{});
+  if (c + 4 <= columnCount) pass(std::integral_constant<int, 4>{});
+  while (c < columnCount) pass(std::integral_constant<int, 1>{});
 }
 
 }  // namespace

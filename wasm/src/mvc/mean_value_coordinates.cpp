@@ -16,7 +16,12 @@
 //            θ > π/2:  θ = π − 2 asin(K),  θ/sin θ − 1 = (θ − 2SK) / (2SK).
 // None of these forms cancels, so the polynomial error enters relative to θ/sin θ − 1 ≈ θ²/6
 // rather than to θ; that matters because Σ_i f_i N_i cancels to O(θ²) for small (distant)
-// triangles.
+// triangles. The polynomials are accurate to about one double rounding, because next to a
+// triangle's plane (outside the triangle) its three angles cancel too.
+//
+// Layout: the batch's per-vertex and per-edge terms sit in small arrays (L1/L2 for cages of a
+// few hundred vertices); wide-angle edges are collected and redone in a second short loop;
+// triangles are grouped by edge-orientation pattern so the ±1 signs are compile-time.
 //
 // Points closer than the tolerances to a vertex or a triangle plane, and any lane whose sum
 // of weights is not finite, are redone by the scalar robust path (mvc_robust.h).
