@@ -173,6 +173,27 @@ TEST(GenerateCage, HandlesAFlatMesh) {
   EXPECT_EQ(q.intersections, 0);
 }
 
+TEST(GenerateCage, HandlesDegenerateMeshes) {
+  TriangleMesh point;  // every vertex at one point
+  point.vertices = {1, 2, 3, 1, 2, 3, 1, 2, 3};
+  point.triangles = {0, 1, 2};
+  TriangleMesh needle;  // collinear vertices, zero-area triangles
+  needle.vertices = {0, 0, 0, 1, 1, 1, 3, 3, 3, 7, 7, 7};
+  needle.triangles = {0, 1, 2, 1, 2, 3};
+  for (const TriangleMesh* mesh : {&point, &needle})
+    for (int target : {0, 50}) {
+      CageParams params;
+      params.targetFaces = target;
+      const TriangleMesh cage = generate(*mesh, params);
+      CageQuality q;
+      ASSERT_EQ(evaluateCage(*mesh, cage, q), Status::Ok);
+      EXPECT_TRUE(q.closed && q.manifold && q.outward);
+      EXPECT_EQ(q.insideFraction, 1.0);
+      EXPECT_EQ(q.intersections, 0);
+      EXPECT_EQ(q.selfIntersections, 0);
+    }
+}
+
 TEST(GenerateCage, RefusesBadInput) {
   TriangleMesh cage;
   CageTimings t;
