@@ -233,18 +233,25 @@ TEST(GenerateCage, ReportsEveryStepAndCancels) {
   const TriangleMesh mesh = fixture("bunny-small.obj");
   struct Log {
     int lastStep = -1;
+    double lastFraction = 0;
     bool ordered = true;
     int stopAt = 99;
   } log;
   const ProgressCallback record = [](void* ctx, int step, double fraction) {
     Log& l = *static_cast<Log*>(ctx);
     if (step < l.lastStep || fraction < 0 || fraction > 1) l.ordered = false;
+    if (step == l.lastStep && fraction < l.lastFraction) l.ordered = false;  // no going back
     l.lastStep = step;
+    l.lastFraction = fraction;
     return step < l.stopAt;
   };
   TriangleMesh cage;
   CageTimings t;
   CageParams params;
+  ASSERT_EQ(generateCage(mesh, params, cage, t, record, &log), Status::Ok);  // by sparseness
+  EXPECT_TRUE(log.ordered);
+  EXPECT_EQ(log.lastStep, kStepSimplify);
+  log = Log();
   params.targetFaces = 300;
   ASSERT_EQ(generateCage(mesh, params, cage, t, record, &log), Status::Ok);
   EXPECT_TRUE(log.ordered);

@@ -191,7 +191,8 @@ Status generateCage(const TriangleMesh& mesh, const CageParams& params, Triangle
   if (!enter(kStepSimplify)) return Status::Cancelled;
   if (params.targetFaces > 0) {
     SimplifyStats simplify;
-    status = simplifyCage(meshBvh, representatives, tolerance, params.targetFaces, P, F, simplify, progress);
+    status = simplifyCage(meshBvh, representatives, tolerance, params.targetFaces, P, F, simplify,
+                          progress.part(0.0, 0.7));
     if (status != Status::Ok) return status;
     // Coarse cages sit a voxel or so off the mesh: shrink-wrap them, keeping a clearance of a
     // fraction of their mean edge length.
@@ -200,7 +201,8 @@ Status generateCage(const TriangleMesh& mesh, const CageParams& params, Triangle
       for (int k = 0; k < 3; ++k) edges += (P[f[k]] - P[f[(k + 1) % 3]]).norm();
     const double clearance = kClearance * edges / std::max<size_t>(1, 3 * F.size());
     TightenStats tighten;
-    status = tightenCage(meshBvh, representatives, tolerance, clearance, kTightenSweeps, P, F, tighten, progress);
+    status = tightenCage(meshBvh, representatives, tolerance, clearance, kTightenSweeps, P, F, tighten,
+                         progress.part(0.7, 1.0));
     if (status != Status::Ok) return status;
   }
   timings.simplify = clock.lap();

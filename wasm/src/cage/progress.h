@@ -11,8 +11,17 @@ struct Progress {
   ProgressCallback callback = nullptr;
   void* context = nullptr;
   int step = 0;
+  double offset = 0.0, scale = 1.0;  // a sub-step reports offset + scale * its own fraction
   // @return false when the caller asked to stop
-  bool report(double fraction) const { return callback == nullptr || callback(context, step, fraction); }
+  bool report(double fraction) const {
+    return callback == nullptr || callback(context, step, offset + scale * fraction);
+  }
+  Progress part(double from, double to) const {
+    Progress p = *this;
+    p.offset = offset + scale * from;
+    p.scale = scale * (to - from);
+    return p;
+  }
 };
 
 }  // namespace cagedeform
