@@ -24,7 +24,7 @@ export class Panel {
     exportCage: () => this.actions.exportObj('cage'),
     copyLink: () => this.actions.copyLink(),
     sparseness: 0.5,
-    targetFaces: 0,
+    targetFaces: 400,
     generate: () => this.actions.generateCage(),
     showCage: true,
     stretchX: 1,

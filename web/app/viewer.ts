@@ -14,7 +14,9 @@ export class Viewer {
   private framesDrawn = 0;
 
   constructor(readonly container: HTMLElement) {
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    // No MSAA: it halves the frame time of software rendering (447 → 212 ms per drag frame on a
+    // 100k-vertex mesh in headless chromium) for a small loss of edge quality.
+    this.renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
     this.renderer.setClearColor(0x26272d);
     container.appendChild(this.renderer.domElement);
