@@ -12,7 +12,8 @@ export class HeapScope {
 
   /** Allocates `bytes` (at least 1) and remembers it for release(). */
   alloc(bytes: number): number {
-    const pointer = this.core._malloc(Math.max(bytes, 1));
+    // malloc's result is a signed i32 on the JS side; `>>> 0` keeps heaps above 2 GiB addressable.
+    const pointer = this.core._malloc(Math.max(bytes, 1)) >>> 0;
     if (pointer === 0) throw new CoreError(6, 'allocating ' + bytes + ' bytes');
     this.pointers.push(pointer);
     return pointer;
