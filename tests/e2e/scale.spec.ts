@@ -1,0 +1,84 @@
+import { expect, test } from '@playwright/test';
+
+// A 250k-vertex mesh through the real page: read, cage generated (target 600 faces, set in the
+// panel as a user would), bound, shown. Prints the status line's step times as JSON for the
+// README. Software-rendered headless chromium on 2 cores: slow, hence the long timeout; the
+// times are printed, never asserted.
+
+/** Torus grid, `around` × `tube` vertices, with a wobble so no two rings are congruent. */
+function torusObj(around: number, tube: number): string {
+  const lines: string[] = ['# torus for the scale test'];
+  for (let i = 0; i < around; i++) {
+    const u = (2 * Math.PI * i) / around;
+    for (let j = 0; j < tube; j++) {
+      const v = (2 * Math.PI * j) / tube;
+      const r = 0.35 * (1 + 0.05 * Math.sin(3 * u + 2 * v));
+      const x = (1 + r * Math.cos(v)) * Math.cos(u), y = (1 + r * Math.cos(v)) * Math.sin(u), z = r * Math.sin(v);
+      lines.push(`v ${x.toFixed(6)} ${y.toFixed(6)} ${z.toFixed(6)}`);
+    }
+  }
+  const id = (i: number, j: number) => 1 + (i % around) * tube + (j % tube);
+  for (let i = 0; i < around; i++)
+    for (let j = 0; j < tube; j++) lines.push(`f ${id(i, j)} ${id(i + 1, j)} ${id(i + 1, j + 1)}`, `f ${id(i, j)} ${id(i + 1, j + 1)} ${id(i, j + 1)}`);
+  return lines.join('\n') + '\n';
+}
+
+test('a 250k-vertex mesh is read, caged, bound and shown; step times are printed', async ({ page }) => {
+  test.setTimeout(600_000);
+  const around = 500, tube = 500;
+  const obj = Buffer.from(torusObj(around, tube));
+  // Served from the page's own origin, so the page fetches it like any file it is given.
+  await page.route('**/scale-test/torus250k.obj', (route) => route.fulfill({ body: obj, contentType: 'text/plain' }));
+
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto('/');
+  await page.waitForFunction(() => 'cageApp' in window);
+  await page.evaluate(() => window.cageApp.ready());
+
+  const target = page.locator('.lil-controller', { hasText: 'Target faces' }).locator('input');
+  await target.fill('600');
+  await target.press('Enter');
+
+  const start = Date.now();
+  const ok = await page.evaluate(async () => {
+    const bytes = new Uint8Array(await (await fetch('/scale-test/torus250k.obj')).arrayBuffer());
+    return window.cageApp.loadFile('torus250k.obj', bytes, 'mesh');
+  });
+  await page.evaluate(() => window.cageApp.ready());
+  const wallSeconds = (Date.now() - start) / 1000;
+  const state = await page.evaluate(() => window.cageApp.state());
+  const status = (await page.locator('#status').textContent()) ?? '';
+  const report = (await page.locator('.cage-report').textContent()) ?? '';
+
+  expect(ok, state.error ?? '').toBe(true);
+  expect(state.mesh).toEqual({ name: 'torus250k.obj', vertexCount: around * tube, triangleCount: 2 * around * tube });
+  expect(state.cage?.source).toBe('generated');
+  expect(state.cage!.triangleCount).toBeLessThanOrEqual(600);
+  expect(state.error).toBeNull();
+  expect(errors).toEqual([]);
+  expect(report).toContain('closed yes · manifold yes · outward yes');
+  expect(report).toContain(`inside: 100.00% of ${around * tube} mesh vertices`);
+  expect(report).toContain('cage–mesh intersecting pairs: 0');
+  // The mesh shown is W·cage at rest: finite everywhere.
+  expect(await page.evaluate(() => window.cageApp.meshPositions().every(Number.isFinite))).toBe(true);
+
+  // "name: … in 1.23 s · cage generated: … in … · bound … in … · ready in …"
+  const steps = Object.fromEntries(
+    status
+      .split(/ · |\n/)
+      .map((part) => /^(.*?) in ([\d.]+) (ms|s)$/.exec(part.trim()))
+      .filter((m): m is RegExpExecArray => m !== null)
+      .map((m) => [m[1], Number(m[2]) / (m[3] === 'ms' ? 1000 : 1)]),
+  );
+  console.log(
+    JSON.stringify({
+      scale: { vertices: state.mesh!.vertexCount, triangles: state.mesh!.triangleCount, cageVertices: state.cage!.vertexCount, cageTriangles: state.cage!.triangleCount },
+      wallSeconds,
+      stepSeconds: steps,
+      status,
+      cageTimings: report.split('\n').pop(),
+      fileMiB: Math.round((obj.length / 2 ** 20) * 10) / 10,
+    }),
+  );
+});
