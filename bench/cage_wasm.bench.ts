@@ -10,6 +10,7 @@ import { readFileSync, readdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { evaluateCage, generateCage } from '../web/core/cage';
 import { loadCoreModule } from '../web/core/wasm_module';
+import { readMeshFile as readObj } from '../tests/support/read_mesh';
 
 const args = new Map<string, string>();
 for (let i = 2; i < process.argv.length; i += 2) args.set(process.argv[i].replace(/^--/, ''), process.argv[i + 1]);
@@ -24,19 +25,6 @@ interface Mesh {
   triangles: Int32Array;
 }
 
-function readObj(path: string): Mesh {
-  const positions: number[] = [];
-  const triangles: number[] = [];
-  for (const line of readFileSync(path, 'utf8').split('\n')) {
-    const f = line.trim().split(/\s+/);
-    if (f[0] === 'v') positions.push(+f[1], +f[2], +f[3]);
-    if (f[0] === 'f') {
-      const c = f.slice(1).map((s) => parseInt(s, 10) - 1);
-      for (let k = 2; k < c.length; ++k) triangles.push(c[0], c[k - 1], c[k]);
-    }
-  }
-  return { positions: new Float64Array(positions), triangles: new Int32Array(triangles) };
-}
 
 /** One step of Loop subdivision (boundary edges and their vertices: midpoints / kept). */
 function loopSubdivide(mesh: Mesh): Mesh {

@@ -13,6 +13,7 @@ import { fileURLToPath } from 'node:url';
 import { Worker, isMainThread, parentPort, workerData } from 'node:worker_threads';
 import { Interpolator } from '../web/core/interpolator';
 import { loadCoreModule, type CoreModule } from '../web/core/wasm_module';
+import { readMeshFile as readObj } from '../tests/support/read_mesh';
 
 const wasmPath = fileURLToPath(new URL('../web/core/generated/cagedeform_core.wasm', import.meta.url));
 
@@ -64,19 +65,6 @@ if (!isMainThread) {
   await main();
 }
 
-function readObj(path: string): { positions: Float64Array; triangles: Int32Array } {
-  const positions: number[] = [];
-  const triangles: number[] = [];
-  for (const line of readFileSync(path, 'utf8').split('\n')) {
-    const f = line.trim().split(/\s+/);
-    if (f[0] === 'v') positions.push(+f[1], +f[2], +f[3]);
-    if (f[0] === 'f') {
-      const c = f.slice(1).map((s) => parseInt(s, 10) - 1);
-      for (let k = 2; k < c.length; ++k) triangles.push(c[0], c[k - 1], c[k]);
-    }
-  }
-  return { positions: new Float64Array(positions), triangles: new Int32Array(triangles) };
-}
 
 /** `count` mesh vertices, evenly spread over the mesh (cycling when it is smaller). */
 function subsample(positions: Float64Array, count: number): Float64Array {

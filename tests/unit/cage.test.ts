@@ -1,23 +1,11 @@
-import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { evaluateCage, generateCage } from '../../web/core/cage';
 import { analyzeTopology } from '../../web/core/topology';
 import { fixturePath, loadCoreForTests } from './support/load_core';
+import { readMeshFile } from '../support/read_mesh';
 
-// Plain `v`/`f` reader for the triangle fixtures (the product parser has its own tests).
-function readObj(name: string): { positions: Float64Array; triangles: Int32Array } {
-  const positions: number[] = [];
-  const triangles: number[] = [];
-  for (const line of readFileSync(fixturePath(name), 'utf8').split('\n')) {
-    const fields = line.trim().split(/\s+/);
-    if (fields[0] === 'v') positions.push(+fields[1], +fields[2], +fields[3]);
-    if (fields[0] === 'f') {
-      const corner = fields.slice(1).map((c) => parseInt(c, 10) - 1);
-      for (let k = 2; k < corner.length; ++k) triangles.push(corner[0], corner[k - 1], corner[k]);
-    }
-  }
-  return { positions: new Float64Array(positions), triangles: new Int32Array(triangles) };
-}
+const readObj = (name: string) => readMeshFile(fixturePath(name));
+
 
 describe('generateCage (wasm)', () => {
   for (const [name, params] of [

@@ -1,26 +1,14 @@
 // Mean value coordinates and the Interpolator through the wasm module, on spot + spot_cage200:
 // the key invariants, the optimized kernel against the reference loop, and full/moved
 // consistency of the per-frame interpolation.
-import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { Interpolator } from '../../web/core/interpolator';
 import { computeWeights, computeWeightsReference } from '../../web/core/mvc';
 import { fixturePath, loadCoreForTests } from './support/load_core';
+import { readMeshFile } from '../support/read_mesh';
 
-/** Minimal OBJ reader: `v` and fan-triangulated `f` records. */
-function readObj(name: string): { positions: Float64Array; triangles: Int32Array } {
-  const positions: number[] = [];
-  const triangles: number[] = [];
-  for (const line of readFileSync(fixturePath(name), 'utf8').split('\n')) {
-    const fields = line.trim().split(/\s+/);
-    if (fields[0] === 'v') positions.push(+fields[1], +fields[2], +fields[3]);
-    if (fields[0] === 'f') {
-      const corners = fields.slice(1).map((f) => parseInt(f, 10) - 1);
-      for (let k = 2; k < corners.length; k++) triangles.push(corners[0], corners[k - 1], corners[k]);
-    }
-  }
-  return { positions: new Float64Array(positions), triangles: new Int32Array(triangles) };
-}
+const readObj = (name: string) => readMeshFile(fixturePath(name));
+
 
 const mesh = readObj('spot.obj');
 const cage = readObj('spot_cage200.obj');

@@ -11,6 +11,7 @@
 // elements are dropped. Negative zero is written as 0. Meshes read from PLY or OFF are written as
 // triangles.
 import type { ParsedMesh } from './mesh_types';
+import { computeVertexNormals } from './vertex_normals';
 
 export interface WriteObjOptions {
   /** Also write area-weighted per-vertex normals as `vn` (default false). */
@@ -48,31 +49,6 @@ function checkPositions(positions: ArrayLike<number>, vertexCount: number): void
 }
 
 /**
- * Area-weighted unit vertex normals (zero for vertices no non-degenerate triangle uses).
- * @param[in] P  #V by 3 positions
- * @param[in] T  #T by 3 triangles
- * @returns #V by 3 normals
- */
-export function areaWeightedNormals(P: ArrayLike<number>, T: ArrayLike<number>): Float64Array {
-  const N = new Float64Array(P.length);
-  for (let t = 0; t < T.length; t += 3) {
-    const a = 3 * T[t], b = 3 * T[t + 1], c = 3 * T[t + 2];
-    const ux = P[b] - P[a], uy = P[b + 1] - P[a + 1], uz = P[b + 2] - P[a + 2];
-    const vx = P[c] - P[a], vy = P[c + 1] - P[a + 1], vz = P[c + 2] - P[a + 2];
-    // |u x v| is twice the area, so summing the raw cross products weights by area.
-    const nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-    N[a] += nx; N[a + 1] += ny; N[a + 2] += nz;
-    N[b] += nx; N[b + 1] += ny; N[b + 2] += nz;
-    N[c] += nx; N[c + 1] += ny; N[c + 2] += nz;
-  }
-  for (let i = 0; i < N.length; i += 3) {
-    const length = Math.hypot(N[i], N[i + 1], N[i + 2]);
-    if (length > 0) { N[i] /= length; N[i + 1] /= length; N[i + 2] /= length; }
-  }
-  return N;
-}
-
-/**
  * Writes a mesh with new positions as OBJ text.
  * @param[in] mesh       the mesh as read (faces, texture coordinates, groups and materials)
  * @param[in] positions  #V by 3 positions in the mesh's vertex order (e.g. deformed)
@@ -105,7 +81,8 @@ export function writeObj(
     }
   }
   if (withNormals) {
-    const N = areaWeightedNormals(positions, mesh.triangles);
+    const N = new Float32Array(positions.length);
+    computeVertexNormals(positions, mesh.triangles, N);
     for (let i = 0; i < N.length; i += 3) {
       out.push('vn ' + formatUnit(N[i]) + ' ' + formatUnit(N[i + 1]) + ' ' + formatUnit(N[i + 2]));
     }
