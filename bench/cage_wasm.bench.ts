@@ -121,4 +121,5 @@ for (const { name, mesh } of cases) {
   });
   console.error(`${name}: ${median(wall).toFixed(3)} s wall, ${median(cpu).toFixed(3)} s cpu`);
 }
-console.log(JSON.stringify({ bench: 'cage_wasm', ...params, runs, node: process.version, results }, null, 2));
+// One line: scripts/bench.sh keeps the last line of each benchmark.
+console.log(JSON.stringify({ bench: 'cage_wasm', ...params, runs, node: process.version, results }));

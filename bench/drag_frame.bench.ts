@@ -254,6 +254,20 @@ async function main() {
     console.log(`interval between drawn frames while dragging:   ${stats(intervals)}`);
     console.log(`release (full W·cage recompute):                ${stats(release)}`);
     console.log(`${frames.length} frames drawn for ${moves} pointer moves in ${((dragEnd - dragStart) / 1000).toFixed(2)} s`);
+    const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)] ?? null;
+    console.log(
+      JSON.stringify({
+        meshVertices: state.mesh!.vertexCount,
+        cageVertices: state.cage!.vertexCount,
+        groupVertices: selected,
+        frameMsMedian: median(frames.map((f) => f.work)),
+        deformMsMedian: median(flushes),
+        drawOnlyMsMedian: median(orbitFrames),
+        frameIntervalMsMedian: median(intervals),
+        pointerMoveMsMedian: median(moveHandlers),
+        releaseFullRecomputeMs: median(release),
+      }),
+    );
   } finally {
     await browser.close();
     server?.kill();

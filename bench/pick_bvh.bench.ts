@@ -36,3 +36,4 @@ console.log(`${triangles} triangles, ${position.count} vertices`);
 console.log(`build   median ${median(builds).toFixed(1)} ms`);
 console.log(`refit   median ${median(refits).toFixed(1)} ms`);
 console.log(`raycast median ${(median(casts) * 1000).toFixed(1)} µs`);
+console.log(JSON.stringify({ triangles, buildMs: median(builds), refitMs: median(refits), raycastUs: median(casts) * 1000 }));

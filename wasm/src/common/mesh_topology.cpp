@@ -94,8 +94,6 @@ TopologyReport analyzeTopology(const double* vertices, int vertexCount, const in
     }
     i = j;
   }
-  std::vector<char> used(vertexCount, 0);
-  for (const auto& e : edges) used[e.from] = 1;
   for (int t = 0; t < triangleCount; ++t) {
     const int32_t* f = triangles + 3 * t;
     if (f[0] == f[1] || f[1] == f[2] || f[2] == f[0]) continue;
