@@ -20,14 +20,18 @@ const args = new Map<string, string>();
 for (let i = 2; i < process.argv.length; i += 2) args.set(process.argv[i].replace(/^--/, ''), process.argv[i + 1]);
 const targetVertices = Number(args.get('vertices') ?? 100_000);
 const moves = Number(args.get('moves') ?? 120);
-const port = Number(args.get('port') ?? 4190);
+// Not 4190: the fetch standard blocks that port (sieve).
+const port = Number(args.get('port') ?? 4180);
 const WIDTH = 1100, HEIGHT = 750;
 
 async function startPreview(): Promise<{ url: string; server: ChildProcess | null }> {
   if (args.get('url')) return { url: args.get('url')!, server: null };
   const url = `http://127.0.0.1:${port}`;
   const root = fileURLToPath(new URL('..', import.meta.url));
-  const server = spawn('npx', ['vite', 'preview', '--bypass-lock', '--host', '127.0.0.1', '--port', String(port), '--strictPort'], { cwd: root, stdio: 'ignore' });
+  // Vite's own entry under this Node (not npx), so kill() stops the server itself.
+  const vite = fileURLToPath(new URL('../node_modules/vite/bin/vite.js', import.meta.url));
+  const server = spawn(process.execPath, [vite, 'preview', '--bypass-lock', '--host', '127.0.0.1', '--port', String(port), '--strictPort'], { cwd: root, stdio: 'ignore' });
+  process.on('exit', () => server.kill());
   for (let i = 0; i < 120; i++) {
     try {
       if ((await fetch(url)).ok) return { url, server };
