@@ -184,10 +184,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::vector<double> R(static_cast<size_t>(nC) * nP + 1, -7.0);
   const Status reference =
       cagedeform::meanValueCoordinatesReference(P.data(), nP, cage.V.data(), nC, cage.F.data(), nT, R.data());
-  // Known: for a cage wider than DBL_MAX (bounding box overflows) the reference says EmptyMesh
-  // where the kernel says NonFiniteInput (crashes/mvc-reference-status-cage-wider-than-dbl-max).
-  const bool knownOverflowCase = status == Status::NonFiniteInput && reference == Status::EmptyMesh;
-  require(reference == status || knownOverflowCase, "reference status differs", static_cast<int>(reference));
+  // Fixed: a cage wider than DBL_MAX made the reference say EmptyMesh
+  // (crashes/mvc-reference-status-cage-wider-than-dbl-max now replays clean).
+  require(reference == status, "reference status differs", static_cast<int>(reference));
   if (status != Status::Ok) return 0;
 
   std::vector<bool> used(nC, false);

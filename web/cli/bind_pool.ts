@@ -54,11 +54,21 @@ export async function bindInChunks(
         const first = chunk * chunkPoints;
         const count = Math.min(chunkPoints, pointCount - first);
         const weights = await new Promise<Float32Array>((resolve, reject) => {
-          worker.once('message', (m: { weights?: Float32Array; error?: string }) =>
-            m.error ? reject(new Error(m.error)) : resolve(m.weights!),
-          );
-          worker.once('error', reject);
-          worker.postMessage({ points: points.subarray(3 * first, 3 * (first + count)), cageVertices, cageTriangles });
+          // Each handler removes the other: a lingering 'error' listener would keep every
+          // chunk's promise, and so its weights, alive until the pool ends.
+          const onError = (error: Error) => {
+            worker.off('message', onMessage);
+            reject(error);
+          };
+          const onMessage = (m: { weights?: Float32Array; error?: string }) => {
+            worker.off('error', onError);
+            if (m.error) reject(new Error(m.error));
+            else resolve(m.weights!);
+          };
+          worker.once('message', onMessage);
+          worker.once('error', onError);
+          // slice, not subarray: postMessage would copy the whole underlying points buffer.
+          worker.postMessage({ points: points.slice(3 * first, 3 * (first + count)), cageVertices, cageTriangles });
         });
         ready.set(chunk, { firstPoint: first, pointCount: count, weights });
         wake?.();

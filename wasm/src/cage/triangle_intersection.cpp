@@ -40,9 +40,13 @@ Hull makeSegmentHull(const Vec3& p, const Vec3& q) {
 }
 
 // True when the projections onto `axis` are apart by more than tol (in length units).
-inline bool separatedAlong(const Vec3& axis, const Hull& a, const Hull& b, double tol) {
+inline bool separatedAlong(const Vec3& rawAxis, const Hull& a, const Hull& b, double tol) {
+  // Scaled to a largest component of 1, the axis's squared norm (a sixth power of the
+  // coordinates for edge × edge axes) neither overflows nor underflows at any mesh scale.
+  const double largest = rawAxis.cwiseAbs().maxCoeff();
+  if (!(largest > 0) || !std::isfinite(largest)) return false;
+  const Vec3 axis = rawAxis / largest;
   const double len2 = axis.squaredNorm();
-  if (!(len2 > 1e-300)) return false;
   double minA = axis.dot(a.p[0]), maxA = minA;
   for (int k = 1; k < a.count; ++k) {
     const double d = axis.dot(a.p[k]);

@@ -15,7 +15,8 @@ Status meanValueCoordinatesReference(const double* points, int pointCount, const
                                        cageTriangleCount, weights);
   if (status != Status::Ok) return status;
   const double diagonal = cageDiagonal(cageVertices, cageTriangles, cageTriangleCount);
-  if (!(diagonal > 0)) return Status::EmptyMesh;
+  // A cage too large for doubles is non-finite input, as the optimized kernel reports it.
+  if (!(diagonal > 0) || !std::isfinite(diagonal)) return diagonal > 0 ? Status::NonFiniteInput : Status::EmptyMesh;
   std::vector<int32_t> kept;
   std::vector<char> used(cageVertexCount, 0);
   for (int t = 0; t < cageTriangleCount; ++t) {
