@@ -84,7 +84,12 @@ export class App {
     statusElement: HTMLElement,
     messageElement: HTMLElement,
     dropHint: HTMLElement,
+    private readonly cancelButton: HTMLButtonElement,
   ) {
+    cancelButton.onclick = () => this.cancel();
+    window.addEventListener('keydown', (e) => {
+      if (e.key === 'Escape' && this.busy) this.cancel();
+    });
     this.viewer = new Viewer(container);
     this.status = new StatusLine(statusElement);
     this.banner = new MessageBanner(messageElement);
@@ -140,15 +145,18 @@ export class App {
       this.banner.error('Unknown sample "' + id + '".');
       return false;
     }
-    return this.run('Loading sample ' + sample.label, keepMessage, async (epoch) => {
+    const loaded = await this.run('Loading sample ' + sample.label, keepMessage, async (epoch) => {
       const [meshBytes, cageBytes] = await Promise.all([fetchBytes(sample.mesh), fetchBytes(sample.cage)]);
       const mesh = await this.parse(fileName(sample.mesh), meshBytes);
       const cageMesh = await this.parse(fileName(sample.cage), cageBytes);
       this.checkEpoch(epoch);
       const cage = this.prepareCage(cageMesh, 'sample');
       await this.install({ mesh, origin: { kind: 'sample', id: sample.id } }, cage, epoch);
-      this.panel.showSample(sample.id);
     });
+    // The menu shows what is loaded, also after a failed or cancelled choice.
+    const origin = this.scene?.mesh.origin;
+    if (origin?.kind === 'sample') this.panel.showSample(origin.id);
+    return loaded;
   }
 
   /** Loads a mesh (a cage is then generated for it) or a cage for the current mesh. */
@@ -513,6 +521,24 @@ export class App {
   // ---- running work ----------------------------------------------------------------------
 
   /**
+   * Stops whatever is in flight (loading, generating a cage, binding, waiting for a file a link
+   * names). Workers are stopped and replaced; what was shown stays as it was.
+   */
+  cancel(): boolean {
+    if (!this.busy) return false;
+    ++this.epoch;
+    this.pool.cancelAll('cancelled by the user');
+    this.cancelWaiting?.();
+    this.cancelWaiting = null;
+    this.status.done('cancelled');
+    return true;
+  }
+
+  private showBusy() {
+    this.cancelButton.hidden = !this.busy;
+  }
+
+  /**
    * Runs one user action: supersedes any action in flight (its workers are stopped), shows
    * progress, reports failure without touching the current state.
    */
@@ -522,6 +548,7 @@ export class App {
     this.cancelWaiting?.();
     this.cancelWaiting = null;
     this.busyCount++;
+    this.showBusy();
     this.status.reset();
     this.status.progress(what + '…');
     const start = performance.now();
@@ -542,6 +569,7 @@ export class App {
       return false;
     } finally {
       this.busyCount--;
+      this.showBusy();
       if (!this.busy && this.scene) {
         for (const resolve of this.readyWaiters.splice(0)) resolve();
       }

@@ -25,7 +25,7 @@ async function start(): Promise<App> {
     () => new Worker(new URL('../core/core.worker.ts', import.meta.url), { type: 'module', name: 'cagedeform-core' }),
     defaultPoolSize(),
   );
-  const app = new App(core, pool, element('viewport'), element('status'), element('message'), element('drop-hint'));
+  const app = new App(core, pool, element('viewport'), element('status'), element('message'), element('drop-hint'), element('cancel') as HTMLButtonElement);
   const requested = new URLSearchParams(location.search).get('sample');
   const fragment = location.hash.slice(1);
   const saved = requested || fragment ? null : await loadSession();
