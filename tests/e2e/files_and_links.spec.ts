@@ -39,6 +39,8 @@ test('drop a mesh, get a generated cage, pose it, share the link, reopen it else
   const restCage = await positions(page, 'cage');
   await dragOneCageVertex(page, 40, -30);
   await expect.poll(async () => (await positions(page, 'cage')).some((x, i) => x !== restCage[i])).toBe(true);
+  await stretchX(page, '1.6'); // moves every cage vertex; the link carries it as one factor
+  await expect.poll(async () => (await appState(page)).busy).toBe(false);
   const mesh = await positions(page, 'mesh');
   const cage = await positions(page, 'cage');
   const link = await page.evaluate(() => window.cageApp.shareLink());
@@ -58,6 +60,7 @@ test('drop a mesh, get a generated cage, pose it, share the link, reopen it else
   expect(state.cage?.source).toBe('generated');
   expect(relativeDifference(cage, await positions(other, 'cage'))).toBeLessThan(1e-4);
   expect(relativeDifference(mesh, await positions(other, 'mesh'))).toBeLessThan(1e-4);
+  await expect(other.locator('.lil-controller', { hasText: 'Stretch x' }).locator('input')).toHaveValue('1.6');
   await context.close();
 });
 

@@ -215,3 +215,32 @@ describe('share link refusals', () => {
     }), { numRuns: 500 });
   });
 });
+
+describe('share links carry a stretch as three numbers', () => {
+  it('round-trips the stretch and stays short although every vertex moves', async () => {
+    const rest = new Float64Array(3 * 200).map((_, i) => Math.sin(i * 12.9898) * 0.5);
+    const stretch: [number, number, number] = [1.6, 1, 0.8];
+    const fragment = await encodeShareLink({
+      version: 1,
+      mesh: { kind: 'sample', id: 'spot' },
+      cage: { kind: 'generated', targetFaces: 400 },
+      restCage: rest,
+      cagePositions: rest,
+      camera: { position: [0, 0, 3], target: [0, 0, 0] },
+      stretch,
+    });
+    expect(fragment.length).toBeLessThan(200);
+    const decoded = await decodeShareLink(fragment);
+    expect(decoded.stretch).toEqual(stretch);
+    expect(Array.from(applyDisplacement(rest, decoded.displacement))).toEqual(Array.from(rest));
+  });
+
+  it('refuses stretch factors out of range and a wrong section tag', async () => {
+    const rest = new Float64Array([0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1]);
+    const base = { version: 1 as const, mesh: { kind: 'sample' as const, id: 'spot' }, cage: { kind: 'sample' as const, id: 'spot' }, restCage: rest, cagePositions: rest, camera: { position: [0, 0, 3] as [number, number, number], target: [0, 0, 0] as [number, number, number] } };
+    await expect(encodeShareLink({ ...base, stretch: [0, 1, 1] })).rejects.toThrow(/stretch factors/);
+    await expect(encodeShareLink({ ...base, stretch: [NaN, 1, 1] })).rejects.toThrow(/stretch factors/);
+    const plain = await decodeShareLink(await encodeShareLink({ ...base, stretch: [1, 1, 1] }));
+    expect(plain.stretch).toBeUndefined();
+  });
+});

@@ -204,9 +204,10 @@ export class App {
       const posed = applyDisplacement(cage.positions, link.displacement);
       await this.install(mesh, cage, epoch);
       const scene = this.scene!;
-      scene.deformer.pose.restore({ pose: posed, stretch: [1, 1, 1] });
+      const stretch = link.stretch ?? [1, 1, 1];
+      scene.deformer.pose.restore({ pose: posed, stretch });
       scene.deformer.invalidate();
-      this.panel.showStretch([1, 1, 1]);
+      this.panel.showStretch(stretch);
       this.setCamera(link.camera);
       if (link.camera.fov) {
         this.viewer.camera.fov = link.camera.fov;
@@ -262,7 +263,7 @@ export class App {
     const scene = this.scene;
     if (!scene) throw new Error('Nothing to share yet.');
     scene.deformer.flush();
-    const fragment = await shareFragment(scene.mesh, scene.cage, scene.deformer.pose.display, this.viewer);
+    const fragment = await shareFragment(scene.mesh, scene.cage, scene.deformer.pose, this.viewer);
     const url = location.href.split('#')[0] + '#' + fragment;
     history.replaceState(null, '', url);
     return url;

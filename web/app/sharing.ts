@@ -4,6 +4,7 @@
 import { encodeShareLink, type ShareCageRef, type ShareMeshRef, type SharePose } from '../core/share_link';
 import { sha256Hex } from '../core/sha256';
 import type { CageDocument, MeshDocument } from './app';
+import type { CagePose } from './cage_pose';
 import type { Viewer } from './viewer';
 
 export async function meshReference(mesh: MeshDocument): Promise<ShareMeshRef> {
@@ -20,15 +21,16 @@ export function cageReference(cage: CageDocument, mesh: MeshDocument): ShareCage
   return { kind: 'file', name: cage.name, sha256: cage.sha256 };
 }
 
-/** The fragment (without '#') describing the scene as shown. */
-export async function shareFragment(mesh: MeshDocument, cage: CageDocument, display: Float64Array, viewer: Viewer): Promise<string> {
+/** The fragment (without '#') describing the scene as shown: the pose and its stretch apart. */
+export async function shareFragment(mesh: MeshDocument, cage: CageDocument, cagePose: CagePose, viewer: Viewer): Promise<string> {
   const camera = viewer.camera;
   const pose: SharePose = {
     version: 1,
     mesh: await meshReference(mesh),
     cage: cageReference(cage, mesh),
     restCage: cage.positions,
-    cagePositions: display,
+    cagePositions: cagePose.pose,
+    stretch: cagePose.stretch,
     camera: {
       position: camera.position.toArray() as [number, number, number],
       target: viewer.controls.target.toArray() as [number, number, number],

@@ -57,9 +57,15 @@ export interface SharePose {
   cage: ShareCageRef;
   /** #V by 3 rest cage positions (not encoded; the receiver rebuilds them). */
   restCage: Float64Array;
-  /** #V by 3 current cage positions. */
+  /** #V by 3 current cage positions (before `stretch`, when one is given). */
   cagePositions: Float64Array;
   camera: ShareCamera;
+  /**
+   * Per-axis stretch factors about the rest cage's barycentre, applied after the displacement.
+   * Kept apart because a stretch moves every vertex: as a displacement it would make the link
+   * long, as three numbers it costs 25 bytes. Omitted or [1, 1, 1]: no stretch.
+   */
+  stretch?: Vec3;
 }
 
 /** A quantised cage displacement, to be applied with applyDisplacement(). */
@@ -78,6 +84,7 @@ export interface DecodedSharePose {
   cage: ShareCageRef;
   displacement: CageDisplacement;
   camera: ShareCamera;
+  stretch?: Vec3;
 }
 
 /** A link that cannot be made or read, with the reason (`reason`) in plain words. */
@@ -187,6 +194,16 @@ export function quantizationStep(rest: Float64Array): number {
   const diagonal = Math.hypot(x1 - x0, y1 - y0, z1 - z0);
   if (!(diagonal > 0) || !Number.isFinite(diagonal)) fail('the rest cage has zero size (all vertices at one point)');
   return diagonal / SHARE_STEPS_PER_DIAGONAL;
+}
+
+/** Marks the optional stretch section after the displacement. */
+const STRETCH_TAG = 0x53;
+/** Stretch factors a link may carry (the sliders span 0.25 to 4). */
+const STRETCH_RANGE = [1 / 64, 64] as const;
+
+function checkStretch(s: Vec3): void {
+  if (!s.every((x) => Number.isFinite(x) && x >= STRETCH_RANGE[0] && x <= STRETCH_RANGE[1]))
+    fail(`stretch factors must be 3 numbers from ${STRETCH_RANGE[0]} to ${STRETCH_RANGE[1]}`);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -508,6 +525,11 @@ export async function encodeShareLink(pose: SharePose): Promise<string> {
   writeCage(w, pose.cage);
   writeCamera(w, pose.camera);
   writeDisplacement(w, { vertexCount: n, step, steps });
+  if (pose.stretch && pose.stretch.some((s) => s !== 1)) {
+    checkStretch(pose.stretch);
+    w.u8(STRETCH_TAG);
+    for (const s of pose.stretch) w.f64(s);
+  }
   return sealPayload(w.result());
 }
 
@@ -524,11 +546,17 @@ export async function decodeShareLink(fragment: string): Promise<DecodedSharePos
   const cage = readCage(r);
   const camera = readCamera(r);
   const displacement = readDisplacement(r);
+  let stretch: Vec3 | undefined;
+  if (!r.done()) {
+    if (r.u8() !== STRETCH_TAG) damaged('there is unexpected data at the end');
+    stretch = [r.f64(), r.f64(), r.f64()];
+    checkStretch(stretch);
+  }
   if (!r.done()) damaged('there is unexpected data at the end');
   checkMesh(mesh);
   checkCage(cage);
   checkCamera(camera);
-  return { version: 1, mesh, cage, displacement, camera };
+  return stretch ? { version: 1, mesh, cage, displacement, camera, stretch } : { version: 1, mesh, cage, displacement, camera };
 }
 
 /**
