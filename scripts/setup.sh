@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, then builds the wasm core when its sources changed.
 # Usage: scripts/setup.sh app   (to run the app: emscripten, Eigen, acorn, npm packages)
-#        scripts/setup.sh test  (also chromium, cmake, ninja, GoogleTest, clang for the test suite)
+#        scripts/setup.sh test  (also chromium, cmake, ninja, g++, GoogleTest for the test suite)
 # As root it installs Debian packages itself; otherwise it prints the exact command to run.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -151,9 +151,13 @@ test('malformed, tampered and oversized links are refused and the scene stays', 
   }
 });
 
-test('a reload restores the mesh, cage and pose', async ({ page }) => {
+test('a reload after a drag restores the mesh, cage and pose', async ({ page }) => {
   await openApp(page);
   await stretchX(page, '2');
+  await expect.poll(async () => (await appState(page)).busy).toBe(false);
+  const stretched = await positions(page, 'cage');
+  await dragOneCageVertex(page, -35, 25); // the drag is the last edit before the reload
+  await expect.poll(async () => (await positions(page, 'cage')).some((x, i) => x !== stretched[i])).toBe(true);
   await expect.poll(async () => (await appState(page)).busy).toBe(false);
   const cage = await positions(page, 'cage');
   const mesh = await positions(page, 'mesh');

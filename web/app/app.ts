@@ -88,15 +88,20 @@ export class App {
   ) {
     cancelButton.onclick = () => this.cancel();
     window.addEventListener('keydown', (e) => {
-      if (e.key === 'Escape' && this.busy) this.cancel();
+      if (e.key === 'Escape' && this.busy && !e.defaultPrevented && !(e.target as Element | null)?.closest?.('dialog')) this.cancel();
     });
     this.viewer = new Viewer(container);
     this.status = new StatusLine(statusElement);
     this.banner = new MessageBanner(messageElement);
     this.viewer.beforeRender = () => {
-      const scene = this.scene;
-      if (scene?.deformer.flush() && !scene.deformer.dragging) this.saveSoon();
+      const deformer = this.scene?.deformer;
+      if (!deformer) return;
+      deformer.flush();
+      // Saved from the deformer's flag, since a flush elsewhere (end of a drag, the hook,
+      // export) may have applied the change before this frame.
+      if (deformer.takeUnsaved()) this.saveSoon();
     };
+    window.addEventListener('pagehide', () => void this.saver.flush());
     this.viewer.controls.addEventListener('end', () => this.saveSoon());
     this.saver.onError = (message) => this.banner.warning(message);
     this.fileInput = new FileInput(
@@ -147,8 +152,8 @@ export class App {
     }
     const loaded = await this.run('Loading sample ' + sample.label, keepMessage, async (epoch) => {
       const [meshBytes, cageBytes] = await Promise.all([fetchBytes(sample.mesh), fetchBytes(sample.cage)]);
-      const mesh = await this.parse(fileName(sample.mesh), meshBytes);
-      const cageMesh = await this.parse(fileName(sample.cage), cageBytes);
+      const mesh = await this.parse(fileName(sample.mesh), meshBytes, epoch);
+      const cageMesh = await this.parse(fileName(sample.cage), cageBytes, epoch);
       this.checkEpoch(epoch);
       const cage = this.prepareCage(cageMesh, 'sample');
       await this.install({ mesh, origin: { kind: 'sample', id: sample.id } }, cage, epoch);
@@ -162,8 +167,7 @@ export class App {
   /** Loads a mesh (a cage is then generated for it) or a cage for the current mesh. */
   async loadFile(name: string, bytes: Uint8Array, role: 'mesh' | 'cage'): Promise<boolean> {
     return this.run('Opening ' + name, false, async (epoch) => {
-      const parsed = await this.parse(name, bytes);
-      this.checkEpoch(epoch);
+      const parsed = await this.parse(name, bytes, epoch);
       if (role === 'cage') {
         if (!this.scene) throw new Error('Open a mesh before its cage.');
         const cage = this.prepareCage(parsed, 'file');
@@ -239,18 +243,21 @@ export class App {
     this.banner.warning(`This link uses your own ${role} file ${name}. Drop it on the page (or pick it) to continue.`);
     this.status.progress(`Waiting for ${name} (SHA-256 ${sha256.slice(0, 12)}…)`);
     return new Promise((resolve, reject) => {
-      this.fileInput.intercept = async (droppedName, bytes) => {
+      const intercept = async (droppedName: string, bytes: Uint8Array) => {
         const actual = await sha256Hex(bytes);
+        if (this.fileInput.intercept !== intercept) return false; // superseded while hashing
         if (actual !== sha256) {
           this.banner.error(`${droppedName} is not the file this link was made with (its SHA-256 differs). Drop ${name}.`);
           return true; // keep waiting
         }
         this.fileInput.intercept = null;
+        this.cancelWaiting = null;
         resolve(bytes);
         return true;
       };
+      this.fileInput.intercept = intercept;
       this.cancelWaiting = () => {
-        this.fileInput.intercept = null;
+        if (this.fileInput.intercept === intercept) this.fileInput.intercept = null;
         reject(new CancelledError('stopped waiting for ' + name));
       };
     });
@@ -393,10 +400,12 @@ export class App {
     return targetFaces > 0 ? { targetFaces } : { sparseness };
   }
 
-  private async parse(name: string, bytes: Uint8Array): Promise<ParsedMesh> {
+  private async parse(name: string, bytes: Uint8Array, epoch?: number): Promise<ParsedMesh> {
+    if (epoch !== undefined) this.checkEpoch(epoch);
     const start = performance.now();
     const copy = bytes.slice().buffer;
     const mesh = await this.pool.request('parse', { name, bytes: copy });
+    if (epoch !== undefined) this.checkEpoch(epoch);
     this.status.done(
       `${name}: ${mesh.positions.length / 3} vertices, ${mesh.triangles.length / 3} triangles`,
       performance.now() - start,
@@ -451,20 +460,25 @@ export class App {
       cagePositions: cage.positions.slice(),
       cageTriangles: cage.triangles.slice(),
     });
-    const blocks = await this.pool.bind(mesh.positions, cage.positions, cage.triangles, (fraction, eta) =>
+    const binding = this.pool.bind(mesh.positions, cage.positions, cage.triangles, (fraction, eta) =>
       this.status.progress(`Binding ${pointCount.toLocaleString('en')} vertices to ${cageCount} cage vertices`, fraction, eta),
     );
+    // Both awaited together, so neither rejection goes unhandled.
+    const [blocks, report] = await Promise.all([binding, quality]);
     this.checkEpoch(epoch);
+    cage.quality = report;
     const interpolator = new Interpolator(this.core, pointCount, cageCount);
-    for (const block of blocks) interpolator.setWeightColumns(block.firstPoint, block.weights, block.pointCount);
+    let meshView: MeshView, cageView: CageView, pose: CagePose;
+    try {
+      for (const block of blocks) interpolator.setWeightColumns(block.firstPoint, block.weights, block.pointCount);
+      pose = new CagePose(cage.positions);
+      meshView = new MeshView(interpolator.full(pose.display), Uint32Array.from(mesh.triangles));
+      cageView = new CageView(cage.positions, cage.triangles);
+    } catch (error) {
+      interpolator.dispose(); // the weights are the largest block of the heap
+      throw error;
+    }
     this.status.done(`bound ${pointCount}×${cageCount} (${(bytes / 2 ** 20).toFixed(1)} MiB)`, performance.now() - start);
-    cage.quality = await quality;
-    this.checkEpoch(epoch);
-
-    const triangles = Uint32Array.from(mesh.triangles);
-    const pose = new CagePose(cage.positions);
-    const meshView = new MeshView(interpolator.full(pose.display), triangles);
-    const cageView = new CageView(cage.positions, cage.triangles);
     cageView.visible = this.cageVisible;
     const deformer = new Deformer(interpolator, pose, meshView, cageView);
 

@@ -12,6 +12,8 @@ export class Deformer {
   private pendingDrag = false;
   /** Milliseconds of the last interpolation (for the status line and benchmarks). */
   lastInterpolationMs = 0;
+  /** Set when a resting state (not mid-drag) was applied and not yet saved. */
+  private unsaved = false;
 
   constructor(
     private readonly interpolator: Interpolator,
@@ -43,6 +45,13 @@ export class Deformer {
     this.flush();
   }
 
+  /** Whether a resting state changed since the last call (then it should be saved). */
+  takeUnsaved(): boolean {
+    const unsaved = this.unsaved;
+    this.unsaved = false;
+    return unsaved;
+  }
+
   get dragging(): boolean {
     return this.dragIndices !== null;
   }
@@ -64,6 +73,7 @@ export class Deformer {
       return false;
     }
     this.cageView.update(this.pose.display);
+    if (!this.dragIndices) this.unsaved = true;
     this.lastInterpolationMs = performance.now() - start;
     return true;
   }

@@ -28,7 +28,8 @@ async function start(): Promise<App> {
   const app = new App(core, pool, element('viewport'), element('status'), element('message'), element('drop-hint'), element('cancel') as HTMLButtonElement);
   const requested = new URLSearchParams(location.search).get('sample');
   const fragment = location.hash.slice(1);
-  const saved = requested || fragment ? null : await loadSession();
+  // Read even when a link is given: if the link fails, the saved work is reopened, not overwritten.
+  const saved = requested ? null : await loadSession();
   void (async () => {
     // A link comes first, then the saved session; what cannot be reopened falls back to the
     // default sample (the message saying why stays on screen).

@@ -28,6 +28,8 @@ export interface SavedSession {
 const DATABASE = 'cagedeform';
 const STORE = 'session';
 const KEY = 'current';
+/** A user's mesh file (up to 256 MiB) is stored apart, and written only when it changes. */
+const MESH_BYTES_KEY = 'mesh-bytes';
 
 function openDatabase(): Promise<IDBDatabase> {
   return new Promise((resolve, reject) => {
@@ -58,7 +60,13 @@ async function transact<T>(mode: IDBTransactionMode, body: (store: IDBObjectStor
 export async function loadSession(): Promise<SavedSession | null> {
   try {
     const saved = await transact<SavedSession | undefined>('readonly', (store) => store.get(KEY));
-    return saved && saved.version === 1 ? saved : null;
+    if (!saved || saved.version !== 1) return null;
+    if (saved.mesh.kind === 'file') {
+      const bytes = await transact<ArrayBuffer | undefined>('readonly', (store) => store.get(MESH_BYTES_KEY));
+      if (!(bytes instanceof ArrayBuffer)) return null;
+      saved.mesh = { ...saved.mesh, bytes };
+    }
+    return saved;
   } catch (error) {
     console.warn('could not read the saved session:', error);
     return null;
@@ -74,6 +82,8 @@ export class SessionSaver {
   private timer: ReturnType<typeof setTimeout> | null = null;
   private latest: (() => SavedSession | null) | null = null;
   private writing: Promise<void> = Promise.resolve();
+  /** The mesh bytes last written, so an unchanged file is not written again. */
+  private storedBytes: ArrayBuffer | null = null;
   /** Called when saving fails (quota, private mode), with a readable reason. */
   onError: ((message: string) => void) | null = null;
 
@@ -91,9 +101,16 @@ export class SessionSaver {
     this.latest = null;
     const session = make?.();
     if (!session) return this.writing;
+    const bytes = session.mesh.kind === 'file' ? session.mesh.bytes : null;
+    const record = session.mesh.kind === 'file' ? { ...session, mesh: { ...session.mesh, bytes: new ArrayBuffer(0) } } : session;
     this.writing = this.writing.then(() =>
-      transact('readwrite', (store) => store.put(session, KEY)).then(
-        () => undefined,
+      transact('readwrite', (store) => {
+        if (bytes && bytes !== this.storedBytes) store.put(bytes, MESH_BYTES_KEY);
+        return store.put(record, KEY);
+      }).then(
+        () => {
+          this.storedBytes = bytes;
+        },
         (error) => this.onError?.('Your work could not be saved in this browser: ' + String(error?.message ?? error)),
       ),
     );

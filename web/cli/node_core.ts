@@ -12,7 +12,15 @@ export const WASM_PATH = fileURLToPath(new URL('../core/generated/cagedeform_cor
 /** An error to print as one line, exiting with status 1. */
 export class CliError extends Error {}
 
-export async function loadNodeCore(): Promise<CoreModule> {
+let loaded: Promise<CoreModule> | undefined;
+
+/** The core, instantiated once per process. */
+export function loadNodeCore(): Promise<CoreModule> {
+  loaded ??= loadUncached();
+  return loaded;
+}
+
+async function loadUncached(): Promise<CoreModule> {
   let bytes: Buffer;
   try {
     bytes = readFileSync(WASM_PATH);

@@ -43,13 +43,13 @@ export function withHeap<T>(core: CoreModule, body: (heap: HeapScope) => T): T {
 }
 
 export function readF64(core: CoreModule, pointer: number, count: number): Float64Array {
-  return new Float64Array(core.HEAPU8.buffer, pointer, count).slice();
+  return new Float64Array(core.HEAPU8.buffer, pointer >>> 0, count).slice();
 }
 export function readF32(core: CoreModule, pointer: number, count: number): Float32Array {
-  return new Float32Array(core.HEAPU8.buffer, pointer, count).slice();
+  return new Float32Array(core.HEAPU8.buffer, pointer >>> 0, count).slice();
 }
 export function readI32(core: CoreModule, pointer: number, count: number): Int32Array {
-  return new Int32Array(core.HEAPU8.buffer, pointer, count).slice();
+  return new Int32Array(core.HEAPU8.buffer, pointer >>> 0, count).slice();
 }
 
 /** Throws a CoreError with a readable message unless `status` is 0. */

@@ -65,7 +65,12 @@ export class CoreWorkerPool {
     const message = { ...payload, type, id } as unknown as CoreRequest;
     return new Promise<ResultOf[T]>((resolve, reject) => {
       slot.pending.set(id, { resolve: resolve as (v: unknown) => void, reject, onProgress: options.onProgress });
-      slot.worker.postMessage(message, transferablesOf(payload));
+      try {
+        slot.worker.postMessage(message, transferablesOf(payload));
+      } catch (error) {
+        slot.pending.delete(id);
+        reject(error instanceof Error ? error : new Error(String(error)));
+      }
     });
   }
 
@@ -108,7 +113,11 @@ export class CoreWorkerPool {
         ).then((weights) => ({ firstPoint: first, pointCount: end - first, weights })),
       );
     }
-    return Promise.all(jobs);
+    // When one part fails the others are of no use: stop them so the next action finds free workers.
+    return Promise.all(jobs).catch((error) => {
+      for (let part = 0; part < parts; part++) this.retire(part, new CancelledError('binding failed'));
+      throw error;
+    });
   }
 
   /** Stops everything in flight: the workers are terminated and replaced on next use. */
