@@ -1,7 +1,7 @@
 // `cagedeform bind MESH CAGE --out W.f32 [--workers N]`: the mean value coordinates of every
 // mesh vertex, written as a raw little-endian float32 matrix, one row per mesh vertex (file
 // order) and one column per cage vertex (file order). Rows are streamed to disk chunk by chunk.
-import { open } from 'node:fs/promises';
+import { open, unlink } from 'node:fs/promises';
 import { availableParallelism } from 'node:os';
 import { parse, numberOption } from './args';
 import { CliError, readMesh } from './node_core';
@@ -35,9 +35,12 @@ export async function bindCommand(args: string[]): Promise<object> {
       const bytes = new Uint8Array(rows.buffer, 0, n * cageVertices * 4);
       await file.write(bytes, 0, bytes.length, chunk.firstPoint * cageVertices * 4);
     }, () => (start = performance.now()));
-  } finally {
+  } catch (error) {
     await file.close();
+    await unlink(values.out).catch(() => undefined); // no truncated matrix left behind
+    throw error;
   }
+  await file.close();
   const seconds = (performance.now() - start) / 1000;
   const cageTriangles = cage.triangles.length / 3;
   return {

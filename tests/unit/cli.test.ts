@@ -1,0 +1,103 @@
+// The command-line tool, run as a user runs it (node bin/cagedeform.mjs), on the fixtures.
+import { execFile } from 'node:child_process';
+import { mkdtempSync, readFileSync, statSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { describe, expect, it } from 'vitest';
+import { parseObj } from '../../web/core/obj_parser';
+import { fixturePath } from './support/load_core';
+
+const BIN = fileURLToPath(new URL('../../bin/cagedeform.mjs', import.meta.url));
+const work = mkdtempSync(join(tmpdir(), 'cagedeform-cli-'));
+
+function run(...args: string[]): Promise<{ code: number; stdout: string; stderr: string }> {
+  return new Promise((resolve) => {
+    execFile(process.execPath, [BIN, ...args], { timeout: 120_000 }, (error, stdout, stderr) =>
+      resolve({ code: error ? (typeof error.code === 'number' ? error.code : 1) : 0, stdout, stderr }),
+    );
+  });
+}
+
+const lastJson = (stdout: string) => JSON.parse(stdout.trim().split('\n').pop()!);
+
+describe('cagedeform CLI', () => {
+  it('--help lists every subcommand', async () => {
+    const { code, stdout } = await run('--help');
+    expect(code).toBe(0);
+    for (const command of ['info', 'bind', 'deform', 'cage']) expect(stdout).toMatch(new RegExp('^  ' + command + ' ', 'm'));
+  });
+
+  it('info prints the counts as the last JSON line', async () => {
+    const { code, stdout } = await run('info', fixturePath('spot.obj'));
+    expect(code).toBe(0);
+    expect(lastJson(stdout)).toMatchObject({ name: 'spot.obj', vertices: 2930, triangles: 5856, closed: true, outward: true });
+  });
+
+  it('bad input exits 1 with one line naming the problem', async () => {
+    const missing = await run('info', join(work, 'nope.obj'));
+    expect(missing.code).toBe(1);
+    expect(missing.stderr.trim().split('\n')).toHaveLength(1);
+    expect(missing.stderr).toMatch(/cannot read .*nope\.obj: ENOENT/);
+    const junk = join(work, 'junk.obj');
+    writeFileSync(junk, 'v 0 0 0\nv 1 0 0\nf 1 2 9\n');
+    const bad = await run('info', junk);
+    expect(bad.code).toBe(1);
+    expect(bad.stderr).toMatch(/junk\.obj, line 3: .*out of range/);
+    expect((await run('bind', fixturePath('spot.obj'))).stderr).toMatch(/expected MESH CAGE/);
+    expect((await run('frobnicate')).code).toBe(1);
+  });
+
+  it('bind writes rows that sum to 1 and reproduce each vertex (linear precision)', async () => {
+    const out = join(work, 'w.f32');
+    const { code, stdout } = await run('bind', fixturePath('spot.obj'), fixturePath('spot_cage200.obj'), '--out', out, '--workers', '2');
+    expect(code).toBe(0);
+    const summary = lastJson(stdout);
+    expect(summary).toMatchObject({ vertices: 2930, cageVertices: 102, cageTriangles: 200, workers: 2 });
+    expect(statSync(out).size).toBe(4 * 2930 * 102);
+    const bytes = readFileSync(out);
+    const w = new Float32Array(bytes.buffer, bytes.byteOffset, bytes.byteLength / 4);
+    const mesh = parseObj('spot.obj', readFileSync(fixturePath('spot.obj')));
+    const cage = parseObj('cage.obj', readFileSync(fixturePath('spot_cage200.obj')));
+    let worst = 0;
+    for (let p = 0; p < 2930; p++) {
+      let sum = 0;
+      const x = [0, 0, 0];
+      for (let c = 0; c < 102; c++) {
+        const weight = w[p * 102 + c];
+        sum += weight;
+        for (let k = 0; k < 3; k++) x[k] += weight * cage.positions[3 * c + k];
+      }
+      expect(Math.abs(sum - 1)).toBeLessThan(1e-5);
+      for (let k = 0; k < 3; k++) worst = Math.max(worst, Math.abs(x[k] - mesh.positions[3 * p + k]));
+    }
+    expect(worst).toBeLessThan(1e-5 * 2); // spot's diagonal is about 2
+  });
+
+  it('deform moves the mesh with a scaled cage by the same scale, keeping order and faces', async () => {
+    const cageText = readFileSync(fixturePath('spot_cage200.obj'), 'utf8');
+    const posed = cageText.replace(/^v (\S+) (\S+) (\S+)/gm, (_, x, y, z) => `v ${2 * +x} ${+y} ${+z}`);
+    writeFileSync(join(work, 'posed.obj'), posed);
+    const out = join(work, 'deformed.obj');
+    const { code } = await run('deform', fixturePath('spot.obj'), fixturePath('spot_cage200.obj'), join(work, 'posed.obj'), '--out', out);
+    expect(code).toBe(0);
+    const original = parseObj('spot.obj', readFileSync(fixturePath('spot.obj')));
+    const deformed = parseObj('deformed.obj', readFileSync(out));
+    expect(Array.from(deformed.triangles)).toEqual(Array.from(original.triangles));
+    let worst = 0;
+    for (let i = 0; i < original.positions.length; i++) {
+      const expected = i % 3 === 0 ? 2 * original.positions[i] : original.positions[i];
+      worst = Math.max(worst, Math.abs(deformed.positions[i] - expected));
+    }
+    expect(worst).toBeLessThan(4e-5);
+  });
+
+  it('cage writes an enclosing cage and reports its measured quality', async () => {
+    const out = join(work, 'cage.obj');
+    const { code, stdout } = await run('cage', fixturePath('cow.obj'), '--faces', '300', '--out', out);
+    expect(code).toBe(0);
+    const summary = lastJson(stdout);
+    expect(summary).toMatchObject({ closed: true, manifold: true, outward: true, inside: 1, intersections: 0 });
+    expect(parseObj('cage.obj', readFileSync(out)).triangles.length / 3).toBe(summary.faces);
+  });
+});
