@@ -29,11 +29,17 @@ fi
 export NODE_PATH="${NODE_PATH:+$NODE_PATH:}/usr/share/nodejs"
 
 start=$(date +%s%N)
-# shellcheck disable=SC2086
-emcc $sources \
-  -std=c++17 -O3 -msimd128 -DNDEBUG -DEIGEN_NO_DEBUG \
-  -I"$here/src" -I/usr/include/eigen3 \
-  -fno-exceptions \
+# Compile the sources in parallel (one job per core), then link once.
+objects="$here/../build/wasm-objects"
+rm -rf "$objects"
+mkdir -p "$objects"
+compile_flags="-std=c++17 -O3 -msimd128 -DNDEBUG -DEIGEN_NO_DEBUG -I$here/src -I/usr/include/eigen3 -fno-exceptions"
+export compile_flags objects
+printf '%s\n' $sources | xargs -P "$(nproc)" -I{} sh -c \
+  'emcc $compile_flags -c "$1" -o "$objects/$(echo "$1" | tr / _).o"' _ {}
+# shellcheck disable=SC2046
+emcc $(find "$objects" -name '*.o' | sort) \
+  -O3 -msimd128 -fno-exceptions \
   -sMODULARIZE -sEXPORT_ES6 -sEXPORT_NAME=createCoreModule -sENVIRONMENT=web,worker \
   -sALLOW_MEMORY_GROWTH -sMAXIMUM_MEMORY=4GB -sTOTAL_STACK=1MB \
   -sEXPORTED_RUNTIME_METHODS=HEAPU8,HEAP32,HEAPF32,HEAPF64 \
