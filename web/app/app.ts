@@ -12,7 +12,7 @@ import { cageProblem, orientOutward } from '../core/cage_checks';
 import { Viewer } from './viewer';
 import { MeshView } from './mesh_view';
 import { CageView } from './cage_view';
-import { CagePose } from './cage_pose';
+import { CagePose, type PoseSnapshot } from './cage_pose';
 import { Deformer } from './deformer';
 import { StatusLine, formatMilliseconds } from './status_line';
 import { MessageBanner } from './message_banner';
@@ -207,11 +207,7 @@ export class App {
       // Checked before anything is replaced, so a link that does not fit leaves the scene alone.
       const posed = applyDisplacement(cage.positions, link.displacement);
       await this.install(mesh, cage, epoch);
-      const scene = this.scene!;
-      const stretch = link.stretch ?? [1, 1, 1];
-      scene.deformer.pose.restore({ pose: posed, stretch });
-      scene.deformer.invalidate();
-      this.panel.showStretch(stretch);
+      this.applyPose({ pose: posed, stretch: link.stretch ?? [1, 1, 1] });
       this.setCamera(link.camera);
       if (link.camera.fov) {
         this.viewer.camera.fov = link.camera.fov;
@@ -333,12 +329,7 @@ export class App {
         sha256: saved.cage.sha256,
       };
       await this.install(mesh, cage, epoch);
-      const scene = this.scene!;
-      if (saved.pose.pose.length === cage.positions.length) {
-        scene.deformer.pose.restore(saved.pose);
-        scene.deformer.invalidate();
-        this.panel.showStretch(saved.pose.stretch);
-      }
+      if (saved.pose.pose.length === cage.positions.length) this.applyPose(saved.pose);
       if (saved.camera) this.setCamera(saved.camera);
       this.viewer.requestFrame();
     });
@@ -526,10 +517,16 @@ export class App {
 
   resetPose(): void {
     const scene = this.scene;
-    if (!scene) return;
-    scene.deformer.pose.restore({ pose: scene.deformer.pose.rest, stretch: [1, 1, 1] });
-    scene.deformer.invalidate();
-    this.panel.showStretch([1, 1, 1]);
+    if (scene) this.applyPose({ pose: scene.deformer.pose.rest, stretch: [1, 1, 1] });
+  }
+
+  /** Shows a whole pose (undo, redo, reset, links, saved sessions): cage, mesh and sliders. */
+  applyPose(snapshot: PoseSnapshot): void {
+    const deformer = this.scene?.deformer;
+    if (!deformer) return;
+    deformer.pose.restore(snapshot);
+    deformer.invalidate();
+    this.panel.showStretch(deformer.pose.stretch);
     this.viewer.requestFrame();
   }
 

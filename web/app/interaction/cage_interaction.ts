@@ -169,7 +169,7 @@ export class CageInteraction {
       this.app.status.note('Nothing to undo.');
       return false;
     }
-    this.apply(state, edit.before);
+    this.apply(edit.before);
     this.app.status.note('Undid ' + edit.label + '.');
     return true;
   }
@@ -182,17 +182,13 @@ export class CageInteraction {
       this.app.status.note('Nothing to redo.');
       return false;
     }
-    this.apply(state, edit.after);
+    this.apply(edit.after);
     this.app.status.note('Redid ' + edit.label + '.');
     return true;
   }
 
-  private apply(state: SceneState, snapshot: PoseSnapshot): void {
-    const deformer = state.scene.deformer;
-    deformer.pose.restore(snapshot);
-    deformer.invalidate();
-    this.app.panel.showStretch(deformer.pose.stretch);
-    this.app.viewer.requestFrame();
+  private apply(snapshot: PoseSnapshot): void {
+    this.app.applyPose(snapshot);
     this.queueIdleUpdate();
   }
 
