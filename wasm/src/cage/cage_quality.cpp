@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cage/mesh_intersection.h"
+#include "cage/normalize_coordinates.h"
 #include "cage/triangle_bvh.h"
 #include "cage/triangle_intersection.h"
 #include "cage/winding_number.h"
@@ -46,12 +47,24 @@ Status validateMesh(const TriangleMesh& mesh) {
   return Status::Ok;
 }
 
-Status evaluateCage(const TriangleMesh& mesh, const TriangleMesh& cage, CageQuality& quality) {
+Status evaluateCage(const TriangleMesh& inputMesh, const TriangleMesh& inputCage, CageQuality& quality) {
   quality = CageQuality();
-  Status status = validateMesh(mesh);
+  Status status = validateMesh(inputMesh);
   if (status != Status::Ok) return status;
-  status = validateMesh(cage);
+  status = validateMesh(inputCage);
   if (status != Status::Ok) return status;
+  // Rated on copies centred at the mesh's box centre and scaled to unit diagonal, as
+  // generateCage works, so that the predicates hold at any scale. A cage too large to scale
+  // that way is rated in place.
+  CoordinateFrame unit;
+  status = boundingFrame(inputMesh, unit);
+  if (status != Status::Ok) return status;
+  TriangleMesh mesh, cage;
+  if (!toFrame(inputCage, unit, cage)) {
+    unit = CoordinateFrame();
+    toFrame(inputCage, unit, cage);
+  }
+  toFrame(inputMesh, unit, mesh);
 
   const TopologyReport topo =
       analyzeTopology(cage.vertices.data(), cage.vertexCount(), cage.triangles.data(), cage.triangleCount());

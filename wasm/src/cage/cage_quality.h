@@ -29,7 +29,10 @@ Status validateMesh(const TriangleMesh& mesh);
 // @param[in]  mesh     the enclosed mesh
 // @param[in]  cage     the cage to rate
 // @param[out] quality  the figures above
-// @return Ok or the validation status of mesh or cage
+// Both are rated after translating by the mesh's bounding-box centre and scaling by 1 / its
+// diagonal, so the figures do not depend on the magnitude of the coordinates.
+// @return Ok, the validation status of mesh or cage, or NonFiniteInput when the mesh's
+//         bounding box does not fit in a double
 Status evaluateCage(const TriangleMesh& mesh, const TriangleMesh& cage, CageQuality& quality);
 
 }  // namespace cagedeform

@@ -12,6 +12,7 @@
 #include "cage/flood_fill.h"
 #include "cage/manifold_voxels.h"
 #include "cage/mesh_components.h"
+#include "cage/normalize_coordinates.h"
 #include "cage/pca_frame.h"
 #include "cage/simplify_cage.h"
 #include "cage/smooth_cage.h"
@@ -110,15 +111,22 @@ Status validateParams(const CageParams& p) {
 
 }  // namespace
 
-Status generateCage(const TriangleMesh& mesh, const CageParams& params, TriangleMesh& cage, CageTimings& timings,
+Status generateCage(const TriangleMesh& input, const CageParams& params, TriangleMesh& cage, CageTimings& timings,
                     ProgressCallback callback, void* context) {
   timings = CageTimings();
   cage = TriangleMesh();
-  Status status = validateMesh(mesh);
+  Status status = validateMesh(input);
   if (status != Status::Ok) return status;
   status = validateParams(params);
   if (status != Status::Ok) return status;
   Stopwatch total, clock;
+  // Everything below runs on a copy centred at the origin with unit bounding-box diagonal, so
+  // that the geometry neither overflows nor underflows at any scale; the cage is mapped back.
+  CoordinateFrame unit;
+  status = boundingFrame(input, unit);
+  if (status != Status::Ok) return status;
+  TriangleMesh mesh;
+  if (!toFrame(input, unit, mesh)) return Status::NonFiniteInput;
   Progress progress{callback, context, kStepPca};
   const auto enter = [&](int step) {
     progress.step = step;
@@ -214,6 +222,10 @@ Status generateCage(const TriangleMesh& mesh, const CageParams& params, Triangle
   cage.triangles.resize(3 * F.size());
   for (size_t f = 0; f < F.size(); ++f)
     for (int k = 0; k < 3; ++k) cage.triangles[3 * f + k] = F[f][k];
+  if (!fromFrame(unit, cage.vertices)) {  // a cage around a mesh near DBL_MAX may not fit
+    cage = TriangleMesh();
+    return Status::NonFiniteInput;
+  }
   timings.total = total.lap();
   return Status::Ok;
 }

@@ -56,7 +56,8 @@ constexpr int kMaxCageCells = 256;
 //                       neither the mesh nor itself
 // @param[out] timings   seconds per step
 // @param[in]  progress  optional; returning false cancels
-// @return Ok, EmptyMesh, NonFiniteInput, InvalidArgument (bad indices or parameters),
+// @return Ok, EmptyMesh, NonFiniteInput (also when the bounding box or the cage around it does
+//         not fit in a double), InvalidArgument (bad indices or parameters),
 //         Cancelled, or InternalError (a factorization failed)
 Status generateCage(const TriangleMesh& mesh, const CageParams& params, TriangleMesh& cage, CageTimings& timings,
                     ProgressCallback progress = nullptr, void* context = nullptr);
