@@ -20,6 +20,7 @@
 
 #include "cage/cage_quality.h"
 #include "cage/generate_cage.h"
+#include "cage/normalize_coordinates.h"
 #include "common/mesh_topology.h"
 #include "fuzz_input.h"
 
@@ -111,20 +112,21 @@ Status expectedStatus(const TriangleMesh& mesh, const CageParams& p) {
   return Status::Ok;
 }
 
-// Magnitudes where the geometry predicates work in double: every |coordinate| <= 1e30, the
-// bounding-box diagonal >= 1e-30 and >= 1e-9 of the largest coordinate (coordinates resolve
-// the mesh), or all vertices on one point. Outside it (e.g. a box at 1e60 or 1e-60) evaluateCage counts phantom
-// self-intersections and generateCage may fail with InternalError (see the fuzz report).
+// Magnitudes where the full promises hold: generateCage and evaluateCage work on a copy
+// normalized to the mesh's bounding box, so any scale is fine as long as every |coordinate|
+// <= 1e300 (the cage around it still fits in a double), the bounding-box diagonal is >= 1e-290
+// (coordinates are normal doubles) and >= 1e-9 of the largest coordinate (coordinates resolve
+// the mesh), or all vertices are on one point. Outside it a refusal is acceptable.
 bool inSupportedRange(const TriangleMesh& mesh) {
   double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY}, largest = 0;
   for (size_t i = 0; i < mesh.vertices.size(); ++i) {
     const double x = mesh.vertices[i];
-    if (!(std::fabs(x) <= 1e30)) return false;
+    if (!(std::fabs(x) <= 1e300)) return false;
     largest = std::max(largest, std::fabs(x));
     lo[i % 3] = std::min(lo[i % 3], x), hi[i % 3] = std::max(hi[i % 3], x);
   }
   const double diagonal = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
-  return diagonal == 0 || (diagonal >= 1e-30 && diagonal >= 1e-9 * largest);  // a single point is fine
+  return diagonal == 0 || (diagonal >= 1e-290 && diagonal >= 1e-9 * largest);  // a single point is fine
 }
 
 // CD_FUZZ_DUMP=1 ./cage_fuzz crash-file prints the decoded case (for bug reports).
@@ -167,11 +169,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (expected != Status::Ok || inSupportedRange(mesh)) {
     require(status == expected, "status differs from the input checks", code);
   } else {
-    // Coordinates beyond 1e30 or extents below 1e-30: squared lengths and triple products
-    // overflow or underflow; a clear refusal is acceptable, a crash or NaN is not.
-    require(status == Status::Ok || status == Status::InternalError || status == Status::InvalidArgument ||
-                status == Status::NonFiniteInput,
-            "unexpected status outside the supported range", code);
+    // Coordinates beyond 1e300, denormal extents or ones the coordinates cannot resolve: a
+    // box or cage that does not fit in a double is refused, a crash or NaN is not acceptable.
+    require(status == Status::Ok || status == Status::NonFiniteInput, "unexpected status outside the supported range",
+            code);
   }
   if (status != Status::Ok) return 0;
 
@@ -181,8 +182,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (double t : {timings.pca, timings.voxelize, timings.smooth, timings.enclose, timings.total})
     require(std::isfinite(t) && t >= 0, "timing not finite", t);
 
+  // The signed volume overflows for cages near 1e240: rate the topology at unit size.
+  cagedeform::CoordinateFrame unit;
+  require(cagedeform::boundingFrame(cage, unit) == Status::Ok, "cage box does not fit in a double");
+  TriangleMesh unitCage;
+  require(cagedeform::toFrame(cage, unit, unitCage), "cage does not normalize");
   const cagedeform::TopologyReport topo = cagedeform::analyzeTopology(
-      cage.vertices.data(), cage.vertexCount(), cage.triangles.data(), cage.triangleCount());
+      unitCage.vertices.data(), unitCage.vertexCount(), unitCage.triangles.data(), unitCage.triangleCount());
   require(topo.closed(), "cage not closed", topo.boundaryEdges);
   require(topo.manifold(), "cage not manifold", topo.nonManifoldEdges + topo.nonManifoldVertices);
   require(topo.outward(), "cage not outward", topo.signedVolume);
