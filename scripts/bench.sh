@@ -10,12 +10,17 @@ cmake -S wasm -B build/bench -G Ninja -DCMAKE_BUILD_TYPE=Release -DCAGEDEFORM_NA
 ninja -C build/bench -j2 >&2
 out=bench/results/latest.json
 : >"$out"
-run() { # run NAME COMMAND...: keeps the last stdout line (the JSON) of each benchmark
+# The JSON a benchmark printed last: its whole output if that is one JSON value (pretty-printed
+# native benchmarks), else its last line (scripts that log progress first).
+last_json='const t = require("fs").readFileSync(0, "utf8").trim();
+let v; try { v = JSON.parse(t); } catch { v = JSON.parse(t.split("\n").pop()); }
+console.log(JSON.stringify(v));'
+run() { # run NAME COMMAND...: one JSON line {"NAME": result} per benchmark
   local name="$1"; shift
   echo "bench: $name" >&2
-  local line
-  if line=$("$@" | tail -n 1); then
-    echo "{\"$name\": $line}" | tee -a "$out"
+  local json
+  if json=$("$@" | node -e "$last_json"); then
+    echo "{\"$name\": $json}" | tee -a "$out"
   else
     echo "{\"$name\": {\"error\": \"failed\"}}" | tee -a "$out"
   fi
