@@ -15,6 +15,7 @@ import { closeSync, existsSync, mkdirSync, mkdtempSync, openSync, readFileSync, 
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { torusObj } from '../tests/support/torus';
 
 const args = new Map<string, string>();
 for (let i = 2; i < process.argv.length; i += 2) args.set(process.argv[i].replace(/^--/, ''), process.argv[i + 1]);
@@ -24,28 +25,6 @@ const workers = Number(args.get('workers') ?? 2);
 const generatedCage = args.get('cage') === 'generated';
 const root = fileURLToPath(new URL('..', import.meta.url));
 const cli = join(root, 'bin/cagedeform.mjs');
-
-/** Torus grid: `around` × `tube` vertices, R = 1, r = 0.35, consistently oriented. */
-function torusObj(around: number, tube: number): string {
-  const lines: string[] = [];
-  for (let i = 0; i < around; i++) {
-    const u = (2 * Math.PI * i) / around;
-    for (let j = 0; j < tube; j++) {
-      // A small wobble so that no two rows are congruent (no accidental symmetry).
-      const v = (2 * Math.PI * j) / tube;
-      const r = 0.35 * (1 + 0.05 * Math.sin(3 * u + 2 * v));
-      const x = (1 + r * Math.cos(v)) * Math.cos(u), y = (1 + r * Math.cos(v)) * Math.sin(u), z = r * Math.sin(v);
-      lines.push(`v ${x.toFixed(6)} ${y.toFixed(6)} ${z.toFixed(6)}`);
-    }
-  }
-  const id = (i: number, j: number) => 1 + (i % around) * tube + (j % tube);
-  for (let i = 0; i < around; i++)
-    for (let j = 0; j < tube; j++) {
-      const a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
-      lines.push(`f ${a} ${b} ${c}`, `f ${a} ${c} ${d}`);
-    }
-  return lines.join('\n') + '\n';
-}
 
 /** The box [lo, hi] with each side cut into k × k squares, two triangles each, outward. */
 function boxCageObj(lo: number[], hi: number[], k: number): string {

@@ -1,27 +1,10 @@
 import { expect, test } from '@playwright/test';
+import { torusObj } from '../support/torus';
 
 // A 250k-vertex mesh through the real page: read, cage generated (target 600 faces, set in the
 // panel as a user would), bound, shown. Prints the status line's step times as JSON for the
 // README. Software-rendered headless chromium on 2 cores: slow, hence the long timeout; the
 // times are printed, never asserted.
-
-/** Torus grid, `around` × `tube` vertices, with a wobble so no two rings are congruent. */
-function torusObj(around: number, tube: number): string {
-  const lines: string[] = ['# torus for the scale test'];
-  for (let i = 0; i < around; i++) {
-    const u = (2 * Math.PI * i) / around;
-    for (let j = 0; j < tube; j++) {
-      const v = (2 * Math.PI * j) / tube;
-      const r = 0.35 * (1 + 0.05 * Math.sin(3 * u + 2 * v));
-      const x = (1 + r * Math.cos(v)) * Math.cos(u), y = (1 + r * Math.cos(v)) * Math.sin(u), z = r * Math.sin(v);
-      lines.push(`v ${x.toFixed(6)} ${y.toFixed(6)} ${z.toFixed(6)}`);
-    }
-  }
-  const id = (i: number, j: number) => 1 + (i % around) * tube + (j % tube);
-  for (let i = 0; i < around; i++)
-    for (let j = 0; j < tube; j++) lines.push(`f ${id(i, j)} ${id(i + 1, j)} ${id(i + 1, j + 1)}`, `f ${id(i, j)} ${id(i + 1, j + 1)} ${id(i, j + 1)}`);
-  return lines.join('\n') + '\n';
-}
 
 test('a 250k-vertex mesh is read, caged, bound and shown; step times are printed', async ({ page }) => {
   test.setTimeout(600_000);
