@@ -23,7 +23,7 @@ import { FileInput } from './file_input';
 import { sha256Hex } from '../core/sha256';
 import { fetchLimited } from '../core/fetch_limited';
 import { MAX_MESH_FILE_BYTES } from '../core/mesh_types';
-import { applyDisplacement, decodeShareLink, type DecodedSharePose } from '../core/share_link';
+import { applyDisplacement, decodeShareLink, type ShareMeshRef } from '../core/share_link';
 import { writeCageObj, writeObj } from '../core/obj_writer';
 import { copyToClipboard, shareFragment } from './sharing';
 import { derivedName, downloadText } from './download';
@@ -188,7 +188,7 @@ export class App {
   async openShareLink(fragment: string): Promise<boolean> {
     return this.run('Opening the shared pose', false, async (epoch) => {
       const link = await decodeShareLink(fragment);
-      const mesh = await this.linkedMesh(link);
+      const mesh = await this.openMeshReference(link.mesh, 'The link');
       this.checkEpoch(epoch);
       let cage: CageDocument;
       if (link.cage.kind === 'sample') {
@@ -217,11 +217,11 @@ export class App {
     });
   }
 
-  private async linkedMesh(link: DecodedSharePose): Promise<MeshDocument> {
-    const ref = link.mesh;
+  /** The mesh a link or a saved session names: a sample, a URL, or a file the user is asked for. */
+  private async openMeshReference(ref: ShareMeshRef, namedBy: string): Promise<MeshDocument> {
     if (ref.kind === 'sample') {
       const sample = sampleById(ref.id);
-      if (!sample) throw new Error(`The link names a sample "${ref.id}" that this version does not have.`);
+      if (!sample) throw new Error(`${namedBy} names a sample "${ref.id}" that this version does not have.`);
       return { mesh: await this.parse(fileName(sample.mesh), await fetchBytes(sample.mesh)), origin: { kind: 'sample', id: sample.id } };
     }
     if (ref.kind === 'url') {
@@ -308,17 +308,11 @@ export class App {
   /** Reopens a saved session: its mesh, its cage as saved, its pose and camera. */
   async restoreSession(saved: SavedSession): Promise<boolean> {
     return this.run('Restoring your last session', false, async (epoch) => {
-      let mesh: MeshDocument;
-      if (saved.mesh.kind === 'sample') {
-        const sample = sampleById(saved.mesh.id);
-        if (!sample) throw new Error('The saved session names an unknown sample.');
-        mesh = { mesh: await this.parse(fileName(sample.mesh), await fetchBytes(sample.mesh)), origin: { kind: 'sample', id: sample.id } };
-      } else if (saved.mesh.kind === 'url') {
-        mesh = await this.linkedMesh({ mesh: saved.mesh } as DecodedSharePose);
-      } else {
-        const bytes = new Uint8Array(saved.mesh.bytes);
-        mesh = { mesh: await this.parse(saved.mesh.name, bytes), origin: { kind: 'file', bytes: saved.mesh.bytes } };
-      }
+      // A saved file's bytes are kept, so it is parsed again rather than asked for.
+      const mesh: MeshDocument =
+        saved.mesh.kind === 'file'
+          ? { mesh: await this.parse(saved.mesh.name, new Uint8Array(saved.mesh.bytes)), origin: { kind: 'file', bytes: saved.mesh.bytes } }
+          : await this.openMeshReference(saved.mesh, 'The saved session');
       this.checkEpoch(epoch);
       const cage: CageDocument = {
         name: saved.cage.name,
