@@ -11,6 +11,33 @@ function checkShapes(points: Float64Array, cageVertices: Float64Array, cageTrian
   }
 }
 
+/** Copies the inputs in, runs one of the two kernels (same C signature), copies the weights out. */
+function runKernel<T extends Float32Array | Float64Array>(
+  core: CoreModule,
+  kernel: '_cd_mvc_weights' | '_cd_mvc_weights_reference',
+  bytesPerWeight: 4 | 8,
+  read: (core: CoreModule, pointer: number, count: number) => T,
+  what: string,
+  points: Float64Array,
+  cageVertices: Float64Array,
+  cageTriangles: Int32Array,
+): T {
+  checkShapes(points, cageVertices, cageTriangles);
+  const pointCount = points.length / 3;
+  const cageCount = cageVertices.length / 3;
+  return withHeap(core, (heap) => {
+    const out = heap.alloc(bytesPerWeight * pointCount * cageCount);
+    check(
+      core[kernel](
+        heap.copyIn(points), pointCount, heap.copyIn(cageVertices), cageCount,
+        heap.copyIn(cageTriangles), cageTriangles.length / 3, out,
+      ),
+      what,
+    );
+    return read(core, out, pointCount * cageCount);
+  });
+}
+
 /**
  * Optimized MVC weights (float32) of every point with respect to a closed triangle cage.
  * @param points         #P×3 positions
@@ -25,20 +52,7 @@ export function computeWeights(
   cageVertices: Float64Array,
   cageTriangles: Int32Array,
 ): Float32Array {
-  checkShapes(points, cageVertices, cageTriangles);
-  const pointCount = points.length / 3;
-  const cageCount = cageVertices.length / 3;
-  return withHeap(core, (heap) => {
-    const out = heap.alloc(4 * pointCount * cageCount);
-    check(
-      core._cd_mvc_weights(
-        heap.copyIn(points), pointCount, heap.copyIn(cageVertices), cageCount,
-        heap.copyIn(cageTriangles), cageTriangles.length / 3, out,
-      ),
-      'computing mean value coordinates',
-    );
-    return readF32(core, out, pointCount * cageCount);
-  });
+  return runKernel(core, '_cd_mvc_weights', 4, readF32, 'computing mean value coordinates', points, cageVertices, cageTriangles);
 }
 
 /**
@@ -51,18 +65,5 @@ export function computeWeightsReference(
   cageVertices: Float64Array,
   cageTriangles: Int32Array,
 ): Float64Array {
-  checkShapes(points, cageVertices, cageTriangles);
-  const pointCount = points.length / 3;
-  const cageCount = cageVertices.length / 3;
-  return withHeap(core, (heap) => {
-    const out = heap.alloc(8 * pointCount * cageCount);
-    check(
-      core._cd_mvc_weights_reference(
-        heap.copyIn(points), pointCount, heap.copyIn(cageVertices), cageCount,
-        heap.copyIn(cageTriangles), cageTriangles.length / 3, out,
-      ),
-      'computing reference mean value coordinates',
-    );
-    return readF64(core, out, pointCount * cageCount);
-  });
+  return runKernel(core, '_cd_mvc_weights_reference', 8, readF64, 'computing reference mean value coordinates', points, cageVertices, cageTriangles);
 }
