@@ -16,6 +16,7 @@
 #include "cage/tighten_cage.h"
 #include "cage/voxelize.h"
 #include "test_support.h"
+#include "cage_expectations.h"
 
 namespace cagedeform {
 namespace {
@@ -68,11 +69,7 @@ TriangleMesh toMesh(const std::vector<Vec3>& V, const std::vector<std::array<int
 
 CageQuality expectValid(const VoxelCase& s, const std::vector<Vec3>& V, const std::vector<std::array<int32_t, 3>>& F) {
   CageQuality q;
-  EXPECT_EQ(evaluateCage(s.mesh, toMesh(V, F), q), Status::Ok);
-  EXPECT_TRUE(q.closed && q.manifold && q.outward);
-  EXPECT_EQ(q.insideFraction, 1.0);
-  EXPECT_EQ(q.intersections, 0);
-  EXPECT_EQ(q.selfIntersections, 0);
+  cagedeform::testing::expectEnclosingCage(s.mesh, toMesh(V, F), &q);
   return q;
 }
 

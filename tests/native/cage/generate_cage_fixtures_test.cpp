@@ -7,6 +7,7 @@
 
 #include "cage/generate_cage.h"
 #include "test_support.h"
+#include "cage_expectations.h"
 
 namespace cagedeform {
 namespace {
@@ -31,13 +32,7 @@ void expectValidCage(const TriangleMesh& mesh, const CageParams& params) {
   ASSERT_EQ(generateCage(mesh, params, cage, timings), Status::Ok);
   ASSERT_GT(cage.triangleCount(), 0);
   CageQuality q;
-  ASSERT_EQ(evaluateCage(mesh, cage, q), Status::Ok);
-  EXPECT_TRUE(q.closed);
-  EXPECT_TRUE(q.manifold);
-  EXPECT_TRUE(q.outward);
-  EXPECT_EQ(q.insideFraction, 1.0);
-  EXPECT_EQ(q.intersections, 0);
-  EXPECT_EQ(q.selfIntersections, 0);
+  cagedeform::testing::expectEnclosingCage(mesh, cage, &q);
   EXPECT_GT(q.meanDistanceRelative, 0.0);
   if (params.targetFaces > 0) {
     EXPECT_LE(cage.triangleCount(), params.targetFaces * 3) << "far above the target";

@@ -15,6 +15,7 @@
 #include "cage/winding_number.h"
 #include "common/mesh_topology.h"
 #include "test_support.h"
+#include "cage_expectations.h"
 
 namespace cagedeform {
 namespace {
@@ -148,12 +149,8 @@ TEST(GenerateCage, EnclosesSeveralPiecesWithOneClosedCage) {
     CageParams params;
     params.sparseness = s;
     const TriangleMesh cage = generate(mesh, params);
-    CageQuality q;
-    ASSERT_EQ(evaluateCage(mesh, cage, q), Status::Ok);
-    EXPECT_TRUE(q.closed && q.manifold && q.outward) << s;
-    EXPECT_EQ(q.insideFraction, 1.0) << s;
-    EXPECT_EQ(q.intersections, 0) << s;
-    EXPECT_EQ(q.selfIntersections, 0) << s;
+    SCOPED_TRACE(::testing::Message() << "sparseness " << s);
+    cagedeform::testing::expectEnclosingCage(mesh, cage);
     const TopologyReport topo = analyzeTopology(cage.vertices.data(), cage.vertexCount(), cage.triangles.data(),
                                                 cage.triangleCount());
     EXPECT_EQ(topo.components, 1) << s;
@@ -185,12 +182,7 @@ TEST(GenerateCage, HandlesDegenerateMeshes) {
       CageParams params;
       params.targetFaces = target;
       const TriangleMesh cage = generate(*mesh, params);
-      CageQuality q;
-      ASSERT_EQ(evaluateCage(*mesh, cage, q), Status::Ok);
-      EXPECT_TRUE(q.closed && q.manifold && q.outward);
-      EXPECT_EQ(q.insideFraction, 1.0);
-      EXPECT_EQ(q.intersections, 0);
-      EXPECT_EQ(q.selfIntersections, 0);
+      cagedeform::testing::expectEnclosingCage(*mesh, cage);
     }
 }
 
@@ -286,13 +278,9 @@ TEST(SharedDataCages, AllMeshesAllSettings) {
       if (setting < 3) params.sparseness = 0.2 + 0.3 * setting;
       else params.targetFaces = setting == 3 ? 300 : 1000;
       const TriangleMesh cage = generate(mesh, params);
+      SCOPED_TRACE(name + " setting " + std::to_string(setting));
       CageQuality q;
-      ASSERT_EQ(evaluateCage(mesh, cage, q), Status::Ok);
-      const std::string what = name + " setting " + std::to_string(setting);
-      EXPECT_TRUE(q.closed && q.manifold && q.outward) << what;
-      EXPECT_EQ(q.insideFraction, 1.0) << what;
-      EXPECT_EQ(q.intersections, 0) << what;
-      EXPECT_EQ(q.selfIntersections, 0) << what;
+      cagedeform::testing::expectEnclosingCage(mesh, cage, &q);
       std::printf("    %-20s setting %d: %5d faces, mean distance %.4f\n", name.c_str(), setting, cage.triangleCount(),
                   q.meanDistanceRelative);
     }

@@ -13,6 +13,7 @@
 #include "cage/generate_cage.h"
 #include "cage/normalize_coordinates.h"
 #include "test_support.h"
+#include "cage_expectations.h"
 
 namespace cagedeform {
 namespace {
@@ -46,13 +47,7 @@ TEST(ScaleNormalization, ExtremeScalesGiveValidCages) {
     ASSERT_EQ(generateCage(mesh, params, cage, timings), Status::Ok);
     for (double x : cage.vertices) ASSERT_TRUE(std::isfinite(x));
     CageQuality q;
-    ASSERT_EQ(evaluateCage(mesh, cage, q), Status::Ok);
-    EXPECT_TRUE(q.closed);
-    EXPECT_TRUE(q.manifold);
-    EXPECT_TRUE(q.outward);
-    EXPECT_EQ(q.insideFraction, 1.0);
-    EXPECT_EQ(q.intersections, 0);
-    EXPECT_EQ(q.selfIntersections, 0);
+    cagedeform::testing::expectEnclosingCage(mesh, cage, &q);
     EXPECT_GT(q.meanDistanceRelative, 0.0);
     EXPECT_LT(q.meanDistanceRelative, 0.2);
     ASSERT_EQ(generateCage(mesh, params, again, timings), Status::Ok);
