@@ -8,7 +8,7 @@
 //   --faces N   target face count mode instead of s_F
 import { readFileSync, readdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { evaluateCage, generateCage } from '../web/core/cage';
+import { evaluateCage, generateCage, type CageSettings } from '../web/core/cage';
 import { loadCoreModule } from '../web/core/wasm_module';
 import { readMeshFile as readObj } from '../tests/support/read_mesh';
 
@@ -17,7 +17,7 @@ for (let i = 2; i < process.argv.length; i += 2) args.set(process.argv[i].replac
 const runs = Number(args.get('runs') ?? 3);
 const sparseness = Number(args.get('sparseness') ?? 0.5);
 const targetFaces = Number(args.get('faces') ?? 0);
-const params = targetFaces > 0 ? { targetFaces } : { sparseness };
+const params: CageSettings = targetFaces > 0 ? { kind: 'faces', value: targetFaces } : { kind: 'sparseness', value: sparseness };
 const fixtures = fileURLToPath(new URL('../tests/fixtures/', import.meta.url));
 
 interface Mesh {
@@ -122,4 +122,4 @@ for (const { name, mesh } of cases) {
   console.error(`${name}: ${median(wall).toFixed(3)} s wall, ${median(cpu).toFixed(3)} s cpu`);
 }
 // One line: scripts/bench.sh keeps the last line of each benchmark.
-console.log(JSON.stringify({ bench: 'cage_wasm', ...params, runs, node: process.version, results }));
+console.log(JSON.stringify({ bench: 'cage_wasm', settings: params, runs, node: process.version, results }));

@@ -7,6 +7,8 @@ bash scripts/setup.sh test
 
 echo "== type check"
 npx tsc --noEmit
+echo "== import rules (dependency-cruiser, .dependency-cruiser.cjs)"
+npx depcruise web
 echo "== vitest"
 npx vitest run
 echo "== native (ctest)"

@@ -128,7 +128,7 @@ test('a share link naming a javascript: URL or a file name with markup runs noth
   const placeholder = 'https://example.org';
   const evil = 'javascript:alert(1)';
   expect(evil.length).toBe(placeholder.length);
-  const good = await encodeShareLink({ version: 1, mesh: { kind: 'url', url: placeholder }, cage: { kind: 'generated', sparseness: 0.5 }, restCage: rest, cagePositions: rest, camera });
+  const good = await encodeShareLink({ version: 1, mesh: { kind: 'url', url: placeholder }, cage: { kind: 'generated', settings: { kind: 'sparseness', value: 0.5 } }, restCage: rest, cagePositions: rest, camera });
   const payload = await openPayload(good);
   const at = Buffer.from(payload).indexOf(placeholder);
   expect(at).toBeGreaterThan(0);
@@ -146,7 +146,7 @@ test('a share link naming a javascript: URL or a file name with markup runs noth
   const fileLink = await encodeShareLink({
     version: 1,
     mesh: { kind: 'file', name, sha256: 'a'.repeat(64) },
-    cage: { kind: 'generated', sparseness: 0.5 },
+    cage: { kind: 'generated', settings: { kind: 'sparseness', value: 0.5 } },
     restCage: rest,
     cagePositions: rest,
     camera,

@@ -9,10 +9,10 @@ const readObj = (name: string) => readMeshFile(fixturePath(name));
 
 describe('generateCage (wasm)', () => {
   for (const [name, params] of [
-    ['spot.obj', { sparseness: 0.5 }],
-    ['spot.obj', { targetFaces: 300 }],
-    ['chinese-dragon.obj', { sparseness: 0.5 }],
-    ['chinese-dragon.obj', { targetFaces: 500 }],
+    ['spot.obj', { kind: 'sparseness', value: 0.5 }],
+    ['spot.obj', { kind: 'faces', value: 300 }],
+    ['chinese-dragon.obj', { kind: 'sparseness', value: 0.5 }],
+    ['chinese-dragon.obj', { kind: 'faces', value: 500 }],
   ] as const) {
     it(`encloses ${name} with ${JSON.stringify(params)}`, async () => {
       const core = await loadCoreForTests();
@@ -26,7 +26,7 @@ describe('generateCage (wasm)', () => {
       });
       expect(steps.has('voxelize') && steps.has('smooth') && steps.has('enclose')).toBe(true);
       expect(cage.triangles.length / 3).toBeGreaterThan(0);
-      if ('targetFaces' in params) expect(cage.triangles.length / 3).toBeLessThanOrEqual(params.targetFaces);
+      if (params.kind === 'faces') expect(cage.triangles.length / 3).toBeLessThanOrEqual(params.value);
       const q = evaluateCage(core, mesh.positions, mesh.triangles, cage.positions, cage.triangles);
       expect(q).toMatchObject({ closed: true, manifold: true, outward: true, insideFraction: 1, intersections: 0, selfIntersections: 0 });
       expect(q.meanDistanceRelative).toBeGreaterThan(0);
@@ -42,8 +42,8 @@ describe('generateCage (wasm)', () => {
   it('gives byte-identical cages for the same input', async () => {
     const core = await loadCoreForTests();
     const mesh = readObj('spot.obj');
-    const a = generateCage(core, mesh.positions, mesh.triangles, { targetFaces: 400 });
-    const b = generateCage(core, mesh.positions, mesh.triangles, { targetFaces: 400 });
+    const a = generateCage(core, mesh.positions, mesh.triangles, { kind: 'faces', value: 400 });
+    const b = generateCage(core, mesh.positions, mesh.triangles, { kind: 'faces', value: 400 });
     expect(Buffer.from(b.positions.buffer).equals(Buffer.from(a.positions.buffer))).toBe(true);
     expect(Array.from(b.triangles)).toEqual(Array.from(a.triangles));
   });
@@ -51,7 +51,7 @@ describe('generateCage (wasm)', () => {
   it('sees a shrunken cage cut through the mesh', async () => {
     const core = await loadCoreForTests();
     const mesh = readObj('spot.obj');
-    const cage = generateCage(core, mesh.positions, mesh.triangles, { sparseness: 0.5 });
+    const cage = generateCage(core, mesh.positions, mesh.triangles, { kind: 'sparseness', value: 0.5 });
     const shrunk = cage.positions.slice();
     const n = shrunk.length / 3;
     for (let axis = 0; axis < 3; ++axis) {
@@ -67,7 +67,7 @@ describe('generateCage (wasm)', () => {
   it('cancels when the progress callback says so', async () => {
     const core = await loadCoreForTests();
     const mesh = readObj('bunny-small.obj');
-    expect(() => generateCage(core, mesh.positions, mesh.triangles, {}, (step) => step !== 'smooth')).toThrow(/cancelled/);
+    expect(() => generateCage(core, mesh.positions, mesh.triangles, { kind: 'sparseness', value: 0.5 }, (step) => step !== 'smooth')).toThrow(/cancelled/);
     // The hook is removed afterwards, and the module still works.
     expect((core as unknown as Record<string, unknown>).onCageProgress).toBeUndefined();
     expect(generateCage(core, mesh.positions, mesh.triangles).triangles.length).toBeGreaterThan(0);
@@ -79,7 +79,7 @@ describe('generateCage (wasm)', () => {
     expect(() => generateCage(core, tri, new Int32Array([0, 1, 3]))).toThrow(/generating a cage: .*index out of range/);
     expect(() => generateCage(core, new Float64Array([0, 0, NaN, 1, 0, 0, 0, 1, 0]), new Int32Array([0, 1, 2]))).toThrow(/NaN/);
     expect(() => generateCage(core, tri, new Int32Array([]))).toThrow(/no vertices or no triangles/);
-    expect(() => generateCage(core, tri, new Int32Array([0, 1, 2]), { sparseness: -1 })).toThrow(/invalid argument/);
+    expect(() => generateCage(core, tri, new Int32Array([0, 1, 2]), { kind: 'sparseness', value: -1 })).toThrow(/invalid argument/);
     expect(() => evaluateCage(core, tri, new Int32Array([0, 1, 2]), tri, new Int32Array([0, 1, 5]))).toThrow(/evaluating a cage/);
   });
 
@@ -87,7 +87,7 @@ describe('generateCage (wasm)', () => {
     const core = await loadCoreForTests();
     const tri = new Float64Array([0, 0, 0, 1, 0, 0, 0, 1, 0, 5, 5, 5, 6, 5, 5, 5, 6, 5]);
     const faces = new Int32Array([0, 1, 2, 3, 4, 5]);
-    const cage = generateCage(core, tri, faces, { sparseness: 8 });
+    const cage = generateCage(core, tri, faces, { kind: 'sparseness', value: 8 });
     const q = evaluateCage(core, tri, faces, cage.positions, cage.triangles);
     expect(q).toMatchObject({ closed: true, manifold: true, outward: true, insideFraction: 1, intersections: 0 });
     expect(analyzeTopology(core, cage.positions, cage.triangles).components).toBe(1);

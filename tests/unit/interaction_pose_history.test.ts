@@ -1,86 +1,139 @@
 import { describe, expect, it } from 'vitest';
-import { CagePose } from '../../web/app/cage_pose';
-import { PendingEdit, PoseHistory } from '../../web/app/pose_history';
+import { CagePose, type Stretch } from '../../web/app/cage_pose';
+import { EditHistory } from '../../web/app/edit_history';
+import { PoseEditor } from '../../web/app/pose_editor';
 
-describe('PoseHistory', () => {
-  it('undoes and redoes edits to exact snapshots, newest first', () => {
-    const pose = new CagePose(new Float64Array([0, 0, 0, 1, 0, 0, 0, 1, 0]));
-    const history = new PoseHistory();
+/** An editor on a real CagePose, recording what it tells the page. */
+function editorOn(rest: number[]) {
+  const pose = new CagePose(new Float64Array(rest));
+  const shown: Stretch[] = [];
+  const notes: string[] = [];
+  let invalidations = 0;
+  const editor = new PoseEditor({ shown: (s) => shown.push([...s]), changed: () => {}, note: (t) => notes.push(t) });
+  editor.attach({ pose, invalidate: () => invalidations++ });
+  return { pose, editor, shown, notes, invalidations: () => invalidations };
+}
+
+describe('PoseEditor', () => {
+  it('undoes and redoes edits to exact poses, newest first', () => {
+    const { pose, editor, shown } = editorOn([0, 0, 0, 1, 0, 0, 0, 1, 0]);
     const s0 = pose.snapshot();
     pose.setDisplayed(1, 2, 0.1, 0.3);
     const s1 = pose.snapshot();
-    expect(history.record('drag', s0, s1)).toBe(true);
-    pose.stretch[0] = 1.7;
-    pose.updateDisplay();
+    expect(editor.recordPose('drag', s0)).toBe(true);
+    editor.stretchChanged(0, 1.7, true);
     const s2 = pose.snapshot();
-    expect(history.record('stretch', s1, s2)).toBe(true);
 
-    const u1 = history.undo()!;
-    expect(u1.label).toBe('stretch');
-    pose.restore(u1.before);
+    expect(editor.undo()).toBe(true);
     expect(Array.from(pose.pose)).toEqual(Array.from(s1.pose));
     expect(pose.stretch).toEqual([1, 1, 1]);
-    const u2 = history.undo()!;
-    pose.restore(u2.before);
+    expect(shown.at(-1)).toEqual([1, 1, 1]);
+    expect(editor.undo()).toBe(true);
     expect(pose.atRest).toBe(true);
-    expect(history.undo()).toBeNull();
+    expect(editor.undo()).toBe(false);
 
-    pose.restore(history.redo()!.after);
-    pose.restore(history.redo()!.after);
+    editor.redo();
+    editor.redo();
+    expect(Array.from(pose.pose)).toEqual(Array.from(s2.pose));
+    expect(shown.at(-1)).toEqual([1.7, 1, 1]);
     expect(Array.from(pose.display)).toEqual(Array.from(s2.pose).map((x, i) => (i % 3 === 0 ? pose.barycentre[0] + 1.7 * (x - pose.barycentre[0]) : x)));
-    expect(history.redo()).toBeNull();
+    expect(editor.redo()).toBe(false);
   });
 
-  it('keeps its own copies: later edits of the pose do not change recorded snapshots', () => {
-    const pose = new CagePose(new Float64Array([0, 0, 0, 1, 1, 1]));
-    const history = new PoseHistory();
+  it('keeps its own copies: later changes of the snapshots do not change recorded edits', () => {
+    const { pose, editor } = editorOn([0, 0, 0, 1, 1, 1]);
     const before = pose.snapshot();
     pose.setDisplayed(0, 5, 5, 5);
     const after = pose.snapshot();
-    history.record('drag', before, after);
+    editor.recordPose('drag', before, after);
     after.pose[0] = 42;
     before.stretch[1] = 9;
-    const edit = history.undo()!;
-    expect(edit.after.pose[0]).toBe(5);
-    expect(edit.before.stretch).toEqual([1, 1, 1]);
+    editor.undo();
+    expect(pose.stretch).toEqual([1, 1, 1]);
+    editor.redo();
+    expect(pose.pose[0]).toBe(5);
   });
 
   it('does not record edits that change nothing, and a new edit clears redo', () => {
-    const pose = new CagePose(new Float64Array([0, 0, 0]));
-    const history = new PoseHistory();
-    expect(history.record('nothing', pose.snapshot(), pose.snapshot())).toBe(false);
-    expect(history.canUndo).toBe(false);
+    const { pose, editor } = editorOn([0, 0, 0]);
+    expect(editor.recordPose('nothing', pose.snapshot())).toBe(false);
+    expect(editor.history.canUndo).toBe(false);
     const s0 = pose.snapshot();
     pose.setDisplayed(0, 1, 0, 0);
-    history.record('a', s0, pose.snapshot());
-    history.undo();
-    expect(history.canRedo).toBe(true);
-    history.record('b', s0, { pose: new Float64Array([2, 0, 0]), stretch: [1, 1, 1] });
-    expect(history.canRedo).toBe(false);
+    editor.recordPose('a', s0);
+    editor.undo();
+    expect(editor.history.canRedo).toBe(true);
+    editor.recordPose('b', s0, { pose: new Float64Array([2, 0, 0]), stretch: [1, 1, 1] });
+    expect(editor.history.canRedo).toBe(false);
   });
 
-  it('forgets the oldest edits beyond its limit', () => {
-    const history = new PoseHistory(3);
-    for (let i = 0; i < 5; i++) history.record('e' + i, { pose: new Float64Array([i]), stretch: [1, 1, 1] }, { pose: new Float64Array([i + 1]), stretch: [1, 1, 1] });
-    expect([history.undo()!.label, history.undo()!.label, history.undo()!.label, history.undo()]).toEqual(['e4', 'e3', 'e2', null]);
+  it('collects a moving stretch slider into one edit, from its first step to its release', () => {
+    const { pose, editor, notes } = editorOn([1, 2, 3, 4, 5, 6]);
+    for (const s of [1.1, 1.2, 1.5]) editor.stretchChanged(0, s, false);
+    editor.stretchChanged(0, 1.6, true);
+    expect(pose.stretch).toEqual([1.6, 1, 1]);
+    expect(editor.undo()).toBe(true);
+    expect(pose.stretch).toEqual([1, 1, 1]);
+    expect(notes.at(-1)).toBe('Undid stretch x.');
+    expect(editor.undo()).toBe(false);
+  });
+
+  it('records a slider still held when undo is pressed, then undoes it', () => {
+    const { pose, editor } = editorOn([1, 2, 3, 4, 5, 6]);
+    editor.stretchChanged(2, 2, false);
+    expect(editor.undo()).toBe(true);
+    expect(pose.stretch).toEqual([1, 1, 1]);
+    editor.redo();
+    expect(pose.stretch).toEqual([1, 1, 2]);
+  });
+
+  it('resets as an undoable edit, and waits while a gesture edits the pose', () => {
+    const { pose, editor } = editorOn([0, 0, 0, 1, 0, 0]);
+    const s0 = pose.snapshot();
+    pose.setDisplayed(1, 3, 0, 0);
+    editor.recordPose('drag', s0);
+    editor.gestureActive = true;
+    editor.reset();
+    expect(editor.undo()).toBe(false);
+    expect(pose.pose[3]).toBe(3);
+    editor.gestureActive = false;
+    editor.reset();
+    expect(pose.atRest).toBe(true);
+    editor.undo();
+    expect(pose.pose[3]).toBe(3);
+  });
+
+  it('keeps other kinds of edits in the same order as pose edits', () => {
+    const { pose, editor } = editorOn([0, 0, 0]);
+    const log: string[] = [];
+    const s0 = pose.snapshot();
+    pose.setDisplayed(0, 1, 0, 0);
+    editor.recordPose('drag', s0);
+    editor.record({ label: 'key', undo: () => log.push('undo key'), redo: () => log.push('redo key') });
+    editor.undo();
+    expect(log).toEqual(['undo key']);
+    expect(pose.pose[0]).toBe(1);
+    editor.undo();
+    expect(pose.pose[0]).toBe(0);
+    editor.redo();
+    editor.redo();
+    expect(log).toEqual(['undo key', 'redo key']);
+  });
+
+  it('starts an empty history for a new target', () => {
+    const { pose, editor } = editorOn([0, 0, 0]);
+    const s0 = pose.snapshot();
+    pose.setDisplayed(0, 1, 0, 0);
+    editor.recordPose('drag', s0);
+    editor.attach({ pose: new CagePose(new Float64Array([0, 0, 0])), invalidate: () => {} });
+    expect(editor.history.canUndo).toBe(false);
   });
 });
 
-describe('PendingEdit', () => {
-  it('collects a continuous edit into one entry from its first step to its commit', () => {
-    const pose = new CagePose(new Float64Array([1, 2, 3, 4, 5, 6]));
-    const history = new PoseHistory();
-    const pending = new PendingEdit(history, () => pose.snapshot());
-    for (const s of [1.1, 1.2, 1.5]) {
-      pending.begin();
-      pose.stretch[0] = s;
-    }
-    expect(pending.commit('stretch x')).toBe(true);
-    expect(pending.active).toBe(false);
-    const edit = history.undo()!;
-    expect(edit.before.stretch).toEqual([1, 1, 1]);
-    expect(edit.after.stretch).toEqual([1.5, 1, 1]);
-    expect(history.undo()).toBeNull();
-    expect(pending.commit('nothing pending')).toBe(false);
+describe('EditHistory', () => {
+  it('forgets the oldest edits beyond its limit', () => {
+    const history = new EditHistory(3);
+    for (let i = 0; i < 5; i++) history.record({ label: 'e' + i, undo: () => {}, redo: () => {} });
+    expect([history.undo()!.label, history.undo()!.label, history.undo()!.label, history.undo()]).toEqual(['e4', 'e3', 'e2', null]);
   });
 });

@@ -5,7 +5,7 @@
 // topology check); broken input must give a CoreError with the right status, never a crash.
 import fc from 'fast-check';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { evaluateCage, generateCage, type CageGenerationParams } from '../../web/core/cage';
+import { evaluateCage, generateCage, type CageSettings } from '../../web/core/cage';
 import { CoreError } from '../../web/core/status';
 import { analyzeTopology } from '../../web/core/topology';
 import type { CoreModule } from '../../web/core/wasm_module';
@@ -59,9 +59,9 @@ const meshSpec: fc.Arbitrary<MeshSpec> = fc.record({
   scale: fc.constantFrom(1e-6, 1, 1e6),
   offset: fc.tuple(fc.double({ min: -2, max: 2, noNaN: true }), fc.double({ min: -2, max: 2, noNaN: true }), fc.double({ min: -2, max: 2, noNaN: true })),
 });
-const params: fc.Arbitrary<CageGenerationParams> = fc.oneof(
-  fc.record({ sparseness: fc.constantFrom(0.2, 0.5, 1, 3) }),
-  fc.record({ targetFaces: fc.constantFrom(50, 120, 300) }),
+const params: fc.Arbitrary<CageSettings> = fc.oneof(
+  fc.record({ kind: fc.constant('sparseness' as const), value: fc.constantFrom(0.2, 0.5, 1, 3) }),
+  fc.record({ kind: fc.constant('faces' as const), value: fc.constantFrom(50, 120, 300) }),
 );
 
 function buildShape(kind: 'box' | 'sphere', subdivisions: number, radii: number[], axes: V3): Shape {
@@ -156,7 +156,7 @@ describe('cage generation: properties on random meshes (fast-check, seed 2026121
         count('broken input');
         const mesh = buildMesh(spec);
         let positions = mesh.positions, triangles = mesh.triangles;
-        let p: CageGenerationParams = { sparseness: 0.5 };
+        let p: CageSettings = { kind: 'sparseness', value: 0.5 };
         const expected: Record<Broken, number> = {
           nan: 2, infinity: 2, 'index-high': 1, 'index-negative': 1, 'no-triangles': 3, 'no-vertices': 3,
           sparseness: 1, 'negative-target': 1, 'fractional-target': 1,
@@ -167,9 +167,9 @@ describe('cage generation: properties on random meshes (fast-check, seed 2026121
         if (kind === 'index-negative') triangles[where % triangles.length] = -1 - (where % 5);
         if (kind === 'no-triangles') triangles = new Int32Array(0);
         if (kind === 'no-vertices') positions = new Float64Array(0);
-        if (kind === 'sparseness') p = { sparseness };
-        if (kind === 'negative-target') p = { targetFaces: -1 - (where % 100) };
-        if (kind === 'fractional-target') p = { targetFaces: 10.5 };
+        if (kind === 'sparseness') p = { kind: 'sparseness', value: sparseness };
+        if (kind === 'negative-target') p = { kind: 'faces', value: -1 - (where % 100) };
+        if (kind === 'fractional-target') p = { kind: 'faces', value: 10.5 };
         let thrown: unknown;
         try {
           generateCage(core, positions, triangles, p);

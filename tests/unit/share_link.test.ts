@@ -103,9 +103,9 @@ describe('share link round trip', () => {
   it('carries every kind of mesh and cage reference', async () => {
     const sha = 'ab'.repeat(32);
     const refs: Array<Pick<SharePose, 'mesh' | 'cage'>> = [
-      { mesh: { kind: 'url', url: 'https://example.org/meshes/été.obj?x=1' }, cage: { kind: 'generated', sparseness: 0.35, targetFaces: 320 } },
+      { mesh: { kind: 'url', url: 'https://example.org/meshes/été.obj?x=1' }, cage: { kind: 'generated', settings: { kind: 'sparseness', value: 0.35 } } },
       { mesh: { kind: 'file', name: 'my mesh (2).obj', sha256: sha }, cage: { kind: 'file', name: 'cage.obj', sha256: 'cd'.repeat(32) } },
-      { mesh: { kind: 'url', url: 'http://localhost:8080/a.ply' }, cage: { kind: 'generated' } },
+      { mesh: { kind: 'url', url: 'http://localhost:8080/a.ply' }, cage: { kind: 'generated', settings: { kind: 'faces', value: 320 } } },
     ];
     const { moved } = rotateBeyondPlane(0.85, -20, 1);
     for (const r of refs) {
@@ -126,7 +126,8 @@ describe('share link refusals', () => {
       [{ mesh: { kind: 'url', url: 'javascript:alert(1)' } }, "must be http or https (got 'javascript:')"],
       [{ mesh: { kind: 'url', url: 'meshes/a.obj' } }, 'is not a valid absolute URL'],
       [{ mesh: { kind: 'file', name: 'a.obj', sha256: 'xyz' } }, 'SHA-256 must be 64 lowercase hex digits'],
-      [{ cage: { kind: 'generated', targetFaces: 2.5 } }, 'target face count 2.5 is not a whole number'],
+      [{ cage: { kind: 'generated', settings: { kind: 'faces', value: 2.5 } } }, 'target face count 2.5 is not a whole number'],
+      [{ cage: { kind: 'generated', settings: { kind: 'sparseness', value: 0 } } }, 'cage sparseness 0 is not a number from 0.01 to 100'],
       [{ camera: { position: [0, 0, 0], target: [0, 0, 0] } }, 'camera position equals its target'],
       [{ camera: { position: [NaN, 0, 0], target: [0, 0, 0] } }, 'camera position must be 3 finite numbers'],
       [{ cagePositions: moved.subarray(3) }, 'the current cage has 161 vertices, the rest cage 162'],
@@ -223,7 +224,7 @@ describe('share links carry a stretch as three numbers', () => {
     const fragment = await encodeShareLink({
       version: 1,
       mesh: { kind: 'sample', id: 'spot' },
-      cage: { kind: 'generated', targetFaces: 400 },
+      cage: { kind: 'generated', settings: { kind: 'faces', value: 400 } },
       restCage: rest,
       cagePositions: rest,
       camera: { position: [0, 0, 3], target: [0, 0, 0] },

@@ -73,9 +73,9 @@ export function createAutomationHook(started: Promise<App>): CageAppHook {
     exportObj: (kind) => app.exportObj(kind),
     joint: () => app.interaction.joint,
     selection: () => app.interaction.selection,
-    undo: () => app.interaction.undo(),
-    redo: () => app.interaction.redo(),
-    reset: () => app.interaction.reset(),
+    undo: () => app.editor.undo(),
+    redo: () => app.editor.redo(),
+    reset: () => app.editor.reset(),
     view: () => {
       const camera = app.viewer.camera;
       camera.updateMatrixWorld();

@@ -25,7 +25,13 @@ async function start(): Promise<App> {
     () => new Worker(new URL('../core/core.worker.ts', import.meta.url), { type: 'module', name: 'cagedeform-core' }),
     defaultPoolSize(),
   );
-  const app = new App(core, pool, element('viewport'), element('status'), element('message'), element('drop-hint'), element('cancel') as HTMLButtonElement);
+  const app = new App(core, pool, {
+    viewport: element('viewport'),
+    status: element('status'),
+    message: element('message'),
+    dropHint: element('drop-hint'),
+    cancel: element('cancel') as HTMLButtonElement,
+  });
   const requested = new URLSearchParams(location.search).get('sample');
   const fragment = location.hash.slice(1);
   // Read even when a link is given: if the link fails, the saved work is reopened, not overwritten.

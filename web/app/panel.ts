@@ -2,6 +2,7 @@
 // actions; all behaviour lives in the app.
 import GUI, { type Controller } from 'lil-gui';
 import { SAMPLES } from './samples';
+import { CAGE_SETTINGS_LIMITS, DEFAULT_CAGE_SETTINGS, type CageSettings, type CageSettingsKind } from '../core/cage';
 
 export interface PanelActions {
   loadSample(id: string): void;
@@ -23,8 +24,9 @@ export class Panel {
     exportMesh: () => this.actions.exportObj('mesh'),
     exportCage: () => this.actions.exportObj('cage'),
     copyLink: () => this.actions.copyLink(),
-    sparseness: 0.5,
-    targetFaces: 400,
+    cageKind: DEFAULT_CAGE_SETTINGS.kind as CageSettingsKind,
+    sparseness: CAGE_SETTINGS_LIMITS.sparseness.initial as number,
+    targetFaces: CAGE_SETTINGS_LIMITS.faces.initial as number,
     generate: () => this.actions.generateCage(),
     showCage: true,
     stretchX: 1,
@@ -35,6 +37,7 @@ export class Panel {
   private readonly stretchControllers: Controller[] = [];
   private readonly report: HTMLElement;
   private sampleController: Controller;
+  private cageKindController: Controller;
 
   constructor(private readonly actions: PanelActions) {
     const file = this.gui.addFolder('File');
@@ -47,8 +50,15 @@ export class Panel {
     file.add(this.values, 'copyLink').name('Copy link');
 
     const cage = this.gui.addFolder('Cage');
-    cage.add(this.values, 'sparseness', 0.05, 1, 0.01).name('Sparseness s_F');
-    cage.add(this.values, 'targetFaces', 0, 4000, 50).name('Target faces (0: use s_F)');
+    // The two fields are plain number boxes (their accepted range is checked by the core's
+    // cageSettingsProblem when generating); editing one makes it the one used.
+    this.cageKindController = cage.add(this.values, 'cageKind', { 'Target faces': 'faces', 'Sparseness s_F': 'sparseness' }).name('Cage size by');
+    const useKind = (kind: CageSettingsKind) => () => {
+      this.values.cageKind = kind;
+      this.cageKindController.updateDisplay();
+    };
+    cage.add(this.values, 'targetFaces').step(1).name('Target faces').onChange(useKind('faces'));
+    cage.add(this.values, 'sparseness').step(0.01).name('Sparseness s_F').onChange(useKind('sparseness'));
     cage.add(this.values, 'generate').name('Generate cage');
     cage.add(this.values, 'showCage').name('Show cage').onChange((on: boolean) => actions.cageVisibility(on));
     this.report = document.createElement('pre');
@@ -74,6 +84,13 @@ export class Panel {
     this.values.stretchY = stretch[1];
     this.values.stretchZ = stretch[2];
     for (const c of this.stretchControllers) c.updateDisplay();
+  }
+
+  /** The cage settings the panel describes (not yet checked). */
+  cageSettings(): CageSettings {
+    return this.values.cageKind === 'faces'
+      ? { kind: 'faces', value: this.values.targetFaces }
+      : { kind: 'sparseness', value: this.values.sparseness };
   }
 
   showSample(id: string): void {

@@ -1,29 +1,9 @@
-// Keeps the user's work across reloads: the mesh (a sample id or the file's bytes), the cage
-// (sample, file or generated, with its positions) and the pose, in IndexedDB. Saved as they
+// Keeps the user's work across reloads in IndexedDB: the record of session_format.ts (the mesh
+// as a sample id or the file's bytes, the cage with its positions, the pose, the camera). Saved as they
 // change (debounced); read once at start-up.
-import type { PoseSnapshot } from './cage_pose';
+import { upgradeSession, type SavedSession } from './session_format';
 
-export interface SavedCamera {
-  position: [number, number, number];
-  target: [number, number, number];
-  up: [number, number, number];
-}
-
-export interface SavedSession {
-  version: 1;
-  mesh: { kind: 'sample'; id: string } | { kind: 'url'; url: string } | { kind: 'file'; name: string; bytes: ArrayBuffer };
-  cage: {
-    name: string;
-    source: 'sample' | 'file' | 'generated';
-    positions: Float64Array;
-    triangles: Int32Array;
-    params?: { sparseness?: number; targetFaces?: number };
-    sha256?: string;
-  };
-  pose: PoseSnapshot;
-  camera?: SavedCamera;
-  savedAt: number;
-}
+export type { SavedSession };
 
 const DATABASE = 'cagedeform';
 const STORE = 'session';
@@ -59,8 +39,8 @@ async function transact<T>(mode: IDBTransactionMode, body: (store: IDBObjectStor
 /** The saved session, or null when there is none or it cannot be read. */
 export async function loadSession(): Promise<SavedSession | null> {
   try {
-    const saved = await transact<SavedSession | undefined>('readonly', (store) => store.get(KEY));
-    if (!saved || saved.version !== 1) return null;
+    const saved = upgradeSession(await transact<unknown>('readonly', (store) => store.get(KEY)));
+    if (!saved) return null;
     if (saved.mesh.kind === 'file') {
       const bytes = await transact<ArrayBuffer | undefined>('readonly', (store) => store.get(MESH_BYTES_KEY));
       if (!(bytes instanceof ArrayBuffer)) return null;

@@ -1,11 +1,9 @@
-// Share links: what the current scene is made of (sample, URL or fingerprinted file; sample,
-// generated or fingerprinted cage), the cage displacement and the camera, in the URL fragment.
-// Opening one rebuilds the same deformed mesh; files are asked for and checked by SHA-256.
-import { encodeShareLink, type ShareCageRef, type ShareMeshRef, type SharePose } from '../core/share_link';
+// Share links: what is shown, mapped to and from the link format (web/core/share_link.ts): the
+// mesh (sample, URL or fingerprinted file), the cage (sample, generated with its settings, or
+// fingerprinted file), the cage displacement, the stretch and the camera.
+import { encodeShareLink, type ShareCageRef, type ShareMeshRef } from '../core/share_link';
 import { sha256Hex } from '../core/sha256';
-import type { CageDocument, MeshDocument } from './app';
-import type { CagePose } from './cage_pose';
-import type { Viewer } from './viewer';
+import type { CageDocument, MeshDocument, ShownState } from './documents';
 
 export async function meshReference(mesh: MeshDocument): Promise<ShareMeshRef> {
   const origin = mesh.origin;
@@ -16,29 +14,22 @@ export async function meshReference(mesh: MeshDocument): Promise<ShareMeshRef> {
 
 export function cageReference(cage: CageDocument, mesh: MeshDocument): ShareCageRef {
   if (cage.source === 'sample' && mesh.origin.kind === 'sample') return { kind: 'sample', id: mesh.origin.id };
-  if (cage.source === 'generated') return { kind: 'generated', ...cage.params };
+  if (cage.source === 'generated' && cage.settings) return { kind: 'generated', settings: cage.settings };
   if (!cage.sha256) throw new Error('this cage cannot be named in a link (its file fingerprint is missing)');
   return { kind: 'file', name: cage.name, sha256: cage.sha256 };
 }
 
-/** The fragment (without '#') describing the scene as shown: the pose and its stretch apart. */
-export async function shareFragment(mesh: MeshDocument, cage: CageDocument, cagePose: CagePose, viewer: Viewer): Promise<string> {
-  const camera = viewer.camera;
-  const pose: SharePose = {
+/** The fragment (without '#') describing what is shown: the pose and its stretch apart. */
+export async function shareFragment(state: ShownState): Promise<string> {
+  return encodeShareLink({
     version: 1,
-    mesh: await meshReference(mesh),
-    cage: cageReference(cage, mesh),
-    restCage: cage.positions,
-    cagePositions: cagePose.pose,
-    stretch: cagePose.stretch,
-    camera: {
-      position: camera.position.toArray() as [number, number, number],
-      target: viewer.controls.target.toArray() as [number, number, number],
-      up: camera.up.toArray() as [number, number, number],
-      fov: camera.fov,
-    },
-  };
-  return encodeShareLink(pose);
+    mesh: await meshReference(state.mesh),
+    cage: cageReference(state.cage, state.mesh),
+    restCage: state.cage.positions,
+    cagePositions: state.pose.pose,
+    stretch: state.pose.stretch,
+    camera: state.camera,
+  });
 }
 
 /** Puts the text on the clipboard; false when the browser refuses (then show it instead). */

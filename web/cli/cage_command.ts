@@ -1,12 +1,12 @@
 // `cagedeform cage MESH [--sparseness S | --faces F] --out CAGE.obj`: an automatic coarse
 // bounding cage, with its quality measured independently of how it was made.
 import { writeFile } from 'node:fs/promises';
-import { parse, numberOption } from './args';
+import { parse } from './args';
 import { CliError, loadNodeCore, readMesh } from './node_core';
-import { evaluateCage, generateCage } from '../core/cage';
+import { cageSettingsProblem, evaluateCage, generateCage, DEFAULT_CAGE_SETTINGS, type CageSettings } from '../core/cage';
 import { writeCageObj } from '../core/obj_writer';
 
-export const cageHelp = 'cage MESH [--sparseness S | --faces F] --out CAGE.obj   generate a bounding cage';
+export const cageHelp = 'cage MESH [--sparseness S | --faces F] --out CAGE.obj   generate a bounding cage (default 400 faces)';
 
 export async function cageCommand(args: string[]): Promise<object> {
   const { values, files } = parse(
@@ -16,12 +16,11 @@ export async function cageCommand(args: string[]): Promise<object> {
   );
   if (typeof values.out !== 'string') throw new CliError('--out CAGE.obj is required');
   if (values.sparseness !== undefined && values.faces !== undefined) throw new CliError('give --sparseness or --faces, not both');
-  const sparseness = numberOption(values.sparseness, 'sparseness', 0.01, 4);
-  const targetFaces = numberOption(values.faces, 'faces', 12, 100000);
+  const settings = cageSettingsOption(values.sparseness, values.faces);
   const mesh = readMesh(files[0]);
   const core = await loadNodeCore();
   const start = performance.now();
-  const cage = generateCage(core, mesh.positions, mesh.triangles, targetFaces ? { targetFaces: Math.round(targetFaces) } : { sparseness: sparseness ?? 0.5 });
+  const cage = generateCage(core, mesh.positions, mesh.triangles, settings);
   const seconds = (performance.now() - start) / 1000;
   const quality = evaluateCage(core, mesh.positions, mesh.triangles, cage.positions, cage.triangles);
   await writeFile(values.out, writeCageObj(cage.positions, cage.triangles, `cage of ${mesh.name} by cagedeform`));
@@ -36,4 +35,14 @@ export async function cageCommand(args: string[]): Promise<object> {
     intersections: quality.intersections,
     timings: cage.timings,
   };
+}
+
+/** --sparseness S or --faces F (the core's default without either), checked as everywhere else. */
+function cageSettingsOption(sparseness: string | boolean | undefined, faces: string | boolean | undefined): CageSettings {
+  if (sparseness === undefined && faces === undefined) return DEFAULT_CAGE_SETTINGS;
+  const [flag, text] = sparseness !== undefined ? ['--sparseness', sparseness] : ['--faces', faces];
+  const settings: CageSettings = { kind: sparseness !== undefined ? 'sparseness' : 'faces', value: typeof text === 'string' && text.trim() !== '' ? Number(text) : NaN };
+  const problem = cageSettingsProblem(settings);
+  if (problem) throw new CliError(`${flag}: ${problem} (got ${String(text)})`);
+  return settings;
 }

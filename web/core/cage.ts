@@ -4,11 +4,65 @@ import type { CoreModule } from './wasm_module';
 import { CoreError } from './status';
 import { check, readF64, readI32, withHeap } from './wasm_heap';
 
-export interface CageGenerationParams {
-  /** Xian et al.'s s_F (default 0.5): n = sqrt(#V · s_F / 6) voxels across the longest side. */
-  sparseness?: number;
-  /** When > 0, the resolution is chosen and the cage simplified to about this many faces. */
-  targetFaces?: number;
+/**
+ * How coarse a generated cage is: Xian et al.'s sparseness s_F (n = sqrt(#V · s_F / 6) voxels
+ * across the longest side), or a target face count (the resolution is chosen and the cage
+ * simplified to about this many faces). The one description of it: the panel, the worker
+ * protocol, share links, saved sessions and the CLI all use this type, default and check.
+ */
+export type CageSettings = { kind: 'sparseness'; value: number } | { kind: 'faces'; value: number };
+export type CageSettingsKind = CageSettings['kind'];
+
+/**
+ * Accepted values per kind (what the core accepts: s_F in (0, 100], at least a tetrahedron),
+ * and the value a control starts at.
+ */
+export const CAGE_SETTINGS_LIMITS = {
+  sparseness: { min: 0.01, max: 100, initial: 0.5 },
+  faces: { min: 4, max: 1_000_000, initial: 400 },
+} as const satisfies Record<CageSettingsKind, { min: number; max: number; initial: number }>;
+
+/** What a new mesh gets: a face budget keeps the weights small even for dense meshes. */
+export const DEFAULT_CAGE_SETTINGS: CageSettings = { kind: 'faces', value: CAGE_SETTINGS_LIMITS.faces.initial };
+
+/** Why `settings` cannot be used, in plain words, or null when it can. */
+export function cageSettingsProblem(settings: unknown): string | null {
+  const s = settings as { kind?: unknown; value?: unknown } | null;
+  if (typeof s !== 'object' || s === null || (s.kind !== 'sparseness' && s.kind !== 'faces')) {
+    return 'the cage settings must be a sparseness or a target face count';
+  }
+  const { min, max } = CAGE_SETTINGS_LIMITS[s.kind];
+  const value = s.value;
+  if (s.kind === 'sparseness') {
+    if (typeof value !== 'number' || !Number.isFinite(value) || value < min || value > max) {
+      return `the cage sparseness ${String(value)} is not a number from ${min} to ${max}`;
+    }
+  } else if (typeof value !== 'number' || !Number.isInteger(value) || value < min || value > max) {
+    return `the cage target face count ${String(value)} is not a whole number from ${min} to ${max.toLocaleString('en')}`;
+  }
+  return null;
+}
+
+/** `settings` itself when it is valid; otherwise throws a CoreError (invalid argument) saying why. */
+export function checkCageSettings(settings: CageSettings): CageSettings {
+  const problem = cageSettingsProblem(settings);
+  if (problem) throw new CoreError(1, 'generating a cage (' + problem + ')');
+  return settings;
+}
+
+/**
+ * Settings from the shape used before CageSettings (share links and saved sessions of version 1):
+ * optional `sparseness` and `targetFaces`, where a target face count > 0 wins and nothing at
+ * all meant s_F = 0.5. Not validated here; check the result.
+ */
+export function cageSettingsFromLegacy(params: { sparseness?: number; targetFaces?: number } | undefined): CageSettings {
+  if (params?.targetFaces !== undefined && params.targetFaces > 0) return { kind: 'faces', value: params.targetFaces };
+  return { kind: 'sparseness', value: params?.sparseness ?? 0.5 };
+}
+
+/** Short text for reports and status lines, e.g. "400 target faces" or "s_F 0.5". */
+export function describeCageSettings(settings: CageSettings): string {
+  return settings.kind === 'faces' ? `${settings.value} target faces` : `s_F ${settings.value}`;
 }
 
 export interface GeneratedCageResult {
@@ -48,15 +102,16 @@ export function generateCage(
   core: CoreModule,
   positions: Float64Array,
   triangles: Int32Array,
-  params: CageGenerationParams = {},
+  settings: CageSettings = DEFAULT_CAGE_SETTINGS,
   onProgress?: (step: string, fraction: number) => boolean,
 ): GeneratedCageResult {
-  const sparseness = params.sparseness ?? 0.5;
-  const targetFaces = params.targetFaces ?? 0;
+  checkCageSettings(settings);
+  // The C ABI's two parameters: a target face count > 0 wins over the sparseness.
+  const sparseness = settings.kind === 'sparseness' ? settings.value : CAGE_SETTINGS_LIMITS.sparseness.initial;
+  const targetFaces = settings.kind === 'faces' ? settings.value : 0;
   if (positions.length % 3 !== 0 || triangles.length % 3 !== 0) {
     throw new CoreError(1, 'generating a cage (array lengths must be multiples of 3)');
   }
-  if (!Number.isInteger(targetFaces)) throw new CoreError(1, 'generating a cage (targetFaces must be an integer)');
   const hooks = core as unknown as ProgressHook;
   if (onProgress) hooks.onCageProgress = (step, fraction) => onProgress(CAGE_STEPS[step] ?? String(step), fraction);
   try {

@@ -25,7 +25,7 @@ export async function handleRequest(
     case 'mvc':
       return bindPoints(core, request.points, request.cageVertices, request.cageTriangles, progress);
     case 'generateCage':
-      return generateCage(core, request.positions, request.triangles, request.params, (step, fraction) => {
+      return generateCage(core, request.positions, request.triangles, request.settings, (step, fraction) => {
         progress({ step, fraction });
         return true;
       });

@@ -19,6 +19,8 @@
 // The rest cage is not in the link: the receiver rebuilds it (sample, generated or file) and
 // applyDisplacement() checks that it matches (vertex count and size).
 
+import { cageSettingsFromLegacy, cageSettingsProblem, type CageSettings } from './cage';
+
 /** The link format this code writes and reads. */
 export const SHARE_LINK_VERSION = 1;
 /** Longest fragment accepted (characters), far above any real pose (typically < 2,000). */
@@ -37,7 +39,7 @@ export type ShareMeshRef =
 
 export type ShareCageRef =
   | { kind: 'sample'; id: string }
-  | { kind: 'generated'; sparseness?: number; targetFaces?: number }
+  | { kind: 'generated'; settings: CageSettings }
   | { kind: 'file'; name: string; sha256: string };
 
 export type Vec3 = [number, number, number];
@@ -142,14 +144,11 @@ function checkMesh(mesh: ShareMeshRef): void {
 function checkCage(cage: ShareCageRef): void {
   switch (cage.kind) {
     case 'sample': return checkSampleId('cage', cage.id);
-    case 'generated':
-      if (cage.sparseness !== undefined && !(Number.isFinite(cage.sparseness) && cage.sparseness >= 0)) {
-        fail(`the cage sparseness ${cage.sparseness} is not a finite number >= 0`);
-      }
-      if (cage.targetFaces !== undefined && !(Number.isInteger(cage.targetFaces) && cage.targetFaces >= 4 && cage.targetFaces <= 1_000_000)) {
-        fail(`the cage target face count ${cage.targetFaces} is not a whole number from 4 to 1,000,000`);
-      }
+    case 'generated': {
+      const problem = cageSettingsProblem(cage.settings);
+      if (problem) fail(problem);
       return;
+    }
     case 'file':
       checkFileName('cage', cage.name);
       if (!hex64.test(cage.sha256)) fail('the cage SHA-256 must be 64 lowercase hex digits');
@@ -292,11 +291,8 @@ function writeCage(w: ByteWriter, cage: ShareCageRef): void {
   w.u8(CAGE_KINDS.indexOf(cage.kind));
   if (cage.kind === 'sample') w.string(cage.id);
   else if (cage.kind === 'file') { w.string(cage.name); w.bytes(fromHex(cage.sha256)); }
-  else {
-    w.u8((cage.sparseness !== undefined ? 1 : 0) | (cage.targetFaces !== undefined ? 2 : 0));
-    if (cage.sparseness !== undefined) w.f64(cage.sparseness);
-    if (cage.targetFaces !== undefined) w.varint(cage.targetFaces);
-  }
+  else if (cage.settings.kind === 'sparseness') { w.u8(1); w.f64(cage.settings.value); }
+  else { w.u8(2); w.varint(cage.settings.value); }
 }
 
 function readCage(r: ByteReader): ShareCageRef {
@@ -304,12 +300,13 @@ function readCage(r: ByteReader): ShareCageRef {
   if (kind === 0) return { kind: 'sample', id: r.string(64, 'cage sample id') };
   if (kind === 2) return { kind: 'file', name: r.string(1024, 'cage file name'), sha256: toHex(r.bytes(32)) };
   if (kind !== 1) return fail(`unknown cage kind ${kind}`);
+  // Flags: 1 = a sparseness follows (f64), 2 = a target face count follows (varint). This app
+  // writes exactly one; links made before CageSettings may have both or neither, read as then.
   const flags = r.u8();
   if (flags > 3) damaged('unknown cage options');
-  const cage: ShareCageRef = { kind: 'generated' };
-  if (flags & 1) cage.sparseness = r.f64();
-  if (flags & 2) cage.targetFaces = r.varint();
-  return cage;
+  const sparseness = flags & 1 ? r.f64() : undefined;
+  const targetFaces = flags & 2 ? r.varint() : undefined;
+  return { kind: 'generated', settings: cageSettingsFromLegacy({ sparseness, targetFaces }) };
 }
 
 function writeCamera(w: ByteWriter, c: ShareCamera): void {

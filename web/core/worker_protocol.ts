@@ -2,33 +2,16 @@
 // Requests carry `type` and `id`; every reply names the same id. Large arrays are
 // transferred, never copied.
 import type { ParsedMesh } from './mesh_types';
+import type { CageQuality, CageSettings, GeneratedCageResult } from './cage';
 
-export interface CageParameters {
-  /** Xian et al.'s s_F: voxels on the longest axis n = sqrt(N·s_F/6). */
-  sparseness?: number;
-  /** When > 0, the resolution is chosen to give about this many cage faces. */
-  targetFaces?: number;
-}
-
-export interface CageQualityReport {
-  closed: boolean;
-  manifold: boolean;
-  outward: boolean;
-  insideFraction: number;
-  intersections: number;
-  meanDistanceRelative: number;
-}
-
-export interface GeneratedCage {
-  positions: Float64Array;
-  triangles: Int32Array;
-  timings: Record<string, number>;
-}
+/** What a cage check reports and a generated cage carries (one definition, in cage.ts). */
+export type CageQualityReport = CageQuality;
+export type GeneratedCage = GeneratedCageResult;
 
 export type CoreRequest =
   | { type: 'parse'; id: number; name: string; bytes: ArrayBuffer }
   | { type: 'mvc'; id: number; points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array }
-  | { type: 'generateCage'; id: number; positions: Float64Array; triangles: Int32Array; params: CageParameters }
+  | { type: 'generateCage'; id: number; positions: Float64Array; triangles: Int32Array; settings: CageSettings }
   | {
       type: 'evaluateCage';
       id: number;

@@ -7,9 +7,12 @@
 // Anything else goes to the orbit controls. Our listener runs in the capture phase on the
 // viewport, so a press we take never reaches OrbitControls; controls stay disabled until release.
 import * as THREE from 'three';
-import type { App } from '../app';
 import type { PoseSnapshot } from '../cage_pose';
-import { PendingEdit, PoseHistory } from '../pose_history';
+import type { Deformer } from '../deformer';
+import type { MeshView } from '../mesh_view';
+import type { CageView } from '../cage_view';
+import type { Viewer } from '../viewer';
+import type { PoseEditor } from '../pose_editor';
 import { growGroup, vertexAdjacency, type Vec3, type VertexAdjacency } from './joint_group_selection';
 import { dragRotationScale, rotateScaleAboutJoint } from './drag_rotation';
 import { intersectRayPlane, translateVertices, viewPlaneOffset } from './vertex_drag';
@@ -19,7 +22,25 @@ import { Picker, type Pick } from './picking';
 import { CursorControl } from './cursor';
 import { HandleToolbar, HelpOverlay } from './help_overlay';
 
-type Scene = NonNullable<App['scene']>;
+/** The parts of a shown scene the interaction reads and edits. */
+export interface EditableScene {
+  readonly deformer: Deformer;
+  readonly meshView: MeshView;
+  readonly cageView: CageView;
+  readonly cage: { readonly triangles: Int32Array };
+}
+
+/** What the interaction needs from the page: the view, the pose editor, the status line. */
+export interface InteractionHost {
+  readonly viewer: Viewer;
+  /** Records drags; its undo/redo are what Ctrl+Z and the toolbar call. */
+  readonly editor: PoseEditor;
+  /** The scene shown now (compared by identity: a new object is a new scene). */
+  scene(): EditableScene | null;
+  note(text: string): void;
+}
+
+type Scene = EditableScene;
 
 interface SceneState {
   scene: Scene;
@@ -69,8 +90,6 @@ const DRAG_THRESHOLD_PX = 3;
 
 export class CageInteraction {
   readonly keys = new ModeKeys();
-  readonly history = new PoseHistory();
-  private readonly stretchEdit: PendingEdit;
   private current: SceneState | null = null;
   private gesture: Gesture | null = null;
   private lastPickValue: Pick | null = null;
@@ -82,8 +101,10 @@ export class CageInteraction {
   private idleQueued = false;
   private overVertex = false;
 
-  constructor(private readonly app: App) {
-    const viewer = app.viewer;
+  private readonly viewer: Viewer;
+
+  constructor(private readonly host: InteractionHost) {
+    const viewer = (this.viewer = host.viewer);
     this.canvas = viewer.renderer.domElement;
     this.cursor = new CursorControl(this.canvas);
     this.help = new HelpOverlay(document.body);
@@ -92,15 +113,14 @@ export class CageInteraction {
         this.keys.toggleLatch(mode);
         this.modeChanged();
       },
-      undo: () => this.undo(),
-      redo: () => this.redo(),
+      undo: () => this.host.editor.undo(),
+      redo: () => this.host.editor.redo(),
       help: () => this.help.toggle(),
     });
     this.box = document.createElement('div');
     this.box.id = 'selection-box';
     this.box.hidden = true;
     document.body.appendChild(this.box);
-    this.stretchEdit = new PendingEdit(this.history, () => this.current!.scene.deformer.pose.snapshot());
 
     const container = viewer.container;
     container.addEventListener('pointerdown', this.onPointerDown, { capture: true });
@@ -134,79 +154,29 @@ export class CageInteraction {
     return this.gesture?.kind === 'group' || this.gesture?.kind === 'translate' ? this.gesture.moved : false;
   }
 
-  /** A new mesh or cage is shown: handles and history belong to the old one. */
+  /** A new mesh or cage is shown: handles and picking belong to the old one. */
   sceneChanged(): void {
     this.state();
   }
 
-  // ---- edits -----------------------------------------------------------------------------
-
-  /** A stretch slider moved; the edit is recorded once the slider is released (`final`). */
-  stretchChanged(axis: 0 | 1 | 2, value: number, final: boolean): void {
-    if (!this.state()) return;
-    this.stretchEdit.begin();
-    this.app.setStretch(axis, value);
-    if (final) this.stretchEdit.commit('stretch ' + 'xyz'[axis]);
-  }
-
-  /** Reset pose, as an undoable edit. */
-  reset(): void {
-    const state = this.state();
-    if (!state || this.gesture) return;
-    this.stretchEdit.commit('stretch');
-    const before = state.scene.deformer.pose.snapshot();
-    this.app.resetPose();
-    if (this.history.record('reset', before, state.scene.deformer.pose.snapshot())) this.app.status.note('Pose reset (Ctrl+Z to undo).');
-    this.queueIdleUpdate();
-  }
-
-  undo(): boolean {
-    const state = this.state();
-    if (!state || this.gesture) return false;
-    this.stretchEdit.commit('stretch');
-    const edit = this.history.undo();
-    if (!edit) {
-      this.app.status.note('Nothing to undo.');
-      return false;
-    }
-    this.apply(edit.before);
-    this.app.status.note('Undid ' + edit.label + '.');
-    return true;
-  }
-
-  redo(): boolean {
-    const state = this.state();
-    if (!state || this.gesture) return false;
-    const edit = this.history.redo();
-    if (!edit) {
-      this.app.status.note('Nothing to redo.');
-      return false;
-    }
-    this.apply(edit.after);
-    this.app.status.note('Redid ' + edit.label + '.');
-    return true;
-  }
-
-  private apply(snapshot: PoseSnapshot): void {
-    this.app.applyPose(snapshot);
+  /** The pose changed outside a gesture (undo, reset, a link): refit picking when idle. */
+  poseChanged(): void {
     this.queueIdleUpdate();
   }
 
   // ---- scene tracking --------------------------------------------------------------------
 
   private state(): SceneState | null {
-    const scene = this.app.scene;
+    const scene = this.host.scene();
     if (this.current?.scene === scene) return this.current;
     this.abandonGesture();
     this.current?.picker.dispose();
     this.current = null;
-    this.history.clear();
-    this.stretchEdit.cancel();
     this.lastPickValue = null;
     if (!scene) return null;
     const positions = scene.deformer.pose.display;
     const picker = new Picker({
-      camera: this.app.viewer.camera,
+      camera: this.viewer.camera,
       canvas: this.canvas,
       meshGeometry: scene.meshView.geometry,
       cageGeometry: scene.cageView.faces.geometry,
@@ -240,11 +210,11 @@ export class CageInteraction {
 
   private highlight(state: SceneState): void {
     state.scene.cageView.highlight(state.joint, state.selection);
-    this.app.viewer.requestFrame();
+    this.viewer.requestFrame();
   }
 
   private viewDirection(): Vec3 {
-    const d = this.app.viewer.camera.getWorldDirection(new THREE.Vector3());
+    const d = this.viewer.camera.getWorldDirection(new THREE.Vector3());
     return [d.x, d.y, d.z];
   }
 
@@ -259,7 +229,7 @@ export class CageInteraction {
     if (e.target !== this.canvas || e.button !== 0 || !e.isPrimary) return;
     const state = this.state();
     if (!state) return;
-    this.app.scene?.deformer.flush(); // pick against what is drawn
+    this.current?.scene.deformer.flush(); // pick against what is drawn
     const mode = this.keys.mode;
     let gesture: Gesture | null;
     if (mode === 'joint') gesture = this.pressJoint(e, state);
@@ -269,7 +239,8 @@ export class CageInteraction {
     if (!gesture) return;
     e.stopPropagation();
     this.gesture = gesture;
-    this.app.viewer.controls.enabled = false;
+    this.host.editor.gestureActive = true;
+    this.viewer.controls.enabled = false;
     try {
       this.canvas.setPointerCapture(e.pointerId);
     } catch {
@@ -282,14 +253,14 @@ export class CageInteraction {
     const pick = state.picker.pick(e.clientX, e.clientY);
     this.lastPickValue = pick;
     if (!pick) {
-      this.app.status.note('Joint: nothing under the pointer. Click on the mesh or next to a cage vertex.');
+      this.host.note('Joint: nothing under the pointer. Click on the mesh or next to a cage vertex.');
     } else if (pick.vertex === state.joint) {
       state.joint = null;
-      this.app.status.note('Joint cleared.');
+      this.host.note('Joint cleared.');
     } else {
       state.joint = pick.vertex;
       state.selection = state.selection.filter((v) => v !== pick.vertex);
-      this.app.status.note(`Joint: cage vertex ${pick.vertex}. Hold S and click to select a group.`);
+      this.host.note(`Joint: cage vertex ${pick.vertex}. Hold S and click to select a group.`);
     }
     this.highlight(state);
     return { kind: 'held', pointerId: e.pointerId };
@@ -298,7 +269,7 @@ export class CageInteraction {
   private pressGroup(e: PointerEvent, state: SceneState): Gesture {
     const held: HeldGesture = { kind: 'held', pointerId: e.pointerId };
     if (state.joint === null) {
-      this.app.status.note('Set a joint first: hold J and click a cage vertex (it turns blue), then hold S and click.');
+      this.host.note('Set a joint first: hold J and click a cage vertex (it turns blue), then hold S and click.');
       return held;
     }
     const display = state.scene.deformer.pose.display;
@@ -317,10 +288,10 @@ export class CageInteraction {
     state.selection = group.vertices;
     this.highlight(state);
     if (group.vertices.length === 0) {
-      this.app.status.note('No cage vertex is closer to the click than the joint is. Click farther from the joint.');
+      this.host.note('No cage vertex is closer to the click than the joint is. Click farther from the joint.');
       return held;
     }
-    this.app.status.note(`Group: ${group.vertices.length} cage vertices (joint ${state.joint}). Drag with S held to turn and scale it.`);
+    this.host.note(`Group: ${group.vertices.length} cage vertices (joint ${state.joint}). Drag with S held to turn and scale it.`);
     return this.moveGesture('group', e, state, group.vertices, start, joint, n);
   }
 
@@ -390,8 +361,8 @@ export class CageInteraction {
     }
     for (let i = 0; i < g.indices.length; i++) deformer.pose.setDisplayed(g.indices[i], g.out[3 * i], g.out[3 * i + 1], g.out[3 * i + 2]);
     deformer.dragged();
-    this.app.viewer.requestFrame();
-    this.app.status.note(note);
+    this.viewer.requestFrame();
+    this.host.note(note);
   };
 
   private readonly onPointerUp = (e: PointerEvent) => {
@@ -407,7 +378,8 @@ export class CageInteraction {
     const g = this.gesture;
     if (!g) return;
     this.gesture = null;
-    this.app.viewer.controls.enabled = true;
+    this.host.editor.gestureActive = false;
+    this.viewer.controls.enabled = true;
     try {
       if (this.canvas.hasPointerCapture(g.pointerId)) this.canvas.releasePointerCapture(g.pointerId);
     } catch {
@@ -418,10 +390,10 @@ export class CageInteraction {
       const deformer = state.scene.deformer;
       if (!commit) deformer.pose.restore(g.before);
       deformer.endDrag();
-      this.app.viewer.requestFrame();
-      if (!commit) this.app.status.note('Drag cancelled.');
-      else if (this.history.record(g.kind === 'group' ? 'group drag' : 'vertex drag', g.before, deformer.pose.snapshot()))
-        this.app.status.note(`Moved ${g.indices.length} cage vert${g.indices.length === 1 ? 'ex' : 'ices'} (Ctrl+Z to undo).`);
+      this.viewer.requestFrame();
+      if (!commit) this.host.note('Drag cancelled.');
+      else if (this.host.editor.recordPose(g.kind === 'group' ? 'group drag' : 'vertex drag', g.before))
+        this.host.note(`Moved ${g.indices.length} cage vert${g.indices.length === 1 ? 'ex' : 'ices'} (Ctrl+Z to undo).`);
       this.queueIdleUpdate();
     } else if (state && g.kind === 'box' && commit && e) {
       this.selectBox(state, g, e);
@@ -434,7 +406,8 @@ export class CageInteraction {
   private abandonGesture(): void {
     if (!this.gesture) return;
     this.gesture = null;
-    this.app.viewer.controls.enabled = true;
+    this.host.editor.gestureActive = false;
+    this.viewer.controls.enabled = true;
     this.box.hidden = true;
   }
 
@@ -448,7 +421,7 @@ export class CageInteraction {
       const inside = verticesInRect(state.picker.projectCage(), { x0: g.x, y0: g.y, x1: e.clientX, y1: e.clientY });
       state.selection = united(state.selection, inside);
     }
-    this.app.status.note(`Selection: ${state.selection.length} cage vertices.`);
+    this.host.note(`Selection: ${state.selection.length} cage vertices.`);
     this.highlight(state);
   }
 
@@ -460,7 +433,7 @@ export class CageInteraction {
 
   private hover(e: PointerEvent): void {
     const state = this.current;
-    if (e.buttons !== 0 || e.target !== this.canvas || !state || state.scene !== this.app.scene) return;
+    if (e.buttons !== 0 || e.target !== this.canvas || !state || state.scene !== this.host.scene()) return;
     // Markers only (no occlusion test), so hovering never triggers a refit.
     this.overVertex = state.picker.markerAt(e.clientX, e.clientY, undefined, false) >= 0;
     this.showCursor();
@@ -483,8 +456,8 @@ export class CageInteraction {
     if (shortcut) {
       if (shortcut !== 'escape') e.preventDefault();
       if (e.repeat && shortcut !== 'undo' && shortcut !== 'redo') return;
-      if (shortcut === 'undo') this.undo();
-      else if (shortcut === 'redo') this.redo();
+      if (shortcut === 'undo') this.host.editor.undo();
+      else if (shortcut === 'redo') this.host.editor.redo();
       else if (shortcut === 'help') this.help.toggle();
       else this.escape();
       return;
@@ -515,7 +488,7 @@ export class CageInteraction {
     state.joint = null;
     state.selection = [];
     this.highlight(state);
-    this.app.status.note('Joint and selection cleared.');
+    this.host.note('Joint and selection cleared.');
   }
 
   private modeChanged(): void {
@@ -524,7 +497,7 @@ export class CageInteraction {
   }
 
   dispose(): void {
-    const container = this.app.viewer.container;
+    const container = this.viewer.container;
     container.removeEventListener('pointerdown', this.onPointerDown, { capture: true });
     container.removeEventListener('pointermove', this.onPointerMove, { capture: true });
     container.removeEventListener('pointerup', this.onPointerUp, { capture: true });

@@ -1,0 +1,140 @@
+// Where documents come from: samples, files (dropped, picked, or asked for by a link), URLs and
+// generated cages. Everything heavy (parsing, generating) runs in the workers; nothing here
+// touches what is shown.
+import type { CoreModule } from '../core/wasm_module';
+import type { ParsedMesh } from '../core/mesh_types';
+import { MAX_MESH_FILE_BYTES } from '../core/mesh_types';
+import type { CageSettings } from '../core/cage';
+import { CancelledError, type CoreWorkerPool } from '../core/worker_pool';
+import { analyzeTopology } from '../core/topology';
+import { cageProblem, orientOutward } from '../core/cage_checks';
+import { sha256Hex } from '../core/sha256';
+import type { ShareCageRef, ShareMeshRef } from '../core/share_link';
+import { fetchLimited } from '../core/fetch_limited';
+import type { CageDocument, CageSource, MeshDocument } from './documents';
+import type { FileInput, FileRole } from './file_input';
+import type { MessageBanner } from './message_banner';
+import type { StatusLine } from './status_line';
+import type { Task } from './task_runner';
+import { sampleById, type Sample } from './samples';
+
+export class DocumentLoader {
+  constructor(
+    private readonly core: CoreModule,
+    private readonly pool: CoreWorkerPool,
+    private readonly status: StatusLine,
+    private readonly banner: MessageBanner,
+    private readonly fileInput: FileInput,
+  ) {}
+
+  /** A built-in sample's mesh and cage. */
+  async sample(sample: Sample, task: Task): Promise<{ mesh: MeshDocument; cage: CageDocument }> {
+    const [meshBytes, cageBytes] = await Promise.all([fetchBytes(sample.mesh), fetchBytes(sample.cage)]);
+    const mesh = await this.parse(fileName(sample.mesh), meshBytes, task);
+    const cageMesh = await this.parse(fileName(sample.cage), cageBytes, task);
+    return { mesh: { mesh, origin: { kind: 'sample', id: sample.id } }, cage: this.prepareCage(cageMesh, 'sample') };
+  }
+
+  /** A user's mesh file. */
+  async meshFile(name: string, bytes: Uint8Array, task: Task): Promise<MeshDocument> {
+    return { mesh: await this.parse(name, bytes, task), origin: { kind: 'file', bytes: bytes.slice().buffer } };
+  }
+
+  /** A user's cage file: checked (closed, manifold) and oriented outward. */
+  async cageFile(name: string, bytes: Uint8Array, task: Task, sha256?: string): Promise<CageDocument> {
+    const cage = this.prepareCage(await this.parse(name, bytes, task), 'file');
+    cage.sha256 = sha256 ?? (await sha256Hex(bytes).catch(() => undefined));
+    return cage;
+  }
+
+  /** The mesh a link or a saved session names: a sample, a URL, or a file the user is asked for. */
+  async meshReference(ref: ShareMeshRef, namedBy: string, task: Task): Promise<MeshDocument> {
+    if (ref.kind === 'sample') {
+      const sample = sampleById(ref.id);
+      if (!sample) throw new Error(`${namedBy} names a sample "${ref.id}" that this version does not have.`);
+      return { mesh: await this.parse(fileName(sample.mesh), await fetchBytes(sample.mesh), task), origin: { kind: 'sample', id: sample.id } };
+    }
+    if (ref.kind === 'url') {
+      this.status.progress('Fetching ' + ref.url);
+      const bytes = await fetchLimited(ref.url, MAX_MESH_FILE_BYTES);
+      const name = decodeURIComponent(new URL(ref.url).pathname.split('/').pop() || 'mesh.obj');
+      return { mesh: await this.parse(name, bytes, task), origin: { kind: 'url', url: ref.url } };
+    }
+    return this.meshFile(ref.name, await this.askForFile(ref.name, ref.sha256, 'mesh', task), task);
+  }
+
+  /** The cage a link names for `mesh`: a sample's, a generated one, or a file the user is asked for. */
+  async cageReference(ref: ShareCageRef, mesh: MeshDocument, task: Task): Promise<CageDocument> {
+    if (ref.kind === 'sample') {
+      const sample = sampleById(ref.id);
+      if (!sample) throw new Error(`The link names a sample cage "${ref.id}" that this version does not have.`);
+      return this.prepareCage(await this.parse(fileName(sample.cage), await fetchBytes(sample.cage), task), 'sample');
+    }
+    if (ref.kind === 'generated') return this.generate(mesh.mesh, ref.settings, task);
+    return this.cageFile(ref.name, await this.askForFile(ref.name, ref.sha256, 'cage', task), task, ref.sha256);
+  }
+
+  /** A cage generated in a worker (deterministic: the same settings give the same cage). */
+  async generate(mesh: ParsedMesh, settings: CageSettings, task: Task): Promise<CageDocument> {
+    const start = performance.now();
+    const result = await this.pool.request(
+      'generateCage',
+      { positions: mesh.positions.slice(), triangles: mesh.triangles.slice(), settings },
+      { onProgress: (p) => this.status.progress('Generating cage' + (p.step ? ' (' + p.step + ')' : ''), p.fraction) },
+    );
+    task.check();
+    this.status.done(`cage generated: ${result.triangles.length / 3} faces`, performance.now() - start);
+    return { name: 'generated cage', positions: result.positions, triangles: result.triangles, source: 'generated', settings, timings: result.timings };
+  }
+
+  private async parse(name: string, bytes: Uint8Array, task: Task): Promise<ParsedMesh> {
+    task.check();
+    const start = performance.now();
+    const mesh = await this.pool.request('parse', { name, bytes: bytes.slice().buffer });
+    task.check();
+    this.status.done(`${name}: ${mesh.positions.length / 3} vertices, ${mesh.triangles.length / 3} triangles`, performance.now() - start);
+    return mesh;
+  }
+
+  /** Checks a loaded cage: closed and manifold, or refused; inward-oriented ones are flipped. */
+  private prepareCage(parsed: ParsedMesh, source: CageSource): CageDocument {
+    const topology = analyzeTopology(this.core, parsed.positions, parsed.triangles);
+    const problem = cageProblem(parsed.name, topology);
+    if (problem) throw new Error(problem);
+    return { name: parsed.name, positions: parsed.positions.slice(), triangles: orientOutward(parsed.triangles, topology), source };
+  }
+
+  /** Waits for the user to drop (or pick) the file a link names, and checks its fingerprint. */
+  private askForFile(name: string, sha256: string, role: FileRole, task: Task): Promise<Uint8Array> {
+    this.banner.warning(`This link uses your own ${role} file ${name}. Drop it on the page (or pick it) to continue.`);
+    this.status.progress(`Waiting for ${name} (SHA-256 ${sha256.slice(0, 12)}…)`);
+    return new Promise((resolve, reject) => {
+      const intercept = async (droppedName: string, bytes: Uint8Array) => {
+        const actual = await sha256Hex(bytes);
+        if (this.fileInput.intercept !== intercept) return false; // superseded while hashing
+        if (actual !== sha256) {
+          this.banner.error(`${droppedName} is not the file this link was made with (its SHA-256 differs). Drop ${name}.`);
+          return true; // keep waiting
+        }
+        this.fileInput.intercept = null;
+        resolve(bytes);
+        return true;
+      };
+      this.fileInput.intercept = intercept;
+      task.onCancel(() => {
+        if (this.fileInput.intercept === intercept) this.fileInput.intercept = null;
+        reject(new CancelledError('stopped waiting for ' + name));
+      });
+    });
+  }
+}
+
+async function fetchBytes(url: string): Promise<Uint8Array> {
+  const response = await fetch(url);
+  if (!response.ok) throw new Error(`Could not load ${url}: HTTP ${response.status}`);
+  return new Uint8Array(await response.arrayBuffer());
+}
+
+function fileName(path: string): string {
+  return path.slice(path.lastIndexOf('/') + 1);
+}

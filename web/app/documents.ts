@@ -1,0 +1,53 @@
+// What the app shows is made of two documents: a mesh and a cage for it. Each says where it
+// came from, so a share link or a saved session can name it again.
+import type { ParsedMesh } from '../core/mesh_types';
+import type { CageQualityReport } from '../core/worker_protocol';
+import type { CageSettings } from '../core/cage';
+import type { PoseSnapshot } from './cage_pose';
+
+export type MeshOrigin =
+  | { kind: 'sample'; id: string }
+  | { kind: 'url'; url: string }
+  /** A user's file; its bytes are kept for saving the session. */
+  | { kind: 'file'; bytes: ArrayBuffer };
+
+export interface MeshDocument {
+  mesh: ParsedMesh;
+  origin: MeshOrigin;
+}
+
+export type CageSource = 'sample' | 'file' | 'generated';
+
+export interface CageDocument {
+  name: string;
+  positions: Float64Array;
+  triangles: Int32Array;
+  source: CageSource;
+  /** How a generated cage was made (generation is deterministic, so a link can name it). */
+  settings?: CageSettings;
+  /** SHA-256 of the file a user's cage came from, so a share link can ask for it. */
+  sha256?: string;
+  quality?: CageQualityReport;
+  timings?: Record<string, number>;
+}
+
+/** Camera placement as links and sessions record it. */
+export interface CameraState {
+  position: [number, number, number];
+  target: [number, number, number];
+  up?: [number, number, number];
+  /** Vertical field of view in degrees. */
+  fov?: number;
+}
+
+/**
+ * Everything a share link or a saved session records about what is shown. A new recorded field
+ * (e.g. animation keys, a coordinates kind) goes here and into both mappings: sharing.ts
+ * (links) and session_format.ts (sessions).
+ */
+export interface ShownState {
+  mesh: MeshDocument;
+  cage: CageDocument;
+  pose: PoseSnapshot;
+  camera: CameraState;
+}

@@ -1,0 +1,110 @@
+// Edits of the cage pose and their history: drags (recorded by the interaction), stretch
+// sliders, reset, undo and redo. The one place that shows a whole pose (cage, mesh, sliders),
+// whether it comes from undo, a link or a saved session. Other undoable edits (e.g. animation
+// keys) go into the same history with record().
+import { samePose, type CagePose, type PoseSnapshot, type Stretch } from './cage_pose';
+import { EditHistory, type Edit } from './edit_history';
+
+/** What the editor edits: a pose and a way to say it changed (the Deformer is one). */
+export interface PoseTarget {
+  readonly pose: CagePose;
+  /** Everything may have changed: recompute from pose and stretch on the next frame. */
+  invalidate(): void;
+}
+
+export interface PoseEditorEvents {
+  /** A whole pose was shown (undo, redo, reset, a link...): the sliders show its stretch. */
+  shown(stretch: Stretch): void;
+  /** The pose changed; draw a frame. */
+  changed(): void;
+  note(text: string): void;
+}
+
+export class PoseEditor {
+  readonly history = new EditHistory();
+  private target: PoseTarget | null = null;
+  /** The pose before a stretch slider started moving; recorded when it is released. */
+  private stretchBefore: PoseSnapshot | null = null;
+  /** Set while a pointer gesture edits the pose: undo, redo and reset wait for it to end. */
+  gestureActive = false;
+
+  constructor(private readonly events: PoseEditorEvents) {}
+
+  /** A new scene is edited (or none): its history starts empty. */
+  attach(target: PoseTarget | null): void {
+    this.target = target;
+    this.history.clear();
+    this.stretchBefore = null;
+    this.gestureActive = false;
+  }
+
+  /** Shows a whole pose: cage, mesh and sliders. */
+  show(snapshot: PoseSnapshot): void {
+    const target = this.target;
+    if (!target) return;
+    target.pose.restore(snapshot);
+    target.invalidate();
+    this.events.shown(target.pose.stretch);
+    this.events.changed();
+  }
+
+  /** Records an edit that moved the pose from `before` to where it is; false when nothing changed. */
+  recordPose(label: string, before: PoseSnapshot, after: PoseSnapshot = this.target!.pose.snapshot()): boolean {
+    if (samePose(before, after)) return false;
+    const from = copy(before), to = copy(after);
+    this.history.record({ label, undo: () => this.show(from), redo: () => this.show(to) });
+    return true;
+  }
+
+  /** Records another kind of edit, already made, in the same history. */
+  record(edit: Edit): void {
+    this.commitStretch();
+    this.history.record(edit);
+  }
+
+  /** A stretch slider moved; the edit is recorded once the slider is released (`final`). */
+  stretchChanged(axis: 0 | 1 | 2, value: number, final: boolean): void {
+    const target = this.target;
+    if (!target || !(value > 0)) return;
+    this.stretchBefore ??= target.pose.snapshot();
+    target.pose.stretch[axis] = value;
+    target.invalidate();
+    this.events.changed();
+    if (final) this.commitStretch('stretch ' + 'xyz'[axis]);
+  }
+
+  /** Reset pose, as an undoable edit. */
+  reset(): void {
+    const target = this.target;
+    if (!target || this.gestureActive) return;
+    this.commitStretch();
+    const before = target.pose.snapshot();
+    this.show({ pose: target.pose.rest, stretch: [1, 1, 1] });
+    if (this.recordPose('reset', before)) this.events.note('Pose reset (Ctrl+Z to undo).');
+  }
+
+  undo(): boolean {
+    if (!this.target || this.gestureActive) return false;
+    this.commitStretch();
+    const edit = this.history.undo();
+    this.events.note(edit ? 'Undid ' + edit.label + '.' : 'Nothing to undo.');
+    return edit !== null;
+  }
+
+  redo(): boolean {
+    if (!this.target || this.gestureActive) return false;
+    const edit = this.history.redo();
+    this.events.note(edit ? 'Redid ' + edit.label + '.' : 'Nothing to redo.');
+    return edit !== null;
+  }
+
+  private commitStretch(label = 'stretch'): void {
+    const before = this.stretchBefore;
+    this.stretchBefore = null;
+    if (before && this.target) this.recordPose(label, before);
+  }
+}
+
+function copy(s: PoseSnapshot): PoseSnapshot {
+  return { pose: s.pose.slice(), stretch: [...s.stretch] };
+}

@@ -1,0 +1,80 @@
+// Binding: a mesh and a cage become a Scene (weights computed in the workers, copied into the
+// main thread's interpolator, views built). Nothing is shown until the scene is complete, so a
+// failure or a cancel leaves the current scene as it was. Every bind goes through bindScene.
+import type { CoreModule } from '../core/wasm_module';
+import type { CoreWorkerPool } from '../core/worker_pool';
+import { Interpolator } from '../core/interpolator';
+import { CagePose } from './cage_pose';
+import { Deformer } from './deformer';
+import { MeshView } from './mesh_view';
+import { CageView } from './cage_view';
+import type { CageDocument, MeshDocument } from './documents';
+import type { StatusLine } from './status_line';
+import type { Task } from './task_runner';
+
+/** Weights above this many bytes are refused before binding (4 bytes per mesh × cage vertex). */
+export const WEIGHT_BUDGET_BYTES = 1024 * 1024 * 1024;
+
+/** A bound mesh and cage with everything needed to draw and deform them. */
+export interface Scene {
+  readonly mesh: MeshDocument;
+  readonly cage: CageDocument;
+  readonly meshView: MeshView;
+  readonly cageView: CageView;
+  readonly interpolator: Interpolator;
+  readonly deformer: Deformer;
+}
+
+export interface BindContext {
+  core: CoreModule;
+  pool: CoreWorkerPool;
+  status: StatusLine;
+}
+
+/** Binds `mesh` to `cage` (and measures the cage's quality on the way); the cage gets its report. */
+export async function bindScene(context: BindContext, meshDoc: MeshDocument, cage: CageDocument, task: Task): Promise<Scene> {
+  const { core, pool, status } = context;
+  const mesh = meshDoc.mesh;
+  const pointCount = mesh.positions.length / 3;
+  const cageCount = cage.positions.length / 3;
+  const bytes = 4 * pointCount * cageCount;
+  if (bytes > WEIGHT_BUDGET_BYTES) {
+    throw new Error(
+      `Binding ${pointCount.toLocaleString('en')} vertices to ${cageCount} cage vertices needs ` +
+        `${(bytes / 2 ** 20).toFixed(0)} MiB of weights, over the ${WEIGHT_BUDGET_BYTES / 2 ** 20} MiB budget. ` +
+        `Use a coarser cage (fewer target faces).`,
+    );
+  }
+  const start = performance.now();
+  const quality = pool.request('evaluateCage', {
+    meshPositions: mesh.positions.slice(),
+    meshTriangles: mesh.triangles.slice(),
+    cagePositions: cage.positions.slice(),
+    cageTriangles: cage.triangles.slice(),
+  });
+  const binding = pool.bind(mesh.positions, cage.positions, cage.triangles, (fraction, eta) =>
+    status.progress(`Binding ${pointCount.toLocaleString('en')} vertices to ${cageCount} cage vertices`, fraction, eta),
+  );
+  // Both awaited together, so neither rejection goes unhandled.
+  const [blocks, report] = await Promise.all([binding, quality]);
+  task.check();
+  cage.quality = report;
+  const interpolator = new Interpolator(core, pointCount, cageCount);
+  try {
+    for (const block of blocks) interpolator.setWeightColumns(block.firstPoint, block.weights, block.pointCount);
+    const pose = new CagePose(cage.positions);
+    const meshView = new MeshView(interpolator.full(pose.display), Uint32Array.from(mesh.triangles));
+    const cageView = new CageView(cage.positions, cage.triangles);
+    status.done(`bound ${pointCount}×${cageCount} (${(bytes / 2 ** 20).toFixed(1)} MiB)`, performance.now() - start);
+    return { mesh: meshDoc, cage, meshView, cageView, interpolator, deformer: new Deformer(interpolator, pose, meshView, cageView) };
+  } catch (error) {
+    interpolator.dispose(); // the weights are the largest block of the heap
+    throw error;
+  }
+}
+
+export function disposeScene(scene: Scene): void {
+  scene.meshView.dispose();
+  scene.cageView.dispose();
+  scene.interpolator.dispose();
+}

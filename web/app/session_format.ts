@@ -1,0 +1,66 @@
+// Saved sessions (kept in IndexedDB by persistence.ts): what is shown, mapped to and from the
+// stored record. Versioned; older records are upgraded when read, so they keep opening.
+//   1: cage.params = { sparseness?, targetFaces? } for generated cages
+//   2: cage.settings = CageSettings
+import { cageSettingsFromLegacy, cageSettingsProblem, type CageSettings } from '../core/cage';
+import type { PoseSnapshot } from './cage_pose';
+import type { CageDocument, CageSource, ShownState } from './documents';
+
+export const SESSION_VERSION = 2;
+
+export interface SavedCamera {
+  position: [number, number, number];
+  target: [number, number, number];
+  up: [number, number, number];
+}
+
+export interface SavedSession {
+  version: typeof SESSION_VERSION;
+  mesh: { kind: 'sample'; id: string } | { kind: 'url'; url: string } | { kind: 'file'; name: string; bytes: ArrayBuffer };
+  cage: {
+    name: string;
+    source: CageSource;
+    positions: Float64Array;
+    triangles: Int32Array;
+    settings?: CageSettings;
+    sha256?: string;
+  };
+  pose: PoseSnapshot;
+  camera?: SavedCamera;
+  savedAt: number;
+}
+
+/** The record to save for what is shown. */
+export function sessionOf(state: ShownState): SavedSession {
+  const { mesh, cage, camera } = state;
+  const origin = mesh.origin;
+  return {
+    version: SESSION_VERSION,
+    mesh: origin.kind === 'file' ? { kind: 'file', name: mesh.mesh.name, bytes: origin.bytes } : origin,
+    cage: { name: cage.name, source: cage.source, positions: cage.positions, triangles: cage.triangles, settings: cage.settings, sha256: cage.sha256 },
+    pose: state.pose,
+    camera: { position: camera.position, target: camera.target, up: camera.up ?? [0, 1, 0] },
+    savedAt: Date.now(),
+  };
+}
+
+/** The cage document a saved session names (its positions as saved; no generation needed). */
+export function cageOfSession(saved: SavedSession): CageDocument {
+  const { name, positions, triangles, source, settings, sha256 } = saved.cage;
+  return { name, positions, triangles, source, settings, sha256 };
+}
+
+/** A stored record of any version as the current version, or null when it cannot be used. */
+export function upgradeSession(stored: unknown): SavedSession | null {
+  const record = stored as { version?: unknown; cage?: Record<string, unknown> } | null;
+  if (typeof record !== 'object' || record === null || typeof record.cage !== 'object' || record.cage === null) return null;
+  if (record.version === 1) {
+    const { params, ...cage } = record.cage as { params?: { sparseness?: number; targetFaces?: number }; source?: unknown };
+    const settings = cage.source === 'generated' ? cageSettingsFromLegacy(params) : undefined;
+    return upgradeSession({ ...record, version: 2, cage: { ...cage, settings } });
+  }
+  if (record.version !== SESSION_VERSION) return null;
+  const settings = record.cage.settings;
+  if (settings !== undefined && cageSettingsProblem(settings)) return null;
+  return record as unknown as SavedSession;
+}
