@@ -7,6 +7,8 @@ bash scripts/setup.sh test
 
 echo "== type check"
 npx tsc --noEmit
+echo "== web/core without the DOM library (tsconfig.core.json)"
+npx tsc --noEmit -p tsconfig.core.json
 echo "== import rules (dependency-cruiser, .dependency-cruiser.cjs)"
 npx depcruise web
 echo "== vitest"

@@ -10,7 +10,7 @@ import { analyzeTopology } from '../core/topology';
 import { cageProblem, orientOutward } from '../core/cage_checks';
 import { sha256Hex } from '../core/sha256';
 import type { ShareCageRef, ShareMeshRef } from '../core/share_link';
-import { fetchLimited } from '../core/fetch_limited';
+import { fetchLimited } from './fetch_limited';
 import type { CageDocument, CageSource, MeshDocument } from './documents';
 import type { FileInput, FileRole } from './file_input';
 import type { MessageBanner } from './message_banner';

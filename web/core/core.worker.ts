@@ -8,14 +8,21 @@ import { transferablesOf, type CoreReply, type CoreRequest } from './worker_prot
 /** Progress messages at least this far apart, so the page is not flooded. */
 const PROGRESS_INTERVAL_MS = 50;
 
-const scope = self as unknown as DedicatedWorkerGlobalScope;
+/** The parts of a dedicated worker's global scope used here (web/core is compiled without the DOM library). */
+interface WorkerScope {
+  onmessage: ((event: { data: CoreRequest }) => void) | null;
+  postMessage(message: CoreReply, transfer: ArrayBuffer[]): void;
+  close(): void;
+}
+
+const scope = globalThis as unknown as WorkerScope;
 let corePromise: Promise<CoreModule> | undefined;
 
-function post(reply: CoreReply, transfer: Transferable[] = []) {
+function post(reply: CoreReply, transfer: ArrayBuffer[] = []) {
   scope.postMessage(reply, transfer);
 }
 
-scope.onmessage = async (event: MessageEvent<CoreRequest>) => {
+scope.onmessage = async (event) => {
   const request = event.data;
   let lastProgress = 0;
   try {
@@ -30,7 +37,8 @@ scope.onmessage = async (event: MessageEvent<CoreRequest>) => {
     post({ type: 'result', id: request.id, value }, transferablesOf(value));
   } catch (error) {
     const e = error instanceof Error ? error : new Error(String(error));
-    const fatal = e instanceof WebAssembly.RuntimeError || /out of memory|abort/i.test(e.message);
+    // WebAssembly.RuntimeError (a trap) is recognized by name: the type lives in the DOM library.
+    const fatal = e.name === 'RuntimeError' || /out of memory|abort/i.test(e.message);
     post({ type: 'error', id: request.id, name: e.name, message: e.message, fatal });
     if (fatal) scope.close();
   }

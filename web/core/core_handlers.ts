@@ -73,8 +73,10 @@ export async function bindPoints(
 function nextTask(): Promise<void> {
   return new Promise((resolve) => {
     const channel = new MessageChannel();
-    channel.port1.onmessage = () => {
-      channel.port1.close();
+    // onmessage works on browser and Node (>= 15) ports alike; Node's types only declare on().
+    const port = channel.port1 as unknown as { onmessage: (() => void) | null; close(): void };
+    port.onmessage = () => {
+      port.close();
       resolve();
     };
     channel.port2.postMessage(null);
@@ -87,6 +89,6 @@ function crash(core: CoreModule, how: 'abort' | 'throw' | 'oom'): never {
     // Ask the allocator for more than wasm32 can ever address.
     for (;;) if (core._malloc(1 << 30) === 0) throw new Error('out of memory');
   }
-  if (how === 'abort') throw new WebAssembly.RuntimeError('unreachable');
+  if (how === 'abort') throw new (globalThis as unknown as { WebAssembly: { RuntimeError: ErrorConstructor } }).WebAssembly.RuntimeError('unreachable');
   throw new Error('deliberate failure');
 }

@@ -27,8 +27,24 @@ interface Pending {
   onProgress?: (progress: ProgressInfo) => void;
 }
 
+/** A handler whose event parameter is checked both ways, so a DOM Worker's handlers fit. */
+type Handler<E> = { bivarianceHack(event: E): void }['bivarianceHack'];
+
+/**
+ * What the pool needs of a worker. A browser Worker is one; another runtime (Node's
+ * worker_threads) needs a small adapter. Declared here because web/core is compiled without the
+ * DOM library.
+ */
+export interface CoreEndpoint {
+  postMessage(message: CoreRequest, transfer: ArrayBuffer[]): void;
+  onmessage: Handler<{ data: CoreReply }> | null;
+  onerror: Handler<{ message?: string; preventDefault(): void }> | null;
+  onmessageerror: Handler<unknown> | null;
+  terminate(): void;
+}
+
 interface Slot {
-  worker: Worker;
+  worker: CoreEndpoint;
   pending: Map<number, Pending>;
 }
 
@@ -47,7 +63,7 @@ export class CoreWorkerPool {
   onWorkerDied: ((reason: string) => void) | null = null;
 
   constructor(
-    private readonly createWorker: () => Worker,
+    private readonly createWorker: () => CoreEndpoint,
     readonly size: number,
   ) {
     this.slots = new Array(size).fill(null);
@@ -138,8 +154,8 @@ export class CoreWorkerPool {
     const existing = this.slots[index];
     if (existing) return existing;
     const slot: Slot = { worker: this.createWorker(), pending: new Map() };
-    slot.worker.onmessage = (event: MessageEvent<CoreReply>) => this.receive(index, slot, event.data);
-    slot.worker.onerror = (event: ErrorEvent) => {
+    slot.worker.onmessage = (event) => this.receive(index, slot, event.data);
+    slot.worker.onerror = (event) => {
       event.preventDefault();
       this.died(index, slot, event.message || 'the worker stopped unexpectedly');
     };
@@ -186,6 +202,6 @@ export class CoreWorkerPool {
 
 /** Workers for this machine: one per core, at least 1, at most 8. */
 export function defaultPoolSize(): number {
-  const cores = typeof navigator !== 'undefined' ? navigator.hardwareConcurrency || 2 : 2;
+  const cores = (globalThis as { navigator?: { hardwareConcurrency?: number } }).navigator?.hardwareConcurrency || 2;
   return Math.max(1, Math.min(8, cores));
 }

@@ -47,8 +47,8 @@ export type CoreReply =
   | { type: 'error'; id: number; name: string; message: string; fatal: boolean };
 
 /** Buffers to transfer with a value, so large arrays move instead of being copied. */
-export function transferablesOf(value: unknown): Transferable[] {
-  const out = new Set<Transferable>();
+export function transferablesOf(value: unknown): ArrayBuffer[] {
+  const out = new Set<ArrayBuffer>();
   const visit = (v: unknown, depth: number) => {
     if (depth > 3 || v === null || typeof v !== 'object') return;
     if (ArrayBuffer.isView(v)) {
