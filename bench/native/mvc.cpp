@@ -1,6 +1,7 @@
 // Speed of mean value coordinates, native: median ns per point–triangle pair of the plain
 // reference loop (mvc_reference.h) and of the optimized kernel (mean_value_coordinates.h),
-// per mesh/cage pair (tests/fixtures, plus ../shared/data pairs when present).
+// and of the optimized Green coordinates kernel (green/green_coordinates.h) on the same
+// points in the same run (green_over_mvc), per mesh/cage pair (tests/fixtures, plus ../shared/data pairs when present).
 // Each measurement repeats the kernel on a point subset for ≥ 0.25 s; medians of 5.
 // Prints one JSON object on one line (scripts/bench.sh keeps the last line); progress goes to
 // stderr. Usage: bench_mvc [seconds per measurement]
@@ -13,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "green/green_coordinates.h"
 #include "mvc/mean_value_coordinates.h"
 #include "mvc/mvc_reference.h"
 #include "test_support.h"
@@ -84,7 +86,7 @@ int main(int argc, char** argv) {
   json += "\"simd\": \"sse2 (f64x2)\", ";
 #endif
   json += "\"seconds_per_measurement\": " + std::to_string(budget) + ", \"pairs\": [";
-  std::vector<double> ratios;
+  std::vector<double> ratios, greenRatios;
   for (size_t i = 0; i < pairs.size(); ++i) {
     const TriangleMesh mesh = testing::readObj(pairs[i].meshPath);
     const TriangleMesh cage = testing::readObj(pairs[i].cagePath);
@@ -116,6 +118,13 @@ int main(int argc, char** argv) {
                                                static_cast<double>(referenceCount) * t, budget, repetitions);
     const double fastNs = medianNsPerPair([&] { fast(fastPoints, fastCount); }, static_cast<double>(fastCount) * t,
                                           budget, repetitions);
+    std::vector<float> greenOut(static_cast<size_t>(fastCount) * (c + t));
+    const double greenNs = medianNsPerPair(
+        [&] {
+          greenCoordinates(fastPoints.data(), fastCount, cage.vertices.data(), c, cage.triangles.data(), t, greenOut.data());
+        },
+        static_cast<double>(fastCount) * t, budget, repetitions);
+    greenRatios.push_back(greenNs / fastNs);
     // Agreement on the reference subset, as a sanity check of what was timed.
     fast(referencePoints, referenceCount);
     double worst = 0;
@@ -126,15 +135,17 @@ int main(int argc, char** argv) {
                   "{\"pair\": \"%s\", \"mesh_vertices\": %d, \"cage_vertices\": %d, \"cage_triangles\": %d, "
                   "\"reference_points\": %d, \"optimized_points\": %d, \"reference_ns_per_pair\": %.2f, "
                   "\"optimized_ns_per_pair\": %.2f, \"optimized_over_reference\": %.3f, "
-                  "\"max_abs_weight_difference\": %.2e}",
+                  "\"max_abs_weight_difference\": %.2e, \"green_ns_per_pair\": %.2f, \"green_over_mvc\": %.3f}",
                   pairs[i].label.c_str(), mesh.vertexCount(), c, t, referenceCount, fastCount, referenceNs, fastNs,
-                  fastNs / referenceNs, worst);
+                  fastNs / referenceNs, worst, greenNs, greenNs / fastNs);
     json += std::string(i ? ", " : "") + line;
     std::fprintf(stderr, "%s\n", line);
   }
   std::sort(ratios.begin(), ratios.end());
-  char tail[96];
-  std::snprintf(tail, sizeof tail, "], \"median_optimized_over_reference\": %.3f}", ratios[ratios.size() / 2]);
+  std::sort(greenRatios.begin(), greenRatios.end());
+  char tail[160];
+  std::snprintf(tail, sizeof tail, "], \"median_optimized_over_reference\": %.3f, \"median_green_over_mvc\": %.3f}",
+                ratios[ratios.size() / 2], greenRatios[greenRatios.size() / 2]);
   std::printf("%s%s\n", json.c_str(), tail);
   return 0;
 }

@@ -1,0 +1,193 @@
+// Optimized Green coordinates kernel. Per batch of L points (SIMD lanes), in coordinates
+// normalized to the cage's bounding box:
+//
+//   per cage vertex v:   R_v = |p_v − x| (clamped), 1/R_v, u_v = (p_v − x)/R_v
+//   per cage edge (a,b): K² = |u_a + u_b|²/4 = cos²(θ/2), and with S = R_a + R_b,
+//                        L = ln((S + ℓ)/(S − ℓ)) = ln((S + ℓ)² / (4 R_a R_b K²))
+//                        (S² − ℓ² = 4 R_a R_b K²: no cancellation as x nears the edge)
+//   per triangle:        h = n·p_0 − n·x, t_k = m_k·(edge k) − m_k·x,
+//                        Ω = 2 atan2(A h / (R_0 R_1 R_2), K²_0 + K²_1 + K²_2 − 1)
+//                        then φ_i and ψ as in green_coordinates.h.
+//
+// The tan(Ω/2) form is Van Oosterom and Strackee's det / (R_0R_1R_2 + Σ (v_a·v_b) R_c) with
+// det = 2 A h and v_a·v_b = R_a R_b (2K² − 1). Only L and Ω need transcendentals; both come
+// from green_fast_math.h. Lanes whose total solid angle says "outside" are finished by the
+// scalar exterior extension; a lane with a non-finite value (none is known) falls back to
+// φ = 1 at its nearest cage vertex.
+#include "green/green_coordinates.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "green/green_cage.h"
+#include "green/green_fast_math.h"
+#include "mvc/mvc_cage.h"
+#include "mvc/simd.h"
+
+namespace cagedeform {
+namespace {
+
+using namespace simd;
+
+template <class V> struct VertexTerms { V ux, uy, uz, r, invr, w; };  // w: accumulated φ
+template <class V> struct EdgeTerms { V k2, l; };
+
+template <class V>
+class Kernel {
+ public:
+  static constexpr int L = Traits<V>::lanes;
+  using M = typename Traits<V>::Mask;
+
+  explicit Kernel(const GreenCage& cage)
+      : cage_(cage), vertices_(cage.vertexIds.size()), edges_(cage.edgeA.size()), psi_(cage.triangles.size()) {}
+
+  // Points [first, first + L) (clamped to the range), written to coordinates as documented.
+  void run(const double* points, int pointCount, int first, float* coordinates) {
+    const int count = std::min(L, pointCount - first);
+    V px, py, pz;
+    for (int l = 0; l < L; ++l) {
+      const double* p = points + 3 * std::min(first + l, pointCount - 1);
+      px[l] = (p[0] - cage_.centre[0]) * cage_.scale;
+      py[l] = (p[1] - cage_.centre[1]) * cage_.scale;
+      pz[l] = (p[2] - cage_.centre[2]) * cage_.scale;
+    }
+    const V solidAngle = evaluate(px, py, pz);
+
+    const int n = static_cast<int>(vertices_.size());
+    const size_t stride = static_cast<size_t>(pointCount);
+    const size_t psiBase = static_cast<size_t>(cage_.originalVertexCount) * stride;
+    // Inside: total solid angle 4π; outside 0. Comparisons are false for NaN.
+    const M inside = (M)(solidAngle > 2.0 * M_PI) & (M)(solidAngle < 6.0 * M_PI);
+    bool all = count == L;
+    for (int l = 0; l < L; ++l) all = all && inside[l];
+    if (all) {
+      for (int v = 0; v < n; ++v) storeFloats(coordinates + cage_.vertexIds[v] * stride + first, vertices_[v].w);
+      for (size_t t = 0; t < psi_.size(); ++t)
+        storeFloats(coordinates + psiBase + cage_.triangles[t].face * stride + first, psi_[t] * cage_.diagonal);
+      return;
+    }
+    for (int l = 0; l < count; ++l) {
+      const double x[3] = {px[l], py[l], pz[l]};
+      if (!inside[l]) finishOutside(x, l, std::isfinite(solidAngle[l]));
+      const size_t p = static_cast<size_t>(first + l);
+      for (int v = 0; v < n; ++v) coordinates[cage_.vertexIds[v] * stride + p] = static_cast<float>(vertices_[v].w[l]);
+      for (size_t t = 0; t < psi_.size(); ++t)
+        coordinates[psiBase + cage_.triangles[t].face * stride + p] = static_cast<float>(psi_[t][l] * cage_.diagonal);
+    }
+  }
+
+ private:
+  // Fills φ (vertices_.w) and ψ (psi_, normalized units); returns the total solid angle.
+  V evaluate(V px, V py, V pz) {
+    const int n = static_cast<int>(vertices_.size());
+    for (int v = 0; v < n; ++v) {
+      const V ex = cage_.x[v] - px, ey = cage_.y[v] - py, ez = cage_.z[v] - pz;
+      V r = sqrt(ex * ex + ey * ey + ez * ez);
+      r = select((M)(r > kGreenMinVertexDistance), r, V{} + kGreenMinVertexDistance);
+      const V invr = 1.0 / r;
+      vertices_[v] = {ex * invr, ey * invr, ez * invr, r, invr, V{}};
+    }
+    const int edgeCount = static_cast<int>(edges_.size());
+    for (int e = 0; e < edgeCount; ++e) {
+      const VertexTerms<V>& a = vertices_[cage_.edgeA[e]];
+      const VertexTerms<V>& b = vertices_[cage_.edgeB[e]];
+      const V sx = a.ux + b.ux, sy = a.uy + b.uy, sz = a.uz + b.uz;
+      V k2 = 0.25 * (sx * sx + sy * sy + sz * sz);
+      k2 = select((M)(k2 > kGreenMinEdgeCos2), k2, V{} + kGreenMinEdgeCos2);
+      const V plus = a.r + b.r + cage_.edgeLength[e];
+      edges_[e] = {k2, greenmath::logRatio<V, M>(plus * plus, 4.0 * a.r * b.r * k2)};
+    }
+    V total{};
+    const size_t triangleCount = cage_.triangles.size();
+    for (size_t i = 0; i < triangleCount; ++i) {
+      const GreenTriangle& t = cage_.triangles[i];
+      VertexTerms<V>& v0 = vertices_[t.v[0]];
+      VertexTerms<V>& v1 = vertices_[t.v[1]];
+      VertexTerms<V>& v2 = vertices_[t.v[2]];
+      const EdgeTerms<V>& e0 = edges_[t.e[0]];
+      const EdgeTerms<V>& e1 = edges_[t.e[1]];
+      const EdgeTerms<V>& e2 = edges_[t.e[2]];
+      const V h = t.nOffset - (t.n[0] * px + t.n[1] * py + t.n[2] * pz);
+      const V t0 = t.mOffset[0] - (t.m[0][0] * px + t.m[0][1] * py + t.m[0][2] * pz);
+      const V t1 = t.mOffset[1] - (t.m[1][0] * px + t.m[1][1] * py + t.m[1][2] * pz);
+      const V t2 = t.mOffset[2] - (t.m[2][0] * px + t.m[2][1] * py + t.m[2][2] * pz);
+      const V omega = 2.0 * greenmath::atan2<V, M>(t.area * h * (v0.invr * v1.invr * v2.invr), e0.k2 + e1.k2 + e2.k2 - 1.0);
+      total += omega;
+      v0.w += t.a[0] * (t0 * omega + h * (e0.l + t.mm[0] * e1.l + t.mm[2] * e2.l));
+      v1.w += t.a[1] * (t1 * omega + h * (e1.l + t.mm[1] * e2.l + t.mm[0] * e0.l));
+      v2.w += t.a[2] * (t2 * omega + h * (e2.l + t.mm[2] * e0.l + t.mm[1] * e1.l));
+      psi_[i] = (t0 * e0.l + t1 * e1.l + t2 * e2.l - h * omega) * (0.25 / M_PI);
+    }
+    return total;
+  }
+
+  // Lane l is outside the cage (or, when !finite, broken): the exterior extension through
+  // the nearest triangle, or φ = 1 at the nearest vertex.
+  void finishOutside(const double* x, int l, bool finite) {
+    const int n = static_cast<int>(vertices_.size());
+    if (!finite) {
+      int nearest = 0;
+      for (int v = 0; v < n; ++v) {
+        if (vertices_[v].r[l] < vertices_[nearest].r[l]) nearest = v;
+      }
+      for (int v = 0; v < n; ++v) vertices_[v].w[l] = v == nearest ? 1.0 : 0.0;
+      for (V& psi : psi_) psi[l] = 0.0;
+      return;
+    }
+    size_t nearest = 0;
+    double best = INFINITY;
+    for (size_t i = 0; i < cage_.triangles.size(); ++i) {
+      const double d2 = greenTriangleDistance2(cage_, cage_.triangles[i], x);
+      if (d2 < best) best = d2, nearest = i;
+    }
+    const GreenTriangle& t = cage_.triangles[nearest];
+    const double h = t.nOffset - (t.n[0] * x[0] + t.n[1] * x[1] + t.n[2] * x[2]);
+    for (int i = 0; i < 3; ++i) {
+      const double ti = t.mOffset[i] - (t.m[i][0] * x[0] + t.m[i][1] * x[1] + t.m[i][2] * x[2]);
+      vertices_[t.v[i]].w[l] += 4.0 * M_PI * t.a[i] * ti;  // t_i |e_i| / (2A): barycentric
+    }
+    psi_[nearest][l] -= h;  // x = projection − h n
+  }
+
+  const GreenCage& cage_;
+  std::vector<VertexTerms<V>> vertices_;
+  std::vector<EdgeTerms<V>> edges_;
+  std::vector<V> psi_;
+};
+
+// As for MVC: two lanes in wasm and with SSE2, four with AVX. CD_GREEN_BATCH overrides.
+#ifndef CD_GREEN_BATCH
+#if defined(__AVX__)
+#define CD_GREEN_BATCH f64x4
+#else
+#define CD_GREEN_BATCH f64x2
+#endif
+#endif
+using Batch = CD_GREEN_BATCH;
+
+}  // namespace
+
+Status greenCoordinates(const double* points, int pointCount, const double* cageVertices, int cageVertexCount,
+                        const int32_t* cageTriangles, int cageTriangleCount, float* coordinates) {
+  Status status = validateMvcArguments(points, pointCount, cageVertices, cageVertexCount, cageTriangles,
+                                       cageTriangleCount, coordinates);
+  if (status != Status::Ok) return status;
+  GreenCage cage;
+  status = prepareGreenCage(cageVertices, cageVertexCount, cageTriangles, cageTriangleCount, cage);
+  if (status != Status::Ok || pointCount == 0) return status;
+
+  // Rows nothing writes (unused vertices, degenerate triangles) are 0.
+  const size_t stride = static_cast<size_t>(pointCount);
+  std::vector<char> written(static_cast<size_t>(cageVertexCount) + cageTriangleCount, 0);
+  for (int32_t id : cage.vertexIds) written[id] = 1;
+  for (const GreenTriangle& t : cage.triangles) written[cageVertexCount + t.face] = 1;
+  for (size_t row = 0; row < written.size(); ++row)
+    if (!written[row]) std::fill(coordinates + row * stride, coordinates + (row + 1) * stride, 0.0f);
+
+  Kernel<Batch> kernel(cage);
+  for (int first = 0; first < pointCount; first += Kernel<Batch>::L) kernel.run(points, pointCount, first, coordinates);
+  return Status::Ok;
+}
+
+}  // namespace cagedeform
