@@ -4,8 +4,11 @@
 //     per point–triangle pair of the optimized kernel on 1 thread and of the reference loop
 //     (both wasm; compare with bench_mvc for the native reference), and the throughput of 2
 //     worker_threads (points split in halves) relative to 1 worker;
+//   - the Green coordinates kernel on the same points in the same run: ns per pair and its
+//     ratio to MVC (green_over_mvc);
 //   - interpolation of 100k points × 300 cage vertices (random normalized weights): full
-//     frame and a 10%-moved frame, median ms.
+//     frame and a 10%-moved frame, median ms; and the Green full frame (φ pass, per-face
+//     s n' from the cage, ψ pass over 596 faces) against the MVC full frame, same run.
 //
 //   bash wasm/build.sh && npx tsx bench/mvc_wasm.bench.ts [--seconds 0.25] [--reps 5]
 import { existsSync, readFileSync } from 'node:fs';
@@ -24,7 +27,7 @@ interface Problem {
 }
 
 /** Heap copies of one problem, and a call of the kernel on them. */
-function prepare(core: CoreModule, problem: Problem, reference = false): { run(): void; free(): void } {
+function prepare(core: CoreModule, problem: Problem, reference = false, green = false): { run(): void; free(): void } {
   const n = problem.points.length / 3;
   const c = problem.cage.length / 3;
   const t = problem.triangles.length / 3;
@@ -36,8 +39,8 @@ function prepare(core: CoreModule, problem: Problem, reference = false): { run()
   const points = copy(problem.points);
   const cage = copy(problem.cage);
   const triangles = copy(problem.triangles);
-  const out = core._malloc(n * c * (reference ? 8 : 4)) >>> 0;
-  const kernel = reference ? core._cd_mvc_weights_reference : core._cd_mvc_weights;
+  const out = core._malloc(n * (green ? c + t : c) * (reference ? 8 : 4)) >>> 0;
+  const kernel = green ? core._cd_green_coordinates : reference ? core._cd_mvc_weights_reference : core._cd_mvc_weights;
   return {
     run() {
       const status = kernel(points, n, cage, c, triangles, t, out);
@@ -168,6 +171,9 @@ async function main(): Promise<void> {
     const fast = prepare(core, problem);
     const fastNs = (timePerCall(() => fast.run(), budget, reps) * 1e9) / (fastCount * t);
     fast.free();
+    const green = prepare(core, problem, false, true);
+    const greenNs = (timePerCall(() => green.run(), budget, reps) * 1e9) / (fastCount * t);
+    green.free();
     const reference = prepare(core, { ...problem, points: subsample(mesh.positions, referenceCount) }, true);
     const referenceNs = (timePerCall(() => reference.run(), budget, reps) * 1e9) / (referenceCount * t);
     reference.free();
@@ -198,6 +204,8 @@ async function main(): Promise<void> {
       optimized_ns_per_pair: round(fastNs),
       reference_wasm_ns_per_pair: round(referenceNs),
       optimized_over_reference_wasm: round(fastNs / referenceNs, 3),
+      green_ns_per_pair: round(greenNs),
+      green_over_mvc: round(greenNs / fastNs, 3),
       one_worker_ns_per_pair: round(oneWorkerNs),
       two_workers_ns_per_pair: round(twoWorkersNs),
       two_worker_speedup: round(oneWorkerNs / twoWorkersNs, 3),
@@ -215,6 +223,7 @@ async function main(): Promise<void> {
     node: process.version,
     pairs: results,
     median_optimized_ns_per_pair: median(byOptimized),
+    median_green_over_mvc: median(results.map((r) => r.green_over_mvc as number)),
     interpolation,
   }));
 }
@@ -249,6 +258,7 @@ function benchInterpolation(core: CoreModule, n: number, c: number, reps: number
     movedMs.push(performance.now() - start);
   }
   interpolator.dispose();
+  const green = benchGreenFrame(core, weights, n, c, cage, frames);
   return {
     points: n,
     cage_vertices: c,
@@ -256,6 +266,51 @@ function benchInterpolation(core: CoreModule, n: number, c: number, reps: number
     full_ms: round(median(fullMs), 3),
     moved_10pct_ms: round(median(movedMs), 3),
     weights_mb: round((4 * n * c) / 1e6, 1),
+    ...green,
+  };
+}
+
+/**
+ * Median ms of a Green full frame (φ pass = the MVC kernel on the φ block, per-face s n' from
+ * the cage, ψ pass) and of the MVC full frame on the same φ block, alternating, same run.
+ * The cage's 2c − 4 faces (a closed genus-0 cage's count) are random triples: the cost does
+ * not depend on the topology.
+ */
+function benchGreenFrame(core: CoreModule, weights: Float32Array, n: number, c: number, cage: Float64Array, frames: number): Record<string, number> {
+  let seed = 777;
+  const next = () => ((seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0) / 4294967296);
+  const f = 2 * c - 4;
+  const triangles = new Int32Array(3 * f);
+  for (let t = 0; t < f; t++) for (let k = 0; k < 3; k++) triangles[3 * t + k] = (t + k * 97) % c;
+  const alloc = (bytes: number) => core._malloc(bytes) >>> 0;
+  const phi = alloc(4 * n * c), psi = alloc(4 * n * f), out = alloc(12 * n);
+  const rest = alloc(24 * c), posed = alloc(24 * c), tris = alloc(12 * f), vectors = alloc(24 * f);
+  new Float32Array(core.HEAPU8.buffer, phi, n * c).set(weights);
+  new Float32Array(core.HEAPU8.buffer, psi, n * f).forEach((_, i, a) => (a[i] = 0.01 * (next() - 0.5)));
+  new Float64Array(core.HEAPU8.buffer, rest, 3 * c).set(cage);
+  new Int32Array(core.HEAPU8.buffer, tris, 3 * f).set(triangles);
+  const orientation = core._cd_green_orientation(rest, tris, f);
+  const mvcMs: number[] = [], greenMs: number[] = [];
+  for (let i = 0; i < frames + 1; i++) {
+    const view = new Float64Array(core.HEAPU8.buffer, posed, 3 * c);
+    for (let k = 0; k < 3 * c; k++) view[k] = cage[k] * (1 + 0.01 * i);
+    let start = performance.now();
+    core._cd_interpolate_full(phi, n, c, posed, out);
+    const mvc = performance.now() - start;
+    start = performance.now();
+    core._cd_interpolate_full(phi, n, c, posed, out);
+    core._cd_green_face_vectors(rest, posed, 0, tris, orientation, 0, f, vectors);
+    core._cd_green_add_face_columns(psi, n, 0, f, vectors, out);
+    const green = performance.now() - start;
+    if (i > 0) mvcMs.push(mvc), greenMs.push(green); // the first frame warms up
+  }
+  for (const p of [phi, psi, out, rest, posed, tris, vectors]) core._free(p);
+  return {
+    cage_faces: f,
+    green_full_ms: round(median(greenMs), 3),
+    mvc_full_same_run_ms: round(median(mvcMs), 3),
+    green_full_over_mvc_full: round(median(greenMs) / median(mvcMs), 3),
+    green_coordinates_mb: round((4 * n * (c + f)) / 1e6, 1),
   };
 }
 

@@ -4,6 +4,8 @@ import type { CoreModule } from './wasm_module';
 import type { CoreRequest, ProgressInfo, ResultOf } from './worker_protocol';
 import { parseMeshFile } from './parse_mesh';
 import { computeWeights } from './mvc';
+import { computeGreenCoordinates } from './green';
+import { coordinateColumns, type CoordinateKind } from './coordinate_kind';
 import { evaluateCage, generateCage } from './cage';
 
 /** Points per wasm call when binding: small enough for frequent progress, large enough to amortize the call. */
@@ -24,6 +26,8 @@ export async function handleRequest(
       return parseMeshFile(request.name, new Uint8Array(request.bytes));
     case 'mvc':
       return bindPoints(core, request.points, request.cageVertices, request.cageTriangles, progress);
+    case 'green':
+      return bindPoints(core, request.points, request.cageVertices, request.cageTriangles, progress, 'green');
     case 'generateCage':
       return generateCage(core, request.positions, request.triangles, request.settings, (step, fraction) => {
         progress({ step, fraction });
@@ -38,7 +42,8 @@ export async function handleRequest(
 
 /**
  * Weights of `points` against the cage, in slices so progress can be reported.
- * Returns the cage-vertex-major block for all the points: block[c * pointCount + p].
+ * Returns the row-major block for all the points: block[row * pointCount + p], with one row
+ * per cage vertex (MVC) or per cage vertex then per cage face (Green, coordinate_kind.ts).
  */
 export async function bindPoints(
   core: CoreModule,
@@ -46,9 +51,11 @@ export async function bindPoints(
   cageVertices: Float64Array,
   cageTriangles: Int32Array,
   progress: ProgressSink,
+  kind: CoordinateKind = 'mvc',
 ): Promise<Float32Array> {
   const pointCount = points.length / 3;
-  const cageCount = cageVertices.length / 3;
+  const cageCount = coordinateColumns(kind, cageVertices.length / 3, cageTriangles.length / 3);
+  const kernel = kind === 'green' ? computeGreenCoordinates : computeWeights;
   const block = new Float32Array(pointCount * cageCount);
   let lastYield = performance.now();
   for (let first = 0; first < pointCount; first += MVC_SLICE_POINTS) {
@@ -57,7 +64,7 @@ export async function bindPoints(
       lastYield = performance.now();
     }
     const count = Math.min(MVC_SLICE_POINTS, pointCount - first);
-    const slice = computeWeights(core, points.subarray(3 * first, 3 * (first + count)), cageVertices, cageTriangles);
+    const slice = kernel(core, points.subarray(3 * first, 3 * (first + count)), cageVertices, cageTriangles);
     for (let c = 0; c < cageCount; c++) {
       block.set(slice.subarray(c * count, (c + 1) * count), c * pointCount + first);
     }

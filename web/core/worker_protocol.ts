@@ -11,6 +11,7 @@ export type GeneratedCage = GeneratedCageResult;
 export type CoreRequest =
   | { type: 'parse'; id: number; name: string; bytes: ArrayBuffer }
   | { type: 'mvc'; id: number; points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array }
+  | { type: 'green'; id: number; points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array }
   | { type: 'generateCage'; id: number; positions: Float64Array; triangles: Int32Array; settings: CageSettings }
   | {
       type: 'evaluateCage';
@@ -29,6 +30,8 @@ export interface ResultOf {
   parse: ParsedMesh;
   /** Cage-vertex-major block for the request's points: weights[c * pointCount + p]. */
   mvc: Float32Array;
+  /** Green coordinates of the request's points, (C + T) rows: φ then ψ, block[row * pointCount + p]. */
+  green: Float32Array;
   generateCage: GeneratedCage;
   evaluateCage: CageQualityReport;
   crash: never;

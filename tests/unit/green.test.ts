@@ -1,0 +1,204 @@
+// Green coordinates through the wasm module in Node, on every fixture pair: Σφ = 1 inside,
+// linear precision, similarity reproduction, less angle distortion than MVC under a 2×
+// stretch, finite values next to faces, the optimized kernel against the paper's Algorithm 1,
+// and the worker handler's sliced binding against one call.
+import { describe, expect, it } from 'vitest';
+import { computeGreenCoordinates, computeGreenCoordinatesReference, greenFaceVectors } from '../../web/core/green';
+import { computeWeights } from '../../web/core/mvc';
+import { bindPoints } from '../../web/core/core_handlers';
+import { fixturePath, loadCoreForTests } from './support/load_core';
+import { readMeshFile } from '../support/read_mesh';
+
+const PAIRS = [
+  ['spot', 'spot_cage200'], ['cow', 'cow_lazycage200'], ['camel', 'camel_lazycage500'],
+  ['man', 'man_cage320'], ['diplodocus', 'diplodocus_cage200'], ['bunny', 'bunny_cage200'],
+] as const;
+
+function diagonal(xyz: Float64Array): number {
+  const lo = [Infinity, Infinity, Infinity];
+  const hi = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < xyz.length; i++) {
+    lo[i % 3] = Math.min(lo[i % 3], xyz[i]);
+    hi[i % 3] = Math.max(hi[i % 3], xyz[i]);
+  }
+  return Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+}
+
+/** Every `step`-th vertex. */
+function every(xyz: Float64Array, step: number): Float64Array {
+  const out: number[] = [];
+  for (let p = 0; p < xyz.length / 3; p += step) out.push(xyz[3 * p], xyz[3 * p + 1], xyz[3 * p + 2]);
+  return new Float64Array(out);
+}
+
+/** Generalized winding number > 1/2 (sum of Van Oosterom–Strackee solid angles), in plain JS. */
+function inside(points: Float64Array, cage: Float64Array, triangles: Int32Array): boolean[] {
+  const out: boolean[] = [];
+  for (let p = 0; p < points.length; p += 3) {
+    let total = 0;
+    for (let t = 0; t < triangles.length; t += 3) {
+      const a = [0, 1, 2].map((k) => cage[3 * triangles[t] + k] - points[p + k]);
+      const b = [0, 1, 2].map((k) => cage[3 * triangles[t + 1] + k] - points[p + k]);
+      const c = [0, 1, 2].map((k) => cage[3 * triangles[t + 2] + k] - points[p + k]);
+      const la = Math.hypot(...a), lb = Math.hypot(...b), lc = Math.hypot(...c);
+      const det = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+      const dot = (u: number[], v: number[]) => u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+      total += 2 * Math.atan2(det, la * lb * lc + dot(a, b) * lc + dot(b, c) * la + dot(c, a) * lb);
+    }
+    out.push(Math.abs(total / (4 * Math.PI)) > 0.5);
+  }
+  return out;
+}
+
+/** Σ φ v + Σ ψ f for every point. */
+function combine(w: ArrayLike<number>, n: number, cageXyz: Float64Array, faces: Float64Array): Float64Array {
+  const out = new Float64Array(3 * n);
+  const c = cageXyz.length / 3;
+  const rows = [...Array.from({ length: c }, (_, v) => cageXyz.subarray(3 * v, 3 * v + 3)),
+    ...Array.from({ length: faces.length / 3 }, (_, t) => faces.subarray(3 * t, 3 * t + 3))];
+  rows.forEach((vector, r) => {
+    for (let p = 0; p < n; p++) {
+      const wi = w[r * n + p];
+      for (let k = 0; k < 3; k++) out[3 * p + k] += wi * vector[k];
+    }
+  });
+  return out;
+}
+
+function worstDifference(a: ArrayLike<number>, b: ArrayLike<number>): number {
+  let worst = 0;
+  for (let i = 0; i < a.length; i++) worst = Math.max(worst, Math.abs(a[i] - b[i]));
+  return worst;
+}
+
+function mapAll(xyz: Float64Array, map: (x: number[]) => number[]): Float64Array {
+  const out = new Float64Array(xyz.length);
+  for (let i = 0; i < xyz.length; i += 3) out.set(map([xyz[i], xyz[i + 1], xyz[i + 2]]), i);
+  return out;
+}
+
+/** Mean |θ' − θ| over the corners of the mesh triangles whose corners are all in `keep`, degrees. */
+function meanAngleDistortion(before: Float64Array, after: Float64Array, triangles: Int32Array): number {
+  const angle = (xyz: Float64Array, o: number, a: number, b: number) => {
+    const e = [0, 1, 2].map((k) => xyz[3 * a + k] - xyz[3 * o + k]);
+    const f = [0, 1, 2].map((k) => xyz[3 * b + k] - xyz[3 * o + k]);
+    const cross = [e[1] * f[2] - e[2] * f[1], e[2] * f[0] - e[0] * f[2], e[0] * f[1] - e[1] * f[0]];
+    return Math.atan2(Math.hypot(...cross), e[0] * f[0] + e[1] * f[1] + e[2] * f[2]);
+  };
+  let total = 0, count = 0;
+  for (let t = 0; t < triangles.length; t += 3) {
+    for (let i = 0; i < 3; i++) {
+      const [o, a, b] = [triangles[t + i], triangles[t + ((i + 1) % 3)], triangles[t + ((i + 2) % 3)]];
+      const d = Math.abs(angle(after, o, a, b) - angle(before, o, a, b));
+      if (Number.isFinite(d)) total += d, count++;
+    }
+  }
+  return (total / count) * (180 / Math.PI);
+}
+
+describe.each(PAIRS)('Green coordinates (wasm) on %s + %s', (meshName, cageName) => {
+  const mesh = readMeshFile(fixturePath(meshName + '.obj'));
+  const cage = readMeshFile(fixturePath(cageName + '.obj'));
+  const c = cage.positions.length / 3;
+  const meshDiagonal = diagonal(mesh.positions);
+
+  it('has Σφ = 1 inside, reproduces every mesh vertex and moves with a similarity of the cage', async () => {
+    const core = await loadCoreForTests();
+    const points = every(mesh.positions, 3);
+    const n = points.length / 3;
+    const w = computeGreenCoordinates(core, points, cage.positions, cage.triangles);
+    expect(w.length).toBe(n * (c + cage.triangles.length / 3));
+    expect(w.every(Number.isFinite)).toBe(true);
+    const isInside = inside(points, cage.positions, cage.triangles);
+    let worstSum = 0;
+    for (let p = 0; p < n; p++) {
+      if (!isInside[p]) continue;
+      let sum = 0;
+      for (let v = 0; v < c; v++) sum += w[v * n + p];
+      worstSum = Math.max(worstSum, Math.abs(sum - 1));
+    }
+    expect(isInside.filter(Boolean).length).toBeGreaterThan(n / 2);
+    expect(worstSum).toBeLessThan(1e-5);
+    const normals = greenFaceVectors(core, cage.positions, cage.positions, cage.triangles);
+    expect(worstDifference(combine(w, n, cage.positions, normals), points)).toBeLessThan(1e-5 * meshDiagonal);
+
+    const s = 0.6, cs = Math.cos(1.1), sn = Math.sin(1.1);
+    const similarity = ([x, y, z]: number[]) => [s * (cs * x - sn * y) + 3, s * (sn * x + cs * y) - 7, s * z + 0.5];
+    const moved = mapAll(cage.positions, similarity);
+    const faces = greenFaceVectors(core, cage.positions, moved, cage.triangles);
+    expect(worstDifference(combine(w, n, moved, faces), mapAll(points, similarity))).toBeLessThan(1e-5 * s * meshDiagonal);
+  });
+
+  it('keeps angles better than MVC under a 2× stretch along x', async () => {
+    const core = await loadCoreForTests();
+    const n = mesh.positions.length / 3;
+    const green = computeGreenCoordinates(core, mesh.positions, cage.positions, cage.triangles);
+    const mvc = computeWeights(core, mesh.positions, cage.positions, cage.triangles);
+    const stretched = mapAll(cage.positions, ([x, y, z]) => [2 * x, y, z]);
+    const byGreen = combine(green, n, stretched, greenFaceVectors(core, cage.positions, stretched, cage.triangles));
+    const byMvc = combine(mvc, n, stretched, new Float64Array(0));
+    const g = meanAngleDistortion(mesh.positions, byGreen, mesh.triangles);
+    const m = meanAngleDistortion(mesh.positions, byMvc, mesh.triangles);
+    console.log(`${cageName}: mean angle distortion under 2x stretch: MVC ${m.toFixed(3)} deg, Green ${g.toFixed(3)} deg`);
+    expect(g).toBeLessThan(0.8 * m);
+  });
+});
+
+describe('Green coordinates (wasm), special cases and oracle', () => {
+  const cage = readMeshFile(fixturePath('spot_cage200.obj'));
+  const c = cage.positions.length / 3;
+  const t = cage.triangles.length / 3;
+
+  it('agrees with the paper\'s Algorithm 1 on random interior points, seed 5151', async () => {
+    const core = await loadCoreForTests();
+    let seed = 5151;
+    const next = () => ((seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0) / 4294967296);
+    const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+    for (let i = 0; i < cage.positions.length; i++) lo[i % 3] = Math.min(lo[i % 3], cage.positions[i]), hi[i % 3] = Math.max(hi[i % 3], cage.positions[i]);
+    const box = new Float64Array(3 * 600).map((_, i) => lo[i % 3] + next() * (hi[i % 3] - lo[i % 3]));
+    const keep = inside(box, cage.positions, cage.triangles);
+    const points = new Float64Array(box.filter((_, i) => keep[Math.floor(i / 3)]));
+    const n = points.length / 3;
+    expect(n).toBeGreaterThan(100);
+    const fast = computeGreenCoordinates(core, points, cage.positions, cage.triangles);
+    const reference = computeGreenCoordinatesReference(core, points, cage.positions, cage.triangles);
+    const d = diagonal(cage.positions);
+    let worstPhi = 0, worstPsi = 0;
+    for (let p = 0; p < n; p++) {
+      let scale = 0;
+      for (let v = 0; v < c; v++) scale += Math.abs(reference[v * n + p]);
+      for (let v = 0; v < c; v++) worstPhi = Math.max(worstPhi, Math.abs(fast[v * n + p] - reference[v * n + p]) / scale);
+      for (let f = 0; f < t; f++) worstPsi = Math.max(worstPsi, Math.abs(fast[(c + f) * n + p] - reference[(c + f) * n + p]) / d);
+    }
+    expect(worstPhi).toBeLessThan(5e-7);
+    expect(worstPsi).toBeLessThan(5e-7);
+  });
+
+  it('gives finite coordinates that still reproduce points 1e-6 … 1e-12 diagonals inside a face', async () => {
+    const core = await loadCoreForTests();
+    const normals = greenFaceVectors(core, cage.positions, cage.positions, cage.triangles);
+    const d = diagonal(cage.positions);
+    const points: number[] = [];
+    for (let f = 0; f < t; f += 5) {
+      for (const depth of [1e-6, 1e-9, 1e-12]) {
+        for (let k = 0; k < 3; k++) {
+          const centroid = [0, 1, 2].reduce((sum, i) => sum + cage.positions[3 * cage.triangles[3 * f + i] + k], 0) / 3;
+          points.push(centroid - depth * d * normals[3 * f + k]);
+        }
+      }
+    }
+    const p = new Float64Array(points);
+    const w = computeGreenCoordinates(core, p, cage.positions, cage.triangles);
+    expect(w.every(Number.isFinite)).toBe(true);
+    expect(worstDifference(combine(w, p.length / 3, cage.positions, normals), p)).toBeLessThan(1e-5 * d);
+  });
+
+  it('binds in worker slices exactly as in one call', async () => {
+    const core = await loadCoreForTests();
+    const points = every(readMeshFile(fixturePath('spot.obj')).positions, 2);
+    const whole = computeGreenCoordinates(core, points, cage.positions, cage.triangles);
+    const sliced = await bindPoints(core, points, cage.positions, cage.triangles, () => {}, 'green');
+    expect(sliced.length).toBe(whole.length);
+    expect(worstDifference(sliced, whole)).toBe(0);
+  });
+});

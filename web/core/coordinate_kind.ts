@@ -1,0 +1,31 @@
+// Which generalized barycentric coordinates bind the mesh to the cage: the one definition of
+// the choice, its default, its parsing and the column count it implies.
+//   mvc:   mean value coordinates (Ju et al. 2005), one weight per cage vertex — affine
+//          invariant: x' = Σ w_c v'_c
+//   green: Green coordinates (Lipman et al. 2008), one φ per cage vertex then one ψ per cage
+//          face — conformal-ish, detail keeps its shape: x' = Σ φ_c v'_c + Σ ψ_t s_t n'_t
+export type CoordinateKind = 'mvc' | 'green';
+
+export const COORDINATE_KINDS: readonly CoordinateKind[] = ['mvc', 'green'];
+export const DEFAULT_COORDINATE_KIND: CoordinateKind = 'mvc';
+
+/** Labels for the panel and messages. */
+export const COORDINATE_LABELS: Readonly<Record<CoordinateKind, string>> = {
+  mvc: 'mean value',
+  green: 'Green',
+};
+
+export function isCoordinateKind(value: unknown): value is CoordinateKind {
+  return value === 'mvc' || value === 'green';
+}
+
+/** Parses a user-given kind (CLI flag, link field); throws a readable RangeError otherwise. */
+export function parseCoordinateKind(value: string): CoordinateKind {
+  if (isCoordinateKind(value)) return value;
+  throw new RangeError(`unknown coordinates "${value}" (expected ${COORDINATE_KINDS.join(' or ')})`);
+}
+
+/** Rows of the coordinate matrix per mesh point: C for MVC, C + T for Green. */
+export function coordinateColumns(kind: CoordinateKind, cageVertexCount: number, cageTriangleCount: number): number {
+  return kind === 'green' ? cageVertexCount + cageTriangleCount : cageVertexCount;
+}

@@ -1,0 +1,87 @@
+// Green coordinates through the wasm core (wasm/src/green, wasm/bindings/green_api.cpp).
+// Layout: (C + T) rows of #P float32, CAGE-ELEMENT-MAJOR, φ rows then ψ rows:
+// coords[c * P + p] = φ_c(p) for c < C, coords[(C + t) * P + p] = ψ_t(p) for t < T, with
+//   x = Σ_c φ_c v_c + Σ_t ψ_t n_t    and, for a deformed cage,    x' = Σ φ v' + Σ ψ_t s_t n'_t
+// (n_t the outward unit normal, s_t the paper's stretch factor; greenFaceVectors).
+// Points are independent, so workers bind sub-ranges and the caller assembles the blocks.
+import type { CoreModule } from './wasm_module';
+import { check, readF32, readF64, withHeap } from './wasm_heap';
+
+function checkShapes(points: Float64Array, cageVertices: Float64Array, cageTriangles: Int32Array): void {
+  if (points.length % 3 !== 0 || cageVertices.length % 3 !== 0 || cageTriangles.length % 3 !== 0) {
+    throw new RangeError('points, cage vertices and cage triangles must hold whole triples');
+  }
+}
+
+function runKernel<T extends Float32Array | Float64Array>(
+  core: CoreModule,
+  kernel: '_cd_green_coordinates' | '_cd_green_coordinates_reference',
+  bytesPerValue: 4 | 8,
+  read: (core: CoreModule, pointer: number, count: number) => T,
+  what: string,
+  points: Float64Array,
+  cageVertices: Float64Array,
+  cageTriangles: Int32Array,
+): T {
+  checkShapes(points, cageVertices, cageTriangles);
+  const pointCount = points.length / 3;
+  const rows = cageVertices.length / 3 + cageTriangles.length / 3;
+  return withHeap(core, (heap) => {
+    const out = heap.alloc(bytesPerValue * pointCount * rows);
+    check(
+      core[kernel](
+        heap.copyIn(points), pointCount, heap.copyIn(cageVertices), cageVertices.length / 3,
+        heap.copyIn(cageTriangles), cageTriangles.length / 3, out,
+      ),
+      what,
+    );
+    return read(core, out, pointCount * rows);
+  });
+}
+
+/**
+ * Optimized Green coordinates (float32) of every point with respect to a closed,
+ * consistently oriented triangle cage (either orientation).
+ * @returns (#C + #T)×#P float32: φ rows then ψ rows
+ * @throws CoreError on invalid input (index out of range, NaN/Inf, no triangles)
+ */
+export function computeGreenCoordinates(
+  core: CoreModule,
+  points: Float64Array,
+  cageVertices: Float64Array,
+  cageTriangles: Int32Array,
+): Float32Array {
+  return runKernel(core, '_cd_green_coordinates', 4, readF32, 'computing Green coordinates', points, cageVertices, cageTriangles);
+}
+
+/** The same in double from the paper's Algorithm 1 (interior points only): the test oracle. */
+export function computeGreenCoordinatesReference(
+  core: CoreModule,
+  points: Float64Array,
+  cageVertices: Float64Array,
+  cageTriangles: Int32Array,
+): Float64Array {
+  return runKernel(core, '_cd_green_coordinates_reference', 8, readF64, 'computing reference Green coordinates', points, cageVertices, cageTriangles);
+}
+
+/**
+ * s_t n'_t of every face of `cage` (rest cage `restCage`), minus the same for `reference`
+ * when given (reference = restCage: the displacement form s n' − n). T×3 doubles.
+ */
+export function greenFaceVectors(
+  core: CoreModule,
+  restCage: Float64Array,
+  cage: Float64Array,
+  cageTriangles: Int32Array,
+  reference: Float64Array | null = null,
+): Float64Array {
+  const faceCount = cageTriangles.length / 3;
+  return withHeap(core, (heap) => {
+    const triangles = heap.copyIn(cageTriangles);
+    const rest = heap.copyIn(restCage);
+    const orientation = core._cd_green_orientation(rest, triangles, faceCount);
+    const out = heap.alloc(24 * faceCount);
+    core._cd_green_face_vectors(rest, heap.copyIn(cage), reference ? heap.copyIn(reference) : 0, triangles, orientation, 0, faceCount, out);
+    return readF64(core, out, 3 * faceCount);
+  });
+}
