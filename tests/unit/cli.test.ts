@@ -92,6 +92,58 @@ describe('cagedeform CLI', () => {
     expect(worst).toBeLessThan(4e-5);
   });
 
+  it('bind --coordinates green writes φ then ψ columns that reproduce each vertex', async () => {
+    const out = join(work, 'g.f32');
+    const { code, stdout } = await run('bind', fixturePath('spot.obj'), fixturePath('spot_cage200.obj'), '--out', out, '--coordinates', 'green');
+    expect(code).toBe(0);
+    expect(lastJson(stdout)).toMatchObject({ vertices: 2930, cageVertices: 102, cageTriangles: 200, coordinates: 'green', columns: 302 });
+    expect(statSync(out).size).toBe(4 * 2930 * 302);
+    const bytes = readFileSync(out);
+    const w = new Float32Array(bytes.buffer, bytes.byteOffset, bytes.byteLength / 4);
+    const mesh = parseObj('spot.obj', readFileSync(fixturePath('spot.obj')));
+    const cage = parseObj('cage.obj', readFileSync(fixturePath('spot_cage200.obj')));
+    // Outward unit normals (spot_cage200 winds outward: info reports outward: true).
+    const normals = new Float64Array(3 * 200);
+    for (let t = 0; t < 200; t++) {
+      const [a, b, c] = [0, 1, 2].map((i) => cage.triangles[3 * t + i]);
+      const u = [0, 1, 2].map((k) => cage.positions[3 * b + k] - cage.positions[3 * a + k]);
+      const v = [0, 1, 2].map((k) => cage.positions[3 * c + k] - cage.positions[3 * a + k]);
+      const n = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
+      const length = Math.hypot(...n);
+      normals.set(n.map((x) => x / length), 3 * t);
+    }
+    let worst = 0;
+    for (let p = 0; p < 2930; p++) {
+      const x = [0, 0, 0];
+      for (let c = 0; c < 102; c++) for (let k = 0; k < 3; k++) x[k] += w[p * 302 + c] * cage.positions[3 * c + k];
+      for (let t = 0; t < 200; t++) for (let k = 0; k < 3; k++) x[k] += w[p * 302 + 102 + t] * normals[3 * t + k];
+      for (let k = 0; k < 3; k++) worst = Math.max(worst, Math.abs(x[k] - mesh.positions[3 * p + k]));
+    }
+    expect(worst).toBeLessThan(1e-5 * 2);
+    const bad = await run('bind', fixturePath('spot.obj'), fixturePath('spot_cage200.obj'), '--out', out, '--coordinates', 'harmonic');
+    expect(bad.code).toBe(1);
+    expect(bad.stderr).toMatch(/--coordinates: unknown coordinates "harmonic" \(expected mvc or green\)/);
+  });
+
+  it('deform --coordinates green moves the mesh by the similarity that moved the cage', async () => {
+    const cageText = readFileSync(fixturePath('spot_cage200.obj'), 'utf8');
+    const posed = cageText.replace(/^v (\S+) (\S+) (\S+)/gm, (_, x, y, z) => `v ${1.5 * +z + 1} ${1.5 * +y} ${-1.5 * +x}`);
+    writeFileSync(join(work, 'posed_similar.obj'), posed);
+    const out = join(work, 'deformed_green.obj');
+    const { code, stdout } = await run('deform', fixturePath('spot.obj'), fixturePath('spot_cage200.obj'), join(work, 'posed_similar.obj'), '--out', out, '--coordinates', 'green');
+    expect(code).toBe(0);
+    expect(lastJson(stdout)).toMatchObject({ coordinates: 'green' });
+    const original = parseObj('spot.obj', readFileSync(fixturePath('spot.obj')));
+    const deformed = parseObj('deformed_green.obj', readFileSync(out));
+    let worst = 0;
+    for (let p = 0; p < original.positions.length; p += 3) {
+      const [x, y, z] = [original.positions[p], original.positions[p + 1], original.positions[p + 2]];
+      const expected = [1.5 * z + 1, 1.5 * y, -1.5 * x];
+      for (let k = 0; k < 3; k++) worst = Math.max(worst, Math.abs(deformed.positions[p + k] - expected[k]));
+    }
+    expect(worst).toBeLessThan(1e-5 * 3);
+  });
+
   it('cage writes an enclosing cage and reports its measured quality', async () => {
     const out = join(work, 'cage.obj');
     const { code, stdout } = await run('cage', fixturePath('cow.obj'), '--faces', '300', '--out', out);

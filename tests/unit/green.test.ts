@@ -6,6 +6,7 @@ import { describe, expect, it } from 'vitest';
 import { computeGreenCoordinates, computeGreenCoordinatesReference, greenFaceVectors } from '../../web/core/green';
 import { computeWeights } from '../../web/core/mvc';
 import { bindPoints } from '../../web/core/core_handlers';
+import { GreenInterpolator } from '../../web/core/green_interpolator';
 import { fixturePath, loadCoreForTests } from './support/load_core';
 import { readMeshFile } from '../support/read_mesh';
 
@@ -200,5 +201,43 @@ describe('Green coordinates (wasm), special cases and oracle', () => {
     const sliced = await bindPoints(core, points, cage.positions, cage.triangles, () => {}, 'green');
     expect(sliced.length).toBe(whole.length);
     expect(worstDifference(sliced, whole)).toBe(0);
+  });
+});
+
+describe('GreenInterpolator (wasm) on spot + spot_cage200', () => {
+  const mesh = readMeshFile(fixturePath('spot.obj'));
+  const cage = readMeshFile(fixturePath('spot_cage200.obj'));
+  const n = mesh.positions.length / 3;
+  const d = diagonal(mesh.positions);
+
+  it('gives Σφv\' + Σψ s n\' for a posed cage, and the same through a drag of a few vertices', async () => {
+    const core = await loadCoreForTests();
+    const w = computeGreenCoordinates(core, mesh.positions, cage.positions, cage.triangles);
+    const interpolator = new GreenInterpolator(core, n, cage.positions, cage.triangles);
+    try {
+      // In two blocks, as the workers deliver them.
+      const half = Math.floor(n / 2), rows = w.length / n;
+      for (const [first, count] of [[0, half], [half, n - half]]) {
+        const block = new Float32Array(rows * count);
+        for (let r = 0; r < rows; r++) block.set(w.subarray(r * n + first, r * n + first + count), r * count);
+        interpolator.setCoordinateColumns(first, block, count);
+      }
+      expect(worstDifference(interpolator.full(cage.positions), mesh.positions)).toBeLessThan(1e-5 * d);
+      const posed = mapAll(cage.positions, ([x, y, z]) => [1.3 * x, y + 0.1 * x, 0.8 * z]);
+      const expected = combine(w, n, posed, greenFaceVectors(core, cage.positions, posed, cage.triangles));
+      expect(worstDifference(interpolator.full(posed), expected)).toBeLessThan(1e-5 * d);
+
+      interpolator.beginMoved(posed);
+      const dragged = posed.slice();
+      const moved = Int32Array.from([3, 17, 40, 41]);
+      for (let step = 1; step <= 3; step++) {
+        for (const v of moved) dragged[3 * v] += 0.02 * d, dragged[3 * v + 2] -= 0.01 * d;
+        const during = interpolator.moved(moved, dragged).slice();
+        const truth = combine(w, n, dragged, greenFaceVectors(core, cage.positions, dragged, cage.triangles));
+        expect(worstDifference(during, truth)).toBeLessThan(1e-5 * d);
+      }
+    } finally {
+      interpolator.dispose();
+    }
   });
 });

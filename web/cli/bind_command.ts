@@ -1,40 +1,46 @@
-// `cagedeform bind MESH CAGE --out W.f32 [--workers N]`: the mean value coordinates of every
-// mesh vertex, written as a raw little-endian float32 matrix, one row per mesh vertex (file
-// order) and one column per cage vertex (file order). Rows are streamed to disk chunk by chunk.
+// `cagedeform bind MESH CAGE --out W.f32 [--workers N] [--coordinates mvc|green]`: the
+// coordinates of every mesh vertex, written as a raw little-endian float32 matrix, one row per
+// mesh vertex (file order); columns: one per cage vertex (file order) for MVC, and for Green
+// the φ of each cage vertex then the ψ of each cage triangle (file order, after
+// triangulation). Rows are streamed to disk chunk by chunk.
 import { open, unlink } from 'node:fs/promises';
 import { availableParallelism } from 'node:os';
 import { parse, numberOption } from './args';
 import { CliError, readMesh } from './node_core';
 import { bindInChunks } from './bind_pool';
 import { prepareCage } from './prepare_cage';
+import { coordinateColumns, DEFAULT_COORDINATE_KIND, parseCoordinateKind } from '../core/coordinate_kind';
 
-export const bindHelp = 'bind MESH CAGE --out W.f32 [--workers N]   mean value coordinates as a float32 matrix';
+export const bindHelp =
+  'bind MESH CAGE --out W.f32 [--workers N] [--coordinates mvc|green]   coordinates as a float32 matrix (Green: φ columns then ψ columns)';
 
 /** Points per chunk: big enough to keep the workers busy, small enough to bound memory. */
 const CHUNK_POINTS = 8192;
 
 export async function bindCommand(args: string[]): Promise<object> {
-  const { values, files } = parse(args, { out: { type: 'string' }, workers: { type: 'string' } }, ['MESH', 'CAGE']);
+  const { values, files } = parse(args, { out: { type: 'string' }, workers: { type: 'string' }, coordinates: { type: 'string' } }, ['MESH', 'CAGE']);
   if (typeof values.out !== 'string') throw new CliError('--out W.f32 is required');
+  const kind = coordinatesOption(values.coordinates);
   const workers = numberOption(values.workers, 'workers', 1, 64) ?? Math.min(availableParallelism(), 8);
   const mesh = readMesh(files[0]);
   const cage = await prepareCage(readMesh(files[1]));
   const vertices = mesh.positions.length / 3;
   const cageVertices = cage.positions.length / 3;
+  const columns = coordinateColumns(kind, cageVertices, cage.triangles.length / 3);
 
   const file = await open(values.out, 'w');
   let start = performance.now();
   try {
-    const rows = new Float32Array(CHUNK_POINTS * cageVertices);
+    const rows = new Float32Array(CHUNK_POINTS * columns);
     await bindInChunks(mesh.positions, cage.positions, cage.triangles, Math.floor(workers), CHUNK_POINTS, async (chunk) => {
-      // Transpose the cage-vertex-major chunk into rows.
+      // Transpose the cage-element-major chunk into rows.
       const n = chunk.pointCount;
-      for (let c = 0; c < cageVertices; c++) {
-        for (let p = 0; p < n; p++) rows[p * cageVertices + c] = chunk.weights[c * n + p];
+      for (let c = 0; c < columns; c++) {
+        for (let p = 0; p < n; p++) rows[p * columns + c] = chunk.weights[c * n + p];
       }
-      const bytes = new Uint8Array(rows.buffer, 0, n * cageVertices * 4);
-      await file.write(bytes, 0, bytes.length, chunk.firstPoint * cageVertices * 4);
-    }, () => (start = performance.now()));
+      const bytes = new Uint8Array(rows.buffer, 0, n * columns * 4);
+      await file.write(bytes, 0, bytes.length, chunk.firstPoint * columns * 4);
+    }, () => (start = performance.now()), kind);
   } catch (error) {
     await file.close();
     await unlink(values.out).catch(() => undefined); // no truncated matrix left behind
@@ -50,7 +56,19 @@ export async function bindCommand(args: string[]): Promise<object> {
     seconds: round(seconds, 4),
     nsPerPair: round((seconds * 1e9) / (vertices * cageTriangles), 2),
     workers: Math.floor(workers),
+    coordinates: kind,
+    columns,
   };
+}
+
+/** --coordinates mvc|green (default mvc), with a one-line message for anything else. */
+export function coordinatesOption(value: string | boolean | undefined) {
+  if (value === undefined) return DEFAULT_COORDINATE_KIND;
+  try {
+    return parseCoordinateKind(String(value));
+  } catch (error) {
+    throw new CliError('--coordinates: ' + (error as Error).message);
+  }
 }
 
 function round(x: number, digits: number): number {

@@ -3,11 +3,12 @@
 // them to disk without ever holding the whole matrix.
 import { Worker } from 'node:worker_threads';
 import { fileURLToPath } from 'node:url';
+import type { CoordinateKind } from '../core/coordinate_kind';
 
 export interface Chunk {
   firstPoint: number;
   pointCount: number;
-  /** Cage-vertex-major: weights[c * pointCount + p]. */
+  /** Row-major by cage element: weights[row * pointCount + p] (coordinate_kind.ts for the rows). */
   weights: Float32Array;
 }
 
@@ -26,6 +27,7 @@ export async function bindInChunks(
   consume: (chunk: Chunk) => Promise<void> | void,
   /** Called once every worker has loaded the core, when the computing starts. */
   onReady?: () => void,
+  kind: CoordinateKind = 'mvc',
 ): Promise<void> {
   const pointCount = points.length / 3;
   const chunkCount = Math.ceil(pointCount / chunkPoints);
@@ -68,7 +70,7 @@ export async function bindInChunks(
           worker.once('message', onMessage);
           worker.once('error', onError);
           // slice, not subarray: postMessage would copy the whole underlying points buffer.
-          worker.postMessage({ points: points.slice(3 * first, 3 * (first + count)), cageVertices, cageTriangles });
+          worker.postMessage({ points: points.slice(3 * first, 3 * (first + count)), cageVertices, cageTriangles, kind });
         });
         ready.set(chunk, { firstPoint: first, pointCount: count, weights });
         wake?.();

@@ -1,5 +1,6 @@
-// `cagedeform deform MESH CAGE DEFORMED_CAGE --out OUT.obj`: binds the mesh to the rest cage
-// and writes the mesh deformed by the posed cage, with the same vertex order and faces.
+// `cagedeform deform MESH CAGE DEFORMED_CAGE --out OUT.obj [--coordinates mvc|green]`: binds
+// the mesh to the rest cage and writes the mesh deformed by the posed cage, with the same
+// vertex order and faces.
 import { writeFile } from 'node:fs/promises';
 import { availableParallelism } from 'node:os';
 import { parse } from './args';
@@ -7,13 +8,17 @@ import { CliError, loadNodeCore, readMesh } from './node_core';
 import { bindInChunks } from './bind_pool';
 import { prepareCage } from './prepare_cage';
 import { Interpolator } from '../core/interpolator';
+import { GreenInterpolator } from '../core/green_interpolator';
+import { coordinatesOption } from './bind_command';
 import { writeObj } from '../core/obj_writer';
 
-export const deformHelp = 'deform MESH CAGE DEFORMED_CAGE --out OUT.obj   the mesh moved by a posed cage';
+export const deformHelp =
+  'deform MESH CAGE DEFORMED_CAGE --out OUT.obj [--coordinates mvc|green]   the mesh moved by a posed cage';
 
 export async function deformCommand(args: string[]): Promise<object> {
-  const { values, files } = parse(args, { out: { type: 'string' } }, ['MESH', 'CAGE', 'DEFORMED_CAGE']);
+  const { values, files } = parse(args, { out: { type: 'string' }, coordinates: { type: 'string' } }, ['MESH', 'CAGE', 'DEFORMED_CAGE']);
   if (typeof values.out !== 'string') throw new CliError('--out OUT.obj is required');
+  const kind = coordinatesOption(values.coordinates);
   const mesh = readMesh(files[0]);
   const cage = await prepareCage(readMesh(files[1]));
   const posed = readMesh(files[2]);
@@ -24,11 +29,16 @@ export async function deformCommand(args: string[]): Promise<object> {
   const start = performance.now();
   const core = await loadNodeCore();
   const pointCount = mesh.positions.length / 3;
-  const interpolator = new Interpolator(core, pointCount, cage.positions.length / 3);
+  const green = kind === 'green';
+  const interpolator = green
+    ? new GreenInterpolator(core, pointCount, cage.positions, cage.triangles)
+    : new Interpolator(core, pointCount, cage.positions.length / 3);
   try {
     await bindInChunks(mesh.positions, cage.positions, cage.triangles, Math.min(availableParallelism(), 8), 8192, (chunk) =>
-      interpolator.setWeightColumns(chunk.firstPoint, chunk.weights, chunk.pointCount),
-    );
+      interpolator instanceof GreenInterpolator
+        ? interpolator.setCoordinateColumns(chunk.firstPoint, chunk.weights, chunk.pointCount)
+        : interpolator.setWeightColumns(chunk.firstPoint, chunk.weights, chunk.pointCount),
+    undefined, kind);
     const deformed = interpolator.full(posed.positions).slice();
     await writeFile(values.out, writeObj(mesh, deformed, { normals: true }));
   } finally {
@@ -38,6 +48,7 @@ export async function deformCommand(args: string[]): Promise<object> {
     vertices: pointCount,
     triangles: mesh.triangles.length / 3,
     cageVertices: cage.positions.length / 3,
+    coordinates: kind,
     seconds: Math.round(performance.now() - start) / 1000,
     out: values.out,
   };

@@ -1,0 +1,186 @@
+// Per-frame deformation with Green coordinates on the main thread:
+//   x' = Σ_c φ_c v'_c + Σ_t ψ_t s_t n'_t
+// The φ pass is the MVC Interpolator itself (same product on the φ rows); the ψ pass adds,
+// in place on the Interpolator's output block, Σ_t ψ_t (s_t n'_t) with one vector per face
+// recomputed from the current cage (wasm/src/green/green_interpolate.h). During a drag, the
+// Interpolator updates the moved vertices' φ columns and the ψ pass adds the change of s n'
+// of the faces touching a moved vertex only, so the cost follows the moved count here too.
+//
+// Memory: the Interpolator's 4·N·C bytes plus 4·N·T bytes of ψ (T cage faces) and O(C + T)
+// of scratch, all allocated by the constructor; frames allocate nothing. Returned positions
+// are the Interpolator's heap views (see interpolator.ts: overwritten by the next call,
+// detached when the wasm memory grows).
+import type { CoreModule } from './wasm_module';
+import { CoreError } from './status';
+import { Interpolator } from './interpolator';
+
+export class GreenInterpolator {
+  private readonly phi: Interpolator;
+  private readonly psi: number;
+  private readonly rest: number;
+  private readonly triangles: number;
+  private readonly cageBlock: number;
+  private readonly referenceBlock: number;
+  private readonly faces: number;
+  private readonly vectors: number;
+  private readonly orientation: number;
+  /** Faces around each cage vertex (CSR), for the faces a drag changes. */
+  private readonly faceStart: Int32Array;
+  private readonly faceList: Int32Array;
+  private readonly faceSeen: Uint8Array;
+  private readonly touched: Int32Array;
+  private readonly snapshot: Float64Array;
+  private snapshotValid = false;
+  private disposed = false;
+  /** Views of the small heap blocks, rebuilt only when memory growth replaces the buffer. */
+  private views?: { buffer: ArrayBufferLike; cage: Float64Array; reference: Float64Array; faces: Int32Array };
+  readonly cageVertexCount: number;
+  readonly cageTriangleCount: number;
+
+  /**
+   * @param pointCount     N
+   * @param restCage       C×3, the cage the coordinates are computed for
+   * @param cageTriangles  T×3, as given to the Green kernel
+   * @throws CoreError (out of memory) when the heap cannot hold the blocks
+   */
+  constructor(
+    private readonly core: CoreModule,
+    readonly pointCount: number,
+    restCage: Float64Array,
+    cageTriangles: Int32Array,
+  ) {
+    const c = (this.cageVertexCount = restCage.length / 3);
+    const t = (this.cageTriangleCount = cageTriangles.length / 3);
+    this.phi = new Interpolator(core, pointCount, c);
+    const blocks: number[] = [];
+    const alloc = (bytes: number): number => {
+      const pointer = core._malloc(Math.max(bytes, 16)) >>> 0;
+      if (pointer === 0) {
+        for (const p of blocks) core._free(p);
+        this.phi.dispose();
+        throw new CoreError(6, 'allocating ' + bytes + ' bytes for the Green coordinates');
+      }
+      blocks.push(pointer);
+      return pointer;
+    };
+    this.psi = alloc(4 * pointCount * t);
+    this.rest = alloc(24 * c);
+    this.triangles = alloc(12 * t);
+    this.cageBlock = alloc(24 * c);
+    this.referenceBlock = alloc(24 * c);
+    this.faces = alloc(4 * t);
+    this.vectors = alloc(24 * t);
+    new Float32Array(core.HEAPU8.buffer, this.psi, pointCount * t).fill(0);
+    new Float64Array(core.HEAPU8.buffer, this.rest, 3 * c).set(restCage);
+    new Int32Array(core.HEAPU8.buffer, this.triangles, 3 * t).set(cageTriangles);
+    this.orientation = core._cd_green_orientation(this.rest, this.triangles, t);
+
+    this.faceStart = new Int32Array(c + 1);
+    for (const v of cageTriangles) this.faceStart[v + 1]++;
+    for (let v = 0; v < c; v++) this.faceStart[v + 1] += this.faceStart[v];
+    this.faceList = new Int32Array(3 * t);
+    const fill = this.faceStart.slice(0, c);
+    for (let f = 0; f < t; f++) for (let k = 0; k < 3; k++) this.faceList[fill[cageTriangles[3 * f + k]]++] = f;
+    this.faceSeen = new Uint8Array(t);
+    this.touched = new Int32Array(t);
+    this.snapshot = new Float64Array(3 * c);
+  }
+
+  /** Bytes held in the wasm heap: 4·N·(C + T) for the coordinates plus the small blocks. */
+  get heapBytes(): number {
+    return this.phi.heapBytes + 4 * this.pointCount * this.cageTriangleCount + 48 * this.cageVertexCount + 40 * this.cageTriangleCount;
+  }
+
+  /**
+   * Copies the coordinates of points [firstPoint, firstPoint + blockPointCount) into place, as
+   * a worker computed them for that range: (C + T) rows, block[row * blockPointCount + p].
+   */
+  setCoordinateColumns(firstPoint: number, block: Float32Array, blockPointCount: number): void {
+    this.checkAlive();
+    const c = this.cageVertexCount, t = this.cageTriangleCount, n = this.pointCount;
+    if (block.length !== blockPointCount * (c + t)) {
+      throw new RangeError(`a block for ${blockPointCount} points, ${c} cage vertices and ${t} faces needs ${blockPointCount * (c + t)} values, got ${block.length}`);
+    }
+    this.phi.setWeightColumns(firstPoint, block.subarray(0, c * blockPointCount), blockPointCount);
+    const heap = new Float32Array(this.core.HEAPU8.buffer, this.psi, n * t);
+    for (let f = 0; f < t; f++) {
+      heap.set(block.subarray((c + f) * blockPointCount, (c + f + 1) * blockPointCount), f * n + firstPoint);
+    }
+    this.snapshotValid = false;
+  }
+
+  /** Deformed positions for `cage` (C×3), reading every coordinate. N×3 float32 heap view. */
+  full(cage: Float64Array): Float32Array {
+    this.checkAlive();
+    const out = this.phi.full(cage);
+    this.heapViews().cage.set(cage);
+    const t = this.cageTriangleCount;
+    this.core._cd_green_face_vectors(this.rest, this.cageBlock, 0, this.triangles, this.orientation, 0, t, this.vectors);
+    this.core._cd_green_add_face_columns(this.psi, this.pointCount, 0, t, this.vectors, out.byteOffset);
+    return out;
+  }
+
+  /** Starts a drag from `cage`: positions are recomputed for it and become the base. */
+  beginMoved(cage: Float64Array): void {
+    this.full(cage);
+    this.phi.beginMoved(cage); // the output just computed is for this cage: it becomes the base
+    this.snapshot.set(cage);
+    this.snapshotValid = true;
+  }
+
+  /**
+   * Positions after moving only the cage vertices `indices` to their places in `cage` (the
+   * others are where they were at beginMoved). N×3 float32 heap view.
+   */
+  moved(indices: Int32Array, cage: Float64Array): Float32Array {
+    this.checkAlive();
+    if (!this.snapshotValid) this.beginMoved(cage);
+    const out = this.phi.moved(indices, cage);
+    let count = 0;
+    for (let j = 0; j < indices.length; j++) {
+      const v = indices[j];
+      for (let k = this.faceStart[v]; k < this.faceStart[v + 1]; k++) {
+        const f = this.faceList[k];
+        if (this.faceSeen[f]) continue;
+        this.faceSeen[f] = 1;
+        this.touched[count++] = f;
+      }
+    }
+    const views = this.heapViews();
+    const heapFaces = views.faces;
+    for (let j = 0; j < count; j++) {
+      heapFaces[j] = this.touched[j];
+      this.faceSeen[this.touched[j]] = 0;
+    }
+    views.cage.set(cage);
+    views.reference.set(this.snapshot);
+    this.core._cd_green_face_vectors(this.rest, this.cageBlock, this.referenceBlock, this.triangles, this.orientation, this.faces, count, this.vectors);
+    this.core._cd_green_add_face_columns(this.psi, this.pointCount, this.faces, count, this.vectors, out.byteOffset);
+    return out;
+  }
+
+  dispose(): void {
+    if (this.disposed) return;
+    this.disposed = true;
+    this.phi.dispose();
+    for (const p of [this.psi, this.rest, this.triangles, this.cageBlock, this.referenceBlock, this.faces, this.vectors]) this.core._free(p);
+  }
+
+  private heapViews() {
+    const buffer = this.core.HEAPU8.buffer;
+    if (this.views?.buffer !== buffer) {
+      const c = this.cageVertexCount;
+      this.views = {
+        buffer,
+        cage: new Float64Array(buffer, this.cageBlock, 3 * c),
+        reference: new Float64Array(buffer, this.referenceBlock, 3 * c),
+        faces: new Int32Array(buffer, this.faces, this.cageTriangleCount),
+      };
+    }
+    return this.views;
+  }
+
+  private checkAlive(): void {
+    if (this.disposed) throw new Error('GreenInterpolator used after dispose()');
+  }
+}
