@@ -2,7 +2,7 @@
 // the worker calls them, and so do Node tests and the CLI, without a worker.
 import type { CoreModule } from './wasm_module';
 import type { CoreRequest, ProgressInfo, ResultOf } from './worker_protocol';
-import { parseMeshFile } from './parse_mesh';
+import { readMeshFile } from './parse_mesh';
 import { computeWeights } from './mvc';
 import { computeGreenCoordinates } from './green';
 import { coordinateColumns, type CoordinateKind } from './coordinate_kind';
@@ -23,7 +23,7 @@ export async function handleRequest(
 ): Promise<ResultOf[CoreRequest['type']]> {
   switch (request.type) {
     case 'parse':
-      return parseMeshFile(request.name, new Uint8Array(request.bytes));
+      return readMeshFile(request.name, new Uint8Array(request.bytes));
     case 'mvc':
       return bindPoints(core, request.points, request.cageVertices, request.cageTriangles, progress);
     case 'green':

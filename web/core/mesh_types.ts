@@ -1,5 +1,6 @@
 // Shared types of the mesh readers (OBJ, PLY, OFF) and writers. Pure TypeScript: no DOM, no
 // three.js, so the same code runs in the page, in Web Workers and in the Node CLI.
+import type { ProjectData } from './gltf/project_data';
 
 /** Largest mesh file the readers accept (256 MiB). Bigger files are refused before parsing. */
 export const MAX_MESH_FILE_BYTES = 256 * 1024 * 1024;
@@ -59,8 +60,10 @@ export interface ParsedMesh {
   triangles: Int32Array;
   /** Number of faces in the file, before triangulation. */
   polygonCount: number;
-  /** For OBJ files: what is needed to write the rest pose back faithfully. */
+  /** For OBJ files: what is needed to write the rest pose back faithfully (glTF: its UVs). */
   obj?: ObjRecords;
+  /** For a glTF file exported by this app: the cage, keys and settings stored in it. */
+  project?: ProjectData;
 }
 
 /**

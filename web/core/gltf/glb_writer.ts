@@ -1,0 +1,168 @@
+// Binary glTF 2.0 (GLB) export through @gltf-transform/core (no three.js, no DOM: the page, its
+// workers and the CLI share it).
+//
+// Animation file: one mesh, one primitive — the rest mesh (source vertex order, UV seams split
+// after it, see vertex_layout.ts), smooth normals, UVs — with one morph target per key holding
+// the key's deformed mesh minus the rest mesh (POSITION and NORMAL displacements), and one
+// animation driving the node's morph weights. The sampler is the app's curve itself
+// (cage_curve.ts explains why this is exact): at key k the weights are e_k, and for the spline
+// (CUBICSPLINE) the in- and out-tangents are the basis slopes b_j'(t_k); for linear, LINEAR.
+// When the clip is longer than the keys, a frame at 0 and one at the duration hold the first
+// and last key, so a looping player loops over the same span as the app.
+// The project (cage, keys, settings) is stored in the root's extras (project_data.ts).
+//
+// Pose file: the deformed mesh alone (no targets, no animation, no project).
+import { Document, WebIO, type Accessor, type Node } from '@gltf-transform/core';
+import type { ParsedMesh } from '../mesh_types';
+import { computeVertexNormals } from '../vertex_normals';
+import { basisSlopesAtKey } from '../animation/cage_curve';
+import { PROJECT_EXTRAS_KEY, projectToJson, type ProjectData } from './project_data';
+import { layoutForGltf, sourceOf, type GltfVertexLayout } from './vertex_layout';
+
+export interface AnimationGlbInput {
+  /** The rest mesh as read. */
+  mesh: ParsedMesh;
+  /** The deformed mesh at each key (3N numbers, source vertex order), in key order. */
+  keyMeshes: readonly ArrayLike<number>[];
+  /** Cage, keys (their times) and settings; stored in the file. */
+  project: ProjectData;
+}
+
+/** What an export produced. */
+export interface GlbResult {
+  bytes: Uint8Array;
+  morphTargets: number;
+  /** glTF vertices (source vertices plus UV seam copies). */
+  vertices: number;
+}
+
+const GENERATOR = 'cagedeform';
+
+/** Per-vertex positions of the layout from source positions. */
+function layoutPositions(layout: GltfVertexLayout, n: number, source: ArrayLike<number>): Float32Array {
+  const m = n + layout.seamSource.length;
+  const out = new Float32Array(3 * m);
+  for (let i = 0; i < m; i++) {
+    const s = sourceOf(layout, n, i);
+    out[3 * i] = source[3 * s]; out[3 * i + 1] = source[3 * s + 1]; out[3 * i + 2] = source[3 * s + 2];
+  }
+  return out;
+}
+
+/** Smooth normals of the source mesh (seam copies share them, so seams do not show). */
+function layoutNormals(mesh: ParsedMesh, layout: GltfVertexLayout, positions: ArrayLike<number>): Float32Array {
+  const n = mesh.positions.length / 3;
+  const normals = new Float32Array(3 * n);
+  computeVertexNormals(positions, mesh.triangles, normals);
+  return layoutPositions(layout, n, normals);
+}
+
+function checkPositions(what: string, p: ArrayLike<number>, n: number): void {
+  if (p.length !== 3 * n) throw new RangeError(`${what} has ${p.length / 3} vertices, the mesh ${n}`);
+  for (let i = 0; i < p.length; i++) if (!Number.isFinite(p[i])) throw new RangeError(`${what}: vertex ${Math.floor(i / 3) + 1} is not finite`);
+}
+
+interface Built {
+  document: Document;
+  node: Node;
+  buffer: ReturnType<Document['createBuffer']>;
+  layout: GltfVertexLayout;
+  vertices: number;
+}
+
+/** Document with one node holding the mesh at `positions`. */
+function buildMesh(mesh: ParsedMesh, positions: ArrayLike<number>): Built {
+  const n = mesh.positions.length / 3;
+  checkPositions('the mesh', positions, n);
+  const layout = layoutForGltf(mesh);
+  const document = new Document();
+  document.getRoot().getAsset().generator = GENERATOR;
+  const buffer = document.createBuffer();
+  const vec3 = (array: Float32Array): Accessor => document.createAccessor().setType('VEC3').setArray(array).setBuffer(buffer);
+  const primitive = document.createPrimitive()
+    .setAttribute('POSITION', vec3(layoutPositions(layout, n, positions)))
+    .setAttribute('NORMAL', vec3(layoutNormals(mesh, layout, positions)))
+    .setIndices(document.createAccessor().setType('SCALAR').setArray(layout.indices).setBuffer(buffer))
+    .setMaterial(document.createMaterial('surface').setBaseColorFactor([0.8, 0.8, 0.8, 1]).setMetallicFactor(0).setRoughnessFactor(0.7));
+  if (layout.uv) primitive.setAttribute('TEXCOORD_0', document.createAccessor().setType('VEC2').setArray(layout.uv).setBuffer(buffer));
+  const name = mesh.name.replace(/\.[^.]*$/, '') || 'mesh';
+  const node = document.createNode(name).setMesh(document.createMesh(name).addPrimitive(primitive));
+  document.getRoot().setDefaultScene(document.createScene(name).addChild(node));
+  return { document, node, buffer, layout, vertices: n + layout.seamSource.length };
+}
+
+function write(document: Document): Promise<Uint8Array> {
+  return new WebIO().writeBinary(document);
+}
+
+/**
+ * The current deformed mesh alone, as GLB.
+ * @param mesh       the mesh as read (faces, UVs)
+ * @param positions  3N deformed positions, source vertex order
+ */
+export async function writePoseGlb(mesh: ParsedMesh, positions: ArrayLike<number>): Promise<GlbResult> {
+  const built = buildMesh(mesh, positions);
+  return { bytes: await write(built.document), morphTargets: 0, vertices: built.vertices };
+}
+
+/**
+ * The animation as GLB (see the top of this file).
+ * @throws RangeError when the keys and meshes do not match or there is no key
+ */
+export async function writeAnimationGlb(input: AnimationGlbInput): Promise<GlbResult> {
+  const { mesh, keyMeshes, project } = input;
+  const { keys, settings } = project;
+  const K = keys.length;
+  if (K === 0) throw new RangeError('the animation has no keys: add a key first (or export the pose)');
+  if (keyMeshes.length !== K) throw new RangeError(`${keyMeshes.length} key meshes for ${K} keys`);
+  const n = mesh.positions.length / 3;
+  const built = buildMesh(mesh, mesh.positions);
+  const { document, node, buffer, layout } = built;
+  const gltfMesh = node.getMesh()!;
+  const primitive = gltfMesh.listPrimitives()[0];
+  const base = layoutPositions(layout, n, mesh.positions); // float32, as stored
+  const baseNormals = layoutNormals(mesh, layout, mesh.positions);
+
+  keyMeshes.forEach((keyMesh, k) => {
+    checkPositions(`key ${k + 1}'s mesh`, keyMesh, n);
+    const p = layoutPositions(layout, n, keyMesh);
+    const normals = layoutNormals(mesh, layout, keyMesh);
+    for (let i = 0; i < p.length; i++) { p[i] -= base[i]; normals[i] -= baseNormals[i]; }
+    const target = document.createPrimitiveTarget(`key ${k + 1}`)
+      .setAttribute('POSITION', document.createAccessor().setType('VEC3').setArray(p).setBuffer(buffer))
+      .setAttribute('NORMAL', document.createAccessor().setType('VEC3').setArray(normals).setBuffer(buffer));
+    primitive.addTarget(target);
+  });
+  gltfMesh.setWeights(new Array<number>(K).fill(0));
+  gltfMesh.setExtras({ targetNames: keys.map((key, k) => `key ${k + 1} (${key.time.toFixed(3)} s)`) });
+
+  // Keyframes: the keys, plus holding frames at 0 and at the duration when the clip is longer.
+  const frames: { time: number; key: number; slopes: boolean }[] = [];
+  const f32 = Math.fround;
+  if (f32(keys[0].time) > 0) frames.push({ time: 0, key: 0, slopes: false });
+  keys.forEach((key, k) => frames.push({ time: key.time, key: k, slopes: true }));
+  if (f32(settings.duration) > f32(keys[K - 1].time)) frames.push({ time: settings.duration, key: K - 1, slopes: false });
+
+  const times = keys.map((k) => k.time);
+  const spline = settings.interpolation === 'spline';
+  const perFrame = spline ? 3 * K : K;
+  const output = new Float32Array(frames.length * perFrame);
+  const slopes = new Float64Array(K);
+  frames.forEach((frame, f) => {
+    const o = f * perFrame;
+    if (!spline) { output[o + frame.key] = 1; return; }
+    // CUBICSPLINE element layout per keyframe: in-tangents, values, out-tangents.
+    if (frame.slopes) basisSlopesAtKey(times, K, frame.key, 'spline', slopes); else slopes.fill(0);
+    for (let j = 0; j < K; j++) { output[o + j] = slopes[j]; output[o + 2 * K + j] = slopes[j]; }
+    output[o + K + frame.key] = 1;
+  });
+  const sampler = document.createAnimationSampler()
+    .setInput(document.createAccessor().setType('SCALAR').setArray(Float32Array.from(frames, (f) => f.time)).setBuffer(buffer))
+    .setOutput(document.createAccessor().setType('SCALAR').setArray(output).setBuffer(buffer))
+    .setInterpolation(spline ? 'CUBICSPLINE' : 'LINEAR');
+  const channel = document.createAnimationChannel().setTargetNode(node).setTargetPath('weights').setSampler(sampler);
+  document.createAnimation('cage animation').addSampler(sampler).addChannel(channel);
+
+  document.getRoot().setExtras({ [PROJECT_EXTRAS_KEY]: projectToJson(project, { vertexCount: n, seamSource: layout.seamSource }) });
+  return { bytes: await write(document), morphTargets: K, vertices: built.vertices };
+}
