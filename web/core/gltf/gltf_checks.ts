@@ -23,6 +23,8 @@ export interface GltfContainer {
   /** The GLB's BIN chunk, if any. */
   bin: Uint8Array | null;
   binary: boolean;
+  /** The GLB's bytes up to its declared length (bytes after it are ignored), or the text file. */
+  bytes: Uint8Array;
 }
 
 const GLB_MAGIC = 0x46546c67; // 'glTF'
@@ -52,7 +54,7 @@ export function openGltfContainer(name: string, bytes: Uint8Array): GltfContaine
         ? `not a GLB file (it does not start with 'glTF'${bytes.length < 4 ? `; it has only ${bytes.length} bytes` : ''})`
         : 'not a glTF file (neither binary glTF nor JSON)');
     }
-    return { json: parseJson(name, bytes.subarray(i)), bin: null, binary: false };
+    return { json: parseJson(name, bytes.subarray(i)), bin: null, binary: false, bytes };
   }
   if (bytes.length < 12) refuse(`the GLB header is cut off (${bytes.length} of 12 bytes)`);
   const version = view.getUint32(4, true);
@@ -81,7 +83,7 @@ export function openGltfContainer(name: string, bytes: Uint8Array): GltfContaine
     } // other chunk types are skipped, as the format asks
     offset = start + chunkLength + ((4 - (chunkLength % 4)) % 4);
   }
-  return { json: json!, bin, binary: true };
+  return { json: json!, bin, binary: true, bytes: bytes.subarray(0, length) };
 }
 
 function parseJson(name: string, bytes: Uint8Array): GltfJson {

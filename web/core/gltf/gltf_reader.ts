@@ -33,7 +33,7 @@ export async function readGltfDocument(name: string, bytes: Uint8Array): Promise
   checkGltfStructure(name, container);
   const io = new WebIO().setLogger(new Logger(Logger.Verbosity.SILENT));
   try {
-    return container.binary ? await io.readBinary(bytes) : await io.readJSON({ json: container.json as never, resources: {} });
+    return container.binary ? await io.readBinary(container.bytes) : await io.readJSON({ json: container.json as never, resources: {} });
   } catch (e) {
     throw new MeshFormatError(name, `the glTF data cannot be read (${e instanceof Error ? e.message.slice(0, 160) : String(e)})`);
   }
