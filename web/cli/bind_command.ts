@@ -22,8 +22,8 @@ export async function bindCommand(args: string[]): Promise<object> {
   if (typeof values.out !== 'string') throw new CliError('--out W.f32 is required');
   const kind = coordinatesOption(values.coordinates);
   const workers = numberOption(values.workers, 'workers', 1, 64) ?? Math.min(availableParallelism(), 8);
-  const mesh = readMesh(files[0]);
-  const cage = await prepareCage(readMesh(files[1]));
+  const mesh = await readMesh(files[0]);
+  const cage = await prepareCage(await readMesh(files[1]));
   const vertices = mesh.positions.length / 3;
   const cageVertices = cage.positions.length / 3;
   const columns = coordinateColumns(kind, cageVertices, cage.triangles.length / 3);

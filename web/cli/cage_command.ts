@@ -17,7 +17,7 @@ export async function cageCommand(args: string[]): Promise<object> {
   if (typeof values.out !== 'string') throw new CliError('--out CAGE.obj is required');
   if (values.sparseness !== undefined && values.faces !== undefined) throw new CliError('give --sparseness or --faces, not both');
   const settings = cageSettingsOption(values.sparseness, values.faces);
-  const mesh = readMesh(files[0]);
+  const mesh = await readMesh(files[0]);
   const core = await loadNodeCore();
   const start = performance.now();
   const cage = generateCage(core, mesh.positions, mesh.triangles, settings);

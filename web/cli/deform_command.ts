@@ -19,9 +19,9 @@ export async function deformCommand(args: string[]): Promise<object> {
   const { values, files } = parse(args, { out: { type: 'string' }, coordinates: { type: 'string' } }, ['MESH', 'CAGE', 'DEFORMED_CAGE']);
   if (typeof values.out !== 'string') throw new CliError('--out OUT.obj is required');
   const kind = coordinatesOption(values.coordinates);
-  const mesh = readMesh(files[0]);
-  const cage = await prepareCage(readMesh(files[1]));
-  const posed = readMesh(files[2]);
+  const mesh = await readMesh(files[0]);
+  const cage = await prepareCage(await readMesh(files[1]));
+  const posed = await readMesh(files[2]);
   if (posed.positions.length !== cage.positions.length)
     throw new CliError(
       `${posed.name} has ${posed.positions.length / 3} vertices but the cage has ${cage.positions.length / 3}: not a pose of the same cage`,

@@ -7,7 +7,7 @@ export const infoHelp = 'info MESH                      counts, bounding box and
 
 export async function infoCommand(args: string[]): Promise<object> {
   const { files } = parse(args, {}, ['MESH']);
-  const mesh = readMesh(files[0]);
+  const mesh = await readMesh(files[0]);
   const core = await loadNodeCore();
   const topology = analyzeTopology(core, mesh.positions, mesh.triangles);
   const min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];

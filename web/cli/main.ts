@@ -6,6 +6,8 @@ import { infoCommand, infoHelp } from './info_command';
 import { bindCommand, bindHelp } from './bind_command';
 import { deformCommand, deformHelp } from './deform_command';
 import { cageCommand, cageHelp } from './cage_command';
+import { animateCommand, animateHelp } from './animate_command';
+import { sampleCommand, sampleHelp } from './sample_command';
 
 interface Command {
   help: string;
@@ -17,6 +19,8 @@ const commands: Record<string, Command> = {
   bind: { help: bindHelp, run: bindCommand },
   deform: { help: deformHelp, run: deformCommand },
   cage: { help: cageHelp, run: cageCommand },
+  animate: { help: animateHelp, run: animateCommand },
+  sample: { help: sampleHelp, run: sampleCommand },
 };
 
 export function usage(): string {

@@ -4,7 +4,7 @@ import { readFileSync, statSync } from 'node:fs';
 import { basename } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { loadCoreModule, type CoreModule } from '../core/wasm_module';
-import { parseMeshFile } from '../core/parse_mesh';
+import { readMeshFile } from '../core/parse_mesh';
 import type { ParsedMesh } from '../core/mesh_types';
 
 export const WASM_PATH = fileURLToPath(new URL('../core/generated/cagedeform_core.wasm', import.meta.url));
@@ -30,7 +30,8 @@ async function loadUncached(): Promise<CoreModule> {
   return loadCoreModule({ wasmBinary: bytes });
 }
 
-export function readMesh(path: string): ParsedMesh {
+/** Reads bytes with a one-line error naming the file. */
+export function readBytes(path: string): Uint8Array {
   let bytes: Buffer;
   try {
     if (statSync(path).isDirectory()) throw new CliError(`${path} is a directory, not a mesh file`);
@@ -39,8 +40,14 @@ export function readMesh(path: string): ParsedMesh {
     if (error instanceof CliError) throw error;
     throw new CliError(`cannot read ${path}: ${(error as NodeJS.ErrnoException).code ?? String(error)}`);
   }
+  return new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+}
+
+/** Reads a mesh file of any supported format (glTF included) with a one-line error. */
+export async function readMesh(path: string): Promise<ParsedMesh> {
+  const bytes = readBytes(path);
   try {
-    return parseMeshFile(basename(path), new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength));
+    return await readMeshFile(basename(path), bytes);
   } catch (error) {
     throw new CliError(error instanceof Error ? error.message : String(error));
   }

@@ -45,8 +45,12 @@ export async function readGltfDocument(name: string, bytes: Uint8Array): Promise
  * @throws MeshFormatError naming the file and the reason
  */
 export async function readGltf(name: string, bytes: Uint8Array, options: GltfReadOptions = {}): Promise<GltfRead> {
+  return meshFromDocument(name, await readGltfDocument(name, bytes), options);
+}
+
+/** The merged mesh (and project) of a document read by readGltfDocument. */
+export function meshFromDocument(name: string, document: Document, options: GltfReadOptions = {}): GltfRead {
   const refuse = (why: string): never => { throw new MeshFormatError(name, why); };
-  const document = await readGltfDocument(name, bytes);
   const root = document.getRoot();
   const scene = root.getDefaultScene() ?? root.listScenes()[0];
   if (!scene) refuse('the file has no scene, so nothing to show');
