@@ -3,7 +3,7 @@ import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import { MeshFormatError } from '../../web/core/mesh_types';
 import { parseOff } from '../../web/core/off_parser';
-import { detectMeshFormat, parseMeshFile } from '../../web/core/parse_mesh';
+import { detectMeshFormat, parseMeshFile, readMeshFile } from '../../web/core/parse_mesh';
 import { parsePly } from '../../web/core/ply_parser';
 
 const humanBody = fileURLToPath(new URL('../../../shared/data/seed/HumanBody_3670.ply', import.meta.url));
@@ -159,11 +159,12 @@ describe('parseMeshFile', () => {
     expect(parseMeshFile('cube.obj', text(objCube)).obj).toBeDefined();
   });
 
-  it('names the format it recognises and refuses others with the reason', () => {
+  it('names the format it recognises and refuses others with the reason', async () => {
     expect(detectMeshFormat('a.obj', text('# x\nv 0 0 0'))).toBe('obj');
     expect(detectMeshFormat('a', text('\n\n# c\nCOFF\n'))).toBe('off');
     expect(detectMeshFormat('a.bin', text('ply\r\nformat ascii 1.0'))).toBe('ply');
-    expect(() => parseMeshFile('a.glb', text('glTF....'))).toThrow(/a\.glb: glTF files are not supported/);
+    expect(detectMeshFormat('a.glb', text('glTF....'))).toBe('gltf');
+    await expect(readMeshFile('a.glb', text('glTF....'))).rejects.toThrow(/a\.glb: the GLB header is cut off \(8 of 12 bytes\)/);
     expect(() => parseMeshFile('a.fbx', text('Kaydara FBX Binary  \0'))).toThrow(/FBX files are not supported/);
     expect(() => parseMeshFile('a.stl', text('solid a\n'))).toThrow(/STL files are not supported/);
     expect(() => parseMeshFile('readme.md', text('# Title\nSome words.\n'))).toThrow(/readme\.md: unknown mesh format '\.md'/);
