@@ -1,8 +1,8 @@
 // Share links: a pose (which mesh, which cage, how the cage is moved, the camera) packed into the
 // URL fragment, the text after `#`.
 //
-// Fragment: `v1.` + base64url( CRC-32 (4 bytes, big endian) + deflate-raw(payload) ).
-// - `v1` is the format version, readable before anything else so that a link from a newer app
+// Fragment: `v2.` + base64url( CRC-32 (4 bytes, big endian) + deflate-raw(payload) ).
+// - `v2` is the format version, readable before anything else so that a link from a newer app
 //   says so. The CRC-32 covers the version text and the compressed bytes, so any changed
 //   character is caught (CRC-32 detects every error burst up to 32 bits); it needs no secure
 //   context, unlike crypto.subtle. It is not a signature: links are not secret or trusted, and
@@ -15,14 +15,23 @@
 //   for each moved vertex its three steps as zigzag varints of the difference from the previous
 //   moved vertex (neighbouring vertices move alike). deflate-raw (CompressionStream, in Node 20
 //   and browsers) squeezes what is left.
+// - Optional tagged sections follow the displacement: 'S' the stretch (three f64), and since
+//   format 2 'A' the animation: settings, playhead and every key (time, stretch, and its cage
+//   displacement quantised as above, written as runs of the difference from the previous key's
+//   steps or from the current pose's, whichever differs in fewer vertices — keys differ only
+//   where the pose changed, and the current pose is often a key). Format 1 links (no 'A') open.
 // - Decoding stops reading the DecompressionStream past MAX_SHARE_PAYLOAD_BYTES ("too large").
 // The rest cage is not in the link: the receiver rebuilds it (sample, generated or file) and
 // applyDisplacement() checks that it matches (vertex count and size).
 
 import { cageSettingsFromLegacy, cageSettingsProblem, type CageSettings } from './cage';
+import {
+  AnimationError, checkAnimationSettings, checkKeys, type AnimationSettings, type KeyData,
+} from './animation/key_track';
+import { isValidStretch, type Stretch } from './animation/cage_stretch';
 
-/** The link format this code writes and reads. */
-export const SHARE_LINK_VERSION = 1;
+/** The link format this code writes (and the newest it reads; format 1 links open too). */
+export const SHARE_LINK_VERSION = 2;
 /** Longest fragment accepted (characters), far above any real pose (typically < 2,000). */
 export const MAX_SHARE_LINK_CHARS = 1 << 20;
 /** Largest decompressed payload accepted (4 MiB): stops decompression bombs. */
@@ -52,9 +61,25 @@ export interface ShareCamera {
   fov?: number;
 }
 
+/** The animation a link carries: settings, playhead and keys (full poses, before stretch). */
+export interface ShareAnimation {
+  settings: AnimationSettings;
+  /** Seconds, in [0, duration]. */
+  playhead: number;
+  keys: KeyData[];
+}
+
+/** The keys of a decoded link, quantised, to be applied with applyKeys(). */
+export interface EncodedAnimation {
+  settings: AnimationSettings;
+  playhead: number;
+  keys: Array<{ time: number; stretch: Stretch; displacement: CageDisplacement }>;
+}
+
 /** What encodeShareLink() needs. */
 export interface SharePose {
-  version: 1;
+  /** The format to write: 2 (SHARE_LINK_VERSION), or 1 for a link without keys that older apps open. */
+  version: 1 | 2;
   mesh: ShareMeshRef;
   cage: ShareCageRef;
   /** #V by 3 rest cage positions (not encoded; the receiver rebuilds them). */
@@ -68,6 +93,8 @@ export interface SharePose {
    * long, as three numbers it costs 25 bytes. Omitted or [1, 1, 1]: no stretch.
    */
   stretch?: Vec3;
+  /** Keyframes, when there are any. */
+  animation?: ShareAnimation;
 }
 
 /** A quantised cage displacement, to be applied with applyDisplacement(). */
@@ -81,12 +108,14 @@ export interface CageDisplacement {
 
 /** What decodeShareLink() returns: the pose without the rest cage. */
 export interface DecodedSharePose {
-  version: 1;
+  /** The format the link was written in. */
+  version: 1 | 2;
   mesh: ShareMeshRef;
   cage: ShareCageRef;
   displacement: CageDisplacement;
   camera: ShareCamera;
   stretch?: Vec3;
+  animation?: EncodedAnimation;
 }
 
 /** A link that cannot be made or read, with the reason (`reason`) in plain words. */
@@ -197,12 +226,24 @@ export function quantizationStep(rest: Float64Array): number {
 
 /** Marks the optional stretch section after the displacement. */
 const STRETCH_TAG = 0x53;
-/** Stretch factors a link may carry (the sliders span 0.25 to 4). */
-const STRETCH_RANGE = [1 / 64, 64] as const;
+/** Marks the optional animation section (format 2). */
+const ANIMATION_TAG = 0x41;
 
 function checkStretch(s: Vec3): void {
-  if (!s.every((x) => Number.isFinite(x) && x >= STRETCH_RANGE[0] && x <= STRETCH_RANGE[1]))
-    fail(`stretch factors must be 3 numbers from ${STRETCH_RANGE[0]} to ${STRETCH_RANGE[1]}`);
+  if (!isValidStretch(s)) fail('stretch factors must be 3 numbers from 1/64 to 64');
+}
+
+/** Key and settings validation (key_track.ts) as link errors. */
+function checkAnimation(a: { settings: unknown; playhead: number; keys: KeyData[] }, vertexCount: number): AnimationSettings {
+  try {
+    const settings = checkAnimationSettings(a.settings);
+    checkKeys(a.keys, vertexCount, settings.duration);
+    if (!(a.playhead >= 0 && a.playhead <= settings.duration)) fail(`the playhead ${a.playhead} s is outside the clip (0 to ${settings.duration} s)`);
+    return settings;
+  } catch (e) {
+    if (e instanceof AnimationError) return fail(`the animation in the link is not valid: ${e.reason}`);
+    throw e;
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -326,9 +367,13 @@ function readCamera(r: ByteReader): ShareCamera {
 }
 
 function writeDisplacement(w: ByteWriter, d: CageDisplacement): void {
-  const { vertexCount: n, steps } = d;
-  w.varint(n);
+  w.varint(d.vertexCount);
   w.f64(d.step);
+  writeRuns(w, d.steps, d.vertexCount);
+}
+
+/** Runs of unmoved / moved vertices, moved ones as zigzag differences from the previous moved one. */
+function writeRuns(w: ByteWriter, steps: Int32Array, n: number): void {
   const moved = (v: number): boolean => steps[3 * v] !== 0 || steps[3 * v + 1] !== 0 || steps[3 * v + 2] !== 0;
   let px = 0, py = 0, pz = 0;
   for (let v = 0; v < n;) {
@@ -354,6 +399,10 @@ function readDisplacement(r: ByteReader): CageDisplacement {
   if (n === 0 || n > MAX_SHARE_CAGE_VERTICES) fail(`the link moves ${n} cage vertices (the limit is 1 to ${MAX_SHARE_CAGE_VERTICES.toLocaleString('en-US')})`);
   const step = r.f64();
   if (!(Number.isFinite(step) && step > 0)) damaged('the quantisation step is not a positive number');
+  return { vertexCount: n, step, steps: readRuns(r, n) };
+}
+
+function readRuns(r: ByteReader, n: number): Int32Array {
   const steps = new Int32Array(3 * n);
   let px = 0, py = 0, pz = 0;
   const int32 = (x: number): number => (Math.abs(x) <= 0x7fffffff ? x : damaged('a displacement is out of range'));
@@ -370,7 +419,81 @@ function readDisplacement(r: ByteReader): CageDisplacement {
     }
     v += run;
   }
-  return { vertexCount: n, step, steps };
+  return steps;
+}
+
+/** Steps of `pose` from `rest` (see quantizationStep), refusing what cannot be encoded. */
+function quantize(rest: Float64Array, pose: Float64Array, step: number, what: string): Int32Array {
+  const steps = new Int32Array(rest.length);
+  for (let i = 0; i < rest.length; i++) {
+    const q = Math.round((pose[i] - rest[i]) / step);
+    if (!Number.isFinite(q)) fail(`${what}: cage vertex ${Math.floor(i / 3) + 1} is not finite`);
+    if (Math.abs(q) > 0x7fffffff) fail(`${what}: cage vertex ${Math.floor(i / 3) + 1} moved more than 2,000 cage sizes away`);
+    steps[i] = q;
+  }
+  return steps;
+}
+
+/** Vertices whose steps differ between a and b. */
+function movedBetween(a: Int32Array, b: Int32Array): number {
+  let count = 0;
+  for (let v = 0; v < a.length; v += 3) if (a[v] !== b[v] || a[v + 1] !== b[v + 1] || a[v + 2] !== b[v + 2]) count++;
+  return count;
+}
+
+function writeAnimation(w: ByteWriter, a: ShareAnimation, settings: AnimationSettings, rest: Float64Array, step: number, current: Int32Array): void {
+  const n = rest.length / 3;
+  w.u8(ANIMATION_TAG);
+  w.u8((settings.loop ? 1 : 0) | (settings.interpolation === 'linear' ? 2 : 0));
+  w.f64(settings.duration);
+  w.f64(settings.fps);
+  w.f64(a.playhead);
+  w.varint(a.keys.length);
+  let previous: Int32Array = new Int32Array(rest.length);
+  a.keys.forEach((key, k) => {
+    const steps = quantize(rest, key.pose, step, `key ${k + 1}`);
+    const stretched = key.stretch.some((x) => x !== 1);
+    // Each key is written against the previous key or the current pose, whichever is closer
+    // (the current pose is often one of the keys).
+    const fromCurrent = movedBetween(steps, current) < movedBetween(steps, previous);
+    const reference = fromCurrent ? current : previous;
+    w.f64(key.time);
+    w.u8((stretched ? 1 : 0) | (fromCurrent ? 2 : 0));
+    if (stretched) for (const x of key.stretch) w.f64(x);
+    const delta = new Int32Array(rest.length);
+    for (let i = 0; i < delta.length; i++) delta[i] = steps[i] - reference[i];
+    writeRuns(w, delta, n);
+    previous = steps;
+  });
+}
+
+function readAnimation(r: ByteReader, displacement: CageDisplacement): EncodedAnimation {
+  const flags = r.u8();
+  if (flags > 3) damaged('unknown animation options');
+  const settings = { loop: (flags & 1) !== 0, interpolation: flags & 2 ? 'linear' : 'spline', duration: r.f64(), fps: r.f64() } as AnimationSettings;
+  const playhead = r.f64();
+  const count = r.varint();
+  if (count > 4096) damaged('too many keys');
+  const n = displacement.vertexCount;
+  let previous: Int32Array = new Int32Array(3 * n);
+  const keys: EncodedAnimation['keys'] = [];
+  for (let k = 0; k < count; k++) {
+    const time = r.f64();
+    const options = r.u8();
+    if (options > 3) damaged(`key ${k + 1} has unknown options`);
+    const stretch: Stretch = options & 1 ? [r.f64(), r.f64(), r.f64()] : [1, 1, 1];
+    const reference = options & 2 ? displacement.steps : previous;
+    const delta = readRuns(r, n);
+    const steps = new Int32Array(3 * n);
+    for (let i = 0; i < steps.length; i++) {
+      const x = reference[i] + delta[i];
+      if (Math.abs(x) > 0x7fffffff) damaged('a displacement is out of range');
+      steps[i] = x;
+    }
+    previous = steps;
+    keys.push({ time, stretch, displacement: { vertexCount: n, step: displacement.step, steps } });
+  }
+  return { settings, playhead, keys };
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -473,12 +596,16 @@ export async function sealPayload(payload: Uint8Array, version = SHARE_LINK_VERS
 
 /** Checks the envelope of a fragment and returns its payload bytes (see sealPayload). */
 export async function openPayload(fragment: string): Promise<Uint8Array> {
+  return (await openVersionedPayload(fragment)).payload;
+}
+
+async function openVersionedPayload(fragment: string): Promise<{ version: number; payload: Uint8Array }> {
   const trimmed = fragment.trim();
   const text = trimmed.startsWith('#') ? trimmed.slice(1) : trimmed;
   if (text.trim() === '') fail('the link has no pose in it (the part after # is empty)');
   if (text.length > MAX_SHARE_LINK_CHARS) fail(`the link is too large (${text.length} characters)`);
   const head = /^v(\d{1,9})\./.exec(text);
-  if (!head) fail("this is not a pose link (it should start with 'v1.')");
+  if (!head) fail(`this is not a pose link (it should start with 'v${SHARE_LINK_VERSION}.')`);
   const version = Number(head![1]);
   if (version > SHARE_LINK_VERSION) {
     fail(`the link was made by a newer version of the app (link format ${version}; this app reads format ${SHARE_LINK_VERSION}); update the app`);
@@ -489,7 +616,7 @@ export async function openPayload(fragment: string): Promise<Uint8Array> {
   const compressed = sealed.subarray(4);
   const crc = new DataView(sealed.buffer, sealed.byteOffset).getUint32(0);
   if (crc !== crc32(new TextEncoder().encode(head![0]), compressed)) damaged('the checksum does not match');
-  return inflateBounded(compressed, MAX_SHARE_PAYLOAD_BYTES);
+  return { version, payload: await inflateBounded(compressed, MAX_SHARE_PAYLOAD_BYTES) };
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -497,11 +624,12 @@ export async function openPayload(fragment: string): Promise<Uint8Array> {
 /**
  * Encodes a pose into a URL fragment (the text after `#`).
  * @param[in] pose  mesh and cage references, rest and current cage positions, camera
- * @returns `v1.` followed by base64url characters
+ * @returns `v1.` or `v2.` (pose.version) followed by base64url characters
  * @throws ShareLinkError when a field is invalid (the same checks as decoding)
  */
 export async function encodeShareLink(pose: SharePose): Promise<string> {
-  if (pose.version !== SHARE_LINK_VERSION) fail(`cannot write link format ${pose.version}`);
+  if (pose.version !== 1 && pose.version !== SHARE_LINK_VERSION) fail(`cannot write link format ${String(pose.version)}`);
+  if (pose.version === 1 && pose.animation && pose.animation.keys.length > 0) fail('link format 1 cannot carry keys');
   checkMesh(pose.mesh);
   checkCage(pose.cage);
   checkCamera(pose.camera);
@@ -510,13 +638,8 @@ export async function encodeShareLink(pose: SharePose): Promise<string> {
   const n = rest.length / 3;
   if (current.length !== rest.length) fail(`the current cage has ${current.length / 3} vertices, the rest cage ${n}`);
   if (n > MAX_SHARE_CAGE_VERTICES) fail(`the cage has ${n} vertices, more than the ${MAX_SHARE_CAGE_VERTICES} a link can hold`);
-  const steps = new Int32Array(rest.length);
-  for (let i = 0; i < rest.length; i++) {
-    const q = Math.round((current[i] - rest[i]) / step);
-    if (!Number.isFinite(q)) fail(`cage vertex ${Math.floor(i / 3) + 1} is not finite`);
-    if (Math.abs(q) > 0x7fffffff) fail(`cage vertex ${Math.floor(i / 3) + 1} moved more than 2,000 cage sizes away`);
-    steps[i] = q;
-  }
+  const steps = quantize(rest, current, step, 'the current pose');
+  const settings = pose.animation ? checkAnimation(pose.animation, n) : undefined;
   const w = new ByteWriter();
   writeMesh(w, pose.mesh);
   writeCage(w, pose.cage);
@@ -527,7 +650,8 @@ export async function encodeShareLink(pose: SharePose): Promise<string> {
     w.u8(STRETCH_TAG);
     for (const s of pose.stretch) w.f64(s);
   }
-  return sealPayload(w.result());
+  if (pose.animation && pose.animation.keys.length > 0) writeAnimation(w, pose.animation, settings!, rest, step, steps);
+  return sealPayload(w.result(), pose.version);
 }
 
 /**
@@ -538,22 +662,46 @@ export async function encodeShareLink(pose: SharePose): Promise<string> {
  *   edited (bad base64url, checksum, truncated), too large, or an invalid field
  */
 export async function decodeShareLink(fragment: string): Promise<DecodedSharePose> {
-  const r = new ByteReader(await openPayload(fragment));
+  const { version, payload } = await openVersionedPayload(fragment);
+  const r = new ByteReader(payload);
   const mesh = readMesh(r);
   const cage = readCage(r);
   const camera = readCamera(r);
   const displacement = readDisplacement(r);
-  let stretch: Vec3 | undefined;
-  if (!r.done()) {
-    if (r.u8() !== STRETCH_TAG) damaged('there is unexpected data at the end');
-    stretch = [r.f64(), r.f64(), r.f64()];
-    checkStretch(stretch);
+  const decoded: DecodedSharePose = { version: version as 1 | 2, mesh, cage, displacement, camera };
+  // Sections in tag order, each at most once; format 1 has the stretch only.
+  let lastTag = 0;
+  while (!r.done()) {
+    const tag = r.u8();
+    const known = tag === STRETCH_TAG || (tag === ANIMATION_TAG && version >= 2);
+    if (!known || tag <= lastTag && tag !== ANIMATION_TAG || tag === lastTag) damaged('there is unexpected data at the end');
+    lastTag = tag;
+    if (tag === STRETCH_TAG) {
+      decoded.stretch = [r.f64(), r.f64(), r.f64()];
+      checkStretch(decoded.stretch);
+    } else {
+      decoded.animation = readAnimation(r, displacement);
+    }
   }
-  if (!r.done()) damaged('there is unexpected data at the end');
   checkMesh(mesh);
   checkCage(cage);
   checkCamera(camera);
-  return stretch ? { version: 1, mesh, cage, displacement, camera, stretch } : { version: 1, mesh, cage, displacement, camera };
+  if (decoded.animation) {
+    const a = decoded.animation;
+    // Positions are checked against the receiver's cage in applyKeys; here the rest of it.
+    checkAnimation({ settings: a.settings, playhead: a.playhead, keys: a.keys.map((k) => ({ time: k.time, stretch: k.stretch, pose: new Float64Array(3 * displacement.vertexCount) })) }, displacement.vertexCount);
+  }
+  return decoded;
+}
+
+/**
+ * The keys of a decoded link on the receiver's rest cage.
+ * @throws ShareLinkError when the cage does not match or a key is not valid
+ */
+export function applyKeys(rest: Float64Array, animation: EncodedAnimation): KeyData[] {
+  const keys = animation.keys.map((k) => ({ time: k.time, stretch: k.stretch, pose: applyDisplacement(rest, k.displacement) }));
+  checkAnimation({ settings: animation.settings, playhead: animation.playhead, keys }, rest.length / 3);
+  return keys;
 }
 
 /**
