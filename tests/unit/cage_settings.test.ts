@@ -73,7 +73,8 @@ describe('links and sessions made before CageSettings', () => {
     expect(upgradeSession(v1({ sparseness: 0.5, targetFaces: 400 }))?.cage.settings).toEqual({ kind: 'faces', value: 400 });
     expect(upgradeSession(v1({ sparseness: 0.3 }))?.cage.settings).toEqual({ kind: 'sparseness', value: 0.3 });
     const upgraded = upgradeSession(v1({ targetFaces: 200 }))!;
-    expect(upgraded.version).toBe(2);
+    expect(upgraded.version).toBe(3);
+    expect(upgraded.coordinates).toBe('mvc'); // sessions before Green coordinates open as MVC
     expect(upgraded.cage).not.toHaveProperty('params');
     expect(upgraded.mesh).toEqual({ kind: 'sample', id: 'spot' });
     // A sample or file cage has no settings.
@@ -85,5 +86,12 @@ describe('links and sessions made before CageSettings', () => {
     expect(upgradeSession({ ...v1(undefined), version: 3 })).toBeNull();
     expect(upgradeSession(null)).toBeNull();
     expect(upgradeSession({ version: 2 })).toBeNull();
+    expect(upgradeSession({ ...v1(undefined, 'sample'), version: 3, coordinates: 'harmonic' })).toBeNull();
+  });
+
+  it('keeps the coordinates of a version 3 session, and opens version 2 as MVC', () => {
+    const v2 = { ...v1(undefined, 'sample'), version: 2 };
+    expect(upgradeSession(v2)?.coordinates).toBe('mvc');
+    expect(upgradeSession({ ...v2, version: 3, coordinates: 'green' })?.coordinates).toBe('green');
   });
 });

@@ -245,3 +245,28 @@ describe('share links carry a stretch as three numbers', () => {
     expect(plain.stretch).toBeUndefined();
   });
 });
+
+describe('share links carry the coordinates kind', () => {
+  const rest = new Float64Array([0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1]);
+  const base = { version: 2 as const, mesh: { kind: 'sample' as const, id: 'spot' }, cage: { kind: 'sample' as const, id: 'spot' }, restCage: rest, cagePositions: rest, camera: { position: [0, 0, 3] as [number, number, number], target: [0, 0, 0] as [number, number, number] } };
+
+  it('round-trips Green with and without a stretch; MVC links stay as they were', async () => {
+    expect((await decodeShareLink(await encodeShareLink({ ...base, coordinates: 'green' }))).coordinates).toBe('green');
+    const both = await decodeShareLink(await encodeShareLink({ ...base, coordinates: 'green', stretch: [2, 1, 1] }));
+    expect(both.coordinates).toBe('green');
+    expect(both.stretch).toEqual([2, 1, 1]);
+    // An MVC link is byte for byte the link made before coordinates existed, which opens as MVC.
+    const mvc = await encodeShareLink({ ...base, coordinates: 'mvc' });
+    expect(mvc).toBe(await encodeShareLink(base));
+    expect((await decodeShareLink(mvc)).coordinates).toBeUndefined();
+    // Format 1 has no coordinates section: writing one is refused, reading one is damage.
+    await expect(encodeShareLink({ ...base, version: 1, coordinates: 'green' })).rejects.toThrow(/format 2/);
+  });
+
+  it('refuses an unknown coordinates index', async () => {
+    const green = await encodeShareLink({ ...base, coordinates: 'green' });
+    const payload = await openPayload(green);
+    payload[payload.length - 1] = 9;
+    await expect(decodeShareLink(await sealPayload(payload))).rejects.toThrow(/unknown coordinates 9/);
+  });
+});

@@ -25,6 +25,7 @@ import { SessionSaver } from './persistence';
 import { downloadObj, exportObj, type ExportKind } from './exporting';
 import { describeCage } from './cage_report';
 import { sampleById } from './samples';
+import { COORDINATE_LABELS, DEFAULT_COORDINATE_KIND, type CoordinateKind } from '../core/coordinate_kind';
 
 export interface AppElements {
   viewport: HTMLElement;
@@ -50,6 +51,9 @@ export class App {
   scene: Scene | null = null;
   private readyWaiters: (() => void)[] = [];
   private cageVisible = true;
+  /** The coordinates the next bind uses (the shown scene's, once one is shown). */
+  coordinates: CoordinateKind = DEFAULT_COORDINATE_KIND;
+  private influenceVisible = false;
 
   constructor(
     readonly core: CoreModule,
@@ -111,12 +115,18 @@ export class App {
         if (this.scene) this.scene.cageView.visible = on;
         this.viewer.requestFrame();
       },
+      coordinatesChanged: (kind) => void this.setCoordinates(kind),
+      influenceVisibility: (on) => {
+        this.influenceVisible = on;
+        this.showInfluence(this.interaction.selection);
+      },
     });
     this.interaction = new CageInteraction({
       viewer: this.viewer,
       editor: this.editor,
       scene: () => this.scene,
       note: (text) => this.status.note(text),
+      selectionChanged: (selection) => this.showInfluence(selection),
     });
   }
 
@@ -178,7 +188,7 @@ export class App {
       task.check();
       // Checked before anything is replaced, so a link that does not fit leaves the scene alone.
       const posed = applyDisplacement(cage.positions, link.displacement);
-      await this.install(mesh, cage, task);
+      await this.install(mesh, cage, task, link.coordinates ?? DEFAULT_COORDINATE_KIND);
       this.editor.show({ pose: posed, stretch: link.stretch ?? [1, 1, 1] });
       this.setCamera(link.camera);
     });
@@ -194,7 +204,7 @@ export class App {
           : await this.loader.meshReference(saved.mesh, 'The saved session', task);
       task.check();
       const cage = cageOfSession(saved);
-      await this.install(mesh, cage, task);
+      await this.install(mesh, cage, task, saved.coordinates);
       if (saved.pose.pose.length === cage.positions.length) this.editor.show(saved.pose);
       if (saved.camera) this.setCamera(saved.camera);
     });
@@ -213,14 +223,29 @@ export class App {
   }
 
   /** Binds the shown mesh and cage again, keeping the pose (e.g. after the binding options changed). */
-  async rebind(): Promise<boolean> {
+  async rebind(label = 'Binding again'): Promise<boolean> {
     const current = this.scene;
     if (!current) return false;
     const pose = current.deformer.pose.snapshot();
-    return this.tasks.run('Binding again', {}, async (task) => {
+    return this.tasks.run(label, {}, async (task) => {
       await this.install(current.mesh, current.cage, task);
       this.editor.show(pose);
     });
+  }
+
+  /**
+   * Switches the coordinates: the mesh is bound again in the workers (progress, Cancel) and
+   * the pose kept. On failure or cancel the previous coordinates stay, and the panel says so.
+   */
+  async setCoordinates(kind: CoordinateKind): Promise<boolean> {
+    if (kind === this.scene?.kind) return true;
+    const previous = this.coordinates;
+    this.coordinates = kind;
+    if (!this.scene) return true;
+    const done = await this.rebind(`Binding with ${COORDINATE_LABELS[kind]} coordinates`);
+    if (!done) this.coordinates = this.scene?.kind ?? previous;
+    this.panel.showCoordinates(this.coordinates);
+    return done;
   }
 
   private checkedPanelSettings(): CageSettings {
@@ -231,8 +256,8 @@ export class App {
   }
 
   /** Binds the mesh to the cage (the one path every bind takes) and, once ready, shows it. */
-  private async install(mesh: MeshDocument, cage: CageDocument, task: Task): Promise<void> {
-    const scene = await bindScene({ core: this.core, pool: this.pool, status: this.status }, mesh, cage, task);
+  private async install(mesh: MeshDocument, cage: CageDocument, task: Task, kind = this.coordinates): Promise<void> {
+    const scene = await bindScene({ core: this.core, pool: this.pool, status: this.status }, mesh, cage, task, kind);
     this.show(scene);
   }
 
@@ -244,6 +269,8 @@ export class App {
       disposeScene(previous);
     }
     this.scene = scene;
+    this.coordinates = scene.kind;
+    this.panel.showCoordinates(scene.kind);
     scene.cageView.visible = this.cageVisible;
     this.editor.attach(scene.deformer);
     this.interaction.sceneChanged();
@@ -252,6 +279,7 @@ export class App {
     const pointCount = scene.mesh.mesh.positions.length / 3;
     this.panel.showStretch(scene.deformer.pose.stretch);
     this.panel.showReport(describeCage(scene.cage, pointCount));
+    this.showInfluence(this.interaction.selection);
     this.viewer.requestFrame();
     this.saveSoon();
     const outside = Math.round((1 - (scene.cage.quality?.insideFraction ?? 1)) * pointCount);
@@ -273,7 +301,26 @@ export class App {
     const scene = this.scene;
     if (!scene) return null;
     scene.deformer.flush();
-    return { mesh: scene.mesh, cage: scene.cage, pose: scene.deformer.pose.snapshot(), camera: this.camera() };
+    return { mesh: scene.mesh, cage: scene.cage, pose: scene.deformer.pose.snapshot(), camera: this.camera(), coordinates: scene.kind };
+  }
+
+  /**
+   * The influence view: colours the mesh by the summed weight (MVC) or φ (Green) of the
+   * selected cage vertices, reading one column per selected vertex into the mesh view's own
+   * buffers (no allocation per selection change), or plain when it is off.
+   */
+  private showInfluence(selection: readonly number[]): void {
+    const scene = this.scene;
+    if (!scene) return;
+    if (!this.influenceVisible) {
+      scene.meshView.hideInfluence();
+      this.panel.showInfluenceLegend(null);
+    } else {
+      scene.interpolator.sumColumns(selection, scene.meshView.influenceValues());
+      const range = scene.meshView.showInfluence();
+      this.panel.showInfluenceLegend(range, scene.kind === 'green' ? 'φ' : 'weight', selection.length);
+    }
+    this.viewer.requestFrame();
   }
 
   camera(): CameraState {

@@ -2,6 +2,7 @@
 // Read-only views of the state plus a few actions; keep it stable, later features extend it.
 import * as THREE from 'three';
 import type { App } from './app';
+import { GreenInterpolator } from '../core/green_interpolator';
 
 export interface CageAppHook {
   ready(): Promise<void>;
@@ -31,6 +32,17 @@ export interface CageAppHook {
   reset(): void;
   /** Camera position and unit view direction, world coordinates. */
   view(): { eye: [number, number, number]; direction: [number, number, number] };
+  /** The coordinates the shown mesh is bound with ('mvc' or 'green'), or null. */
+  coordinates(): 'mvc' | 'green' | null;
+  /**
+   * A copy of the shown mesh's coordinates, row-major by cage element: MVC weights (C rows of
+   * N) or Green φ then ψ (C + T rows of N); null when nothing is shown.
+   */
+  coordinateValues(): { kind: 'mvc' | 'green'; rows: number; values: Float32Array } | null;
+  /** The cage's triangles (as bound, after triangulation), T×3. */
+  cageTriangles(): Int32Array;
+  /** The mesh's vertex colours (N×3 linear RGB) while Show influence is on, else null. */
+  meshColors(): Float32Array | null;
 }
 
 /**
@@ -83,6 +95,21 @@ export function createAutomationHook(started: Promise<App>): CageAppHook {
       const direction = camera.getWorldDirection(new THREE.Vector3());
       return { eye: [eye.x, eye.y, eye.z], direction: [direction.x, direction.y, direction.z] };
     },
+    coordinates: () => app.scene?.kind ?? null,
+    coordinateValues: () => {
+      const scene = app.scene;
+      if (!scene) return null;
+      const interpolator = scene.interpolator;
+      if (interpolator instanceof GreenInterpolator) {
+        return { kind: 'green', rows: interpolator.cageVertexCount + interpolator.cageTriangleCount, values: interpolator.copyCoordinates() };
+      }
+      const n = interpolator.pointCount, c = interpolator.cageVertexCount;
+      const values = new Float32Array(n * c);
+      for (let v = 0; v < c; v++) interpolator.sumColumns([v], values.subarray(v * n, (v + 1) * n));
+      return { kind: 'mvc', rows: c, values };
+    },
+    cageTriangles: () => (app.scene ? app.scene.cage.triangles.slice() : new Int32Array()),
+    meshColors: () => app.scene?.meshView.colors?.slice() ?? null,
     project: (kind, index) => {
       const scene = app.scene;
       if (!scene) throw new Error('nothing is loaded');

@@ -1,7 +1,7 @@
 // Drives the dense mesh from the cage every frame: a full W·cage when everything may have
 // moved, or the moved-columns update during a drag (cost follows the moved count). A drag
 // ends with a full recompute, so every resting state is exactly W·cage and undo is exact.
-import type { Interpolator } from '../core/interpolator';
+import type { Deformation } from '../core/deformation';
 import type { CagePose } from './cage_pose';
 import type { MeshView } from './mesh_view';
 import type { CageView } from './cage_view';
@@ -16,7 +16,7 @@ export class Deformer {
   private unsaved = false;
 
   constructor(
-    private readonly interpolator: Interpolator,
+    private readonly interpolator: Deformation,
     readonly pose: CagePose,
     private readonly meshView: MeshView,
     private readonly cageView: CageView,

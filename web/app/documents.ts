@@ -4,6 +4,7 @@ import type { ParsedMesh } from '../core/mesh_types';
 import type { CageQualityReport } from '../core/worker_protocol';
 import type { CageSettings } from '../core/cage';
 import type { PoseSnapshot } from './cage_pose';
+import type { CoordinateKind } from '../core/coordinate_kind';
 
 export type MeshOrigin =
   | { kind: 'sample'; id: string }
@@ -50,4 +51,6 @@ export interface ShownState {
   cage: CageDocument;
   pose: PoseSnapshot;
   camera: CameraState;
+  /** The coordinates the mesh is bound with. */
+  coordinates: CoordinateKind;
 }

@@ -3,6 +3,8 @@
 import GUI, { type Controller } from 'lil-gui';
 import { SAMPLES } from './samples';
 import { CAGE_SETTINGS_LIMITS, DEFAULT_CAGE_SETTINGS, type CageSettings, type CageSettingsKind } from '../core/cage';
+import { COORDINATE_KINDS, COORDINATE_LABELS, DEFAULT_COORDINATE_KIND, type CoordinateKind } from '../core/coordinate_kind';
+import { negativeCss, viridisCss, type InfluenceRange } from './influence';
 
 export interface PanelActions {
   loadSample(id: string): void;
@@ -13,6 +15,8 @@ export interface PanelActions {
   stretchChanged(axis: 0 | 1 | 2, value: number, final: boolean): void;
   reset(): void;
   cageVisibility(visible: boolean): void;
+  coordinatesChanged(kind: CoordinateKind): void;
+  influenceVisibility(visible: boolean): void;
 }
 
 export class Panel {
@@ -33,11 +37,16 @@ export class Panel {
     stretchY: 1,
     stretchZ: 1,
     reset: () => this.actions.reset(),
+    coordinates: DEFAULT_COORDINATE_KIND as CoordinateKind,
+    showInfluence: false,
   };
   private readonly stretchControllers: Controller[] = [];
   private readonly report: HTMLElement;
   private sampleController: Controller;
   private cageKindController: Controller;
+  private coordinatesController: Controller;
+  private readonly legend: HTMLElement;
+  private legendParts?: LegendParts;
 
   constructor(private readonly actions: PanelActions) {
     const file = this.gui.addFolder('File');
@@ -76,6 +85,42 @@ export class Panel {
       this.stretchControllers.push(controller);
     });
     deform.add(this.values, 'reset').name('Reset pose');
+    const kinds = Object.fromEntries(COORDINATE_KINDS.map((k) => [COORDINATE_LABELS[k], k]));
+    this.coordinatesController = deform
+      .add(this.values, 'coordinates', kinds)
+      .name('Coordinates')
+      .onChange((kind: CoordinateKind) => actions.coordinatesChanged(kind));
+    deform.add(this.values, 'showInfluence').name('Show influence').onChange((on: boolean) => actions.influenceVisibility(on));
+    this.legend = document.createElement('div');
+    this.legend.className = 'influence-legend';
+    this.legend.hidden = true;
+    this.legend.style.cssText = 'margin:4px 8px;font-size:11px;color:#bbb';
+    (deform.domElement.querySelector('.children') ?? deform.domElement).appendChild(this.legend);
+  }
+
+  /** Shows the coordinates in use (after a rebind, a link or a failed switch). */
+  showCoordinates(kind: CoordinateKind): void {
+    this.values.coordinates = kind;
+    this.coordinatesController.updateDisplay();
+  }
+
+  /**
+   * The influence legend: viridis from 0 to the largest value, and the negative scale when
+   * some value is below 0; null hides it. `what` names the values (weight or φ). Its elements
+   * are built once; an update only sets their text.
+   */
+  showInfluenceLegend(range: InfluenceRange | null, what = 'weight', selected = 0): void {
+    this.legend.hidden = range === null;
+    if (!range) return;
+    const format = (x: number) => (Math.abs(x) >= 0.01 || x === 0 ? x.toFixed(3) : x.toExponential(2));
+    const parts = (this.legendParts ??= buildLegend(this.legend));
+    parts.title.textContent = `summed ${what} of ${selected} selected cage vertices`;
+    parts.max.textContent = format(range.max);
+    parts.negative.hidden = !(range.min < 0);
+    parts.negativeTitle.textContent = `negative ${what}`;
+    parts.min.textContent = format(range.min);
+    this.legend.dataset.min = String(range.min);
+    this.legend.dataset.max = String(range.max);
   }
 
   /** Shows stretch factors set by something other than the sliders (undo, reset, links). */
@@ -101,4 +146,37 @@ export class Panel {
   showReport(text: string): void {
     this.report.textContent = text;
   }
+}
+
+interface LegendParts {
+  title: HTMLElement;
+  max: HTMLElement;
+  negative: HTMLElement;
+  negativeTitle: HTMLElement;
+  min: HTMLElement;
+}
+
+function buildLegend(root: HTMLElement): LegendParts {
+  const add = (parent: HTMLElement, tag: string, css = '') => {
+    const e = document.createElement(tag);
+    e.style.cssText = css;
+    parent.appendChild(e);
+    return e;
+  };
+  const bar = 'height:8px;border-radius:2px;background:';
+  const row = 'display:flex;justify-content:space-between';
+  const title = add(root, 'div');
+  add(root, 'div', bar + viridisCss());
+  const scale = add(root, 'div', row);
+  add(scale, 'span').textContent = '0';
+  const max = add(scale, 'span');
+  max.className = 'influence-max';
+  const negative = add(root, 'div', 'margin-top:3px');
+  const negativeTitle = add(negative, 'div');
+  add(negative, 'div', bar + negativeCss());
+  const negativeScale = add(negative, 'div', row);
+  const min = add(negativeScale, 'span');
+  min.className = 'influence-min';
+  add(negativeScale, 'span').textContent = '0';
+  return { title, max, negative, negativeTitle, min };
 }

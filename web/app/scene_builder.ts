@@ -4,6 +4,9 @@
 import type { CoreModule } from '../core/wasm_module';
 import type { CoreWorkerPool } from '../core/worker_pool';
 import { Interpolator } from '../core/interpolator';
+import { GreenInterpolator } from '../core/green_interpolator';
+import type { Deformation } from '../core/deformation';
+import { COORDINATE_LABELS, coordinateColumns, type CoordinateKind } from '../core/coordinate_kind';
 import { CagePose } from './cage_pose';
 import { Deformer } from './deformer';
 import { MeshView } from './mesh_view';
@@ -12,7 +15,8 @@ import type { CageDocument, MeshDocument } from './documents';
 import type { StatusLine } from './status_line';
 import type { Task } from './task_runner';
 
-/** Weights above this many bytes are refused before binding (4 bytes per mesh × cage vertex). */
+/** Weights above this many bytes are refused before binding (4 bytes per mesh vertex × column:
+ *  a column per cage vertex for MVC, per cage vertex and per cage face for Green). */
 export const WEIGHT_BUDGET_BYTES = 1024 * 1024 * 1024;
 
 /** A bound mesh and cage with everything needed to draw and deform them. */
@@ -21,7 +25,9 @@ export interface Scene {
   readonly cage: CageDocument;
   readonly meshView: MeshView;
   readonly cageView: CageView;
-  readonly interpolator: Interpolator;
+  /** Which coordinates bound the mesh; `interpolator` is the matching Deformation. */
+  readonly kind: CoordinateKind;
+  readonly interpolator: Deformation;
   readonly deformer: Deformer;
 }
 
@@ -32,17 +38,24 @@ export interface BindContext {
 }
 
 /** Binds `mesh` to `cage` (and measures the cage's quality on the way); the cage gets its report. */
-export async function bindScene(context: BindContext, meshDoc: MeshDocument, cage: CageDocument, task: Task): Promise<Scene> {
+export async function bindScene(
+  context: BindContext,
+  meshDoc: MeshDocument,
+  cage: CageDocument,
+  task: Task,
+  kind: CoordinateKind = 'mvc',
+): Promise<Scene> {
   const { core, pool, status } = context;
   const mesh = meshDoc.mesh;
   const pointCount = mesh.positions.length / 3;
   const cageCount = cage.positions.length / 3;
-  const bytes = 4 * pointCount * cageCount;
+  const bytes = 4 * pointCount * coordinateColumns(kind, cageCount, cage.triangles.length / 3);
+  const what = kind === 'green' ? 'Green coordinates' : 'weights';
   if (bytes > WEIGHT_BUDGET_BYTES) {
     throw new Error(
       `Binding ${pointCount.toLocaleString('en')} vertices to ${cageCount} cage vertices needs ` +
-        `${(bytes / 2 ** 20).toFixed(0)} MiB of weights, over the ${WEIGHT_BUDGET_BYTES / 2 ** 20} MiB budget. ` +
-        `Use a coarser cage (fewer target faces).`,
+        `${(bytes / 2 ** 20).toFixed(0)} MiB of ${what}, over the ${WEIGHT_BUDGET_BYTES / 2 ** 20} MiB budget. ` +
+        `Use a coarser cage (fewer target faces)${kind === 'green' ? ' or mean value coordinates' : ''}.`,
     );
   }
   const start = performance.now();
@@ -52,21 +65,30 @@ export async function bindScene(context: BindContext, meshDoc: MeshDocument, cag
     cagePositions: cage.positions.slice(),
     cageTriangles: cage.triangles.slice(),
   });
-  const binding = pool.bind(mesh.positions, cage.positions, cage.triangles, (fraction, eta) =>
-    status.progress(`Binding ${pointCount.toLocaleString('en')} vertices to ${cageCount} cage vertices`, fraction, eta),
+  const binding = pool.bind(
+    mesh.positions,
+    cage.positions,
+    cage.triangles,
+    (fraction, eta) =>
+      status.progress(`Binding ${pointCount.toLocaleString('en')} vertices to ${cageCount} cage vertices (${COORDINATE_LABELS[kind]} coordinates)`, fraction, eta),
+    kind,
   );
   // Both awaited together, so neither rejection goes unhandled.
   const [blocks, report] = await Promise.all([binding, quality]);
   task.check();
   cage.quality = report;
-  const interpolator = new Interpolator(core, pointCount, cageCount);
+  const interpolator: Deformation & { dispose(): void } =
+    kind === 'green' ? new GreenInterpolator(core, pointCount, cage.positions, cage.triangles) : new Interpolator(core, pointCount, cageCount);
   try {
-    for (const block of blocks) interpolator.setWeightColumns(block.firstPoint, block.weights, block.pointCount);
+    for (const block of blocks) {
+      if (interpolator instanceof GreenInterpolator) interpolator.setCoordinateColumns(block.firstPoint, block.weights, block.pointCount);
+      else (interpolator as Interpolator).setWeightColumns(block.firstPoint, block.weights, block.pointCount);
+    }
     const pose = new CagePose(cage.positions);
     const meshView = new MeshView(interpolator.full(pose.display), Uint32Array.from(mesh.triangles));
     const cageView = new CageView(cage.positions, cage.triangles);
-    status.done(`bound ${pointCount}×${cageCount} (${(bytes / 2 ** 20).toFixed(1)} MiB)`, performance.now() - start);
-    return { mesh: meshDoc, cage, meshView, cageView, interpolator, deformer: new Deformer(interpolator, pose, meshView, cageView) };
+    status.done(`bound ${pointCount}×${cageCount}, ${COORDINATE_LABELS[kind]} (${(bytes / 2 ** 20).toFixed(1)} MiB)`, performance.now() - start);
+    return { mesh: meshDoc, cage, meshView, cageView, kind, interpolator, deformer: new Deformer(interpolator, pose, meshView, cageView) };
   } catch (error) {
     interpolator.dispose(); // the weights are the largest block of the heap
     throw error;

@@ -2,11 +2,13 @@
 // stored record. Versioned; older records are upgraded when read, so they keep opening.
 //   1: cage.params = { sparseness?, targetFaces? } for generated cages
 //   2: cage.settings = CageSettings
+//   3: coordinates = CoordinateKind (older records open with mean value coordinates)
 import { cageSettingsFromLegacy, cageSettingsProblem, type CageSettings } from '../core/cage';
+import { DEFAULT_COORDINATE_KIND, isCoordinateKind, type CoordinateKind } from '../core/coordinate_kind';
 import type { PoseSnapshot } from './cage_pose';
 import type { CageDocument, CageSource, ShownState } from './documents';
 
-export const SESSION_VERSION = 2;
+export const SESSION_VERSION = 3;
 
 export interface SavedCamera {
   position: [number, number, number];
@@ -27,6 +29,7 @@ export interface SavedSession {
   };
   pose: PoseSnapshot;
   camera?: SavedCamera;
+  coordinates: CoordinateKind;
   savedAt: number;
 }
 
@@ -40,6 +43,7 @@ export function sessionOf(state: ShownState): SavedSession {
     cage: { name: cage.name, source: cage.source, positions: cage.positions, triangles: cage.triangles, settings: cage.settings, sha256: cage.sha256 },
     pose: state.pose,
     camera: { position: camera.position, target: camera.target, up: camera.up ?? [0, 1, 0] },
+    coordinates: state.coordinates,
     savedAt: Date.now(),
   };
 }
@@ -59,7 +63,9 @@ export function upgradeSession(stored: unknown): SavedSession | null {
     const settings = cage.source === 'generated' ? cageSettingsFromLegacy(params) : undefined;
     return upgradeSession({ ...record, version: 2, cage: { ...cage, settings } });
   }
+  if (record.version === 2) return upgradeSession({ ...record, version: 3, coordinates: DEFAULT_COORDINATE_KIND });
   if (record.version !== SESSION_VERSION) return null;
+  if (!isCoordinateKind((record as { coordinates?: unknown }).coordinates)) return null;
   const settings = record.cage.settings;
   if (settings !== undefined && cageSettingsProblem(settings)) return null;
   return record as unknown as SavedSession;

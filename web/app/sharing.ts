@@ -1,6 +1,6 @@
 // Share links: what is shown, mapped to and from the link format (web/core/share_link.ts): the
 // mesh (sample, URL or fingerprinted file), the cage (sample, generated with its settings, or
-// fingerprinted file), the cage displacement, the stretch and the camera.
+// fingerprinted file), the cage displacement, the stretch, the camera and the coordinates kind.
 import { encodeShareLink, type ShareCageRef, type ShareMeshRef } from '../core/share_link';
 import { sha256Hex } from '../core/sha256';
 import type { CageDocument, MeshDocument, ShownState } from './documents';
@@ -22,13 +22,15 @@ export function cageReference(cage: CageDocument, mesh: MeshDocument): ShareCage
 /** The fragment (without '#') describing what is shown: the pose and its stretch apart. */
 export async function shareFragment(state: ShownState): Promise<string> {
   return encodeShareLink({
-    version: 1,
+    // Format 2 carries the coordinates section; a link without one reads the same in both.
+    version: state.coordinates === 'green' ? 2 : 1,
     mesh: await meshReference(state.mesh),
     cage: cageReference(state.cage, state.mesh),
     restCage: state.cage.positions,
     cagePositions: state.pose.pose,
     stretch: state.pose.stretch,
     camera: state.camera,
+    coordinates: state.coordinates,
   });
 }
 

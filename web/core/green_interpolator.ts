@@ -159,6 +159,25 @@ export class GreenInterpolator {
     return out;
   }
 
+  /** target[p] = Σ_k φ_{indices[k]}(p) (the influence view), reading only those columns. */
+  sumColumns(indices: ArrayLike<number>, target: Float32Array): void {
+    this.phi.sumColumns(indices, target);
+  }
+
+  /** A copy of all coordinates, (C + T) rows of N: φ rows then ψ rows (tests, export). */
+  copyCoordinates(): Float32Array {
+    this.checkAlive();
+    const n = this.pointCount, c = this.cageVertexCount, t = this.cageTriangleCount;
+    const out = new Float32Array(n * (c + t));
+    const one = new Int32Array(1);
+    for (let v = 0; v < c; v++) {
+      one[0] = v;
+      this.phi.sumColumns(one, out.subarray(v * n, (v + 1) * n));
+    }
+    out.set(new Float32Array(this.core.HEAPU8.buffer, this.psi, n * t), c * n);
+    return out;
+  }
+
   dispose(): void {
     if (this.disposed) return;
     this.disposed = true;

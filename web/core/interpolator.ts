@@ -27,7 +27,7 @@ export class Interpolator {
   private readonly seen: Uint8Array;
   private disposed = false;
   /** Views of the heap blocks, rebuilt only when memory growth replaces the buffer. */
-  private views?: { buffer: ArrayBufferLike; out: Float32Array; cage: Float64Array; delta: Float64Array; indices: Int32Array };
+  private views?: { buffer: ArrayBufferLike; out: Float32Array; cage: Float64Array; delta: Float64Array; indices: Int32Array; weights: Float32Array };
 
   /**
    * @param pointCount       N, the deformed points
@@ -157,6 +157,25 @@ export class Interpolator {
     return this.outView();
   }
 
+  /**
+   * target[p] = Σ_k W[indices[k]][p]: the summed weight of some cage vertices at every point
+   * (the influence view), reading only those columns. Repeated indices count each time.
+   * @param target  N float32, overwritten
+   */
+  sumColumns(indices: ArrayLike<number>, target: Float32Array): void {
+    this.checkAlive();
+    const n = this.pointCount;
+    if (target.length !== n) throw new RangeError(`expected ${n} values, got ${target.length}`);
+    target.fill(0);
+    const weights = this.heapViews().weights;
+    for (let k = 0; k < indices.length; k++) {
+      const v = indices[k];
+      if (!(v >= 0 && v < this.cageVertexCount)) throw new RangeError(`cage vertex index ${v} is outside 0..${this.cageVertexCount - 1}`);
+      const column = v * n;
+      for (let p = 0; p < n; p++) target[p] += weights[column + p];
+    }
+  }
+
   /** Frees the heap blocks; the object is unusable afterwards. */
   dispose(): void {
     if (this.disposed) return;
@@ -178,6 +197,7 @@ export class Interpolator {
         cage: new Float64Array(buffer, this.cageBlock, 3 * c),
         delta: new Float64Array(buffer, this.delta, 3 * c),
         indices: new Int32Array(buffer, this.indices, c),
+        weights: new Float32Array(buffer, this.weights, this.pointCount * c),
       };
     }
     return this.views;

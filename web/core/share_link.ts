@@ -29,6 +29,7 @@ import {
   AnimationError, checkAnimationSettings, checkKeys, type AnimationSettings, type KeyData,
 } from './animation/key_track';
 import { isValidStretch, type Stretch } from './animation/cage_stretch';
+import { COORDINATE_KINDS, type CoordinateKind } from './coordinate_kind';
 
 /** The link format this code writes (and the newest it reads; format 1 links open too). */
 export const SHARE_LINK_VERSION = 2;
@@ -95,6 +96,8 @@ export interface SharePose {
   stretch?: Vec3;
   /** Keyframes, when there are any. */
   animation?: ShareAnimation;
+  /** The coordinates the mesh is bound with; omitted (or 'mvc'): mean value coordinates. */
+  coordinates?: CoordinateKind;
 }
 
 /** A quantised cage displacement, to be applied with applyDisplacement(). */
@@ -116,6 +119,8 @@ export interface DecodedSharePose {
   camera: ShareCamera;
   stretch?: Vec3;
   animation?: EncodedAnimation;
+  /** Absent in links made before Green coordinates (and in MVC links): mean value coordinates. */
+  coordinates?: CoordinateKind;
 }
 
 /** A link that cannot be made or read, with the reason (`reason`) in plain words. */
@@ -228,6 +233,14 @@ export function quantizationStep(rest: Float64Array): number {
 const STRETCH_TAG = 0x53;
 /** Marks the optional animation section (format 2). */
 const ANIMATION_TAG = 0x41;
+/**
+ * Marks the optional coordinates section (format 2, last): one byte, the index in
+ * COORDINATE_KINDS. Written only for Green, so MVC links are as before and older links (which
+ * never have it) open with mean value coordinates.
+ */
+const COORDINATES_TAG = 0x47;
+/** The optional sections, in the order they are written; each appears at most once. */
+const SECTION_ORDER = [STRETCH_TAG, ANIMATION_TAG, COORDINATES_TAG];
 
 function checkStretch(s: Vec3): void {
   if (!isValidStretch(s)) fail('stretch factors must be 3 numbers from 1/64 to 64');
@@ -651,6 +664,13 @@ export async function encodeShareLink(pose: SharePose): Promise<string> {
     for (const s of pose.stretch) w.f64(s);
   }
   if (pose.animation && pose.animation.keys.length > 0) writeAnimation(w, pose.animation, settings!, rest, step, steps);
+  if (pose.coordinates && pose.coordinates !== 'mvc') {
+    if (pose.version < 2) fail('Green coordinates need link format 2');
+    const index = COORDINATE_KINDS.indexOf(pose.coordinates);
+    if (index < 0) fail(`unknown coordinates '${String(pose.coordinates)}'`);
+    w.u8(COORDINATES_TAG);
+    w.u8(index);
+  }
   return sealPayload(w.result(), pose.version);
 }
 
@@ -669,18 +689,21 @@ export async function decodeShareLink(fragment: string): Promise<DecodedSharePos
   const camera = readCamera(r);
   const displacement = readDisplacement(r);
   const decoded: DecodedSharePose = { version: version as 1 | 2, mesh, cage, displacement, camera };
-  // Sections in tag order, each at most once; format 1 has the stretch only.
-  let lastTag = 0;
+  // Sections in SECTION_ORDER, each at most once; format 1 has the stretch only.
+  let last = -1;
   while (!r.done()) {
     const tag = r.u8();
-    const known = tag === STRETCH_TAG || (tag === ANIMATION_TAG && version >= 2);
-    if (!known || tag <= lastTag && tag !== ANIMATION_TAG || tag === lastTag) damaged('there is unexpected data at the end');
-    lastTag = tag;
+    const order = SECTION_ORDER.indexOf(tag);
+    if (order <= last || (version < 2 && tag !== STRETCH_TAG)) damaged('there is unexpected data at the end');
+    last = order;
     if (tag === STRETCH_TAG) {
       decoded.stretch = [r.f64(), r.f64(), r.f64()];
       checkStretch(decoded.stretch);
-    } else {
+    } else if (tag === ANIMATION_TAG) {
       decoded.animation = readAnimation(r, displacement);
+    } else {
+      const index = r.u8();
+      decoded.coordinates = COORDINATE_KINDS[index] ?? damaged(`unknown coordinates ${index}`);
     }
   }
   checkMesh(mesh);

@@ -1,6 +1,7 @@
 // A pool of core workers: request-id → promise map per worker, binding split over all of them,
 // cancellation by terminating (a wasm call cannot be interrupted), and replacement of a worker
 // that died so the next request finds a fresh one.
+import type { CoordinateKind } from './coordinate_kind';
 import { transferablesOf, type CoreReply, type CoreRequest, type ProgressInfo, type RequestType, type ResultOf } from './worker_protocol';
 
 type Payload<T extends RequestType> = Omit<Extract<CoreRequest, { type: T }>, 'type' | 'id'>;
@@ -51,7 +52,7 @@ interface Slot {
 export interface BindBlock {
   firstPoint: number;
   pointCount: number;
-  /** Cage-vertex-major: weights[c * pointCount + p]. */
+  /** Row-major by cage element (coordinate_kind.ts): weights[row * pointCount + p]. */
   weights: Float32Array;
 }
 
@@ -91,7 +92,7 @@ export class CoreWorkerPool {
   }
 
   /**
-   * Mean value coordinates of every point, split into one contiguous range per worker.
+   * MVC weights or Green coordinates (`kind`) of every point, split into one contiguous range per worker.
    * `onProgress` gets the overall fraction and an ETA in seconds (null until measurable).
    */
   async bind(
@@ -99,6 +100,7 @@ export class CoreWorkerPool {
     cageVertices: Float64Array,
     cageTriangles: Int32Array,
     onProgress?: (fraction: number, etaSeconds: number | null) => void,
+    kind: CoordinateKind = 'mvc',
   ): Promise<BindBlock[]> {
     const pointCount = points.length / 3;
     const parts = Math.max(1, Math.min(this.size, Math.ceil(pointCount / 512)));
@@ -117,7 +119,7 @@ export class CoreWorkerPool {
       const slice = points.slice(3 * first, 3 * end);
       jobs.push(
         this.request(
-          'mvc',
+          kind,
           { points: slice, cageVertices: cageVertices.slice(), cageTriangles: cageTriangles.slice() },
           {
             slot: part,

@@ -38,6 +38,8 @@ export interface InteractionHost {
   /** The scene shown now (compared by identity: a new object is a new scene). */
   scene(): EditableScene | null;
   note(text: string): void;
+  /** The joint or the selection changed (the array is the interaction's own: read, do not keep). */
+  selectionChanged?(selection: readonly number[]): void;
 }
 
 type Scene = EditableScene;
@@ -210,6 +212,7 @@ export class CageInteraction {
 
   private highlight(state: SceneState): void {
     state.scene.cageView.highlight(state.joint, state.selection);
+    this.host.selectionChanged?.(state.selection);
     this.viewer.requestFrame();
   }
 

@@ -1,0 +1,17 @@
+// What the page's per-frame code needs from a bound mesh, whichever coordinates bound it:
+// Interpolator (MVC weights) and GreenInterpolator (Green φ and ψ) both provide it.
+export interface Deformation {
+  readonly pointCount: number;
+  readonly cageVertexCount: number;
+  /** Bytes held in the wasm heap. */
+  readonly heapBytes: number;
+  /** Deformed positions for the whole cage (N×3 float32 heap view, see interpolator.ts). */
+  full(cage: Float64Array): Float32Array;
+  /** Starts a drag: the current positions for `cage` become the base of moved(). */
+  beginMoved(cage: Float64Array): void;
+  /** Positions after moving only `indices` to their places in `cage` (heap view). */
+  moved(indices: Int32Array, cage: Float64Array): Float32Array;
+  /** target[p] = Σ_k (weight or φ of cage vertex indices[k] at point p): the influence view. */
+  sumColumns(indices: ArrayLike<number>, target: Float32Array): void;
+  dispose(): void;
+}
