@@ -1,12 +1,14 @@
 // Automatic cage generation in WebAssembly under Node: seconds per step (median of 3 runs)
-// at s_F = 0.5 for every fixture mesh, and for bunny.obj Loop-subdivided once (~151k
-// vertices), the >= 100k-vertex case whose target is <= 1 s. Also checks each cage (closed,
-// manifold, outward, inside, intersections). Prints one JSON object; `cpuSeconds` (process CPU
-// time) is the figure to trust on a busy machine, `seconds` are the core's steady-clock steps.
+// for every fixture mesh (or every mesh of ../shared/data/meshes with --shared), and for
+// bunny.obj Loop-subdivided once (~151k vertices), the >= 100k-vertex case whose target is
+// <= 1 s; at s_F = 0.5 or at each of the --faces counts. Also rates each cage (closed,
+// manifold, outward, inside, intersections, meanDistance, hausdorff, volumeRatio). Prints one
+// JSON object; `cpuSeconds` (process CPU time) is the figure to trust on a busy machine,
+// `seconds` are the core's steady-clock steps.
 //
-//   bash wasm/build.sh && npx tsx bench/cage_wasm.bench.ts [--runs 3] [--sparseness 0.5] [--faces N]
-//   --faces N   target face count mode instead of s_F
-import { readFileSync, readdirSync } from 'node:fs';
+//   bash wasm/build.sh && npx tsx bench/cage_wasm.bench.ts [--runs 3] [--sparseness 0.5] [--faces 300,500,1000] [--shared 1]
+//   --faces N[,M...]  target face count mode instead of s_F, one result per count
+import { existsSync, readFileSync, readdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { evaluateCage, generateCage, type CageSettings } from '../web/core/cage';
 import { loadCoreModule } from '../web/core/wasm_module';
@@ -16,9 +18,13 @@ const args = new Map<string, string>();
 for (let i = 2; i < process.argv.length; i += 2) args.set(process.argv[i].replace(/^--/, ''), process.argv[i + 1]);
 const runs = Number(args.get('runs') ?? 3);
 const sparseness = Number(args.get('sparseness') ?? 0.5);
-const targetFaces = Number(args.get('faces') ?? 0);
-const params: CageSettings = targetFaces > 0 ? { kind: 'faces', value: targetFaces } : { kind: 'sparseness', value: sparseness };
+const faceCounts = (args.get('faces') ?? '').split(',').map(Number).filter((f) => f > 0);
+const settings: CageSettings[] = faceCounts.length
+  ? faceCounts.map((value) => ({ kind: 'faces' as const, value }))
+  : [{ kind: 'sparseness', value: sparseness }];
 const fixtures = fileURLToPath(new URL('../tests/fixtures/', import.meta.url));
+const sharedMeshes = fileURLToPath(new URL('../../shared/data/meshes/', import.meta.url));
+const meshDir = args.get('shared') && existsSync(sharedMeshes) ? sharedMeshes : fixtures;
 
 interface Mesh {
   positions: Float64Array;
@@ -81,45 +87,50 @@ function loopSubdivide(mesh: Mesh): Mesh {
 const median = (xs: number[]) => [...xs].sort((p, q) => p - q)[Math.floor(xs.length / 2)];
 
 const core = await loadCoreModule({ wasmBinary: readFileSync(new URL('../web/core/generated/cagedeform_core.wasm', import.meta.url)) });
-const cases: { name: string; mesh: Mesh }[] = readdirSync(fixtures)
+const cases: { name: string; mesh: Mesh }[] = readdirSync(meshDir)
   .filter((f) => f.endsWith('.obj') && !f.includes('cage'))
   .sort()
-  .map((f) => ({ name: f.replace(/\.obj$/, ''), mesh: readObj(fixtures + f) }));
+  .map((f) => ({ name: f.replace(/\.obj$/, ''), mesh: readObj(meshDir + f) }));
 cases.push({ name: 'bunny-loop1', mesh: loopSubdivide(readObj(fixtures + 'bunny.obj')) });
 
 const results = [];
 for (const { name, mesh } of cases) {
-  const steps: Record<string, number[]> = {};
-  const wall: number[] = [], cpu: number[] = [];
-  let cage = generateCage(core, mesh.positions, mesh.triangles, params);  // warm-up, also the checked cage
-  for (let r = 0; r < runs; ++r) {
-    const start = performance.now(), cpuStart = process.cpuUsage();
-    cage = generateCage(core, mesh.positions, mesh.triangles, params);
-    wall.push((performance.now() - start) / 1000);
-    const used = process.cpuUsage(cpuStart);
-    cpu.push((used.user + used.system) / 1e6);
-    for (const [k, v] of Object.entries(cage.timings)) (steps[k] ??= []).push(v);
+  for (const params of settings) {
+    const steps: Record<string, number[]> = {};
+    const wall: number[] = [], cpu: number[] = [];
+    let cage = generateCage(core, mesh.positions, mesh.triangles, params);  // warm-up, also the checked cage
+    for (let r = 0; r < runs; ++r) {
+      const start = performance.now(), cpuStart = process.cpuUsage();
+      cage = generateCage(core, mesh.positions, mesh.triangles, params);
+      wall.push((performance.now() - start) / 1000);
+      const used = process.cpuUsage(cpuStart);
+      cpu.push((used.user + used.system) / 1e6);
+      for (const [k, v] of Object.entries(cage.timings)) (steps[k] ??= []).push(v);
+    }
+    const q = evaluateCage(core, mesh.positions, mesh.triangles, cage.positions, cage.triangles);
+    const seconds: Record<string, number> = {};
+    for (const [k, v] of Object.entries(steps)) seconds[k] = Number(median(v).toFixed(5));
+    results.push({
+      mesh: name,
+      settings: params,
+      vertices: mesh.positions.length / 3,
+      cageVertices: cage.positions.length / 3,
+      cageFaces: cage.triangles.length / 3,
+      wallSeconds: Number(median(wall).toFixed(4)),
+      cpuSeconds: Number(median(cpu).toFixed(4)),
+      seconds,
+      closed: q.closed,
+      manifold: q.manifold,
+      outward: q.outward,
+      inside: q.insideFraction,
+      intersections: q.intersections,
+      selfIntersections: q.selfIntersections,
+      meanDistance: Number(q.meanDistance.toFixed(5)),
+      hausdorff: Number(q.hausdorff.toFixed(5)),
+      volumeRatio: Number(q.volumeRatio.toFixed(4)),
+    });
+    console.error(`${name} ${JSON.stringify(params)}: ${median(wall).toFixed(3)} s wall, ${median(cpu).toFixed(3)} s cpu`);
   }
-  const q = evaluateCage(core, mesh.positions, mesh.triangles, cage.positions, cage.triangles);
-  const seconds: Record<string, number> = {};
-  for (const [k, v] of Object.entries(steps)) seconds[k] = Number(median(v).toFixed(5));
-  results.push({
-    mesh: name,
-    vertices: mesh.positions.length / 3,
-    cageVertices: cage.positions.length / 3,
-    cageFaces: cage.triangles.length / 3,
-    wallSeconds: Number(median(wall).toFixed(4)),
-    cpuSeconds: Number(median(cpu).toFixed(4)),
-    seconds,
-    closed: q.closed,
-    manifold: q.manifold,
-    outward: q.outward,
-    inside: q.insideFraction,
-    intersections: q.intersections,
-    selfIntersections: q.selfIntersections,
-    meanDistanceRelative: Number(q.meanDistanceRelative.toFixed(5)),
-  });
-  console.error(`${name}: ${median(wall).toFixed(3)} s wall, ${median(cpu).toFixed(3)} s cpu`);
 }
 // One line: scripts/bench.sh keeps the last line of each benchmark.
-console.log(JSON.stringify({ bench: 'cage_wasm', settings: params, runs, node: process.version, results }));
+console.log(JSON.stringify({ bench: 'cage_wasm', settings, runs, meshes: meshDir === fixtures ? 'tests/fixtures' : '../shared/data/meshes', node: process.version, results }));

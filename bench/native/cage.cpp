@@ -1,9 +1,10 @@
 // Automatic cage generation, native: for each mesh (tests/fixtures, or every mesh of
-// ../shared/data/meshes when present) at s_F 0.2 / 0.5 / 0.8 and at 300 / 1000 target faces:
-// cage size, seconds per step (median of 3 runs), enclosure, intersections and tightness
-// (mean distance of the cage vertices to the mesh over the bbox diagonal), next to the same
-// figures for the reference cages (<mesh>_cage<N>.obj, <mesh>_lazycage<N>.obj).
-// Prints one JSON object. Usage: bench_cage [runs] [mesh name filter...]
+// ../shared/data/meshes when present) at 300 / 500 / 1000 target faces and at s_F 0.5:
+// cage size, seconds per step (median of `runs` runs), enclosure, intersections and
+// tightness (evaluateCage: meanDistance, hausdorff, volumeRatio), next to the same figures
+// for the reference cages (<mesh>_cage<N>.obj by nested cages, <mesh>_lazycage<N>.obj).
+// Prints one JSON object on stdout and the same figures as a Markdown table on stderr.
+// Usage: bench_cage [runs] [mesh name filter...]
 #include <dirent.h>
 
 #include <algorithm>
@@ -40,9 +41,24 @@ double median(std::vector<double> v) {
 
 void printQuality(const CageQuality& q) {
   std::printf("\"closed\": %s, \"manifold\": %s, \"outward\": %s, \"inside\": %.6f, \"intersections\": %d, "
-              "\"selfIntersections\": %d, \"meanDistanceRelative\": %.5f",
+              "\"selfIntersections\": %d, \"meanDistance\": %.5f, \"hausdorff\": %.5f, \"volumeRatio\": %.4f",
               q.closed ? "true" : "false", q.manifold ? "true" : "false", q.outward ? "true" : "false",
-              q.insideFraction, q.intersections, q.selfIntersections, q.meanDistanceRelative);
+              q.insideFraction, q.intersections, q.selfIntersections, q.meanDistance, q.hausdorff, q.volumeRatio);
+}
+
+// One cell of the table: "dist / hausdorff / volume (faces, seconds)", with "!" when the
+// cage breaks a promise (not closed/manifold/outward, a vertex outside, an intersection).
+std::string cell(const CageQuality& q, int faces, double seconds) {
+  const bool valid = q.closed && q.manifold && q.outward && q.insideFraction == 1.0 && q.intersections == 0 &&
+                     q.selfIntersections == 0;
+  char buf[128];
+  if (seconds >= 0.0)
+    std::snprintf(buf, sizeof buf, "%.4f / %.3f / %.2f (%d, %.2f s)%s", q.meanDistance, q.hausdorff, q.volumeRatio,
+                  faces, seconds, valid ? "" : " !");
+  else
+    std::snprintf(buf, sizeof buf, "%.4f / %.3f / %.2f (%d)%s", q.meanDistance, q.hausdorff, q.volumeRatio, faces,
+                  valid ? "" : " !");
+  return buf;
 }
 
 }  // namespace
@@ -74,8 +90,10 @@ int main(int argc, char** argv) {
     double sparseness;
     int targetFaces;
   };
-  const Setting settings[] = {{"sF0.2", 0.2, 0}, {"sF0.5", 0.5, 0}, {"sF0.8", 0.8, 0}, {"faces300", 0.5, 300},
-                              {"faces1000", 0.5, 1000}};
+  const Setting settings[] = {{"faces300", 0.5, 300}, {"faces500", 0.5, 500}, {"faces1000", 0.5, 1000},
+                              {"sF0.5", 0.5, 0}};
+  constexpr int kTableSettings = 3;  // the face-count settings
+  std::vector<std::string> table;
 
   std::printf("{\n  \"bench\": \"cage\",\n  \"runs\": %d,\n  \"meshSource\": \"%s\",\n  \"meshes\": [", runs,
               shared ? "../shared/data/meshes" : "tests/fixtures");
@@ -91,6 +109,7 @@ int main(int argc, char** argv) {
     std::printf("%s\n    {\"mesh\": \"%s\", \"vertices\": %d, \"triangles\": %d,\n     \"cages\": [", firstMesh ? "" : ",",
                 stem.c_str(), mesh.vertexCount(), mesh.triangleCount());
     firstMesh = false;
+    std::string row = "| " + stem + " |";
     bool firstSetting = true;
     for (const Setting& s : settings) {
       CageParams params;
@@ -113,12 +132,15 @@ int main(int argc, char** argv) {
       }
       std::printf("%s\n       {\"setting\": \"%s\", ", firstSetting ? "" : ",", s.label);
       firstSetting = false;
+      const bool inTable = &s - settings < kTableSettings;
       if (status != Status::Ok) {
         std::printf("\"status\": %d}", static_cast<int>(status));
+        if (inTable) row += " status " + std::to_string(static_cast<int>(status)) + " |";
         continue;
       }
       CageQuality q;
       evaluateCage(mesh, cage, q);
+      if (inTable) row += " " + cell(q, cage.triangleCount(), median(steps[7])) + " |";
       const char* keys[8] = {"pca", "voxelize", "floodFill", "extract", "smooth", "enclose", "simplify", "total"};
       std::printf("\"vertices\": %d, \"faces\": %d, \"deterministic\": %s, ", cage.vertexCount(), cage.triangleCount(),
                   deterministic ? "true" : "false");
@@ -129,6 +151,7 @@ int main(int argc, char** argv) {
     }
     std::printf("],\n     \"referenceCages\": [");
     bool firstRef = true;
+    std::string nested, lazy;
     for (const std::string& file : cageFiles) {
       if (file.rfind(stem + "_cage", 0) != 0 && file.rfind(stem + "_lazycage", 0) != 0) continue;
       const TriangleMesh ref = testing::readObj(cageDir + "/" + file);
@@ -143,10 +166,18 @@ int main(int argc, char** argv) {
       }
       printQuality(q);
       std::printf("}");
+      std::string& column = file.rfind(stem + "_cage", 0) == 0 ? nested : lazy;
+      column += (column.empty() ? "" : "<br>") + cell(q, ref.triangleCount(), -1.0);
     }
     std::printf("]}");
+    table.push_back(row + " " + (nested.empty() ? "–" : nested) + " | " + (lazy.empty() ? "–" : lazy) + " |");
     std::fflush(stdout);
   }
   std::printf("\n  ]\n}\n");
+  std::fprintf(stderr,
+               "\nmean distance / Hausdorff (over the bbox diagonal) / volume ratio (faces, seconds); ! = broken "
+               "promise\n| mesh | 300 faces | 500 faces | 1000 faces | nested cages | lazy cage |\n"
+               "|---|---|---|---|---|---|\n");
+  for (const std::string& line : table) std::fprintf(stderr, "%s\n", line.c_str());
   return 0;
 }

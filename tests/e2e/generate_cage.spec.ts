@@ -21,6 +21,13 @@ test('Generate cage builds an enclosing cage, binds it, and the mesh deforms wit
   await expect(report).toContainText('closed yes · manifold yes · outward yes');
   await expect(report).toContainText('inside: 100.00% of 2930 mesh vertices');
   await expect(report).toContainText('cage–mesh intersecting pairs: 0');
+  // Tightness figures: positive distances, the Hausdorff one above the mean, more volume than the mesh.
+  const tight = (await report.innerText()).match(/mean distance ([\d.]+), Hausdorff ([\d.]+) of the diagonal; volume ×([\d.]+)/);
+  expect(tight).not.toBeNull();
+  const [mean, hausdorff, volume] = tight!.slice(1).map(Number);
+  expect(mean).toBeGreaterThan(0);
+  expect(hausdorff).toBeGreaterThan(mean);
+  expect(volume).toBeGreaterThan(1);
 
   // At rest the new binding reproduces the mesh; a stretch then moves it.
   const bound = await positions(page, 'mesh');

@@ -198,7 +198,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   require(q.insideFraction == 1.0, "mesh vertex outside the cage", q.insideFraction);
   require(q.intersections == 0, "cage intersects the mesh", q.intersections);
   require(q.selfIntersections == 0, "cage intersects itself", q.selfIntersections);
-  require(std::isfinite(q.meanDistanceRelative), "mean distance not finite", q.meanDistanceRelative);
+  require(std::isfinite(q.meanDistance), "mean distance not finite", q.meanDistance);
+  require(std::isfinite(q.hausdorff) && q.hausdorff >= q.meanDistance, "Hausdorff below the mean distance", q.hausdorff);
+  require(std::isfinite(q.volumeRatio) && q.volumeRatio >= 0.0, "volume ratio not finite", q.volumeRatio);
 
   if (!(mode & 0x80)) return 0;  // the determinism check doubles the cost: only when asked
   TriangleMesh again;

@@ -29,8 +29,8 @@ describe('generateCage (wasm)', () => {
       if (params.kind === 'faces') expect(cage.triangles.length / 3).toBeLessThanOrEqual(params.value);
       const q = evaluateCage(core, mesh.positions, mesh.triangles, cage.positions, cage.triangles);
       expect(q).toMatchObject({ closed: true, manifold: true, outward: true, insideFraction: 1, intersections: 0, selfIntersections: 0 });
-      expect(q.meanDistanceRelative).toBeGreaterThan(0);
-      expect(q.meanDistanceRelative).toBeLessThan(0.1);
+      expect(q.meanDistance).toBeGreaterThan(0);
+      expect(q.meanDistance).toBeLessThan(0.1);
       // The topology check is independent of the cage module.
       const topo = analyzeTopology(core, cage.positions, cage.triangles);
       expect(topo).toMatchObject({ boundaryEdges: 0, nonManifoldEdges: 0, inconsistentEdges: 0, components: 1, volumeSign: 1 });
@@ -62,6 +62,27 @@ describe('generateCage (wasm)', () => {
     const q = evaluateCage(core, mesh.positions, mesh.triangles, shrunk, cage.triangles);
     expect(q.intersections).toBeGreaterThan(0);
     expect(q.insideFraction).toBeLessThan(1);
+  });
+
+  it('reports tightness: a copy of the mesh scaled by s about its box centre has volume ratio s^3', async () => {
+    const core = await loadCoreForTests();
+    const mesh = readObj('spot.obj');
+    const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+    for (let i = 0; i < mesh.positions.length; ++i) {
+      lo[i % 3] = Math.min(lo[i % 3], mesh.positions[i]);
+      hi[i % 3] = Math.max(hi[i % 3], mesh.positions[i]);
+    }
+    const s = 1.2;
+    const scaled = mesh.positions.map((x, i) => (lo[i % 3] + hi[i % 3]) / 2 + s * (x - (lo[i % 3] + hi[i % 3]) / 2));
+    const q = evaluateCage(core, mesh.positions, mesh.triangles, scaled, mesh.triangles);
+    expect(q.volumeRatio).toBeCloseTo(s ** 3, 9);
+    expect(q.hausdorff).toBeGreaterThan(q.meanDistance);
+    // No point moved farther than 0.2 of the half diagonal.
+    expect(q.hausdorff).toBeLessThanOrEqual(0.1 + 1e-9);
+    const generated = generateCage(core, mesh.positions, mesh.triangles, { targetFaces: 500 });
+    const g = evaluateCage(core, mesh.positions, mesh.triangles, generated.positions, generated.triangles);
+    expect(g.volumeRatio).toBeGreaterThan(1);
+    expect(g.hausdorff).toBeGreaterThan(g.meanDistance);
   });
 
   it('cancels when the progress callback says so', async () => {

@@ -149,7 +149,10 @@ describe('cagedeform CLI', () => {
     const { code, stdout } = await run('cage', fixturePath('cow.obj'), '--faces', '300', '--out', out);
     expect(code).toBe(0);
     const summary = lastJson(stdout);
-    expect(summary).toMatchObject({ closed: true, manifold: true, outward: true, inside: 1, intersections: 0 });
+    expect(summary).toMatchObject({ closed: true, manifold: true, outward: true, inside: 1, intersections: 0, selfIntersections: 0 });
+    expect(summary.meanDistance).toBeGreaterThan(0);
+    expect(summary.hausdorff).toBeGreaterThan(summary.meanDistance);
+    expect(summary.volumeRatio).toBeGreaterThan(1);
     expect(parseObj('cage.obj', readFileSync(out)).triangles.length / 3).toBe(summary.faces);
   });
 });

@@ -139,7 +139,7 @@ describe('cage generation: properties on random meshes (fast-check, seed 2026121
         for (const seconds of Object.values(cage.timings)) expect(Number.isFinite(seconds) && seconds >= 0).toBe(true);
         const quality = evaluateCage(core, mesh.positions, mesh.triangles, cage.positions, cage.triangles);
         expect(quality).toMatchObject({ closed: true, manifold: true, outward: true, insideFraction: 1, intersections: 0, selfIntersections: 0 });
-        expect(Number.isFinite(quality.meanDistanceRelative)).toBe(true);
+        expect(Number.isFinite(quality.meanDistance)).toBe(true);
         const topology = analyzeTopology(core, cage.positions, cage.triangles);
         expect(topology).toMatchObject({ boundaryEdges: 0, nonManifoldEdges: 0, inconsistentEdges: 0, nonManifoldVertices: 0, degenerateTriangles: 0, volumeSign: 1 });
       }),

@@ -105,8 +105,8 @@ EMSCRIPTEN_KEEPALIVE void cd_cage_free(int32_t handle) {
   if (lookup(handle)) results[handle - 1].reset();
 }
 
-// Writes 7 doubles: closed, manifold, outward (0/1), insideFraction, intersections,
-// meanDistanceRelative, selfIntersections.
+// Writes 9 doubles: closed, manifold, outward (0/1), insideFraction, intersections,
+// meanDistance, selfIntersections, hausdorff, volumeRatio.
 EMSCRIPTEN_KEEPALIVE int cd_evaluate_cage(const double* meshV, int nV, const int32_t* meshF, int nF,
                                           const double* cageV, int nCV, const int32_t* cageF, int nCF,
                                           double* out) {
@@ -122,8 +122,10 @@ EMSCRIPTEN_KEEPALIVE int cd_evaluate_cage(const double* meshV, int nV, const int
   out[2] = q.outward;
   out[3] = q.insideFraction;
   out[4] = q.intersections;
-  out[5] = q.meanDistanceRelative;
+  out[5] = q.meanDistance;
   out[6] = q.selfIntersections;
+  out[7] = q.hausdorff;
+  out[8] = q.volumeRatio;
   return 0;
 }
 

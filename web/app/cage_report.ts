@@ -1,4 +1,4 @@
-// The cage report in the panel: size, topology, enclosure, intersections, time per step.
+// The cage report in the panel: size, topology, enclosure, intersections, tightness, time per step.
 import { describeCageSettings } from '../core/cage';
 import type { CageDocument } from './documents';
 import { formatMilliseconds } from './status_line';
@@ -14,6 +14,7 @@ export function describeCage(cage: CageDocument, meshVertices: number): string {
       `closed ${yes(q.closed)} · manifold ${yes(q.manifold)} · outward ${yes(q.outward)}`,
       `inside: ${(q.insideFraction * 100).toFixed(2)}% of ${meshVertices} mesh vertices`,
       `cage–mesh intersecting pairs: ${q.intersections}`,
+      `tightness: mean distance ${q.meanDistance.toFixed(4)}, Hausdorff ${q.hausdorff.toFixed(4)} of the diagonal; volume ×${q.volumeRatio.toFixed(2)}`,
     );
   }
   if (cage.timings) {

@@ -33,6 +33,10 @@ export async function cageCommand(args: string[]): Promise<object> {
     outward: quality.outward,
     inside: quality.insideFraction,
     intersections: quality.intersections,
+    selfIntersections: quality.selfIntersections,
+    meanDistance: quality.meanDistance,
+    hausdorff: quality.hausdorff,
+    volumeRatio: quality.volumeRatio,
     timings: cage.timings,
   };
 }

@@ -83,8 +83,18 @@ export interface CageQuality {
   /** Pairs of cage triangles that meet beyond shared corners or edges. */
   selfIntersections: number;
   /** Mean distance of the cage vertices to the mesh surface over the mesh's bbox diagonal. */
-  meanDistanceRelative: number;
+  meanDistance: number;
+  /**
+   * Hausdorff distance between the cage and mesh surfaces (the larger of the two one-sided
+   * distances) over the diagonal, at most 0.001 of it below the true value.
+   */
+  hausdorff: number;
+  /** Cage volume over mesh volume (divergence theorem; 0 when the mesh encloses no volume). */
+  volumeRatio: number;
 }
+
+/** Doubles written by cd_evaluate_cage, in this order. */
+const QUALITY_FIELDS = 9;
 
 /** Step names, by the index the core reports progress with (CageStep in generate_cage.h). */
 export const CAGE_STEPS = ['pca', 'voxelize', 'floodFill', 'extract', 'smooth', 'enclose', 'simplify'] as const;
@@ -154,7 +164,7 @@ export function evaluateCage(
   cageTriangles: Int32Array,
 ): CageQuality {
   return withHeap(core, (heap) => {
-    const out = heap.alloc(7 * 8);
+    const out = heap.alloc(QUALITY_FIELDS * 8);
     check(
       core._cd_evaluate_cage(
         heap.copyIn(meshPositions), meshPositions.length / 3, heap.copyIn(meshTriangles), meshTriangles.length / 3,
@@ -163,15 +173,17 @@ export function evaluateCage(
       ),
       'evaluating a cage',
     );
-    const r = readF64(core, out, 7);
+    const r = readF64(core, out, QUALITY_FIELDS);
     return {
       closed: r[0] !== 0,
       manifold: r[1] !== 0,
       outward: r[2] !== 0,
       insideFraction: r[3],
       intersections: r[4],
-      meanDistanceRelative: r[5],
+      meanDistance: r[5],
       selfIntersections: r[6],
+      hausdorff: r[7],
+      volumeRatio: r[8],
     };
   });
 }

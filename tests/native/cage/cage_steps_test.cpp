@@ -89,7 +89,7 @@ TEST(EncloseCage, BacksOffAShrunkenCageUntilItEncloses) {
   EXPECT_FALSE(stats.fellBack);
   EXPECT_GT(stats.backtracked, 0);
   const CageQuality q = expectValid(s, P, s.F);
-  EXPECT_LT(q.meanDistanceRelative, voxel.meanDistanceRelative);  // it kept part of the shrinking
+  EXPECT_LT(q.meanDistance, voxel.meanDistance);  // it kept part of the shrinking
   for (size_t v = 0; v < P.size(); ++v) {  // each vertex stays on its segment P0 -> P1
     const Vec3 d = P1[v] - s.V[v];
     const double t = d.squaredNorm() > 0 ? (P[v] - s.V[v]).dot(d) / d.squaredNorm() : 0.0;
@@ -167,7 +167,7 @@ TEST(TightenCage, MovesVerticesCloserButNotBelowTheClearance) {
   ASSERT_EQ(tightenCage(s.bvh, s.reps, s.tol, clearance, 4, V, F, stats, Progress()), Status::Ok);
   EXPECT_GT(stats.moves, static_cast<int>(V.size()) / 2);
   const CageQuality after = expectValid(s, V, F);
-  EXPECT_LT(after.meanDistanceRelative, 0.7 * before.meanDistanceRelative);
+  EXPECT_LT(after.meanDistance, 0.7 * before.meanDistance);
   for (size_t v = 0; v < V.size(); ++v) {
     if (V[v] == s.V[v]) continue;
     EXPECT_GE(std::sqrt(s.bvh.squaredDistance(V[v])), clearance * (1 - 1e-12)) << v;

@@ -33,12 +33,12 @@ void expectValidCage(const TriangleMesh& mesh, const CageParams& params) {
   ASSERT_GT(cage.triangleCount(), 0);
   CageQuality q;
   cagedeform::testing::expectEnclosingCage(mesh, cage, &q);
-  EXPECT_GT(q.meanDistanceRelative, 0.0);
+  EXPECT_GT(q.meanDistance, 0.0);
   if (params.targetFaces > 0) {
     EXPECT_LE(cage.triangleCount(), params.targetFaces * 3) << "far above the target";
   }
   std::printf("    %d faces, %d vertices, mean distance %.4f, %.3f s\n", cage.triangleCount(), cage.vertexCount(),
-              q.meanDistanceRelative, timings.total);
+              q.meanDistance, timings.total);
 }
 
 class FixtureCage : public ::testing::TestWithParam<Case> {};

@@ -282,7 +282,7 @@ TEST(SharedDataCages, AllMeshesAllSettings) {
       CageQuality q;
       cagedeform::testing::expectEnclosingCage(mesh, cage, &q);
       std::printf("    %-20s setting %d: %5d faces, mean distance %.4f\n", name.c_str(), setting, cage.triangleCount(),
-                  q.meanDistanceRelative);
+                  q.meanDistance);
     }
   }
 }

@@ -48,8 +48,8 @@ TEST(ScaleNormalization, ExtremeScalesGiveValidCages) {
     for (double x : cage.vertices) ASSERT_TRUE(std::isfinite(x));
     CageQuality q;
     cagedeform::testing::expectEnclosingCage(mesh, cage, &q);
-    EXPECT_GT(q.meanDistanceRelative, 0.0);
-    EXPECT_LT(q.meanDistanceRelative, 0.2);
+    EXPECT_GT(q.meanDistance, 0.0);
+    EXPECT_LT(q.meanDistance, 0.2);
     ASSERT_EQ(generateCage(mesh, params, again, timings), Status::Ok);
     ASSERT_EQ(again.vertices.size(), cage.vertices.size());
     EXPECT_EQ(std::memcmp(again.vertices.data(), cage.vertices.data(), cage.vertices.size() * sizeof(double)), 0);
@@ -84,7 +84,7 @@ TEST(ScaleNormalization, CageOfScaledMeshIsScaledCage) {
       ASSERT_EQ(evaluateCage(mesh, cage, q), Status::Ok);
       EXPECT_EQ(q.selfIntersections, referenceQuality.selfIntersections);
       EXPECT_EQ(q.intersections, referenceQuality.intersections);
-      EXPECT_NEAR(q.meanDistanceRelative, referenceQuality.meanDistanceRelative, 1e-9);
+      EXPECT_NEAR(q.meanDistance, referenceQuality.meanDistance, 1e-9);
     }
   }
 }

@@ -1,11 +1,14 @@
 #include "cage/cage_quality.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
 
+#include "cage/enclosed_volume.h"
 #include "cage/mesh_intersection.h"
 #include "cage/normalize_coordinates.h"
+#include "cage/surface_distance.h"
 #include "cage/triangle_bvh.h"
 #include "cage/triangle_intersection.h"
 #include "cage/winding_number.h"
@@ -110,7 +113,15 @@ Status evaluateCage(const TriangleMesh& inputMesh, const TriangleMesh& inputCage
   double sum = 0.0;
   for (const Vec3& p : cageV) sum += std::sqrt(meshBvh.squaredDistance(p));
   const double diagonal = box.diagonal();
-  quality.meanDistanceRelative = diagonal > 0.0 ? sum / cage.vertexCount() / diagonal : 0.0;
+  if (diagonal > 0.0) {
+    quality.meanDistance = sum / cage.vertexCount() / diagonal;
+    const double tolerance = kHausdorffTolerance * diagonal;
+    quality.hausdorff = std::max(directedSurfaceDistance(meshT, cageBvh, tolerance),
+                                 directedSurfaceDistance(cageT, meshBvh, tolerance)) /
+                        diagonal;
+  }
+  const double meshVolume = std::abs(enclosedVolume(meshT));
+  quality.volumeRatio = meshVolume > 0.0 ? enclosedVolume(cageT) / meshVolume : 0.0;
   return Status::Ok;
 }
 

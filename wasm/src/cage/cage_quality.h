@@ -13,8 +13,18 @@ struct CageQuality {
   double insideFraction = 0.0;  // mesh vertices with cage winding number >= 0.5
   int intersections = 0;        // intersecting (cage triangle, mesh triangle) pairs
   int selfIntersections = 0;    // pairs of cage triangles meeting beyond shared corners/edges
-  double meanDistanceRelative = 0.0;  // mean distance cage vertex -> mesh surface / mesh bbox diagonal
+  // Tightness, all lengths over the mesh's bounding-box diagonal:
+  double meanDistance = 0.0;  // mean distance from a cage vertex to the mesh surface
+  double hausdorff = 0.0;     // max of the surface-to-surface distances mesh -> cage and cage -> mesh,
+                              // within kHausdorffTolerance below the true value (surface_distance.h)
+  // Cage volume over mesh volume, both by the divergence theorem about the mesh's box centre
+  // (enclosed_volume.h; for an open mesh, the volume of it closed by cones to that centre);
+  // 0 when the mesh encloses no volume.
+  double volumeRatio = 0.0;
 };
+
+// Absolute accuracy of CageQuality::hausdorff (relative to the diagonal).
+constexpr double kHausdorffTolerance = 1e-3;
 
 // Distance (length) below which a cage and a mesh count as touching: 1e-9 of the mesh's
 // bounding-box diagonal. Generation and evaluation use the same value.

@@ -101,7 +101,20 @@ void TriangleBvh::computeBoxes() {
 }
 
 double TriangleBvh::squaredDistance(const Vec3& q) const {
+  int32_t slot;
+  return nearest(q, slot);
+}
+
+double TriangleBvh::squaredDistance(const Vec3& q, Triangle3& closest) const {
+  int32_t slot = -1;
+  const double d = nearest(q, slot);
+  if (slot >= 0) closest = triangles_[slot];
+  return d;
+}
+
+double TriangleBvh::nearest(const Vec3& q, int32_t& slot) const {
   double best = std::numeric_limits<double>::infinity();
+  slot = -1;
   if (nodes_.empty() || triangles_.empty()) return best;
   // Nearest-child-first traversal with pruning by box distance.
   int32_t stack[128];
@@ -111,8 +124,13 @@ double TriangleBvh::squaredDistance(const Vec3& q) const {
     const Node& node = nodes_[stack[--top]];
     if (node.box.squaredDistance(q) >= best) continue;
     if (node.count > 0) {
-      for (int32_t k = node.first; k < node.first + node.count; ++k)
-        best = std::min(best, pointTriangleSquaredDistance(q, triangles_[k]));
+      for (int32_t k = node.first; k < node.first + node.count; ++k) {
+        const double d = pointTriangleSquaredDistance(q, triangles_[k]);
+        if (d < best) {
+          best = d;
+          slot = k;
+        }
+      }
       continue;
     }
     const int32_t l = node.first, r = node.first + 1;

@@ -59,8 +59,11 @@ class TriangleBvh {
 
   // Squared distance from q to the nearest triangle (infinity when empty).
   double squaredDistance(const Vec3& q) const;
+  // The same, also giving that triangle's corners (unchanged when empty).
+  double squaredDistance(const Vec3& q, Triangle3& closest) const;
 
  private:
+  double nearest(const Vec3& q, int32_t& slot) const;
   void computeBoxes();
 
   std::vector<Node> nodes_;
