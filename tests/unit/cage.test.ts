@@ -79,7 +79,7 @@ describe('generateCage (wasm)', () => {
     expect(q.hausdorff).toBeGreaterThan(q.meanDistance);
     // No point moved farther than 0.2 of the half diagonal.
     expect(q.hausdorff).toBeLessThanOrEqual(0.1 + 1e-9);
-    const generated = generateCage(core, mesh.positions, mesh.triangles, { targetFaces: 500 });
+    const generated = generateCage(core, mesh.positions, mesh.triangles, { kind: 'faces', value: 500 });
     const g = evaluateCage(core, mesh.positions, mesh.triangles, generated.positions, generated.triangles);
     expect(g.volumeRatio).toBeGreaterThan(1);
     expect(g.hausdorff).toBeGreaterThan(g.meanDistance);
