@@ -6,7 +6,8 @@
 import * as THREE from 'three';
 import type { CoreModule } from '../core/wasm_module';
 import type { CoreWorkerPool } from '../core/worker_pool';
-import { decodeShareLink, applyDisplacement } from '../core/share_link';
+import { decodeShareLink, applyDisplacement, applyKeys } from '../core/share_link';
+import { AnimationError } from '../core/animation/key_track';
 import { cageSettingsProblem, type CageSettings } from '../core/cage';
 import { Viewer } from './viewer';
 import { StatusLine } from './status_line';
@@ -22,10 +23,15 @@ import type { CageDocument, CameraState, MeshDocument, ShownState } from './docu
 import { copyToClipboard, shareFragment } from './sharing';
 import { cageOfSession, sessionOf, type SavedSession } from './session_format';
 import { SessionSaver } from './persistence';
-import { downloadObj, exportObj, type ExportKind } from './exporting';
+import { downloadObj, exportAnimationGlb, exportObj, exportPoseGlb, type ExportKind, type GlbKind } from './exporting';
 import { describeCage } from './cage_report';
 import { sampleById } from './samples';
-import { COORDINATE_LABELS, DEFAULT_COORDINATE_KIND, type CoordinateKind } from '../core/coordinate_kind';
+import { COORDINATE_LABELS, DEFAULT_COORDINATE_KIND, isCoordinateKind, type CoordinateKind } from '../core/coordinate_kind';
+import { Animator, type AnimationState } from './animation/animator';
+import { TimelineView } from './animation/timeline_view';
+import { timelineShortcutOf } from './animation/timeline_keys';
+import { isTextEntry } from './interaction/keyboard_modes';
+import { derivedName, downloadBytes } from './download';
 
 export interface AppElements {
   viewport: HTMLElement;
@@ -48,6 +54,9 @@ export class App {
   readonly editor: PoseEditor;
   /** Handles, drags and selection of cage vertices (web/app/interaction). */
   readonly interaction: CageInteraction;
+  /** Keys, playhead and playback of the shown cage. */
+  readonly animator: Animator;
+  readonly timeline: TimelineView;
   scene: Scene | null = null;
   private readyWaiters: (() => void)[] = [];
   private cageVisible = true;
@@ -75,6 +84,7 @@ export class App {
     this.viewer.beforeRender = () => {
       const deformer = this.scene?.deformer;
       if (!deformer) return;
+      this.animator.tick(performance.now());
       deformer.flush();
       // Saved from the deformer's flag, since a flush elsewhere (end of a drag, the hook,
       // export) may have applied the change before this frame.
@@ -101,11 +111,50 @@ export class App {
         this.interaction.poseChanged();
       },
       note: (text) => this.status.note(text),
+      poseEdited: (before, after) => this.animator.poseEdited(before, after),
+    });
+    this.animator = new Animator(this.editor, {
+      changed: () => this.animationChanged(),
+      requestFrame: () => this.viewer.requestFrame(),
+      showStretch: (stretch) => this.panel.showStretch(stretch),
+      note: (text) => this.status.note(text),
+      error: (text) => this.banner.error(text),
+    });
+    this.timeline = new TimelineView(document.body, {
+      togglePlay: () => this.animator.togglePlay(),
+      addKey: () => void this.animator.addKey(),
+      scrub: (t) => this.animator.setTime(this.animator.snap(t)),
+      selectKey: (index) => {
+        this.animator.selectedKey = index;
+        const key = this.animator.keys[index];
+        if (key) this.animator.setTime(key.time);
+      },
+      retimeKey: (index, t) => {
+        const moved = this.animator.retimeKey(index, this.animator.snap(t));
+        const key = this.animator.keys[moved];
+        if (key) this.animator.setTime(key.time);
+      },
+      snap: (t) => this.animator.snap(t),
+    });
+    window.addEventListener('keydown', (e) => {
+      if (e.defaultPrevented || isTextEntry(e.target) || (e.target as Element | null)?.closest?.('dialog')) return;
+      const shortcut = timelineShortcutOf(e);
+      if (!shortcut || !this.scene) return;
+      e.preventDefault();
+      if (shortcut === 'togglePlay') this.animator.togglePlay();
+      else if (shortcut === 'addKey') this.animator.addKey();
+      else if (this.animator.selectedKey >= 0) this.animator.removeKey(this.animator.selectedKey);
     });
     this.panel = new Panel({
       loadSample: (id) => void this.loadSample(id),
       openFile: (role) => this.fileInput.pick(role),
       exportObj: (kind) => this.download(kind),
+      exportGlb: (kind) => void this.downloadGlb(kind),
+      animationSettings: (change) => {
+        if (!this.animator.changeSettings(change)) this.panel.showAnimationSettings(this.animator.settings);
+      },
+      addKey: () => void this.animator.addKey(),
+      togglePlay: () => this.animator.togglePlay(),
       copyLink: () => void this.copyLink(),
       generateCage: () => void this.generateCage(),
       stretchChanged: (axis, value, final) => this.editor.stretchChanged(axis, value, final),
@@ -173,7 +222,14 @@ export class App {
         await this.install(scene.mesh, await this.loader.cageFile(name, bytes, task), task);
       } else {
         const mesh = await this.loader.meshFile(name, bytes, task);
-        await this.install(mesh, await this.loader.generate(mesh.mesh, this.checkedPanelSettings(), task), task);
+        // A GLB exported by this app is also its project: its cage and keys come back.
+        const project = mesh.mesh.project;
+        const cage = project ? await this.loader.projectCage(mesh, task) : await this.loader.generate(mesh.mesh, this.checkedPanelSettings(), task);
+        await this.install(mesh, cage, task, project && isCoordinateKind(project.coordinates) ? project.coordinates : this.coordinates);
+        if (project) {
+          this.restoreAnimation({ settings: project.settings, playhead: 0, keys: project.keys }, name);
+          this.status.note(`${name}: project restored (${project.keys.length} key${project.keys.length === 1 ? '' : 's'}).`);
+        }
       }
     });
   }
@@ -188,8 +244,10 @@ export class App {
       task.check();
       // Checked before anything is replaced, so a link that does not fit leaves the scene alone.
       const posed = applyDisplacement(cage.positions, link.displacement);
+      const animation = link.animation && { ...link.animation, keys: applyKeys(cage.positions, link.animation) };
       await this.install(mesh, cage, task, link.coordinates ?? DEFAULT_COORDINATE_KIND);
       this.editor.show({ pose: posed, stretch: link.stretch ?? [1, 1, 1] });
+      if (animation) this.restoreAnimation(animation, 'The link');
       this.setCamera(link.camera);
     });
   }
@@ -206,6 +264,7 @@ export class App {
       const cage = cageOfSession(saved);
       await this.install(mesh, cage, task, saved.coordinates);
       if (saved.pose.pose.length === cage.positions.length) this.editor.show(saved.pose);
+      if (saved.animation) this.restoreAnimation(saved.animation, 'The saved session');
       if (saved.camera) this.setCamera(saved.camera);
     });
   }
@@ -227,9 +286,11 @@ export class App {
     const current = this.scene;
     if (!current) return false;
     const pose = current.deformer.pose.snapshot();
+    const animation = this.animator.state();
     return this.tasks.run(label, {}, async (task) => {
       await this.install(current.mesh, current.cage, task);
       this.editor.show(pose);
+      this.restoreAnimation(animation, 'The animation');
     });
   }
 
@@ -273,6 +334,7 @@ export class App {
     this.panel.showCoordinates(scene.kind);
     scene.cageView.visible = this.cageVisible;
     this.editor.attach(scene.deformer);
+    this.animator.attach(scene.deformer);
     this.interaction.sceneChanged();
     this.viewer.scene.add(scene.meshView.object, scene.cageView.object);
     if (previous?.mesh !== scene.mesh) this.frameAll();
@@ -301,7 +363,11 @@ export class App {
     const scene = this.scene;
     if (!scene) return null;
     scene.deformer.flush();
-    return { mesh: scene.mesh, cage: scene.cage, pose: scene.deformer.pose.snapshot(), camera: this.camera(), coordinates: scene.kind };
+    const animation = this.animator.state();
+    return {
+      mesh: scene.mesh, cage: scene.cage, pose: scene.deformer.pose.snapshot(), camera: this.camera(), coordinates: scene.kind,
+      animation: animation.keys.length > 0 ? animation : undefined,
+    };
   }
 
   /**
@@ -388,6 +454,44 @@ export class App {
     try {
       if (!this.scene) throw new Error('Nothing to export yet.');
       downloadObj(this.scene, kind);
+    } catch (error) {
+      this.banner.error('Could not export: ' + (error instanceof Error ? error.message : String(error)));
+    }
+  }
+
+  // ---- animation -------------------------------------------------------------------------
+
+  /** Restores recorded keys; keys that do not fit are dropped with a warning, the rest stays. */
+  private restoreAnimation(state: AnimationState, from: string): void {
+    try {
+      this.animator.restore(state);
+      this.panel.showAnimationSettings(this.animator.settings);
+    } catch (error) {
+      if (!(error instanceof AnimationError)) throw error;
+      this.banner.warning(`${from} has keys that cannot be used (${error.reason}); the pose is shown without them.`);
+    }
+  }
+
+  private animationChanged(): void {
+    const a = this.animator;
+    this.timeline.render({ duration: a.settings.duration, time: a.time, playing: a.playing, keys: a.keys, selected: a.selectedKey, onKey: a.keyAtPlayhead >= 0 });
+    if (!a.playing) this.saveSoon();
+  }
+
+  /** The GLB of the animation (exporting.ts) or of the pose shown. */
+  async exportGlb(kind: GlbKind): Promise<Uint8Array> {
+    if (!this.scene) throw new Error('Nothing to export yet.');
+    const bytes = kind === 'pose' ? await exportPoseGlb(this.scene) : await exportAnimationGlb(this.scene, this.animator);
+    this.viewer.requestFrame();
+    return bytes;
+  }
+
+  private async downloadGlb(kind: GlbKind): Promise<void> {
+    try {
+      const bytes = await this.exportGlb(kind);
+      const name = derivedName(this.scene!.mesh.mesh.name, kind === 'animation' ? 'animation' : 'pose', '.glb');
+      downloadBytes(name, bytes, 'model/gltf-binary');
+      this.status.note(`${name}: ${(bytes.length / 1024).toFixed(0)} KiB.`);
     } catch (error) {
       this.banner.error('Could not export: ' + (error instanceof Error ? error.message : String(error)));
     }

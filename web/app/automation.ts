@@ -43,6 +43,20 @@ export interface CageAppHook {
   cageTriangles(): Int32Array;
   /** The mesh's vertex colours (N×3 linear RGB) while Show influence is on, else null. */
   meshColors(): Float32Array | null;
+  /** The animation's keys in time order. */
+  keys(): { time: number; index: number }[];
+  /** Stores the pose shown as a key at `time` (default: the playhead), like K; its index, or −1 when refused. */
+  addKey(time?: number): number;
+  /** Removes key `index` (undoable); false when there is no such key. */
+  removeKey(index: number): boolean;
+  /** Moves the playhead to t seconds (clamped to the clip) and shows the pose there. */
+  setTime(t: number): void;
+  play(): void;
+  pause(): void;
+  /** The playhead, in seconds. */
+  time(): number;
+  /** The bytes Export animation (GLB) / Export pose (GLB) save. */
+  exportGlb(kind: 'animation' | 'pose'): Promise<Uint8Array>;
 }
 
 /**
@@ -88,6 +102,14 @@ export function createAutomationHook(started: Promise<App>): CageAppHook {
     undo: () => app.editor.undo(),
     redo: () => app.editor.redo(),
     reset: () => app.editor.reset(),
+    keys: () => app.animator.keys.map((k, index) => ({ time: k.time, index })),
+    addKey: (time) => app.animator.addKey(time),
+    removeKey: (index) => app.animator.removeKey(index),
+    setTime: (t) => app.animator.setTime(t),
+    play: () => app.animator.play(),
+    pause: () => app.animator.pause(),
+    time: () => app.animator.time,
+    exportGlb: async (kind) => (await started).exportGlb(kind),
     view: () => {
       const camera = app.viewer.camera;
       camera.updateMatrixWorld();

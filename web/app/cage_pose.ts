@@ -1,9 +1,11 @@
 // The cage's pose as the user edits it: free positions (drags) plus per-axis stretch factors
 // about the rest cage's barycentre. What is displayed and deforms the mesh is
-//   display = b + S · (pose − b),   S = diag(stretch), b = barycentre of the rest cage.
+//   display = b + S · (pose − b),   S = diag(stretch), b = barycentre of the rest cage
+// (the formula lives in web/core/animation/cage_stretch.ts, shared with keys, links and files).
 // Keeping the two apart lets the sliders act on a posed cage and be set back to 1.
+import { applyStretch, cageBarycentre, unstretchCoordinate, type Stretch } from '../core/animation/cage_stretch';
 
-export type Stretch = [number, number, number];
+export type { Stretch };
 
 export interface PoseSnapshot {
   pose: Float64Array;
@@ -21,10 +23,7 @@ export class CagePose {
     this.rest = rest.slice();
     this.pose = rest.slice();
     this.display = rest.slice();
-    const n = rest.length / 3;
-    const b: [number, number, number] = [0, 0, 0];
-    for (let v = 0; v < n; v++) for (let k = 0; k < 3; k++) b[k] += rest[3 * v + k] / n;
-    this.barycentre = b;
+    this.barycentre = cageBarycentre(rest);
   }
 
   get vertexCount(): number {
@@ -33,11 +32,17 @@ export class CagePose {
 
   /** Recomputes every displayed position from pose and stretch. */
   updateDisplay(): void {
-    for (let i = 0; i < this.pose.length; i++) {
-      const k = i % 3;
-      // An unstretched axis is copied, not recomputed, so it is exact (undo compares bits).
-      this.display[i] = this.stretch[k] === 1 ? this.pose[i] : this.barycentre[k] + this.stretch[k] * (this.pose[i] - this.barycentre[k]);
-    }
+    applyStretch(this.pose, this.barycentre, this.stretch, this.display);
+  }
+
+  /**
+   * Shows a displayed cage given as such (an animation frame): the stretch becomes `stretch`
+   * and the pose the displayed positions unstretched. In place: allocates nothing.
+   */
+  showDisplayed(display: Float64Array, stretch: Readonly<Stretch>): void {
+    for (let k = 0; k < 3; k++) this.stretch[k] = stretch[k];
+    for (let i = 0; i < display.length; i++) this.pose[i] = unstretchCoordinate(display[i], i % 3, this.barycentre, this.stretch);
+    this.updateDisplay();
   }
 
   /** Moves vertex `v` so that it is displayed at (x, y, z). */
@@ -45,7 +50,7 @@ export class CagePose {
     const world = [x, y, z];
     for (let k = 0; k < 3; k++) {
       this.display[3 * v + k] = world[k];
-      this.pose[3 * v + k] = this.stretch[k] === 1 ? world[k] : this.barycentre[k] + (world[k] - this.barycentre[k]) / this.stretch[k];
+      this.pose[3 * v + k] = unstretchCoordinate(world[k], k, this.barycentre, this.stretch);
     }
   }
 

@@ -47,6 +47,18 @@ export class DocumentLoader {
     return cage;
   }
 
+  /** The cage stored in a project file (a GLB exported by this app), checked like a user's cage. */
+  async projectCage(mesh: MeshDocument, task: Task): Promise<CageDocument> {
+    const project = mesh.mesh.project;
+    if (!project) throw new Error(`${mesh.mesh.name} holds no cage`);
+    task.check();
+    const name = 'cage of ' + mesh.mesh.name;
+    const cage = this.prepareCage({ name, positions: project.cage.positions, triangles: project.cage.triangles, polygonCount: project.cage.triangles.length / 3 }, 'file');
+    // A link names this cage by the project file's fingerprint (see cageReference).
+    if (mesh.origin.kind === 'file') cage.sha256 = await sha256Hex(mesh.origin.bytes).catch(() => undefined);
+    return cage;
+  }
+
   /** The mesh a link or a saved session names: a sample, a URL, or a file the user is asked for. */
   async meshReference(ref: ShareMeshRef, namedBy: string, task: Task): Promise<MeshDocument> {
     if (ref.kind === 'sample') {
@@ -71,6 +83,8 @@ export class DocumentLoader {
       return this.prepareCage(await this.parse(fileName(sample.cage), await fetchBytes(sample.cage), task), 'sample');
     }
     if (ref.kind === 'generated') return this.generate(mesh.mesh, ref.settings, task);
+    // The cage of a project file is inside the mesh file already given.
+    if (mesh.mesh.project && mesh.origin.kind === 'file' && (await sha256Hex(mesh.origin.bytes)) === ref.sha256) return this.projectCage(mesh, task);
     return this.cageFile(ref.name, await this.askForFile(ref.name, ref.sha256, 'cage', task), task, ref.sha256);
   }
 

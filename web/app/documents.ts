@@ -5,6 +5,7 @@ import type { CageQualityReport } from '../core/worker_protocol';
 import type { CageSettings } from '../core/cage';
 import type { PoseSnapshot } from './cage_pose';
 import type { CoordinateKind } from '../core/coordinate_kind';
+import type { AnimationState } from './animation/animator';
 
 export type MeshOrigin =
   | { kind: 'sample'; id: string }
@@ -53,4 +54,6 @@ export interface ShownState {
   camera: CameraState;
   /** The coordinates the mesh is bound with. */
   coordinates: CoordinateKind;
+  /** Keys, settings and playhead, when there are keys. */
+  animation?: AnimationState;
 }

@@ -1,5 +1,7 @@
 // Files in: drag-and-drop anywhere on the page and a file picker. When a mesh is already open,
 // a dropped file could be either a new mesh or a cage for it, so the user is asked.
+import { MESH_FILE_EXTENSIONS } from '../core/parse_mesh';
+
 export type FileRole = 'mesh' | 'cage';
 
 export interface FileInputOptions {
@@ -21,7 +23,7 @@ export class FileInput {
     private readonly dropHint: HTMLElement,
   ) {
     this.picker.type = 'file';
-    this.picker.accept = '.obj,.ply,.off';
+    this.picker.accept = MESH_FILE_EXTENSIONS.join(',');
     this.picker.hidden = true;
     this.picker.dataset.testid = 'file-picker';
     document.body.appendChild(this.picker);

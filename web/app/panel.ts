@@ -5,11 +5,13 @@ import { SAMPLES } from './samples';
 import { CAGE_SETTINGS_LIMITS, DEFAULT_CAGE_SETTINGS, type CageSettings, type CageSettingsKind } from '../core/cage';
 import { COORDINATE_KINDS, COORDINATE_LABELS, DEFAULT_COORDINATE_KIND, type CoordinateKind } from '../core/coordinate_kind';
 import { negativeCss, viridisCss, type InfluenceRange } from './influence';
+import { ANIMATION_LIMITS, DEFAULT_ANIMATION_SETTINGS, type AnimationSettings } from '../core/animation/key_track';
 
 export interface PanelActions {
   loadSample(id: string): void;
   openFile(role: 'mesh' | 'cage'): void;
   exportObj(kind: 'mesh' | 'cage'): void;
+  exportGlb(kind: 'animation' | 'pose'): void;
   copyLink(): void;
   generateCage(): void;
   stretchChanged(axis: 0 | 1 | 2, value: number, final: boolean): void;
@@ -17,6 +19,9 @@ export interface PanelActions {
   cageVisibility(visible: boolean): void;
   coordinatesChanged(kind: CoordinateKind): void;
   influenceVisibility(visible: boolean): void;
+  animationSettings(change: Partial<AnimationSettings>): void;
+  addKey(): void;
+  togglePlay(): void;
 }
 
 export class Panel {
@@ -27,6 +32,14 @@ export class Panel {
     openCage: () => this.actions.openFile('cage'),
     exportMesh: () => this.actions.exportObj('mesh'),
     exportCage: () => this.actions.exportObj('cage'),
+    exportAnimation: () => this.actions.exportGlb('animation'),
+    exportPose: () => this.actions.exportGlb('pose'),
+    duration: DEFAULT_ANIMATION_SETTINGS.duration as number,
+    fps: DEFAULT_ANIMATION_SETTINGS.fps as number,
+    loop: DEFAULT_ANIMATION_SETTINGS.loop as boolean,
+    interpolation: DEFAULT_ANIMATION_SETTINGS.interpolation as string,
+    addKey: () => this.actions.addKey(),
+    togglePlay: () => this.actions.togglePlay(),
     copyLink: () => this.actions.copyLink(),
     cageKind: DEFAULT_CAGE_SETTINGS.kind as CageSettingsKind,
     sparseness: CAGE_SETTINGS_LIMITS.sparseness.initial as number,
@@ -47,6 +60,7 @@ export class Panel {
   private coordinatesController: Controller;
   private readonly legend: HTMLElement;
   private legendParts?: LegendParts;
+  private readonly animationControllers: Controller[] = [];
 
   constructor(private readonly actions: PanelActions) {
     const file = this.gui.addFolder('File');
@@ -56,6 +70,8 @@ export class Panel {
     file.add(this.values, 'openCage').name('Open cage…');
     file.add(this.values, 'exportMesh').name('Export deformed mesh (OBJ)');
     file.add(this.values, 'exportCage').name('Export cage (OBJ)');
+    file.add(this.values, 'exportAnimation').name('Export animation (GLB)');
+    file.add(this.values, 'exportPose').name('Export pose (GLB)');
     file.add(this.values, 'copyLink').name('Copy link');
 
     const cage = this.gui.addFolder('Cage');
@@ -96,6 +112,18 @@ export class Panel {
     this.legend.hidden = true;
     this.legend.style.cssText = 'margin:4px 8px;font-size:11px;color:#bbb';
     (deform.domElement.querySelector('.children') ?? deform.domElement).appendChild(this.legend);
+
+    const animate = this.gui.addFolder('Animate');
+    const L = ANIMATION_LIMITS;
+    this.animationControllers.push(
+      animate.add(this.values, 'duration', L.minDuration, 60, 0.1).name('Duration (s)').onFinishChange((v: number) => actions.animationSettings({ duration: v })),
+      animate.add(this.values, 'fps', L.minFps, 120, 1).name('Frame rate').onFinishChange((v: number) => actions.animationSettings({ fps: v })),
+      animate.add(this.values, 'loop').name('Loop').onChange((v: boolean) => actions.animationSettings({ loop: v })),
+      animate.add(this.values, 'interpolation', { Spline: 'spline', Linear: 'linear' }).name('Interpolation')
+        .onChange((v: string) => actions.animationSettings({ interpolation: v as AnimationSettings['interpolation'] })),
+    );
+    animate.add(this.values, 'addKey').name('Add key (K)');
+    animate.add(this.values, 'togglePlay').name('Play / pause (Space)');
   }
 
   /** Shows the coordinates in use (after a rebind, a link or a failed switch). */
@@ -121,6 +149,15 @@ export class Panel {
     parts.min.textContent = format(range.min);
     this.legend.dataset.min = String(range.min);
     this.legend.dataset.max = String(range.max);
+  }
+
+  /** Shows animation settings set by something other than the controls (links, sessions, files). */
+  showAnimationSettings(settings: AnimationSettings): void {
+    this.values.duration = settings.duration;
+    this.values.fps = settings.fps;
+    this.values.loop = settings.loop;
+    this.values.interpolation = settings.interpolation;
+    for (const c of this.animationControllers) c.updateDisplay();
   }
 
   /** Shows stretch factors set by something other than the sliders (undo, reset, links). */

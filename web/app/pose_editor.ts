@@ -18,6 +18,11 @@ export interface PoseEditorEvents {
   /** The pose changed; draw a frame. */
   changed(): void;
   note(text: string): void;
+  /**
+   * A pose edit was just made (drag, stretch, reset). Returns the linked change it caused, already
+   * applied (e.g. the key under the playhead updated), so that one undo reverts both; or null.
+   */
+  poseEdited?(before: PoseSnapshot, after: PoseSnapshot): Edit | null;
 }
 
 export class PoseEditor {
@@ -52,7 +57,12 @@ export class PoseEditor {
   recordPose(label: string, before: PoseSnapshot, after: PoseSnapshot = this.target!.pose.snapshot()): boolean {
     if (samePose(before, after)) return false;
     const from = copy(before), to = copy(after);
-    this.history.record({ label, undo: () => this.show(from), redo: () => this.show(to) });
+    const linked = this.events.poseEdited?.(from, to) ?? null;
+    this.history.record({
+      label: linked ? `${label} (${linked.label})` : label,
+      undo: () => { linked?.undo(); this.show(from); },
+      redo: () => { linked?.redo(); this.show(to); },
+    });
     return true;
   }
 

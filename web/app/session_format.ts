@@ -3,12 +3,14 @@
 //   1: cage.params = { sparseness?, targetFaces? } for generated cages
 //   2: cage.settings = CageSettings
 //   3: coordinates = CoordinateKind (older records open with mean value coordinates)
+//   4: animation = { settings, playhead, keys } (optional)
 import { cageSettingsFromLegacy, cageSettingsProblem, type CageSettings } from '../core/cage';
 import { DEFAULT_COORDINATE_KIND, isCoordinateKind, type CoordinateKind } from '../core/coordinate_kind';
 import type { PoseSnapshot } from './cage_pose';
 import type { CageDocument, CageSource, ShownState } from './documents';
+import type { AnimationState } from './animation/animator';
 
-export const SESSION_VERSION = 3;
+export const SESSION_VERSION = 4;
 
 export interface SavedCamera {
   position: [number, number, number];
@@ -30,6 +32,8 @@ export interface SavedSession {
   pose: PoseSnapshot;
   camera?: SavedCamera;
   coordinates: CoordinateKind;
+  /** Keys are validated when restored (Animator.restore), like a link's. */
+  animation?: AnimationState;
   savedAt: number;
 }
 
@@ -44,6 +48,7 @@ export function sessionOf(state: ShownState): SavedSession {
     pose: state.pose,
     camera: { position: camera.position, target: camera.target, up: camera.up ?? [0, 1, 0] },
     coordinates: state.coordinates,
+    animation: state.animation,
     savedAt: Date.now(),
   };
 }
@@ -64,6 +69,7 @@ export function upgradeSession(stored: unknown): SavedSession | null {
     return upgradeSession({ ...record, version: 2, cage: { ...cage, settings } });
   }
   if (record.version === 2) return upgradeSession({ ...record, version: 3, coordinates: DEFAULT_COORDINATE_KIND });
+  if (record.version === 3) return upgradeSession({ ...record, version: 4 }); // no keys then
   if (record.version !== SESSION_VERSION) return null;
   if (!isCoordinateKind((record as { coordinates?: unknown }).coordinates)) return null;
   const settings = record.cage.settings;

@@ -1,7 +1,8 @@
 // Share links: what is shown, mapped to and from the link format (web/core/share_link.ts): the
 // mesh (sample, URL or fingerprinted file), the cage (sample, generated with its settings, or
-// fingerprinted file), the cage displacement, the stretch, the camera and the coordinates kind.
-import { encodeShareLink, type ShareCageRef, type ShareMeshRef } from '../core/share_link';
+// fingerprinted file), the cage displacement, the stretch, the camera, the coordinates kind and
+// the animation keys.
+import { encodeShareLink, SHARE_LINK_VERSION, type ShareCageRef, type ShareMeshRef } from '../core/share_link';
 import { sha256Hex } from '../core/sha256';
 import type { CageDocument, MeshDocument, ShownState } from './documents';
 
@@ -22,8 +23,9 @@ export function cageReference(cage: CageDocument, mesh: MeshDocument): ShareCage
 /** The fragment (without '#') describing what is shown: the pose and its stretch apart. */
 export async function shareFragment(state: ShownState): Promise<string> {
   return encodeShareLink({
-    // Format 2 carries the coordinates section; a link without one reads the same in both.
-    version: state.coordinates === 'green' ? 2 : 1,
+    // Format 2 carries the coordinates and animation sections; without them the link stays in
+    // format 1, which older versions of the app open too.
+    version: state.coordinates === 'green' || state.animation ? SHARE_LINK_VERSION : 1,
     mesh: await meshReference(state.mesh),
     cage: cageReference(state.cage, state.mesh),
     restCage: state.cage.positions,
@@ -31,6 +33,7 @@ export async function shareFragment(state: ShownState): Promise<string> {
     stretch: state.pose.stretch,
     camera: state.camera,
     coordinates: state.coordinates,
+    animation: state.animation,
   });
 }
 

@@ -1,0 +1,166 @@
+// The timeline strip along the bottom of the viewport: play/pause and Add key buttons, a time
+// ruler in seconds, the key markers and the playhead. Drag on the ruler to scrub; click a
+// marker to jump to its key (and select it), drag a marker to retime its key. It only shows
+// what it is given and reports gestures; the Animator decides.
+
+export interface TimelineActions {
+  togglePlay(): void;
+  addKey(): void;
+  /** The playhead was dragged to (unsnapped) time t. */
+  scrub(t: number): void;
+  /** A marker was clicked. */
+  selectKey(index: number): void;
+  /** A marker was dragged to (unsnapped) time t and released there. */
+  retimeKey(index: number, t: number): void;
+  /** The time a drag shows while it moves (the frame grid). */
+  snap(t: number): number;
+}
+
+export interface TimelineState {
+  duration: number;
+  time: number;
+  playing: boolean;
+  keys: readonly { time: number }[];
+  selected: number;
+  onKey: boolean;
+}
+
+/** Pointer travel (pixels) before a press on a marker becomes a drag. */
+const DRAG_THRESHOLD = 4;
+
+export class TimelineView {
+  readonly element = document.createElement('div');
+  private readonly playButton = document.createElement('button');
+  private readonly addButton = document.createElement('button');
+  private readonly track = document.createElement('div');
+  private readonly ruler = document.createElement('div');
+  private readonly markers = document.createElement('div');
+  private readonly playhead = document.createElement('div');
+  private readonly readout = document.createElement('span');
+  private drawnKeys = '';
+  private drawnDuration = -1;
+  private state: TimelineState = { duration: 1, time: 0, playing: false, keys: [], selected: -1, onKey: false };
+  private drag: { pointer: number; index: number; startX: number; moved: boolean } | null = null;
+
+  constructor(parent: HTMLElement, private readonly actions: TimelineActions) {
+    this.element.id = 'timeline';
+    this.playButton.type = 'button';
+    this.playButton.className = 'timeline-play';
+    this.playButton.title = 'Play / pause (Space)';
+    this.playButton.onclick = () => actions.togglePlay();
+    this.addButton.type = 'button';
+    this.addButton.className = 'timeline-add';
+    this.addButton.textContent = '+ Key';
+    this.addButton.title = 'Store the pose as a key at the playhead (K)';
+    this.addButton.onclick = () => actions.addKey();
+    this.track.className = 'timeline-track';
+    this.ruler.className = 'timeline-ruler';
+    this.markers.className = 'timeline-markers';
+    this.playhead.className = 'timeline-playhead';
+    this.readout.className = 'timeline-time';
+    this.track.append(this.ruler, this.markers, this.playhead);
+    this.element.append(this.playButton, this.addButton, this.track, this.readout);
+    parent.appendChild(this.element);
+    // Buttons must not keep focus: Space would then press them instead of toggling playback.
+    for (const b of [this.playButton, this.addButton]) b.addEventListener('pointerup', () => b.blur());
+
+    this.track.addEventListener('pointerdown', (e) => this.pointerDown(e));
+    this.track.addEventListener('pointermove', (e) => this.pointerMove(e));
+    this.track.addEventListener('pointerup', (e) => this.pointerUp(e));
+    this.track.addEventListener('pointercancel', () => (this.drag = null));
+    new ResizeObserver(() => { this.drawnDuration = -1; this.render(this.state); }).observe(this.track);
+  }
+
+  render(state: TimelineState): void {
+    this.state = state;
+    const keys = state.keys.map((k) => k.time).join(',') + '|' + state.selected;
+    if (state.duration !== this.drawnDuration) this.drawRuler(state.duration);
+    if (keys !== this.drawnKeys || state.duration !== this.drawnDuration) this.drawMarkers(state);
+    this.drawnKeys = keys;
+    this.drawnDuration = state.duration;
+    if (!this.drag) this.playhead.style.left = this.percent(state.time);
+    this.playButton.textContent = state.playing ? '❚❚' : '▶';
+    this.playButton.setAttribute('aria-label', state.playing ? 'Pause' : 'Play');
+    this.readout.textContent = state.time.toFixed(2) + ' s' + (state.onKey ? ' (key)' : '');
+  }
+
+  /** Client x of time t (for tests and tools). */
+  clientX(t: number): number {
+    const rect = this.track.getBoundingClientRect();
+    return rect.left + (t / this.state.duration) * rect.width;
+  }
+
+  private percent(t: number): string {
+    return (100 * Math.min(Math.max(t / this.state.duration, 0), 1)) + '%';
+  }
+
+  private timeAt(clientX: number): number {
+    const rect = this.track.getBoundingClientRect();
+    return Math.min(Math.max((clientX - rect.left) / rect.width, 0), 1) * this.state.duration;
+  }
+
+  private drawRuler(duration: number): void {
+    this.ruler.replaceChildren();
+    const width = this.track.clientWidth || 600;
+    // A tick every 0.1, 0.25, 0.5, 1, 2, 5… s, at least 40 px apart.
+    const step = [0.1, 0.25, 0.5, 1, 2, 5, 10, 30, 60, 120].find((s) => (s / duration) * width >= 40) ?? 300;
+    for (let t = 0; t <= duration + 1e-9; t += step) {
+      const tick = document.createElement('span');
+      tick.className = 'timeline-tick';
+      tick.style.left = (100 * t) / duration + '%';
+      tick.textContent = (Math.round(t * 100) / 100).toString();
+      this.ruler.appendChild(tick);
+    }
+  }
+
+  private drawMarkers(state: TimelineState): void {
+    this.markers.replaceChildren();
+    state.keys.forEach((key, i) => {
+      const marker = document.createElement('div');
+      marker.className = 'timeline-key' + (i === state.selected ? ' selected' : '');
+      marker.dataset.index = String(i);
+      marker.title = `Key ${i + 1} at ${key.time.toFixed(2)} s (drag to move it, Delete removes it)`;
+      marker.style.left = this.percent(key.time);
+      this.markers.appendChild(marker);
+    });
+  }
+
+  private pointerDown(e: PointerEvent): void {
+    if (e.button !== 0) return;
+    e.preventDefault();
+    this.track.setPointerCapture(e.pointerId);
+    const marker = (e.target as HTMLElement).closest?.('.timeline-key') as HTMLElement | null;
+    if (marker) {
+      const index = Number(marker.dataset.index);
+      this.drag = { pointer: e.pointerId, index, startX: e.clientX, moved: false };
+      this.actions.selectKey(index);
+    } else {
+      this.drag = null;
+      this.scrubbing = e.pointerId;
+      this.actions.scrub(this.timeAt(e.clientX));
+    }
+  }
+
+  private scrubbing: number | null = null;
+
+  private pointerMove(e: PointerEvent): void {
+    if (this.scrubbing === e.pointerId) { this.actions.scrub(this.timeAt(e.clientX)); return; }
+    const drag = this.drag;
+    if (!drag || drag.pointer !== e.pointerId) return;
+    if (!drag.moved && Math.abs(e.clientX - drag.startX) < DRAG_THRESHOLD) return;
+    drag.moved = true;
+    const t = this.actions.snap(this.timeAt(e.clientX));
+    const marker = this.markers.children[drag.index] as HTMLElement | undefined;
+    if (marker) marker.style.left = this.percent(t);
+    this.playhead.style.left = this.percent(t);
+  }
+
+  private pointerUp(e: PointerEvent): void {
+    if (this.scrubbing === e.pointerId) { this.scrubbing = null; return; }
+    const drag = this.drag;
+    this.drag = null;
+    if (!drag || drag.pointer !== e.pointerId || !drag.moved) return;
+    this.drawnKeys = ''; // redraw the markers from the keys, whether the move was taken or not
+    this.actions.retimeKey(drag.index, this.timeAt(e.clientX));
+  }
+}
