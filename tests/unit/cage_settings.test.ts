@@ -73,7 +73,7 @@ describe('links and sessions made before CageSettings', () => {
     expect(upgradeSession(v1({ sparseness: 0.5, targetFaces: 400 }))?.cage.settings).toEqual({ kind: 'faces', value: 400 });
     expect(upgradeSession(v1({ sparseness: 0.3 }))?.cage.settings).toEqual({ kind: 'sparseness', value: 0.3 });
     const upgraded = upgradeSession(v1({ targetFaces: 200 }))!;
-    expect(upgraded.version).toBe(3);
+    expect(upgraded.version).toBe(4);
     expect(upgraded.coordinates).toBe('mvc'); // sessions before Green coordinates open as MVC
     expect(upgraded.cage).not.toHaveProperty('params');
     expect(upgraded.mesh).toEqual({ kind: 'sample', id: 'spot' });
@@ -93,5 +93,14 @@ describe('links and sessions made before CageSettings', () => {
     const v2 = { ...v1(undefined, 'sample'), version: 2 };
     expect(upgradeSession(v2)?.coordinates).toBe('mvc');
     expect(upgradeSession({ ...v2, version: 3, coordinates: 'green' })?.coordinates).toBe('green');
+  });
+
+  it('opens a version 3 session (before keys) without an animation, and keeps a version 4 one', () => {
+    const v3 = { ...v1(undefined, 'sample'), version: 3, coordinates: 'mvc' };
+    const opened = upgradeSession(v3)!;
+    expect(opened.version).toBe(4);
+    expect(opened.animation).toBeUndefined();
+    const animation = { settings: { duration: 2, fps: 24, loop: false, interpolation: 'linear' }, playhead: 0.5, keys: [{ time: 0.5, pose: new Float64Array(12), stretch: [1, 1, 1] }] };
+    expect(upgradeSession({ ...v3, version: 4, animation })?.animation).toEqual(animation);
   });
 });
