@@ -28,7 +28,7 @@ import { describeCage } from './cage_report';
 import { sampleById } from './samples';
 import { COORDINATE_LABELS, DEFAULT_COORDINATE_KIND, isCoordinateKind, type CoordinateKind } from '../core/coordinate_kind';
 import { Animator, type AnimationState } from './animation/animator';
-import { TimelineView } from './animation/timeline_view';
+import { TimelineView, type TimelineState } from './animation/timeline_view';
 import { timelineShortcutOf } from './animation/timeline_keys';
 import { isTextEntry } from './interaction/keyboard_modes';
 import { derivedName, downloadBytes } from './download';
@@ -472,9 +472,19 @@ export class App {
     }
   }
 
+  /** One state object, refilled on every change (a playback frame allocates none). */
+  private readonly timelineState: TimelineState = { revision: 0, duration: 1, time: 0, playing: false, keys: [], selected: -1, onKey: false };
+
   private animationChanged(): void {
-    const a = this.animator;
-    this.timeline.render({ duration: a.settings.duration, time: a.time, playing: a.playing, keys: a.keys, selected: a.selectedKey, onKey: a.keyAtPlayhead >= 0 });
+    const a = this.animator, state = this.timelineState;
+    state.revision = a.revision;
+    state.duration = a.settings.duration;
+    state.time = a.time;
+    state.playing = a.playing;
+    state.keys = a.keys;
+    state.selected = a.selectedKey;
+    state.onKey = a.keyAtPlayhead >= 0;
+    this.timeline.render(state);
     if (!a.playing) this.saveSoon();
   }
 

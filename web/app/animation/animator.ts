@@ -71,6 +71,11 @@ export class Animator {
     return this.track?.keys ?? [];
   }
 
+  /** Changes whenever the keys change. */
+  get revision(): number {
+    return this.track?.revision ?? -1;
+  }
+
   get time(): number {
     return this.playheadTime;
   }

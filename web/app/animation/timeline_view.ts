@@ -17,6 +17,8 @@ export interface TimelineActions {
 }
 
 export interface TimelineState {
+  /** Changes whenever the keys change (the markers are redrawn only then). */
+  revision: number;
   duration: number;
   time: number;
   playing: boolean;
@@ -37,9 +39,12 @@ export class TimelineView {
   private readonly markers = document.createElement('div');
   private readonly playhead = document.createElement('div');
   private readonly readout = document.createElement('span');
-  private drawnKeys = '';
+  private drawnRevision = -1;
+  private drawnSelected = -2;
   private drawnDuration = -1;
-  private state: TimelineState = { duration: 1, time: 0, playing: false, keys: [], selected: -1, onKey: false };
+  private drawnTime = -1;
+  private drawnPlaying: boolean | null = null;
+  private state: TimelineState = { revision: 0, duration: 1, time: 0, playing: false, keys: [], selected: -1, onKey: false };
   private drag: { pointer: number; index: number; startX: number; moved: boolean } | null = null;
 
   constructor(parent: HTMLElement, private readonly actions: TimelineActions) {
@@ -71,17 +76,25 @@ export class TimelineView {
     new ResizeObserver(() => { this.drawnDuration = -1; this.render(this.state); }).observe(this.track);
   }
 
+  /** Shows `state`; only what changed is touched (during playback: the playhead and the time). */
   render(state: TimelineState): void {
     this.state = state;
-    const keys = state.keys.map((k) => k.time).join(',') + '|' + state.selected;
-    if (state.duration !== this.drawnDuration) this.drawRuler(state.duration);
-    if (keys !== this.drawnKeys || state.duration !== this.drawnDuration) this.drawMarkers(state);
-    this.drawnKeys = keys;
+    const rulerChanged = state.duration !== this.drawnDuration;
+    if (rulerChanged) this.drawRuler(state.duration);
+    if (rulerChanged || state.revision !== this.drawnRevision || state.selected !== this.drawnSelected) this.drawMarkers(state);
+    this.drawnRevision = state.revision;
+    this.drawnSelected = state.selected;
     this.drawnDuration = state.duration;
-    if (!this.drag) this.playhead.style.left = this.percent(state.time);
-    this.playButton.textContent = state.playing ? '❚❚' : '▶';
-    this.playButton.setAttribute('aria-label', state.playing ? 'Pause' : 'Play');
-    this.readout.textContent = state.time.toFixed(2) + ' s' + (state.onKey ? ' (key)' : '');
+    if (state.time !== this.drawnTime || rulerChanged) {
+      this.drawnTime = state.time;
+      if (!this.drag) this.playhead.style.left = this.percent(state.time);
+      this.readout.textContent = state.time.toFixed(2) + ' s' + (state.onKey ? ' (key)' : '');
+    }
+    if (state.playing !== this.drawnPlaying) {
+      this.drawnPlaying = state.playing;
+      this.playButton.textContent = state.playing ? '❚❚' : '▶';
+      this.playButton.setAttribute('aria-label', state.playing ? 'Pause' : 'Play');
+    }
   }
 
   /** Client x of time t (for tests and tools). */
@@ -160,7 +173,7 @@ export class TimelineView {
     const drag = this.drag;
     this.drag = null;
     if (!drag || drag.pointer !== e.pointerId || !drag.moved) return;
-    this.drawnKeys = ''; // redraw the markers from the keys, whether the move was taken or not
+    this.drawnRevision = -1; // redraw the markers from the keys, whether the move was taken or not
     this.actions.retimeKey(drag.index, this.timeAt(e.clientX));
   }
 }

@@ -10,7 +10,10 @@ export const GESTURES: readonly [string, string][] = [
   ['Shift + drag', 'add the cage vertices inside the rectangle to the selection'],
   ['Shift + click', 'add or remove one cage vertex'],
   ['Esc', 'clear the joint and the selection; cancel a drag'],
-  ['Ctrl+Z · Ctrl+Shift+Z / Ctrl+Y', 'undo · redo every cage edit (drags, stretches, reset)'],
+  ['Ctrl+Z · Ctrl+Shift+Z / Ctrl+Y', 'undo · redo every cage edit (drags, stretches, reset) and key edit'],
+  ['K', 'store the pose as a key at the playhead (an edit while the playhead is on a key updates it)'],
+  ['Space', 'play / pause the animation'],
+  ['Timeline', 'drag to scrub; click a key marker to jump to it, drag it to move the key; Delete removes the selected key'],
   ['?', 'show or hide this help'],
 ];
 
