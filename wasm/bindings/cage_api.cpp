@@ -5,15 +5,26 @@
 
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "cage/generate_cage.h"
 
 namespace {
 
+using cagedeform::CageTimings;
+
+// cd_cage_timings' doubles, named by cd_cage_timing_name, in this order.
+constexpr std::pair<const char*, double CageTimings::*> kTimingFields[] = {
+    {"pca", &CageTimings::pca},         {"voxelize", &CageTimings::voxelize}, {"floodFill", &CageTimings::floodFill},
+    {"extract", &CageTimings::extract}, {"smooth", &CageTimings::smooth},     {"enclose", &CageTimings::enclose},
+    {"simplify", &CageTimings::simplify}, {"total", &CageTimings::total},
+};
+constexpr int kTimingCount = static_cast<int>(sizeof(kTimingFields) / sizeof(kTimingFields[0]));
+
 struct CageResult {
   cagedeform::TriangleMesh cage;
-  double timings[8];
+  double timings[kTimingCount];
 };
 
 std::vector<std::unique_ptr<CageResult>> results;  // handle h -> results[h - 1]
@@ -45,6 +56,17 @@ bool forwardProgress(void*, int step, double fraction) { return cd_js_cage_progr
 
 extern "C" {
 
+EMSCRIPTEN_KEEPALIVE int cd_cage_step_count() { return cagedeform::kCageStepCount; }
+
+// Name of the step the progress callback reports as `i`, or null when out of range.
+EMSCRIPTEN_KEEPALIVE const char* cd_cage_step_name(int i) {
+  return i >= 0 && i < cagedeform::kCageStepCount ? cagedeform::kCageStepNames[i] : nullptr;
+}
+
+EMSCRIPTEN_KEEPALIVE int cd_cage_timing_count() { return kTimingCount; }
+
+EMSCRIPTEN_KEEPALIVE const char* cd_cage_timing_name(int i) { return i >= 0 && i < kTimingCount ? kTimingFields[i].first : nullptr; }
+
 // Generates a cage of the mesh (V: nV x 3 doubles, F: nF x 3 indices). targetFaces > 0 picks
 // the resolution for about that many faces, otherwise sparseness is Xian et al.'s s_F.
 // On success *outHandle receives the result handle (free it with cd_cage_free).
@@ -62,8 +84,7 @@ EMSCRIPTEN_KEEPALIVE int cd_generate_cage(const double* V, int nV, const int32_t
   cagedeform::CageTimings t;
   const cagedeform::Status status = cagedeform::generateCage(mesh, params, result->cage, t, forwardProgress, nullptr);
   if (status != cagedeform::Status::Ok) return static_cast<int>(status);
-  const double order[8] = {t.pca, t.voxelize, t.floodFill, t.extract, t.smooth, t.enclose, t.simplify, t.total};
-  for (int k = 0; k < 8; ++k) result->timings[k] = order[k];
+  for (int k = 0; k < kTimingCount; ++k) result->timings[k] = t.*kTimingFields[k].second;
   for (size_t h = 0; h < results.size(); ++h)
     if (!results[h]) {
       results[h] = std::move(result);
@@ -95,7 +116,7 @@ EMSCRIPTEN_KEEPALIVE const int32_t* cd_cage_triangles(int32_t handle) {
   return r ? r->cage.triangles.data() : nullptr;
 }
 
-// 8 doubles, seconds: pca, voxelize, floodFill, extract, smooth, enclose, simplify, total.
+// cd_cage_timing_count() doubles, seconds per step, named by cd_cage_timing_name.
 EMSCRIPTEN_KEEPALIVE const double* cd_cage_timings(int32_t handle) {
   const CageResult* r = lookup(handle);
   return r ? r->timings : nullptr;

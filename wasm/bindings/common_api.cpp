@@ -1,17 +1,58 @@
-// C ABI shared by every module: version and topology checks. The only files that include
-// Emscripten headers live in this folder; wasm/src knows nothing of JavaScript.
+// C ABI shared by every module: version, status names and topology checks. The only files that
+// include Emscripten headers live in this folder; wasm/src knows nothing of JavaScript.
+//
+// Lists that cross the boundary (status codes, topology report fields) are exported by name
+// and count, so the TypeScript side reads them from here instead of keeping a copy in order.
 #include <emscripten/emscripten.h>
 
 #include <cstdint>
 
 #include "common/mesh_topology.h"
+#include "common/status.h"
+
+namespace {
+
+using cagedeform::TopologyReport;
+
+// The report cd_analyze_topology writes, one int per field, in this order.
+struct TopologyField {
+  const char* name;
+  int (*read)(const TopologyReport&);
+};
+
+constexpr TopologyField kTopologyFields[] = {
+    {"boundaryEdges", [](const TopologyReport& r) { return r.boundaryEdges; }},
+    {"nonManifoldEdges", [](const TopologyReport& r) { return r.nonManifoldEdges; }},
+    {"inconsistentEdges", [](const TopologyReport& r) { return r.inconsistentEdges; }},
+    {"nonManifoldVertices", [](const TopologyReport& r) { return r.nonManifoldVertices; }},
+    {"degenerateTriangles", [](const TopologyReport& r) { return r.degenerateTriangles; }},
+    {"components", [](const TopologyReport& r) { return r.components; }},
+    {"volumeSign", [](const TopologyReport& r) { return r.volumeSign(); }},
+    {"zeroAreaTriangles", [](const TopologyReport& r) { return r.zeroAreaTriangles; }},
+    {"unusedVertices", [](const TopologyReport& r) { return r.unusedVertices; }},
+};
+constexpr int kTopologyFieldCount = static_cast<int>(sizeof(kTopologyFields) / sizeof(kTopologyFields[0]));
+
+}  // namespace
 
 extern "C" {
 
 EMSCRIPTEN_KEEPALIVE int cd_abi_version() { return 1; }
 
-// Writes 7 ints: boundary, non-manifold edges, inconsistent edges, non-manifold vertices,
-// degenerate triangles, components, and sign of volume (+1, 0, -1).
+EMSCRIPTEN_KEEPALIVE int cd_status_count() { return cagedeform::kStatusCount; }
+
+// Name of status `i` (a static string), or null when out of range.
+EMSCRIPTEN_KEEPALIVE const char* cd_status_name(int i) {
+  return i >= 0 && i < cagedeform::kStatusCount ? cagedeform::kStatusNames[i] : nullptr;
+}
+
+EMSCRIPTEN_KEEPALIVE int cd_topology_field_count() { return kTopologyFieldCount; }
+
+EMSCRIPTEN_KEEPALIVE const char* cd_topology_field_name(int i) {
+  return i >= 0 && i < kTopologyFieldCount ? kTopologyFields[i].name : nullptr;
+}
+
+// Writes cd_topology_field_count() ints, named by cd_topology_field_name.
 EMSCRIPTEN_KEEPALIVE int cd_analyze_topology(const double* vertices, int vertexCount,
                                              const int32_t* triangles, int triangleCount,
                                              int32_t* out) {
@@ -19,13 +60,7 @@ EMSCRIPTEN_KEEPALIVE int cd_analyze_topology(const double* vertices, int vertexC
   for (int i = 0; i < 3 * triangleCount; ++i)
     if (triangles[i] < 0 || triangles[i] >= vertexCount) return 1;
   const auto r = cagedeform::analyzeTopology(vertices, vertexCount, triangles, triangleCount);
-  out[0] = r.boundaryEdges;
-  out[1] = r.nonManifoldEdges;
-  out[2] = r.inconsistentEdges;
-  out[3] = r.nonManifoldVertices;
-  out[4] = r.degenerateTriangles;
-  out[5] = r.components;
-  out[6] = r.signedVolume > 0 ? 1 : (r.signedVolume < 0 ? -1 : 0);
+  for (int i = 0; i < kTopologyFieldCount; ++i) out[i] = kTopologyFields[i].read(r);
   return 0;
 }
 

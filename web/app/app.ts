@@ -101,7 +101,7 @@ export class App {
       },
       elements.dropHint,
     );
-    this.loader = new DocumentLoader(core, pool, this.status, this.banner, this.fileInput);
+    this.loader = new DocumentLoader(pool, this.status, this.banner, this.fileInput);
     this.pool.onWorkerDied = (reason) =>
       this.banner.error('A computation worker failed (' + reason + '). A fresh one was started; your mesh, cage and pose are kept.');
     this.editor = new PoseEditor({
@@ -344,9 +344,17 @@ export class App {
     this.showInfluence(this.interaction.selection);
     this.viewer.requestFrame();
     this.saveSoon();
+    const warnings: string[] = [];
     const outside = Math.round((1 - (scene.cage.quality?.insideFraction ?? 1)) * pointCount);
-    if (outside > 0)
-      this.banner.warning(`${outside} mesh vertices lie outside the cage ${scene.cage.name}; they still follow it, less smoothly.`);
+    if (outside > 0) warnings.push(`${outside} mesh vertices lie outside the cage ${scene.cage.name}; they still follow it, less smoothly.`);
+    const unused = scene.cage.unusedVertices ?? 0;
+    if (unused > 0)
+      warnings.push(
+        unused === 1
+          ? `1 vertex of the cage ${scene.cage.name} belongs to no face: it can be dragged but moves nothing.`
+          : `${unused} vertices of the cage ${scene.cage.name} belong to no face: they can be dragged but move nothing.`,
+      );
+    if (warnings.length) this.banner.warning(warnings.join(' '));
   }
 
   frameAll(): void {

@@ -7,7 +7,8 @@ export function describeCage(cage: CageDocument, meshVertices: number): string {
   const q = cage.quality;
   const lines = [
     `${cage.name} (${cage.source}${cage.settings ? ', ' + describeCageSettings(cage.settings) : ''})`,
-    `${cage.positions.length / 3} vertices, ${cage.triangles.length / 3} triangles`,
+    `${cage.positions.length / 3} vertices, ${cage.triangles.length / 3} triangles` +
+      (cage.unusedVertices ? ` (${cage.unusedVertices} in no face)` : ''),
   ];
   if (q) {
     lines.push(

@@ -1,13 +1,10 @@
 // Where documents come from: samples, files (dropped, picked, or asked for by a link), URLs and
 // generated cages. Everything heavy (parsing, generating) runs in the workers; nothing here
 // touches what is shown.
-import type { CoreModule } from '../core/wasm_module';
 import type { ParsedMesh } from '../core/mesh_types';
 import { MAX_MESH_FILE_BYTES } from '../core/mesh_types';
 import type { CageSettings } from '../core/cage';
 import { CancelledError, type CoreWorkerPool } from '../core/worker_pool';
-import { analyzeTopology } from '../core/topology';
-import { cageProblem, orientOutward } from '../core/cage_checks';
 import { sha256Hex } from '../core/sha256';
 import type { ShareCageRef, ShareMeshRef } from '../core/share_link';
 import { fetchLimited } from './fetch_limited';
@@ -20,7 +17,6 @@ import { sampleById, type Sample } from './samples';
 
 export class DocumentLoader {
   constructor(
-    private readonly core: CoreModule,
     private readonly pool: CoreWorkerPool,
     private readonly status: StatusLine,
     private readonly banner: MessageBanner,
@@ -32,7 +28,7 @@ export class DocumentLoader {
     const [meshBytes, cageBytes] = await Promise.all([fetchBytes(sample.mesh), fetchBytes(sample.cage)]);
     const mesh = await this.parse(fileName(sample.mesh), meshBytes, task);
     const cageMesh = await this.parse(fileName(sample.cage), cageBytes, task);
-    return { mesh: { mesh, origin: { kind: 'sample', id: sample.id } }, cage: this.prepareCage(cageMesh, 'sample') };
+    return { mesh: { mesh, origin: { kind: 'sample', id: sample.id } }, cage: await this.prepareCage(cageMesh, 'sample', task) };
   }
 
   /** A user's mesh file. */
@@ -42,7 +38,7 @@ export class DocumentLoader {
 
   /** A user's cage file: checked (closed, manifold) and oriented outward. */
   async cageFile(name: string, bytes: Uint8Array, task: Task, sha256?: string): Promise<CageDocument> {
-    const cage = this.prepareCage(await this.parse(name, bytes, task), 'file');
+    const cage = await this.prepareCage(await this.parse(name, bytes, task), 'file', task);
     cage.sha256 = sha256 ?? (await sha256Hex(bytes).catch(() => undefined));
     return cage;
   }
@@ -80,7 +76,7 @@ export class DocumentLoader {
     if (ref.kind === 'sample') {
       const sample = sampleById(ref.id);
       if (!sample) throw new Error(`The link names a sample cage "${ref.id}" that this version does not have.`);
-      return this.prepareCage(await this.parse(fileName(sample.cage), await fetchBytes(sample.cage), task), 'sample');
+      return this.prepareCage(await this.parse(fileName(sample.cage), await fetchBytes(sample.cage), task), 'sample', task);
     }
     if (ref.kind === 'generated') return this.generate(mesh.mesh, ref.settings, task);
     // The cage of a project file is inside the mesh file already given.
@@ -110,12 +106,15 @@ export class DocumentLoader {
     return mesh;
   }
 
-  /** Checks a loaded cage: closed and manifold, or refused; inward-oriented ones are flipped. */
-  private prepareCage(parsed: ParsedMesh, source: CageSource): CageDocument {
-    const topology = analyzeTopology(this.core, parsed.positions, parsed.triangles);
-    const problem = cageProblem(parsed.name, topology);
-    if (problem) throw new Error(problem);
-    return { name: parsed.name, positions: parsed.positions.slice(), triangles: orientOutward(parsed.triangles, topology), source };
+  /** Checks a loaded cage in a worker (closed, manifold, with volume, or refused); inward ones are flipped. */
+  private async prepareCage(parsed: ParsedMesh, source: CageSource, task: Task): Promise<CageDocument> {
+    const { triangles, unusedVertices } = await this.pool.request('prepareCage', {
+      name: parsed.name,
+      positions: parsed.positions.slice(),
+      triangles: parsed.triangles.slice(),
+    });
+    task.check();
+    return { name: parsed.name, positions: parsed.positions, triangles, source, unusedVertices };
   }
 
   /** Waits for the user to drop (or pick) the file a link names, and checks its fingerprint. */

@@ -30,6 +30,8 @@ export interface CageDocument {
   /** SHA-256 of the file a user's cage came from, so a share link can ask for it. */
   sha256?: string;
   quality?: CageQualityReport;
+  /** Vertices of a user's cage that no face uses (they can be dragged but move nothing). */
+  unusedVertices?: number;
   timings?: Record<string, number>;
 }
 

@@ -1,14 +1,14 @@
-// The same checks the page makes on a user's cage: closed and manifold or refused, flipped
-// when consistently inward.
+// The same checks the page makes on a user's cage (web/core/cage_checks.ts): closed, manifold,
+// with volume and faces with area, or refused; flipped when consistently inward.
 import type { ParsedMesh } from '../core/mesh_types';
-import { analyzeTopology } from '../core/topology';
+import { CageRefusedError, prepareCage as checkCage } from '../core/cage_checks';
 import { CliError, loadNodeCore } from './node_core';
-import { cageProblem, orientOutward } from '../core/cage_checks';
 
 export async function prepareCage(cage: ParsedMesh): Promise<{ positions: Float64Array; triangles: Int32Array }> {
   const core = await loadNodeCore();
-  const topology = analyzeTopology(core, cage.positions, cage.triangles);
-  const problem = cageProblem(cage.name, topology);
-  if (problem) throw new CliError(problem);
-  return { positions: cage.positions, triangles: orientOutward(cage.triangles, topology) };
+  try {
+    return { positions: cage.positions, triangles: checkCage(core, cage.name, cage.positions, cage.triangles).triangles };
+  } catch (error) {
+    throw error instanceof CageRefusedError ? new CliError(error.message) : error;
+  }
 }

@@ -3,6 +3,7 @@
 import type { CoreModule } from './wasm_module';
 import { CoreError } from './status';
 import { check, readF64, readI32, withHeap } from './wasm_heap';
+import { abiNames } from './abi_names';
 
 /**
  * How coarse a generated cage is: Xian et al.'s sparseness s_F (n = sqrt(#V · s_F / 6) voxels
@@ -68,7 +69,7 @@ export function describeCageSettings(settings: CageSettings): string {
 export interface GeneratedCageResult {
   positions: Float64Array;
   triangles: Int32Array;
-  /** Seconds per step, keys as in CAGE_TIMING_KEYS. */
+  /** Seconds per step, keys as the wasm names them (cd_cage_timing_name: the steps, then 'total'). */
   timings: Record<string, number>;
 }
 
@@ -96,11 +97,6 @@ export interface CageQuality {
 /** Doubles written by cd_evaluate_cage, in this order. */
 const QUALITY_FIELDS = 9;
 
-/** Step names, by the index the core reports progress with (CageStep in generate_cage.h). */
-export const CAGE_STEPS = ['pca', 'voxelize', 'floodFill', 'extract', 'smooth', 'enclose', 'simplify'] as const;
-/** Order of cd_cage_timings. */
-export const CAGE_TIMING_KEYS = [...CAGE_STEPS, 'total'] as const;
-
 type ProgressHook = { onCageProgress?: (step: number, fraction: number) => boolean };
 
 /**
@@ -123,7 +119,8 @@ export function generateCage(
     throw new CoreError(1, 'generating a cage (array lengths must be multiples of 3)');
   }
   const hooks = core as unknown as ProgressHook;
-  if (onProgress) hooks.onCageProgress = (step, fraction) => onProgress(CAGE_STEPS[step] ?? String(step), fraction);
+  const steps = abiNames(core, 'cage_step');
+  if (onProgress) hooks.onCageProgress = (step, fraction) => onProgress(steps[step] ?? String(step), fraction);
   try {
     return withHeap(core, (heap) => {
       const handleSlot = heap.alloc(4);
@@ -138,9 +135,10 @@ export function generateCage(
       try {
         const vertexCount = core._cd_cage_vertex_count(handle);
         const triangleCount = core._cd_cage_triangle_count(handle);
-        const seconds = readF64(core, core._cd_cage_timings(handle), CAGE_TIMING_KEYS.length);
+        const keys = abiNames(core, 'cage_timing');
+        const seconds = readF64(core, core._cd_cage_timings(handle), keys.length);
         const timings: Record<string, number> = {};
-        CAGE_TIMING_KEYS.forEach((key, k) => (timings[key] = seconds[k]));
+        keys.forEach((key, k) => (timings[key] = seconds[k]));
         return {
           positions: readF64(core, core._cd_cage_vertices(handle), 3 * vertexCount),
           triangles: readI32(core, core._cd_cage_triangles(handle), 3 * triangleCount),

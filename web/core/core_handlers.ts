@@ -7,6 +7,7 @@ import { computeWeights } from './mvc';
 import { computeGreenCoordinates } from './green';
 import { coordinateColumns, type CoordinateKind } from './coordinate_kind';
 import { evaluateCage, generateCage } from './cage';
+import { prepareCage } from './cage_checks';
 
 /** Points per wasm call when binding: small enough for frequent progress, large enough to amortize the call. */
 const MVC_SLICE_POINTS = 256;
@@ -35,6 +36,8 @@ export async function handleRequest(
       });
     case 'evaluateCage':
       return evaluateCage(core, request.meshPositions, request.meshTriangles, request.cagePositions, request.cageTriangles);
+    case 'prepareCage':
+      return prepareCage(core, request.name, request.positions, request.triangles);
     case 'crash':
       return crash(core, request.how);
   }

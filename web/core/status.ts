@@ -1,15 +1,21 @@
-// Status codes returned across the C ABI, in the order of wasm/src/common/status.h.
-const messages: readonly string[] = [
-  'ok',
-  'invalid argument (a null pointer, a negative count or an index out of range)',
-  'the input has NaN or infinite coordinates',
-  'the mesh has no vertices or no triangles',
-  'the cage is not closed (it has boundary edges)',
-  'the cage is not manifold or not consistently oriented',
-  'out of memory',
-  'cancelled',
-  'internal error',
-];
+// Status codes returned across the C ABI (wasm/src/common/status.h), with readable messages.
+// The wasm exports the codes' names (cd_status_name); tests check that STATUS_MESSAGES has the
+// same names in the same order, so a code added on one side only fails the tests.
+export const STATUS_MESSAGES = {
+  ok: 'ok',
+  invalidArgument: 'invalid argument (a null pointer, a negative count or an index out of range)',
+  nonFiniteInput: 'the input has NaN or infinite coordinates',
+  emptyMesh: 'the mesh has no vertices or no triangles',
+  openCage: 'the cage is not closed (it has boundary edges)',
+  nonManifoldCage: 'the cage is not manifold or not consistently oriented',
+  outOfMemory: 'out of memory',
+  cancelled: 'cancelled',
+  internalError: 'internal error',
+} as const;
+
+export type StatusName = keyof typeof STATUS_MESSAGES;
+
+const messages: readonly string[] = Object.values(STATUS_MESSAGES);
 
 export function statusMessage(status: number): string {
   return messages[status] ?? 'unknown status ' + status;

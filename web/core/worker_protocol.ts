@@ -3,6 +3,7 @@
 // transferred, never copied.
 import type { ParsedMesh } from './mesh_types';
 import type { CageQuality, CageSettings, GeneratedCageResult } from './cage';
+import type { PreparedCage } from './cage_checks';
 
 /** What a cage check reports and a generated cage carries (one definition, in cage.ts). */
 export type CageQualityReport = CageQuality;
@@ -21,6 +22,8 @@ export type CoreRequest =
       cagePositions: Float64Array;
       cageTriangles: Int32Array;
     }
+  /** A user's cage: checked (refused with the reason) and oriented outward. */
+  | { type: 'prepareCage'; id: number; name: string; positions: Float64Array; triangles: Int32Array }
   | { type: 'crash'; id: number; how: 'abort' | 'throw' | 'oom' };
 
 export type RequestType = CoreRequest['type'];
@@ -34,6 +37,7 @@ export interface ResultOf {
   green: Float32Array;
   generateCage: GeneratedCage;
   evaluateCage: CageQualityReport;
+  prepareCage: PreparedCage;
   crash: never;
 }
 

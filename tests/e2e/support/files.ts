@@ -8,7 +8,12 @@ export function fixture(name: string): string {
 }
 
 export async function dropFile(page: Page, path: string, name = path.split('/').pop()!): Promise<void> {
-  const base64 = readFileSync(path).toString('base64');
+  await dropBytes(page, name, readFileSync(path));
+}
+
+/** Drops a file with these bytes on the page, as a user's drag from the desktop would. */
+export async function dropBytes(page: Page, name: string, bytes: Uint8Array): Promise<void> {
+  const base64 = Buffer.from(bytes).toString('base64');
   const dataTransfer = await page.evaluateHandle(
     ({ base64, name }) => {
       const binary = atob(base64);

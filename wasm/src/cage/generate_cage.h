@@ -47,6 +47,11 @@ enum CageStep : int {
   kStepSimplify = 6,
 };
 
+// Step names by index: exported (cd_cage_step_name), the source of the TypeScript names.
+inline constexpr const char* kCageStepNames[] = {"pca", "voxelize", "floodFill", "extract", "smooth", "enclose", "simplify"};
+inline constexpr int kCageStepCount = static_cast<int>(sizeof(kCageStepNames) / sizeof(kCageStepNames[0]));
+static_assert(kCageStepCount == kStepSimplify + 1, "one name per step");
+
 // Largest grid resolution (cells across the longest side); bounds memory and time.
 constexpr int kMaxCageCells = 256;
 

@@ -1,6 +1,8 @@
 #include "common/mesh_topology.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <numeric>
 #include <utility>
 #include <vector>
@@ -56,9 +58,27 @@ int countNonManifoldVertices(const int32_t* triangles, int triangleCount, int ve
 
 }  // namespace
 
+int TopologyReport::volumeSign() const {
+  if (!(std::abs(relativeVolume) > kFlatTolerance)) return 0;
+  return relativeVolume > 0 ? 1 : -1;
+}
+
 TopologyReport analyzeTopology(const double* vertices, int vertexCount, const int32_t* triangles,
                                int triangleCount) {
   TopologyReport report;
+  double lo[3], hi[3];
+  for (int k = 0; k < 3; ++k) lo[k] = std::numeric_limits<double>::infinity(), hi[k] = -lo[k];
+  for (int v = 0; v < vertexCount; ++v)
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], vertices[3 * v + k]), hi[k] = std::max(hi[k], vertices[3 * v + k]);
+  // hypot of halves, so a box near the largest double does not overflow.
+  if (vertexCount > 0) report.diagonal = 2 * std::hypot((hi[0] - lo[0]) / 2, (hi[1] - lo[1]) / 2, (hi[2] - lo[2]) / 2);
+  const double d = report.diagonal;
+  const double centre[3] = {lo[0] / 2 + hi[0] / 2, lo[1] / 2 + hi[1] / 2, lo[2] / 2 + hi[2] / 2};
+  // Position of vertex v, centred and divided by the diagonal.
+  const auto unit = [&](int32_t v, double out[3]) {
+    for (int k = 0; k < 3; ++k) out[k] = (vertices[3 * v + k] - centre[k]) / d;
+  };
+  std::vector<char> used(static_cast<size_t>(vertexCount), 0);
   std::vector<DirectedEdge> edges;
   edges.reserve(static_cast<size_t>(triangleCount) * 3);
   for (int t = 0; t < triangleCount; ++t) {
@@ -71,6 +91,12 @@ TopologyReport analyzeTopology(const double* vertices, int vertexCount, const in
     const double* a = vertices + 3 * f[0];
     const double* b = vertices + 3 * f[1];
     const double* c = vertices + 3 * f[2];
+    double p[3], q[3], r[3];
+    unit(f[0], p), unit(f[1], q), unit(f[2], r);
+    const double u[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]}, w[3] = {r[0] - p[0], r[1] - p[1], r[2] - p[2]};
+    const double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    if (!(std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) > kFlatTolerance)) ++report.zeroAreaTriangles;
+    report.relativeVolume += (p[0] * n[0] + p[1] * n[1] + p[2] * n[2]) / 6.0;
     // a · (b × c) / 6 summed over faces is the enclosed volume.
     report.signedVolume += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
                             a[2] * (b[0] * c[1] - b[1] * c[0])) / 6.0;
@@ -100,6 +126,10 @@ TopologyReport analyzeTopology(const double* vertices, int vertexCount, const in
     report.components += findRoot(parent, t) == t;
   }
   report.nonManifoldVertices = countNonManifoldVertices(triangles, triangleCount, vertexCount);
+  // A vertex of a triangle with a repeated index counts as used too (it is in a face).
+  for (int t = 0; t < triangleCount; ++t)
+    for (int k = 0; k < 3; ++k) used[triangles[3 * t + k]] = 1;
+  report.unusedVertices = static_cast<int>(std::count(used.begin(), used.end(), 0));
   return report;
 }
 

@@ -1,5 +1,5 @@
-// Status codes that cross the C ABI. The TypeScript wrapper (web/core/status.ts)
-// maps each to a readable message; keep the two lists in the same order.
+// Status codes that cross the C ABI. Their names (kStatusNames) are exported too
+// (cd_status_name), and the TypeScript wrapper (web/core/status.ts) is tested against them.
 #pragma once
 
 namespace cagedeform {
@@ -15,5 +15,13 @@ enum class Status : int {
   Cancelled = 7,            // caller asked to stop
   InternalError = 8,        // a computation failed (e.g. factorization); a bug
 };
+
+// Names by value, the source of the TypeScript list.
+inline constexpr const char* kStatusNames[] = {
+    "ok", "invalidArgument", "nonFiniteInput", "emptyMesh", "openCage", "nonManifoldCage", "outOfMemory", "cancelled",
+    "internalError",
+};
+inline constexpr int kStatusCount = static_cast<int>(sizeof(kStatusNames) / sizeof(kStatusNames[0]));
+static_assert(kStatusCount == static_cast<int>(Status::InternalError) + 1, "one name per status");
 
 }  // namespace cagedeform
