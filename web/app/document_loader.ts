@@ -49,7 +49,7 @@ export class DocumentLoader {
     if (!project) throw new Error(`${mesh.mesh.name} holds no cage`);
     task.check();
     const name = 'cage of ' + mesh.mesh.name;
-    const cage = this.prepareCage({ name, positions: project.cage.positions, triangles: project.cage.triangles, polygonCount: project.cage.triangles.length / 3 }, 'file');
+    const cage = await this.prepareCage({ name, positions: project.cage.positions, triangles: project.cage.triangles }, 'file', task);
     // A link names this cage by the project file's fingerprint (see cageReference).
     if (mesh.origin.kind === 'file') cage.sha256 = await sha256Hex(mesh.origin.bytes).catch(() => undefined);
     return cage;
@@ -107,7 +107,7 @@ export class DocumentLoader {
   }
 
   /** Checks a loaded cage in a worker (closed, manifold, with volume, or refused); inward ones are flipped. */
-  private async prepareCage(parsed: ParsedMesh, source: CageSource, task: Task): Promise<CageDocument> {
+  private async prepareCage(parsed: Pick<ParsedMesh, 'name' | 'positions' | 'triangles'>, source: CageSource, task: Task): Promise<CageDocument> {
     const { triangles, unusedVertices } = await this.pool.request('prepareCage', {
       name: parsed.name,
       positions: parsed.positions.slice(),
