@@ -171,9 +171,21 @@ async function main(): Promise<void> {
     const fast = prepare(core, problem);
     const fastNs = (timePerCall(() => fast.run(), budget, reps) * 1e9) / (fastCount * t);
     fast.free();
+    // Green against MVC on the same points, interleaved so that load from other processes hits
+    // both alike: the ratio is the median over adjacent (MVC, Green) measurements.
     const green = prepare(core, problem, false, true);
-    const greenNs = (timePerCall(() => green.run(), budget, reps) * 1e9) / (fastCount * t);
+    const mvcAgain = prepare(core, problem);
+    const pairRatios: number[] = [], greenSamples: number[] = [];
+    for (let r = 0; r < 3 * reps; r++) {
+      const mvcSample = timePerCall(() => mvcAgain.run(), budget / 3, 1);
+      const greenSample = timePerCall(() => green.run(), budget / 3, 1);
+      pairRatios.push(greenSample / mvcSample);
+      greenSamples.push((greenSample * 1e9) / (fastCount * t));
+    }
+    const greenNs = median(greenSamples);
+    const greenOverMvc = median(pairRatios);
     green.free();
+    mvcAgain.free();
     const reference = prepare(core, { ...problem, points: subsample(mesh.positions, referenceCount) }, true);
     const referenceNs = (timePerCall(() => reference.run(), budget, reps) * 1e9) / (referenceCount * t);
     reference.free();
@@ -205,7 +217,7 @@ async function main(): Promise<void> {
       reference_wasm_ns_per_pair: round(referenceNs),
       optimized_over_reference_wasm: round(fastNs / referenceNs, 3),
       green_ns_per_pair: round(greenNs),
-      green_over_mvc: round(greenNs / fastNs, 3),
+      green_over_mvc: round(greenOverMvc, 3),
       one_worker_ns_per_pair: round(oneWorkerNs),
       two_workers_ns_per_pair: round(twoWorkersNs),
       two_worker_speedup: round(oneWorkerNs / twoWorkersNs, 3),
@@ -290,7 +302,7 @@ function benchGreenFrame(core: CoreModule, weights: Float32Array, n: number, c: 
   new Float64Array(core.HEAPU8.buffer, rest, 3 * c).set(cage);
   new Int32Array(core.HEAPU8.buffer, tris, 3 * f).set(triangles);
   const orientation = core._cd_green_orientation(rest, tris, f);
-  const mvcMs: number[] = [], greenMs: number[] = [];
+  const mvcMs: number[] = [], greenMs: number[] = [], frameRatios: number[] = [];
   for (let i = 0; i < frames + 1; i++) {
     const view = new Float64Array(core.HEAPU8.buffer, posed, 3 * c);
     for (let k = 0; k < 3 * c; k++) view[k] = cage[k] * (1 + 0.01 * i);
@@ -302,14 +314,14 @@ function benchGreenFrame(core: CoreModule, weights: Float32Array, n: number, c: 
     core._cd_green_face_vectors(rest, posed, 0, tris, orientation, 0, f, vectors);
     core._cd_green_add_face_columns(psi, n, 0, f, vectors, out);
     const green = performance.now() - start;
-    if (i > 0) mvcMs.push(mvc), greenMs.push(green); // the first frame warms up
+    if (i > 0) mvcMs.push(mvc), greenMs.push(green), frameRatios.push(green / mvc); // the first frame warms up
   }
   for (const p of [phi, psi, out, rest, posed, tris, vectors]) core._free(p);
   return {
     cage_faces: f,
     green_full_ms: round(median(greenMs), 3),
     mvc_full_same_run_ms: round(median(mvcMs), 3),
-    green_full_over_mvc_full: round(median(greenMs) / median(mvcMs), 3),
+    green_full_over_mvc_full: round(median(frameRatios), 3),
     green_coordinates_mb: round((4 * n * (c + f)) / 1e6, 1),
   };
 }

@@ -118,13 +118,24 @@ int main(int argc, char** argv) {
                                                static_cast<double>(referenceCount) * t, budget, repetitions);
     const double fastNs = medianNsPerPair([&] { fast(fastPoints, fastCount); }, static_cast<double>(fastCount) * t,
                                           budget, repetitions);
+    // Green against MVC on the same points, interleaved (MVC, Green, MVC, Green, …) so that
+    // load from other processes hits both alike; the ratio is the median of adjacent pairs.
     std::vector<float> greenOut(static_cast<size_t>(fastCount) * (c + t));
-    const double greenNs = medianNsPerPair(
-        [&] {
-          greenCoordinates(fastPoints.data(), fastCount, cage.vertices.data(), c, cage.triangles.data(), t, greenOut.data());
-        },
-        static_cast<double>(fastCount) * t, budget, repetitions);
-    greenRatios.push_back(greenNs / fastNs);
+    auto green = [&] {
+      greenCoordinates(fastPoints.data(), fastCount, cage.vertices.data(), c, cage.triangles.data(), t, greenOut.data());
+    };
+    std::vector<double> pairRatios, greenSamples;
+    for (int r = 0; r < 3 * repetitions; ++r) {
+      const double mvcSample = medianNsPerPair([&] { fast(fastPoints, fastCount); }, static_cast<double>(fastCount) * t, budget / 3, 1);
+      const double greenSample = medianNsPerPair(green, static_cast<double>(fastCount) * t, budget / 3, 1);
+      pairRatios.push_back(greenSample / mvcSample);
+      greenSamples.push_back(greenSample);
+    }
+    std::sort(pairRatios.begin(), pairRatios.end());
+    std::sort(greenSamples.begin(), greenSamples.end());
+    const double greenNs = greenSamples[greenSamples.size() / 2];
+    const double greenOverMvc = pairRatios[pairRatios.size() / 2];
+    greenRatios.push_back(greenOverMvc);
     // Agreement on the reference subset, as a sanity check of what was timed.
     fast(referencePoints, referenceCount);
     double worst = 0;
@@ -137,7 +148,7 @@ int main(int argc, char** argv) {
                   "\"optimized_ns_per_pair\": %.2f, \"optimized_over_reference\": %.3f, "
                   "\"max_abs_weight_difference\": %.2e, \"green_ns_per_pair\": %.2f, \"green_over_mvc\": %.3f}",
                   pairs[i].label.c_str(), mesh.vertexCount(), c, t, referenceCount, fastCount, referenceNs, fastNs,
-                  fastNs / referenceNs, worst, greenNs, greenNs / fastNs);
+                  fastNs / referenceNs, worst, greenNs, greenOverMvc);
     json += std::string(i ? ", " : "") + line;
     std::fprintf(stderr, "%s\n", line);
   }

@@ -74,9 +74,21 @@ Status prepareGreenCage(const double* cageVertices, int cageVertexCount, const i
       continue;
     GreenTriangle out{};
     out.face = t;
-    // Reversed cages are read as (p0, p2, p1), so every normal below points out.
-    const int order[3] = {0, cage.orientation > 0 ? 1 : 2, cage.orientation > 0 ? 2 : 1};
-    for (int i = 0; i < 3; ++i) out.v[i] = localIndex(tri[order[i]]);
+    // Reversed cages are read as (p0, p2, p1), so every normal below points out; then the
+    // corners are rotated (which keeps the orientation) so that edge 2, (v0, v1), is the longest.
+    int32_t ids[3] = {tri[0], cage.orientation > 0 ? tri[1] : tri[2], cage.orientation > 0 ? tri[2] : tri[1]};
+    auto length2 = [&](int32_t a, int32_t b) {
+      double sum = 0;
+      for (int k = 0; k < 3; ++k) sum += (cageVertices[3 * a + k] - cageVertices[3 * b + k]) * (cageVertices[3 * a + k] - cageVertices[3 * b + k]);
+      return sum;
+    };
+    int rotation = 0;
+    double best = -1;
+    for (int r = 0; r < 3; ++r) {
+      const double l = length2(ids[r], ids[(r + 1) % 3]);
+      if (l > best) best = l, rotation = r;
+    }
+    for (int i = 0; i < 3; ++i) out.v[i] = localIndex(ids[(i + rotation) % 3]);
     double p[3][3];
     for (int i = 0; i < 3; ++i) p[i][0] = cage.x[out.v[i]], p[i][1] = cage.y[out.v[i]], p[i][2] = cage.z[out.v[i]];
     double e1[3], e2[3], n[3];
@@ -87,18 +99,29 @@ Status prepareGreenCage(const double* cageVertices, int cageVertexCount, const i
     out.area = 0.5 * twiceArea;
     std::copy(n, n + 3, out.n);
     out.nOffset = dot(n, p[0]);
+    double lengths[3];
     for (int i = 0; i < 3; ++i) {
       const double* a = p[(i + 1) % 3];
       const double* b = p[(i + 2) % 3];
       double edge[3], m[3];
       for (int k = 0; k < 3; ++k) edge[k] = b[k] - a[k];
       cross(edge, n, m);  // in the plane, perpendicular to the edge, away from corner i
-      const double length = std::sqrt(dot(edge, edge));
-      for (int k = 0; k < 3; ++k) out.m[i][k] = m[k] / length;
-      out.mOffset[i] = dot(out.m[i], a);
-      out.a[i] = length / (8.0 * M_PI * out.area);
+      lengths[i] = std::sqrt(dot(edge, edge));
+      if (i < 2) {
+        for (int k = 0; k < 3; ++k) out.m[i][k] = m[k] / lengths[i];
+        out.mOffset[i] = dot(out.m[i], a);
+      }
+      out.a[i] = lengths[i] / (8.0 * M_PI * out.area);
     }
-    for (int i = 0; i < 3; ++i) out.mm[i] = dot(out.m[i], out.m[(i + 1) % 3]);
+    out.t2Base = twiceArea / lengths[2];
+    out.t2From0 = lengths[0] / lengths[2];
+    out.t2From1 = lengths[1] / lengths[2];
+    // m_2 = −(|e_0| m_0 + |e_1| m_1)/|e_2| (the edge normals weighted by length sum to 0).
+    double m2[3];
+    for (int k = 0; k < 3; ++k) m2[k] = -(lengths[0] * out.m[0][k] + lengths[1] * out.m[1][k]) / lengths[2];
+    out.mm[0] = dot(out.m[0], out.m[1]);
+    out.mm[1] = dot(out.m[1], m2);
+    out.mm[2] = dot(m2, out.m[0]);
     const int32_t ti = static_cast<int32_t>(cage.triangles.size());
     for (int i = 0; i < 3; ++i) {
       const int32_t a = out.v[(i + 1) % 3], b = out.v[(i + 2) % 3];

@@ -30,8 +30,12 @@ struct GreenTriangle {
   int32_t face;          // index of the triangle in the caller's list (its ψ row)
   double n[3];           // outward unit normal
   double nOffset;        // n · p0, so the height of p0 over a point x is nOffset − n · x
-  double m[3][3];        // m[k]: unit normal of edge k in the triangle's plane, pointing out of it
-  double mOffset[3];     // m[k] · (a point of edge k)
+  double m[2][3];        // m[k]: unit normal of edge k in the triangle's plane, pointing out of it
+  double mOffset[2];     // m[k] · (a point of edge k)
+  // Edge 2 is the longest (corners are rotated so): its in-plane distance follows from the
+  // other two by Σ_k t_k |e_k| = 2A as t_2 = t2Base − t2From0 t_0 − t2From1 t_1, with
+  // coefficients ≤ 1, so nothing is amplified.
+  double t2Base, t2From0, t2From1;
   double area;
   double a[3];           // |edge i| / (8π area)
   double mm[3];          // m[0]·m[1], m[1]·m[2], m[2]·m[0]

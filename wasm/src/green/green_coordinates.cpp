@@ -92,10 +92,19 @@ class Kernel {
     for (int e = 0; e < edgeCount; ++e) {
       const VertexTerms<V>& a = vertices_[cage_.edgeA[e]];
       const VertexTerms<V>& b = vertices_[cage_.edgeB[e]];
+      const double length = cage_.edgeLength[e];
+      const V w = length / (a.r + b.r);  // sin of the edge's half-angle bound: < 1
+      if (!any((M)(w > greenmath::kAtanhSeriesLimit))) {
+        // Far edge (most of them): L = 2 atanh(ℓ / S) by its series, and cos²(θ/2) from the
+        // dot product, which cannot cancel here (θ is small).
+        const V dot = a.ux * b.ux + a.uy * b.uy + a.uz * b.uz;
+        edges_[e] = {0.5 + 0.5 * dot, greenmath::twiceAtanhSmall(w)};
+        continue;
+      }
       const V sx = a.ux + b.ux, sy = a.uy + b.uy, sz = a.uz + b.uz;
       V k2 = 0.25 * (sx * sx + sy * sy + sz * sz);
       k2 = select((M)(k2 > kGreenMinEdgeCos2), k2, V{} + kGreenMinEdgeCos2);
-      const V plus = a.r + b.r + cage_.edgeLength[e];
+      const V plus = a.r + b.r + length;
       edges_[e] = {k2, greenmath::logRatio<V, M>(plus * plus, 4.0 * a.r * b.r * k2)};
     }
     V total{};
@@ -111,8 +120,11 @@ class Kernel {
       const V h = t.nOffset - (t.n[0] * px + t.n[1] * py + t.n[2] * pz);
       const V t0 = t.mOffset[0] - (t.m[0][0] * px + t.m[0][1] * py + t.m[0][2] * pz);
       const V t1 = t.mOffset[1] - (t.m[1][0] * px + t.m[1][1] * py + t.m[1][2] * pz);
-      const V t2 = t.mOffset[2] - (t.m[2][0] * px + t.m[2][1] * py + t.m[2][2] * pz);
-      const V omega = 2.0 * greenmath::atan2<V, M>(t.area * h * (v0.invr * v1.invr * v2.invr), e0.k2 + e1.k2 + e2.k2 - 1.0);
+      const V t2 = t.t2Base - t.t2From0 * t0 - t.t2From1 * t1;
+      const V y = t.area * h * (v0.invr * v1.invr * v2.invr), x = e0.k2 + e1.k2 + e2.k2 - 1.0;
+      // A small solid angle seen from outside its cone (almost every triangle): atan(y / x).
+      const M narrow = (M)(abs(y) <= 0.41421356237309503 * x) & (M)(x > 0.0);
+      const V omega = 2.0 * (any(~narrow) ? greenmath::atan2<V, M>(y, x) : greenmath::atanSmall(y / x));
       total += omega;
       v0.w += t.a[0] * (t0 * omega + h * (e0.l + t.mm[0] * e1.l + t.mm[2] * e2.l));
       v1.w += t.a[1] * (t1 * omega + h * (e1.l + t.mm[1] * e2.l + t.mm[0] * e0.l));
@@ -143,10 +155,10 @@ class Kernel {
     }
     const GreenTriangle& t = cage_.triangles[nearest];
     const double h = t.nOffset - (t.n[0] * x[0] + t.n[1] * x[1] + t.n[2] * x[2]);
-    for (int i = 0; i < 3; ++i) {
-      const double ti = t.mOffset[i] - (t.m[i][0] * x[0] + t.m[i][1] * x[1] + t.m[i][2] * x[2]);
-      vertices_[t.v[i]].w[l] += 4.0 * M_PI * t.a[i] * ti;  // t_i |e_i| / (2A): barycentric
-    }
+    double ti[3];
+    for (int i = 0; i < 2; ++i) ti[i] = t.mOffset[i] - (t.m[i][0] * x[0] + t.m[i][1] * x[1] + t.m[i][2] * x[2]);
+    ti[2] = t.t2Base - t.t2From0 * ti[0] - t.t2From1 * ti[1];
+    for (int i = 0; i < 3; ++i) vertices_[t.v[i]].w[l] += 4.0 * M_PI * t.a[i] * ti[i];  // t_i |e_i| / (2A): barycentric
     psi_[nearest][l] -= h;  // x = projection − h n
   }
 

@@ -26,6 +26,12 @@ template <class V> inline V atanCoreT(V z) {
   return t;
 }
 
+// atan(a) for |a| ≤ tan(π/8).
+template <class V> inline V atanSmall(V a) {
+  const V z = a * a;
+  return a + a * z * atanCoreT(z);
+}
+
 // Lane-wise atan2(y, x) in (−π, π], with atan2(±0, x < 0) = +π (a zero y counts as
 // positive) and atan2(0, 0) = 0. One division: the reduction to |a| ≤ tan(π/8) is folded
 // into the quotient (min − max)/(min + max) where min > tan(π/8)·max.
@@ -75,6 +81,22 @@ template <class V, class M> inline V logRatio(V p, V q) {
   // int64 → double for |k| < 2^51 without a conversion instruction (wasm has none for i64x2).
   const V kd = (V)(k + 0x4338000000000000LL) - 6755399441055744.0;
   return kd * 0.69314718055994529 + (kd * 2.3190468138462996e-17 + lnm);
+}
+
+// 2 atanh(w) = ln((1 + w)/(1 − w)) for 0 ≤ w ≤ kAtanhSeriesLimit by its series
+// 2(w + w³/3 + … + w^19/19): truncation below 3e-17 relative (w² ≤ 0.0295).
+constexpr double kAtanhSeriesLimit = 0.17157287525380990;  // 3 − 2√2, as in logRatio
+template <class V> inline V twiceAtanhSmall(V w) {
+  const V z = w * w;
+  V t = z * (1.0 / 19) + 1.0 / 17;
+  t = t * z + 1.0 / 15;
+  t = t * z + 1.0 / 13;
+  t = t * z + 1.0 / 11;
+  t = t * z + 1.0 / 9;
+  t = t * z + 1.0 / 7;
+  t = t * z + 1.0 / 5;
+  t = t * z + 1.0 / 3;
+  return 2.0 * w + 2.0 * w * z * t;
 }
 
 }  // namespace cagedeform::greenmath
