@@ -147,5 +147,18 @@ test('Coordinates → Green rebinds keeping the pose; an S-drag moves the mesh t
   await page.waitForTimeout(1000); // saved 400 ms after the last change
   await openApp(page);
   expect(await coordinates(page)).toBe('green');
-  await expect(controller(page, 'Coordinates').locator('select')).toHaveValue(/.+/);
+  await expect(controller(page, 'Coordinates').locator('select')).toHaveValue('Green');
+});
+
+test('cancelling the switch to Green keeps mean value coordinates, the mesh and the pose', async ({ page }) => {
+  await openApp(page, '?sample=man');
+  const mesh = await positions(page, 'mesh');
+  await controller(page, 'Coordinates').locator('select').selectOption({ label: 'Green' });
+  await page.locator('#cancel').click();
+  await expect(page.locator('#status')).toContainText('cancelled');
+  await expect(page.locator('#cancel')).toBeHidden();
+  expect(await coordinates(page)).toBe('mvc');
+  await expect(controller(page, 'Coordinates').locator('select')).toHaveValue('mean value');
+  expect(await positions(page, 'mesh')).toEqual(mesh);
+  expect((await page.evaluate(() => window.cageApp.state())).error).toBeNull();
 });
