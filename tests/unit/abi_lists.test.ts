@@ -3,7 +3,7 @@
 import { describe, expect, it } from 'vitest';
 import { abiIndex, abiNames } from '../../web/core/abi_names';
 import { CoreError, STATUS_MESSAGES, statusMessage } from '../../web/core/status';
-import { generateCage } from '../../web/core/cage';
+import { CAGE_QUALITY_FIELDS, evaluateCage, generateCage } from '../../web/core/cage';
 import { fixturePath, loadCoreForTests } from './support/load_core';
 import { readMeshFile } from '../support/read_mesh';
 
@@ -45,6 +45,16 @@ describe('lists the wasm exports', () => {
     expect(seen.size).toBeGreaterThan(3);
     expect(Object.keys(cage.timings)).toEqual([...steps, 'total']);
     expect(cage.timings.total).toBeGreaterThanOrEqual(Math.max(...steps.map((s) => cage.timings[s])));
+  });
+
+  it('cage quality: the report reads exactly the fields the wasm writes, by name', async () => {
+    const core = await loadCoreForTests();
+    expect([...abiNames(core, 'cage_quality_field')].sort()).toEqual([...CAGE_QUALITY_FIELDS].sort());
+    const mesh = readMeshFile(fixturePath('spot.obj'));
+    const cage = readMeshFile(fixturePath('spot_cage200.obj'));
+    const q = evaluateCage(core, mesh.positions, mesh.triangles, cage.positions, cage.triangles);
+    expect(Object.keys(q).sort()).toEqual([...CAGE_QUALITY_FIELDS].sort());
+    expect(q).toMatchObject({ closed: true, manifold: true, outward: true, insideFraction: 1, intersections: 0 });
   });
 
   it('names an unknown entry instead of reading a wrong index', async () => {

@@ -22,6 +22,25 @@ constexpr std::pair<const char*, double CageTimings::*> kTimingFields[] = {
 };
 constexpr int kTimingCount = static_cast<int>(sizeof(kTimingFields) / sizeof(kTimingFields[0]));
 
+// The report cd_evaluate_cage writes, one double per field, in this order.
+struct QualityField {
+  const char* name;
+  double (*read)(const cagedeform::CageQuality&);
+};
+using Quality = cagedeform::CageQuality;
+constexpr QualityField kQualityFields[] = {
+    {"closed", [](const Quality& q) { return q.closed ? 1.0 : 0.0; }},
+    {"manifold", [](const Quality& q) { return q.manifold ? 1.0 : 0.0; }},
+    {"outward", [](const Quality& q) { return q.outward ? 1.0 : 0.0; }},
+    {"insideFraction", [](const Quality& q) { return q.insideFraction; }},
+    {"intersections", [](const Quality& q) { return static_cast<double>(q.intersections); }},
+    {"selfIntersections", [](const Quality& q) { return static_cast<double>(q.selfIntersections); }},
+    {"meanDistance", [](const Quality& q) { return q.meanDistance; }},
+    {"hausdorff", [](const Quality& q) { return q.hausdorff; }},
+    {"volumeRatio", [](const Quality& q) { return q.volumeRatio; }},
+};
+constexpr int kQualityCount = static_cast<int>(sizeof(kQualityFields) / sizeof(kQualityFields[0]));
+
 struct CageResult {
   cagedeform::TriangleMesh cage;
   double timings[kTimingCount];
@@ -126,8 +145,13 @@ EMSCRIPTEN_KEEPALIVE void cd_cage_free(int32_t handle) {
   if (lookup(handle)) results[handle - 1].reset();
 }
 
-// Writes 9 doubles: closed, manifold, outward (0/1), insideFraction, intersections,
-// meanDistance, selfIntersections, hausdorff, volumeRatio.
+EMSCRIPTEN_KEEPALIVE int cd_cage_quality_field_count() { return kQualityCount; }
+
+EMSCRIPTEN_KEEPALIVE const char* cd_cage_quality_field_name(int i) {
+  return i >= 0 && i < kQualityCount ? kQualityFields[i].name : nullptr;
+}
+
+// Writes cd_cage_quality_field_count() doubles (booleans as 0/1), named by cd_cage_quality_field_name.
 EMSCRIPTEN_KEEPALIVE int cd_evaluate_cage(const double* meshV, int nV, const int32_t* meshF, int nF,
                                           const double* cageV, int nCV, const int32_t* cageF, int nCF,
                                           double* out) {
@@ -138,15 +162,7 @@ EMSCRIPTEN_KEEPALIVE int cd_evaluate_cage(const double* meshV, int nV, const int
   const cagedeform::Status status =
       cagedeform::evaluateCage(copyMesh(meshV, nV, meshF, nF), copyMesh(cageV, nCV, cageF, nCF), q);
   if (status != cagedeform::Status::Ok) return static_cast<int>(status);
-  out[0] = q.closed;
-  out[1] = q.manifold;
-  out[2] = q.outward;
-  out[3] = q.insideFraction;
-  out[4] = q.intersections;
-  out[5] = q.meanDistance;
-  out[6] = q.selfIntersections;
-  out[7] = q.hausdorff;
-  out[8] = q.volumeRatio;
+  for (int i = 0; i < kQualityCount; ++i) out[i] = kQualityFields[i].read(q);
   return 0;
 }
 

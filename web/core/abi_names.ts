@@ -3,7 +3,7 @@
 // them, once per module. The wasm is the source: TypeScript maps by name, never by a copied order.
 import type { CoreModule } from './wasm_module';
 
-export type AbiList = 'status' | 'topology_field' | 'cage_step' | 'cage_timing';
+export type AbiList = 'status' | 'topology_field' | 'cage_step' | 'cage_timing' | 'cage_quality_field';
 
 const cache = new WeakMap<CoreModule, Map<AbiList, readonly string[]>>();
 

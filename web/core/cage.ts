@@ -3,7 +3,7 @@
 import type { CoreModule } from './wasm_module';
 import { CoreError } from './status';
 import { check, readF64, readI32, withHeap } from './wasm_heap';
-import { abiNames } from './abi_names';
+import { abiIndex, abiNames } from './abi_names';
 
 /**
  * How coarse a generated cage is: Xian et al.'s sparseness s_F (n = sqrt(#V · s_F / 6) voxels
@@ -94,8 +94,11 @@ export interface CageQuality {
   volumeRatio: number;
 }
 
-/** Doubles written by cd_evaluate_cage, in this order. */
-const QUALITY_FIELDS = 9;
+/** Fields of CageQuality that are yes/no (the wasm writes 0 or 1). */
+const QUALITY_FLAGS = ['closed', 'manifold', 'outward'] as const satisfies readonly (keyof CageQuality)[];
+/** The numeric fields; with the flags, every field the wasm must report (tests check the sets are equal). */
+const QUALITY_NUMBERS = ['insideFraction', 'intersections', 'selfIntersections', 'meanDistance', 'hausdorff', 'volumeRatio'] as const satisfies readonly (keyof CageQuality)[];
+export const CAGE_QUALITY_FIELDS: readonly (keyof CageQuality)[] = [...QUALITY_FLAGS, ...QUALITY_NUMBERS];
 
 type ProgressHook = { onCageProgress?: (step: number, fraction: number) => boolean };
 
@@ -162,7 +165,8 @@ export function evaluateCage(
   cageTriangles: Int32Array,
 ): CageQuality {
   return withHeap(core, (heap) => {
-    const out = heap.alloc(QUALITY_FIELDS * 8);
+    const names = abiNames(core, 'cage_quality_field');
+    const out = heap.alloc(names.length * 8);
     check(
       core._cd_evaluate_cage(
         heap.copyIn(meshPositions), meshPositions.length / 3, heap.copyIn(meshTriangles), meshTriangles.length / 3,
@@ -171,17 +175,11 @@ export function evaluateCage(
       ),
       'evaluating a cage',
     );
-    const r = readF64(core, out, QUALITY_FIELDS);
-    return {
-      closed: r[0] !== 0,
-      manifold: r[1] !== 0,
-      outward: r[2] !== 0,
-      insideFraction: r[3],
-      intersections: r[4],
-      meanDistance: r[5],
-      selfIntersections: r[6],
-      hausdorff: r[7],
-      volumeRatio: r[8],
-    };
+    const r = readF64(core, out, names.length);
+    const field = (name: string) => r[abiIndex(core, 'cage_quality_field', name)];
+    const quality = {} as Record<string, number | boolean>;
+    for (const name of QUALITY_FLAGS) quality[name] = field(name) !== 0;
+    for (const name of QUALITY_NUMBERS) quality[name] = field(name);
+    return quality as unknown as CageQuality;
   });
 }
