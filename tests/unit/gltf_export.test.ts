@@ -7,6 +7,11 @@ import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { writeAnimationGlb, writePoseGlb } from '../../web/core/gltf/glb_writer';
 import { readGltf } from '../../web/core/gltf/gltf_reader';
 import { maxDifference, spotAnimation, type AnimationFixture } from './support/animation_fixture';
+import { loadCoreForTests } from './support/load_core';
+import { GreenInterpolator } from '../../web/core/green_interpolator';
+import { computeGreenCoordinates } from '../../web/core/green';
+import { CurveEvaluator, basisVector } from '../../web/core/animation/cage_curve';
+import { BakeLimitError, bakeSamples } from '../../web/core/gltf/bake';
 
 async function validate(bytes: Uint8Array) {
   const report = await validator.validateBytes(bytes, { maxIssues: 50 });
@@ -152,5 +157,50 @@ describe('GLB export', () => {
     const f = await spotAnimation();
     await expect(writeAnimationGlb({ mesh: f.mesh, keyMeshes: [], project: { ...f.project, keys: [] } })).rejects.toThrow(/no keys/);
     await expect(writeAnimationGlb({ mesh: f.mesh, keyMeshes: f.keyMeshes.slice(1), project: f.project })).rejects.toThrow(/2 key meshes for 3 keys/);
+  });
+});
+
+describe('GLB export of a deformation not linear in the cage (Green coordinates): baked samples', () => {
+  it('bakes spline samples that three.js plays within 1e-4 of the diagonal of W(curve(t)) at 20 times', async () => {
+    const f = await spotAnimation('spline');
+    const core = await loadCoreForTests();
+    const n = f.mesh.positions.length / 3;
+    const green = new GreenInterpolator(core, n, f.cage.positions, f.cage.triangles);
+    try {
+      green.setCoordinateColumns(0, computeGreenCoordinates(core, f.mesh.positions, f.cage.positions, f.cage.triangles), n);
+      const curve = new CurveEvaluator();
+      const cage = new Float64Array(f.cage.positions.length);
+      const greenAt = (t: number) => { curve.evaluate(f.track.times, f.track.displayed, 'spline', t, cage); return green.full(cage).slice(); };
+      // Green is not linear in the cage: the keys-as-targets blend would be off between keys.
+      const keyMeshes = f.track.displayed.map((d) => green.full(d).slice());
+      const t = 0.75;
+      const blend = new Float64Array(3 * n);
+      const b = new Float64Array(3);
+      basisVector(f.track.times, 3, 'spline', t, b);
+      for (let i = 0; i < blend.length; i++) blend[i] = b[0] * keyMeshes[0][i] + b[1] * keyMeshes[1][i] + b[2] * keyMeshes[2][i];
+      const naive = maxDifference(blend, greenAt(t)) / f.diagonal;
+      expect(naive).toBeGreaterThan(1e-4);
+
+      const starts = [0, ...f.track.keys.map((k) => k.time), f.settings.duration];
+      const baked = bakeSamples(starts, greenAt, 1e-4 * f.diagonal, 1 / 240);
+      expect(baked.times.slice().sort((x, y) => x - y)).toEqual(baked.times);
+      for (const s of starts) expect(baked.times).toContain(s);
+      const result = await writeAnimationGlb({ mesh: f.mesh, keyMeshes, project: { ...f.project, coordinates: 'green' }, baked });
+      expect((await validate(result.bytes)).numErrors).toBe(0);
+      expect(result.morphTargets).toBe(baked.times.length);
+      const error = await checkAgainstThree({ ...f, appMesh: greenAt }, result.bytes);
+      console.log(`Green, baked: ${baked.times.length} samples (keys-only blend would be ${naive.toExponential(2)} off), ${result.bytes.length} bytes, max error ${error.toExponential(2)} of the diagonal`);
+      expect(error).toBeLessThan(1e-4);
+      const { project } = await readGltf('green.glb', result.bytes);
+      expect(project!.coordinates).toBe('green');
+      expect(project!.keys).toEqual(f.track.snapshot());
+    } finally {
+      green.dispose();
+    }
+  });
+
+  it('stops with a message when the bound needs more samples than allowed', () => {
+    const wiggle = (t: number) => Float32Array.of(Math.sin(40 * t), 0, 0);
+    expect(() => bakeSamples([0, 1], wiggle, 1e-9, 1e-6, 16)).toThrow(BakeLimitError);
   });
 });

@@ -4,6 +4,8 @@ import { writeCageObj, writeObj } from '../core/obj_writer';
 import { writeAnimationGlb, writePoseGlb } from '../core/gltf/glb_writer';
 import type { Scene } from './scene_builder';
 import type { Animator } from './animation/animator';
+import { bakeSamples, type BakedSamples } from '../core/gltf/bake';
+import type { AnimationSettings } from '../core/animation/key_track';
 import { derivedName, downloadText } from './download';
 
 export type ExportKind = 'mesh' | 'cage';
@@ -24,13 +26,33 @@ export async function exportAnimationGlb(scene: Scene, animator: Animator): Prom
   if (state.keys.length === 0) throw new Error('the animation has no keys yet: press K (or + Key) to store poses first');
   scene.deformer.flush();
   const keyMeshes = animator.keyDisplays().map((display) => scene.interpolator.full(display).slice());
+  // MVC is linear in the cage, so the keys are exact morph targets; Green is not: baked samples.
+  const baked = LINEAR_IN_CAGE[scene.kind] ? undefined : bakeScene(scene, animator, state.settings);
   scene.deformer.invalidate(); // the interpolator's output is the shown pose's again on the next frame
   const result = await writeAnimationGlb({
     mesh: scene.mesh.mesh,
     keyMeshes,
     project: { coordinates: scene.kind, cage: { positions: scene.cage.positions, triangles: scene.cage.triangles }, settings: state.settings, keys: state.keys },
+    baked,
   });
   return result.bytes;
+}
+
+/** Whether the mesh is a fixed linear map of the cage (mesh = W · cage). */
+const LINEAR_IN_CAGE: Record<Scene['kind'], boolean> = { mvc: true, green: false };
+
+/** Samples within 1e-4 of the rest mesh's diagonal (checked at quarter points, half that), no closer than an eighth of a frame. */
+function bakeScene(scene: Scene, animator: Animator, settings: AnimationSettings): BakedSamples {
+  const rest = scene.mesh.mesh.positions;
+  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < rest.length; i++) { lo[i % 3] = Math.min(lo[i % 3], rest[i]); hi[i % 3] = Math.max(hi[i % 3], rest[i]); }
+  const diagonal = Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+  const cage = new Float64Array(scene.cage.positions.length);
+  const starts = [...new Set([0, ...animator.keys.map((k) => k.time), settings.duration])].sort((a, b) => a - b);
+  return bakeSamples(starts, (t) => {
+    animator.cageAt(t, cage);
+    return scene.interpolator.full(cage).slice();
+  }, 1e-4 * diagonal, 1 / (8 * settings.fps));
 }
 
 export function exportObj(scene: Scene, kind: ExportKind): string {

@@ -235,6 +235,11 @@ export class Animator {
     return { label: `key ${k + 1} updated`, undo: () => this.showKeys(before), redo: () => this.showKeys(done) };
   }
 
+  /** The curve's displayed cage at time t, into `out` (for export; the pose shown is untouched). */
+  cageAt(t: number, out: Float64Array): void {
+    if (this.track) this.curve.evaluate(this.track.times, this.track.displayed, this.settings.interpolation, t, out);
+  }
+
   /** The displayed cages of the keys, in time order (for export). */
   keyDisplays(): readonly Float64Array[] {
     return this.track?.displayed ?? [];

@@ -10,6 +10,9 @@
 // When the clip is longer than the keys, a frame at 0 and one at the duration hold the first
 // and last key, so a looping player loops over the same span as the app.
 // The project (cage, keys, settings) is stored in the root's extras (project_data.ts).
+// For deformations that are not linear in the cage (Green coordinates) the caller passes baked
+// samples instead (bake.ts): one morph target per sample, CUBICSPLINE weights of the same
+// spline over the samples.
 //
 // Pose file: the deformed mesh alone (no targets, no animation, no project).
 import { Document, WebIO, type Accessor, type Node } from '@gltf-transform/core';
@@ -18,6 +21,7 @@ import { computeVertexNormals } from '../vertex_normals';
 import { basisSlopesAtKey } from '../animation/cage_curve';
 import { PROJECT_EXTRAS_KEY, projectToJson, type ProjectData } from './project_data';
 import { layoutForGltf, sourceOf, type GltfVertexLayout } from './vertex_layout';
+import type { BakedSamples } from './bake';
 
 export interface AnimationGlbInput {
   /** The rest mesh as read. */
@@ -26,6 +30,8 @@ export interface AnimationGlbInput {
   keyMeshes: readonly ArrayLike<number>[];
   /** Cage, keys (their times) and settings; stored in the file. */
   project: ProjectData;
+  /** When given, these samples are the morph targets (always spline), not the keys (bake.ts). */
+  baked?: BakedSamples;
 }
 
 /** What an export produced. */
@@ -110,11 +116,14 @@ export async function writePoseGlb(mesh: ParsedMesh, positions: ArrayLike<number
  * @throws RangeError when the keys and meshes do not match or there is no key
  */
 export async function writeAnimationGlb(input: AnimationGlbInput): Promise<GlbResult> {
-  const { mesh, keyMeshes, project } = input;
+  const { mesh, keyMeshes, project, baked } = input;
   const { keys, settings } = project;
-  const K = keys.length;
-  if (K === 0) throw new RangeError('the animation has no keys: add a key first (or export the pose)');
-  if (keyMeshes.length !== K) throw new RangeError(`${keyMeshes.length} key meshes for ${K} keys`);
+  if (keys.length === 0) throw new RangeError('the animation has no keys: add a key first (or export the pose)');
+  if (keyMeshes.length !== keys.length) throw new RangeError(`${keyMeshes.length} key meshes for ${keys.length} keys`);
+  // The morph targets: the keys (exact for coordinates linear in the cage) or baked samples.
+  const targetMeshes = baked ? baked.meshes : keyMeshes;
+  const targetTimes = baked ? baked.times : keys.map((k) => k.time);
+  const K = targetMeshes.length;
   const n = mesh.positions.length / 3;
   const built = buildMesh(mesh, mesh.positions);
   const { document, node, buffer, layout } = built;
@@ -123,28 +132,28 @@ export async function writeAnimationGlb(input: AnimationGlbInput): Promise<GlbRe
   const base = layoutPositions(layout, n, mesh.positions); // float32, as stored
   const baseNormals = layoutNormals(mesh, layout, mesh.positions);
 
-  keyMeshes.forEach((keyMesh, k) => {
-    checkPositions(`key ${k + 1}'s mesh`, keyMesh, n);
+  targetMeshes.forEach((keyMesh, k) => {
+    checkPositions(`${baked ? 'sample' : 'key'} ${k + 1}'s mesh`, keyMesh, n);
     const p = layoutPositions(layout, n, keyMesh);
     const normals = layoutNormals(mesh, layout, keyMesh);
     for (let i = 0; i < p.length; i++) { p[i] -= base[i]; normals[i] -= baseNormals[i]; }
-    const target = document.createPrimitiveTarget(`key ${k + 1}`)
+    const target = document.createPrimitiveTarget(`${baked ? 'sample' : 'key'} ${k + 1}`)
       .setAttribute('POSITION', document.createAccessor().setType('VEC3').setArray(p).setBuffer(buffer))
       .setAttribute('NORMAL', document.createAccessor().setType('VEC3').setArray(normals).setBuffer(buffer));
     primitive.addTarget(target);
   });
   gltfMesh.setWeights(new Array<number>(K).fill(0));
-  gltfMesh.setExtras({ targetNames: keys.map((key, k) => `key ${k + 1} (${key.time.toFixed(3)} s)`) });
+  gltfMesh.setExtras({ targetNames: targetTimes.map((t, k) => `${baked ? 'sample' : 'key'} ${k + 1} (${t.toFixed(3)} s)`) });
 
   // Keyframes: the keys, plus holding frames at 0 and at the duration when the clip is longer.
   const frames: { time: number; key: number; slopes: boolean }[] = [];
   const f32 = Math.fround;
-  if (f32(keys[0].time) > 0) frames.push({ time: 0, key: 0, slopes: false });
-  keys.forEach((key, k) => frames.push({ time: key.time, key: k, slopes: true }));
-  if (f32(settings.duration) > f32(keys[K - 1].time)) frames.push({ time: settings.duration, key: K - 1, slopes: false });
+  if (f32(targetTimes[0]) > 0) frames.push({ time: 0, key: 0, slopes: false });
+  targetTimes.forEach((time, k) => frames.push({ time, key: k, slopes: true }));
+  if (f32(settings.duration) > f32(targetTimes[K - 1])) frames.push({ time: settings.duration, key: K - 1, slopes: false });
 
-  const times = keys.map((k) => k.time);
-  const spline = settings.interpolation === 'spline';
+  const times = targetTimes;
+  const spline = settings.interpolation === 'spline' || baked !== undefined;
   const perFrame = spline ? 3 * K : K;
   const output = new Float32Array(frames.length * perFrame);
   const slopes = new Float64Array(K);
