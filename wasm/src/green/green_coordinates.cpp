@@ -40,7 +40,19 @@ class Kernel {
   using M = typename Traits<V>::Mask;
 
   explicit Kernel(const GreenCage& cage)
-      : cage_(cage), vertices_(cage.vertexIds.size()), edges_(cage.edgeA.size()), psi_(cage.triangles.size()) {}
+      : cage_(cage), vertices_(cage.vertexIds.size()), edges_(cage.edgeA.size()), psi_(cage.triangles.size()),
+        edgeRefs_(cage.edgeA.size()), triangleRefs_(cage.triangles.size()) {
+    // Direct references instead of indices: the loops then do no index arithmetic.
+    for (size_t e = 0; e < edgeRefs_.size(); ++e)
+      edgeRefs_[e] = {&vertices_[cage.edgeA[e]], &vertices_[cage.edgeB[e]], &edges_[e], cage.edgeLength[e]};
+    for (size_t i = 0; i < triangleRefs_.size(); ++i) {
+      const GreenTriangle& t = cage.triangles[i];
+      triangleRefs_[i] = {{&vertices_[t.v[0]], &vertices_[t.v[1]], &vertices_[t.v[2]]},
+                          {&edges_[t.e[0]], &edges_[t.e[1]], &edges_[t.e[2]]},
+                          &t,
+                          &psi_[i]};
+    }
+  }
 
   // Points [first, first + L) (clamped to the range), written to coordinates as documented.
   void run(const double* points, int pointCount, int first, float* coordinates) {
@@ -88,35 +100,33 @@ class Kernel {
       const V invr = 1.0 / r;
       vertices_[v] = {ex * invr, ey * invr, ez * invr, r, invr, V{}};
     }
-    const int edgeCount = static_cast<int>(edges_.size());
-    for (int e = 0; e < edgeCount; ++e) {
-      const VertexTerms<V>& a = vertices_[cage_.edgeA[e]];
-      const VertexTerms<V>& b = vertices_[cage_.edgeB[e]];
-      const double length = cage_.edgeLength[e];
+    for (const EdgeRef& edge : edgeRefs_) {
+      const VertexTerms<V>& a = *edge.a;
+      const VertexTerms<V>& b = *edge.b;
+      const double length = edge.length;
       const V w = length / (a.r + b.r);  // sin of the edge's half-angle bound: < 1
       if (!any((M)(w > greenmath::kAtanhSeriesLimit))) {
         // Far edge (most of them): L = 2 atanh(ℓ / S) by its series, and cos²(θ/2) from the
         // dot product, which cannot cancel here (θ is small).
         const V dot = a.ux * b.ux + a.uy * b.uy + a.uz * b.uz;
-        edges_[e] = {0.5 + 0.5 * dot, greenmath::twiceAtanhSmall(w)};
+        *edge.out = {0.5 + 0.5 * dot, greenmath::twiceAtanhSmall(w)};
         continue;
       }
       const V sx = a.ux + b.ux, sy = a.uy + b.uy, sz = a.uz + b.uz;
       V k2 = 0.25 * (sx * sx + sy * sy + sz * sz);
       k2 = select((M)(k2 > kGreenMinEdgeCos2), k2, V{} + kGreenMinEdgeCos2);
       const V plus = a.r + b.r + length;
-      edges_[e] = {k2, greenmath::logRatio<V, M>(plus * plus, 4.0 * a.r * b.r * k2)};
+      *edge.out = {k2, greenmath::logRatio<V, M>(plus * plus, 4.0 * a.r * b.r * k2)};
     }
     V total{};
-    const size_t triangleCount = cage_.triangles.size();
-    for (size_t i = 0; i < triangleCount; ++i) {
-      const GreenTriangle& t = cage_.triangles[i];
-      VertexTerms<V>& v0 = vertices_[t.v[0]];
-      VertexTerms<V>& v1 = vertices_[t.v[1]];
-      VertexTerms<V>& v2 = vertices_[t.v[2]];
-      const EdgeTerms<V>& e0 = edges_[t.e[0]];
-      const EdgeTerms<V>& e1 = edges_[t.e[1]];
-      const EdgeTerms<V>& e2 = edges_[t.e[2]];
+    for (const TriangleRef& ref : triangleRefs_) {
+      const GreenTriangle& t = *ref.t;
+      VertexTerms<V>& v0 = *ref.v[0];
+      VertexTerms<V>& v1 = *ref.v[1];
+      VertexTerms<V>& v2 = *ref.v[2];
+      const EdgeTerms<V>& e0 = *ref.e[0];
+      const EdgeTerms<V>& e1 = *ref.e[1];
+      const EdgeTerms<V>& e2 = *ref.e[2];
       const V h = t.nOffset - (t.n[0] * px + t.n[1] * py + t.n[2] * pz);
       const V t0 = t.mOffset[0] - (t.m[0][0] * px + t.m[0][1] * py + t.m[0][2] * pz);
       const V t1 = t.mOffset[1] - (t.m[1][0] * px + t.m[1][1] * py + t.m[1][2] * pz);
@@ -129,7 +139,7 @@ class Kernel {
       v0.w += t.a[0] * (t0 * omega + h * (e0.l + t.mm[0] * e1.l + t.mm[2] * e2.l));
       v1.w += t.a[1] * (t1 * omega + h * (e1.l + t.mm[1] * e2.l + t.mm[0] * e0.l));
       v2.w += t.a[2] * (t2 * omega + h * (e2.l + t.mm[2] * e0.l + t.mm[1] * e1.l));
-      psi_[i] = (t0 * e0.l + t1 * e1.l + t2 * e2.l - h * omega) * (0.25 / M_PI);
+      *ref.psi = (t0 * e0.l + t1 * e1.l + t2 * e2.l - h * omega) * (0.25 / M_PI);
     }
     return total;
   }
@@ -162,10 +172,24 @@ class Kernel {
     psi_[nearest][l] -= h;  // x = projection − h n
   }
 
+  struct EdgeRef {
+    const VertexTerms<V>*a, *b;
+    EdgeTerms<V>* out;
+    double length;
+  };
+  struct TriangleRef {
+    VertexTerms<V>* v[3];
+    const EdgeTerms<V>* e[3];
+    const GreenTriangle* t;
+    V* psi;
+  };
+
   const GreenCage& cage_;
   std::vector<VertexTerms<V>> vertices_;
   std::vector<EdgeTerms<V>> edges_;
   std::vector<V> psi_;
+  std::vector<EdgeRef> edgeRefs_;
+  std::vector<TriangleRef> triangleRefs_;
 };
 
 // As for MVC: two lanes in wasm and with SSE2, four with AVX. CD_GREEN_BATCH overrides.

@@ -10,6 +10,17 @@
 
 namespace cagedeform::greenmath {
 
+// Biased exponent (bits 52..62) of positive doubles' bit patterns, by a LOGICAL shift: wasm has
+// i64x2.shr_u as one x86 instruction, while its arithmetic i64x2.shr_s is emulated.
+inline simd::i64x2 exponentBits(simd::i64x2 bits) {
+  typedef uint64_t u64x2 __attribute__((vector_size(16)));
+  return (simd::i64x2)((u64x2)bits >> 52);
+}
+inline simd::i64x4 exponentBits(simd::i64x4 bits) {
+  typedef uint64_t u64x4 __attribute__((vector_size(32)));
+  return (simd::i64x4)((u64x4)bits >> 52);
+}
+
 // atan(a) = a + a·z·T(z), z = a², for |a| ≤ tan(π/8): T is the degree-9 interpolant of
 // (atan(√z)/√z − 1)/z at Chebyshev nodes of [0, tan²(π/8)], fitted in long double;
 // max relative error 1.4e-16 on atan.
@@ -60,7 +71,7 @@ template <class V, class M> inline V logRatio(V p, V q) {
   const M mantissa = M{} + 0x000fffffffffffffLL;
   const M one = M{} + 0x3ff0000000000000LL;
   const M bp = (M)p, bq = (M)q;
-  M k = (bp >> 52) - (bq >> 52);
+  M k = exponentBits(bp) - exponentBits(bq);
   V mp = (V)((bp & mantissa) | one), mq = (V)((bq & mantissa) | one);
   const M up = (M)(mp > 1.4142135623730951 * mq);
   const M down = (M)(mq > 1.4142135623730951 * mp);
