@@ -17,6 +17,7 @@ import {
 import { loadCoreModule } from '../../web/core/wasm_module';
 import { computeWeights } from '../../web/core/mvc';
 import { parseObj } from '../../web/core/obj_parser';
+import { encodeShareLink, openPayload, sealPayload } from '../../web/core/share_link';
 
 const WIDTH = 1100, HEIGHT = 750;
 const sample = (f: string) => fileURLToPath(new URL('../../public/samples/' + f, import.meta.url));
@@ -300,4 +301,31 @@ test('keys round-trip: export GLB â†’ open it in a fresh page; link with keys â†
   await page.evaluate(() => window.cageApp.ready());
   expect(await page.evaluate(() => window.cageApp.keys())).toEqual(retimed);
   expect(await page.evaluate(() => window.cageApp.time())).toBeCloseTo(probe, 9);
+});
+
+test('a link with malformed keys gets a message and leaves the animation and the pose alone', async ({ page }) => {
+  await openApp(page);
+  await page.keyboard.press('k');
+  const before = { keys: await page.evaluate(() => window.cageApp.keys()), mesh: await positions(page, 'mesh') };
+  // A good link with two keys, then key 2's time (1.5 s) edited to 9 s, beyond the 4 s clip.
+  const rest = parseObj('spot_cage200.obj', readFileSync(sample('spot_cage200.obj'))).positions;
+  const moved = rest.map((x, i) => (i < 30 ? x + 0.05 : x));
+  const keys = [{ time: 0, pose: rest, stretch: [1, 1, 1] as [number, number, number] }, { time: 1.5, pose: moved, stretch: [1, 1, 1] as [number, number, number] }];
+  const good = await encodeShareLink({
+    version: 2, mesh: { kind: 'sample', id: 'spot' }, cage: { kind: 'sample', id: 'spot' }, restCage: rest, cagePositions: moved,
+    camera: { position: [0, 0, 3], target: [0, 0, 0] }, animation: { settings: { duration: 4, fps: 30, loop: true, interpolation: 'spline' }, playhead: 0, keys },
+  });
+  const payload = await openPayload(good);
+  const f64 = (x: number) => new Uint8Array(Float64Array.of(x).buffer);
+  let at = -1;
+  for (let i = 0; i + 8 <= payload.length && at < 0; i++) if (f64(1.5).every((b, k) => payload[i + k] === b)) at = i;
+  expect(at).toBeGreaterThan(0);
+  payload.set(f64(9), at);
+  await page.evaluate((fragment) => (location.hash = fragment), await sealPayload(payload, 2));
+  await expect(page.locator('#message')).toContainText('the animation in the link is not valid: key 2 is at 9 s, outside the clip');
+  expect(await page.evaluate(() => window.cageApp.keys())).toEqual(before.keys);
+  expect(maxAbsDiff(await positions(page, 'mesh'), before.mesh)).toBe(0);
+  // The good link still opens, with its keys.
+  await page.evaluate((fragment) => (location.hash = fragment), good);
+  await expect.poll(() => page.evaluate(() => window.cageApp.keys().map((k) => k.time))).toEqual([0, 1.5]);
 });

@@ -88,7 +88,8 @@ export class App {
       deformer.flush();
       // Saved from the deformer's flag, since a flush elsewhere (end of a drag, the hook,
       // export) may have applied the change before this frame.
-      if (deformer.takeUnsaved()) this.saveSoon();
+      // Not while playing: each frame changes the pose; pausing saves.
+      if (deformer.takeUnsaved() && !this.animator.playing) this.saveSoon();
     };
     window.addEventListener('pagehide', () => void this.saver.flush());
     this.viewer.controls.addEventListener('end', () => this.saveSoon());
