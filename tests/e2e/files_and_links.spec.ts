@@ -1,7 +1,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { readFileSync, readdirSync } from 'node:fs';
 import { appState, openApp, positions } from './support/page';
-import { dropFile, fixture, relativeDifference } from './support/files';
+import { dropAs, dropFile, fixture, relativeDifference } from './support/files';
 import { parseObj } from '../../web/core/obj_parser';
 import { sealPayload } from '../../web/core/share_link';
 import { clickableVertices, projectCage, view } from './support/cage_gestures';
@@ -84,9 +84,8 @@ test('a dropped cage file replaces the cage; an open one is refused with the rea
   const text = readFileSync(fixture('spot_cage200.obj'), 'utf8').trimEnd().split('\n');
   const lastFace = text.map((l) => l.startsWith('f ')).lastIndexOf(true);
   text.splice(lastFace, 1);
-  const ok = await page.evaluate((bytes) => window.cageApp.loadFile('open_cage.obj', bytes, 'cage'), Array.from(Buffer.from(text.join('\n'))));
-  expect(ok).toBe(false);
-  expect((await appState(page)).error).toMatch(/open_cage\.obj is not a closed cage: it has 3 boundary edges/);
+  await dropAs(page, 'open_cage.obj', Buffer.from(text.join('\n')), 'cage');
+  await expect.poll(async () => (await appState(page)).error).toMatch(/open_cage\.obj is not a closed cage: it has 3 boundary edges/);
   expect((await appState(page)).cage?.name).toBe('spot_cage200.obj');
   expect(await positions(page, 'mesh')).toEqual(before);
 
@@ -105,9 +104,8 @@ test('every malformed file gets its message and the mesh shown stays', async ({ 
   const names = readdirSync(fixture('malformed')).filter((n) => n in expected);
   expect(names.length).toBeGreaterThanOrEqual(30);
   for (const name of names) {
-    const bytes = Array.from(readFileSync(fixture('malformed/' + name)));
-    const ok = await page.evaluate(({ name, bytes }) => window.cageApp.loadFile(name, bytes, 'mesh'), { name, bytes });
-    expect(ok, name).toBe(false);
+    await dropAs(page, name, readFileSync(fixture('malformed/' + name)), 'mesh');
+    await expect.poll(async () => (await appState(page)).error ?? '', name).toContain(name);
     const state = await appState(page);
     expect(state.error, name).toContain(name);
     expect(state.error, name).toContain(expected[name].message);

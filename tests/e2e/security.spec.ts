@@ -1,7 +1,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { encodeShareLink, openPayload, sealPayload } from '../../web/core/share_link';
-import { fixture } from './support/files';
+import { dropAs, fixture } from './support/files';
 
 // The built page runs under a strict Content-Security-Policy (vite.config.ts) and runs no code
 // that comes from a file or a link: names and messages from them are shown as text.
@@ -100,18 +100,17 @@ test('markup in a file name, OBJ group names and a malformed OBJ is shown as tex
   const cube = readFileSync(fixture('spot_cage200.obj'), 'utf8');
   const text = `o ${MARKUP}\ng <script>alert(2)</script>\nusemtl "><svg onload=alert(3)>\n` + cube;
   const name = `${MARKUP}.obj`;
-  const ok = await page.evaluate(({ name, text }) => window.cageApp.loadFile(name, new TextEncoder().encode(text), 'mesh'), { name, text });
-  expect(ok).toBe(true);
+  await dropAs(page, name, Buffer.from(text), 'mesh');
+  await page.waitForFunction((n) => window.cageApp.state().mesh?.name === n, name);
   await page.evaluate(() => window.cageApp.ready());
-  expect((await page.evaluate(() => window.cageApp.state())).mesh?.name).toBe(name);
   await expect(page.locator('#status')).toContainText(name);
 
   // A malformed one: the message quotes the file name (and maybe the bad token) as text.
   const bad = `v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 <script>alert(4)</script>\n`;
   const badName = `<svg onload=alert(5)>.obj`;
-  const refused = await page.evaluate(({ badName, bad }) => window.cageApp.loadFile(badName, new TextEncoder().encode(bad), 'mesh'), { badName, bad });
-  expect(refused).toBe(false);
+  await dropAs(page, badName, Buffer.from(bad), 'mesh');
   await expect(page.locator('#message')).toContainText(badName);
+  expect((await page.evaluate(() => window.cageApp.state())).mesh?.name).toBe(name);
 
   expect(await injected(page)).toBe(before);
   expect(w.dialogs).toEqual([]);

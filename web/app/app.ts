@@ -209,8 +209,7 @@ export class App {
       await this.install(mesh, cage, task);
     });
     // The menu shows what is loaded, also after a failed or cancelled choice.
-    const origin = this.scene?.mesh.origin;
-    if (origin?.kind === 'sample') this.panel.showSample(origin.id);
+    this.showMeshInMenu();
     return loaded;
   }
 
@@ -253,9 +252,32 @@ export class App {
     });
   }
 
+  /**
+   * Opens what the page starts with: the link, else the saved session, else the sample. What
+   * could not be opened stays in the banner (until dismissed or the next successful action),
+   * saying what was opened instead.
+   */
+  async openFirst(fragment: string, saved: SavedSession | null, sampleId: string): Promise<void> {
+    const failed: string[] = [];
+    const reason = (fallback: string) => failed.push(this.banner.lastErrorText ?? fallback);
+    if (fragment) {
+      if (await this.openShareLink(fragment)) return;
+      reason('The link could not be opened.');
+    }
+    if (saved) {
+      if (await this.restoreSession(saved, failed.length > 0)) return this.openedInstead(failed, `your last session (${this.scene?.mesh.mesh.name})`);
+      reason('Your last session could not be reopened.');
+    }
+    if (await this.loadSample(sampleId, failed.length > 0)) this.openedInstead(failed, `the sample ${sampleById(sampleId)?.label ?? sampleId}`);
+  }
+
+  private openedInstead(failed: string[], what: string): void {
+    if (failed.length) this.banner.error(`${failed.join(' ')} Opened instead: ${what}.`);
+  }
+
   /** Reopens a saved session: its mesh, its cage as saved, its pose and camera. */
-  async restoreSession(saved: SavedSession): Promise<boolean> {
-    return this.tasks.run('Restoring your last session', {}, async (task) => {
+  async restoreSession(saved: SavedSession, keepMessage = false): Promise<boolean> {
+    return this.tasks.run('Restoring your last session', { keepMessage }, async (task) => {
       // A saved file's bytes are kept, so it is parsed again rather than asked for.
       const mesh: MeshDocument =
         saved.mesh.kind === 'file'
@@ -342,6 +364,7 @@ export class App {
     const pointCount = scene.mesh.mesh.positions.length / 3;
     this.panel.showStretch(scene.deformer.pose.stretch);
     this.panel.showReport(describeCage(scene.cage, pointCount));
+    this.showMeshInMenu();
     this.showInfluence(this.interaction.selection);
     this.viewer.requestFrame();
     this.saveSoon();
@@ -356,6 +379,11 @@ export class App {
           : `${unused} vertices of the cage ${scene.cage.name} belong to no face: they can be dragged but move nothing.`,
       );
     if (warnings.length) this.banner.warning(warnings.join(' '));
+  }
+
+  private showMeshInMenu(): void {
+    const mesh = this.scene?.mesh;
+    if (mesh) this.panel.showMesh({ name: mesh.mesh.name, sampleId: mesh.origin.kind === 'sample' ? mesh.origin.id : undefined });
   }
 
   frameAll(): void {

@@ -36,13 +36,7 @@ async function start(): Promise<App> {
   const fragment = location.hash.slice(1);
   // Read even when a link is given: if the link fails, the saved work is reopened, not overwritten.
   const saved = requested ? null : await loadSession();
-  void (async () => {
-    // A link comes first, then the saved session; what cannot be reopened falls back to the
-    // default sample (the message saying why stays on screen).
-    if (fragment && (await app.openShareLink(fragment))) return;
-    if (saved && (await app.restoreSession(saved))) return;
-    await app.loadSample(requested ?? DEFAULT_SAMPLE.id, Boolean(fragment || saved));
-  })();
+  void app.openFirst(fragment, saved, requested ?? DEFAULT_SAMPLE.id);
   // A link pasted into the address bar of an open page (our own links use replaceState,
   // which fires no hashchange).
   window.addEventListener('hashchange', () => {

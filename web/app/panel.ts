@@ -24,6 +24,10 @@ export interface PanelActions {
   togglePlay(): void;
 }
 
+const SAMPLE_CHOICES: Record<string, string> = Object.fromEntries(SAMPLES.map((s) => [s.label, s.id]));
+/** The Sample menu's value while a file (or URL) is open; no sample has an empty id. */
+const OPENED_FILE = '';
+
 export class Panel {
   readonly gui = new GUI({ title: 'Cage deform' });
   readonly values = {
@@ -64,8 +68,12 @@ export class Panel {
 
   constructor(private readonly actions: PanelActions) {
     const file = this.gui.addFolder('File');
-    const choices = Object.fromEntries(SAMPLES.map((s) => [s.label, s.id]));
-    this.sampleController = file.add(this.values, 'sample', choices).name('Sample').onChange((id: string) => actions.loadSample(id));
+    this.sampleController = file
+      .add(this.values, 'sample', SAMPLE_CHOICES)
+      .name('Sample')
+      .onChange((id: string) => {
+        if (id !== OPENED_FILE) actions.loadSample(id);
+      });
     file.add(this.values, 'openMesh').name('Open mesh…');
     file.add(this.values, 'openCage').name('Open cage…');
     file.add(this.values, 'exportMesh').name('Export deformed mesh (OBJ)');
@@ -175,8 +183,12 @@ export class Panel {
       : { kind: 'sparseness', value: this.values.sparseness };
   }
 
-  showSample(id: string): void {
-    this.values.sample = id;
+  /** The menu shows the mesh that is open: a sample, or a file's name as an extra entry. */
+  showMesh(mesh: { name: string; sampleId?: string } | null): void {
+    if (!mesh) return;
+    const entries = mesh.sampleId === undefined ? { ...SAMPLE_CHOICES, [mesh.name]: OPENED_FILE } : SAMPLE_CHOICES;
+    (this.sampleController as unknown as { options(o: Record<string, string>): Controller }).options(entries);
+    this.values.sample = mesh.sampleId ?? OPENED_FILE;
     this.sampleController.updateDisplay();
   }
 

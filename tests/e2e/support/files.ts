@@ -29,6 +29,15 @@ export async function dropBytes(page: Page, name: string, bytes: Uint8Array): Pr
   await page.dispatchEvent('#viewport', 'drop', { dataTransfer });
 }
 
+/**
+ * Drops a file on a page that shows a mesh and answers the question the page then asks (new
+ * mesh, or cage for the current one) by clicking, as a user does.
+ */
+export async function dropAs(page: Page, name: string, bytes: Uint8Array, role: 'mesh' | 'cage'): Promise<void> {
+  await dropBytes(page, name, bytes);
+  await page.locator(`dialog button[data-role="${role}"]`).click();
+}
+
 /** Largest coordinate difference between two position arrays, relative to the first's diagonal. */
 export function relativeDifference(a: ArrayLike<number>, b: ArrayLike<number>): number {
   const min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
