@@ -64,5 +64,44 @@ std::vector<Case> fixtureCases() {
 
 INSTANTIATE_TEST_SUITE_P(Fixtures, FixtureCage, ::testing::ValuesIn(fixtureCases()), caseName);
 
+// Tightness at 500 target faces, as a regression bound. The goal (issue 13, at or below the
+// nested cages of Sacht et al. 2015) is a mean distance <= 0.012 of the diagonal and a volume
+// ratio <= 1.30; where it is not met yet the bound is the measured figure rounded up.
+struct Tightness {
+  const char* mesh;
+  double meanDistance, volumeRatio;
+};
+
+class FixtureTightness : public ::testing::TestWithParam<Tightness> {};
+
+TEST_P(FixtureTightness, At500FacesStaysWithinTheBound) {
+  const Tightness& bound = GetParam();
+  const TriangleMesh mesh = testing::readObj(testing::fixturePath(bound.mesh));
+  CageParams params;
+  params.targetFaces = 500;
+  TriangleMesh cage;
+  CageTimings timings;
+  ASSERT_EQ(generateCage(mesh, params, cage, timings), Status::Ok);
+  CageQuality q;
+  cagedeform::testing::expectEnclosingCage(mesh, cage, &q);
+  EXPECT_LE(cage.triangleCount(), 500);
+  EXPECT_LE(q.meanDistance, bound.meanDistance);
+  EXPECT_LE(q.volumeRatio, bound.volumeRatio);
+  EXPECT_GT(q.volumeRatio, 1.0);  // it encloses the mesh, so it cannot hold less
+}
+
+INSTANTIATE_TEST_SUITE_P(Fixtures, FixtureTightness,
+                         ::testing::Values(Tightness{"spot.obj", 0.012, 1.30}, Tightness{"cow.obj", 0.012, 1.30},
+                                           Tightness{"camel.obj", 0.012, 1.30}, Tightness{"man.obj", 0.012, 1.32},
+                                           Tightness{"diplodocus.obj", 0.012, 1.30}, Tightness{"bunny.obj", 0.012, 1.30},
+                                           Tightness{"bunny-small.obj", 0.012, 1.30},
+                                           Tightness{"chinese-dragon.obj", 0.0125, 1.30}),
+                         [](const ::testing::TestParamInfo<Tightness>& info) {
+                           std::string name = info.param.mesh;
+                           for (char& c : name)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return name;
+                         });
+
 }  // namespace
 }  // namespace cagedeform

@@ -87,6 +87,14 @@ bool CageEditor::replacementIsValid() {
     for (size_t j = i + 1; j < newTri_.size(); ++j)
       if (meshTrianglesIntersect(newIdx_[i].data(), newTri_[i], newIdx_[j].data(), newTri_[j], tol_)) return false;
   for (int32_t f : patch_) inPatch_[f] = 1;
+  // Triangles changed since the BVH build that come near the new patch at all: one pass over
+  // recent_ instead of one per new triangle.
+  Aabb patchBox;
+  for (const Triangle3& t : newTri_) patchBox.extend(triangleBounds(t));
+  patchBox = patchBox.inflated(tol_);
+  nearRecent_.clear();
+  for (int32_t g : recent_)
+    if (triangleAlive_[g] && !inPatch_[g] && triangleBounds(corners(g)).overlaps(patchBox)) nearRecent_.push_back(g);
   bool clear = true;
   for (size_t i = 0; i < newTri_.size() && clear; ++i) {
     const Triangle3& t = newTri_[i];
@@ -102,10 +110,7 @@ bool CageEditor::replacementIsValid() {
                         if (!triangleAlive_[g] || inPatch_[g] || builtStamp_[g] != triangleStamp_[g]) return true;
                         return test(g, tg);
                       });
-    for (size_t r = 0; r < recent_.size() && clear; ++r) {
-      const int32_t g = recent_[r];
-      if (triangleAlive_[g] && !inPatch_[g]) test(g, corners(g));
-    }
+    for (size_t r = 0; r < nearRecent_.size() && clear; ++r) test(nearRecent_[r], corners(nearRecent_[r]));
   }
   for (int32_t f : patch_) inPatch_[f] = 0;
   if (!clear) return false;
@@ -143,7 +148,7 @@ bool CageEditor::moveIsValid(int32_t v, const Vec3& x) {
 void CageEditor::applyMove(int32_t v, const Vec3& x) {
   V_[v] = x;
   for (int32_t f : star_[v]) touch(f);
-  if (static_cast<int>(recent_.size()) > std::max(32, aliveTriangles_ / 16)) rebuildCageBvh();
+  if (static_cast<int>(recent_.size()) > std::max(64, aliveTriangles_ / 8)) rebuildCageBvh();
 }
 
 bool CageEditor::linkCondition(int32_t a, int32_t b, int32_t& shared0, int32_t& shared1) {

@@ -68,7 +68,7 @@ class CageEditor {
   std::vector<uint32_t> triangleStamp_, builtStamp_;
   std::vector<std::vector<int32_t>> star_;
   TriangleBvh cageBvh_;
-  std::vector<int32_t> recent_, patch_, survivor_, scratchA_, scratchB_;
+  std::vector<int32_t> recent_, nearRecent_, patch_, survivor_, scratchA_, scratchB_;
   std::vector<std::array<int32_t, 3>> newIdx_;
   std::vector<Triangle3> newTri_;
   int32_t shared0_ = -1, shared1_ = -1;

@@ -25,10 +25,13 @@ namespace {
 constexpr double kMarginFraction = 0.02;  // box enlargement per side, relative to its longest side
 constexpr int kPadding = 2;               // empty cell layers around the box
 constexpr double kInflation = 1e-5;       // feature test slack, relative to the cell size
-constexpr int kTargetOversampling = 3;    // voxel cage faces per target face before simplifying
+// Voxel cage faces per target face before simplifying, up to a cap: a fine voxel surface
+// follows the mesh closely and keeps limbs apart; the simplification's cost grows with it.
+constexpr int kTargetOversampling = 20;
+constexpr int64_t kMaxVoxelFaces = 10000;
 constexpr int kMaxBridges = 256;
-constexpr double kClearance = 0.1;  // shrink-wrap clearance, relative to the mean cage edge
-constexpr int kTightenSweeps = 4;
+constexpr double kClearance = 0.02; // shrink-wrap clearance, relative to the mean cage edge
+constexpr int kTightenSweeps = 8;
 
 class Stopwatch {
  public:
@@ -153,8 +156,9 @@ Status generateCage(const TriangleMesh& input, const CageParams& params, Triangl
   VoxelGrid grid;
   if (params.targetFaces > 0) {
     bool cancelled = false;
-    resolutionForFaces(in, static_cast<int64_t>(kTargetOversampling) * params.targetFaces, timings, progress, grid,
-                       cancelled);
+    const int64_t goal = std::max<int64_t>(
+        params.targetFaces, std::min<int64_t>(kMaxVoxelFaces, int64_t{kTargetOversampling} * params.targetFaces));
+    resolutionForFaces(in, goal, timings, progress, grid, cancelled);
     if (cancelled || !enter(kStepFloodFill)) return Status::Cancelled;  // the search did both steps
   } else {
     const int n = static_cast<int>(std::lround(std::sqrt(nv * params.sparseness / 6.0)));
