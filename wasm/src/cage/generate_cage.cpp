@@ -27,8 +27,8 @@ constexpr int kPadding = 2;               // empty cell layers around the box
 constexpr double kInflation = 1e-5;       // feature test slack, relative to the cell size
 // Voxel cage faces per target face before simplifying, up to a cap: a fine voxel surface
 // follows the mesh closely and keeps limbs apart; the simplification's cost grows with it.
-constexpr int kTargetOversampling = 20;
-constexpr int64_t kMaxVoxelFaces = 10000;
+constexpr int kTargetOversampling = 30;
+constexpr int64_t kMaxVoxelFaces = 15000;
 constexpr int kMaxBridges = 256;
 constexpr double kClearance = 0.02; // shrink-wrap clearance, relative to the mean cage edge
 constexpr int kTightenSweeps = 8;

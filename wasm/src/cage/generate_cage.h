@@ -2,7 +2,8 @@
 // improved OBBs for mesh deformation"), made to truly enclose the mesh:
 //  1. PCA frame (pca_frame.h), box in that frame enlarged by 2 % plus 2 empty cell layers;
 //  2. cubic voxel grid with n = sqrt(#V * sparseness / 6) cells across the longest side, or,
-//     for a target face count, the finest n whose voxel surface has at most 3x the target;
+//     for a target face count, the finest n whose voxel surface has at most 30x the target
+//     (at most 15,000 triangles): fine enough to follow the mesh and keep limbs apart;
 //  3. feature cells by exact triangle/box overlap (voxelize.h);
 //  4. outer cells by flood fill, enclosed cells made solid (flood_fill.h); pinching edge or
 //     corner contacts filled (manifold_voxels.h); solid pieces joined (bridge_components.h);
