@@ -192,9 +192,11 @@ class Kernel {
   std::vector<TriangleRef> triangleRefs_;
 };
 
-// As for MVC: two lanes in wasm and with SSE2, four with AVX. CD_GREEN_BATCH overrides.
+// Four lanes with AVX and in wasm (there as two v128 halves: the longer per-lane chains —
+// atan, log, divisions — gain from the extra independent work, about 5% in bench/mvc_wasm),
+// two with SSE2. CD_GREEN_BATCH overrides.
 #ifndef CD_GREEN_BATCH
-#if defined(__AVX__)
+#if defined(__AVX__) || defined(__wasm_simd128__)
 #define CD_GREEN_BATCH f64x4
 #else
 #define CD_GREEN_BATCH f64x2
