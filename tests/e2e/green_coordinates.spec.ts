@@ -105,6 +105,7 @@ test('Coordinates → Green rebinds keeping the pose; an S-drag moves the mesh t
   expect(joint).toBeGreaterThanOrEqual(0);
   // The checkbox has the focus, and keys typed into a form field are not gestures: leave it.
   await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+  const meshBeforeDrag = await positions(page, 'mesh');
   await clickWithKey(page, 'j', screen[joint]);
   expect(await page.evaluate(() => window.cageApp.joint())).toBe(joint);
   const sc = screen[click], sj = screen[joint];
@@ -132,6 +133,12 @@ test('Coordinates → Green rebinds keeping the pose; an S-drag moves the mesh t
   const expected = await greenPositions(page, rest, triangles);
   expect(maxAbsDiff(mesh, expected)).toBeLessThan(1e-5 * diag);
   expect(maxAbsDiff(meshDuring, mesh)).toBeLessThan(1e-5 * diag); // the drag frames agree too
+
+  // Undo and redo are exact with Green as with MVC.
+  await page.keyboard.press('Control+z');
+  expect(await positions(page, 'mesh')).toEqual(meshBeforeDrag);
+  await page.keyboard.press('Control+Shift+z');
+  expect(await positions(page, 'mesh')).toEqual(mesh);
 
   // Esc clears the selection: the colours go back to those of an empty selection.
   await page.keyboard.press('Escape');
