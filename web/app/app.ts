@@ -26,6 +26,15 @@ import { SessionSaver } from './persistence';
 import { downloadObj, exportAnimationGlb, exportObj, exportPoseGlb, type ExportKind, type GlbKind } from './exporting';
 import { describeCage } from './cage_report';
 import { sampleById } from './samples';
+import { UpAxisMemory, axisVector, guessUpAxis, nearestAxis, type UpAxis } from './up_axis';
+
+/** A mesh's identity for remembering view choices: its sample, URL, or file name and size. */
+function meshKey(doc: MeshDocument): string {
+  const o = doc.origin;
+  if (o.kind === 'sample') return 'sample:' + o.id;
+  if (o.kind === 'url') return 'url:' + o.url;
+  return `file:${doc.mesh.name}:${doc.mesh.positions.length / 3}:${doc.mesh.triangles.length / 3}`;
+}
 import { COORDINATE_LABELS, DEFAULT_COORDINATE_KIND, isCoordinateKind, type CoordinateKind } from '../core/coordinate_kind';
 import { Animator, type AnimationState } from './animation/animator';
 import { TimelineView, type TimelineState } from './animation/timeline_view';
@@ -57,6 +66,7 @@ export class App {
   /** Keys, playhead and playback of the shown cage. */
   readonly animator: Animator;
   readonly timeline: TimelineView;
+  private readonly upAxes = new UpAxisMemory(typeof localStorage === 'undefined' ? null : localStorage);
   scene: Scene | null = null;
   private readyWaiters: (() => void)[] = [];
   private cageVisible = true;
@@ -160,6 +170,7 @@ export class App {
       generateCage: () => void this.generateCage(),
       stretchChanged: (axis, value, final) => this.editor.stretchChanged(axis, value, final),
       reset: () => this.editor.reset(),
+      upAxisChanged: (axis) => this.upAxisChanged(axis),
       cageVisibility: (on) => {
         this.cageVisible = on;
         if (this.scene) this.scene.cageView.visible = on;
@@ -360,7 +371,12 @@ export class App {
     this.animator.attach(scene.deformer);
     this.interaction.sceneChanged();
     this.viewer.scene.add(scene.meshView.object, scene.cageView.object);
-    if (previous?.mesh !== scene.mesh) this.frameAll();
+    if (previous?.mesh !== scene.mesh) {
+      const axis = this.upAxes.recall(meshKey(scene.mesh)) ?? guessUpAxis(scene.mesh.mesh.positions, scene.mesh.mesh.name);
+      this.viewer.setUp(axisVector(axis));
+      this.panel.showUpAxis(axis);
+      this.frameAll();
+    }
     const pointCount = scene.mesh.mesh.positions.length / 3;
     this.panel.showStretch(scene.deformer.pose.stretch);
     this.panel.showReport(describeCage(scene.cage, pointCount));
@@ -379,6 +395,16 @@ export class App {
           : `${unused} vertices of the cage ${scene.cage.name} belong to no face: they can be dragged but move nothing.`,
       );
     if (warnings.length) this.banner.warning(warnings.join(' '));
+  }
+
+  /** The user chose an up axis: remembered for this mesh, and the view is framed anew. */
+  private upAxisChanged(axis: UpAxis): void {
+    const scene = this.scene;
+    if (!scene) return;
+    this.upAxes.remember(meshKey(scene.mesh), axis);
+    this.viewer.setUp(axisVector(axis));
+    this.frameAll();
+    this.saveSoon();
   }
 
   private showMeshInMenu(): void {
@@ -439,7 +465,10 @@ export class App {
   setCamera(camera: CameraState): void {
     const view = this.viewer.camera;
     view.position.fromArray(camera.position);
-    if (camera.up) view.up.fromArray(camera.up);
+    if (camera.up) {
+      this.viewer.setUp(camera.up);
+      this.panel.showUpAxis(nearestAxis(camera.up));
+    }
     if (camera.fov) {
       view.fov = camera.fov;
       view.updateProjectionMatrix();

@@ -2,6 +2,7 @@
 // actions; all behaviour lives in the app.
 import GUI, { type Controller } from 'lil-gui';
 import { SAMPLES } from './samples';
+import type { UpAxis } from './up_axis';
 import { CAGE_SETTINGS_LIMITS, DEFAULT_CAGE_SETTINGS, type CageSettings, type CageSettingsKind } from '../core/cage';
 import { COORDINATE_KINDS, COORDINATE_LABELS, DEFAULT_COORDINATE_KIND, type CoordinateKind } from '../core/coordinate_kind';
 import { negativeCss, viridisCss, type InfluenceRange } from './influence';
@@ -17,6 +18,7 @@ export interface PanelActions {
   stretchChanged(axis: 0 | 1 | 2, value: number, final: boolean): void;
   reset(): void;
   cageVisibility(visible: boolean): void;
+  upAxisChanged(axis: UpAxis): void;
   coordinatesChanged(kind: CoordinateKind): void;
   influenceVisibility(visible: boolean): void;
   animationSettings(change: Partial<AnimationSettings>): void;
@@ -32,6 +34,7 @@ export class Panel {
   readonly gui = new GUI({ title: 'Cage deform' });
   readonly values = {
     sample: SAMPLES[0].id,
+    upAxis: 'y' as UpAxis,
     openMesh: () => this.actions.openFile('mesh'),
     openCage: () => this.actions.openFile('cage'),
     exportMesh: () => this.actions.exportObj('mesh'),
@@ -60,6 +63,7 @@ export class Panel {
   private readonly stretchControllers: Controller[] = [];
   private readonly report: HTMLElement;
   private sampleController: Controller;
+  private upAxisController: Controller;
   private cageKindController: Controller;
   private coordinatesController: Controller;
   private readonly legend: HTMLElement;
@@ -74,6 +78,10 @@ export class Panel {
       .onChange((id: string) => {
         if (id !== OPENED_FILE) actions.loadSample(id);
       });
+    this.upAxisController = file
+      .add(this.values, 'upAxis', { 'Y up': 'y', 'Z up': 'z', 'X up': 'x' })
+      .name('Up axis')
+      .onChange((axis: UpAxis) => actions.upAxisChanged(axis));
     file.add(this.values, 'openMesh').name('Open mesh…');
     file.add(this.values, 'openCage').name('Open cage…');
     file.add(this.values, 'exportMesh').name('Export deformed mesh (OBJ)');
@@ -181,6 +189,11 @@ export class Panel {
     return this.values.cageKind === 'faces'
       ? { kind: 'faces', value: this.values.targetFaces }
       : { kind: 'sparseness', value: this.values.sparseness };
+  }
+
+  showUpAxis(axis: UpAxis): void {
+    this.values.upAxis = axis;
+    this.upAxisController.updateDisplay();
   }
 
   /** The menu shows the mesh that is open: a sample, or a file's name as an extra entry. */

@@ -50,10 +50,27 @@ export class Viewer {
     return this.framesDrawn;
   }
 
+  /**
+   * Makes `up` the world's up direction for the camera and the orbit controls. OrbitControls
+   * reads camera.up only when constructed (its private _quat), so that rotation is set here too.
+   */
+  setUp(up: readonly [number, number, number]): void {
+    this.camera.up.set(up[0], up[1], up[2]).normalize();
+    const controls = this.controls as unknown as { _quat?: THREE.Quaternion; _quatInverse?: THREE.Quaternion };
+    if (!controls._quat || !controls._quatInverse) throw new Error('OrbitControls no longer keeps its up rotation in _quat');
+    controls._quat.setFromUnitVectors(this.camera.up, new THREE.Vector3(0, 1, 0));
+    controls._quatInverse.copy(controls._quat).invert();
+    this.controls.update();
+    this.requestFrame();
+  }
+
   /** Frames the camera on a bounding sphere, looking from the front-right and slightly above. */
   frame(center: THREE.Vector3, radius: number): void {
     const distance = radius / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2)) * 1.05;
-    const direction = new THREE.Vector3(0.55, 0.35, 1).normalize();
+    // (0.55, 0.35, 1) in a Y-up world, turned so that its "up" part follows camera.up.
+    const direction = new THREE.Vector3(0.55, 0.35, 1)
+      .normalize()
+      .applyQuaternion(new THREE.Quaternion().setFromUnitVectors(new THREE.Vector3(0, 1, 0), this.camera.up));
     this.camera.position.copy(center).addScaledVector(direction, distance);
     this.camera.near = distance / 100;
     this.camera.far = distance * 100;
