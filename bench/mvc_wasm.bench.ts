@@ -6,15 +6,18 @@
 //     worker_threads (points split in halves) relative to 1 worker;
 //   - the Green coordinates kernel on the same points in the same run: ns per pair and its
 //     ratio to MVC (green_over_mvc);
-//   - interpolation of 100k points × 300 cage vertices (random normalized weights): full
-//     frame and a 10%-moved frame, median ms; and the Green full frame (φ pass, per-face
-//     s n' from the cage, ψ pass over 596 faces) against the MVC full frame, same run.
+//   - interpolation (displacement form) of 100k points × 300 cage vertices and 1M × 200, in
+//     the float32 and the float16 weight store (random normalized weights): full frame and a
+//     10%-moved frame, median ms.
+//     And the Green full frame (φ pass, per-face s n' − n from the cage, ψ pass over 596
+//     faces) against the MVC full frame for 100k × 300, same run.
 //
-//   bash wasm/build.sh && npx tsx bench/mvc_wasm.bench.ts [--seconds 0.25] [--reps 5]
+//   bash wasm/build.sh && npx tsx bench/mvc_wasm.bench.ts [--seconds 0.25] [--reps 5] [--part mvc|interpolation]
 import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { Worker, isMainThread, parentPort, workerData } from 'node:worker_threads';
 import { Interpolator } from '../web/core/interpolator';
+import { WEIGHT_STORES, weightBytes, type WeightStore } from '../web/core/weight_store';
 import { loadCoreModule, type CoreModule } from '../web/core/wasm_module';
 import { readMeshFile as readObj } from '../tests/support/read_mesh';
 
@@ -148,8 +151,10 @@ async function main(): Promise<void> {
     if (existsSync(shared + m) && existsSync(shared + c)) pairs.push({ label, mesh: shared + m, cage: shared + c });
   }
 
+  // --part interpolation (or mvc) runs one half only.
+  const part = args.get('part') ?? 'all';
   const results: Record<string, unknown>[] = [];
-  for (const pair of pairs) {
+  for (const pair of part === 'interpolation' ? [] : pairs) {
     const mesh = readObj(pair.mesh);
     const cage = readObj(pair.cage);
     const t = cage.triangles.length / 3;
@@ -226,8 +231,16 @@ async function main(): Promise<void> {
     results.push(row);
   }
 
-  const interpolation = benchInterpolation(core, 100_000, 300, reps);
-  console.error(JSON.stringify(interpolation));
+  const interpolation: Record<string, number | string>[] = [];
+  for (const [points, cageVertices] of part === 'mvc' ? [] : [[100_000, 300], [1_000_000, 200]]) {
+    for (const store of ['float32', 'float16'] as const) {
+      const row = benchInterpolation(core, points, cageVertices, store, reps);
+      console.error(JSON.stringify(row));
+      interpolation.push(row);
+    }
+  }
+  const green = part === 'mvc' ? null : benchGreenFrame(core, 100_000, 300, Math.max(15, 3 * reps));
+  if (green) console.error(JSON.stringify(green));
   const byOptimized = results.map((r) => r.optimized_ns_per_pair as number);
   console.log(JSON.stringify({
     benchmark: 'mvc_wasm',
@@ -235,22 +248,35 @@ async function main(): Promise<void> {
     node: process.version,
     pairs: results,
     median_optimized_ns_per_pair: median(byOptimized),
-    median_green_over_mvc: median(results.map((r) => r.green_over_mvc as number)),
+    median_green_over_mvc: results.length ? median(results.map((r) => r.green_over_mvc as number)) : null,
     interpolation,
+    green_frame_100k_x_300: green,
   }));
 }
 
-/** Median ms of full and 10%-moved frames for n points × c cage vertices. */
-function benchInterpolation(core: CoreModule, n: number, c: number, reps: number): Record<string, number> {
+/**
+ * Median ms of full and 10%-moved frames for n points × c cage vertices in one weight store
+ * (random normalized weights, written in blocks as workers would deliver them). Every cage
+ * vertex is displaced from its rest position, so a full frame reads every weight.
+ */
+function benchInterpolation(core: CoreModule, n: number, c: number, store: WeightStore, reps: number): Record<string, number | string> {
   let seed = 12345;
   const next = () => ((seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0) / 4294967296);
-  const weights = new Float32Array(n * c);
-  const sums = new Float64Array(n);
-  for (let v = 0; v < c; v++) for (let p = 0; p < n; p++) sums[p] += weights[v * n + p] = next();
-  for (let v = 0; v < c; v++) for (let p = 0; p < n; p++) weights[v * n + p] /= sums[p];
-  const cage = new Float64Array(3 * c).map(() => next() * 10);
-  const interpolator = new Interpolator(core, n, c);
-  interpolator.setWeightColumns(0, weights, n);
+  const rest = new Float64Array(3 * n).map(() => next() * 10);
+  const restCage = new Float64Array(3 * c).map(() => next() * 10);
+  const interpolator = new Interpolator(core, rest, restCage, { store });
+  const blockPoints = 65536;
+  const block = new Float32Array(blockPoints * c);
+  const sums = new Float64Array(blockPoints);
+  for (let first = 0; first < n; first += blockPoints) {
+    const count = Math.min(blockPoints, n - first);
+    const w = block.subarray(0, count * c);
+    sums.fill(0);
+    for (let v = 0; v < c; v++) for (let p = 0; p < count; p++) sums[p] += w[v * count + p] = next();
+    for (let v = 0; v < c; v++) for (let p = 0; p < count; p++) w[v * count + p] /= sums[p];
+    interpolator.setWeightColumns(first, w, count);
+  }
+  const cage = restCage.map((x) => x + next() - 0.5);
   const frames = Math.max(15, 3 * reps);
   const fullMs: number[] = [];
   interpolator.full(cage);
@@ -270,15 +296,14 @@ function benchInterpolation(core: CoreModule, n: number, c: number, reps: number
     movedMs.push(performance.now() - start);
   }
   interpolator.dispose();
-  const green = benchGreenFrame(core, weights, n, c, cage, frames);
   return {
     points: n,
     cage_vertices: c,
+    store,
     moved_vertices: moved.length,
     full_ms: round(median(fullMs), 3),
     moved_10pct_ms: round(median(movedMs), 3),
-    weights_mb: round((4 * n * c) / 1e6, 1),
-    ...green,
+    weights_mb: round(weightBytes(n, c, store) / 1e6, 1),
   };
 }
 
@@ -288,35 +313,39 @@ function benchInterpolation(core: CoreModule, n: number, c: number, reps: number
  * The cage's 2c − 4 faces (a closed genus-0 cage's count) are random triples: the cost does
  * not depend on the topology.
  */
-function benchGreenFrame(core: CoreModule, weights: Float32Array, n: number, c: number, cage: Float64Array, frames: number): Record<string, number> {
+function benchGreenFrame(core: CoreModule, n: number, c: number, frames: number): Record<string, number> {
   let seed = 777;
   const next = () => ((seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0) / 4294967296);
   const f = 2 * c - 4;
   const triangles = new Int32Array(3 * f);
   for (let t = 0; t < f; t++) for (let k = 0; k < 3; k++) triangles[3 * t + k] = (t + k * 97) % c;
+  const cage = new Float64Array(3 * c).map(() => next() * 10);
   const alloc = (bytes: number) => core._malloc(bytes) >>> 0;
-  const phi = alloc(4 * n * c), psi = alloc(4 * n * f), out = alloc(12 * n);
-  const rest = alloc(24 * c), posed = alloc(24 * c), tris = alloc(12 * f), vectors = alloc(24 * f);
-  new Float32Array(core.HEAPU8.buffer, phi, n * c).set(weights);
+  const phi = alloc(4 * n * c), psi = alloc(4 * n * f), base = alloc(12 * n), out = alloc(12 * n);
+  const rest = alloc(24 * c), posed = alloc(24 * c), displacement = alloc(24 * c), tris = alloc(12 * f), vectors = alloc(24 * f);
+  new Float32Array(core.HEAPU8.buffer, phi, n * c).forEach((_, i, a) => (a[i] = next() / c));
   new Float32Array(core.HEAPU8.buffer, psi, n * f).forEach((_, i, a) => (a[i] = 0.01 * (next() - 0.5)));
+  new Float32Array(core.HEAPU8.buffer, base, 3 * n).forEach((_, i, a) => (a[i] = next() * 10));
   new Float64Array(core.HEAPU8.buffer, rest, 3 * c).set(cage);
   new Int32Array(core.HEAPU8.buffer, tris, 3 * f).set(triangles);
   const orientation = core._cd_green_orientation(rest, tris, f);
+  const float32 = WEIGHT_STORES.float32;
   const mvcMs: number[] = [], greenMs: number[] = [], frameRatios: number[] = [];
   for (let i = 0; i < frames + 1; i++) {
     const view = new Float64Array(core.HEAPU8.buffer, posed, 3 * c);
-    for (let k = 0; k < 3 * c; k++) view[k] = cage[k] * (1 + 0.01 * i);
+    const d = new Float64Array(core.HEAPU8.buffer, displacement, 3 * c);
+    for (let k = 0; k < 3 * c; k++) d[k] = (view[k] = cage[k] * (1 + 0.01 * (i + 1))) - cage[k];
     let start = performance.now();
-    core._cd_interpolate_full(phi, n, c, posed, out);
+    core._cd_interpolate_full(phi, float32, n, c, displacement, base, out);
     const mvc = performance.now() - start;
     start = performance.now();
-    core._cd_interpolate_full(phi, n, c, posed, out);
-    core._cd_green_face_vectors(rest, posed, 0, tris, orientation, 0, f, vectors);
+    core._cd_interpolate_full(phi, float32, n, c, displacement, base, out);
+    core._cd_green_face_vectors(rest, posed, rest, tris, orientation, 0, f, vectors);
     core._cd_green_add_face_columns(psi, n, 0, f, vectors, out);
     const green = performance.now() - start;
     if (i > 0) mvcMs.push(mvc), greenMs.push(green), frameRatios.push(green / mvc); // the first frame warms up
   }
-  for (const p of [phi, psi, out, rest, posed, tris, vectors]) core._free(p);
+  for (const p of [phi, psi, base, out, rest, posed, displacement, tris, vectors]) core._free(p);
   return {
     cage_faces: f,
     green_full_ms: round(median(greenMs), 3),

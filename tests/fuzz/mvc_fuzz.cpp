@@ -218,8 +218,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // W · cage must be finite wherever it fits float32 (Σ|w| · largest coordinate < 1e30).
   double largest = 0;
   for (double x : cage.V) largest = std::max(largest, std::fabs(x));
-  std::vector<float> out(3 * static_cast<size_t>(nP) + 1);
-  cagedeform::interpolateFull(W.data(), nP, nC, cage.V.data(), out.data());
+  // (Displacement form with a zero base and the cage itself as the vectors: out = W · cage.)
+  std::vector<float> out(3 * static_cast<size_t>(nP) + 1), zero(3 * static_cast<size_t>(nP) + 1, 0.0f);
+  cagedeform::interpolateFull(W.data(), cagedeform::WeightStore::Float32, nP, nC, cage.V.data(), zero.data(), out.data());
   for (int p = 0; p < nP; ++p)
     if (magnitudes[p] * largest < 1e30)
       for (int k = 0; k < 3; ++k) require(std::isfinite(out[3 * p + k]), "interpolated point not finite", out[3 * p + k]);

@@ -45,7 +45,7 @@ const posePaths = poses.map((p, k) => {
 async function appMeshes(interpolation: Interpolation, at: number[]): Promise<{ meshes: Float32Array[]; diagonal: number }> {
   const core = await loadCoreForTests();
   const n = mesh.positions.length / 3;
-  const interpolator = new Interpolator(core, n, cage.positions.length / 3);
+  const interpolator = new Interpolator(core, mesh.positions, cage.positions);
   interpolator.setWeightColumns(0, computeWeights(core, mesh.positions, cage.positions, cage.triangles), n);
   const keys = posePaths.map((p) => parseObj('pose.obj', readFileSync(p)).positions);
   const display = new Float64Array(cage.positions.length);

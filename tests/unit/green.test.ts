@@ -213,7 +213,7 @@ describe('GreenInterpolator (wasm) on spot + spot_cage200', () => {
   it('gives Σφv\' + Σψ s n\' for a posed cage, and the same through a drag of a few vertices', async () => {
     const core = await loadCoreForTests();
     const w = computeGreenCoordinates(core, mesh.positions, cage.positions, cage.triangles);
-    const interpolator = new GreenInterpolator(core, n, cage.positions, cage.triangles);
+    const interpolator = new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles);
     try {
       // In two blocks, as the workers deliver them.
       const half = Math.floor(n / 2), rows = w.length / n;

@@ -3,6 +3,7 @@
 // consistency of the per-frame interpolation.
 import { describe, expect, it } from 'vitest';
 import { Interpolator } from '../../web/core/interpolator';
+import { chooseWeightStore, weightBytes } from '../../web/core/weight_store';
 import { computeWeights, computeWeightsReference } from '../../web/core/mvc';
 import { fixturePath, loadCoreForTests } from './support/load_core';
 import { readMeshFile } from '../support/read_mesh';
@@ -161,11 +162,12 @@ describe('computeWeights (wasm) on spot + spot_cage200', () => {
   });
 });
 
-describe('Interpolator (wasm)', () => {
-  it('assembles blocks from point ranges and reproduces the rest pose', async () => {
+describe.each(['float32', 'float16'] as const)('Interpolator (wasm), %s store', (store) => {
+  it('assembles blocks from point ranges and gives the input positions bit for bit at rest', async () => {
     const core = await loadCoreForTests();
-    const interpolator = new Interpolator(core, n, c);
+    const interpolator = new Interpolator(core, mesh.positions, cage.positions, { store });
     try {
+      expect(interpolator.store).toBe(store);
       // Two ranges, as two workers would bind them.
       const split = 1234;
       for (const [first, count] of [[0, split], [split, n - split]]) {
@@ -174,17 +176,24 @@ describe('Interpolator (wasm)', () => {
       }
       const rest = interpolator.full(cage.positions);
       expect(rest.length).toBe(3 * n);
-      expect(maxAbsDifference(rest, mesh.positions)).toBeLessThan(1e-5 * meshDiagonal);
-      expect(interpolator.heapBytes).toBeGreaterThanOrEqual(4 * n * c);
+      expect(Buffer.from(rest.buffer, rest.byteOffset, rest.byteLength).equals(Buffer.from(Float32Array.from(mesh.positions).buffer))).toBe(true);
+      // A small move of every cage vertex reads every weight: the mesh moves by about as much.
+      const nudged = cage.positions.map((x) => x + 1e-3 * meshDiagonal);
+      const moved = interpolator.full(nudged);
+      expect(maxAbsDifference(moved, mesh.positions.map((x) => x + 1e-3 * meshDiagonal))).toBeLessThan(2e-6 * meshDiagonal);
+      expect(interpolator.heapBytes).toBeGreaterThanOrEqual((store === 'float16' ? 2 : 4) * n * c);
     } finally {
       interpolator.dispose();
     }
   });
 
-  it('moved() after beginMoved() matches full() of the moved cage', async () => {
+  it('moved() after beginMoved() matches full() and the float64 reference within 1e-4 of the diagonal', async () => {
     const core = await loadCoreForTests();
     const weights = computeWeights(core, mesh.positions, cage.positions, cage.triangles);
-    const interpolator = new Interpolator(core, n, c);
+    const reference = computeWeightsReference(core, mesh.positions, cage.positions, cage.triangles);
+    const interpolator = new Interpolator(core, mesh.positions, cage.positions, { store });
+    // float32 weights agree with the kernel's own weights to float rounding; float16 to the bound of weight_store.ts.
+    const tolerance = store === 'float16' ? 1e-4 : 2e-6;
     try {
       interpolator.setWeightColumns(0, weights, n);
       const next = random(77);
@@ -192,21 +201,58 @@ describe('Interpolator (wasm)', () => {
       interpolator.beginMoved(cage.positions);
       const posed = cage.positions.slice();
       for (let frame = 0; frame < 3; frame++) {
-        for (const v of indices) for (let k = 0; k < 3; k++) posed[3 * v + k] += 0.05 * (next() - 0.5) * meshDiagonal;
+        for (const v of indices) for (let k = 0; k < 3; k++) posed[3 * v + k] += 0.1 * (next() - 0.5) * meshDiagonal;
         const moved = interpolator.moved(indices, posed).slice();
-        const expected = combine(weights, n, posed);
-        expect(maxAbsDifference(moved, expected)).toBeLessThan(2e-6 * meshDiagonal);
+        expect(maxAbsDifference(moved, combine(reference, n, posed))).toBeLessThan(tolerance * meshDiagonal);
       }
       const full = interpolator.full(posed).slice();
-      expect(maxAbsDifference(full, combine(weights, n, posed))).toBeLessThan(2e-6 * meshDiagonal);
+      expect(maxAbsDifference(full, combine(reference, n, posed))).toBeLessThan(tolerance * meshDiagonal);
       // A new drag from the posed cage starts from the current positions.
       interpolator.beginMoved(posed);
       const again = interpolator.moved(new Int32Array([5]), posed);
       expect(maxAbsDifference(again, full)).toBe(0);
       expect(() => interpolator.moved(new Int32Array([c]), posed)).toThrow(RangeError);
+      // Back at rest: exact again.
+      expect(interpolator.full(cage.positions)).toEqual(Float32Array.from(mesh.positions));
     } finally {
       interpolator.dispose();
     }
     expect(() => interpolator.full(cage.positions)).toThrow(/dispose/);
+  });
+});
+
+describe('weight store choice', () => {
+  it('keeps float32 up to 128 MiB of float32 weights and picks float16 above, unless told', () => {
+    expect(chooseWeightStore(100_000, 300)).toBe('float32');
+    expect(chooseWeightStore(1_000_000, 200)).toBe('float16');
+    expect(chooseWeightStore(1_000_000, 200, 'float32')).toBe('float32');
+    expect(chooseWeightStore(10, 10, 'float16')).toBe('float16');
+    expect(weightBytes(1_000_000, 200, 'float16')).toBe(400_000_000);
+  });
+
+  it('stores float16 blocks as given and refuses them for a float32 store', async () => {
+    const core = await loadCoreForTests();
+    const f16 = new Interpolator(core, mesh.positions, cage.positions, { store: 'float16' });
+    const f32 = new Interpolator(core, mesh.positions, cage.positions, { store: 'float32' });
+    try {
+      const weights = computeWeights(core, mesh.positions, cage.positions, cage.triangles);
+      f16.setWeightColumns(0, weights, n);
+      const fromFloats = f16.full(cage.positions.map((x, i) => x + (i % 7) * 0.01)).slice();
+      // 16-bit codes of the same weights, converted in wasm, as a worker would send them.
+      const codes = new Uint16Array(n * c);
+      const src = core._malloc(4 * n * c) >>> 0;
+      const dst = core._malloc(2 * n * c) >>> 0;
+      new Float32Array(core.HEAPU8.buffer, src, n * c).set(weights);
+      core._cd_floats_to_weights16(src, n * c, dst);
+      codes.set(new Uint16Array(core.HEAPU8.buffer, dst, n * c));
+      core._free(src);
+      core._free(dst);
+      f16.setWeightColumns(0, codes, n);
+      expect(f16.full(cage.positions.map((x, i) => x + (i % 7) * 0.01))).toEqual(fromFloats);
+      expect(() => f32.setWeightColumns(0, codes, n)).toThrow(/float16/);
+    } finally {
+      f16.dispose();
+      f32.dispose();
+    }
   });
 });

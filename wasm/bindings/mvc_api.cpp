@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "mvc/float16_weights.h"
 #include "mvc/interpolate.h"
 #include "mvc/mean_value_coordinates.h"
 #include "mvc/mvc_reference.h"
@@ -27,17 +28,29 @@ EMSCRIPTEN_KEEPALIVE int cd_mvc_weights_reference(const double* points, int poin
       points, pointCount, cageVertices, cageVertexCount, cageTriangles, cageTriangleCount, weights));
 }
 
-// out (#P by 3 float32) = W · cage.
-EMSCRIPTEN_KEEPALIVE void cd_interpolate_full(const float* weights, int pointCount, int cageVertexCount,
-                                              const double* cage, float* out) {
-  cagedeform::interpolateFull(weights, pointCount, cageVertexCount, cage, out);
+// out (#P by 3 float32) = base + W · vectors (vectors e.g. cage − restCage); store is
+// cagedeform::WeightStore as int (0 float32, 1 float16). base may equal out.
+EMSCRIPTEN_KEEPALIVE void cd_interpolate_full(const void* weights, int store, int pointCount, int columnCount,
+                                              const double* vectors, const float* base, float* out) {
+  cagedeform::interpolateFull(weights, static_cast<cagedeform::WeightStore>(store), pointCount, columnCount, vectors,
+                              base, out);
 }
 
-// out = base + Σ_k W[:, moved[k]] · delta[k] (base may equal out).
-EMSCRIPTEN_KEEPALIVE void cd_interpolate_moved(const float* weights, int pointCount, int cageVertexCount,
-                                               const int32_t* moved, int movedCount, const double* delta,
-                                               const float* base, float* out) {
-  cagedeform::interpolateMoved(weights, pointCount, cageVertexCount, moved, movedCount, delta, base, out);
+// out = base + Σ_k W[moved[k]] · vectors[k] (base may equal out).
+EMSCRIPTEN_KEEPALIVE void cd_interpolate_moved(const void* weights, int store, int pointCount, const int32_t* moved,
+                                               int movedCount, const double* vectors, const float* base, float* out) {
+  cagedeform::interpolateMoved(weights, static_cast<cagedeform::WeightStore>(store), pointCount, moved, movedCount,
+                               vectors, base, out);
+}
+
+// out[i] = the 16-bit weight code of in[i], nearest even, saturating (mvc/float16_weights.h).
+EMSCRIPTEN_KEEPALIVE void cd_floats_to_weights16(const float* in, int count, uint16_t* out) {
+  cagedeform::floatsToWeights16(in, static_cast<size_t>(count), out);
+}
+
+// out[i] = the value of code in[i], exactly.
+EMSCRIPTEN_KEEPALIVE void cd_weights16_to_floats(const uint16_t* in, int count, float* out) {
+  cagedeform::weights16ToFloats(in, static_cast<size_t>(count), out);
 }
 
 }  // extern "C"

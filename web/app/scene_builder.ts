@@ -4,6 +4,7 @@
 import type { CoreModule } from '../core/wasm_module';
 import type { CoreWorkerPool } from '../core/worker_pool';
 import { Interpolator } from '../core/interpolator';
+import { chooseWeightStore, weightBytes } from '../core/weight_store';
 import { GreenInterpolator } from '../core/green_interpolator';
 import type { Deformation } from '../core/deformation';
 import { COORDINATE_LABELS, coordinateColumns, type CoordinateKind } from '../core/coordinate_kind';
@@ -15,8 +16,9 @@ import type { CageDocument, MeshDocument } from './documents';
 import type { StatusLine } from './status_line';
 import type { Task } from './task_runner';
 
-/** Weights above this many bytes are refused before binding (4 bytes per mesh vertex × column:
- *  a column per cage vertex for MVC, per cage vertex and per cage face for Green). */
+/** Coordinates above this many bytes are refused before binding: the weights (MVC) or φ (Green)
+ *  in the store chosen for the mesh (weight_store.ts), plus 4 bytes per mesh vertex × cage face
+ *  of ψ for Green. */
 export const WEIGHT_BUDGET_BYTES = 1024 * 1024 * 1024;
 
 /** A bound mesh and cage with everything needed to draw and deform them. */
@@ -49,8 +51,10 @@ export async function bindScene(
   const mesh = meshDoc.mesh;
   const pointCount = mesh.positions.length / 3;
   const cageCount = cage.positions.length / 3;
-  const bytes = 4 * pointCount * coordinateColumns(kind, cageCount, cage.triangles.length / 3);
-  const what = kind === 'green' ? 'Green coordinates' : 'weights';
+  const store = chooseWeightStore(pointCount, cageCount);
+  const faceColumns = coordinateColumns(kind, cageCount, cage.triangles.length / 3) - cageCount;
+  const bytes = weightBytes(pointCount, cageCount, store) + 4 * pointCount * faceColumns;
+  const what = kind === 'green' ? `Green coordinates (φ in ${store})` : `${store} weights`;
   if (bytes > WEIGHT_BUDGET_BYTES) {
     throw new Error(
       `Binding ${pointCount.toLocaleString('en')} vertices to ${cageCount} cage vertices needs ` +
@@ -78,7 +82,9 @@ export async function bindScene(
   task.check();
   cage.quality = report;
   const interpolator: Deformation & { dispose(): void } =
-    kind === 'green' ? new GreenInterpolator(core, pointCount, cage.positions, cage.triangles) : new Interpolator(core, pointCount, cageCount);
+    kind === 'green'
+      ? new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { store })
+      : new Interpolator(core, mesh.positions, cage.positions, { store });
   try {
     for (const block of blocks) {
       if (interpolator instanceof GreenInterpolator) interpolator.setCoordinateColumns(block.firstPoint, block.weights, block.pointCount);
@@ -87,7 +93,7 @@ export async function bindScene(
     const pose = new CagePose(cage.positions);
     const meshView = new MeshView(interpolator.full(pose.display), Uint32Array.from(mesh.triangles));
     const cageView = new CageView(cage.positions, cage.triangles);
-    status.done(`bound ${pointCount}×${cageCount}, ${COORDINATE_LABELS[kind]} (${(bytes / 2 ** 20).toFixed(1)} MiB)`, performance.now() - start);
+    status.done(`bound ${pointCount}×${cageCount}, ${COORDINATE_LABELS[kind]} (${(bytes / 2 ** 20).toFixed(1)} MiB, ${store})`, performance.now() - start);
     return { mesh: meshDoc, cage, meshView, cageView, kind, interpolator, deformer: new Deformer(interpolator, pose, meshView, cageView) };
   } catch (error) {
     interpolator.dispose(); // the weights are the largest block of the heap

@@ -11,7 +11,7 @@ export async function bindInterpolator(
   cage: { positions: Float64Array; triangles: Int32Array },
 ): Promise<Interpolator> {
   const core = await loadNodeCore();
-  const interpolator = new Interpolator(core, points.length / 3, cage.positions.length / 3);
+  const interpolator = new Interpolator(core, points, cage.positions);
   try {
     await bindInChunks(points, cage.positions, cage.triangles, Math.min(availableParallelism(), 8), 8192, (chunk) =>
       interpolator.setWeightColumns(chunk.firstPoint, chunk.weights, chunk.pointCount),

@@ -31,8 +31,8 @@ export async function deformCommand(args: string[]): Promise<object> {
   const pointCount = mesh.positions.length / 3;
   const green = kind === 'green';
   const interpolator = green
-    ? new GreenInterpolator(core, pointCount, cage.positions, cage.triangles)
-    : new Interpolator(core, pointCount, cage.positions.length / 3);
+    ? new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles)
+    : new Interpolator(core, mesh.positions, cage.positions);
   try {
     await bindInChunks(mesh.positions, cage.positions, cage.triangles, Math.min(availableParallelism(), 8), 8192, (chunk) =>
       interpolator instanceof GreenInterpolator

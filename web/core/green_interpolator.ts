@@ -1,18 +1,21 @@
 // Per-frame deformation with Green coordinates on the main thread:
-//   x' = Σ_c φ_c v'_c + Σ_t ψ_t s_t n'_t
+//   x' = Σ_c φ_c v'_c + Σ_t ψ_t s_t n'_t,
+// evaluated in displacement form x' = x + Σ_c φ_c (v'_c − v_c) + Σ_t ψ_t (s_t n'_t − n_t)
+// (equal, since x = Σ φ_c v_c + Σ ψ_t n_t): the rest pose is the input positions, and the φ
+// block may use the compact store (interpolator.ts, weight_store.ts).
 // The φ pass is the MVC Interpolator itself (same product on the φ rows); the ψ pass adds,
-// in place on the Interpolator's output block, Σ_t ψ_t (s_t n'_t) with one vector per face
-// recomputed from the current cage (wasm/src/green/green_interpolate.h). During a drag, the
+// in place on the Interpolator's output block, Σ_t ψ_t (s_t n'_t − n_t) with one vector per
+// face recomputed from the current cage (wasm/src/green/green_interpolate.h). During a drag, the
 // Interpolator updates the moved vertices' φ columns and the ψ pass adds the change of s n'
 // of the faces touching a moved vertex only, so the cost follows the moved count here too.
 //
-// Memory: the Interpolator's 4·N·C bytes plus 4·N·T bytes of ψ (T cage faces) and O(C + T)
+// Memory: the Interpolator's bytes (weight_store.ts) plus 4·N·T bytes of ψ (T cage faces) and O(C + T)
 // of scratch, all allocated by the constructor; frames allocate nothing. Returned positions
 // are the Interpolator's heap views (see interpolator.ts: overwritten by the next call,
 // detached when the wasm memory grows).
 import type { CoreModule } from './wasm_module';
 import { CoreError } from './status';
-import { Interpolator } from './interpolator';
+import { Interpolator, type InterpolatorOptions } from './interpolator';
 
 export class GreenInterpolator {
   private readonly phi: Interpolator;
@@ -37,21 +40,26 @@ export class GreenInterpolator {
   readonly cageVertexCount: number;
   readonly cageTriangleCount: number;
 
+  readonly pointCount: number;
+
   /**
-   * @param pointCount     N
+   * @param rest           N×3 rest positions of the deformed points
    * @param restCage       C×3, the cage the coordinates are computed for
    * @param cageTriangles  T×3, as given to the Green kernel
+   * @param options        the φ block's store (ψ stays float32)
    * @throws CoreError (out of memory) when the heap cannot hold the blocks
    */
   constructor(
     private readonly core: CoreModule,
-    readonly pointCount: number,
+    rest: Float64Array | Float32Array,
     restCage: Float64Array,
     cageTriangles: Int32Array,
+    options: InterpolatorOptions = {},
   ) {
+    const pointCount = (this.pointCount = rest.length / 3);
     const c = (this.cageVertexCount = restCage.length / 3);
     const t = (this.cageTriangleCount = cageTriangles.length / 3);
-    this.phi = new Interpolator(core, pointCount, c);
+    this.phi = new Interpolator(core, rest, restCage, options);
     const blocks: number[] = [];
     const alloc = (bytes: number): number => {
       const pointer = core._malloc(Math.max(bytes, 16)) >>> 0;
@@ -115,7 +123,8 @@ export class GreenInterpolator {
     const out = this.phi.full(cage);
     this.heapViews().cage.set(cage);
     const t = this.cageTriangleCount;
-    this.core._cd_green_face_vectors(this.rest, this.cageBlock, 0, this.triangles, this.orientation, 0, t, this.vectors);
+    // Displacement form: the φ pass gave rest + Σ φ_c (v'_c − v_c), so the ψ pass adds s n' − n.
+    this.core._cd_green_face_vectors(this.rest, this.cageBlock, this.rest, this.triangles, this.orientation, 0, t, this.vectors);
     this.core._cd_green_add_face_columns(this.psi, this.pointCount, 0, t, this.vectors, out.byteOffset);
     return out;
   }

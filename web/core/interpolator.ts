@@ -1,23 +1,42 @@
-// Per-frame deformation on the main thread: the MVC weights live in one wasm heap block and
-// each frame is one call into the SIMD kernels of wasm/src/mvc/interpolate.h.
+// Per-frame deformation on the main thread: the weights live in one wasm heap block and each
+// frame is one call into the SIMD kernels of wasm/src/mvc/interpolate.h, in displacement form
 //
-// Memory: 4·N·C bytes of float32 weights (N points, C cage vertices; 100k × 300 = 120 MB),
-// plus 24·N bytes for the base and out positions and 52·C bytes of per-frame scratch. All of
-// it is allocated by the constructor; frames allocate nothing.
+//     mesh = rest + W · (cage − restCage)
+//
+// so the rest pose is the input positions bit for bit (as float32) in every weight store, and
+// weight rounding errors grow with how far the cage moved, not with where it is
+// (weight_store.ts states the float16 bound). The kernel pass is generic — out = base + M · V
+// over the columns of a coefficient block — so a second block (another coordinate type's
+// per-face terms) can be added after the weight pass with base = out.
+//
+// Memory: bytesPerWeight·N·C for the weights (N points, C cage vertices; 1M × 200 in float16 =
+// 400 MB), 36·N bytes for the rest, base and out positions and 52·C bytes of per-frame
+// scratch. All of it is allocated by the constructor; frames allocate nothing.
 //
 // Returned positions are VIEWS of the heap out block: they are overwritten by the next call
 // and detached when the wasm memory grows (any allocation in the core may grow it). Copy
 // them (.slice()) to keep them, and re-read them after any call.
 import type { CoreModule } from './wasm_module';
 import { CoreError } from './status';
+import { WEIGHT_STORES, bytesPerWeight, chooseWeightStore, type WeightStore, type WeightStoreChoice } from './weight_store';
+
+export interface InterpolatorOptions {
+  /** Weight precision; 'auto' (the default) picks float16 for large matrices (weight_store.ts). */
+  store?: WeightStoreChoice;
+}
 
 export class Interpolator {
+  readonly pointCount: number;
+  readonly cageVertexCount: number;
+  readonly store: WeightStore;
+  private readonly storeCode: number;
   private readonly weights: number;
+  private readonly rest: number;
   private readonly base: number;
   private readonly out: number;
-  private readonly cageBlock: number;
-  private readonly delta: number;
+  private readonly vectors: number;
   private readonly indices: number;
+  private readonly restCage: Float64Array;
   /** The cage the out block currently corresponds to, and whether it is valid. */
   private readonly outCage: Float64Array;
   private outValid = false;
@@ -27,23 +46,28 @@ export class Interpolator {
   private readonly seen: Uint8Array;
   private disposed = false;
   /** Views of the heap blocks, rebuilt only when memory growth replaces the buffer. */
-  private views?: { buffer: ArrayBufferLike; out: Float32Array; cage: Float64Array; delta: Float64Array; indices: Int32Array; weights: Float32Array };
+  private views?: { buffer: ArrayBufferLike; out: Float32Array; vectors: Float64Array; indices: Int32Array; weights: Float32Array | Uint16Array };
+  /** Value of every 16-bit weight code, built on first use by sumColumns (256 KB). */
+  private decodeTable?: Float32Array;
 
   /**
-   * @param pointCount       N, the deformed points
-   * @param cageVertexCount  C
+   * @param rest      N×3 rest positions of the deformed points (kept as float32)
+   * @param restCage  C×3 cage positions the weights were computed for
    * @throws CoreError (out of memory) when the heap cannot hold the blocks
    */
   constructor(
     private readonly core: CoreModule,
-    readonly pointCount: number,
-    readonly cageVertexCount: number,
+    rest: Float64Array | Float32Array,
+    restCage: Float64Array,
+    options: InterpolatorOptions = {},
   ) {
-    if (!Number.isInteger(pointCount) || !Number.isInteger(cageVertexCount) || pointCount < 0 || cageVertexCount < 0) {
-      throw new RangeError('point and cage vertex counts must be non-negative integers');
+    if (rest.length % 3 !== 0 || restCage.length % 3 !== 0) {
+      throw new RangeError('rest positions and rest cage must hold whole xyz triples');
     }
-    const n = pointCount;
-    const c = cageVertexCount;
+    const n = (this.pointCount = rest.length / 3);
+    const c = (this.cageVertexCount = restCage.length / 3);
+    this.store = chooseWeightStore(n, c, options.store);
+    this.storeCode = WEIGHT_STORES[this.store];
     const blocks: number[] = [];
     const alloc = (bytes: number): number => {
       // >>> 0: heap addresses above 2 GB come back from wasm as negative int32.
@@ -55,28 +79,34 @@ export class Interpolator {
       blocks.push(pointer);
       return pointer;
     };
-    this.weights = alloc(4 * n * c);
+    const weightBytes = bytesPerWeight(this.store) * n * c;
+    this.weights = alloc(weightBytes);
+    this.rest = alloc(12 * n);
     this.base = alloc(12 * n);
     this.out = alloc(12 * n);
-    this.cageBlock = alloc(24 * c);
-    this.delta = alloc(24 * c);
+    this.vectors = alloc(24 * c);
     this.indices = alloc(4 * c);
-    new Float32Array(core.HEAPU8.buffer, this.weights, n * c).fill(0);
+    // Zero weights until the blocks arrive: unbound points stay at rest.
+    core.HEAPU8.fill(0, this.weights, this.weights + weightBytes);
+    new Float32Array(core.HEAPU8.buffer, this.rest, 3 * n).set(rest);
+    this.restCage = restCage.slice();
     this.outCage = new Float64Array(3 * c);
     this.snapshot = new Float64Array(3 * c);
     this.seen = new Uint8Array(c);
   }
 
-  /** Bytes held in the wasm heap: 4·N·C for the weights plus the small blocks. */
+  /** Bytes held in the wasm heap: the weights in their store plus the position and scratch blocks. */
   get heapBytes(): number {
-    return 4 * this.pointCount * this.cageVertexCount + 24 * this.pointCount + 52 * this.cageVertexCount;
+    return bytesPerWeight(this.store) * this.pointCount * this.cageVertexCount + 36 * this.pointCount + 28 * this.cageVertexCount;
   }
 
   /**
    * Copies the weights of points [firstPoint, firstPoint + blockPointCount) into place, as
-   * computed (e.g. by a worker) for that range: block[c * blockPointCount + p].
+   * computed (e.g. by a worker) for that range: block[c * blockPointCount + p]. A float32
+   * block is converted to the store (in wasm); a Uint16Array block holds binary16 weights and
+   * needs the float16 store.
    */
-  setWeightColumns(firstPoint: number, block: Float32Array, blockPointCount: number): void {
+  setWeightColumns(firstPoint: number, block: Float32Array | Uint16Array, blockPointCount: number): void {
     this.checkAlive();
     const n = this.pointCount;
     const c = this.cageVertexCount;
@@ -86,23 +116,43 @@ export class Interpolator {
     if (block.length !== blockPointCount * c) {
       throw new RangeError(`a block for ${blockPointCount} points and ${c} cage vertices needs ${blockPointCount * c} weights, got ${block.length}`);
     }
-    const heap = new Float32Array(this.core.HEAPU8.buffer, this.weights, n * c);
-    for (let v = 0; v < c; v++) {
-      heap.set(block.subarray(v * blockPointCount, (v + 1) * blockPointCount), v * n + firstPoint);
-    }
     this.outValid = false;
     this.snapshotValid = false;
+    if (block instanceof Uint16Array) {
+      if (this.store !== 'float16') throw new RangeError('a float16 block needs the float16 weight store');
+      const heap = new Uint16Array(this.core.HEAPU8.buffer, this.weights, n * c);
+      for (let v = 0; v < c; v++) heap.set(block.subarray(v * blockPointCount, (v + 1) * blockPointCount), v * n + firstPoint);
+      return;
+    }
+    if (this.store === 'float32') {
+      const heap = new Float32Array(this.core.HEAPU8.buffer, this.weights, n * c);
+      for (let v = 0; v < c; v++) heap.set(block.subarray(v * blockPointCount, (v + 1) * blockPointCount), v * n + firstPoint);
+      return;
+    }
+    // float32 → float16 one column at a time through a scratch block (bind time, not per frame).
+    const scratch = this.core._malloc(Math.max(4 * blockPointCount, 16)) >>> 0;
+    if (scratch === 0) throw new CoreError(6, 'allocating ' + 4 * blockPointCount + ' bytes to convert weights');
+    try {
+      for (let v = 0; v < c; v++) {
+        new Float32Array(this.core.HEAPU8.buffer, scratch, blockPointCount).set(block.subarray(v * blockPointCount, (v + 1) * blockPointCount));
+        this.core._cd_floats_to_weights16(scratch, blockPointCount, this.weights + 2 * (v * n + firstPoint));
+      }
+    } finally {
+      this.core._free(scratch);
+    }
   }
 
   /**
-   * Deformed positions for `cage` (C×3): out = W · cage, reading every weight.
+   * Deformed positions for `cage` (C×3): out = rest + W · (cage − restCage), reading the
+   * weight columns of every cage vertex that is not at its rest position.
    * @returns N×3 float32 view of the heap (see the note at the top of this file)
    */
   full(cage: Float64Array): Float32Array {
     this.checkAlive();
     this.checkCage(cage);
-    this.heapViews().cage.set(cage);
-    this.core._cd_interpolate_full(this.weights, this.pointCount, this.cageVertexCount, this.cageBlock, this.out);
+    const vectors = this.heapViews().vectors;
+    for (let i = 0; i < vectors.length; i++) vectors[i] = cage[i] - this.restCage[i];
+    this.core._cd_interpolate_full(this.weights, this.storeCode, this.pointCount, this.cageVertexCount, this.vectors, this.rest, this.out);
     this.outCage.set(cage);
     this.outValid = true;
     return this.outView();
@@ -134,7 +184,7 @@ export class Interpolator {
     this.checkCage(cage);
     if (!this.snapshotValid) this.beginMoved(cage);
     const c = this.cageVertexCount;
-    const { indices: heapIndices, delta: heapDelta } = this.heapViews();
+    const { indices: heapIndices, vectors: heapDelta } = this.heapViews();
     this.outCage.set(this.snapshot);
     let count = 0;
     for (let j = 0; j < indices.length; j++) {
@@ -150,9 +200,7 @@ export class Interpolator {
       count++;
     }
     for (let j = 0; j < count; j++) this.seen[heapIndices[j]] = 0;
-    this.core._cd_interpolate_moved(
-      this.weights, this.pointCount, c, this.indices, count, this.delta, this.base, this.out,
-    );
+    this.core._cd_interpolate_moved(this.weights, this.storeCode, this.pointCount, this.indices, count, this.vectors, this.base, this.out);
     this.outValid = true;
     return this.outView();
   }
@@ -168,19 +216,41 @@ export class Interpolator {
     if (target.length !== n) throw new RangeError(`expected ${n} values, got ${target.length}`);
     target.fill(0);
     const weights = this.heapViews().weights;
+    const table = weights instanceof Uint16Array ? this.weight16Values() : null;
     for (let k = 0; k < indices.length; k++) {
       const v = indices[k];
       if (!(v >= 0 && v < this.cageVertexCount)) throw new RangeError(`cage vertex index ${v} is outside 0..${this.cageVertexCount - 1}`);
       const column = v * n;
-      for (let p = 0; p < n; p++) target[p] += weights[column + p];
+      if (table) for (let p = 0; p < n; p++) target[p] += table[weights[column + p]];
+      else for (let p = 0; p < n; p++) target[p] += weights[column + p];
     }
+  }
+
+  /** The float value of each of the 65,536 codes of the float16 store, decoded by the wasm kernel. */
+  private weight16Values(): Float32Array {
+    if (this.decodeTable) return this.decodeTable;
+    const table = new Float32Array(65536);
+    const codes = this.core._malloc(2 * 65536) >>> 0;
+    const values = this.core._malloc(4 * 65536) >>> 0;
+    if (codes === 0 || values === 0) {
+      this.core._free(codes);
+      this.core._free(values);
+      throw new CoreError(6, 'allocating the weight decoding table');
+    }
+    const heapCodes = new Uint16Array(this.core.HEAPU8.buffer, codes, 65536);
+    for (let i = 0; i < 65536; i++) heapCodes[i] = i;
+    this.core._cd_weights16_to_floats(codes, 65536, values);
+    table.set(new Float32Array(this.core.HEAPU8.buffer, values, 65536));
+    this.core._free(codes);
+    this.core._free(values);
+    return (this.decodeTable = table);
   }
 
   /** Frees the heap blocks; the object is unusable afterwards. */
   dispose(): void {
     if (this.disposed) return;
     this.disposed = true;
-    for (const p of [this.weights, this.base, this.out, this.cageBlock, this.delta, this.indices]) this.core._free(p);
+    for (const p of [this.weights, this.rest, this.base, this.out, this.vectors, this.indices]) this.core._free(p);
   }
 
   private outView(): Float32Array {
@@ -194,10 +264,12 @@ export class Interpolator {
       this.views = {
         buffer,
         out: new Float32Array(buffer, this.out, 3 * this.pointCount),
-        cage: new Float64Array(buffer, this.cageBlock, 3 * c),
-        delta: new Float64Array(buffer, this.delta, 3 * c),
+        vectors: new Float64Array(buffer, this.vectors, 3 * c),
         indices: new Int32Array(buffer, this.indices, c),
-        weights: new Float32Array(buffer, this.weights, this.pointCount * c),
+        weights:
+          this.store === 'float16'
+            ? new Uint16Array(buffer, this.weights, this.pointCount * c)
+            : new Float32Array(buffer, this.weights, this.pointCount * c),
       };
     }
     return this.views;
