@@ -32,10 +32,11 @@ let playback: object, glb: object;
 // ---- playback frame, 100k × 300 ----------------------------------------------------------------
 {
   const N = 100_000, C = 300, K = 5;
-  const interpolator = new Interpolator(core, N, C);
   // Random normalized weights, deterministic (the kernel's cost does not depend on the values).
   let seed = 12345;
   const random = () => ((seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0) / 2 ** 32);
+  // Rest positions and a rest cage the keys all differ from, so every frame reads every weight.
+  const interpolator = new Interpolator(core, Float64Array.from({ length: 3 * N }, () => random()), new Float64Array(3 * C).fill(-1));
   const block = new Float32Array(N * C);
   for (let p = 0; p < N; p++) {
     let sum = 0;
@@ -76,7 +77,7 @@ let playback: object, glb: object;
   const poses = [rest, rotateBeyond(rest, 0.8, 30), rotateBeyond(rotateBeyond(rest, 0.8, -20), 0.2, 25), rotateBeyond(rest, 0.2, -30), rest];
   poses.forEach((pose, k) => track.add(k * 0.9, pose, [1, 1, 1], settings.duration));
   const n = mesh.positions.length / 3, c = rest.length / 3;
-  const interpolator = new Interpolator(core, n, c);
+  const interpolator = new Interpolator(core, mesh.positions, rest);
   interpolator.setWeightColumns(0, computeWeights(core, mesh.positions, rest, cage.triangles), n);
   const meshTimes: number[] = [], writeTimes: number[] = [];
   let bytes = 0;
