@@ -165,7 +165,7 @@ describe('GLB export of a deformation not linear in the cage (Green coordinates)
     const f = await spotAnimation('spline');
     const core = await loadCoreForTests();
     const n = f.mesh.positions.length / 3;
-    const green = new GreenInterpolator(core, n, f.cage.positions, f.cage.triangles);
+    const green = new GreenInterpolator(core, f.mesh.positions, f.cage.positions, f.cage.triangles);
     try {
       green.setCoordinateColumns(0, computeGreenCoordinates(core, f.mesh.positions, f.cage.positions, f.cage.triangles), n);
       const curve = new CurveEvaluator();
