@@ -236,6 +236,13 @@ describe('GreenInterpolator (wasm) on spot + spot_cage200', () => {
         const truth = combine(w, n, dragged, greenFaceVectors(core, cage.positions, dragged, cage.triangles));
         expect(worstDifference(during, truth)).toBeLessThan(1e-5 * d);
       }
+      // A full update of a pose that moved a few vertices of the rest cage (the faces around
+      // them only have s n' − n ≠ 0; the others are skipped) is still Σφv' + Σψ s n'.
+      const partly = cage.positions.slice();
+      for (const v of moved) partly[3 * v + 1] += 0.05 * d;
+      const partlyTruth = combine(w, n, partly, greenFaceVectors(core, cage.positions, partly, cage.triangles));
+      expect(worstDifference(interpolator.full(partly), partlyTruth)).toBeLessThan(1e-5 * d);
+      expect(worstDifference(interpolator.full(partly), mesh.positions)).toBeGreaterThan(1e-3 * d);
     } finally {
       interpolator.dispose();
     }

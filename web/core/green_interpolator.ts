@@ -36,7 +36,7 @@ export class GreenInterpolator {
   private snapshotValid = false;
   private disposed = false;
   /** Views of the small heap blocks, rebuilt only when memory growth replaces the buffer. */
-  private views?: { buffer: ArrayBufferLike; cage: Float64Array; reference: Float64Array; faces: Int32Array };
+  private views?: { buffer: ArrayBufferLike; cage: Float64Array; reference: Float64Array; faces: Int32Array; vectors: Float64Array };
   readonly cageVertexCount: number;
   readonly cageTriangleCount: number;
 
@@ -125,7 +125,20 @@ export class GreenInterpolator {
     const t = this.cageTriangleCount;
     // Displacement form: the φ pass gave rest + Σ φ_c (v'_c − v_c), so the ψ pass adds s n' − n.
     this.core._cd_green_face_vectors(this.rest, this.cageBlock, this.rest, this.triangles, this.orientation, 0, t, this.vectors);
-    this.core._cd_green_add_face_columns(this.psi, this.pointCount, 0, t, this.vectors, out.byteOffset);
+    // A face none of whose corners moved has s n' − n = 0 exactly (the same arithmetic on the
+    // same numbers): its ψ row is skipped, so a pose that moves part of the cage reads only the
+    // rows of the faces it changed.
+    const views = this.heapViews();
+    const vectors = views.vectors, faces = views.faces;
+    let count = 0;
+    for (let f = 0; f < t; f++) {
+      const x = vectors[3 * f], y = vectors[3 * f + 1], z = vectors[3 * f + 2];
+      if (x === 0 && y === 0 && z === 0) continue;
+      faces[count] = f;
+      vectors[3 * count] = x, vectors[3 * count + 1] = y, vectors[3 * count + 2] = z;
+      count++;
+    }
+    this.core._cd_green_add_face_columns(this.psi, this.pointCount, this.faces, count, this.vectors, out.byteOffset);
     return out;
   }
 
@@ -203,6 +216,7 @@ export class GreenInterpolator {
         cage: new Float64Array(buffer, this.cageBlock, 3 * c),
         reference: new Float64Array(buffer, this.referenceBlock, 3 * c),
         faces: new Int32Array(buffer, this.faces, this.cageTriangleCount),
+        vectors: new Float64Array(buffer, this.vectors, 3 * this.cageTriangleCount),
       };
     }
     return this.views;
