@@ -1,6 +1,6 @@
 // Automatic cage generation, native: for each mesh (tests/fixtures, or every mesh of
 // ../shared/data/meshes when present) at 300 / 500 / 1000 target faces and at s_F 0.5:
-// cage size, seconds per step (median of `runs` runs), enclosure, intersections and
+// cage size, seconds per step and process CPU seconds (medians of `runs` runs), enclosure, intersections and
 // tightness (evaluateCage: meanDistance, hausdorff, volumeRatio), next to the same figures
 // for the reference cages (<mesh>_cage<N>.obj by nested cages, <mesh>_lazycage<N>.obj).
 // Prints one JSON object on stdout and the same figures as a Markdown table on stderr.
@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -116,13 +117,16 @@ int main(int argc, char** argv) {
       params.sparseness = s.sparseness;
       params.targetFaces = s.targetFaces;
       std::vector<std::vector<double>> steps(8);
+      std::vector<double> cpu;  // process CPU seconds: the figure to trust on a busy machine
       TriangleMesh cage;
       bool deterministic = true;
       Status status = Status::Ok;
       for (int r = 0; r < runs && status == Status::Ok; ++r) {
         TriangleMesh out;
         CageTimings t;
+        const std::clock_t cpuStart = std::clock();
         status = generateCage(mesh, params, out, t);
+        cpu.push_back(static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC);
         const double values[8] = {t.pca, t.voxelize, t.floodFill, t.extract, t.smooth, t.enclose, t.simplify, t.total};
         for (int k = 0; k < 8; ++k) steps[k].push_back(values[k]);
         if (r > 0)
@@ -140,12 +144,12 @@ int main(int argc, char** argv) {
       }
       CageQuality q;
       evaluateCage(mesh, cage, q);
-      if (inTable) row += " " + cell(q, cage.triangleCount(), median(steps[7])) + " |";
+      if (inTable) row += " " + cell(q, cage.triangleCount(), median(cpu)) + " |";
       const char* keys[8] = {"pca", "voxelize", "floodFill", "extract", "smooth", "enclose", "simplify", "total"};
       std::printf("\"vertices\": %d, \"faces\": %d, \"deterministic\": %s, ", cage.vertexCount(), cage.triangleCount(),
                   deterministic ? "true" : "false");
       printQuality(q);
-      std::printf(",\n        \"seconds\": {");
+      std::printf(",\n        \"cpuSeconds\": %.5f, \"seconds\": {", median(cpu));
       for (int k = 0; k < 8; ++k) std::printf("%s\"%s\": %.5f", k ? ", " : "", keys[k], median(steps[k]));
       std::printf("}}");
     }
@@ -175,8 +179,8 @@ int main(int argc, char** argv) {
   }
   std::printf("\n  ]\n}\n");
   std::fprintf(stderr,
-               "\nmean distance / Hausdorff (over the bbox diagonal) / volume ratio (faces, seconds); ! = broken "
-               "promise\n| mesh | 300 faces | 500 faces | 1000 faces | nested cages | lazy cage |\n"
+               "\nmean distance / Hausdorff (over the bbox diagonal) / volume ratio (faces, CPU seconds); ! = "
+               "broken promise\n| mesh | 300 faces | 500 faces | 1000 faces | nested cages | lazy cage |\n"
                "|---|---|---|---|---|---|\n");
   for (const std::string& line : table) std::fprintf(stderr, "%s\n", line.c_str());
   return 0;

@@ -55,7 +55,7 @@ TEST_P(FixtureCage, EnclosesWithoutIntersections) {
 std::vector<Case> fixtureCases() {
   std::vector<Case> cases;
   for (const char* mesh : {"spot.obj", "cow.obj", "camel.obj", "man.obj", "diplodocus.obj", "bunny.obj",
-                           "bunny-small.obj", "chinese-dragon.obj"}) {
+                           "bunny-small.obj", "chinese-dragon.obj", "horse.obj"}) {
     for (double s : {0.2, 0.5, 0.8}) cases.push_back({mesh, s, 0});
     for (int f : {300, 1000}) cases.push_back({mesh, 0.5, f});
   }
@@ -66,7 +66,7 @@ INSTANTIATE_TEST_SUITE_P(Fixtures, FixtureCage, ::testing::ValuesIn(fixtureCases
 
 // Tightness at 500 target faces, as a regression bound. The goal (issue 13, at or below the
 // nested cages of Sacht et al. 2015) is a mean distance <= 0.012 of the diagonal and a volume
-// ratio <= 1.30; where it is not met yet the bound is the measured figure rounded up.
+// ratio <= 1.30, met on every fixture (on the shared meshes all but knight's 1.35 volume).
 struct Tightness {
   const char* mesh;
   double meanDistance, volumeRatio;
@@ -92,10 +92,10 @@ TEST_P(FixtureTightness, At500FacesStaysWithinTheBound) {
 
 INSTANTIATE_TEST_SUITE_P(Fixtures, FixtureTightness,
                          ::testing::Values(Tightness{"spot.obj", 0.012, 1.30}, Tightness{"cow.obj", 0.012, 1.30},
-                                           Tightness{"camel.obj", 0.012, 1.30}, Tightness{"man.obj", 0.012, 1.32},
+                                           Tightness{"camel.obj", 0.012, 1.30}, Tightness{"man.obj", 0.012, 1.30},
                                            Tightness{"diplodocus.obj", 0.012, 1.30}, Tightness{"bunny.obj", 0.012, 1.30},
                                            Tightness{"bunny-small.obj", 0.012, 1.30},
-                                           Tightness{"chinese-dragon.obj", 0.0125, 1.30}),
+                                           Tightness{"chinese-dragon.obj", 0.012, 1.30}, Tightness{"horse.obj", 0.012, 1.30}),
                          [](const ::testing::TestParamInfo<Tightness>& info) {
                            std::string name = info.param.mesh;
                            for (char& c : name)

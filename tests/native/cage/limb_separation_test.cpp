@@ -102,15 +102,15 @@ TEST(LimbSeparation, ManAt300FacesKeepsLegsAndArmsApart) {
   EXPECT_EQ(enclosedProbes(cage, arms), 0) << "of " << arms.size() << " probes between arms and torso";
 }
 
-// Horse (Z up, Y along the body, X across): below the belly (0-40 % of its height) the four
-// legs are apart across the body (left from right) and along it (front from back).
+// Horse (tests/fixtures/horse.obj, the 2,400-vertex Horse_2 of ../shared/data/seed, tests only:
+// no licence stated; Y up, X along the body, Z across): below the belly (2-34 % of its height)
+// the four legs are apart across the body (left from right) and along it (front from back).
 TEST(LimbSeparation, HorseAt300FacesKeepsItsFourLegsApart) {
-  const std::string path = testing::sharedDataPath("meshes/horse.obj");
-  if (!testing::fileExists(path)) GTEST_SKIP() << "needs " << path;
-  const TriangleMesh mesh = testing::readObj(path);
-  const std::vector<Vec3> across = gapProbes(mesh, 2, 0, 0.02, 0.40, 0.03);
-  const std::vector<Vec3> along = gapProbes(mesh, 2, 1, 0.02, 0.40, 0.03);
-  ASSERT_GE(along.size(), 20u);
+  const TriangleMesh mesh = testing::readObj(testing::fixturePath("horse.obj"));
+  const std::vector<Vec3> across = gapProbes(mesh, 1, 2, 0.02, 0.34, 0.03);
+  const std::vector<Vec3> along = gapProbes(mesh, 1, 0, 0.02, 0.34, 0.03);
+  ASSERT_GE(across.size(), 10u);
+  ASSERT_GE(along.size(), 10u);
   const TriangleMesh cage = cageAt300(mesh);
   EXPECT_EQ(enclosedProbes(cage, across), 0) << "of " << across.size() << " probes between left and right legs";
   EXPECT_EQ(enclosedProbes(cage, along), 0) << "of " << along.size() << " probes between front and back legs";

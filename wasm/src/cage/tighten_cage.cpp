@@ -28,7 +28,7 @@ Status tightenCage(const TriangleBvh& mesh, const std::vector<Vec3>& representat
       if (!(len > 0.0)) continue;
       // Moving by s changes the distance to the mesh by at most s: s < room keeps the clearance.
       double step = 0.8 * room;
-      for (int attempt = 0; attempt < 3; ++attempt, step *= 0.5) {
+      for (int attempt = 0; attempt < 5; ++attempt, step *= 0.5) {
         const Vec3 x = p - (step / len) * normal;
         if (editor.moveIsValid(v, x)) {
           editor.applyMove(v, x);

@@ -1,6 +1,6 @@
 // Shrink-wrapping of a valid coarse cage: sweeps over the vertices (in index order) move each
 // one inward along its area-weighted normal by half its remaining distance to the mesh above
-// a clearance, halving the step up to twice when CageEditor refuses the move. Each accepted
+// a clearance, halving the step up to four times when CageEditor refuses the move. Each accepted
 // move keeps the cage closed, manifold, outward, enclosing and free of intersections, and the
 // moved vertex at least `clearance` away from the mesh. Deterministic.
 #pragma once
