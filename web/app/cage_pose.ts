@@ -47,11 +47,13 @@ export class CagePose {
 
   /** Moves vertex `v` so that it is displayed at (x, y, z). */
   setDisplayed(v: number, x: number, y: number, z: number): void {
-    const world = [x, y, z];
-    for (let k = 0; k < 3; k++) {
-      this.display[3 * v + k] = world[k];
-      this.pose[3 * v + k] = unstretchCoordinate(world[k], k, this.barycentre, this.stretch);
-    }
+    // Called per pointer event: no array for (x, y, z).
+    this.display[3 * v] = x;
+    this.display[3 * v + 1] = y;
+    this.display[3 * v + 2] = z;
+    this.pose[3 * v] = unstretchCoordinate(x, 0, this.barycentre, this.stretch);
+    this.pose[3 * v + 1] = unstretchCoordinate(y, 1, this.barycentre, this.stretch);
+    this.pose[3 * v + 2] = unstretchCoordinate(z, 2, this.barycentre, this.stretch);
   }
 
   snapshot(): PoseSnapshot {

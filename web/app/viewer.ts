@@ -38,13 +38,16 @@ export class Viewer {
   requestFrame(): void {
     if (this.frameRequested) return;
     this.frameRequested = true;
-    requestAnimationFrame(() => {
-      this.frameRequested = false;
-      this.beforeRender?.();
-      this.renderer.render(this.scene, this.camera);
-      this.framesDrawn++;
-    });
+    requestAnimationFrame(this.drawFrame);
   }
+
+  /** Bound once, so requesting a frame allocates nothing. */
+  private readonly drawFrame = () => {
+    this.frameRequested = false;
+    this.beforeRender?.();
+    this.renderer.render(this.scene, this.camera);
+    this.framesDrawn++;
+  };
 
   get frameCount(): number {
     return this.framesDrawn;

@@ -14,12 +14,12 @@ import type { CageView } from '../cage_view';
 import type { Viewer } from '../viewer';
 import type { PoseEditor } from '../pose_editor';
 import { growGroup, vertexAdjacency, type Vec3, type VertexAdjacency } from './joint_group_selection';
-import { dragRotationScale, rotateScaleAboutJoint } from './drag_rotation';
+import { dragRotationScale, rotateScaleAboutJoint, type RotationScale } from './drag_rotation';
 import { intersectRayPlane, translateVertices, viewPlaneOffset } from './vertex_drag';
-import { normalizeRect, toggled, united, verticesInRect } from './box_selection';
+import { toggled, united, verticesInRect } from './box_selection';
 import { ModeKeys, isTextEntry, shortcutOf } from './keyboard_modes';
 import { Picker, type Pick } from './picking';
-import { CursorControl } from './cursor';
+import { CursorControl, type CursorState } from './cursor';
 import { HandleToolbar, HelpOverlay } from './help_overlay';
 
 /** The parts of a shown scene the interaction reads and edits. */
@@ -101,6 +101,14 @@ export class CageInteraction {
   private readonly toolbar: HandleToolbar;
   private readonly box: HTMLElement;
   private idleQueued = false;
+  // Scratch for the pointer path (see onPointerMove): reused by every event.
+  private readonly rayOrigin: [number, number, number] = [0, 0, 0];
+  private readonly rayDirection: [number, number, number] = [0, 0, 0];
+  private readonly pointer: [number, number, number] = [0, 0, 0];
+  private readonly offset: [number, number, number] = [0, 0, 0];
+  private readonly turn: RotationScale = { angle: 0, scale: 1 };
+  private readonly cursorState: CursorState = { mode: 'none', dragging: false, boxSelecting: false, overVertex: false };
+  private noteQueued = false;
   private overVertex = false;
 
   private readonly viewer: Viewer;
@@ -342,19 +350,18 @@ export class CageInteraction {
       this.showCursor();
       return;
     }
+    // From here on, per pointer event: only the scratch arrays below are written.
     const ray = state.picker.ray(e.clientX, e.clientY);
-    const origin = ray.origin.toArray() as unknown as Vec3;
-    const direction = ray.direction.toArray() as unknown as Vec3;
-    let note: string;
+    const origin = this.rayOrigin, direction = this.rayDirection;
+    origin[0] = ray.origin.x, origin[1] = ray.origin.y, origin[2] = ray.origin.z;
+    direction[0] = ray.direction.x, direction[1] = ray.direction.y, direction[2] = ray.direction.z;
     if (g.kind === 'group') {
-      const pointer = intersectRayPlane(origin, direction, g.start, g.n);
+      const pointer = intersectRayPlane(origin, direction, g.start, g.n, this.pointer);
       if (!pointer) return;
-      const t = dragRotationScale(g.joint, g.start, pointer, g.n);
+      const t = dragRotationScale(g.joint, g.start, pointer, g.n, this.turn);
       rotateScaleAboutJoint(g.source, g.indices, g.joint, g.n, t, g.out);
-      note = `Turning ${g.indices.length} vertices about the joint: ${THREE.MathUtils.radToDeg(t.angle).toFixed(1)}°, scale ${t.scale.toFixed(3)}`;
     } else {
-      translateVertices(g.source, g.indices, viewPlaneOffset(g.start, g.n, origin, direction), g.out);
-      note = `Moving ${g.indices.length} cage vert${g.indices.length === 1 ? 'ex' : 'ices'}`;
+      translateVertices(g.source, g.indices, viewPlaneOffset(g.start, g.n, origin, direction, this.offset), g.out);
     }
     const deformer = state.scene.deformer;
     if (!g.moved) {
@@ -365,7 +372,26 @@ export class CageInteraction {
     for (let i = 0; i < g.indices.length; i++) deformer.pose.setDisplayed(g.indices[i], g.out[3 * i], g.out[3 * i + 1], g.out[3 * i + 2]);
     deformer.dragged();
     this.viewer.requestFrame();
-    this.host.note(note);
+    this.noteSoon();
+  };
+
+  /** The status note of a drag, written once per frame rather than per pointer event. */
+  private noteSoon(): void {
+    if (this.noteQueued) return;
+    this.noteQueued = true;
+    requestAnimationFrame(this.writeNote);
+  }
+
+  private readonly writeNote = () => {
+    this.noteQueued = false;
+    const g = this.gesture;
+    if (!g || (g.kind !== 'group' && g.kind !== 'translate') || !g.moved) return;
+    const count = g.indices.length;
+    this.host.note(
+      g.kind === 'group'
+        ? `Turning ${count} vertices about the joint: ${THREE.MathUtils.radToDeg(this.turn.angle).toFixed(1)}°, scale ${this.turn.scale.toFixed(3)}`
+        : `Moving ${count} cage vert${count === 1 ? 'ex' : 'ices'}`,
+    );
   };
 
   private readonly onPointerUp = (e: PointerEvent) => {
@@ -429,8 +455,12 @@ export class CageInteraction {
   }
 
   private showBox(g: BoxGesture, x: number, y: number): void {
-    const r = normalizeRect({ x0: g.x, y0: g.y, x1: x, y1: y });
-    Object.assign(this.box.style, { left: r.x0 + 'px', top: r.y0 + 'px', width: r.x1 - r.x0 + 'px', height: r.y1 - r.y0 + 'px' });
+    // The rectangle's style strings are the only allocation of a box-selection move.
+    const style = this.box.style;
+    style.left = Math.min(g.x, x) + 'px';
+    style.top = Math.min(g.y, y) + 'px';
+    style.width = Math.abs(x - g.x) + 'px';
+    style.height = Math.abs(y - g.y) + 'px';
     this.box.hidden = false;
   }
 
@@ -438,17 +468,17 @@ export class CageInteraction {
     const state = this.current;
     if (e.buttons !== 0 || e.target !== this.canvas || !state || state.scene !== this.host.scene()) return;
     // Markers only (no occlusion test), so hovering never triggers a refit.
-    this.overVertex = state.picker.markerAt(e.clientX, e.clientY, undefined, false) >= 0;
+    this.overVertex = state.picker.nearestMarker(e.clientX, e.clientY) >= 0;
     this.showCursor();
   }
 
   private showCursor(): void {
-    this.cursor.show({
-      mode: this.keys.mode,
-      dragging: this.dragging,
-      boxSelecting: this.gesture?.kind === 'box',
-      overVertex: this.overVertex,
-    });
+    const s = this.cursorState;
+    s.mode = this.keys.mode;
+    s.dragging = this.dragging;
+    s.boxSelecting = this.gesture?.kind === 'box';
+    s.overVertex = this.overVertex;
+    this.cursor.show(s);
   }
 
   // ---- keyboard --------------------------------------------------------------------------

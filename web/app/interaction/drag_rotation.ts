@@ -26,10 +26,6 @@ function dot(a: Vec3, b: Vec3): number {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-function cross(a: Vec3, b: Vec3): Vec3 {
-  return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
-}
-
 /** ⊥(x): x minus its component along the unit vector n. */
 export function inViewPlane(x: Vec3, n: Vec3): Vec3 {
   const k = dot(x, n);
@@ -43,17 +39,25 @@ export function inViewPlane(x: Vec3, n: Vec3): Vec3 {
  * @param[in] current  P
  * @param[in] n  unit view direction
  */
-export function dragRotationScale(joint: Vec3, start: Vec3, current: Vec3, n: Vec3): RotationScale {
-  const a = inViewPlane([start[0] - joint[0], start[1] - joint[1], start[2] - joint[2]], n);
-  const b = inViewPlane([current[0] - joint[0], current[1] - joint[1], current[2] - joint[2]], n);
-  const la = Math.sqrt(dot(a, a));
-  const lb = Math.sqrt(dot(b, b));
+export function dragRotationScale(joint: Vec3, start: Vec3, current: Vec3, n: Vec3, out: RotationScale = { angle: 0, scale: 1 }): RotationScale {
+  // a = ⊥(S − J), b = ⊥(P − J), written out so that nothing is allocated per pointer event.
+  const sx = start[0] - joint[0], sy = start[1] - joint[1], sz = start[2] - joint[2];
+  const px = current[0] - joint[0], py = current[1] - joint[1], pz = current[2] - joint[2];
+  const ks = sx * n[0] + sy * n[1] + sz * n[2], kp = px * n[0] + py * n[1] + pz * n[2];
+  const ax = sx - ks * n[0], ay = sy - ks * n[1], az = sz - ks * n[2];
+  const bx = px - kp * n[0], by = py - kp * n[1], bz = pz - kp * n[2];
+  const la = Math.sqrt(ax * ax + ay * ay + az * az);
+  const lb = Math.sqrt(bx * bx + by * by + bz * bz);
   // Relative to the drag's own size, so the threshold does not depend on the model's units;
   // a start on the joint's view axis has no angle to turn from.
-  const reach = Math.hypot(start[0] - joint[0], start[1] - joint[1], start[2] - joint[2]);
-  if (!(la > 1e-9 * Math.max(reach, lb)) || !Number.isFinite(la + lb)) return { angle: 0, scale: 1 };
-  const angle = Math.atan2(dot(n, cross(a, b)), dot(a, b));
-  return { angle, scale: lb / la };
+  const reach = Math.hypot(sx, sy, sz);
+  out.angle = 0;
+  out.scale = 1;
+  if (!(la > 1e-9 * Math.max(reach, lb)) || !Number.isFinite(la + lb)) return out;
+  const crossN = n[0] * (ay * bz - az * by) + n[1] * (az * bx - ax * bz) + n[2] * (ax * by - ay * bx);
+  out.angle = Math.atan2(crossN, ax * bx + ay * by + az * bz);
+  out.scale = lb / la;
+  return out;
 }
 
 /**
@@ -75,13 +79,16 @@ export function rotateScaleAboutJoint(
 ): void {
   const c = Math.cos(t.angle) * t.scale;
   const s = Math.sin(t.angle) * t.scale;
+  const [nx, ny, nz] = n;
   for (let i = 0; i < indices.length; i++) {
     const v = indices[i];
-    const d: Vec3 = [source[3 * v] - joint[0], source[3 * v + 1] - joint[1], source[3 * v + 2] - joint[2]];
-    const depth = dot(d, n);
-    const p = inViewPlane(d, n);
+    const dx = source[3 * v] - joint[0], dy = source[3 * v + 1] - joint[1], dz = source[3 * v + 2] - joint[2];
+    const depth = dx * nx + dy * ny + dz * nz;
+    const px = dx - depth * nx, py = dy - depth * ny, pz = dz - depth * nz; // p = ⊥(d)
     // Rodrigues for a vector perpendicular to the axis: R p = cos θ p + sin θ (n × p).
-    const q = cross(n, p);
-    for (let k = 0; k < 3; k++) out[3 * i + k] = joint[k] + depth * n[k] + c * p[k] + s * q[k];
+    const qx = ny * pz - nz * py, qy = nz * px - nx * pz, qz = nx * py - ny * px;
+    out[3 * i] = joint[0] + depth * nx + c * px + s * qx;
+    out[3 * i + 1] = joint[1] + depth * ny + c * py + s * qy;
+    out[3 * i + 2] = joint[2] + depth * nz + c * pz + s * qz;
   }
 }

@@ -5,6 +5,10 @@
 // A press picks, in this order: a visible cage vertex marker within `radius` pixels of the
 // pointer (the one nearest on screen), else the nearest mesh hit, else the nearest cage-face
 // hit. The pick's cage vertex is the marker, or the cage vertex nearest to the hit point.
+//
+// Hover and drag moves call ray(), projectCage() and nearestMarker() per pointer event: those
+// reuse the picker's own ray, projection buffers and canvas rectangle (refreshed when the canvas
+// is resized or the page scrolls), so they allocate nothing.
 import * as THREE from 'three';
 import { LazyBvh } from './lazy_bvh';
 import { verticesNear, type ScreenPoints } from './box_selection';
@@ -38,10 +42,22 @@ export class Picker {
   private readonly raycaster = new THREE.Raycaster();
   private readonly ndc = new THREE.Vector2();
   private readonly scratch = new THREE.Vector3();
+  private projected: ScreenPoints = { xy: new Float64Array(0), visible: new Uint8Array(0) };
+  private rect: DOMRect | null = null;
+  private readonly forgetRect = () => (this.rect = null);
+  private readonly resizes = new ResizeObserver(this.forgetRect);
 
   constructor(private readonly sources: PickSources) {
     this.mesh = new LazyBvh(sources.meshGeometry);
     this.cage = new LazyBvh(sources.cageGeometry);
+    this.resizes.observe(sources.canvas);
+    window.addEventListener('scroll', this.forgetRect, { capture: true, passive: true });
+    window.addEventListener('resize', this.forgetRect);
+  }
+
+  /** The canvas's client rectangle, measured again only after a resize or a scroll. */
+  private canvasRect(): DOMRect {
+    return (this.rect ??= this.sources.canvas.getBoundingClientRect());
   }
 
   /** Brings both trees up to date (for idle time). */
@@ -50,22 +66,22 @@ export class Picker {
     this.cage.update();
   }
 
-  /** The world-space ray through a client-pixel position. */
+  /** The world-space ray through a client-pixel position: the picker's own, valid until the next call. */
   ray(clientX: number, clientY: number): THREE.Ray {
-    const rect = this.sources.canvas.getBoundingClientRect();
+    const rect = this.canvasRect();
     this.ndc.set(((clientX - rect.left) / rect.width) * 2 - 1, 1 - ((clientY - rect.top) / rect.height) * 2);
     this.raycaster.setFromCamera(this.ndc, this.sources.camera);
-    return this.raycaster.ray.clone();
+    return this.raycaster.ray;
   }
 
-  /** Client-pixel projections of the displayed cage vertices. */
+  /** Client-pixel projections of the displayed cage vertices (the picker's buffers, valid until the next call). */
   projectCage(): ScreenPoints {
     const positions = this.sources.cagePositions();
     const camera = this.sources.camera;
-    const rect = this.sources.canvas.getBoundingClientRect();
+    const rect = this.canvasRect();
     const n = positions.length / 3;
-    const xy = new Float64Array(2 * n);
-    const visible = new Uint8Array(n);
+    if (this.projected.visible.length !== n) this.projected = { xy: new Float64Array(2 * n), visible: new Uint8Array(n) };
+    const { xy, visible } = this.projected;
     camera.updateMatrixWorld();
     const p = this.scratch;
     for (let v = 0; v < n; v++) {
@@ -74,7 +90,24 @@ export class Picker {
       xy[2 * v + 1] = rect.top + ((1 - p.y) / 2) * rect.height;
       visible[v] = p.z >= -1 && p.z <= 1 ? 1 : 0;
     }
-    return { xy, visible };
+    return this.projected;
+  }
+
+  /**
+   * The cage vertex whose marker is nearest on screen within `radius` pixels (no occlusion test),
+   * or -1; for hovering, so it allocates nothing.
+   */
+  nearestMarker(clientX: number, clientY: number, radius = MARKER_RADIUS_PX): number {
+    if (!this.sources.cageVisible()) return -1;
+    const { xy, visible } = this.projectCage();
+    let best = -1, bestD2 = radius * radius;
+    for (let v = 0; v < visible.length; v++) {
+      if (!visible[v]) continue;
+      const dx = xy[2 * v] - clientX, dy = xy[2 * v + 1] - clientY;
+      const d2 = dx * dx + dy * dy;
+      if (d2 < bestD2 || (d2 === bestD2 && best < 0)) (best = v), (bestD2 = d2);
+    }
+    return best;
   }
 
   /**
@@ -122,6 +155,9 @@ export class Picker {
   }
 
   dispose(): void {
+    this.resizes.disconnect();
+    window.removeEventListener('scroll', this.forgetRect, { capture: true });
+    window.removeEventListener('resize', this.forgetRect);
     this.mesh.dispose();
     this.cage.dispose();
   }

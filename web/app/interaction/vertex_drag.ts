@@ -2,19 +2,21 @@
 // follows the pointer on the plane through it perpendicular to the view direction, and every
 // other dragged vertex moves by the same offset (a translation, so the group keeps its shape).
 
+// `out` parameters let the pointer path reuse its arrays (no allocation per pointer event).
 import type { Vec3 } from './joint_group_selection';
 
 /**
  * Where the ray origin + t·direction (t ≥ 0) meets the plane through `point` with normal `normal`.
  * @returns the intersection, or null when the ray is parallel to the plane or points away from it
  */
-export function intersectRayPlane(origin: Vec3, direction: Vec3, point: Vec3, normal: Vec3): Vec3 | null {
+export function intersectRayPlane(origin: Vec3, direction: Vec3, point: Vec3, normal: Vec3, out: [number, number, number] = [0, 0, 0]): Vec3 | null {
   const denom = direction[0] * normal[0] + direction[1] * normal[1] + direction[2] * normal[2];
   const num = (point[0] - origin[0]) * normal[0] + (point[1] - origin[1]) * normal[1] + (point[2] - origin[2]) * normal[2];
   if (Math.abs(denom) < 1e-12) return null;
   const t = num / denom;
   if (!(t >= 0) || !Number.isFinite(t)) return null;
-  return [origin[0] + t * direction[0], origin[1] + t * direction[1], origin[2] + t * direction[2]];
+  for (let k = 0; k < 3; k++) out[k] = origin[k] + t * direction[k];
+  return out;
 }
 
 /**
@@ -39,7 +41,9 @@ export function translateVertices(source: ArrayLike<number>, indices: ArrayLike<
  * @param[in] origin  pointer ray origin
  * @param[in] direction  pointer ray direction
  */
-export function viewPlaneOffset(grab: Vec3, n: Vec3, origin: Vec3, direction: Vec3): Vec3 {
-  const hit = intersectRayPlane(origin, direction, grab, n);
-  return hit ? [hit[0] - grab[0], hit[1] - grab[1], hit[2] - grab[2]] : [0, 0, 0];
+export function viewPlaneOffset(grab: Vec3, n: Vec3, origin: Vec3, direction: Vec3, out: [number, number, number] = [0, 0, 0]): Vec3 {
+  const hit = intersectRayPlane(origin, direction, grab, n, out);
+  if (!hit) out[0] = out[1] = out[2] = 0;
+  else for (let k = 0; k < 3; k++) out[k] -= grab[k];
+  return out;
 }
