@@ -329,3 +329,71 @@ test('a link with malformed keys gets a message and leaves the animation and the
   await page.evaluate((fragment) => (location.hash = fragment), good);
   await expect.poll(() => page.evaluate(() => window.cageApp.keys().map((k) => k.time))).toEqual([0, 1.5]);
 });
+
+test('an opened GLB project: as a cage it gives its stored cage; its link asks for the GLB in a fresh context and restores mesh, cage and keys', async ({ page, browser }) => {
+  test.setTimeout(240_000);
+  await openApp(page);
+  const cage0 = await positions(page, 'cage');
+  await page.keyboard.press('k');
+  await clickTimeline(page, 2, 4);
+  const screen = await projectCage(page);
+  const { eye } = await view(page);
+  const v = clickableVertices(cage0, screen, eye, WIDTH, HEIGHT)[0];
+  await page.mouse.move(screen[v].x, screen[v].y);
+  await page.mouse.down();
+  await page.mouse.move(screen[v].x + 45, screen[v].y - 30, { steps: 6 });
+  await page.mouse.up();
+  await page.keyboard.press('k');
+  const keys = await page.evaluate(() => window.cageApp.keys());
+  expect(keys).toEqual([{ time: 0, index: 0 }, { time: 2, index: 1 }]);
+
+  // Export animation (GLB) from the panel: the file the browser saves.
+  const [download] = await Promise.all([
+    page.waitForEvent('download'),
+    page.locator('.lil-controller', { hasText: 'Export animation (GLB)' }).locator('button').click(),
+  ]);
+  const glbPath = test.info().outputPath('spot-project.glb');
+  await download.saveAs(glbPath);
+
+  // Dropped as a cage for the shown mesh, the project file gives the cage stored in it (102
+  // vertices at rest), not its own mesh (2,930 vertices), and says so.
+  await dropFile(page, glbPath);
+  await page.locator('dialog button[data-role="cage"]').click();
+  await page.waitForFunction(() => window.cageApp.state().cage?.name === 'cage of spot-project.glb' && !window.cageApp.state().busy);
+  expect((await page.evaluate(() => window.cageApp.state())).cage).toMatchObject({ vertexCount: 102, triangleCount: 200, source: 'file' });
+  await expect(page.locator('#status')).toContainText('the cage stored in it (102 vertices) is used, not its mesh');
+  expect(maxAbsDiff(await positions(page, 'cage'), cage0)).toBeLessThan(1e-6);
+
+  // A fresh context opens the GLB as a mesh (a real drop), then Copy link.
+  const first = await browser.newContext({ viewport: { width: WIDTH, height: HEIGHT } });
+  const opener = await first.newPage();
+  await openApp(opener);
+  await dropFile(opener, glbPath);
+  await opener.locator('dialog button[data-role="mesh"]').click();
+  await opener.waitForFunction(() => window.cageApp.state().mesh?.name === 'spot-project.glb' && !window.cageApp.state().busy);
+  expect(await opener.evaluate(() => window.cageApp.keys())).toEqual(keys);
+  await opener.evaluate(() => window.cageApp.setTime(1.3));
+  const mesh = await positions(opener, 'mesh');
+  const cage = await positions(opener, 'cage');
+  await opener.locator('.lil-controller', { hasText: 'Copy link' }).locator('button').click();
+  await opener.waitForURL(/#v2\./);
+  const link = opener.url();
+  await first.close();
+
+  // Another fresh context: the link asks for the GLB (named, fingerprinted); dropping it
+  // restores the mesh, the project's cage (from the same file, not asked again) and the keys.
+  const second = await browser.newContext({ viewport: { width: WIDTH, height: HEIGHT } });
+  const other = await second.newPage();
+  await other.goto(link.replace(/^https?:\/\/[^/]+/, ''));
+  await expect(other.locator('#message')).toContainText('Drop it on the page');
+  await expect(other.locator('#message')).toContainText('spot-project.glb');
+  await dropFile(other, glbPath);
+  await other.waitForFunction(() => window.cageApp.state().mesh?.name === 'spot-project.glb' && !window.cageApp.state().busy);
+  await other.evaluate(() => window.cageApp.ready());
+  expect((await other.evaluate(() => window.cageApp.state())).cage).toMatchObject({ vertexCount: 102, triangleCount: 200, source: 'file' });
+  expect(await other.evaluate(() => window.cageApp.keys())).toEqual(keys);
+  expect(await other.evaluate(() => window.cageApp.time())).toBeCloseTo(1.3, 9);
+  expect(maxAbsDiff(await positions(other, 'cage'), cage) / diagonal(cage)).toBeLessThan(1e-5);
+  expect(maxAbsDiff(await positions(other, 'mesh'), mesh) / diagonal(mesh)).toBeLessThan(1e-5);
+  await second.close();
+});

@@ -11,7 +11,7 @@ import { loadCoreForTests } from './support/load_core';
 import { GreenInterpolator } from '../../web/core/green_interpolator';
 import { computeGreenCoordinates } from '../../web/core/green';
 import { CurveEvaluator, basisVector } from '../../web/core/animation/cage_curve';
-import { BakeLimitError, bakeSamples } from '../../web/core/gltf/bake';
+import { BakeLimitError, bakeSamples, derivativeWeights, sampleSlopes } from '../../web/core/gltf/bake';
 
 async function validate(bytes: Uint8Array) {
   const report = await validator.validateBytes(bytes, { maxIssues: 50 });
@@ -197,6 +197,24 @@ describe('GLB export of a deformation not linear in the cage (Green coordinates)
     } finally {
       green.dispose();
     }
+  });
+
+  it('takes tangents from up to 5 samples, exact for quartics, never across a break', () => {
+    const x = [0, 0.1, 0.25, 0.3, 0.5];
+    const quartic = (t: number) => 3 - t + 2 * t * t - 5 * t ** 3 + 7 * t ** 4;
+    const slope = (t: number) => -1 + 4 * t - 15 * t * t + 28 * t ** 3;
+    for (let at = 0; at < x.length; at++) {
+      const w = derivativeWeights(x, at);
+      expect(w.reduce((s, wj, j) => s + wj * quartic(x[j]), 0)).toBeCloseTo(slope(x[at]), 9);
+    }
+    // |t − 1| has a kink at the break t = 1: the in-tangent there is −1, the out-tangent +1.
+    const times = [0, 0.3, 0.6, 1, 1.2, 1.7, 2];
+    const { inSlopes, outSlopes } = sampleSlopes(times, times.map((t) => t === 0 || t === 1 || t === 2));
+    const f = times.map((t) => Math.abs(t - 1));
+    const apply = (w: Float64Array) => w.reduce((s, wj, j) => s + wj * f[j], 0);
+    expect(apply(inSlopes[3])).toBeCloseTo(-1, 12);
+    expect(apply(outSlopes[3])).toBeCloseTo(1, 12);
+    for (let k = 1; k < times.length - 1; k++) expect(apply(outSlopes[k])).toBeCloseTo(times[k] < 1 ? -1 : 1, 12);
   });
 
   it('stops with a message when the bound needs more samples than allowed', () => {

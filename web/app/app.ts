@@ -23,7 +23,7 @@ import type { CageDocument, CameraState, MeshDocument, ShownState } from './docu
 import { copyToClipboard, shareFragment } from './sharing';
 import { cageOfSession, sessionOf, type SavedSession } from './session_format';
 import { SessionSaver } from './persistence';
-import { downloadObj, exportAnimationGlb, exportObj, exportPoseGlb, type ExportKind, type GlbKind } from './exporting';
+import { downloadObj, exportAnimationGlb, exportMessage, exportObj, exportPoseGlb, type AnimationExportReport, type ExportKind, type GlbKind } from './exporting';
 import { describeCage } from './cage_report';
 import { sampleById } from './samples';
 import { UpAxisMemory, axisVector, guessUpAxis, nearestAxis, type UpAxis } from './up_axis';
@@ -555,19 +555,22 @@ export class App {
   }
 
   /** The GLB of the animation (exporting.ts) or of the pose shown. */
-  async exportGlb(kind: GlbKind): Promise<Uint8Array> {
+  async exportGlb(kind: GlbKind, report?: AnimationExportReport): Promise<Uint8Array> {
     if (!this.scene) throw new Error('Nothing to export yet.');
-    const bytes = kind === 'pose' ? await exportPoseGlb(this.scene) : await exportAnimationGlb(this.scene, this.animator);
+    const bytes = kind === 'pose' ? await exportPoseGlb(this.scene) : await exportAnimationGlb(this.scene, this.animator, report);
     this.viewer.requestFrame();
     return bytes;
   }
 
   private async downloadGlb(kind: GlbKind): Promise<void> {
     try {
-      const bytes = await this.exportGlb(kind);
+      const report: AnimationExportReport = {};
+      const bytes = await this.exportGlb(kind, report);
       const name = derivedName(this.scene!.mesh.mesh.name, kind === 'animation' ? 'animation' : 'pose', '.glb');
+      const message = exportMessage(name, bytes.length, report);
+      // A large baked file is announced before the browser is handed it.
+      if (message.warn) this.banner.warning(message.text); else this.status.note(message.text);
       downloadBytes(name, bytes, 'model/gltf-binary');
-      this.status.note(`${name}: ${(bytes.length / 1024).toFixed(0)} KiB.`);
     } catch (error) {
       this.banner.error('Could not export: ' + (error instanceof Error ? error.message : String(error)));
     }

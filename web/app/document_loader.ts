@@ -38,7 +38,11 @@ export class DocumentLoader {
 
   /** A user's cage file: checked (closed, manifold) and oriented outward. */
   async cageFile(name: string, bytes: Uint8Array, task: Task, sha256?: string): Promise<CageDocument> {
-    const cage = await this.prepareCage(await this.parse(name, bytes, task), 'file', task);
+    const parsed = await this.parse(name, bytes, task);
+    // A GLB exported by this app is a project file: its cage is the one stored in it, not its mesh.
+    const project = parsed.project;
+    const cage = await this.prepareCage(project ? { name: 'cage of ' + name, positions: project.cage.positions, triangles: project.cage.triangles } : parsed, 'file', task);
+    if (project) this.status.done(`${name} is a project file of this app: the cage stored in it (${project.cage.positions.length / 3} vertices) is used, not its mesh.`);
     cage.sha256 = sha256 ?? (await sha256Hex(bytes).catch(() => undefined));
     return cage;
   }

@@ -21,7 +21,7 @@ export async function exportPoseGlb(scene: Scene): Promise<Uint8Array> {
  * The animation as GLB: the rest mesh, one morph target per key (its mesh through the same
  * interpolator that shows it), the weight animation and the project (cage, keys, settings).
  */
-export async function exportAnimationGlb(scene: Scene, animator: Animator): Promise<Uint8Array> {
+export async function exportAnimationGlb(scene: Scene, animator: Animator, report?: AnimationExportReport): Promise<Uint8Array> {
   const state = animator.state();
   if (state.keys.length === 0) throw new Error('the animation has no keys yet: press K (or + Key) to store poses first');
   scene.deformer.flush();
@@ -35,7 +35,22 @@ export async function exportAnimationGlb(scene: Scene, animator: Animator): Prom
     project: { coordinates: scene.kind, cage: { positions: scene.cage.positions, triangles: scene.cage.triangles }, settings: state.settings, keys: state.keys },
     baked,
   });
+  if (report) { report.morphTargets = result.morphTargets; report.baked = baked !== undefined; report.keys = state.keys.length; }
   return result.bytes;
+}
+
+/** What an animation export held, for the message the page shows. */
+export interface AnimationExportReport { morphTargets?: number; baked?: boolean; keys?: number }
+
+/** Files above this size get a warning that says why they are large. */
+export const LARGE_EXPORT_BYTES = 16 * 1024 * 1024;
+
+/** The note after an export: its size and, for a large baked file, why and what would be smaller. */
+export function exportMessage(name: string, bytes: number, report: AnimationExportReport): { text: string; warn: boolean } {
+  const size = bytes >= 1024 * 1024 ? `${(bytes / (1024 * 1024)).toFixed(1)} MiB` : `${(bytes / 1024).toFixed(0)} KiB`;
+  if (!report.baked) return { text: `${name}: ${size}.`, warn: false };
+  const why = `${name}: ${size}. With Green coordinates the mesh is not linear in the cage, so the animation is baked as ${report.morphTargets} samples (one morph target each) to stay within 1e-4 of what the page shows; with mean value coordinates the file holds one target per key (${report.keys}).`;
+  return { text: why, warn: bytes >= LARGE_EXPORT_BYTES };
 }
 
 /** Whether the mesh is a fixed linear map of the cage (mesh = W · cage). */

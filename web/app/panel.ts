@@ -132,7 +132,7 @@ export class Panel {
     const animate = this.gui.addFolder('Animate');
     const L = ANIMATION_LIMITS;
     this.animationControllers.push(
-      animate.add(this.values, 'duration', L.minDuration, 60, 0.1).name('Duration (s)').onFinishChange((v: number) => actions.animationSettings({ duration: v })),
+      animate.add(this.values, 'duration', L.minDuration, L.maxDuration, 0.1).name('Duration (s)').onFinishChange((v: number) => actions.animationSettings({ duration: v })),
       animate.add(this.values, 'fps', L.minFps, 120, 1).name('Frame rate').onFinishChange((v: number) => actions.animationSettings({ fps: v })),
       animate.add(this.values, 'loop').name('Loop').onChange((v: boolean) => actions.animationSettings({ loop: v })),
       animate.add(this.values, 'interpolation', { Spline: 'spline', Linear: 'linear' }).name('Interpolation')

@@ -39,6 +39,14 @@ export class TimelineView {
   private readonly markers = document.createElement('div');
   private readonly playhead = document.createElement('div');
   private readonly readout = document.createElement('span');
+  /** The readout's text: its `data` is set to a kept string (no new node per frame). */
+  private readonly timeValue = document.createTextNode('0.00 s');
+  private readonly onKeyNote = document.createElement('span');
+  private pixelLeft: string[] = [];
+  private timeText: (string | undefined)[] = [];
+  private drawnPixel = -1;
+  private drawnHundredths = -1;
+  private drawnOnKey: boolean | null = null;
   private drawnRevision = -1;
   private drawnSelected = -2;
   private drawnDuration = -1;
@@ -63,6 +71,10 @@ export class TimelineView {
     this.markers.className = 'timeline-markers';
     this.playhead.className = 'timeline-playhead';
     this.readout.className = 'timeline-time';
+    this.onKeyNote.className = 'timeline-on-key';
+    this.onKeyNote.textContent = ' (key)';
+    this.onKeyNote.hidden = true;
+    this.readout.append(this.timeValue, this.onKeyNote);
     this.track.append(this.ruler, this.markers, this.playhead);
     this.element.append(this.playButton, this.addButton, this.track, this.readout);
     parent.appendChild(this.element);
@@ -87,8 +99,12 @@ export class TimelineView {
     this.drawnDuration = state.duration;
     if (state.time !== this.drawnTime || rulerChanged) {
       this.drawnTime = state.time;
-      if (!this.drag) this.playhead.style.left = this.percent(state.time);
-      this.readout.textContent = state.time.toFixed(2) + ' s' + (state.onKey ? ' (key)' : '');
+      if (!this.drag) this.placePlayhead(state.time);
+      this.showTime(state.time);
+    }
+    if (state.onKey !== this.drawnOnKey) {
+      this.drawnOnKey = state.onKey;
+      this.onKeyNote.hidden = !state.onKey;
     }
     if (state.playing !== this.drawnPlaying) {
       this.drawnPlaying = state.playing;
@@ -103,6 +119,33 @@ export class TimelineView {
     return rect.left + (t / this.state.duration) * rect.width;
   }
 
+  /**
+   * The playhead at t, snapped to whole pixels of the track. During playback this runs every
+   * frame: the 'Npx' strings are made once per track width (pixelLeft) and reused, so a frame
+   * assigns a kept string and allocates nothing in script.
+   */
+  private placePlayhead(t: number): void {
+    const width = this.pixelLeft.length - 1;
+    if (width < 1) { this.playhead.style.left = this.percent(t); this.drawnPixel = -1; return; }
+    const px = Math.round(Math.min(Math.max(t / this.state.duration, 0), 1) * width);
+    if (px === this.drawnPixel) return;
+    this.drawnPixel = px;
+    this.playhead.style.left = this.pixelLeft[px];
+  }
+
+  /** The time readout, to the hundredth: each string is made once per ruler (timeText) and reused. */
+  private showTime(t: number): void {
+    const hundredths = Math.round(t * 100);
+    if (hundredths === this.drawnHundredths) return;
+    this.drawnHundredths = hundredths;
+    let text = hundredths >= 0 && hundredths < this.timeText.length ? this.timeText[hundredths] : undefined;
+    if (text === undefined) {
+      text = (hundredths / 100).toFixed(2) + ' s';
+      if (hundredths >= 0 && hundredths < this.timeText.length) this.timeText[hundredths] = text;
+    }
+    this.timeValue.data = text;
+  }
+
   private percent(t: number): string {
     return (100 * Math.min(Math.max(t / this.state.duration, 0), 1)) + '%';
   }
@@ -115,6 +158,10 @@ export class TimelineView {
   private drawRuler(duration: number): void {
     this.ruler.replaceChildren();
     const width = this.track.clientWidth || 600;
+    this.pixelLeft = this.track.clientWidth > 0 ? Array.from({ length: this.track.clientWidth + 1 }, (_, px) => px + 'px') : [];
+    this.drawnPixel = -1;
+    this.timeText = new Array<string | undefined>(Math.round(duration * 100) + 1);
+    this.drawnHundredths = -1;
     // A tick every 0.1, 0.25, 0.5, 1, 2, 5… s, at least 40 px apart.
     const step = [0.1, 0.25, 0.5, 1, 2, 5, 10, 30, 60, 120].find((s) => (s / duration) * width >= 40) ?? 300;
     for (let t = 0; t <= duration + 1e-9; t += step) {
@@ -166,6 +213,7 @@ export class TimelineView {
     const marker = this.markers.children[drag.index] as HTMLElement | undefined;
     if (marker) marker.style.left = this.percent(t);
     this.playhead.style.left = this.percent(t);
+    this.drawnPixel = -1;
   }
 
   private pointerUp(e: PointerEvent): void {

@@ -11,8 +11,8 @@
 // and last key, so a looping player loops over the same span as the app.
 // The project (cage, keys, settings) is stored in the root's extras (project_data.ts).
 // For deformations that are not linear in the cage (Green coordinates) the caller passes baked
-// samples instead (bake.ts): one morph target per sample, CUBICSPLINE weights of the same
-// spline over the samples.
+// samples instead (bake.ts): one morph target per sample, CUBICSPLINE weights with the
+// samples' own tangents (bake.ts states them).
 //
 // Pose file: the deformed mesh alone (no targets, no animation, no project).
 import { Document, WebIO, type Accessor, type Node } from '@gltf-transform/core';
@@ -161,8 +161,13 @@ export async function writeAnimationGlb(input: AnimationGlbInput): Promise<GlbRe
     const o = f * perFrame;
     if (!spline) { output[o + frame.key] = 1; return; }
     // CUBICSPLINE element layout per keyframe: in-tangents, values, out-tangents.
-    if (frame.slopes) basisSlopesAtKey(times, K, frame.key, 'spline', slopes); else slopes.fill(0);
-    for (let j = 0; j < K; j++) { output[o + j] = slopes[j]; output[o + 2 * K + j] = slopes[j]; }
+    if (baked && frame.slopes) {
+      const inS = baked.inSlopes[frame.key], outS = baked.outSlopes[frame.key];
+      for (let j = 0; j < K; j++) { output[o + j] = inS[j]; output[o + 2 * K + j] = outS[j]; }
+    } else {
+      if (frame.slopes) basisSlopesAtKey(times, K, frame.key, 'spline', slopes); else slopes.fill(0);
+      for (let j = 0; j < K; j++) { output[o + j] = slopes[j]; output[o + 2 * K + j] = slopes[j]; }
+    }
     output[o + K + frame.key] = 1;
   });
   const sampler = document.createAnimationSampler()
