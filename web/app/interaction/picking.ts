@@ -45,14 +45,15 @@ export class Picker {
   private projected: ScreenPoints = { xy: new Float64Array(0), visible: new Uint8Array(0) };
   private rect: DOMRect | null = null;
   private readonly forgetRect = () => (this.rect = null);
-  private readonly resizes = new ResizeObserver(this.forgetRect);
+  /** Absent outside a page (Node tests pass a canvas stand-in with a fixed rectangle). */
+  private readonly resizes = typeof ResizeObserver === 'function' ? new ResizeObserver(this.forgetRect) : null;
 
   constructor(private readonly sources: PickSources) {
     this.mesh = new LazyBvh(sources.meshGeometry);
     this.cage = new LazyBvh(sources.cageGeometry);
-    this.resizes.observe(sources.canvas);
-    window.addEventListener('scroll', this.forgetRect, { capture: true, passive: true });
-    window.addEventListener('resize', this.forgetRect);
+    this.resizes?.observe(sources.canvas);
+    globalThis.addEventListener?.('scroll', this.forgetRect, { capture: true, passive: true });
+    globalThis.addEventListener?.('resize', this.forgetRect);
   }
 
   /** The canvas's client rectangle, measured again only after a resize or a scroll. */
@@ -155,9 +156,9 @@ export class Picker {
   }
 
   dispose(): void {
-    this.resizes.disconnect();
-    window.removeEventListener('scroll', this.forgetRect, { capture: true });
-    window.removeEventListener('resize', this.forgetRect);
+    this.resizes?.disconnect();
+    globalThis.removeEventListener?.('scroll', this.forgetRect, { capture: true });
+    globalThis.removeEventListener?.('resize', this.forgetRect);
     this.mesh.dispose();
     this.cage.dispose();
   }
