@@ -7,7 +7,7 @@ import { open, unlink } from 'node:fs/promises';
 import { availableParallelism } from 'node:os';
 import { parse, numberOption } from './args';
 import { CliError, readMesh } from './node_core';
-import { bindInChunks } from './bind_pool';
+import { nodeCorePool } from './node_endpoint';
 import { prepareCage } from './prepare_cage';
 import { coordinateColumns, DEFAULT_COORDINATE_KIND, parseCoordinateKind } from '../core/coordinate_kind';
 
@@ -29,22 +29,27 @@ export async function bindCommand(args: string[]): Promise<object> {
   const columns = coordinateColumns(kind, cageVertices, cage.triangles.length / 3);
 
   const file = await open(values.out, 'w');
+  const pool = nodeCorePool(Math.floor(workers));
   let start = performance.now();
   try {
-    const rows = new Float32Array(CHUNK_POINTS * columns);
-    await bindInChunks(mesh.positions, cage.positions, cage.triangles, Math.floor(workers), CHUNK_POINTS, async (chunk) => {
-      // Transpose the cage-element-major chunk into rows.
-      const n = chunk.pointCount;
-      for (let c = 0; c < columns; c++) {
-        for (let p = 0; p < n; p++) rows[p * columns + c] = chunk.weights[c * n + p];
-      }
-      const bytes = new Uint8Array(rows.buffer, 0, n * columns * 4);
-      await file.write(bytes, 0, bytes.length, chunk.firstPoint * columns * 4);
-    }, () => (start = performance.now()), kind);
+    await pool.warmUp();
+    start = performance.now();
+    // The workers lay their chunks out point-major (rows), so this thread only writes them.
+    await pool.bindChunks(mesh.positions, cage.positions, cage.triangles, {
+      kind,
+      order: 'point-major',
+      chunkPoints: CHUNK_POINTS,
+      consume: async (chunk) => {
+        const bytes = new Uint8Array(chunk.weights.buffer, chunk.weights.byteOffset, chunk.weights.byteLength);
+        await file.write(bytes, 0, bytes.length, chunk.firstPoint * columns * 4);
+      },
+    });
   } catch (error) {
     await file.close();
     await unlink(values.out).catch(() => undefined); // no truncated matrix left behind
     throw error;
+  } finally {
+    pool.dispose();
   }
   await file.close();
   const seconds = (performance.now() - start) / 1000;

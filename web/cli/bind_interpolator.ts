@@ -1,7 +1,7 @@
 // Binds a mesh to a cage over the CLI's worker threads into an Interpolator (the same per-frame
 // kernel the page uses), for the commands that deform: deform, animate.
 import { availableParallelism } from 'node:os';
-import { bindInChunks } from './bind_pool';
+import { nodeCorePool } from './node_endpoint';
 import { loadNodeCore } from './node_core';
 import { Interpolator } from '../core/interpolator';
 
@@ -12,13 +12,17 @@ export async function bindInterpolator(
 ): Promise<Interpolator> {
   const core = await loadNodeCore();
   const interpolator = new Interpolator(core, points, cage.positions);
+  const pool = nodeCorePool(Math.min(availableParallelism(), 8));
   try {
-    await bindInChunks(points, cage.positions, cage.triangles, Math.min(availableParallelism(), 8), 8192, (chunk) =>
-      interpolator.setWeightColumns(chunk.firstPoint, chunk.weights, chunk.pointCount),
-    );
+    await pool.bindChunks(points, cage.positions, cage.triangles, {
+      chunkPoints: 8192,
+      consume: (chunk) => interpolator.setWeightColumns(chunk.firstPoint, chunk.weights, chunk.pointCount),
+    });
   } catch (error) {
     interpolator.dispose();
     throw error;
+  } finally {
+    pool.dispose();
   }
   return interpolator;
 }

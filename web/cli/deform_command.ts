@@ -5,7 +5,7 @@ import { writeFile } from 'node:fs/promises';
 import { availableParallelism } from 'node:os';
 import { parse } from './args';
 import { CliError, loadNodeCore, readMesh } from './node_core';
-import { bindInChunks } from './bind_pool';
+import { nodeCorePool } from './node_endpoint';
 import { prepareCage } from './prepare_cage';
 import { Interpolator } from '../core/interpolator';
 import { GreenInterpolator } from '../core/green_interpolator';
@@ -34,11 +34,19 @@ export async function deformCommand(args: string[]): Promise<object> {
     ? new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles)
     : new Interpolator(core, mesh.positions, cage.positions);
   try {
-    await bindInChunks(mesh.positions, cage.positions, cage.triangles, Math.min(availableParallelism(), 8), 8192, (chunk) =>
-      interpolator instanceof GreenInterpolator
-        ? interpolator.setCoordinateColumns(chunk.firstPoint, chunk.weights, chunk.pointCount)
-        : interpolator.setWeightColumns(chunk.firstPoint, chunk.weights, chunk.pointCount),
-    undefined, kind);
+    const pool = nodeCorePool(Math.min(availableParallelism(), 8));
+    try {
+      await pool.bindChunks(mesh.positions, cage.positions, cage.triangles, {
+        kind,
+        chunkPoints: 8192,
+        consume: (chunk) =>
+          interpolator instanceof GreenInterpolator
+            ? interpolator.setCoordinateColumns(chunk.firstPoint, chunk.weights, chunk.pointCount)
+            : interpolator.setWeightColumns(chunk.firstPoint, chunk.weights, chunk.pointCount),
+      });
+    } finally {
+      pool.dispose();
+    }
     const deformed = interpolator.full(posed.positions).slice();
     await writeFile(values.out, writeObj(mesh, deformed, { normals: true }));
   } finally {

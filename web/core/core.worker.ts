@@ -1,45 +1,6 @@
-// Worker entry: loads the wasm core once, then answers protocol requests in order.
-// A failure inside wasm (abort, out of memory) leaves the module unusable, so such errors are
-// reported as fatal and the pool replaces this worker.
-import { loadCoreModule, type CoreModule } from './wasm_module';
-import { handleRequest } from './core_handlers';
-import { transferablesOf, type CoreReply, type CoreRequest } from './worker_protocol';
+// The browser's core worker: the shared request loop (core_worker_loop.ts) on the dedicated
+// worker's own scope; the wasm is fetched next to the module.
+import { loadCoreModule } from './wasm_module';
+import { serveCoreRequests, type WorkerScope } from './core_worker_loop';
 
-/** Progress messages at least this far apart, so the page is not flooded. */
-const PROGRESS_INTERVAL_MS = 50;
-
-/** The parts of a dedicated worker's global scope used here (web/core is compiled without the DOM library). */
-interface WorkerScope {
-  onmessage: ((event: { data: CoreRequest }) => void) | null;
-  postMessage(message: CoreReply, transfer: ArrayBuffer[]): void;
-  close(): void;
-}
-
-const scope = globalThis as unknown as WorkerScope;
-let corePromise: Promise<CoreModule> | undefined;
-
-function post(reply: CoreReply, transfer: ArrayBuffer[] = []) {
-  scope.postMessage(reply, transfer);
-}
-
-scope.onmessage = async (event) => {
-  const request = event.data;
-  let lastProgress = 0;
-  try {
-    corePromise ??= loadCoreModule();
-    const core = await corePromise;
-    const value = await handleRequest(core, request, (progress) => {
-      const now = performance.now();
-      if (now - lastProgress < PROGRESS_INTERVAL_MS && progress.fraction < 1) return;
-      lastProgress = now;
-      post({ type: 'progress', id: request.id, progress });
-    });
-    post({ type: 'result', id: request.id, value }, transferablesOf(value));
-  } catch (error) {
-    const e = error instanceof Error ? error : new Error(String(error));
-    // WebAssembly.RuntimeError (a trap) is recognized by name: the type lives in the DOM library.
-    const fatal = e.name === 'RuntimeError' || /out of memory|abort/i.test(e.message);
-    post({ type: 'error', id: request.id, name: e.name, message: e.message, fatal });
-    if (fatal) scope.close();
-  }
-};
+serveCoreRequests(globalThis as unknown as WorkerScope, () => loadCoreModule());

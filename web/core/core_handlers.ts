@@ -1,7 +1,7 @@
 // One handler per request type of the worker protocol. Pure functions over a loaded core:
 // the worker calls them, and so do Node tests and the CLI, without a worker.
 import type { CoreModule } from './wasm_module';
-import type { CoreRequest, ProgressInfo, ResultOf } from './worker_protocol';
+import type { BlockOrder, CoreRequest, ProgressInfo, ResultOf } from './worker_protocol';
 import { readMeshFile } from './parse_mesh';
 import { computeWeights } from './mvc';
 import { computeGreenCoordinates } from './green';
@@ -26,9 +26,9 @@ export async function handleRequest(
     case 'parse':
       return readMeshFile(request.name, new Uint8Array(request.bytes));
     case 'mvc':
-      return bindPoints(core, request.points, request.cageVertices, request.cageTriangles, progress);
+      return bindPoints(core, request.points, request.cageVertices, request.cageTriangles, progress, 'mvc', request.order);
     case 'green':
-      return bindPoints(core, request.points, request.cageVertices, request.cageTriangles, progress, 'green');
+      return bindPoints(core, request.points, request.cageVertices, request.cageTriangles, progress, 'green', request.order);
     case 'generateCage':
       return generateCage(core, request.positions, request.triangles, request.settings, (step, fraction) => {
         progress({ step, fraction });
@@ -38,15 +38,14 @@ export async function handleRequest(
       return evaluateCage(core, request.meshPositions, request.meshTriangles, request.cagePositions, request.cageTriangles);
     case 'prepareCage':
       return prepareCage(core, request.name, request.positions, request.triangles);
-    case 'crash':
-      return crash(core, request.how);
   }
 }
 
 /**
  * Weights of `points` against the cage, in slices so progress can be reported.
- * Returns the row-major block for all the points: block[row * pointCount + p], with one row
- * per cage vertex (MVC) or per cage vertex then per cage face (Green, coordinate_kind.ts).
+ * Returns the block for all the points, one row per cage vertex (MVC) or per cage vertex then
+ * per cage face (Green, coordinate_kind.ts): block[row * pointCount + p] ('element-major') or
+ * block[p * rows + row] ('point-major').
  */
 export async function bindPoints(
   core: CoreModule,
@@ -55,6 +54,7 @@ export async function bindPoints(
   cageTriangles: Int32Array,
   progress: ProgressSink,
   kind: CoordinateKind = 'mvc',
+  order: BlockOrder = 'element-major',
 ): Promise<Float32Array> {
   const pointCount = points.length / 3;
   const cageCount = coordinateColumns(kind, cageVertices.length / 3, cageTriangles.length / 3);
@@ -68,8 +68,12 @@ export async function bindPoints(
     }
     const count = Math.min(MVC_SLICE_POINTS, pointCount - first);
     const slice = kernel(core, points.subarray(3 * first, 3 * (first + count)), cageVertices, cageTriangles);
-    for (let c = 0; c < cageCount; c++) {
-      block.set(slice.subarray(c * count, (c + 1) * count), c * pointCount + first);
+    if (order === 'point-major') {
+      for (let c = 0; c < cageCount; c++) {
+        for (let p = 0; p < count; p++) block[(first + p) * cageCount + c] = slice[c * count + p];
+      }
+    } else {
+      for (let c = 0; c < cageCount; c++) block.set(slice.subarray(c * count, (c + 1) * count), c * pointCount + first);
     }
     progress({ fraction: (first + count) / pointCount, step: 'bind' });
   }
@@ -91,14 +95,4 @@ function nextTask(): Promise<void> {
     };
     channel.port2.postMessage(null);
   });
-}
-
-/** Deliberate failures, so tests can check that the page survives a dying worker. */
-function crash(core: CoreModule, how: 'abort' | 'throw' | 'oom'): never {
-  if (how === 'oom') {
-    // Ask the allocator for more than wasm32 can ever address.
-    for (;;) if (core._malloc(1 << 30) === 0) throw new Error('out of memory');
-  }
-  if (how === 'abort') throw new (globalThis as unknown as { WebAssembly: { RuntimeError: ErrorConstructor } }).WebAssembly.RuntimeError('unreachable');
-  throw new Error('deliberate failure');
 }

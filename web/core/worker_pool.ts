@@ -2,7 +2,7 @@
 // cancellation by terminating (a wasm call cannot be interrupted), and replacement of a worker
 // that died so the next request finds a fresh one.
 import type { CoordinateKind } from './coordinate_kind';
-import { transferablesOf, type CoreReply, type CoreRequest, type ProgressInfo, type RequestType, type ResultOf } from './worker_protocol';
+import { transferablesOf, type BlockOrder, type CoreReply, type CoreRequest, type ProgressInfo, type RequestType, type ResultOf } from './worker_protocol';
 
 type Payload<T extends RequestType> = Omit<Extract<CoreRequest, { type: T }>, 'type' | 'id'>;
 
@@ -52,8 +52,18 @@ interface Slot {
 export interface BindBlock {
   firstPoint: number;
   pointCount: number;
-  /** Row-major by cage element (coordinate_kind.ts): weights[row * pointCount + p]. */
+  /** Row-major by cage element (coordinate_kind.ts): weights[row * pointCount + p], unless a point-major order was asked for. */
   weights: Float32Array;
+}
+
+export interface ChunkedBindOptions {
+  kind?: CoordinateKind;
+  order?: BlockOrder;
+  /** Points per request. */
+  chunkPoints: number;
+  /** Gets every chunk in point order; awaited, so a slow consumer holds the workers back. */
+  consume(chunk: BindBlock): Promise<void> | void;
+  onProgress?: (fraction: number) => void;
 }
 
 export class CoreWorkerPool {
@@ -79,7 +89,7 @@ export class CoreWorkerPool {
     const index = options.slot ?? this.nextSlot++ % this.size;
     const slot = this.slot(index);
     const id = this.nextId++;
-    const message = { ...payload, type, id } as unknown as CoreRequest;
+    const message = { ...payload, type, id } as Extract<CoreRequest, { type: T }>;
     return new Promise<ResultOf[T]>((resolve, reject) => {
       slot.pending.set(id, { resolve: resolve as (v: unknown) => void, reject, onProgress: options.onProgress });
       try {
@@ -136,6 +146,52 @@ export class CoreWorkerPool {
       for (let part = 0; part < parts; part++) this.retire(part, new CancelledError('binding failed'));
       throw error;
     });
+  }
+
+  /**
+   * Binds in chunks of `chunkPoints` points handed to the workers in turn, two in flight per
+   * worker so each has the next one queued while the caller consumes the last; chunks are
+   * delivered in point order and at most 2 × size of them exist at once, so memory stays
+   * bounded whatever the mesh size. On a failure the workers are stopped and it rethrows.
+   */
+  async bindChunks(points: Float64Array, cageVertices: Float64Array, cageTriangles: Int32Array, options: ChunkedBindOptions): Promise<void> {
+    const { kind = 'mvc', order = 'element-major', chunkPoints, consume, onProgress } = options;
+    const pointCount = points.length / 3;
+    const chunkCount = Math.ceil(pointCount / chunkPoints);
+    const results = new Map<number, Promise<Float32Array>>();
+    let issued = 0;
+    const issue = () => {
+      const chunk = issued++;
+      const first = chunk * chunkPoints;
+      const count = Math.min(chunkPoints, pointCount - first);
+      const request = this.request(
+        kind,
+        { points: points.slice(3 * first, 3 * (first + count)), cageVertices: cageVertices.slice(), cageTriangles: cageTriangles.slice(), order },
+        { slot: chunk % this.size },
+      );
+      request.catch(() => undefined); // awaited below; this only keeps a rejection after a failure from going unhandled
+      results.set(chunk, request);
+    };
+    try {
+      while (issued < Math.min(chunkCount, 2 * this.size)) issue();
+      for (let chunk = 0; chunk < chunkCount; chunk++) {
+        const weights = await results.get(chunk)!;
+        results.delete(chunk);
+        if (issued < chunkCount) issue();
+        const first = chunk * chunkPoints;
+        await consume({ firstPoint: first, pointCount: Math.min(chunkPoints, pointCount - first), weights });
+        onProgress?.((chunk + 1) / chunkCount);
+      }
+    } catch (error) {
+      this.cancelAll('binding failed');
+      throw error;
+    }
+  }
+
+  /** Loads the core in every worker (an empty bind each), so later timings leave start-up out. */
+  async warmUp(): Promise<void> {
+    const none = { points: new Float64Array(0), cageVertices: new Float64Array(0), cageTriangles: new Int32Array(0) };
+    await Promise.all(Array.from({ length: this.size }, (_, slot) => this.request('mvc', none, { slot })));
   }
 
   /** Stops everything in flight: the workers are terminated and replaced on next use. */

@@ -9,10 +9,17 @@ import type { PreparedCage } from './cage_checks';
 export type CageQualityReport = CageQuality;
 export type GeneratedCage = GeneratedCageResult;
 
+/**
+ * How a bind result block is laid out: 'element-major' (block[row * pointCount + p], one row
+ * per cage vertex, then per cage face for Green: what the interpolators take) or 'point-major'
+ * (block[p * rows + row]: what the CLI writes to disk), so no transposing on the caller's thread.
+ */
+export type BlockOrder = 'element-major' | 'point-major';
+
 export type CoreRequest =
   | { type: 'parse'; id: number; name: string; bytes: ArrayBuffer }
-  | { type: 'mvc'; id: number; points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array }
-  | { type: 'green'; id: number; points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array }
+  | { type: 'mvc'; id: number; points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array; order?: BlockOrder }
+  | { type: 'green'; id: number; points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array; order?: BlockOrder }
   | { type: 'generateCage'; id: number; positions: Float64Array; triangles: Int32Array; settings: CageSettings }
   | {
       type: 'evaluateCage';
@@ -23,22 +30,20 @@ export type CoreRequest =
       cageTriangles: Int32Array;
     }
   /** A user's cage: checked (refused with the reason) and oriented outward. */
-  | { type: 'prepareCage'; id: number; name: string; positions: Float64Array; triangles: Int32Array }
-  | { type: 'crash'; id: number; how: 'abort' | 'throw' | 'oom' };
+  | { type: 'prepareCage'; id: number; name: string; positions: Float64Array; triangles: Int32Array };
 
 export type RequestType = CoreRequest['type'];
 
 /** What each request type resolves to. */
 export interface ResultOf {
   parse: ParsedMesh;
-  /** Cage-vertex-major block for the request's points: weights[c * pointCount + p]. */
+  /** MVC weights of the request's points, C rows, laid out as the request's `order` says. */
   mvc: Float32Array;
-  /** Green coordinates of the request's points, (C + T) rows: φ then ψ, block[row * pointCount + p]. */
+  /** Green coordinates of the request's points, (C + T) rows: φ then ψ, laid out as `order` says. */
   green: Float32Array;
   generateCage: GeneratedCage;
   evaluateCage: CageQualityReport;
   prepareCage: PreparedCage;
-  crash: never;
 }
 
 export interface ProgressInfo {

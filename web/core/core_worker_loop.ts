@@ -1,0 +1,43 @@
+// The request loop of a core worker, for any runtime: loads the wasm core once, then answers
+// protocol requests in order. A failure inside wasm (abort, out of memory) leaves the module
+// unusable, so such errors are reported as fatal and the worker closes; the pool replaces it.
+// The browser's entry is core.worker.ts, Node's web/cli/core_worker_node.ts.
+import type { CoreModule } from './wasm_module';
+import { handleRequest } from './core_handlers';
+import { transferablesOf, type CoreReply, type CoreRequest } from './worker_protocol';
+
+/** Progress messages at least this far apart, so the page is not flooded. */
+const PROGRESS_INTERVAL_MS = 50;
+
+/** The parts of a worker's global scope the loop uses (a dedicated worker's, or an adapter's). */
+export interface WorkerScope {
+  onmessage: ((event: { data: CoreRequest }) => void) | null;
+  postMessage(message: CoreReply, transfer: ArrayBuffer[]): void;
+  close(): void;
+}
+
+export function serveCoreRequests(scope: WorkerScope, loadCore: () => Promise<CoreModule>): void {
+  let corePromise: Promise<CoreModule> | undefined;
+  const post = (reply: CoreReply, transfer: ArrayBuffer[] = []) => scope.postMessage(reply, transfer);
+  scope.onmessage = async (event) => {
+    const request = event.data;
+    let lastProgress = 0;
+    try {
+      corePromise ??= loadCore();
+      const core = await corePromise;
+      const value = await handleRequest(core, request, (progress) => {
+        const now = performance.now();
+        if (now - lastProgress < PROGRESS_INTERVAL_MS && progress.fraction < 1) return;
+        lastProgress = now;
+        post({ type: 'progress', id: request.id, progress });
+      });
+      post({ type: 'result', id: request.id, value }, transferablesOf(value));
+    } catch (error) {
+      const e = error instanceof Error ? error : new Error(String(error));
+      // WebAssembly.RuntimeError (a trap) is recognized by name: the type lives in the DOM library.
+      const fatal = e.name === 'RuntimeError' || /out of memory|abort/i.test(e.message);
+      post({ type: 'error', id: request.id, name: e.name, message: e.message, fatal });
+      if (fatal) scope.close();
+    }
+  };
+}
