@@ -22,7 +22,9 @@ export function computeVertexNormals(
     normals[c] += nx; normals[c + 1] += ny; normals[c + 2] += nz;
   }
   for (let i = 0; i < normals.length; i += 3) {
-    const length = Math.hypot(normals[i], normals[i + 1], normals[i + 2]);
+    // Not Math.hypot: V8's variadic builtin allocates on every call (3 MB/s of playback on Spot).
+    const x = normals[i], y = normals[i + 1], z = normals[i + 2];
+    const length = Math.sqrt(x * x + y * y + z * z);
     if (length > 0) {
       normals[i] /= length; normals[i + 1] /= length; normals[i + 2] /= length;
     }

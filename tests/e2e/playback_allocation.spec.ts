@@ -1,0 +1,60 @@
+// Playback frames allocate (almost) nothing: two keys on Spot play for 4 s of real time while
+// Chrome's sampling heap profiler records every JavaScript allocation with its call stack.
+// Measured under the deformer's flush (mesh update and normals) and under Animator.tick (the
+// curve, the shown pose, the timeline strip).
+import { expect, test, type CDPSession } from '@playwright/test';
+import { openApp, positions } from './support/page';
+import { clickableVertices, projectCage, view } from './support/cage_gestures';
+
+interface ProfileNode {
+  callFrame: { functionName: string };
+  selfSize: number;
+  children: ProfileNode[];
+}
+
+function bytesUnder(node: ProfileNode, name: string, inside = false): number {
+  const here = inside || node.callFrame.functionName === name;
+  return (here ? node.selfSize : 0) + node.children.reduce((sum, child) => sum + bytesUnder(child, name, here), 0);
+}
+
+async function sample(cdp: CDPSession, during: () => Promise<void>): Promise<ProfileNode> {
+  await cdp.send('HeapProfiler.startSampling', { samplingInterval: 64, includeObjectsCollectedByMajorGC: true, includeObjectsCollectedByMinorGC: true } as never);
+  await during();
+  return ((await cdp.send('HeapProfiler.stopSampling')) as unknown as { profile: { head: ProfileNode } }).profile.head;
+}
+
+test('playback frames: the mesh update and normals allocate under 64 KB in 4 s (12 MB before), the curve and the timeline little', async ({ page }) => {
+  test.setTimeout(120_000);
+  await openApp(page);
+  const cage = await positions(page, 'cage');
+  await page.keyboard.press('k');
+  const box = (await page.locator('.timeline-track').boundingBox())!;
+  await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
+  const screen = await projectCage(page);
+  const { eye } = await view(page);
+  const size = page.viewportSize()!;
+  const v = clickableVertices(cage, screen, eye, size.width, size.height)[0];
+  await page.mouse.move(screen[v].x, screen[v].y);
+  await page.mouse.down();
+  await page.mouse.move(screen[v].x + 40, screen[v].y - 30, { steps: 5 });
+  await page.mouse.up();
+  await page.keyboard.press('k');
+  expect(await page.evaluate(() => window.cageApp.keys().length)).toBe(2);
+
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('HeapProfiler.enable');
+  await page.mouse.move(box.x + 10, box.y - 200); // off the cage: the pointer plays no part
+  await page.keyboard.press(' ');
+  await page.waitForTimeout(3000); // warm-up: the frame code gets compiled
+  const before = await page.evaluate(() => window.cageApp.time());
+  const head = await sample(cdp, () => page.waitForTimeout(4000));
+  await page.keyboard.press(' ');
+  expect(await page.evaluate(() => window.cageApp.time())).not.toBe(before); // it did play
+  const flush = bytesUnder(head, 'flush'), tick = bytesUnder(head, 'tick');
+  console.log(JSON.stringify({ playbackAllocation: { seconds: 4, flushBytes: flush, tickBytes: tick } }));
+  // Before the normals stopped calling Math.hypot: 9–12 MB under flush in 4 s. What tick still
+  // shows (tens of KB) are doubles boxed by not-yet-optimized code (the curve runs a few times
+  // per frame only), not arrays or strings made per frame.
+  expect(flush).toBeLessThan(64 * 1024);
+  expect(tick).toBeLessThan(512 * 1024);
+});
