@@ -372,6 +372,7 @@ test('an opened GLB project: as a cage it gives its stored cage; its link asks f
   await opener.locator('dialog button[data-role="mesh"]').click();
   await opener.waitForFunction(() => window.cageApp.state().mesh?.name === 'spot-project.glb' && !window.cageApp.state().busy);
   expect(await opener.evaluate(() => window.cageApp.keys())).toEqual(keys);
+  await expect(opener.locator('#status')).toContainText('spot-project.glb: project restored (2 keys)');
   await opener.evaluate(() => window.cageApp.setTime(1.3));
   const mesh = await positions(opener, 'mesh');
   const cage = await positions(opener, 'cage');

@@ -239,7 +239,7 @@ export class App {
         await this.install(mesh, cage, task, project && isCoordinateKind(project.coordinates) ? project.coordinates : this.coordinates);
         if (project) {
           this.restoreAnimation({ settings: project.settings, playhead: 0, keys: project.keys }, name);
-          this.status.note(`${name}: project restored (${project.keys.length} key${project.keys.length === 1 ? '' : 's'}).`);
+          this.status.done(`${name}: project restored (${project.keys.length} key${project.keys.length === 1 ? '' : 's'}).`);
         }
       }
     });
