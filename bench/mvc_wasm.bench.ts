@@ -12,7 +12,7 @@
 //     And the Green full frame (φ pass, per-face s n' − n from the cage, ψ pass over 596
 //     faces) against the MVC full frame for 100k × 300, same run.
 //
-//   bash wasm/build.sh && npx tsx bench/mvc_wasm.bench.ts [--seconds 0.25] [--reps 5] [--part mvc|interpolation]
+//   bash wasm/build.sh && npx tsx bench/mvc_wasm.bench.ts [--seconds 0.25] [--reps 5] [--part mvc|interpolation|green-frame]
 import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { Worker, isMainThread, parentPort, workerData } from 'node:worker_threads';
@@ -151,10 +151,10 @@ async function main(): Promise<void> {
     if (existsSync(shared + m) && existsSync(shared + c)) pairs.push({ label, mesh: shared + m, cage: shared + c });
   }
 
-  // --part interpolation (or mvc) runs one half only.
+  // --part interpolation (or mvc) runs one half only; green-frame the Green frame alone.
   const part = args.get('part') ?? 'all';
   const results: Record<string, unknown>[] = [];
-  for (const pair of part === 'interpolation' ? [] : pairs) {
+  for (const pair of part === 'interpolation' || part === 'green-frame' ? [] : pairs) {
     const mesh = readObj(pair.mesh);
     const cage = readObj(pair.cage);
     const t = cage.triangles.length / 3;
@@ -232,7 +232,7 @@ async function main(): Promise<void> {
   }
 
   const interpolation: Record<string, number | string>[] = [];
-  for (const [points, cageVertices] of part === 'mvc' ? [] : [[100_000, 300], [1_000_000, 200]]) {
+  for (const [points, cageVertices] of part === 'mvc' || part === 'green-frame' ? [] : [[100_000, 300], [1_000_000, 200]]) {
     for (const store of ['float32', 'float16'] as const) {
       const row = benchInterpolation(core, points, cageVertices, store, reps);
       console.error(JSON.stringify(row));
@@ -321,16 +321,18 @@ function benchGreenFrame(core: CoreModule, n: number, c: number, frames: number)
   for (let t = 0; t < f; t++) for (let k = 0; k < 3; k++) triangles[3 * t + k] = (t + k * 97) % c;
   const cage = new Float64Array(3 * c).map(() => next() * 10);
   const alloc = (bytes: number) => core._malloc(bytes) >>> 0;
-  const phi = alloc(4 * n * c), psi = alloc(4 * n * f), base = alloc(12 * n), out = alloc(12 * n);
+  const phi = alloc(4 * n * c), psi = alloc(4 * n * f), psi16 = alloc(2 * n * f), base = alloc(12 * n), out = alloc(12 * n);
   const rest = alloc(24 * c), posed = alloc(24 * c), displacement = alloc(24 * c), tris = alloc(12 * f), vectors = alloc(24 * f);
   new Float32Array(core.HEAPU8.buffer, phi, n * c).forEach((_, i, a) => (a[i] = next() / c));
   new Float32Array(core.HEAPU8.buffer, psi, n * f).forEach((_, i, a) => (a[i] = 0.01 * (next() - 0.5)));
   new Float32Array(core.HEAPU8.buffer, base, 3 * n).forEach((_, i, a) => (a[i] = next() * 10));
+  core._cd_floats_to_weights16(psi, n * f, psi16); // the compact ψ store (scale 1: |ψ| < 0.01 here)
   new Float64Array(core.HEAPU8.buffer, rest, 3 * c).set(cage);
   new Int32Array(core.HEAPU8.buffer, tris, 3 * f).set(triangles);
   const orientation = core._cd_green_orientation(rest, tris, f);
   const float32 = WEIGHT_STORES.float32;
   const mvcMs: number[] = [], greenMs: number[] = [], frameRatios: number[] = [];
+  const green16Ms: number[] = [], frame16Ratios: number[] = [];
   for (let i = 0; i < frames + 1; i++) {
     const view = new Float64Array(core.HEAPU8.buffer, posed, 3 * c);
     const d = new Float64Array(core.HEAPU8.buffer, displacement, 3 * c);
@@ -343,14 +345,22 @@ function benchGreenFrame(core: CoreModule, n: number, c: number, frames: number)
     core._cd_green_face_vectors(rest, posed, rest, tris, orientation, 0, f, vectors);
     core._cd_green_add_face_columns(psi, n, 0, f, vectors, out);
     const green = performance.now() - start;
+    start = performance.now();
+    core._cd_interpolate_full(phi, float32, n, c, displacement, base, out);
+    core._cd_green_face_vectors(rest, posed, rest, tris, orientation, 0, f, vectors);
+    core._cd_green_add_face_columns16(psi16, 1, n, 0, f, vectors, out);
+    const green16 = performance.now() - start;
     if (i > 0) mvcMs.push(mvc), greenMs.push(green), frameRatios.push(green / mvc); // the first frame warms up
+    if (i > 0) green16Ms.push(green16), frame16Ratios.push(green16 / mvc);
   }
-  for (const p of [phi, psi, base, out, rest, posed, displacement, tris, vectors]) core._free(p);
+  for (const p of [phi, psi, psi16, base, out, rest, posed, displacement, tris, vectors]) core._free(p);
   return {
     cage_faces: f,
     green_full_ms: round(median(greenMs), 3),
     mvc_full_same_run_ms: round(median(mvcMs), 3),
     green_full_over_mvc_full: round(median(frameRatios), 3),
+    green_psi16_full_ms: round(median(green16Ms), 3),
+    green_psi16_full_over_mvc_full: round(median(frame16Ratios), 3),
     green_coordinates_mb: round((4 * n * (c + f)) / 1e6, 1),
   };
 }

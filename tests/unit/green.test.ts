@@ -130,6 +130,46 @@ describe.each(PAIRS)('Green coordinates (wasm) on %s + %s', (meshName, cageName)
     expect(worstDifference(combine(w, n, moved, faces), mapAll(points, similarity))).toBeLessThan(1e-5 * s * meshDiagonal);
   });
 
+  it('stays within 1e-4 of the diagonal of float64 in both stores for cage moves up to 20% of it', async () => {
+    const core = await loadCoreForTests();
+    const points = every(mesh.positions, 5);
+    const n = points.length / 3;
+    const w32 = computeGreenCoordinates(core, points, cage.positions, cage.triangles);
+    const w64 = computeGreenCoordinatesReference(core, points, cage.positions, cage.triangles);
+    let seed = 4242;
+    const next = () => ((seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0) / 4294967296);
+    // Every cage vertex moved by up to 0.2 d in a random direction (faces flip and stretch).
+    const posed = cage.positions.slice();
+    for (let v = 0; v < c; v++) {
+      const z = 2 * next() - 1, a = 2 * Math.PI * next(), r = Math.sqrt(1 - z * z), m = 0.2 * meshDiagonal * next();
+      posed[3 * v] += m * r * Math.cos(a), posed[3 * v + 1] += m * r * Math.sin(a), posed[3 * v + 2] += m * z;
+    }
+    const truth = combine(w64, n, posed, greenFaceVectors(core, cage.positions, posed, cage.triangles));
+    const worst: Record<string, number> = {};
+    for (const store of ['float32', 'float16'] as const) {
+      const interpolator = new GreenInterpolator(core, points, cage.positions, cage.triangles, { store });
+      try {
+        interpolator.setCoordinateColumns(0, w32, n);
+        worst[store] = worstDifference(interpolator.full(posed), truth);
+        // A drag of a few vertices from the rest cage to their posed places: the moved() path.
+        const moved = Int32Array.from([0, 5, 11].filter((v) => v < c));
+        const dragged = cage.positions.slice();
+        for (const v of moved) for (let k = 0; k < 3; k++) dragged[3 * v + k] = posed[3 * v + k];
+        interpolator.beginMoved(cage.positions);
+        const during = interpolator.moved(moved, dragged);
+        const dragTruth = combine(w64, n, dragged, greenFaceVectors(core, cage.positions, dragged, cage.triangles));
+        worst[store] = Math.max(worst[store], worstDifference(during, dragTruth));
+      } finally {
+        interpolator.dispose();
+      }
+    }
+    console.log(`${cageName}: worst error vs float64 / diagonal: float32 ${(worst.float32 / meshDiagonal).toExponential(2)}, float16 ${(worst.float16 / meshDiagonal).toExponential(2)}`);
+    expect(worst.float32).toBeLessThan(1e-4 * meshDiagonal);
+    expect(worst.float16).toBeLessThan(1e-4 * meshDiagonal);
+    // The compact store does lose precision (it is not silently float32).
+    expect(worst.float16).toBeGreaterThan(worst.float32);
+  });
+
   it('keeps angles better than MVC under a 2× stretch along x', async () => {
     const core = await loadCoreForTests();
     const n = mesh.positions.length / 3;

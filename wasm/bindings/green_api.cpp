@@ -48,4 +48,11 @@ EMSCRIPTEN_KEEPALIVE void cd_green_add_face_columns(const float* psi, int pointC
   cagedeform::addFaceColumns(psi, pointCount, faces, faceCount, vectors, out);
 }
 
+// The same on ψ / psiScale stored as 16-bit codes (cd_floats_to_weights16).
+EMSCRIPTEN_KEEPALIVE void cd_green_add_face_columns16(const uint16_t* psi, double psiScale, int pointCount,
+                                                      const int32_t* faces, int faceCount, const double* vectors,
+                                                      float* out) {
+  cagedeform::addFaceColumns16(psi, psiScale, pointCount, faces, faceCount, vectors, out);
+}
+
 }  // extern "C"

@@ -9,8 +9,13 @@
 // Interpolator updates the moved vertices' φ columns and the ψ pass adds the change of s n'
 // of the faces touching a moved vertex only, so the cost follows the moved count here too.
 //
-// Memory: the Interpolator's bytes (weight_store.ts) plus 4·N·T bytes of ψ (T cage faces) and O(C + T)
-// of scratch, all allocated by the constructor; frames allocate nothing. Returned positions
+// ψ uses the φ block's store: float32, or with float16 ψ / psiScale as the 16-bit codes of
+// mvc/float16_weights.h (relative error ≤ 2^-11, psiScale a power of two ≥ the cage's
+// diagonal, so |ψ / psiScale| < 1 inside). The ψ pass streams T rows per frame, more than
+// the C of φ: halving its bytes is most of the speed of the compact store here.
+//
+// Memory: the Interpolator's bytes (weight_store.ts) plus 4·N·T (or 2·N·T) bytes of ψ (T cage
+// faces) and O(C + T) of scratch, all allocated by the constructor; frames allocate nothing. Returned positions
 // are the Interpolator's heap views (see interpolator.ts: overwritten by the next call,
 // detached when the wasm memory grows).
 import type { CoreModule } from './wasm_module';
@@ -20,6 +25,9 @@ import { Interpolator, type InterpolatorOptions } from './interpolator';
 export class GreenInterpolator {
   private readonly phi: Interpolator;
   private readonly psi: number;
+  /** Whether ψ is stored as 16-bit codes of ψ / psiScale (with a float16 φ store). */
+  private readonly psi16: boolean;
+  private readonly psiScale: number;
   private readonly rest: number;
   private readonly triangles: number;
   private readonly cageBlock: number;
@@ -46,7 +54,7 @@ export class GreenInterpolator {
    * @param rest           N×3 rest positions of the deformed points
    * @param restCage       C×3, the cage the coordinates are computed for
    * @param cageTriangles  T×3, as given to the Green kernel
-   * @param options        the φ block's store (ψ stays float32)
+   * @param options        the φ block's store (ψ follows it)
    * @throws CoreError (out of memory) when the heap cannot hold the blocks
    */
   constructor(
@@ -71,14 +79,20 @@ export class GreenInterpolator {
       blocks.push(pointer);
       return pointer;
     };
-    this.psi = alloc(4 * pointCount * t);
+    this.psi16 = this.phi.store === 'float16';
+    // A power of two ≥ the cage's bounding-box diagonal (exact to divide and multiply by).
+    const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+    for (let i = 0; i < restCage.length; i++) lo[i % 3] = Math.min(lo[i % 3], restCage[i]), hi[i % 3] = Math.max(hi[i % 3], restCage[i]);
+    const diagonal = Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+    this.psiScale = 2 ** Math.ceil(Math.log2(diagonal > 0 && Number.isFinite(diagonal) ? diagonal : 1));
+    this.psi = alloc((this.psi16 ? 2 : 4) * pointCount * t);
     this.rest = alloc(24 * c);
     this.triangles = alloc(12 * t);
     this.cageBlock = alloc(24 * c);
     this.referenceBlock = alloc(24 * c);
     this.faces = alloc(4 * t);
     this.vectors = alloc(24 * t);
-    new Float32Array(core.HEAPU8.buffer, this.psi, pointCount * t).fill(0);
+    new Uint8Array(core.HEAPU8.buffer, this.psi, (this.psi16 ? 2 : 4) * pointCount * t).fill(0);
     new Float64Array(core.HEAPU8.buffer, this.rest, 3 * c).set(restCage);
     new Int32Array(core.HEAPU8.buffer, this.triangles, 3 * t).set(cageTriangles);
     this.orientation = core._cd_green_orientation(this.rest, this.triangles, t);
@@ -94,9 +108,9 @@ export class GreenInterpolator {
     this.snapshot = new Float64Array(3 * c);
   }
 
-  /** Bytes held in the wasm heap: 4·N·(C + T) for the coordinates plus the small blocks. */
+  /** Bytes held in the wasm heap: the φ block, (4 or 2)·N·T for ψ, and the small blocks. */
   get heapBytes(): number {
-    return this.phi.heapBytes + 4 * this.pointCount * this.cageTriangleCount + 48 * this.cageVertexCount + 40 * this.cageTriangleCount;
+    return this.phi.heapBytes + (this.psi16 ? 2 : 4) * this.pointCount * this.cageTriangleCount + 48 * this.cageVertexCount + 40 * this.cageTriangleCount;
   }
 
   /**
@@ -110,11 +124,28 @@ export class GreenInterpolator {
       throw new RangeError(`a block for ${blockPointCount} points, ${c} cage vertices and ${t} faces needs ${blockPointCount * (c + t)} values, got ${block.length}`);
     }
     this.phi.setWeightColumns(firstPoint, block.subarray(0, c * blockPointCount), blockPointCount);
-    const heap = new Float32Array(this.core.HEAPU8.buffer, this.psi, n * t);
-    for (let f = 0; f < t; f++) {
-      heap.set(block.subarray((c + f) * blockPointCount, (c + f + 1) * blockPointCount), f * n + firstPoint);
-    }
     this.snapshotValid = false;
+    if (!this.psi16) {
+      const heap = new Float32Array(this.core.HEAPU8.buffer, this.psi, n * t);
+      for (let f = 0; f < t; f++) {
+        heap.set(block.subarray((c + f) * blockPointCount, (c + f + 1) * blockPointCount), f * n + firstPoint);
+      }
+      return;
+    }
+    // ψ / psiScale → 16-bit codes one row at a time through a scratch block (bind time, not per frame).
+    const scratch = this.core._malloc(Math.max(4 * blockPointCount, 16)) >>> 0;
+    if (scratch === 0) throw new CoreError(6, 'allocating ' + 4 * blockPointCount + ' bytes to convert Green coordinates');
+    try {
+      const inverse = 1 / this.psiScale;
+      for (let f = 0; f < t; f++) {
+        const row = new Float32Array(this.core.HEAPU8.buffer, scratch, blockPointCount);
+        const from = (c + f) * blockPointCount;
+        for (let p = 0; p < blockPointCount; p++) row[p] = block[from + p] * inverse;
+        this.core._cd_floats_to_weights16(scratch, blockPointCount, this.psi + 2 * (f * n + firstPoint));
+      }
+    } finally {
+      this.core._free(scratch);
+    }
   }
 
   /** Deformed positions for `cage` (C×3), reading every coordinate. N×3 float32 heap view. */
@@ -138,7 +169,7 @@ export class GreenInterpolator {
       vectors[3 * count] = x, vectors[3 * count + 1] = y, vectors[3 * count + 2] = z;
       count++;
     }
-    this.core._cd_green_add_face_columns(this.psi, this.pointCount, this.faces, count, this.vectors, out.byteOffset);
+    this.addFaceColumns(count, out);
     return out;
   }
 
@@ -177,13 +208,19 @@ export class GreenInterpolator {
     views.cage.set(cage);
     views.reference.set(this.snapshot);
     this.core._cd_green_face_vectors(this.rest, this.cageBlock, this.referenceBlock, this.triangles, this.orientation, this.faces, count, this.vectors);
-    this.core._cd_green_add_face_columns(this.psi, this.pointCount, this.faces, count, this.vectors, out.byteOffset);
+    this.addFaceColumns(count, out);
     return out;
   }
 
   /** target[p] = Σ_k φ_{indices[k]}(p) (the influence view), reading only those columns. */
   sumColumns(indices: ArrayLike<number>, target: Float32Array): void {
     this.phi.sumColumns(indices, target);
+  }
+
+  /** out += Σ_k ψ_{faces[k]} vectors[k] over the first `count` heap faces and vectors. */
+  private addFaceColumns(count: number, out: Float32Array): void {
+    if (this.psi16) this.core._cd_green_add_face_columns16(this.psi, this.psiScale, this.pointCount, this.faces, count, this.vectors, out.byteOffset);
+    else this.core._cd_green_add_face_columns(this.psi, this.pointCount, this.faces, count, this.vectors, out.byteOffset);
   }
 
   /** A copy of all coordinates, (C + T) rows of N: φ rows then ψ rows (tests, export). */
@@ -196,7 +233,22 @@ export class GreenInterpolator {
       one[0] = v;
       this.phi.sumColumns(one, out.subarray(v * n, (v + 1) * n));
     }
-    out.set(new Float32Array(this.core.HEAPU8.buffer, this.psi, n * t), c * n);
+    if (!this.psi16) {
+      out.set(new Float32Array(this.core.HEAPU8.buffer, this.psi, n * t), c * n);
+      return out;
+    }
+    const scratch = this.core._malloc(Math.max(4 * n, 16)) >>> 0;
+    if (scratch === 0) throw new CoreError(6, 'allocating ' + 4 * n + ' bytes to read Green coordinates');
+    try {
+      for (let f = 0; f < t; f++) {
+        this.core._cd_weights16_to_floats(this.psi + 2 * f * n, n, scratch);
+        const row = out.subarray((c + f) * n, (c + f + 1) * n);
+        row.set(new Float32Array(this.core.HEAPU8.buffer, scratch, n));
+        for (let p = 0; p < n; p++) row[p] *= this.psiScale;
+      }
+    } finally {
+      this.core._free(scratch);
+    }
     return out;
   }
 

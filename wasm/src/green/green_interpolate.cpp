@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "mvc/float16_weights.h"
 #include "mvc/simd.h"
 
 namespace cagedeform {
@@ -42,9 +43,15 @@ constexpr int kBlock = 2048;  // 2048 points × 3 accumulators × 4 bytes = 24 K
 
 inline f32x4 loadF(const float* p) { f32x4 v; std::memcpy(&v, p, sizeof v); return v; }
 inline void storeF(float* p, f32x4 v) { std::memcpy(p, &v, sizeof v); }
+// Four ψ values of a row: float32 as stored, or 16-bit codes times kWeight16Scale (folded
+// into the face vectors by the caller).
+inline f32x4 load4(const float* p) { return loadF(p); }
+inline f32x4 load4(const uint16_t* p) { return loadWeights16x4Scaled(p); }
+inline float load1(const float* p) { return *p; }
+inline float load1(const uint16_t* p) { uint16_t c[4] = {*p, 0, 0, 0}; return loadWeights16x4Scaled(c)[0]; }
 
-template <int G>
-void accumulateGroup(const float* const* rows, const float* x, const float* y, const float* z, int count, float* ax,
+template <int G, typename Row>
+void accumulateGroup(const Row* const* rows, const float* x, const float* y, const float* z, int count, float* ax,
                      float* ay, float* az) {
   f32x4 vx[G], vy[G], vz[G];
   for (int g = 0; g < G; ++g) vx[g] = f32x4{} + x[g], vy[g] = f32x4{} + y[g], vz[g] = f32x4{} + z[g];
@@ -52,7 +59,7 @@ void accumulateGroup(const float* const* rows, const float* x, const float* y, c
   for (; i + 4 <= count; i += 4) {
     f32x4 sx = loadF(ax + i), sy = loadF(ay + i), sz = loadF(az + i);
     for (int g = 0; g < G; ++g) {
-      const f32x4 w = loadF(rows[g] + i);
+      const f32x4 w = load4(rows[g] + i);
       sx += w * vx[g];
       sy += w * vy[g];
       sz += w * vz[g];
@@ -60,7 +67,41 @@ void accumulateGroup(const float* const* rows, const float* x, const float* y, c
     storeF(ax + i, sx), storeF(ay + i, sy), storeF(az + i, sz);
   }
   for (; i < count; ++i)
-    for (int g = 0; g < G; ++g) ax[i] += rows[g][i] * x[g], ay[i] += rows[g][i] * y[g], az[i] += rows[g][i] * z[g];
+    for (int g = 0; g < G; ++g) {
+      const float w = load1(rows[g] + i);
+      ax[i] += w * x[g], ay[i] += w * y[g], az[i] += w * z[g];
+    }
+}
+
+template <typename Row>
+void addRows(const Row* psi, int pointCount, const int32_t* faces, int faceCount, const double* vectors, double scale,
+             float* out) {
+  if (pointCount <= 0 || faceCount <= 0) return;
+  alignas(16) float ax[kBlock], ay[kBlock], az[kBlock];
+  for (int first = 0; first < pointCount; first += kBlock) {
+    const int count = std::min(kBlock, pointCount - first);
+    std::fill(ax, ax + count, 0.0f), std::fill(ay, ay + count, 0.0f), std::fill(az, az + count, 0.0f);
+    int k = 0;
+    // Eight rows per pass, as the MVC kernels (fewest accumulator round trips), then singles.
+    auto pass = [&](auto group) {
+      constexpr int G = decltype(group)::value;
+      const Row* rows[G];
+      float x[G], y[G], z[G];
+      for (int g = 0; g < G; ++g) {
+        const int face = faces ? faces[k + g] : k + g;
+        rows[g] = psi + static_cast<size_t>(face) * pointCount + first;
+        x[g] = static_cast<float>(scale * vectors[3 * (k + g)]);
+        y[g] = static_cast<float>(scale * vectors[3 * (k + g) + 1]);
+        z[g] = static_cast<float>(scale * vectors[3 * (k + g) + 2]);
+      }
+      accumulateGroup<G, Row>(rows, x, y, z, count, ax, ay, az);
+      k += G;
+    };
+    while (k + 8 <= faceCount) pass(std::integral_constant<int, 8>{});
+    while (k < faceCount) pass(std::integral_constant<int, 1>{});
+    float* o = out + 3 * static_cast<size_t>(first);
+    for (int i = 0; i < count; ++i) o[3 * i] += ax[i], o[3 * i + 1] += ay[i], o[3 * i + 2] += az[i];
+  }
 }
 
 }  // namespace
@@ -83,32 +124,13 @@ void greenFaceVectors(const double* restCage, const double* cage, const double* 
 
 void addFaceColumns(const float* psi, int pointCount, const int32_t* faces, int faceCount, const double* vectors,
                     float* out) {
-  if (pointCount <= 0 || faceCount <= 0) return;
-  alignas(16) float ax[kBlock], ay[kBlock], az[kBlock];
-  for (int first = 0; first < pointCount; first += kBlock) {
-    const int count = std::min(kBlock, pointCount - first);
-    std::fill(ax, ax + count, 0.0f), std::fill(ay, ay + count, 0.0f), std::fill(az, az + count, 0.0f);
-    int k = 0;
-    // Eight rows per pass, as the MVC kernels (fewest accumulator round trips), then singles.
-    auto pass = [&](auto group) {
-      constexpr int G = decltype(group)::value;
-      const float* rows[G];
-      float x[G], y[G], z[G];
-      for (int g = 0; g < G; ++g) {
-        const int face = faces ? faces[k + g] : k + g;
-        rows[g] = psi + static_cast<size_t>(face) * pointCount + first;
-        x[g] = static_cast<float>(vectors[3 * (k + g)]);
-        y[g] = static_cast<float>(vectors[3 * (k + g) + 1]);
-        z[g] = static_cast<float>(vectors[3 * (k + g) + 2]);
-      }
-      accumulateGroup<G>(rows, x, y, z, count, ax, ay, az);
-      k += G;
-    };
-    while (k + 8 <= faceCount) pass(std::integral_constant<int, 8>{});
-    while (k < faceCount) pass(std::integral_constant<int, 1>{});
-    float* o = out + 3 * static_cast<size_t>(first);
-    for (int i = 0; i < count; ++i) o[3 * i] += ax[i], o[3 * i + 1] += ay[i], o[3 * i + 2] += az[i];
-  }
+  addRows(psi, pointCount, faces, faceCount, vectors, 1.0, out);
+}
+
+void addFaceColumns16(const uint16_t* psi, double psiScale, int pointCount, const int32_t* faces, int faceCount,
+                      const double* vectors, float* out) {
+  // The codes decode to ψ / psiScale times kWeight16Scale: both factors go into the vectors.
+  addRows(psi, pointCount, faces, faceCount, vectors, psiScale / kWeight16Scale, out);
 }
 
 }  // namespace cagedeform

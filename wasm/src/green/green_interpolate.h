@@ -44,4 +44,11 @@ void greenFaceVectors(const double* restCage, const double* cage, const double* 
 void addFaceColumns(const float* psi, int pointCount, const int32_t* faces, int faceCount, const double* vectors,
                     float* out);
 
+// addFaceColumns on a compact ψ block: psi16 holds ψ / psiScale as the 16-bit codes of
+// mvc/float16_weights.h (relative error ≤ 2^-11, magnitudes 2^-25 … 127.9 of psiScale), half
+// the bytes of float32 for the pass that streams them. psiScale: a power of two near the cage's
+// size (ψ has units of length; |ψ_t| of a point inside is below the cage's diagonal).
+void addFaceColumns16(const uint16_t* psi16, double psiScale, int pointCount, const int32_t* faces, int faceCount,
+                      const double* vectors, float* out);
+
 }  // namespace cagedeform
