@@ -110,6 +110,7 @@ describe('cagedeform animate / sample', () => {
       [['animate', mesh, cageFile, posePaths[0], posePaths[1], '--times', '1,1', '--out', join(work, 'x.glb')], /two poses are at 1 s/],
       [['animate', mesh, cageFile, posePaths[0], '--times', '1', '--interpolation', 'cubic', '--out', join(work, 'x.glb')], /unknown interpolation 'cubic'/],
       [['animate', mesh, cageFile, fixturePath('man_cage320.obj'), '--times', '1', '--out', join(work, 'x.glb')], /not a pose of the same cage/],
+      [['animate', mesh, cageFile, posePaths[0], fixturePath('bunny_cage200.obj'), '--times', '0,1', '--out', join(work, 'x.glb')], /bunny_cage200\.obj has other faces than spot_cage200\.obj: not a pose of the same cage/],
       [['animate', mesh, cageFile, '--times', '1', '--out', join(work, 'x.glb')], /expected MESH CAGE POSE1/],
       [['sample', malformedGltfDir + 'truncated.glb', '--time', '1', '--out', join(work, 'x.obj')], /truncated\.glb: the file is truncated/],
       [['sample', fixturePath('spot.obj'), '--out', join(work, 'x.obj')], /--time T \(seconds\) is required/],

@@ -42,12 +42,16 @@ export async function animateCommand(args: string[]): Promise<object> {
 
   const start = performance.now();
   const mesh = await readMesh(files[0]);
-  const cage = await prepareCage(await readMesh(files[1]));
+  const restCage = await readMesh(files[1]);
+  const cage = await prepareCage(restCage);
   const track = new KeyTrack(cage.positions);
   for (let k = 0; k < list.length; k++) {
     const pose = await readMesh(list[k]);
     if (pose.positions.length !== cage.positions.length)
       throw new CliError(`${pose.name} has ${pose.positions.length / 3} vertices but the cage has ${cage.positions.length / 3}: not a pose of the same cage`);
+    // Same vertex count is not enough: another cage of 102 vertices is not a pose of this one.
+    if (pose.triangles.length > 0 && !sameIndices(pose.triangles, restCage.triangles))
+      throw new CliError(`${pose.name} has other faces than ${restCage.name}: not a pose of the same cage (a pose keeps the cage's vertex order and faces)`);
     if (track.indexAt(times[k]) >= 0) throw new CliError(`two poses are at ${times[k]} s: give each key its own time`);
     try {
       track.add(times[k], pose.positions, NO_STRETCH, settings.duration);
@@ -79,4 +83,10 @@ export async function animateCommand(args: string[]): Promise<object> {
     duration: settings.duration,
     out: values.out,
   };
+}
+
+function sameIndices(a: ArrayLike<number>, b: ArrayLike<number>): boolean {
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
+  return true;
 }
