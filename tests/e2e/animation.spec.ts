@@ -398,3 +398,33 @@ test('an opened GLB project: as a cage it gives its stored cage; its link asks f
   expect(maxAbsDiff(await positions(other, 'mesh'), mesh) / diagonal(mesh)).toBeLessThan(1e-5);
   await second.close();
 });
+
+test('overlapping key markers on a long clip: a click takes the key nearest to the pointer', async ({ page }) => {
+  await openApp(page);
+  const duration = page.locator('.lil-controller', { hasText: 'Duration' }).locator('input');
+  await duration.fill('60');
+  await duration.press('Enter');
+  await clickTimeline(page, 20, 60);
+  await page.keyboard.press('k');
+  const track = (await page.locator('.timeline-track').boundingBox())!;
+  const x = (t: number) => track.x + (t / 60) * track.width;
+  // A click at 20.5 s would land on the first key's marker: scrub there from empty track instead.
+  await page.mouse.move(x(30), track.y + track.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(x(20.5), track.y + track.height / 2, { steps: 5 });
+  await page.mouse.up();
+  await page.keyboard.press('k');
+  const [first, second] = await page.evaluate(() => window.cageApp.keys().map((k) => k.time));
+  expect(first).toBe(20);
+  expect(second).toBeCloseTo(20.5, 1);
+  const markerY = (await page.locator('.timeline-key').first().boundingBox())!;
+  // The markers (12 px) are about 6 px apart here, so they overlap; each side selects its own key.
+  expect(x(second) - x(first)).toBeLessThan(12);
+  await page.mouse.click(x(first) - 3, markerY.y + markerY.height / 2);
+  expect(await page.evaluate(() => window.cageApp.time())).toBe(20);
+  // Where both markers cover the point (the selected one drawn on top), the nearer key wins.
+  await page.mouse.click(x(second) - 1, markerY.y + markerY.height / 2);
+  expect(await page.evaluate(() => window.cageApp.time())).toBe(second);
+  await page.mouse.click(x(first) + 1, markerY.y + markerY.height / 2);
+  expect(await page.evaluate(() => window.cageApp.time())).toBe(20);
+});

@@ -191,7 +191,7 @@ export class TimelineView {
     this.track.setPointerCapture(e.pointerId);
     const marker = (e.target as HTMLElement).closest?.('.timeline-key') as HTMLElement | null;
     if (marker) {
-      const index = Number(marker.dataset.index);
+      const index = this.nearestKey(e.clientX);
       this.drag = { pointer: e.pointerId, index, startX: e.clientX, moved: false };
       this.actions.selectKey(index);
     } else {
@@ -202,6 +202,17 @@ export class TimelineView {
   }
 
   private scrubbing: number | null = null;
+
+  /** The key whose marker centre is nearest to clientX: of overlapping markers, the one pointed at. */
+  private nearestKey(clientX: number): number {
+    const rect = this.track.getBoundingClientRect();
+    let best = -1, bestDistance = Infinity;
+    this.state.keys.forEach((key, i) => {
+      const d = Math.abs(rect.left + (key.time / this.state.duration) * rect.width - clientX);
+      if (d < bestDistance) { bestDistance = d; best = i; }
+    });
+    return best;
+  }
 
   private pointerMove(e: PointerEvent): void {
     if (this.scrubbing === e.pointerId) { this.actions.scrub(this.timeAt(e.clientX)); return; }
