@@ -69,27 +69,31 @@ export async function bindScene(
     cagePositions: cage.positions.slice(),
     cageTriangles: cage.triangles.slice(),
   });
-  const binding = pool.bind(
-    mesh.positions,
-    cage.positions,
-    cage.triangles,
-    (fraction, eta) =>
-      status.progress(`Binding ${pointCount.toLocaleString('en')} vertices to ${cageCount} cage vertices (${COORDINATE_LABELS[kind]} coordinates)`, fraction, eta),
-    kind,
-  );
-  // Both awaited together, so neither rejection goes unhandled.
-  const [blocks, report] = await Promise.all([binding, quality]);
-  task.check();
-  cage.quality = report;
+  quality.catch(() => undefined); // awaited below; a bind failure must not leave it unhandled
+  // The interpolator exists from the start and takes each chunk as it arrives (in the weights'
+  // store), so nothing waits for the whole matrix, no copy of it is ever held, and the main
+  // thread's work comes in small pieces between the workers' results.
   const interpolator: Deformation & { dispose(): void } =
     kind === 'green'
       ? new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { store })
       : new Interpolator(core, mesh.positions, cage.positions, { store });
   try {
-    for (const block of blocks) {
-      if (interpolator instanceof GreenInterpolator) interpolator.setCoordinateColumns(block.firstPoint, block.weights, block.pointCount);
-      else (interpolator as Interpolator).setWeightColumns(block.firstPoint, block.weights, block.pointCount);
-    }
+    const label = `Binding ${pointCount.toLocaleString('en')} vertices to ${cageCount} cage vertices (${COORDINATE_LABELS[kind]} coordinates)`;
+    await pool.bindChunks(mesh.positions, cage.positions, cage.triangles, {
+      kind,
+      chunkPoints: bindChunkPoints(pointCount, pool.size),
+      consume: (block) => {
+        task.check();
+        if (interpolator instanceof GreenInterpolator) interpolator.setCoordinateColumns(block.firstPoint, block.weights, block.pointCount);
+        else (interpolator as Interpolator).setWeightColumns(block.firstPoint, block.weights, block.pointCount);
+      },
+      onProgress: (fraction) => {
+        const elapsed = (performance.now() - start) / 1000;
+        status.progress(label, fraction, fraction > 0.02 ? (elapsed * (1 - fraction)) / fraction : null);
+      },
+    });
+    cage.quality = await quality;
+    task.check();
     const pose = new CagePose(cage.positions);
     const meshView = new MeshView(interpolator.full(pose.display), Uint32Array.from(mesh.triangles));
     const cageView = new CageView(cage.positions, cage.triangles);
@@ -99,6 +103,15 @@ export async function bindScene(
     interpolator.dispose(); // the weights are the largest block of the heap
     throw error;
   }
+}
+
+/**
+ * Points per bind request: about eight chunks per worker for steady progress and an even
+ * finish, at least 1,024 (each call has a fixed cost) and at most 32,768 (a chunk of 200 cage
+ * vertices is then 26 MB of float32 in flight).
+ */
+export function bindChunkPoints(pointCount: number, workers: number): number {
+  return Math.min(32768, Math.max(1024, Math.ceil(pointCount / (8 * workers))));
 }
 
 export function disposeScene(scene: Scene): void {

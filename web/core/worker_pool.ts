@@ -1,4 +1,4 @@
-// A pool of core workers: request-id → promise map per worker, binding split over all of them,
+// A pool of core workers (the page's and the CLI's): request-id → promise map per worker, binding in chunks over all of them,
 // cancellation by terminating (a wasm call cannot be interrupted), and replacement of a worker
 // that died so the next request finds a fresh one.
 import type { CoordinateKind } from './coordinate_kind';
@@ -98,53 +98,6 @@ export class CoreWorkerPool {
         slot.pending.delete(id);
         reject(error instanceof Error ? error : new Error(String(error)));
       }
-    });
-  }
-
-  /**
-   * MVC weights or Green coordinates (`kind`) of every point, split into one contiguous range per worker.
-   * `onProgress` gets the overall fraction and an ETA in seconds (null until measurable).
-   */
-  async bind(
-    points: Float64Array,
-    cageVertices: Float64Array,
-    cageTriangles: Int32Array,
-    onProgress?: (fraction: number, etaSeconds: number | null) => void,
-    kind: CoordinateKind = 'mvc',
-  ): Promise<BindBlock[]> {
-    const pointCount = points.length / 3;
-    const parts = Math.max(1, Math.min(this.size, Math.ceil(pointCount / 512)));
-    const fractions = new Array(parts).fill(0);
-    const started = performance.now();
-    const report = () => {
-      if (!onProgress) return;
-      const fraction = fractions.reduce((a, b) => a + b, 0) / parts;
-      const elapsed = (performance.now() - started) / 1000;
-      onProgress(fraction, fraction > 0.02 ? (elapsed * (1 - fraction)) / fraction : null);
-    };
-    const jobs: Promise<BindBlock>[] = [];
-    for (let part = 0; part < parts; part++) {
-      const first = Math.floor((part * pointCount) / parts);
-      const end = Math.floor(((part + 1) * pointCount) / parts);
-      const slice = points.slice(3 * first, 3 * end);
-      jobs.push(
-        this.request(
-          kind,
-          { points: slice, cageVertices: cageVertices.slice(), cageTriangles: cageTriangles.slice() },
-          {
-            slot: part,
-            onProgress: (p) => {
-              fractions[part] = p.fraction;
-              report();
-            },
-          },
-        ).then((weights) => ({ firstPoint: first, pointCount: end - first, weights })),
-      );
-    }
-    // When one part fails the others are of no use: stop them so the next action finds free workers.
-    return Promise.all(jobs).catch((error) => {
-      for (let part = 0; part < parts; part++) this.retire(part, new CancelledError('binding failed'));
-      throw error;
     });
   }
 
