@@ -102,40 +102,62 @@ export class CoreWorkerPool {
   }
 
   /**
-   * Binds in chunks of `chunkPoints` points handed to the workers in turn, two in flight per
-   * worker so each has the next one queued while the caller consumes the last; chunks are
-   * delivered in point order and at most 2 × size of them exist at once, so memory stays
-   * bounded whatever the mesh size. On a failure the workers are stopped and it rethrows.
+   * Binds in chunks of `chunkPoints` points. Each worker pulls the next chunk as soon as it is
+   * free (two requests in flight per worker, so it never waits for a message round trip), so a
+   * worker busy with something else (a cage check) does not hold the others back. Chunks are
+   * delivered in point order; at most 4 × size of them are issued ahead of the consumer, so
+   * memory stays bounded whatever the mesh size. On a failure the workers are stopped and it
+   * rethrows.
    */
   async bindChunks(points: Float64Array, cageVertices: Float64Array, cageTriangles: Int32Array, options: ChunkedBindOptions): Promise<void> {
     const { kind = 'mvc', order = 'element-major', chunkPoints, consume, onProgress } = options;
     const pointCount = points.length / 3;
     const chunkCount = Math.ceil(pointCount / chunkPoints);
-    const results = new Map<number, Promise<Float32Array>>();
+    const ahead = 4 * this.size;
+    const results = Array.from({ length: chunkCount }, () => {
+      let resolve!: (weights: Float32Array) => void, reject!: (error: unknown) => void;
+      const promise = new Promise<Float32Array>((res, rej) => ((resolve = res), (reject = rej)));
+      promise.catch(() => undefined); // awaited in order below; this only keeps later rejections handled
+      return { promise, resolve, reject };
+    });
     let issued = 0;
-    const issue = () => {
-      const chunk = issued++;
-      const first = chunk * chunkPoints;
-      const count = Math.min(chunkPoints, pointCount - first);
-      const request = this.request(
-        kind,
-        { points: points.slice(3 * first, 3 * (first + count)), cageVertices: cageVertices.slice(), cageTriangles: cageTriangles.slice(), order },
-        { slot: chunk % this.size },
-      );
-      request.catch(() => undefined); // awaited below; this only keeps a rejection after a failure from going unhandled
-      results.set(chunk, request);
+    let consumed = 0;
+    let stopped = false;
+    let wakeIssuers: (() => void)[] = [];
+    const issuer = async (slot: number) => {
+      while (!stopped && issued < chunkCount) {
+        if (issued - consumed >= ahead) {
+          await new Promise<void>((resolve) => wakeIssuers.push(resolve));
+          continue;
+        }
+        const chunk = issued++;
+        const first = chunk * chunkPoints;
+        const count = Math.min(chunkPoints, pointCount - first);
+        try {
+          const payload = { points: points.slice(3 * first, 3 * (first + count)), cageVertices: cageVertices.slice(), cageTriangles: cageTriangles.slice(), order };
+          results[chunk].resolve(await this.request(kind, payload, { slot }));
+        } catch (error) {
+          results[chunk].reject(error);
+          return;
+        }
+      }
     };
+    const issuers = Array.from({ length: 2 * this.size }, (_, i) => issuer(i % this.size));
     try {
-      while (issued < Math.min(chunkCount, 2 * this.size)) issue();
       for (let chunk = 0; chunk < chunkCount; chunk++) {
-        const weights = await results.get(chunk)!;
-        results.delete(chunk);
-        if (issued < chunkCount) issue();
+        const weights = await results[chunk].promise;
         const first = chunk * chunkPoints;
         await consume({ firstPoint: first, pointCount: Math.min(chunkPoints, pointCount - first), weights });
+        consumed++;
+        const waiting = wakeIssuers;
+        wakeIssuers = [];
+        for (const wake of waiting) wake();
         onProgress?.((chunk + 1) / chunkCount);
       }
+      await Promise.all(issuers);
     } catch (error) {
+      stopped = true;
+      for (const wake of wakeIssuers) wake();
       this.cancelAll('binding failed');
       throw error;
     }
