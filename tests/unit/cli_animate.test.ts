@@ -103,6 +103,18 @@ describe('cagedeform animate / sample', () => {
     expect(maxDifference(parseObj('l.obj', readFileSync(objPath)).positions, meshes[0]) / diagonal).toBeLessThan(1e-4);
   });
 
+  it('a negative --time is a time before the clip: the player holds the first frame', async () => {
+    const out = join(work, 'held.glb');
+    expect((await run('animate', fixturePath('spot.obj'), fixturePath('spot_cage200.obj'), ...posePaths,
+      '--times', times.join(','), '--out', out)).code).toBe(0);
+    const before = join(work, 'before.obj'), start = join(work, 'start.obj');
+    const sampled = await run('sample', out, '--time', '-3', '--out', before);
+    expect(sampled.code, sampled.stderr).toBe(0);
+    expect(lastJson(sampled.stdout)).toMatchObject({ time: -3 });
+    expect((await run('sample', out, '--time', '0', '--out', start)).code).toBe(0);
+    expect(readFileSync(before, 'utf8')).toBe(readFileSync(start, 'utf8'));
+  });
+
   it('bad input exits 1 with one line naming the problem', async () => {
     const mesh = fixturePath('spot.obj'), cageFile = fixturePath('spot_cage200.obj');
     const cases: Array<[string[], RegExp]> = [

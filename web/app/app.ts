@@ -50,6 +50,9 @@ export interface AppElements {
   cancel: HTMLButtonElement;
 }
 
+/** Height kept free above the status line's bottom edge for two lines of its text. */
+const STATUS_ALLOWANCE_PX = 44;
+
 export class App {
   readonly viewer: Viewer;
   readonly status: StatusLine;
@@ -189,6 +192,16 @@ export class App {
       note: (text) => this.status.note(text),
       selectionChanged: (selection) => this.showInfluence(selection),
     });
+    const statusElement = elements.status;
+    const measureInsets = () => {
+      // The panel on the right, and the timeline with the status line above it at the bottom
+      // (the status line's own height changes with its text, so a two-line allowance is kept).
+      const panelLeft = this.panel.gui.domElement.getBoundingClientRect().left;
+      const stripTop = Math.min(this.timeline.element.getBoundingClientRect().top, statusElement.getBoundingClientRect().bottom - STATUS_ALLOWANCE_PX);
+      this.viewer.setInsets(window.innerWidth - panelLeft, window.innerHeight - stripTop);
+    };
+    measureInsets();
+    window.addEventListener('resize', measureInsets);
   }
 
   get busy(): boolean {

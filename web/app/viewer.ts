@@ -12,6 +12,8 @@ export class Viewer {
   beforeRender: (() => void) | null = null;
   private frameRequested = false;
   private framesDrawn = 0;
+  /** Pixels of the canvas covered by the panel (right) and the status line and timeline (bottom). */
+  private readonly insets = { right: 0, bottom: 0 };
 
   constructor(readonly container: HTMLElement) {
     // No MSAA: it halves the frame time of software rendering (447 → 212 ms per drag frame on a
@@ -67,9 +69,29 @@ export class Viewer {
     this.requestFrame();
   }
 
+  /**
+   * Declares the canvas strips that overlays cover, so the view's centre and framing use the
+   * part that stays visible (the camera's principal point moves there by a view offset; picking
+   * and project() follow, since both go through the camera's projection).
+   */
+  setInsets(right: number, bottom: number): void {
+    const { clientWidth: w, clientHeight: h } = this.container;
+    // On a narrow screen the panel floats over most of the view: centring beside it would push the
+    // mesh off the edge, so only insets that leave at least half the canvas are honoured.
+    this.insets.right = right > 0 && right < w / 2 ? right : 0;
+    this.insets.bottom = bottom > 0 && bottom < h / 2 ? bottom : 0;
+    this.resize();
+  }
+
   /** Frames the camera on a bounding sphere, looking from the front-right and slightly above. */
   frame(center: THREE.Vector3, radius: number): void {
-    const distance = radius / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2)) * 1.05;
+    const { clientWidth: w, clientHeight: h } = this.container;
+    // Half-angle tangents of the visible part of the canvas, vertically and horizontally.
+    const tanVertical = Math.tan(THREE.MathUtils.degToRad(this.camera.fov / 2));
+    const visibleHeight = h > 0 ? (h - this.insets.bottom) / h : 1;
+    const visibleWidth = h > 0 ? (w - this.insets.right) / h : this.camera.aspect;
+    const tanVisible = tanVertical * Math.min(visibleHeight, visibleWidth);
+    const distance = (radius / Math.sin(Math.atan(tanVisible))) * 1.05;
     // (0.55, 0.35, 1) in a Y-up world, turned so that its "up" part follows camera.up.
     const direction = new THREE.Vector3(0.55, 0.35, 1)
       .normalize()
@@ -95,6 +117,9 @@ export class Viewer {
     if (w === 0 || h === 0) return;
     this.renderer.setSize(w, h, false);
     this.camera.aspect = w / h;
+    // The visible part's centre becomes the image centre: the full image is shifted by half the insets.
+    if (this.insets.right || this.insets.bottom) this.camera.setViewOffset(w, h, this.insets.right / 2, this.insets.bottom / 2, w, h);
+    else this.camera.clearViewOffset();
     this.camera.updateProjectionMatrix();
     this.requestFrame();
   }

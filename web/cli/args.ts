@@ -2,9 +2,26 @@
 import { parseArgs, type ParseArgsConfig } from 'node:util';
 import { CliError } from './node_core';
 
+/**
+ * parseArgs takes "-3" after "--time" for an option and refuses it as ambiguous; a negative
+ * number right after a string option is that option's value, as a user means it.
+ */
+function joinNegativeValues(args: string[], options: ParseArgsConfig['options']): string[] {
+  const joined: string[] = [];
+  for (let i = 0; i < args.length; i++) {
+    const name = args[i].startsWith('--') ? args[i].slice(2) : '';
+    const next = args[i + 1];
+    if (name && options?.[name]?.type === 'string' && next !== undefined && /^-(\d|\.\d)/.test(next)) {
+      joined.push(args[i] + '=' + next);
+      i++;
+    } else joined.push(args[i]);
+  }
+  return joined;
+}
+
 function strict(args: string[], options: ParseArgsConfig['options']) {
   try {
-    const parsed = parseArgs({ args, options, allowPositionals: true, strict: true });
+    const parsed = parseArgs({ args: joinNegativeValues(args, options), options, allowPositionals: true, strict: true });
     return { values: parsed.values as Record<string, string | boolean | undefined>, positionals: parsed.positionals };
   } catch (error) {
     throw new CliError(error instanceof Error ? error.message : String(error));
