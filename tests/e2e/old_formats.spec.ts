@@ -3,11 +3,10 @@
 import { expect, test } from '@playwright/test';
 import { appState, openApp, positions } from './support/page';
 
-// Written by the share-link encoder of commit f09d58e (before CageSettings): sample spot, cage
-// generated with { sparseness: 0.5, targetFaces: 300 } (target faces win: 152 vertices, 300
-// faces), cage vertex 0 moved to (0.66908, 0.63841, ...). The rest cage is today's generator's
-// (a link names a generated cage by its settings, so it follows the generator).
-const OLD_LINK = 'v1.vm5ca2NgKS7IL2FkZgCDB_ZrmEBMBwaGBnsGBgcHBgwAEgcBBacZjIHOLSURJkftGBgXXeGc-IqFYTojAA';
+// Made by the app at commit f09d58e: sample spot, cage generated with { sparseness: 0.5,
+// targetFaces: 300 } (target faces won: 152 vertices, 300 faces), cage vertex 0 moved to
+// (0.61896, 0.54969, ...).
+const OLD_LINK = 'v1.goQ4z2NgKS7IL2FkZgCDB_ZrmEBMBwaGBnsGBgcHBgwAEgcBBacZjLahyXvta47ZMTC-6eX8eoyFYTojAA';
 
 test('a link made before cage settings opens with the cage it named and its pose', async ({ page }) => {
   await openApp(page, '#' + OLD_LINK);
@@ -15,8 +14,8 @@ test('a link made before cage settings opens with the cage it named and its pose
   expect(state.error).toBeNull();
   expect(state.cage).toEqual({ name: 'generated cage', vertexCount: 152, triangleCount: 300, source: 'generated' });
   const cage = await positions(page, 'cage');
-  expect(cage[0]).toBeCloseTo(0.66908, 4);
-  expect(cage[1]).toBeCloseTo(0.63841, 4);
+  expect(cage[0]).toBeCloseTo(0.61896, 4);
+  expect(cage[1]).toBeCloseTo(0.54969, 4);
   await expect(page.locator('.cage-report')).toContainText('generated cage (generated, 300 target faces)');
 });
 

@@ -1,11 +1,16 @@
 // Cage settings: one type, one default, one check (web/core/cage.ts), and the older shapes that
 // share links and saved sessions of earlier versions still carry.
+import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { CAGE_SETTINGS_LIMITS, DEFAULT_CAGE_SETTINGS, cageSettingsFromLegacy, cageSettingsProblem, checkCageSettings, generateCage } from '../../web/core/cage';
+import {
+  CAGE_GENERATOR_MIN_VERSION, CAGE_GENERATOR_VERSION, CAGE_SETTINGS_LIMITS, DEFAULT_CAGE_SETTINGS, cageSettingsFromLegacy,
+  cageSettingsProblem, checkCageSettings, generateCage, type CageSettings,
+} from '../../web/core/cage';
 import { CoreError } from '../../web/core/status';
-import { decodeShareLink } from '../../web/core/share_link';
+import { decodeShareLink, encodeShareLink } from '../../web/core/share_link';
+import { parseObj } from '../../web/core/obj_parser';
 import { upgradeSession } from '../../web/app/session_format';
-import { loadCoreForTests } from './support/load_core';
+import { fixturePath, loadCoreForTests } from './support/load_core';
 
 
 describe('cage settings', () => {
@@ -27,11 +32,12 @@ describe('cage settings', () => {
   });
 
   it('reads the older shape: target faces > 0 win, nothing means s_F 0.5', () => {
-    expect(cageSettingsFromLegacy({ sparseness: 0.35, targetFaces: 320 })).toEqual({ kind: 'faces', value: 320 });
-    expect(cageSettingsFromLegacy({ sparseness: 0.7 })).toEqual({ kind: 'sparseness', value: 0.7 });
-    expect(cageSettingsFromLegacy({ sparseness: 0.7, targetFaces: 0 })).toEqual({ kind: 'sparseness', value: 0.7 });
-    expect(cageSettingsFromLegacy({})).toEqual({ kind: 'sparseness', value: 0.5 });
-    expect(cageSettingsFromLegacy(undefined)).toEqual({ kind: 'sparseness', value: 0.5 });
+    // All made by generator version 1.
+    expect(cageSettingsFromLegacy({ sparseness: 0.35, targetFaces: 320 })).toEqual({ kind: 'faces', value: 320, generator: 1 });
+    expect(cageSettingsFromLegacy({ sparseness: 0.7 })).toEqual({ kind: 'sparseness', value: 0.7, generator: 1 });
+    expect(cageSettingsFromLegacy({ sparseness: 0.7, targetFaces: 0 })).toEqual({ kind: 'sparseness', value: 0.7, generator: 1 });
+    expect(cageSettingsFromLegacy({})).toEqual({ kind: 'sparseness', value: 0.5, generator: 1 });
+    expect(cageSettingsFromLegacy(undefined)).toEqual({ kind: 'sparseness', value: 0.5, generator: 1 });
   });
 
   it('is checked before the core is called, with the same message everywhere', async () => {
@@ -43,13 +49,59 @@ describe('cage settings', () => {
   });
 });
 
+describe('cage generator versions', () => {
+  it('accepts versions 1 to the current one, refuses others with a reason', () => {
+    for (const generator of [CAGE_GENERATOR_MIN_VERSION, CAGE_GENERATOR_VERSION]) expect(cageSettingsProblem({ kind: 'faces', value: 300, generator })).toBeNull();
+    for (const generator of [0, 1.5, NaN, '1']) expect(cageSettingsProblem({ kind: 'faces', value: 300, generator })).toMatch(/generator version .* is not a whole number/);
+    expect(cageSettingsProblem({ kind: 'faces', value: 300, generator: CAGE_GENERATOR_VERSION + 1 })).toMatch(/newer cage generator .*update the app/);
+  });
+
+  it('the current version is the wasm core\'s default', async () => {
+    const core = await loadCoreForTests();
+    expect((core as unknown as { _cd_cage_generator_version(): number })._cd_cage_generator_version()).toBe(CAGE_GENERATOR_VERSION);
+  });
+
+  it('version 1 rebuilds the cage of the old spot link exactly as commit f09d58e made it', async () => {
+    // The fixture was written by the f09d58e build for { sparseness: 0.5, targetFaces: 300 } on
+    // samples/spot.obj, the settings of the old link in tests/e2e/old_formats.spec.ts.
+    const core = await loadCoreForTests();
+    const mesh = parseObj('spot.obj', readFileSync(fixturePath('spot.obj'))) // = public/samples/spot.obj;
+    const reference = parseObj('ref.obj', readFileSync(fixturePath('spot_faces300_generator1_f09d58e.obj')));
+    const v1 = generateCage(core, mesh.positions, mesh.triangles, { kind: 'faces', value: 300, generator: 1 });
+    expect(Array.from(v1.triangles)).toEqual(Array.from(reference.triangles));
+    expect(Array.from(v1.positions)).toEqual(Array.from(reference.positions));
+    // The current generator makes another cage from the same settings (hence the version).
+    const v2 = generateCage(core, mesh.positions, mesh.triangles, { kind: 'faces', value: 300 });
+    expect(v2.positions.length === v1.positions.length && v2.positions.every((x, i) => x === v1.positions[i])).toBe(false);
+  });
+
+  it('links record the version: format 2 without it means 2, with it the version written', async () => {
+    const rest = new Float64Array([0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1]);
+    const pose = (settings: CageSettings, version: 1 | 2) => ({
+      version, mesh: { kind: 'sample' as const, id: 'spot' }, cage: { kind: 'generated' as const, settings },
+      camera: { position: [0, 0, 3] as [number, number, number], target: [0, 0, 0] as [number, number, number] },
+      restCage: rest, cagePositions: rest,
+    });
+    for (const version of [1, 2] as const) {
+      for (const generator of [1, 2]) {
+        const link = await decodeShareLink(await encodeShareLink(pose({ kind: 'faces', value: 300, generator }, version)));
+        expect(link.cage).toEqual({ kind: 'generated', settings: { kind: 'faces', value: 300, generator } });
+      }
+    }
+    // Settings without a version are today's generator, and a format-2 link of them is as before.
+    const plain = await encodeShareLink(pose({ kind: 'faces', value: 300 }, 2));
+    expect(plain).toBe(await encodeShareLink(pose({ kind: 'faces', value: 300, generator: 2 }, 2)));
+    expect((await decodeShareLink(plain)).cage).toEqual({ kind: 'generated', settings: { kind: 'faces', value: 300, generator: 2 } });
+  });
+});
+
 describe('links and sessions made before CageSettings', () => {
   // Made by the app before this change (commit f09d58e), from a 4-vertex rest cage.
   const oldLinks: Array<[string, object, unknown]> = [
-    ['v1.ILuib2NgKS7IL2FkTgODa_YHmBgQwMEBicPAsson4kXVtt12jIyv9ggxMDABAA', { sparseness: 0.35, targetFaces: 320 }, { kind: 'faces', value: 320 }],
-    ['v1.3U6lL2NgKS7IL2FkTAODZ_YMCODggMRhYFnlE_GiattuO0bGV3uEGBiYAA', { sparseness: 0.7 }, { kind: 'sparseness', value: 0.7 }],
-    ['v1.rciZFWNgKS7IL2Fk-sXIgAAODkgcBpZVPhEvqrbttmNkfLVHiIGBCQA', { targetFaces: 250 }, { kind: 'faces', value: 250 }],
-    ['v1.OXsuvWNgKS7IL2FkQAIODsg8llU-ES-qtu22Y2R8tUeIgYEJAA', {}, { kind: 'sparseness', value: 0.5 }],
+    ['v1.ILuib2NgKS7IL2FkTgODa_YHmBgQwMEBicPAsson4kXVtt12jIyv9ggxMDABAA', { sparseness: 0.35, targetFaces: 320 }, { kind: 'faces', value: 320, generator: 1 }],
+    ['v1.3U6lL2NgKS7IL2FkTAODZ_YMCODggMRhYFnlE_GiattuO0bGV3uEGBiYAA', { sparseness: 0.7 }, { kind: 'sparseness', value: 0.7, generator: 1 }],
+    ['v1.rciZFWNgKS7IL2Fk-sXIgAAODkgcBpZVPhEvqrbttmNkfLVHiIGBCQA', { targetFaces: 250 }, { kind: 'faces', value: 250, generator: 1 }],
+    ['v1.OXsuvWNgKS7IL2FkQAIODsg8llU-ES-qtu22Y2R8tUeIgYEJAA', {}, { kind: 'sparseness', value: 0.5, generator: 1 }],
   ];
   for (const [fragment, made, settings] of oldLinks) {
     it(`opens an old link made with ${JSON.stringify(made)}`, async () => {
@@ -70,8 +122,8 @@ describe('links and sessions made before CageSettings', () => {
   });
 
   it('upgrades a version 1 session to CageSettings', () => {
-    expect(upgradeSession(v1({ sparseness: 0.5, targetFaces: 400 }))?.cage.settings).toEqual({ kind: 'faces', value: 400 });
-    expect(upgradeSession(v1({ sparseness: 0.3 }))?.cage.settings).toEqual({ kind: 'sparseness', value: 0.3 });
+    expect(upgradeSession(v1({ sparseness: 0.5, targetFaces: 400 }))?.cage.settings).toEqual({ kind: 'faces', value: 400, generator: 1 });
+    expect(upgradeSession(v1({ sparseness: 0.3 }))?.cage.settings).toEqual({ kind: 'sparseness', value: 0.3, generator: 1 });
     const upgraded = upgradeSession(v1({ targetFaces: 200 }))!;
     expect(upgraded.version).toBe(4);
     expect(upgraded.coordinates).toBe('mvc'); // sessions before Green coordinates open as MVC
@@ -93,6 +145,16 @@ describe('links and sessions made before CageSettings', () => {
     const v2 = { ...v1(undefined, 'sample'), version: 2 };
     expect(upgradeSession(v2)?.coordinates).toBe('mvc');
     expect(upgradeSession({ ...v2, version: 3, coordinates: 'green' })?.coordinates).toBe('green');
+  });
+
+  it('gives sessions before version 4 generator 1 and version 4 ones without it generator 2', () => {
+    const faces = { kind: 'faces', value: 300 };
+    const at = (version: number, settings: object) => ({ ...v1(undefined), version, coordinates: 'mvc', cage: { ...cage, settings } });
+    expect(upgradeSession(at(2, faces))?.cage.settings).toEqual({ ...faces, generator: 1 });
+    expect(upgradeSession(at(3, faces))?.cage.settings).toEqual({ ...faces, generator: 1 });
+    expect(upgradeSession(at(4, faces))?.cage.settings).toEqual({ ...faces, generator: 2 });
+    expect(upgradeSession(at(4, { ...faces, generator: 1 }))?.cage.settings).toEqual({ ...faces, generator: 1 });
+    expect(upgradeSession(at(4, { ...faces, generator: 99 }))).toBeNull();
   });
 
   it('opens a version 3 session (before keys) without an animation, and keeps a version 4 one', () => {

@@ -86,11 +86,15 @@ EMSCRIPTEN_KEEPALIVE int cd_cage_timing_count() { return kTimingCount; }
 
 EMSCRIPTEN_KEEPALIVE const char* cd_cage_timing_name(int i) { return i >= 0 && i < kTimingCount ? kTimingFields[i].first : nullptr; }
 
+// The generator version a cage is made with by default (CageParams::generatorVersion).
+EMSCRIPTEN_KEEPALIVE int cd_cage_generator_version() { return cagedeform::kCageGeneratorVersion; }
+
 // Generates a cage of the mesh (V: nV x 3 doubles, F: nF x 3 indices). targetFaces > 0 picks
-// the resolution for about that many faces, otherwise sparseness is Xian et al.'s s_F.
+// the resolution for about that many faces, otherwise sparseness is Xian et al.'s s_F;
+// generatorVersion picks the pipeline (1..cd_cage_generator_version()).
 // On success *outHandle receives the result handle (free it with cd_cage_free).
 EMSCRIPTEN_KEEPALIVE int cd_generate_cage(const double* V, int nV, const int32_t* F, int nF, double sparseness,
-                                          int targetFaces, int32_t* outHandle) {
+                                          int targetFaces, int generatorVersion, int32_t* outHandle) {
   if (!outHandle) return static_cast<int>(cagedeform::Status::InvalidArgument);
   *outHandle = 0;
   if ((!V && nV > 0) || (!F && nF > 0) || nV < 0 || nF < 0)
@@ -99,6 +103,7 @@ EMSCRIPTEN_KEEPALIVE int cd_generate_cage(const double* V, int nV, const int32_t
   cagedeform::CageParams params;
   params.sparseness = sparseness;
   params.targetFaces = targetFaces;
+  params.generatorVersion = generatorVersion;
   auto result = std::make_unique<CageResult>();
   cagedeform::CageTimings t;
   const cagedeform::Status status = cagedeform::generateCage(mesh, params, result->cage, t, forwardProgress, nullptr);

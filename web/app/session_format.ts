@@ -4,7 +4,10 @@
 //   2: cage.settings = CageSettings
 //   3: coordinates = CoordinateKind (older records open with mean value coordinates)
 //   4: animation = { settings, playhead, keys } (optional)
-import { cageSettingsFromLegacy, cageSettingsProblem, type CageSettings } from '../core/cage';
+// Generated cages' settings name their generator version (CageSettings.generator); records of
+// versions 1-3 predate the tighter cages (generator 1), version 4 records without it are
+// generator 2. The cage itself is stored, so this matters for links made from a restored session.
+import { cageSettingsFromLegacy, cageSettingsProblem, withCageGenerator, type CageSettings } from '../core/cage';
 import { DEFAULT_COORDINATE_KIND, isCoordinateKind, type CoordinateKind } from '../core/coordinate_kind';
 import type { PoseSnapshot } from './cage_pose';
 import type { CageDocument, CageSource, ShownState } from './documents';
@@ -68,11 +71,21 @@ export function upgradeSession(stored: unknown): SavedSession | null {
     const settings = cage.source === 'generated' ? cageSettingsFromLegacy(params) : undefined;
     return upgradeSession({ ...record, version: 2, cage: { ...cage, settings } });
   }
-  if (record.version === 2) return upgradeSession({ ...record, version: 3, coordinates: DEFAULT_COORDINATE_KIND });
-  if (record.version === 3) return upgradeSession({ ...record, version: 4 }); // no keys then
+  if (record.version === 2 || record.version === 3) {
+    const upgraded = { ...record, cage: withGenerator(record.cage, 1) };
+    if (record.version === 2) return upgradeSession({ ...upgraded, version: 3, coordinates: DEFAULT_COORDINATE_KIND });
+    return upgradeSession({ ...upgraded, version: 4 }); // no keys then
+  }
   if (record.version !== SESSION_VERSION) return null;
   if (!isCoordinateKind((record as { coordinates?: unknown }).coordinates)) return null;
-  const settings = record.cage.settings;
-  if (settings !== undefined && cageSettingsProblem(settings)) return null;
-  return record as unknown as SavedSession;
+  const cage = withGenerator(record.cage, 2);
+  if (cage.settings !== undefined && cageSettingsProblem(cage.settings)) return null;
+  return { ...record, cage } as unknown as SavedSession;
+}
+
+/** The stored cage with its settings' generator version filled in when absent. */
+function withGenerator(cage: Record<string, unknown>, generator: number): Record<string, unknown> {
+  const settings = cage.settings as CageSettings | undefined;
+  if (typeof settings !== 'object' || settings === null) return cage;
+  return { ...cage, settings: withCageGenerator(settings, generator) };
 }

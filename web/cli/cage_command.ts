@@ -3,20 +3,20 @@
 import { writeFile } from 'node:fs/promises';
 import { parse } from './args';
 import { CliError, loadNodeCore, readMesh } from './node_core';
-import { cageSettingsProblem, evaluateCage, generateCage, DEFAULT_CAGE_SETTINGS, type CageSettings } from '../core/cage';
+import { CAGE_GENERATOR_VERSION, cageSettingsProblem, evaluateCage, generateCage, DEFAULT_CAGE_SETTINGS, type CageSettings } from '../core/cage';
 import { writeCageObj } from '../core/obj_writer';
 
-export const cageHelp = 'cage MESH [--sparseness S | --faces F] --out CAGE.obj   generate a bounding cage (default 400 faces)';
+export const cageHelp = `cage MESH [--sparseness S | --faces F] [--generator-version N] --out CAGE.obj   generate a bounding cage (default 400 faces, generator ${CAGE_GENERATOR_VERSION})`;
 
 export async function cageCommand(args: string[]): Promise<object> {
   const { values, files } = parse(
     args,
-    { out: { type: 'string' }, sparseness: { type: 'string' }, faces: { type: 'string' } },
+    { out: { type: 'string' }, sparseness: { type: 'string' }, faces: { type: 'string' }, 'generator-version': { type: 'string' } },
     ['MESH'],
   );
   if (typeof values.out !== 'string') throw new CliError('--out CAGE.obj is required');
   if (values.sparseness !== undefined && values.faces !== undefined) throw new CliError('give --sparseness or --faces, not both');
-  const settings = cageSettingsOption(values.sparseness, values.faces);
+  const settings = generatorOption(cageSettingsOption(values.sparseness, values.faces), values['generator-version']);
   const mesh = await readMesh(files[0]);
   const core = await loadNodeCore();
   const start = performance.now();
@@ -27,6 +27,7 @@ export async function cageCommand(args: string[]): Promise<object> {
   return {
     vertices: cage.positions.length / 3,
     faces: cage.triangles.length / 3,
+    generatorVersion: settings.generator ?? CAGE_GENERATOR_VERSION,
     seconds: Math.round(seconds * 1e4) / 1e4,
     closed: quality.closed,
     manifold: quality.manifold,
@@ -49,4 +50,13 @@ function cageSettingsOption(sparseness: string | boolean | undefined, faces: str
   const problem = cageSettingsProblem(settings);
   if (problem) throw new CliError(`${flag}: ${problem} (got ${String(text)})`);
   return settings;
+}
+
+/** --generator-version N on top of the settings (the current version without it), checked by the same owner. */
+function generatorOption(settings: CageSettings, text: string | boolean | undefined): CageSettings {
+  if (text === undefined) return settings;
+  const withVersion: CageSettings = { ...settings, generator: typeof text === 'string' && text.trim() !== '' ? Number(text) : NaN };
+  const problem = cageSettingsProblem(withVersion);
+  if (problem) throw new CliError(`--generator-version: ${problem} (got ${String(text)})`);
+  return withVersion;
 }

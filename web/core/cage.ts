@@ -11,8 +11,25 @@ import { abiIndex, abiNames } from './abi_names';
  * simplified to about this many faces). The one description of it: the panel, the worker
  * protocol, share links, saved sessions and the CLI all use this type, default and check.
  */
-export type CageSettings = { kind: 'sparseness'; value: number } | { kind: 'faces'; value: number };
+export type CageSettings = ({ kind: 'sparseness'; value: number } | { kind: 'faces'; value: number }) & {
+  /**
+   * Which generator pipeline (wasm/src/cage/generate_cage.h, CageParams::generatorVersion):
+   * one version always gives the same cage, so links and files that name a generated cage
+   * record it. Absent: CAGE_GENERATOR_VERSION (settings made now); formats always fill it.
+   */
+  generator?: number;
+};
 export type CageSettingsKind = CageSettings['kind'];
+
+/** The generator version cages are made with by default (the wasm's cd_cage_generator_version). */
+export const CAGE_GENERATOR_VERSION = 2;
+/** The oldest version still built: 1, the generator before the tighter cages of 2026-12-15. */
+export const CAGE_GENERATOR_MIN_VERSION = 1;
+
+/** The generator version `settings` names. */
+export function cageGeneratorOf(settings: CageSettings): number {
+  return settings.generator ?? CAGE_GENERATOR_VERSION;
+}
 
 /**
  * Accepted values per kind (what the core accepts: s_F in (0, 100], at least a tetrahedron),
@@ -41,6 +58,13 @@ export function cageSettingsProblem(settings: unknown): string | null {
   } else if (typeof value !== 'number' || !Number.isInteger(value) || value < min || value > max) {
     return `the cage target face count ${String(value)} is not a whole number from ${min} to ${max.toLocaleString('en')}`;
   }
+  const generator = (s as { generator?: unknown }).generator;
+  if (generator !== undefined && (typeof generator !== 'number' || !Number.isInteger(generator) || generator < CAGE_GENERATOR_MIN_VERSION)) {
+    return `the cage generator version ${String(generator)} is not a whole number from ${CAGE_GENERATOR_MIN_VERSION}`;
+  }
+  if (generator !== undefined && generator > CAGE_GENERATOR_VERSION) {
+    return `the cage was made by a newer cage generator (version ${generator}; this app has versions ${CAGE_GENERATOR_MIN_VERSION} to ${CAGE_GENERATOR_VERSION}); update the app`;
+  }
   return null;
 }
 
@@ -54,16 +78,23 @@ export function checkCageSettings(settings: CageSettings): CageSettings {
 /**
  * Settings from the shape used before CageSettings (share links and saved sessions of version 1):
  * optional `sparseness` and `targetFaces`, where a target face count > 0 wins and nothing at
- * all meant s_F = 0.5. Not validated here; check the result.
+ * all meant s_F = 0.5; made by generator version 1. Not validated here; check the result.
  */
 export function cageSettingsFromLegacy(params: { sparseness?: number; targetFaces?: number } | undefined): CageSettings {
-  if (params?.targetFaces !== undefined && params.targetFaces > 0) return { kind: 'faces', value: params.targetFaces };
-  return { kind: 'sparseness', value: params?.sparseness ?? 0.5 };
+  if (params?.targetFaces !== undefined && params.targetFaces > 0) return { kind: 'faces', value: params.targetFaces, generator: 1 };
+  return { kind: 'sparseness', value: params?.sparseness ?? 0.5, generator: 1 };
+}
+
+/** `settings` with its generator version written out (absent: `generator`). */
+export function withCageGenerator(settings: CageSettings, generator: number): CageSettings {
+  return settings.generator !== undefined ? settings : { ...settings, generator };
 }
 
 /** Short text for reports and status lines, e.g. "400 target faces" or "s_F 0.5". */
 export function describeCageSettings(settings: CageSettings): string {
-  return settings.kind === 'faces' ? `${settings.value} target faces` : `s_F ${settings.value}`;
+  const text = settings.kind === 'faces' ? `${settings.value} target faces` : `s_F ${settings.value}`;
+  const generator = cageGeneratorOf(settings);
+  return generator === CAGE_GENERATOR_VERSION ? text : `${text}, generator ${generator}`;
 }
 
 export interface GeneratedCageResult {
@@ -130,7 +161,7 @@ export function generateCage(
       check(
         core._cd_generate_cage(
           heap.copyIn(positions), positions.length / 3, heap.copyIn(triangles), triangles.length / 3,
-          sparseness, targetFaces, handleSlot,
+          sparseness, targetFaces, cageGeneratorOf(settings), handleSlot,
         ),
         'generating a cage',
       );

@@ -22,9 +22,10 @@
 //   where the pose changed, and the current pose is often a key). Format 1 links (no 'A') open.
 // - Decoding stops reading the DecompressionStream past MAX_SHARE_PAYLOAD_BYTES ("too large").
 // The rest cage is not in the link: the receiver rebuilds it (sample, generated or file) and
-// applyDisplacement() checks that it matches (vertex count and size).
+// applyDisplacement() checks that it matches (vertex count and size). A generated cage is named
+// by its settings and generator version (a version flag; absent: 1 in format 1, 2 in format 2).
 
-import { cageSettingsFromLegacy, cageSettingsProblem, type CageSettings } from './cage';
+import { cageGeneratorOf, cageSettingsFromLegacy, cageSettingsProblem, type CageSettings } from './cage';
 import {
   AnimationError, checkAnimationSettings, checkKeys, type AnimationSettings, type KeyData,
 } from './animation/key_track';
@@ -341,26 +342,39 @@ function readMesh(r: ByteReader): ShareMeshRef {
   return fail(`unknown mesh kind ${kind}`);
 }
 
-function writeCage(w: ByteWriter, cage: ShareCageRef): void {
+/**
+ * The generator version of a generated cage whose link does not say (flag 4 absent): format 1
+ * links were all made by generator 1, format 2 links before the flag by generator 2.
+ */
+const IMPLIED_CAGE_GENERATOR: Record<1 | 2, number> = { 1: 1, 2: 2 };
+
+function writeCage(w: ByteWriter, cage: ShareCageRef, format: 1 | 2): void {
   w.u8(CAGE_KINDS.indexOf(cage.kind));
   if (cage.kind === 'sample') w.string(cage.id);
   else if (cage.kind === 'file') { w.string(cage.name); w.bytes(fromHex(cage.sha256)); }
-  else if (cage.settings.kind === 'sparseness') { w.u8(1); w.f64(cage.settings.value); }
-  else { w.u8(2); w.varint(cage.settings.value); }
+  else {
+    const generator = cageGeneratorOf(cage.settings);
+    const flag = generator !== IMPLIED_CAGE_GENERATOR[format] ? 4 : 0;
+    if (cage.settings.kind === 'sparseness') { w.u8(1 | flag); w.f64(cage.settings.value); }
+    else { w.u8(2 | flag); w.varint(cage.settings.value); }
+    if (flag) w.varint(generator);
+  }
 }
 
-function readCage(r: ByteReader): ShareCageRef {
+function readCage(r: ByteReader, format: 1 | 2): ShareCageRef {
   const kind = r.u8();
   if (kind === 0) return { kind: 'sample', id: r.string(64, 'cage sample id') };
   if (kind === 2) return { kind: 'file', name: r.string(1024, 'cage file name'), sha256: toHex(r.bytes(32)) };
   if (kind !== 1) return fail(`unknown cage kind ${kind}`);
-  // Flags: 1 = a sparseness follows (f64), 2 = a target face count follows (varint). This app
-  // writes exactly one; links made before CageSettings may have both or neither, read as then.
+  // Flags: 1 = a sparseness follows (f64), 2 = a target face count follows (varint), 4 = the
+  // generator version follows (varint; absent: IMPLIED_CAGE_GENERATOR). This app writes exactly
+  // one of 1 and 2; links made before CageSettings may have both or neither, read as then.
   const flags = r.u8();
-  if (flags > 3) damaged('unknown cage options');
+  if (flags > 7) damaged('unknown cage options');
   const sparseness = flags & 1 ? r.f64() : undefined;
   const targetFaces = flags & 2 ? r.varint() : undefined;
-  return { kind: 'generated', settings: cageSettingsFromLegacy({ sparseness, targetFaces }) };
+  const generator = flags & 4 ? r.varint() : IMPLIED_CAGE_GENERATOR[format];
+  return { kind: 'generated', settings: { ...cageSettingsFromLegacy({ sparseness, targetFaces }), generator } };
 }
 
 function writeCamera(w: ByteWriter, c: ShareCamera): void {
@@ -655,7 +669,7 @@ export async function encodeShareLink(pose: SharePose): Promise<string> {
   const settings = pose.animation ? checkAnimation(pose.animation, n) : undefined;
   const w = new ByteWriter();
   writeMesh(w, pose.mesh);
-  writeCage(w, pose.cage);
+  writeCage(w, pose.cage, pose.version);
   writeCamera(w, pose.camera);
   writeDisplacement(w, { vertexCount: n, step, steps });
   if (pose.stretch && pose.stretch.some((s) => s !== 1)) {
@@ -685,7 +699,7 @@ export async function decodeShareLink(fragment: string): Promise<DecodedSharePos
   const { version, payload } = await openVersionedPayload(fragment);
   const r = new ByteReader(payload);
   const mesh = readMesh(r);
-  const cage = readCage(r);
+  const cage = readCage(r, version as 1 | 2);
   const camera = readCamera(r);
   const displacement = readDisplacement(r);
   const decoded: DecodedSharePose = { version: version as 1 | 2, mesh, cage, displacement, camera };

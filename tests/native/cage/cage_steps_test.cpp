@@ -164,7 +164,7 @@ TEST(TightenCage, MovesVerticesCloserButNotBelowTheClearance) {
   const CageQuality before = expectValid(s, V, F);
   const double clearance = 0.01 * s.bvh.bounds().diagonal();
   TightenStats stats;
-  ASSERT_EQ(tightenCage(s.bvh, s.reps, s.tol, clearance, 4, V, F, stats, Progress()), Status::Ok);
+  ASSERT_EQ(tightenCage(s.bvh, s.reps, s.tol, clearance, 4, 4, V, F, stats, Progress()), Status::Ok);
   EXPECT_GT(stats.moves, static_cast<int>(V.size()) / 2);
   const CageQuality after = expectValid(s, V, F);
   EXPECT_LT(after.meanDistance, 0.7 * before.meanDistance);

@@ -16,12 +16,14 @@ struct Case {
   std::string mesh;
   double sparseness;
   int targetFaces;
+  int generatorVersion = kCageGeneratorVersion;
 };
 
 std::string caseName(const ::testing::TestParamInfo<Case>& info) {
   std::string name = info.param.mesh;
   for (char& c : name)
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  if (info.param.generatorVersion != kCageGeneratorVersion) name += "_generator" + std::to_string(info.param.generatorVersion);
   if (info.param.targetFaces > 0) return name + "_faces" + std::to_string(info.param.targetFaces);
   return name + "_sF" + std::to_string(static_cast<int>(info.param.sparseness * 10 + 0.5));
 }
@@ -49,6 +51,7 @@ TEST_P(FixtureCage, EnclosesWithoutIntersections) {
   CageParams params;
   params.sparseness = c.sparseness;
   params.targetFaces = c.targetFaces;
+  params.generatorVersion = c.generatorVersion;
   expectValidCage(mesh, params);
 }
 
@@ -58,6 +61,12 @@ std::vector<Case> fixtureCases() {
                            "bunny-small.obj", "chinese-dragon.obj", "horse.obj"}) {
     for (double s : {0.2, 0.5, 0.8}) cases.push_back({mesh, s, 0});
     for (int f : {300, 1000}) cases.push_back({mesh, 0.5, f});
+  }
+  // The older generator (kept so old share links rebuild their cage) keeps the same promises;
+  // a lighter set, as it is no longer the default.
+  for (const char* mesh : {"spot.obj", "man.obj", "horse.obj", "bunny-small.obj"}) {
+    cases.push_back({mesh, 0.5, 0, 1});
+    cases.push_back({mesh, 0.5, 300, 1});
   }
   return cases;
 }

@@ -25,13 +25,24 @@ namespace {
 constexpr double kMarginFraction = 0.02;  // box enlargement per side, relative to its longest side
 constexpr int kPadding = 2;               // empty cell layers around the box
 constexpr double kInflation = 1e-5;       // feature test slack, relative to the cell size
-// Voxel cage faces per target face before simplifying, up to a cap: a fine voxel surface
-// follows the mesh closely and keeps limbs apart; the simplification's cost grows with it.
-constexpr int kTargetOversampling = 30;
-constexpr int64_t kMaxVoxelFaces = 15000;
 constexpr int kMaxBridges = 256;
-constexpr double kClearance = 0.02; // shrink-wrap clearance, relative to the mean cage edge
-constexpr int kTightenSweeps = 8;
+
+// What differs between generator versions (see CageParams::generatorVersion).
+struct GeneratorConstants {
+  // Voxel cage faces per target face before simplifying, up to a cap (0: none): a fine voxel
+  // surface follows the mesh closely and keeps limbs apart; the simplification's cost grows with it.
+  int targetOversampling;
+  int64_t maxVoxelFaces;
+  double clearance;  // shrink-wrap clearance, relative to the mean cage edge
+  int tightenSweeps;
+  int tightenHalvings;  // times a refused shrink-wrap step is halved and retried
+};
+constexpr GeneratorConstants kGenerators[] = {
+    {3, 0, 0.1, 4, 2},         // version 1
+    {30, 15000, 0.02, 8, 4},   // version 2
+};
+static_assert(sizeof(kGenerators) / sizeof(kGenerators[0]) == kCageGeneratorVersion - kCageGeneratorMinVersion + 1,
+              "one set of constants per generator version");
 
 class Stopwatch {
  public:
@@ -107,6 +118,8 @@ int resolutionForFaces(const VoxelInput& in, int64_t goal, CageTimings& timings,
 Status validateParams(const CageParams& p) {
   if (p.targetFaces < 0 || p.smoothIterations < 0 || p.smoothIterations > 100) return Status::InvalidArgument;
   if (!std::isfinite(p.lambda) || p.lambda < 0.0) return Status::InvalidArgument;
+  if (p.generatorVersion < kCageGeneratorMinVersion || p.generatorVersion > kCageGeneratorVersion)
+    return Status::InvalidArgument;
   if (p.targetFaces == 0 && !(std::isfinite(p.sparseness) && p.sparseness > 0.0 && p.sparseness <= 100.0))
     return Status::InvalidArgument;
   return Status::Ok;
@@ -122,6 +135,7 @@ Status generateCage(const TriangleMesh& input, const CageParams& params, Triangl
   if (status != Status::Ok) return status;
   status = validateParams(params);
   if (status != Status::Ok) return status;
+  const GeneratorConstants& gen = kGenerators[params.generatorVersion - kCageGeneratorMinVersion];
   Stopwatch total, clock;
   // Everything below runs on a copy centred at the origin with unit bounding-box diagonal, so
   // that the geometry neither overflows nor underflows at any scale; the cage is mapped back.
@@ -156,8 +170,10 @@ Status generateCage(const TriangleMesh& input, const CageParams& params, Triangl
   VoxelGrid grid;
   if (params.targetFaces > 0) {
     bool cancelled = false;
-    const int64_t goal = std::max<int64_t>(
-        params.targetFaces, std::min<int64_t>(kMaxVoxelFaces, int64_t{kTargetOversampling} * params.targetFaces));
+    const int64_t oversampled = int64_t{gen.targetOversampling} * params.targetFaces;
+    const int64_t goal = gen.maxVoxelFaces > 0
+                             ? std::max<int64_t>(params.targetFaces, std::min<int64_t>(gen.maxVoxelFaces, oversampled))
+                             : oversampled;
     resolutionForFaces(in, goal, timings, progress, grid, cancelled);
     if (cancelled || !enter(kStepFloodFill)) return Status::Cancelled;  // the search did both steps
   } else {
@@ -211,9 +227,9 @@ Status generateCage(const TriangleMesh& input, const CageParams& params, Triangl
     double edges = 0.0;
     for (const auto& f : F)
       for (int k = 0; k < 3; ++k) edges += (P[f[k]] - P[f[(k + 1) % 3]]).norm();
-    const double clearance = kClearance * edges / std::max<size_t>(1, 3 * F.size());
+    const double clearance = gen.clearance * edges / std::max<size_t>(1, 3 * F.size());
     TightenStats tighten;
-    status = tightenCage(meshBvh, representatives, tolerance, clearance, kTightenSweeps, P, F, tighten,
+    status = tightenCage(meshBvh, representatives, tolerance, clearance, gen.tightenSweeps, gen.tightenHalvings, P, F, tighten,
                          progress.part(0.7, 1.0));
     if (status != Status::Ok) return status;
   }

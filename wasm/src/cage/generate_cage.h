@@ -23,11 +23,20 @@
 
 namespace cagedeform {
 
+// Generator versions: the same mesh and settings give the same cage under one version, so a
+// share link that names a generated cage by its settings and version rebuilds it exactly.
+//   1: target path from a voxel surface of 3x the target faces; shrink-wrap to 0.1 of the mean
+//      edge in 4 sweeps, a refused step halved up to twice (the generator before 2026-12-15);
+//   2: 30x the target faces (at most 15,000); 0.02 of the mean edge, 8 sweeps, up to 4 halvings.
+constexpr int kCageGeneratorVersion = 2;  // the current one, the default
+constexpr int kCageGeneratorMinVersion = 1;
+
 struct CageParams {
   double sparseness = 0.5;  // s_F of the paper, used when targetFaces == 0; in (0, 100]
   int targetFaces = 0;      // > 0: aim for this many cage triangles (e.g. 300-2000)
   int smoothIterations = 2; // implicit smoothing steps, 0..100
   double lambda = 0.5;      // smoothing step, >= 0
+  int generatorVersion = kCageGeneratorVersion;  // kCageGeneratorMinVersion..kCageGeneratorVersion
 };
 
 // Seconds per step, in this order across the C ABI. `extract` includes building the mesh BVH,

@@ -7,7 +7,7 @@
 namespace cagedeform {
 
 Status tightenCage(const TriangleBvh& mesh, const std::vector<Vec3>& representatives, double tolerance,
-                   double clearance, int sweeps, std::vector<Vec3>& V, std::vector<std::array<int32_t, 3>>& F,
+                   double clearance, int sweeps, int halvings, std::vector<Vec3>& V, std::vector<std::array<int32_t, 3>>& F,
                    TightenStats& stats, const Progress& progress) {
   stats = TightenStats();
   CageEditor editor(mesh, representatives, tolerance, V, F);
@@ -28,7 +28,7 @@ Status tightenCage(const TriangleBvh& mesh, const std::vector<Vec3>& representat
       if (!(len > 0.0)) continue;
       // Moving by s changes the distance to the mesh by at most s: s < room keeps the clearance.
       double step = 0.8 * room;
-      for (int attempt = 0; attempt < 5; ++attempt, step *= 0.5) {
+      for (int attempt = 0; attempt <= halvings; ++attempt, step *= 0.5) {
         const Vec3 x = p - (step / len) * normal;
         if (editor.moveIsValid(v, x)) {
           editor.applyMove(v, x);
