@@ -5,7 +5,8 @@ import { appState, openApp, positions } from './support/page';
 
 // Made by the app at commit f09d58e: sample spot, cage generated with { sparseness: 0.5,
 // targetFaces: 300 } (target faces won: 152 vertices, 300 faces), cage vertex 0 moved to
-// (0.61896, 0.54969, ...).
+// (0.61896, 0.54969, ...). It names generator version 1 (link format 1), which rebuilds that
+// cage exactly (tests/unit/cage_settings.test.ts compares it with the f09d58e build's).
 const OLD_LINK = 'v1.goQ4z2NgKS7IL2FkZgCDB_ZrmEBMBwaGBnsGBgcHBgwAEgcBBacZjLahyXvta47ZMTC-6eX8eoyFYTojAA';
 
 test('a link made before cage settings opens with the cage it named and its pose', async ({ page }) => {
@@ -16,7 +17,7 @@ test('a link made before cage settings opens with the cage it named and its pose
   const cage = await positions(page, 'cage');
   expect(cage[0]).toBeCloseTo(0.61896, 4);
   expect(cage[1]).toBeCloseTo(0.54969, 4);
-  await expect(page.locator('.cage-report')).toContainText('generated cage (generated, 300 target faces)');
+  await expect(page.locator('.cage-report')).toContainText('generated cage (generated, 300 target faces, generator 1)');
 });
 
 test('a version 1 saved session (cage params) reopens as it was saved', async ({ page }) => {

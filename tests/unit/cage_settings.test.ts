@@ -53,7 +53,7 @@ describe('cage generator versions', () => {
   it('accepts versions 1 to the current one, refuses others with a reason', () => {
     for (const generator of [CAGE_GENERATOR_MIN_VERSION, CAGE_GENERATOR_VERSION]) expect(cageSettingsProblem({ kind: 'faces', value: 300, generator })).toBeNull();
     for (const generator of [0, 1.5, NaN, '1']) expect(cageSettingsProblem({ kind: 'faces', value: 300, generator })).toMatch(/generator version .* is not a whole number/);
-    expect(cageSettingsProblem({ kind: 'faces', value: 300, generator: CAGE_GENERATOR_VERSION + 1 })).toMatch(/newer cage generator .*update the app/);
+    expect(cageSettingsProblem({ kind: 'faces', value: 300, generator: CAGE_GENERATOR_VERSION + 1 })).toMatch(/generator version 3 is newer than this app's .*update the app/);
   });
 
   it('the current version is the wasm core\'s default', async () => {

@@ -155,4 +155,20 @@ describe('cagedeform CLI', () => {
     expect(summary.volumeRatio).toBeGreaterThan(1);
     expect(parseObj('cage.obj', readFileSync(out)).triangles.length / 3).toBe(summary.faces);
   });
+
+  it('cage --generator-version 1 writes the cage of commit f09d58e, and refuses a version it does not have', async () => {
+    const out = join(work, 'cage_v1.obj');
+    const { code, stdout } = await run('cage', fixturePath('spot.obj'), '--faces', '300', '--generator-version', '1', '--out', out);
+    expect(code).toBe(0);
+    expect(lastJson(stdout).generatorVersion).toBe(1);
+    const reference = parseObj('ref.obj', readFileSync(fixturePath('spot_faces300_generator1_f09d58e.obj')));
+    const written = parseObj('cage_v1.obj', readFileSync(out));
+    expect(Array.from(written.triangles)).toEqual(Array.from(reference.triangles));
+    let worst = 0;
+    for (let i = 0; i < reference.positions.length; i++) worst = Math.max(worst, Math.abs(written.positions[i] - reference.positions[i]));
+    expect(worst).toBeLessThan(1e-9); // the OBJ writer's rounding
+    const newer = await run('cage', fixturePath('spot.obj'), '--generator-version', '99', '--out', join(work, 'x.obj'));
+    expect(newer.code).toBe(1);
+    expect(newer.stderr).toMatch(/--generator-version: the cage generator version 99 is newer than this app's/);
+  });
 });

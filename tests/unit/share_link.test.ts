@@ -103,9 +103,9 @@ describe('share link round trip', () => {
   it('carries every kind of mesh and cage reference', async () => {
     const sha = 'ab'.repeat(32);
     const refs: Array<Pick<SharePose, 'mesh' | 'cage'>> = [
-      { mesh: { kind: 'url', url: 'https://example.org/meshes/été.obj?x=1' }, cage: { kind: 'generated', settings: { kind: 'sparseness', value: 0.35 } } },
+      { mesh: { kind: 'url', url: 'https://example.org/meshes/été.obj?x=1' }, cage: { kind: 'generated', settings: { kind: 'sparseness', value: 0.35, generator: 2 } } },
       { mesh: { kind: 'file', name: 'my mesh (2).obj', sha256: sha }, cage: { kind: 'file', name: 'cage.obj', sha256: 'cd'.repeat(32) } },
-      { mesh: { kind: 'url', url: 'http://localhost:8080/a.ply' }, cage: { kind: 'generated', settings: { kind: 'faces', value: 320 } } },
+      { mesh: { kind: 'url', url: 'http://localhost:8080/a.ply' }, cage: { kind: 'generated', settings: { kind: 'faces', value: 320, generator: 1 } } },
     ];
     const { moved } = rotateBeyondPlane(0.85, -20, 1);
     for (const r of refs) {

@@ -63,7 +63,7 @@ export function cageSettingsProblem(settings: unknown): string | null {
     return `the cage generator version ${String(generator)} is not a whole number from ${CAGE_GENERATOR_MIN_VERSION}`;
   }
   if (generator !== undefined && generator > CAGE_GENERATOR_VERSION) {
-    return `the cage was made by a newer cage generator (version ${generator}; this app has versions ${CAGE_GENERATOR_MIN_VERSION} to ${CAGE_GENERATOR_VERSION}); update the app`;
+    return `the cage generator version ${generator} is newer than this app's (versions ${CAGE_GENERATOR_MIN_VERSION} to ${CAGE_GENERATOR_VERSION}); update the app`;
   }
   return null;
 }
