@@ -3,12 +3,11 @@
 // CageInteraction, and recorded by sharing.ts / session_format.ts. A new mesh or cage replaces
 // the current one only once it is fully ready; until then, and on any failure, the user keeps
 // what they had (TaskRunner).
-import * as THREE from 'three';
 import type { CoreModule } from '../core/wasm_module';
 import type { CoreWorkerPool } from '../core/worker_pool';
 import { decodeShareLink, applyDisplacement, applyKeys } from '../core/share_link';
-import { AnimationError } from '../core/animation/key_track';
 import { cageSettingsProblem, type CageSettings } from '../core/cage';
+import { COORDINATE_LABELS, DEFAULT_COORDINATE_KIND, isCoordinateKind, type CoordinateKind } from '../core/coordinate_kind';
 import { Viewer } from './viewer';
 import { StatusLine } from './status_line';
 import { MessageBanner } from './message_banner';
@@ -19,28 +18,19 @@ import { PoseEditor } from './pose_editor';
 import { TaskRunner, type Task } from './task_runner';
 import { DocumentLoader } from './document_loader';
 import { bindScene, disposeScene, type Scene } from './scene_builder';
-import type { CageDocument, CameraState, MeshDocument, ShownState } from './documents';
+import { meshKey, type CageDocument, type CameraState, type MeshDocument, type ShownState } from './documents';
 import { copyToClipboard, shareFragment } from './sharing';
 import { cageOfSession, sessionOf, type SavedSession } from './session_format';
 import { SessionSaver } from './persistence';
-import { downloadObj, exportAnimationGlb, exportMessage, exportObj, exportPoseGlb, type AnimationExportReport, type ExportKind, type GlbKind } from './exporting';
-import { describeCage } from './cage_report';
+import { downloadObj, exportObj, type AnimationExportReport, type ExportKind, type GlbKind } from './exporting';
+import { cageWarnings, describeCage } from './cage_report';
 import { sampleById } from './samples';
 import { UpAxisMemory, axisVector, guessUpAxis, nearestAxis, type UpAxis } from './up_axis';
-
-/** A mesh's identity for remembering view choices: its sample, URL, or file name and size. */
-function meshKey(doc: MeshDocument): string {
-  const o = doc.origin;
-  if (o.kind === 'sample') return 'sample:' + o.id;
-  if (o.kind === 'url') return 'url:' + o.url;
-  return `file:${doc.mesh.name}:${doc.mesh.positions.length / 3}:${doc.mesh.triangles.length / 3}`;
-}
-import { COORDINATE_LABELS, DEFAULT_COORDINATE_KIND, isCoordinateKind, type CoordinateKind } from '../core/coordinate_kind';
-import { Animator, type AnimationState } from './animation/animator';
-import { TimelineView, type TimelineState } from './animation/timeline_view';
-import { timelineShortcutOf } from './animation/timeline_keys';
-import { isTextEntry } from './interaction/keyboard_modes';
-import { derivedName, downloadBytes } from './download';
+import { AnimationController } from './animation/animation_controller';
+import type { Animator } from './animation/animator';
+import type { TimelineView } from './animation/timeline_view';
+import { SceneDisplay } from './scene_display';
+import { applyCamera, cameraOf, frameGeometry, keepViewClear } from './view_state';
 
 export interface AppElements {
   viewport: HTMLElement;
@@ -49,9 +39,6 @@ export interface AppElements {
   dropHint: HTMLElement;
   cancel: HTMLButtonElement;
 }
-
-/** Height kept free above the status line's bottom edge for two lines of its text. */
-const STATUS_ALLOWANCE_PX = 44;
 
 export class App {
   readonly viewer: Viewer;
@@ -66,16 +53,20 @@ export class App {
   readonly editor: PoseEditor;
   /** Handles, drags and selection of cage vertices (web/app/interaction). */
   readonly interaction: CageInteraction;
-  /** Keys, playhead and playback of the shown cage. */
-  readonly animator: Animator;
-  readonly timeline: TimelineView;
+  /** Keys, playhead, playback, the timeline and the GLB exports of the shown cage. */
+  readonly animation: AnimationController;
+  /** The cage on or off, and the influence view. */
+  private readonly display = new SceneDisplay({
+    scene: () => this.scene,
+    panel: () => this.panel,
+    selection: () => this.interaction.selection,
+    requestFrame: () => this.viewer.requestFrame(),
+  });
   private readonly upAxes = new UpAxisMemory(typeof localStorage === 'undefined' ? null : localStorage);
   scene: Scene | null = null;
   private readyWaiters: (() => void)[] = [];
-  private cageVisible = true;
   /** The coordinates the next bind uses (the shown scene's, once one is shown). */
   coordinates: CoordinateKind = DEFAULT_COORDINATE_KIND;
-  private influenceVisible = false;
 
   constructor(
     readonly core: CoreModule,
@@ -127,46 +118,22 @@ export class App {
       note: (text) => this.status.note(text),
       poseEdited: (before, after) => this.animator.poseEdited(before, after),
     });
-    this.animator = new Animator(this.editor, {
-      changed: () => this.animationChanged(),
+    this.animation = new AnimationController(this.editor, {
+      scene: () => this.scene,
       requestFrame: () => this.viewer.requestFrame(),
       showStretch: (stretch) => this.panel.showStretch(stretch),
+      showSettings: (settings) => this.panel.showAnimationSettings(settings),
       note: (text) => this.status.note(text),
+      warning: (text) => this.banner.warning(text),
       error: (text) => this.banner.error(text),
-    });
-    this.timeline = new TimelineView(document.body, {
-      togglePlay: () => this.animator.togglePlay(),
-      addKey: () => void this.animator.addKey(),
-      scrub: (t) => this.animator.setTime(this.animator.snap(t)),
-      selectKey: (index) => {
-        this.animator.selectedKey = index;
-        const key = this.animator.keys[index];
-        if (key) this.animator.setTime(key.time);
-      },
-      retimeKey: (index, t) => {
-        const moved = this.animator.retimeKey(index, this.animator.snap(t));
-        const key = this.animator.keys[moved];
-        if (key) this.animator.setTime(key.time);
-      },
-      snap: (t) => this.animator.snap(t),
-    });
-    window.addEventListener('keydown', (e) => {
-      if (e.defaultPrevented || isTextEntry(e.target) || (e.target as Element | null)?.closest?.('dialog')) return;
-      const shortcut = timelineShortcutOf(e);
-      if (!shortcut || !this.scene) return;
-      e.preventDefault();
-      if (shortcut === 'togglePlay') this.animator.togglePlay();
-      else if (shortcut === 'addKey') this.animator.addKey();
-      else if (this.animator.selectedKey >= 0) this.animator.removeKey(this.animator.selectedKey);
+      saveSoon: () => this.saveSoon(),
     });
     this.panel = new Panel({
       loadSample: (id) => void this.loadSample(id),
       openFile: (role) => this.fileInput.pick(role),
       exportObj: (kind) => this.download(kind),
-      exportGlb: (kind) => void this.downloadGlb(kind),
-      animationSettings: (change) => {
-        if (!this.animator.changeSettings(change)) this.panel.showAnimationSettings(this.animator.settings);
-      },
+      exportGlb: (kind) => void this.animation.downloadGlb(kind),
+      animationSettings: (change) => this.animation.changeSettings(change),
       addKey: () => void this.animator.addKey(),
       togglePlay: () => this.animator.togglePlay(),
       copyLink: () => void this.copyLink(),
@@ -174,34 +141,26 @@ export class App {
       stretchChanged: (axis, value, final) => this.editor.stretchChanged(axis, value, final),
       reset: () => this.editor.reset(),
       upAxisChanged: (axis) => this.upAxisChanged(axis),
-      cageVisibility: (on) => {
-        this.cageVisible = on;
-        if (this.scene) this.scene.cageView.visible = on;
-        this.viewer.requestFrame();
-      },
+      cageVisibility: (on) => this.display.setCageVisible(on),
       coordinatesChanged: (kind) => void this.setCoordinates(kind),
-      influenceVisibility: (on) => {
-        this.influenceVisible = on;
-        this.showInfluence(this.interaction.selection);
-      },
+      influenceVisibility: (on) => this.display.setInfluenceVisible(on),
     });
     this.interaction = new CageInteraction({
       viewer: this.viewer,
       editor: this.editor,
       scene: () => this.scene,
       note: (text) => this.status.note(text),
-      selectionChanged: (selection) => this.showInfluence(selection),
+      selectionChanged: (selection) => this.display.showInfluence(selection),
     });
-    const statusElement = elements.status;
-    const measureInsets = () => {
-      // The panel on the right, and the timeline with the status line above it at the bottom
-      // (the status line's own height changes with its text, so a two-line allowance is kept).
-      const panelLeft = this.panel.gui.domElement.getBoundingClientRect().left;
-      const stripTop = Math.min(this.timeline.element.getBoundingClientRect().top, statusElement.getBoundingClientRect().bottom - STATUS_ALLOWANCE_PX);
-      this.viewer.setInsets(window.innerWidth - panelLeft, window.innerHeight - stripTop);
-    };
-    measureInsets();
-    window.addEventListener('resize', measureInsets);
+    keepViewClear(this.viewer, this.panel.gui.domElement, this.timeline.element, elements.status);
+  }
+
+  get animator(): Animator {
+    return this.animation.animator;
+  }
+
+  get timeline(): TimelineView {
+    return this.animation.timeline;
   }
 
   get busy(): boolean {
@@ -251,7 +210,7 @@ export class App {
         const cage = project ? await this.loader.projectCage(mesh, task) : await this.loader.generate(mesh.mesh, this.checkedPanelSettings(), task);
         await this.install(mesh, cage, task, project && isCoordinateKind(project.coordinates) ? project.coordinates : this.coordinates);
         if (project) {
-          this.restoreAnimation({ settings: project.settings, playhead: 0, keys: project.keys }, name);
+          this.animation.restore({ settings: project.settings, playhead: 0, keys: project.keys }, name);
           this.status.done(`${name}: project restored (${project.keys.length} key${project.keys.length === 1 ? '' : 's'}).`);
         }
       }
@@ -271,32 +230,14 @@ export class App {
       const animation = link.animation && { ...link.animation, keys: applyKeys(cage.positions, link.animation) };
       await this.install(mesh, cage, task, link.coordinates ?? DEFAULT_COORDINATE_KIND);
       this.editor.show({ pose: posed, stretch: link.stretch ?? [1, 1, 1] });
-      if (animation) this.restoreAnimation(animation, 'The link');
+      if (animation) this.animation.restore(animation, 'The link');
       this.setCamera(link.camera);
     });
   }
 
-  /**
-   * Opens what the page starts with: the link, else the saved session, else the sample. What
-   * could not be opened stays in the banner (until dismissed or the next successful action),
-   * saying what was opened instead.
-   */
-  async openFirst(fragment: string, saved: SavedSession | null, sampleId: string): Promise<void> {
-    const failed: string[] = [];
-    const reason = (fallback: string) => failed.push(this.banner.lastErrorText ?? fallback);
-    if (fragment) {
-      if (await this.openShareLink(fragment)) return;
-      reason('The link could not be opened.');
-    }
-    if (saved) {
-      if (await this.restoreSession(saved, failed.length > 0)) return this.openedInstead(failed, `your last session (${this.scene?.mesh.mesh.name})`);
-      reason('Your last session could not be reopened.');
-    }
-    if (await this.loadSample(sampleId, failed.length > 0)) this.openedInstead(failed, `the sample ${sampleById(sampleId)?.label ?? sampleId}`);
-  }
-
-  private openedInstead(failed: string[], what: string): void {
-    if (failed.length) this.banner.error(`${failed.join(' ')} Opened instead: ${what}.`);
+  /** The name of the mesh shown, if any. */
+  shownMeshName(): string | undefined {
+    return this.scene?.mesh.mesh.name;
   }
 
   /** Reopens a saved session: its mesh, its cage as saved, its pose and camera. */
@@ -311,7 +252,7 @@ export class App {
       const cage = cageOfSession(saved);
       await this.install(mesh, cage, task, saved.coordinates);
       if (saved.pose.pose.length === cage.positions.length) this.editor.show(saved.pose);
-      if (saved.animation) this.restoreAnimation(saved.animation, 'The saved session');
+      if (saved.animation) this.animation.restore(saved.animation, 'The saved session');
       if (saved.camera) this.setCamera(saved.camera);
     });
   }
@@ -337,7 +278,7 @@ export class App {
     return this.tasks.run(label, {}, async (task) => {
       await this.install(current.mesh, current.cage, task);
       this.editor.show(pose);
-      this.restoreAnimation(animation, 'The animation');
+      this.animation.restore(animation, 'The animation');
     });
   }
 
@@ -379,7 +320,6 @@ export class App {
     this.scene = scene;
     this.coordinates = scene.kind;
     this.panel.showCoordinates(scene.kind);
-    scene.cageView.visible = this.cageVisible;
     this.editor.attach(scene.deformer);
     this.animator.attach(scene.deformer);
     this.interaction.sceneChanged();
@@ -394,19 +334,10 @@ export class App {
     this.panel.showStretch(scene.deformer.pose.stretch);
     this.panel.showReport(describeCage(scene.cage, pointCount));
     this.showMeshInMenu();
-    this.showInfluence(this.interaction.selection);
+    this.display.sceneShown(scene);
     this.viewer.requestFrame();
     this.saveSoon();
-    const warnings: string[] = [];
-    const outside = Math.round((1 - (scene.cage.quality?.insideFraction ?? 1)) * pointCount);
-    if (outside > 0) warnings.push(`${outside} mesh vertices lie outside the cage ${scene.cage.name}; they still follow it, less smoothly.`);
-    const unused = scene.cage.unusedVertices ?? 0;
-    if (unused > 0)
-      warnings.push(
-        unused === 1
-          ? `1 vertex of the cage ${scene.cage.name} belongs to no face: it can be dragged but moves nothing.`
-          : `${unused} vertices of the cage ${scene.cage.name} belong to no face: they can be dragged but move nothing.`,
-      );
+    const warnings = cageWarnings(scene.cage, pointCount);
     if (warnings.length) this.banner.warning(warnings.join(' '));
   }
 
@@ -426,10 +357,7 @@ export class App {
   }
 
   frameAll(): void {
-    if (!this.scene) return;
-    const box = new THREE.Box3().setFromBufferAttribute(this.scene.meshView.geometry.getAttribute('position') as THREE.BufferAttribute);
-    const sphere = box.getBoundingSphere(new THREE.Sphere());
-    this.viewer.frame(sphere.center, sphere.radius);
+    if (this.scene) frameGeometry(this.viewer, this.scene.meshView.geometry);
   }
 
   // ---- recording -------------------------------------------------------------------------
@@ -446,49 +374,13 @@ export class App {
     };
   }
 
-  /**
-   * The influence view: colours the mesh by the summed weight (MVC) or φ (Green) of the
-   * selected cage vertices, reading one column per selected vertex into the mesh view's own
-   * buffers (no allocation per selection change), or plain when it is off.
-   */
-  private showInfluence(selection: readonly number[]): void {
-    const scene = this.scene;
-    if (!scene) return;
-    if (!this.influenceVisible) {
-      scene.meshView.hideInfluence();
-      this.panel.showInfluenceLegend(null);
-    } else {
-      scene.interpolator.sumColumns(selection, scene.meshView.influenceValues());
-      const range = scene.meshView.showInfluence();
-      this.panel.showInfluenceLegend(range, scene.kind === 'green' ? 'φ' : 'weight', selection.length);
-    }
-    this.viewer.requestFrame();
-  }
-
   camera(): CameraState {
-    const camera = this.viewer.camera;
-    return {
-      position: camera.position.toArray() as [number, number, number],
-      target: this.viewer.controls.target.toArray() as [number, number, number],
-      up: camera.up.toArray() as [number, number, number],
-      fov: camera.fov,
-    };
+    return cameraOf(this.viewer);
   }
 
   setCamera(camera: CameraState): void {
-    const view = this.viewer.camera;
-    view.position.fromArray(camera.position);
-    if (camera.up) {
-      this.viewer.setUp(camera.up);
-      this.panel.showUpAxis(nearestAxis(camera.up));
-    }
-    if (camera.fov) {
-      view.fov = camera.fov;
-      view.updateProjectionMatrix();
-    }
-    this.viewer.controls.target.fromArray(camera.target);
-    this.viewer.controls.update();
-    this.viewer.requestFrame();
+    applyCamera(this.viewer, camera);
+    if (camera.up) this.panel.showUpAxis(nearestAxis(camera.up));
   }
 
   /** The share link of what is shown (the page URL with the pose in its fragment). */
@@ -538,54 +430,8 @@ export class App {
     }
   }
 
-  // ---- animation -------------------------------------------------------------------------
-
-  /** Restores recorded keys; keys that do not fit are dropped with a warning, the rest stays. */
-  private restoreAnimation(state: AnimationState, from: string): void {
-    try {
-      this.animator.restore(state);
-      this.panel.showAnimationSettings(this.animator.settings);
-    } catch (error) {
-      if (!(error instanceof AnimationError)) throw error;
-      this.banner.warning(`${from} has keys that cannot be used (${error.reason}); the pose is shown without them.`);
-    }
-  }
-
-  /** One state object, refilled on every change (a playback frame allocates none). */
-  private readonly timelineState: TimelineState = { revision: 0, duration: 1, time: 0, playing: false, keys: [], selected: -1, onKey: false };
-
-  private animationChanged(): void {
-    const a = this.animator, state = this.timelineState;
-    state.revision = a.revision;
-    state.duration = a.settings.duration;
-    state.time = a.time;
-    state.playing = a.playing;
-    state.keys = a.keys;
-    state.selected = a.selectedKey;
-    state.onKey = a.keyAtPlayhead >= 0;
-    this.timeline.render(state);
-    if (!a.playing) this.saveSoon();
-  }
-
-  /** The GLB of the animation (exporting.ts) or of the pose shown. */
-  async exportGlb(kind: GlbKind, report?: AnimationExportReport): Promise<Uint8Array> {
-    if (!this.scene) throw new Error('Nothing to export yet.');
-    const bytes = kind === 'pose' ? await exportPoseGlb(this.scene) : await exportAnimationGlb(this.scene, this.animator, report);
-    this.viewer.requestFrame();
-    return bytes;
-  }
-
-  private async downloadGlb(kind: GlbKind): Promise<void> {
-    try {
-      const report: AnimationExportReport = {};
-      const bytes = await this.exportGlb(kind, report);
-      const name = derivedName(this.scene!.mesh.mesh.name, kind === 'animation' ? 'animation' : 'pose', '.glb');
-      const message = exportMessage(name, bytes.length, report);
-      // A large baked file is announced before the browser is handed it.
-      if (message.warn) this.banner.warning(message.text); else this.status.note(message.text);
-      downloadBytes(name, bytes, 'model/gltf-binary');
-    } catch (error) {
-      this.banner.error('Could not export: ' + (error instanceof Error ? error.message : String(error)));
-    }
+  /** The GLB of the animation or of the pose shown (AnimationController). */
+  exportGlb(kind: GlbKind, report?: AnimationExportReport): Promise<Uint8Array> {
+    return this.animation.exportGlb(kind, report);
   }
 }

@@ -31,3 +31,18 @@ export function describeCage(cage: CageDocument, meshVertices: number): string {
 function yes(b: boolean): string {
   return b ? 'yes' : 'NO';
 }
+
+/** Warnings worth a banner when `cage` is shown: mesh vertices outside it, vertices on no face. */
+export function cageWarnings(cage: CageDocument, meshVertices: number): string[] {
+  const warnings: string[] = [];
+  const outside = Math.round((1 - (cage.quality?.insideFraction ?? 1)) * meshVertices);
+  if (outside > 0) warnings.push(`${outside} mesh vertices lie outside the cage ${cage.name}; they still follow it, less smoothly.`);
+  const unused = cage.unusedVertices ?? 0;
+  if (unused > 0)
+    warnings.push(
+      unused === 1
+        ? `1 vertex of the cage ${cage.name} belongs to no face: it can be dragged but moves nothing.`
+        : `${unused} vertices of the cage ${cage.name} belong to no face: they can be dragged but move nothing.`,
+    );
+  return warnings;
+}

@@ -59,3 +59,11 @@ export interface ShownState {
   /** Keys, settings and playhead, when there are keys. */
   animation?: AnimationState;
 }
+
+/** A mesh's identity for remembering view choices: its sample, URL, or file name and size. */
+export function meshKey(doc: MeshDocument): string {
+  const o = doc.origin;
+  if (o.kind === 'sample') return 'sample:' + o.id;
+  if (o.kind === 'url') return 'url:' + o.url;
+  return `file:${doc.mesh.name}:${doc.mesh.positions.length / 3}:${doc.mesh.triangles.length / 3}`;
+}

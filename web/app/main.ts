@@ -5,6 +5,7 @@ import { CoreWorkerPool, defaultPoolSize } from '../core/worker_pool';
 import { App } from './app';
 import { createAutomationHook, type CageAppHook } from './automation';
 import { DEFAULT_SAMPLE } from './samples';
+import { openFirst } from './startup';
 import { loadSession } from './persistence';
 
 declare global {
@@ -36,7 +37,7 @@ async function start(): Promise<App> {
   const fragment = location.hash.slice(1);
   // Read even when a link is given: if the link fails, the saved work is reopened, not overwritten.
   const saved = requested ? null : await loadSession();
-  void app.openFirst(fragment, saved, requested ?? DEFAULT_SAMPLE.id);
+  void openFirst(app, fragment, saved, requested ?? DEFAULT_SAMPLE.id);
   // A link pasted into the address bar of an open page (our own links use replaceState,
   // which fires no hashchange).
   window.addEventListener('hashchange', () => {

@@ -1,0 +1,33 @@
+// What the page opens first: the link, else the saved session, else the sample. What could
+// not be opened stays in the banner (until dismissed or the next successful action), saying
+// what was opened instead.
+import type { SavedSession } from './session_format';
+import type { MessageBanner } from './message_banner';
+import { sampleById } from './samples';
+
+/** The openers startup tries, each resolving true when it showed something (App has them). */
+export interface Openers {
+  readonly banner: MessageBanner;
+  openShareLink(fragment: string): Promise<boolean>;
+  restoreSession(saved: SavedSession, keepMessage: boolean): Promise<boolean>;
+  loadSample(id: string, keepMessage: boolean): Promise<boolean>;
+  /** The name of the mesh shown, if any. */
+  shownMeshName(): string | undefined;
+}
+
+export async function openFirst(app: Openers, fragment: string, saved: SavedSession | null, sampleId: string): Promise<void> {
+  const failed: string[] = [];
+  const reason = (fallback: string) => failed.push(app.banner.lastErrorText ?? fallback);
+  const openedInstead = (what: string) => {
+    if (failed.length) app.banner.error(`${failed.join(' ')} Opened instead: ${what}.`);
+  };
+  if (fragment) {
+    if (await app.openShareLink(fragment)) return;
+    reason('The link could not be opened.');
+  }
+  if (saved) {
+    if (await app.restoreSession(saved, failed.length > 0)) return openedInstead(`your last session (${app.shownMeshName()})`);
+    reason('Your last session could not be reopened.');
+  }
+  if (await app.loadSample(sampleId, failed.length > 0)) openedInstead(`the sample ${sampleById(sampleId)?.label ?? sampleId}`);
+}
