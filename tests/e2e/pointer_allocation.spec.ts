@@ -87,9 +87,11 @@ test('hover and drag moves allocate nothing in the pointermove listener', async 
 
   console.log(JSON.stringify({ pointerAllocation: { events: EVENTS, hoverBytes, dragBytes } }));
   // Before the pointer path reused its buffers: hover 129,504 bytes, drag 303,284 bytes for 300
-  // events (measured the same way). Hover now samples nothing; the drag path still shows about
-  // 55 bytes per event under the listener that this test cannot attribute to our code, so its
-  // bound (80 bytes per event) would still catch the old per-event arrays and ray clones.
+  // events (measured the same way). Hover now samples nothing. The drag path sampled about 55
+  // bytes per event until the dragged coordinates stopped being passed to CagePose one double
+  // at a time (each boxed into a heap number); it now samples about 22 bytes per event (one or
+  // two heap numbers, under three.js's ray set-up as far as the profile tells), so the bound of
+  // 40 bytes per event catches any per-event array, object or boxed coordinate of ours.
   expect(hoverBytes).toBeLessThan(1024);
-  expect(dragBytes).toBeLessThan(80 * EVENTS);
+  expect(dragBytes).toBeLessThan(40 * EVENTS);
 });

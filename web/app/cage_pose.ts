@@ -47,13 +47,28 @@ export class CagePose {
 
   /** Moves vertex `v` so that it is displayed at (x, y, z). */
   setDisplayed(v: number, x: number, y: number, z: number): void {
-    // Called per pointer event: no array for (x, y, z).
     this.display[3 * v] = x;
     this.display[3 * v + 1] = y;
     this.display[3 * v + 2] = z;
     this.pose[3 * v] = unstretchCoordinate(x, 0, this.barycentre, this.stretch);
     this.pose[3 * v + 1] = unstretchCoordinate(y, 1, this.barycentre, this.stretch);
     this.pose[3 * v + 2] = unstretchCoordinate(z, 2, this.barycentre, this.stretch);
+  }
+
+  /**
+   * Moves vertex indices[i] to values[3i..3i+2] (displayed positions), for each i: the drag
+   * path's setDisplayed. The coordinates stay in typed arrays, so none is boxed per pointer
+   * event (a double passed to a call that is not inlined becomes a heap number).
+   */
+  setDisplayedMany(indices: ArrayLike<number>, values: Float64Array): void {
+    const display = this.display, pose = this.pose;
+    for (let i = 0; i < indices.length; i++) {
+      const v = indices[i];
+      for (let k = 0; k < 3; k++) {
+        display[3 * v + k] = values[3 * i + k];
+        pose[3 * v + k] = unstretchCoordinate(values[3 * i + k], k, this.barycentre, this.stretch);
+      }
+    }
   }
 
   snapshot(): PoseSnapshot {

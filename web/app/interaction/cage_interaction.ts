@@ -369,7 +369,7 @@ export class CageInteraction {
       deformer.beginDrag(g.indices);
       this.showCursor();
     }
-    for (let i = 0; i < g.indices.length; i++) deformer.pose.setDisplayed(g.indices[i], g.out[3 * i], g.out[3 * i + 1], g.out[3 * i + 2]);
+    deformer.pose.setDisplayedMany(g.indices, g.out);
     deformer.dragged();
     this.viewer.requestFrame();
     this.noteSoon();
