@@ -95,3 +95,41 @@ test('hover and drag moves allocate nothing in the pointermove listener', async 
   expect(hoverBytes).toBeLessThan(1024);
   expect(dragBytes).toBeLessThan(40 * EVENTS);
 });
+
+test('an S-drag (turning a group about the joint) allocates nothing in the pointermove listener', async ({ page }) => {
+  await openApp(page);
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('HeapProfiler.enable');
+  const cage = await positions(page, 'cage');
+  const screen = await projectCage(page);
+  const { eye } = await view(page);
+  const size = page.viewportSize()!;
+  const clickable = clickableVertices(cage, screen, eye, size.width, size.height);
+  const c = clickable[0];
+  const j = clickable.find((k) => Math.hypot(screen[k].x - screen[c].x, screen[k].y - screen[c].y) >= 90);
+  expect(j).toBeDefined();
+  const EVENTS = 300;
+  const x = Math.round(screen[c].x), y = Math.round(screen[c].y);
+  await page.keyboard.down('j');
+  await page.mouse.click(Math.round(screen[j!].x), Math.round(screen[j!].y));
+  await page.keyboard.up('j');
+  expect(await page.evaluate(() => window.cageApp.joint())).toBe(j);
+
+  await page.keyboard.down('s');
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  for (let i = 0; i < 20; i++) await page.mouse.move(x + i, y); // past the drag threshold
+  await warmUp(page, x + 20, y, true);
+  const turnBytes = await sampled(cdp, async () => {
+    for (let i = 0; i < EVENTS; i++) await page.mouse.move(Math.round(x + 20 + 25 * Math.sin(i / 9)), Math.round(y + 25 * Math.cos(i / 13)));
+  });
+  await page.mouse.up();
+  await page.keyboard.up('s');
+  expect((await page.evaluate(() => window.cageApp.selection())).length).toBeGreaterThan(0); // a group was turned
+  expect(await positions(page, 'cage')).not.toEqual(cage);
+
+  console.log(JSON.stringify({ pointerAllocation: { events: EVENTS, turnBytes } }));
+  // 34,040 bytes per 300 events while drag_rotation.ts used Math.hypot and array destructuring
+  // (boxed arguments, an iterator); about 6,300 since, the same residue as the plain drag.
+  expect(turnBytes).toBeLessThan(40 * EVENTS);
+});

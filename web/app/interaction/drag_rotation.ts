@@ -50,7 +50,7 @@ export function dragRotationScale(joint: Vec3, start: Vec3, current: Vec3, n: Ve
   const lb = Math.sqrt(bx * bx + by * by + bz * bz);
   // Relative to the drag's own size, so the threshold does not depend on the model's units;
   // a start on the joint's view axis has no angle to turn from.
-  const reach = Math.hypot(sx, sy, sz);
+  const reach = Math.sqrt(sx * sx + sy * sy + sz * sz); // not Math.hypot: its arguments are boxed
   out.angle = 0;
   out.scale = 1;
   if (!(la > 1e-9 * Math.max(reach, lb)) || !Number.isFinite(la + lb)) return out;
@@ -79,7 +79,7 @@ export function rotateScaleAboutJoint(
 ): void {
   const c = Math.cos(t.angle) * t.scale;
   const s = Math.sin(t.angle) * t.scale;
-  const [nx, ny, nz] = n;
+  const nx = n[0], ny = n[1], nz = n[2]; // no destructuring: it runs the array iterator
   for (let i = 0; i < indices.length; i++) {
     const v = indices[i];
     const dx = source[3 * v] - joint[0], dy = source[3 * v + 1] - joint[1], dz = source[3 * v + 2] - joint[2];
