@@ -5,39 +5,11 @@
 // (n_t the outward unit normal, s_t the paper's stretch factor; greenFaceVectors).
 // Points are independent, so workers bind sub-ranges and the caller assembles the blocks.
 import type { CoreModule } from './wasm_module';
-import { check, readF32, readF64, withHeap } from './wasm_heap';
+import { readF32, readF64, withHeap } from './wasm_heap';
+import { runCageKernel } from './cage_kernel';
 
-function checkShapes(points: Float64Array, cageVertices: Float64Array, cageTriangles: Int32Array): void {
-  if (points.length % 3 !== 0 || cageVertices.length % 3 !== 0 || cageTriangles.length % 3 !== 0) {
-    throw new RangeError('points, cage vertices and cage triangles must hold whole triples');
-  }
-}
-
-function runKernel<T extends Float32Array | Float64Array>(
-  core: CoreModule,
-  kernel: '_cd_green_coordinates' | '_cd_green_coordinates_reference',
-  bytesPerValue: 4 | 8,
-  read: (core: CoreModule, pointer: number, count: number) => T,
-  what: string,
-  points: Float64Array,
-  cageVertices: Float64Array,
-  cageTriangles: Int32Array,
-): T {
-  checkShapes(points, cageVertices, cageTriangles);
-  const pointCount = points.length / 3;
-  const rows = cageVertices.length / 3 + cageTriangles.length / 3;
-  return withHeap(core, (heap) => {
-    const out = heap.alloc(bytesPerValue * pointCount * rows);
-    check(
-      core[kernel](
-        heap.copyIn(points), pointCount, heap.copyIn(cageVertices), cageVertices.length / 3,
-        heap.copyIn(cageTriangles), cageTriangles.length / 3, out,
-      ),
-      what,
-    );
-    return read(core, out, pointCount * rows);
-  });
-}
+/** One φ row per cage vertex, then one ψ row per cage triangle. */
+const elementRows = (cageVertexCount: number, cageTriangleCount: number) => cageVertexCount + cageTriangleCount;
 
 /**
  * Optimized Green coordinates (float32) of every point with respect to a closed,
@@ -51,7 +23,7 @@ export function computeGreenCoordinates(
   cageVertices: Float64Array,
   cageTriangles: Int32Array,
 ): Float32Array {
-  return runKernel(core, '_cd_green_coordinates', 4, readF32, 'computing Green coordinates', points, cageVertices, cageTriangles);
+  return runCageKernel(core, '_cd_green_coordinates', elementRows, 4, readF32, 'computing Green coordinates', points, cageVertices, cageTriangles);
 }
 
 /** The same in double from the paper's Algorithm 1 (interior points only): the test oracle. */
@@ -61,7 +33,7 @@ export function computeGreenCoordinatesReference(
   cageVertices: Float64Array,
   cageTriangles: Int32Array,
 ): Float64Array {
-  return runKernel(core, '_cd_green_coordinates_reference', 8, readF64, 'computing reference Green coordinates', points, cageVertices, cageTriangles);
+  return runCageKernel(core, '_cd_green_coordinates_reference', elementRows, 8, readF64, 'computing reference Green coordinates', points, cageVertices, cageTriangles);
 }
 
 /**
