@@ -114,12 +114,17 @@ export class CoreWorkerPool {
     const pointCount = points.length / 3;
     const chunkCount = Math.ceil(pointCount / chunkPoints);
     const ahead = 4 * this.size;
-    const results = Array.from({ length: chunkCount }, () => {
-      let resolve!: (weights: Float32Array) => void, reject!: (error: unknown) => void;
-      const promise = new Promise<Float32Array>((res, rej) => ((resolve = res), (reject = rej)));
-      promise.catch(() => undefined); // awaited in order below; this only keeps later rejections handled
-      return { promise, resolve, reject };
-    });
+    // Each entry is dropped once its block is consumed: a settled promise keeps its value, so
+    // keeping them would hold every block until the bind ends (for 1M × 200, 800 MB of float32).
+    const results: ({ promise: Promise<Float32Array>; resolve(weights: Float32Array): void; reject(error: unknown): void } | null)[] = Array.from(
+      { length: chunkCount },
+      () => {
+        let resolve!: (weights: Float32Array) => void, reject!: (error: unknown) => void;
+        const promise = new Promise<Float32Array>((res, rej) => ((resolve = res), (reject = rej)));
+        promise.catch(() => undefined); // awaited in order below; this only keeps later rejections handled
+        return { promise, resolve, reject };
+      },
+    );
     let issued = 0;
     let consumed = 0;
     let stopped = false;
@@ -135,9 +140,9 @@ export class CoreWorkerPool {
         const count = Math.min(chunkPoints, pointCount - first);
         try {
           const payload = { points: points.slice(3 * first, 3 * (first + count)), cageVertices: cageVertices.slice(), cageTriangles: cageTriangles.slice(), order };
-          results[chunk].resolve(await this.request(kind, payload, { slot }));
+          results[chunk]?.resolve(await this.request(kind, payload, { slot }));
         } catch (error) {
-          results[chunk].reject(error);
+          results[chunk]?.reject(error);
           return;
         }
       }
@@ -145,7 +150,8 @@ export class CoreWorkerPool {
     const issuers = Array.from({ length: 2 * this.size }, (_, i) => issuer(i % this.size));
     try {
       for (let chunk = 0; chunk < chunkCount; chunk++) {
-        const weights = await results[chunk].promise;
+        const weights = await results[chunk]!.promise;
+        results[chunk] = null;
         const first = chunk * chunkPoints;
         await consume({ firstPoint: first, pointCount: Math.min(chunkPoints, pointCount - first), weights });
         consumed++;
