@@ -17,6 +17,8 @@ test('opens on the built-in sample: mesh and cage loaded, bound and drawn', asyn
   // Something is drawn: the mesh covers a good part of the view, the status line reports timings.
   await expect.poll(() => nonBackgroundFraction(page)).toBeGreaterThan(0.05);
   await expect(page.locator('#status')).toContainText(/bound 2930×102\b.* in \d+/);
+  // …and the action's peak memory, part by part (web/app/memory_meter.ts).
+  await expect(page.locator('#status')).toContainText(/ready in [\d.]+ m?s · peak memory \d+ MiB \(page wasm \d+ MiB, worker wasm \d+( \+ \d+)* MiB, page JS \d+ MiB\)/);
   // Vertex 0 of the cage projects inside the canvas.
   const p = await page.evaluate(() => window.cageApp.project('cage', 0));
   expect(p.x).toBeGreaterThan(0);

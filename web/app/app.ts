@@ -16,6 +16,7 @@ import { FileInput, type FileRole } from './file_input';
 import { CageInteraction } from './interaction/cage_interaction';
 import { PoseEditor } from './pose_editor';
 import { TaskRunner, type Task } from './task_runner';
+import { MemoryMeter, measureFootprint } from './memory_meter';
 import { DocumentLoader } from './document_loader';
 import { bindScene, disposeScene, type Scene } from './scene_builder';
 import { meshKey, type CageDocument, type CameraState, type MeshDocument, type ShownState } from './documents';
@@ -48,6 +49,8 @@ export class App {
   readonly fileInput: FileInput;
   readonly saver = new SessionSaver();
   readonly tasks: TaskRunner;
+  /** The page's memory footprint, sampled during each action (status line, automation hook). */
+  readonly memory: MemoryMeter;
   readonly loader: DocumentLoader;
   /** Pose edits and their undo history. */
   readonly editor: PoseEditor;
@@ -76,7 +79,8 @@ export class App {
     this.viewer = new Viewer(elements.viewport);
     this.status = new StatusLine(elements.status);
     this.banner = new MessageBanner(elements.message);
-    this.tasks = new TaskRunner(pool, this.status, this.banner);
+    this.memory = new MemoryMeter(() => measureFootprint(core, pool));
+    this.tasks = new TaskRunner(pool, this.status, this.banner, this.memory);
     this.tasks.onBusyChange = (busy) => {
       elements.cancel.hidden = !busy;
       if (!busy && this.scene) for (const resolve of this.readyWaiters.splice(0)) resolve();

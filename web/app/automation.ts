@@ -3,6 +3,7 @@
 import * as THREE from 'three';
 import type { App } from './app';
 import { GreenInterpolator } from '../core/green_interpolator';
+import type { MemoryFootprint } from './memory_meter';
 
 export interface CageAppHook {
   ready(): Promise<void>;
@@ -55,6 +56,11 @@ export interface CageAppHook {
   pause(): void;
   /** The playhead, in seconds. */
   time(): number;
+  /**
+   * The page's memory footprint now (page wasm heap, each worker's wasm heap, page JS heap when
+   * the browser measures it) and the largest sampled during the last action (memory_meter.ts).
+   */
+  memory(): { current: MemoryFootprint; peak: MemoryFootprint | null };
   /** The bytes Export animation (GLB) / Export pose (GLB) save. */
   exportGlb(kind: 'animation' | 'pose'): Promise<Uint8Array>;
 }
@@ -110,6 +116,7 @@ export function createAutomationHook(started: Promise<App>): CageAppHook {
     pause: () => app.animator.pause(),
     time: () => app.animator.time,
     exportGlb: async (kind) => (await started).exportGlb(kind),
+    memory: () => ({ current: app.memory.current(), peak: app.memory.peak }),
     view: () => {
       const camera = app.viewer.camera;
       camera.updateMatrixWorld();

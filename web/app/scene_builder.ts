@@ -21,6 +21,9 @@ import type { Task } from './task_runner';
  *  of ψ for Green. */
 export const WEIGHT_BUDGET_BYTES = 1024 * 1024 * 1024;
 
+/** Name of the performance.measure entry each bind leaves (from the request to the last block). */
+export const BIND_MEASURE = 'cagedeform bind';
+
 /** A bound mesh and cage with everything needed to draw and deform them. */
 export interface Scene {
   readonly mesh: MeshDocument;
@@ -94,6 +97,9 @@ export async function bindScene(
     });
     cage.quality = await quality;
     task.check();
+    // The binding itself (workers computing, blocks arriving) as a User Timing entry, so tools
+    // and tests can tell what the main thread did meanwhile (e.g. 'longtask' entries).
+    performance.measure(BIND_MEASURE, { start, end: performance.now() });
     const pose = new CagePose(cage.positions);
     const meshView = new MeshView(interpolator.full(pose.display), Uint32Array.from(mesh.triangles));
     const cageView = new CageView(cage.positions, cage.triangles);

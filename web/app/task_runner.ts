@@ -4,6 +4,7 @@
 import { CancelledError, type CoreWorkerPool } from '../core/worker_pool';
 import type { MessageBanner } from './message_banner';
 import type { StatusLine } from './status_line';
+import { describeFootprint, type MemoryMeter } from './memory_meter';
 
 /** The running action, as its body sees it. */
 export interface Task {
@@ -29,6 +30,8 @@ export class TaskRunner {
     private readonly pool: CoreWorkerPool,
     private readonly status: StatusLine,
     private readonly banner: MessageBanner,
+    /** Samples the footprint during each action; its peak ends the step list. */
+    private readonly memory: MemoryMeter | null = null,
   ) {}
 
   get busy(): boolean {
@@ -64,11 +67,13 @@ export class TaskRunner {
     this.status.reset();
     this.status.progress(what + '…');
     const start = performance.now();
+    this.memory?.start();
     try {
       await body(task);
       if (epoch === this.epoch) {
         if (!options.keepMessage) this.banner.clearError();
         this.status.done('ready', performance.now() - start);
+        if (this.memory) this.status.done(describeFootprint(this.memory.stop()));
       }
       return true;
     } catch (error) {
@@ -80,6 +85,7 @@ export class TaskRunner {
       }
       return false;
     } finally {
+      if (this.running === 1) this.memory?.stop();
       this.running--;
       this.onBusyChange(this.busy);
     }

@@ -29,9 +29,9 @@ export function serveCoreRequests(scope: WorkerScope, loadCore: () => Promise<Co
         const now = performance.now();
         if (now - lastProgress < PROGRESS_INTERVAL_MS && progress.fraction < 1) return;
         lastProgress = now;
-        post({ type: 'progress', id: request.id, progress });
+        post({ type: 'progress', id: request.id, progress, heapBytes: core.HEAPU8.byteLength });
       });
-      post({ type: 'result', id: request.id, value }, transferablesOf(value));
+      post({ type: 'result', id: request.id, value, heapBytes: core.HEAPU8.byteLength }, transferablesOf(value));
     } catch (error) {
       const e = error instanceof Error ? error : new Error(String(error));
       // WebAssembly.RuntimeError (a trap) is recognized by name: the type lives in the DOM library.

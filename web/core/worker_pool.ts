@@ -47,6 +47,8 @@ export interface CoreEndpoint {
 interface Slot {
   worker: CoreEndpoint;
   pending: Map<number, Pending>;
+  /** The worker's wasm heap as its last reply gave it (0 before its first reply). */
+  heapBytes: number;
 }
 
 export interface BindBlock {
@@ -184,6 +186,11 @@ export class CoreWorkerPool {
     this.cancelAll('closed');
   }
 
+  /** The wasm heap of each live worker, as its last reply reported it (a stopped worker's is gone). */
+  workerHeapBytes(): number[] {
+    return this.slots.flatMap((slot) => (slot ? [slot.heapBytes] : []));
+  }
+
   /** How many requests are in flight. */
   get busy(): number {
     return this.slots.reduce((n, s) => n + (s?.pending.size ?? 0), 0);
@@ -192,7 +199,7 @@ export class CoreWorkerPool {
   private slot(index: number): Slot {
     const existing = this.slots[index];
     if (existing) return existing;
-    const slot: Slot = { worker: this.createWorker(), pending: new Map() };
+    const slot: Slot = { worker: this.createWorker(), pending: new Map(), heapBytes: 0 };
     slot.worker.onmessage = (event) => this.receive(index, slot, event.data);
     slot.worker.onerror = (event) => {
       event.preventDefault();
@@ -204,6 +211,7 @@ export class CoreWorkerPool {
   }
 
   private receive(index: number, slot: Slot, reply: CoreReply) {
+    if (reply.type !== 'error' && reply.heapBytes !== undefined) slot.heapBytes = reply.heapBytes;
     const pending = slot.pending.get(reply.id);
     if (!pending) return;
     if (reply.type === 'progress') {

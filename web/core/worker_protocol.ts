@@ -53,9 +53,14 @@ export interface ProgressInfo {
   step?: string;
 }
 
+/**
+ * Progress and result replies carry `heapBytes`, the size of the worker's wasm heap at that
+ * moment: it only grows while the worker lives, and it is most of a worker's footprint, so the
+ * page can report what its workers hold (web/app/memory_meter.ts).
+ */
 export type CoreReply =
-  | { type: 'progress'; id: number; progress: ProgressInfo }
-  | { type: 'result'; id: number; value: unknown }
+  | { type: 'progress'; id: number; progress: ProgressInfo; heapBytes?: number }
+  | { type: 'result'; id: number; value: unknown; heapBytes?: number }
   | { type: 'error'; id: number; name: string; message: string; fatal: boolean };
 
 /** Buffers to transfer with a value, so large arrays move instead of being copied. */
