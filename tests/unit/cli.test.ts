@@ -6,7 +6,10 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import { parseObj } from '../../web/core/obj_parser';
-import { fixturePath } from './support/load_core';
+import { computeWeights } from '../../web/core/mvc';
+import { computeGreenCoordinates } from '../../web/core/green';
+import { prepareCage } from '../../web/core/cage_checks';
+import { fixturePath, loadCoreForTests } from './support/load_core';
 
 const BIN = fileURLToPath(new URL('../../bin/cagedeform.mjs', import.meta.url));
 const work = mkdtempSync(join(tmpdir(), 'cagedeform-cli-'));
@@ -72,6 +75,36 @@ describe('cagedeform CLI', () => {
       for (let k = 0; k < 3; k++) worst = Math.max(worst, Math.abs(x[k] - mesh.positions[3 * p + k]));
     }
     expect(worst).toBeLessThan(1e-5 * 2); // spot's diagonal is about 2
+  });
+
+  it('bind writes the same bytes with 1 and 3 workers, each row the in-process weights of its vertex (MVC and Green)', async () => {
+    // man has 17,495 vertices: three chunks of 8,192 rows, written by whichever worker got them.
+    const mesh = parseObj('man.obj', readFileSync(fixturePath('man.obj')));
+    const cageFile = parseObj('cage.obj', readFileSync(fixturePath('man_cage320.obj')));
+    const core = await loadCoreForTests();
+    const cage = prepareCage(core, 'cage.obj', cageFile.positions, cageFile.triangles);
+    const n = mesh.positions.length / 3;
+    for (const kind of ['mvc', 'green'] as const) {
+      const files = [];
+      for (const workers of ['1', '3']) {
+        const out = join(work, `${kind}${workers}.f32`);
+        const { code, stdout } = await run('bind', fixturePath('man.obj'), fixturePath('man_cage320.obj'), '--out', out, '--workers', workers, '--coordinates', kind);
+        expect(code).toBe(0);
+        expect(lastJson(stdout).workers).toBe(Number(workers));
+        files.push(readFileSync(out));
+      }
+      expect(files[0].equals(files[1])).toBe(true);
+      const rows = new Float32Array(files[0].buffer, files[0].byteOffset, files[0].byteLength / 4);
+      const columns = rows.length / n;
+      expect(columns).toBe(kind === 'mvc' ? cageFile.positions.length / 3 : cageFile.positions.length / 3 + cage.triangles.length / 3);
+      // Element-major blocks from the kernel in this thread, for points spread over every chunk.
+      const kernel = kind === 'mvc' ? computeWeights : computeGreenCoordinates;
+      const sample = [0, 1, 8191, 8192, 8193, 16383, 16384, n - 1];
+      for (const p of sample) {
+        const block = kernel(core, mesh.positions.subarray(3 * p, 3 * p + 3), cageFile.positions, cage.triangles);
+        expect(Array.from(rows.subarray(p * columns, (p + 1) * columns))).toEqual(Array.from(block));
+      }
+    }
   });
 
   it('deform moves the mesh with a scaled cage by the same scale, keeping order and faces', async () => {

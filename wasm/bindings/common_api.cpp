@@ -1,4 +1,4 @@
-// C ABI shared by every module: version, status names and topology checks. The only files that
+// C ABI shared by every module: version, status names, topology checks and a block transpose. The only files that
 // include Emscripten headers live in this folder; wasm/src knows nothing of JavaScript.
 //
 // Lists that cross the boundary (status codes, topology report fields) are exported by name
@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "common/mesh_topology.h"
+#include "common/transpose.h"
 #include "common/status.h"
 
 namespace {
@@ -62,6 +63,11 @@ EMSCRIPTEN_KEEPALIVE int cd_analyze_topology(const double* vertices, int vertexC
   const auto r = cagedeform::analyzeTopology(vertices, vertexCount, triangles, triangleCount);
   for (int i = 0; i < kTopologyFieldCount; ++i) out[i] = kTopologyFields[i].read(r);
   return 0;
+}
+
+// out (cols by rows) = in (rows by cols) transposed, float32 (common/transpose.h).
+EMSCRIPTEN_KEEPALIVE void cd_transpose_f32(const float* in, int rows, int cols, float* out) {
+  cagedeform::transposeFloats(in, rows, cols, out);
 }
 
 }  // extern "C"

@@ -2,7 +2,9 @@
 // coordinates of every mesh vertex, written as a raw little-endian float32 matrix, one row per
 // mesh vertex (file order); columns: one per cage vertex (file order) for MVC, and for Green
 // the φ of each cage vertex then the ψ of each cage triangle (file order, after
-// triangulation). Rows are streamed to disk chunk by chunk.
+// triangulation). Each worker writes its chunk's rows into the file at their offset itself
+// (BlockOutput, web/core/worker_protocol.ts), so this thread only hands out chunks; the workers
+// start (and load the wasm core) while this thread reads the mesh and checks the cage.
 import { open, unlink } from 'node:fs/promises';
 import { availableParallelism } from 'node:os';
 import { parse, numberOption } from './args';
@@ -22,38 +24,41 @@ export async function bindCommand(args: string[]): Promise<object> {
   if (typeof values.out !== 'string') throw new CliError('--out W.f32 is required');
   const kind = coordinatesOption(values.coordinates);
   const workers = numberOption(values.workers, 'workers', 1, 64) ?? Math.min(availableParallelism(), 8);
-  const mesh = await readMesh(files[0]);
-  const cage = await prepareCage(await readMesh(files[1]));
-  const vertices = mesh.positions.length / 3;
-  const cageVertices = cage.positions.length / 3;
-  const columns = coordinateColumns(kind, cageVertices, cage.triangles.length / 3);
-
-  const file = await open(values.out, 'w');
   const pool = nodeCorePool(Math.floor(workers));
+  const warm = pool.warmUp();
+  warm.catch(() => undefined); // awaited below; a failure is reported there
+  let file: Awaited<ReturnType<typeof open>> | undefined;
   let start = performance.now();
+  let vertices: number, cageVertices: number, cageTriangles: number, columns: number;
   try {
-    await pool.warmUp();
+    const mesh = await readMesh(files[0]);
+    const cage = await prepareCage(await readMesh(files[1]));
+    vertices = mesh.positions.length / 3;
+    cageVertices = cage.positions.length / 3;
+    cageTriangles = cage.triangles.length / 3;
+    const rowBytes = 4 * (columns = coordinateColumns(kind, cageVertices, cageTriangles));
+    file = await open(values.out, 'w');
+    const fd = file.fd;
+    await warm;
     start = performance.now();
-    // The workers lay their chunks out point-major (rows), so this thread only writes them.
+    // The workers lay their chunks out point-major (rows) and write them at their offset.
     await pool.bindChunks(mesh.positions, cage.positions, cage.triangles, {
       kind,
       order: 'point-major',
       chunkPoints: CHUNK_POINTS,
-      consume: async (chunk) => {
-        const bytes = new Uint8Array(chunk.weights.buffer, chunk.weights.byteOffset, chunk.weights.byteLength);
-        await file.write(bytes, 0, bytes.length, chunk.firstPoint * columns * 4);
-      },
+      output: (firstPoint) => ({ handle: fd, byteOffset: firstPoint * rowBytes }),
     });
   } catch (error) {
-    await file.close();
-    await unlink(values.out).catch(() => undefined); // no truncated matrix left behind
-    throw error;
-  } finally {
     pool.dispose();
+    if (file) {
+      await file.close();
+      await unlink(values.out).catch(() => undefined); // no truncated matrix left behind
+    }
+    throw error;
   }
+  pool.dispose();
   await file.close();
   const seconds = (performance.now() - start) / 1000;
-  const cageTriangles = cage.triangles.length / 3;
   return {
     vertices,
     cageVertices,

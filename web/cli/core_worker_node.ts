@@ -1,5 +1,8 @@
 // The CLI's core worker: the same request loop as the page's workers (web/core/core_worker_loop.ts),
-// on a scope built from Node's worker_threads port, with the wasm read from disk.
+// on a scope built from Node's worker_threads port, with the wasm read from disk. Outputs are
+// file descriptors of this process (threads share them), so a worker writes its rows into the
+// command's output file at their offset and the main thread never touches them.
+import { writeSync } from 'node:fs';
 import { parentPort } from 'node:worker_threads';
 import { serveCoreRequests, type WorkerScope } from '../core/core_worker_loop';
 import type { CoreRequest } from '../core/worker_protocol';
@@ -10,6 +13,9 @@ const scope: WorkerScope = {
   onmessage: null,
   postMessage: (message, transfer) => port.postMessage(message, transfer),
   close: () => process.exit(1),
+  writeOutput: (fd, bytes, byteOffset) => {
+    for (let done = 0; done < bytes.length; ) done += writeSync(fd, bytes, done, bytes.length - done, byteOffset + done);
+  },
 };
 port.on('message', (data: CoreRequest) => scope.onmessage?.({ data }));
 serveCoreRequests(scope, loadNodeCore);

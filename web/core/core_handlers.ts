@@ -67,11 +67,9 @@ export async function bindPoints(
       lastYield = performance.now();
     }
     const count = Math.min(MVC_SLICE_POINTS, pointCount - first);
-    const slice = kernel(core, points.subarray(3 * first, 3 * (first + count)), cageVertices, cageTriangles);
+    const slice = kernel(core, points.subarray(3 * first, 3 * (first + count)), cageVertices, cageTriangles, order);
     if (order === 'point-major') {
-      for (let c = 0; c < cageCount; c++) {
-        for (let p = 0; p < count; p++) block[(first + p) * cageCount + c] = slice[c * count + p];
-      }
+      block.set(slice, first * cageCount); // the slice's rows are points first … first + count − 1
     } else {
       for (let c = 0; c < cageCount; c++) block.set(slice.subarray(c * count, (c + 1) * count), c * pointCount + first);
     }

@@ -4,7 +4,7 @@
 // The browser's entry is core.worker.ts, Node's web/cli/core_worker_node.ts.
 import type { CoreModule } from './wasm_module';
 import { handleRequest } from './core_handlers';
-import { transferablesOf, type CoreReply, type CoreRequest } from './worker_protocol';
+import { transferablesOf, type BlockOutput, type CoreReply, type CoreRequest } from './worker_protocol';
 
 /** Progress messages at least this far apart, so the page is not flooded. */
 const PROGRESS_INTERVAL_MS = 50;
@@ -14,6 +14,8 @@ export interface WorkerScope {
   onmessage: ((event: { data: CoreRequest }) => void) | null;
   postMessage(message: CoreReply, transfer: ArrayBuffer[]): void;
   close(): void;
+  /** Writes all of `bytes` at `byteOffset` of the output `handle` (worker_protocol.ts BlockOutput); only where the runtime has outputs (Node). */
+  writeOutput?(handle: number, bytes: Uint8Array, byteOffset: number): void;
 }
 
 export function serveCoreRequests(scope: WorkerScope, loadCore: () => Promise<CoreModule>): void {
@@ -31,6 +33,12 @@ export function serveCoreRequests(scope: WorkerScope, loadCore: () => Promise<Co
         lastProgress = now;
         post({ type: 'progress', id: request.id, progress, heapBytes: core.HEAPU8.byteLength });
       });
+      const output = 'output' in request ? request.output : undefined;
+      if (output && value instanceof Float32Array) {
+        writeBlock(scope, output, value);
+        post({ type: 'result', id: request.id, value: new Float32Array(0), heapBytes: core.HEAPU8.byteLength });
+        return;
+      }
       post({ type: 'result', id: request.id, value, heapBytes: core.HEAPU8.byteLength }, transferablesOf(value));
     } catch (error) {
       const e = error instanceof Error ? error : new Error(String(error));
@@ -40,4 +48,9 @@ export function serveCoreRequests(scope: WorkerScope, loadCore: () => Promise<Co
       if (fatal) scope.close();
     }
   };
+}
+
+function writeBlock(scope: WorkerScope, output: BlockOutput, block: Float32Array): void {
+  if (!scope.writeOutput) throw new Error('this worker cannot write to an output; ask for the block instead');
+  scope.writeOutput(output.handle, new Uint8Array(block.buffer, block.byteOffset, block.byteLength), output.byteOffset);
 }

@@ -7,6 +7,7 @@
 import type { CoreModule } from './wasm_module';
 import { readF32, readF64, withHeap } from './wasm_heap';
 import { runCageKernel } from './cage_kernel';
+import type { BlockOrder } from './worker_protocol';
 
 /** One φ row per cage vertex, then one ψ row per cage triangle. */
 const elementRows = (cageVertexCount: number, cageTriangleCount: number) => cageVertexCount + cageTriangleCount;
@@ -22,8 +23,9 @@ export function computeGreenCoordinates(
   points: Float64Array,
   cageVertices: Float64Array,
   cageTriangles: Int32Array,
+  order: BlockOrder = 'element-major',
 ): Float32Array {
-  return runCageKernel(core, '_cd_green_coordinates', elementRows, 4, readF32, 'computing Green coordinates', points, cageVertices, cageTriangles);
+  return runCageKernel(core, '_cd_green_coordinates', elementRows, 4, readF32, 'computing Green coordinates', points, cageVertices, cageTriangles, order === 'point-major');
 }
 
 /** The same in double from the paper's Algorithm 1 (interior points only): the test oracle. */

@@ -5,6 +5,7 @@
 import type { CoreModule } from './wasm_module';
 import { readF32, readF64 } from './wasm_heap';
 import { runCageKernel } from './cage_kernel';
+import type { BlockOrder } from './worker_protocol';
 
 /** One row per cage vertex. */
 const vertexRows = (cageVertexCount: number) => cageVertexCount;
@@ -14,6 +15,7 @@ const vertexRows = (cageVertexCount: number) => cageVertexCount;
  * @param points         #P×3 positions
  * @param cageVertices   #C×3 cage positions
  * @param cageTriangles  #T×3 0-based indices (either consistent orientation)
+ * @param order          'element-major' (default) or 'point-major' (weights[p * #C + c], a file's rows)
  * @returns #C×#P float32, weights[c * #P + p]
  * @throws CoreError on invalid input (index out of range, NaN/Inf, no triangles)
  */
@@ -22,8 +24,9 @@ export function computeWeights(
   points: Float64Array,
   cageVertices: Float64Array,
   cageTriangles: Int32Array,
+  order: BlockOrder = 'element-major',
 ): Float32Array {
-  return runCageKernel(core, '_cd_mvc_weights', vertexRows, 4, readF32, 'computing mean value coordinates', points, cageVertices, cageTriangles);
+  return runCageKernel(core, '_cd_mvc_weights', vertexRows, 4, readF32, 'computing mean value coordinates', points, cageVertices, cageTriangles, order === 'point-major');
 }
 
 /**

@@ -2,7 +2,7 @@
 // cancellation by terminating (a wasm call cannot be interrupted), and replacement of a worker
 // that died so the next request finds a fresh one.
 import type { CoordinateKind } from './coordinate_kind';
-import { transferablesOf, type BlockOrder, type CoreReply, type CoreRequest, type ProgressInfo, type RequestType, type ResultOf } from './worker_protocol';
+import { transferablesOf, type BlockOrder, type BlockOutput, type CoreReply, type CoreRequest, type ProgressInfo, type RequestType, type ResultOf } from './worker_protocol';
 
 type Payload<T extends RequestType> = Omit<Extract<CoreRequest, { type: T }>, 'type' | 'id'>;
 
@@ -63,8 +63,13 @@ export interface ChunkedBindOptions {
   order?: BlockOrder;
   /** Points per request. */
   chunkPoints: number;
+  /**
+   * Where the worker writes the chunk starting at `firstPoint` itself (worker_protocol.ts
+   * BlockOutput); the chunks passed to consume are then empty.
+   */
+  output?: (firstPoint: number) => BlockOutput;
   /** Gets every chunk in point order; awaited, so a slow consumer holds the workers back. */
-  consume(chunk: BindBlock): Promise<void> | void;
+  consume?(chunk: BindBlock): Promise<void> | void;
   onProgress?: (fraction: number) => void;
 }
 
@@ -112,7 +117,7 @@ export class CoreWorkerPool {
    * rethrows.
    */
   async bindChunks(points: Float64Array, cageVertices: Float64Array, cageTriangles: Int32Array, options: ChunkedBindOptions): Promise<void> {
-    const { kind = 'mvc', order = 'element-major', chunkPoints, consume, onProgress } = options;
+    const { kind = 'mvc', order = 'element-major', chunkPoints, output, consume, onProgress } = options;
     const pointCount = points.length / 3;
     const chunkCount = Math.ceil(pointCount / chunkPoints);
     const ahead = 4 * this.size;
@@ -141,7 +146,7 @@ export class CoreWorkerPool {
         const first = chunk * chunkPoints;
         const count = Math.min(chunkPoints, pointCount - first);
         try {
-          const payload = { points: points.slice(3 * first, 3 * (first + count)), cageVertices: cageVertices.slice(), cageTriangles: cageTriangles.slice(), order };
+          const payload = { points: points.slice(3 * first, 3 * (first + count)), cageVertices: cageVertices.slice(), cageTriangles: cageTriangles.slice(), order, output: output?.(first) };
           results[chunk]?.resolve(await this.request(kind, payload, { slot }));
         } catch (error) {
           results[chunk]?.reject(error);
@@ -155,7 +160,7 @@ export class CoreWorkerPool {
         const weights = await results[chunk]!.promise;
         results[chunk] = null;
         const first = chunk * chunkPoints;
-        await consume({ firstPoint: first, pointCount: Math.min(chunkPoints, pointCount - first), weights });
+        await consume?.({ firstPoint: first, pointCount: Math.min(chunkPoints, pointCount - first), weights });
         consumed++;
         const waiting = wakeIssuers;
         wakeIssuers = [];

@@ -16,10 +16,21 @@ export type GeneratedCage = GeneratedCageResult;
  */
 export type BlockOrder = 'element-major' | 'point-major';
 
+/**
+ * Where a worker writes a bind result itself instead of sending it back: `byteOffset` in the
+ * output the runtime knows as `handle` (in Node, an open file descriptor). The reply is then an
+ * empty block, so the caller's thread neither receives nor copies the rows. A worker whose
+ * scope cannot write outputs (the browser's) answers with an error.
+ */
+export interface BlockOutput {
+  handle: number;
+  byteOffset: number;
+}
+
 export type CoreRequest =
   | { type: 'parse'; id: number; name: string; bytes: ArrayBuffer }
-  | { type: 'mvc'; id: number; points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array; order?: BlockOrder }
-  | { type: 'green'; id: number; points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array; order?: BlockOrder }
+  | { type: 'mvc'; id: number; points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array; order?: BlockOrder; output?: BlockOutput }
+  | { type: 'green'; id: number; points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array; order?: BlockOrder; output?: BlockOutput }
   | { type: 'generateCage'; id: number; positions: Float64Array; triangles: Int32Array; settings: CageSettings }
   | {
       type: 'evaluateCage';
@@ -37,9 +48,9 @@ export type RequestType = CoreRequest['type'];
 /** What each request type resolves to. */
 export interface ResultOf {
   parse: ParsedMesh;
-  /** MVC weights of the request's points, C rows, laid out as the request's `order` says. */
+  /** MVC weights of the request's points, C rows, laid out as the request's `order` says (empty when written to an `output`). */
   mvc: Float32Array;
-  /** Green coordinates of the request's points, (C + T) rows: φ then ψ, laid out as `order` says. */
+  /** Green coordinates of the request's points, (C + T) rows: φ then ψ, laid out as `order` says (empty when written to an `output`). */
   green: Float32Array;
   generateCage: GeneratedCage;
   evaluateCage: CageQualityReport;
