@@ -25,16 +25,14 @@ inline simd::i64x4 exponentBits(simd::i64x4 bits) {
 // (atan(√z)/√z − 1)/z at Chebyshev nodes of [0, tan²(π/8)], fitted in long double;
 // max relative error 1.4e-16 on atan.
 template <class V> inline V atanCoreT(V z) {
-  V t = z * 0.022750974235310698 + -0.044833744244603888;
-  t = t * z + 0.057363472285306173;
-  t = t * z + -0.066496168514520226;
-  t = t * z + 0.076910555578244888;
-  t = t * z + -0.090908525884178928;
-  t = t * z + 0.11111109638017827;
-  t = t * z + -0.14285714266136873;
-  t = t * z + 0.19999999999898957;
-  t = t * z + -0.33333333333333248;
-  return t;
+  // Estrin's scheme: the triangle loop waits on this chain's latency, not its length.
+  const V z2 = z * z, z4 = z2 * z2, z8 = z4 * z4;
+  const V p01 = z * 0.19999999999898957 + -0.33333333333333248;
+  const V p23 = z * 0.11111109638017827 + -0.14285714266136873;
+  const V p45 = z * 0.076910555578244888 + -0.090908525884178928;
+  const V p67 = z * 0.057363472285306173 + -0.066496168514520226;
+  const V p89 = z * 0.022750974235310698 + -0.044833744244603888;
+  return (p01 + z2 * p23) + z4 * (p45 + z2 * p67) + z8 * p89;
 }
 
 // atan(a) for |a| ≤ tan(π/8).
@@ -62,6 +60,16 @@ template <class V, class M> inline V atan2(V y, V x) {
   return simd::select((M)(y < 0.0), -r, r);
 }
 
+// (atanh(s)/s − 1)/s² = 1/3 + z/5 + … + z^8/19 with z = s², by Estrin's scheme (as atanCoreT).
+template <class V> inline V atanhSeriesT(V z) {
+  const V z2 = z * z, z4 = z2 * z2, z8 = z4 * z4;
+  const V p01 = z * (1.0 / 5) + 1.0 / 3;
+  const V p23 = z * (1.0 / 9) + 1.0 / 7;
+  const V p45 = z * (1.0 / 13) + 1.0 / 11;
+  const V p67 = z * (1.0 / 17) + 1.0 / 15;
+  return (p01 + z2 * p23) + z4 * (p45 + z2 * p67) + z8 * (1.0 / 19);
+}
+
 // ln(p / q) for positive, finite, normal p and q. Each is split into 2^k · m with m in
 // [1, 2) by bit manipulation; the mantissa ratio is brought into [1/√2, √2] and
 // ln(m_p / m_q) = 2 atanh(s), s = (m_p − m_q)/(m_p + m_q), |s| ≤ 0.1716, by its series to
@@ -80,15 +88,7 @@ template <class V, class M> inline V logRatio(V p, V q) {
   k = k - up + down;  // masks are −1 where set
   const V s = (mp - mq) / (mp + mq);
   const V z = s * s;
-  V t = z * (1.0 / 19) + 1.0 / 17;
-  t = t * z + 1.0 / 15;
-  t = t * z + 1.0 / 13;
-  t = t * z + 1.0 / 11;
-  t = t * z + 1.0 / 9;
-  t = t * z + 1.0 / 7;
-  t = t * z + 1.0 / 5;
-  t = t * z + 1.0 / 3;
-  const V lnm = 2.0 * s + 2.0 * s * z * t;
+  const V lnm = 2.0 * s + 2.0 * s * z * atanhSeriesT(z);
   // int64 → double for |k| < 2^51 without a conversion instruction (wasm has none for i64x2).
   const V kd = (V)(k + 0x4338000000000000LL) - 6755399441055744.0;
   return kd * 0.69314718055994529 + (kd * 2.3190468138462996e-17 + lnm);
@@ -99,15 +99,7 @@ template <class V, class M> inline V logRatio(V p, V q) {
 constexpr double kAtanhSeriesLimit = 0.17157287525380990;  // 3 − 2√2, as in logRatio
 template <class V> inline V twiceAtanhSmall(V w) {
   const V z = w * w;
-  V t = z * (1.0 / 19) + 1.0 / 17;
-  t = t * z + 1.0 / 15;
-  t = t * z + 1.0 / 13;
-  t = t * z + 1.0 / 11;
-  t = t * z + 1.0 / 9;
-  t = t * z + 1.0 / 7;
-  t = t * z + 1.0 / 5;
-  t = t * z + 1.0 / 3;
-  return 2.0 * w + 2.0 * w * z * t;
+  return 2.0 * w + 2.0 * w * z * atanhSeriesT(z);
 }
 
 }  // namespace cagedeform::greenmath
