@@ -1,7 +1,13 @@
-// The pointer path allocates nothing per event: hovering over the cage and dragging a cage
-// vertex with real mouse moves, while Chrome's sampling heap profiler records every JavaScript
-// allocation (also those already collected) with its call stack. Bytes allocated under the
-// pointermove listener must stay far below one small object per event.
+// The pointer path allocates nothing per event: hovering over the cage, dragging a cage vertex,
+// turning an S-group and dragging a stretch slider with real mouse moves, while Chrome's sampling
+// heap profiler records every JavaScript allocation (also those already collected) with its call
+// stack. What "nothing" can mean in a sampled measurement: the profiler takes a sample about every
+// 64 bytes allocated and scales it up, so 150 events that each allocated even one heap number
+// (12 bytes, a boxed double) would show about 1,800 bytes; a Float32Array(3) made per event in
+// onPointerMove or PoseEditor.stretchChanged was measured at 32,000–41,000 per 300 events (every
+// test failed). The bound, 512 bytes per 150 events (3.4 bytes per event, the median of three
+// rounds), leaves room for a one-off (a deoptimization, a first-use transition: 70–240 bytes
+// seen) and catches any per-event allocation of ours.
 import { expect, test, type CDPSession, type Page } from '@playwright/test';
 import { openApp, positions } from './support/page';
 import { clickableVertices, projectCage, view } from './support/cage_gestures';
@@ -18,16 +24,31 @@ function bytesUnder(node: ProfileNode, name: string, inside = false): number {
   return (here ? node.selfSize : 0) + node.children.reduce((sum, child) => sum + bytesUnder(child, name, here), 0);
 }
 
-async function sampled(cdp: CDPSession, moves: () => Promise<void>): Promise<number> {
-  await cdp.send('HeapProfiler.startSampling', {
-    samplingInterval: 64,
-    includeObjectsCollectedByMajorGC: true,
-    includeObjectsCollectedByMinorGC: true,
-  } as never);
-  await moves();
-  const { profile } = (await cdp.send('HeapProfiler.stopSampling')) as unknown as { profile: { head: ProfileNode } };
-  if (process.env.ALLOC_DEBUG) dump(profile.head, 'onPointerMove');
-  return bytesUnder(profile.head, 'onPointerMove');
+/** Bytes sampled per round of 150 events at most: see the top of the file. */
+const NOTHING = 512;
+
+/**
+ * Bytes sampled under `under` while `moves(round)` runs, the median of three rounds: a per-event
+ * allocation shows in every round, a one-off (seen once in about ten runs: a few KB in one
+ * window, likely code being reoptimized on a loaded machine) in one only. A round over the bound
+ * prints its profile.
+ */
+async function sampled(cdp: CDPSession, moves: (round: number) => Promise<void>, under = 'onPointerMove'): Promise<number> {
+  const rounds: number[] = [];
+  for (let round = 0; round < 3; round++) {
+    await cdp.send('HeapProfiler.startSampling', {
+      samplingInterval: 64,
+      includeObjectsCollectedByMajorGC: true,
+      includeObjectsCollectedByMinorGC: true,
+    } as never);
+    await moves(round);
+    const { profile } = (await cdp.send('HeapProfiler.stopSampling')) as unknown as { profile: { head: ProfileNode } };
+    const bytes = bytesUnder(profile.head, under);
+    if (process.env.ALLOC_DEBUG || bytes >= NOTHING) dump(profile.head, under);
+    rounds.push(bytes);
+  }
+  console.log(JSON.stringify({ rounds }));
+  return [...rounds].sort((a, b) => a - b)[1];
 }
 
 function dump(node: ProfileNode, name: string, inside = false, depth = 0): void {
@@ -65,7 +86,7 @@ test('hover and drag moves allocate nothing in the pointermove listener', async 
   const size = page.viewportSize()!;
   const v = clickableVertices(cage, screen, eye, size.width, size.height)[0];
   const x = Math.round(screen[v].x), y = Math.round(screen[v].y);
-  const EVENTS = 300;
+  const EVENTS = 150;
 
   // Hover: the pointer passes over cage markers (the cursor changes); warm up once first.
   const hover = async () => {
@@ -87,13 +108,11 @@ test('hover and drag moves allocate nothing in the pointermove listener', async 
 
   console.log(JSON.stringify({ pointerAllocation: { events: EVENTS, hoverBytes, dragBytes } }));
   // Before the pointer path reused its buffers: hover 129,504 bytes, drag 303,284 bytes for 300
-  // events (measured the same way). Hover now samples nothing. The drag path sampled about 55
-  // bytes per event until the dragged coordinates stopped being passed to CagePose one double
-  // at a time (each boxed into a heap number); it now samples about 22 bytes per event (one or
-  // two heap numbers, under three.js's ray set-up as far as the profile tells), so the bound of
-  // 40 bytes per event catches any per-event array, object or boxed coordinate of ours.
-  expect(hoverBytes).toBeLessThan(1024);
-  expect(dragBytes).toBeLessThan(40 * EVENTS);
+  // events (measured the same way); the drag then went down to 16,996 (coordinates boxed one at a
+  // time into CagePose) and 6,264 (the closure context of CageInteraction.state(), allocated on
+  // every call while the code that makes the picker's closures lived in the same function). Now 0.
+  expect(hoverBytes).toBeLessThan(NOTHING);
+  expect(dragBytes).toBeLessThan(NOTHING);
 });
 
 test('an S-drag (turning a group about the joint) allocates nothing in the pointermove listener', async ({ page }) => {
@@ -108,7 +127,7 @@ test('an S-drag (turning a group about the joint) allocates nothing in the point
   const c = clickable[0];
   const j = clickable.find((k) => Math.hypot(screen[k].x - screen[c].x, screen[k].y - screen[c].y) >= 90);
   expect(j).toBeDefined();
-  const EVENTS = 300;
+  const EVENTS = 150;
   const x = Math.round(screen[c].x), y = Math.round(screen[c].y);
   await page.keyboard.down('j');
   await page.mouse.click(Math.round(screen[j!].x), Math.round(screen[j!].y));
@@ -130,6 +149,45 @@ test('an S-drag (turning a group about the joint) allocates nothing in the point
 
   console.log(JSON.stringify({ pointerAllocation: { events: EVENTS, turnBytes } }));
   // 34,040 bytes per 300 events while drag_rotation.ts used Math.hypot and array destructuring
-  // (boxed arguments, an iterator); about 6,300 since, the same residue as the plain drag.
-  expect(turnBytes).toBeLessThan(40 * EVENTS);
+  // (boxed arguments, an iterator); 6,120 until state() stopped allocating a closure context.
+  expect(turnBytes).toBeLessThan(NOTHING);
+});
+
+test('dragging a Stretch slider allocates nothing in our change handler', async ({ page }) => {
+  await openApp(page);
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('HeapProfiler.enable');
+  const rest = await positions(page, 'mesh');
+  const slider = page.locator('.lil-controller', { hasText: 'Stretch x' }).locator('.lil-slider');
+  const box = (await slider.boundingBox())!;
+  const y = box.y + box.height / 2;
+  // The slider spans 0.25 … 4: move between about 1 and 2.5.
+  const xAt = (value: number) => Math.round(box.x + ((value - 0.25) / (4 - 0.25)) * box.width);
+  const EVENTS = 150;
+  await page.mouse.move(xAt(1), y);
+  await page.mouse.down();
+  // Warm-up (see warmUp): lil-gui follows the mouse through window mousemove listeners.
+  await page.evaluate(
+    ({ from, to, y }) => {
+      for (let i = 0; i < 20000; i++) window.dispatchEvent(new MouseEvent('mousemove', { clientX: from + (to - from) * (0.5 + 0.5 * Math.sin(i / 9)), clientY: y, buttons: 1 }));
+    },
+    { from: xAt(1), to: xAt(2.5), y },
+  );
+  const stretchBytes = await sampled(
+    cdp,
+    async () => {
+      for (let i = 0; i < EVENTS; i++) await page.mouse.move(xAt(1.75 + 0.75 * Math.sin(i / 9)), y);
+    },
+    'stretchChanged',
+  );
+  await page.mouse.up();
+  const value = Number(await page.locator('.lil-controller', { hasText: 'Stretch x' }).locator('input').inputValue());
+  expect(value).not.toBe(1); // the slider did move
+  await expect.poll(async () => positions(page, 'mesh')).not.toEqual(rest); // and the mesh with it
+
+  console.log(JSON.stringify({ pointerAllocation: { events: EVENTS, stretchBytes } }));
+  // 16,668 bytes per 300 events while CageInteraction.queueIdleUpdate (called per change) made
+  // its callback and options object on every call. What lil-gui allocates itself (the value, the
+  // field's text) is not under our handler.
+  expect(stretchBytes).toBeLessThan(NOTHING);
 });

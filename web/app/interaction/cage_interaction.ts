@@ -90,6 +90,8 @@ type Gesture = MoveGesture | BoxGesture | HeldGesture;
 /** Pointer travel (CSS px) before a press becomes a drag, so a click never nudges the cage. */
 const DRAG_THRESHOLD_PX = 3;
 
+const IDLE_OPTIONS: IdleRequestOptions = { timeout: 500 };
+
 export class CageInteraction {
   readonly keys = new ModeKeys();
   private current: SceneState | null = null;
@@ -176,9 +178,18 @@ export class CageInteraction {
 
   // ---- scene tracking --------------------------------------------------------------------
 
+  /** The state of the scene shown now. On the pointer path: allocates nothing unless the scene changed. */
   private state(): SceneState | null {
     const scene = this.host.scene();
     if (this.current?.scene === scene) return this.current;
+    return this.enterScene(scene);
+  }
+
+  /**
+   * Starts tracking a new scene (or none). Kept out of state(): the picker's closures capture
+   * `scene`, and V8 allocates a function's closure context on every call, taken branch or not.
+   */
+  private enterScene(scene: Scene | null): SceneState | null {
     this.abandonGesture();
     this.current?.picker.dispose();
     this.current = null;
@@ -205,18 +216,20 @@ export class CageInteraction {
   }
 
   /** Builds or refits the picking trees when the page is idle, so the next click is instant. */
+  // A stretch slider calls this per input event: the callback and its options are made once.
   private queueIdleUpdate(): void {
     if (this.idleQueued) return;
     this.idleQueued = true;
-    const run = () => {
-      this.idleQueued = false;
-      if (this.gesture) return; // positions change every frame while dragging; refit after
-      this.current?.scene.deformer.flush();
-      this.current?.picker.update();
-    };
-    if (typeof requestIdleCallback === 'function') requestIdleCallback(run, { timeout: 500 });
-    else setTimeout(run, 50);
+    if (typeof requestIdleCallback === 'function') requestIdleCallback(this.idleUpdate, IDLE_OPTIONS);
+    else setTimeout(this.idleUpdate, 50);
   }
+
+  private readonly idleUpdate = () => {
+    this.idleQueued = false;
+    if (this.gesture) return; // positions change every frame while dragging; refit after
+    this.current?.scene.deformer.flush();
+    this.current?.picker.update();
+  };
 
   private highlight(state: SceneState): void {
     state.scene.cageView.highlight(state.joint, state.selection);
