@@ -5,6 +5,11 @@
 // i.e. whether the rows really stream to disk. Prints one JSON object.
 //
 //   npx tsx bench/cli_scale.bench.ts [--vertices 1000000] [--cells 7] [--workers 2] [--cage generated] [--keep DIR]
+//   npx tsx bench/cli_scale.bench.ts --vertices 164000 --workers 1,2 --reps 5
+//
+// With several worker counts the runs alternate (1, 2, 1, 2, …, `--reps` each) and the output
+// adds, per count, the median wall time of the whole command and of its binding phase (the
+// command's own `seconds`), and the speed-ups over the first count, all from the same run.
 //
 // The mesh is a torus grid (closed, 2 triangles per vertex); the cage is a box around it with
 // each side cut into cells × cells squares (6·cells² + 2 vertices: 296 for 7), or with
@@ -21,7 +26,9 @@ const args = new Map<string, string>();
 for (let i = 2; i < process.argv.length; i += 2) args.set(process.argv[i].replace(/^--/, ''), process.argv[i + 1]);
 const targetVertices = Number(args.get('vertices') ?? 1_000_000);
 const cells = Number(args.get('cells') ?? 7);
-const workers = Number(args.get('workers') ?? 2);
+const workerCounts = (args.get('workers') ?? '2').split(',').map(Number);
+const workers = workerCounts[workerCounts.length - 1];
+const reps = Number(args.get('reps') ?? 1);
 const generatedCage = args.get('cage') === 'generated';
 const root = fileURLToPath(new URL('..', import.meta.url));
 const cli = join(root, 'bin/cagedeform.mjs');
@@ -114,8 +121,22 @@ try {
   const C = cage.length / 3;
 
   const outPath = join(dir, 'w.f32');
-  const bind = measured([process.execPath, cli, 'bind', meshPath, cagePath, '--out', outPath, '--workers', String(workers)]);
-  const summary = JSON.parse(bind.stdout.trim().split('\n').pop()!);
+  const runs = new Map<number, { wall: number[]; bind: number[] }>(workerCounts.map((w) => [w, { wall: [], bind: [] }]));
+  let bind!: ReturnType<typeof measured>;
+  let summary!: { seconds: number; nsPerPair: number; cageTriangles: number };
+  for (let rep = 0; rep < reps; rep++) {
+    for (const w of workerCounts) {
+      bind = measured([process.execPath, cli, 'bind', meshPath, cagePath, '--out', outPath, '--workers', String(w)]);
+      summary = JSON.parse(bind.stdout.trim().split('\n').pop()!);
+      runs.get(w)!.wall.push(bind.seconds);
+      runs.get(w)!.bind.push(summary.seconds);
+    }
+  }
+  const byWorkers = workerCounts.map((w) => {
+    const r = runs.get(w)!;
+    return { workers: w, wallSeconds: round(median(r.wall), 3), bindSeconds: round(median(r.bind), 3), otherSeconds: round(median(r.wall) - median(r.bind), 3), nsPerPair: round((median(r.bind) * 1e9) / (N * summary.cageTriangles), 2), runsWall: r.wall.map((x) => round(x, 2)), runsBind: r.bind.map((x) => round(x, 2)) };
+  });
+  const first = byWorkers[0];
   const matrixBytes = 4 * N * C;
   const fileBytes = statSync(outPath).size;
 
@@ -164,11 +185,25 @@ try {
       worstRowSumError: worstSum,
       worstReproductionError: worstPosition,
       rssSource: existsSync('/usr/bin/time') ? '/usr/bin/time -v' : 'process.resourceUsage',
+      ...(workerCounts.length > 1 || reps > 1
+        ? {
+            reps,
+            byWorkers,
+            bindSpeedup: byWorkers.map((b) => round(first.bindSeconds / b.bindSeconds, 3)),
+            wallSpeedup: byWorkers.map((b) => round(first.wallSeconds / b.wallSeconds, 3)),
+          }
+        : {}),
     }),
   );
   if (fileBytes !== matrixBytes) process.exitCode = 1;
 } finally {
   if (!keep) rmSync(dir, { recursive: true, force: true });
+}
+
+function median(values: number[]): number {
+  const sorted = [...values].sort((a, b) => a - b);
+  const mid = sorted.length >> 1;
+  return sorted.length % 2 ? sorted[mid] : (sorted[mid - 1] + sorted[mid]) / 2;
 }
 
 function round(x: number, digits: number): number {

@@ -1,33 +1,46 @@
 // The endpoint adapter that lets the core worker pool (web/core/worker_pool.ts) drive a Node
 // worker_threads Worker as it drives a browser Worker: message, error and exit events become
-// the onmessage / onerror / onmessageerror handlers the pool sets.
+// the onmessage / onerror / onmessageerror handlers the pool sets. The worker runs the bundled
+// module (worker_bundle.ts), which is ready a moment after the endpoint is made: messages
+// posted before then are queued and sent in order.
 import { Worker } from 'node:worker_threads';
-import { fileURLToPath } from 'node:url';
 import { CoreWorkerPool, type CoreEndpoint } from '../core/worker_pool';
-import type { CoreReply } from '../core/worker_protocol';
-
-const ENTRY = fileURLToPath(new URL('./core_worker_entry.mjs', import.meta.url));
+import type { CoreReply, CoreRequest } from '../core/worker_protocol';
+import { coreWorkerModule } from './worker_bundle';
 
 export function nodeCoreEndpoint(): CoreEndpoint {
-  const worker = new Worker(ENTRY);
+  let worker: Worker | null = null;
   let terminated = false;
+  const queued: [CoreRequest, ArrayBuffer[]][] = [];
   const endpoint: CoreEndpoint = {
-    postMessage: (message, transfer) => worker.postMessage(message, transfer),
+    postMessage: (message, transfer) => {
+      if (worker) worker.postMessage(message, transfer);
+      else queued.push([message, transfer]);
+    },
     onmessage: null,
     onerror: null,
     onmessageerror: null,
     terminate: () => {
       terminated = true;
-      void worker.terminate();
+      void worker?.terminate();
     },
   };
   const fail = (message: string) => endpoint.onerror?.({ message, preventDefault() {} });
-  worker.on('message', (data: CoreReply) => endpoint.onmessage?.({ data }));
-  worker.on('error', (error: Error) => fail(error.message));
-  worker.on('messageerror', (error) => endpoint.onmessageerror?.(error));
-  worker.on('exit', (code) => {
-    if (!terminated) fail(`the worker exited with code ${code}`);
-  });
+  coreWorkerModule().then(
+    (module) => {
+      if (terminated) return;
+      const started = new Worker(module);
+      started.on('message', (data: CoreReply) => endpoint.onmessage?.({ data }));
+      started.on('error', (error: Error) => fail(error.message));
+      started.on('messageerror', (error) => endpoint.onmessageerror?.(error));
+      started.on('exit', (code) => {
+        if (!terminated) fail(`the worker exited with code ${code}`);
+      });
+      worker = started;
+      for (const [message, transfer] of queued.splice(0)) started.postMessage(message, transfer);
+    },
+    (error: Error) => fail('the worker could not be built: ' + error.message),
+  );
   return endpoint;
 }
 
