@@ -10,7 +10,8 @@ export default defineConfig({
   expect: { timeout: 30_000 },
   fullyParallel: false,
   workers: 1,
-  // One retry in CI: software rendering on a loaded 2-core machine occasionally drops a touch event.
+  // One retry in CI (a loaded 2-core machine renders in software). Not needed by the touch test:
+  // it reads what the page did only after the status line reports it.
   retries: process.env.CI ? 1 : 0,
   reporter: [['list']],
   use: {

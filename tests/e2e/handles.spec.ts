@@ -293,12 +293,16 @@ test.describe('on a touch screen', () => {
     let target = turned(sc, sj, 20, 1.15);
     if (!safeOnScreen(target, WIDTH, HEIGHT)) target = turned(sc, sj, -20, 0.85);
     const touch = await page.context().newCDPSession(page);
-    await touch.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: sc.x, y: sc.y }] });
+    // One finger (id 1) throughout. The page has no touch listeners, so the browser acknowledges
+    // each touch event before the page has seen it: what the page did is read only after it says
+    // so in the status line (the drag's end, the undo, the redo), never right after sending.
+    await touch.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: sc.x, y: sc.y, id: 1 }] });
     for (let i = 1; i <= 6; i++) {
       const x = sc.x + ((target.x - sc.x) * i) / 6, y = sc.y + ((target.y - sc.y) * i) / 6;
-      await touch.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x, y }] });
+      await touch.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x, y, id: 1 }] });
     }
     await touch.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    await expect(page.locator('#status')).toContainText(`Moved ${h.group.length} cage vertices (Ctrl+Z to undo)`);
     expect(await selection(page)).toEqual(h.group);
 
     const cage = await positions(page, 'cage');
@@ -310,9 +314,32 @@ test.describe('on a touch screen', () => {
     const p = await page.evaluate((c) => window.cageApp.project('cage', c), h.click);
     expect(Math.hypot(p.x - target.x, p.y - target.y)).toBeLessThan(1);
 
+    // The whole touch drag is one undo step: one undo puts back the exact cage, a second finds nothing.
     await page.locator('#handle-toolbar button[aria-label^="Undo"]').tap();
+    await expect(page.locator('#status')).toContainText('Undid group drag.');
     expect(await positions(page, 'cage')).toEqual(h.cage);
+    await page.locator('#handle-toolbar button[aria-label^="Undo"]').tap();
+    await expect(page.locator('#status')).toContainText('Nothing to undo.');
     await page.locator('#handle-toolbar button[aria-label^="Redo"]').tap();
+    await expect(page.locator('#status')).toContainText('Redid group drag.');
     expect(await positions(page, 'cage')).toEqual(cage);
   });
+});
+
+test('a drag whose pointer capture is taken away while the button is still down is cancelled, not recorded', async ({ page }) => {
+  const h = await chooseHandles(page);
+  const v = h.clickable[0], p = h.screen[v];
+  await page.mouse.move(p.x, p.y);
+  await page.mouse.down();
+  await page.mouse.move(p.x + 30, p.y - 20, { steps: 5 });
+  expect(await positions(page, 'cage')).not.toEqual(h.cage); // the drag is under way
+  // Another element takes the pointer (what the browser does when it cancels a touch contact).
+  await page.evaluate(() => document.body.setPointerCapture(1));
+  await page.mouse.move(p.x + 60, p.y - 40, { steps: 5 });
+  await page.mouse.up();
+  await expect(page.locator('#status')).toContainText('Drag cancelled.');
+  expect(await positions(page, 'cage')).toEqual(h.cage);
+  await page.keyboard.press('Control+z');
+  await expect(page.locator('#status')).toContainText('Nothing to undo.');
+  expect(await positions(page, 'cage')).toEqual(h.cage);
 });

@@ -139,7 +139,7 @@ export class CageInteraction {
     container.addEventListener('pointermove', this.onPointerMove, { capture: true });
     container.addEventListener('pointerup', this.onPointerUp, { capture: true });
     container.addEventListener('pointercancel', this.onPointerCancel, { capture: true });
-    this.canvas.addEventListener('lostpointercapture', this.onPointerUp);
+    this.canvas.addEventListener('lostpointercapture', this.onLostCapture);
     // Capture phase: lil-gui stops key events inside its controllers (after a click on a panel
     // button, Ctrl+Z would otherwise never arrive); text fields are still left alone below.
     window.addEventListener('keydown', this.onKeyDown, { capture: true });
@@ -415,6 +415,18 @@ export class CageInteraction {
     if (this.gesture && e.pointerId === this.gesture.pointerId) this.finish(false, e);
   };
 
+  /**
+   * The canvas lost the gesture's pointer capture. After a pointerup (buttons 0) the gesture has
+   * already ended. With the pointer still pressed, the browser or another element took the
+   * pointer (a touch being cancelled can lose capture before its pointercancel arrives): the
+   * rest of the contact no longer reaches us, so the gesture is cancelled, not committed.
+   * Committing here would record the first part of a drag as an undo step of its own, and a
+   * second press of the same contact would make a second one.
+   */
+  private readonly onLostCapture = (e: PointerEvent) => {
+    if (this.gesture && e.pointerId === this.gesture.pointerId) this.finish(e.buttons === 0, e);
+  };
+
   /** Ends the gesture: commits it (recording an undo step) or puts everything back. */
   private finish(commit: boolean, e?: PointerEvent): void {
     const g = this.gesture;
@@ -548,7 +560,7 @@ export class CageInteraction {
     container.removeEventListener('pointermove', this.onPointerMove, { capture: true });
     container.removeEventListener('pointerup', this.onPointerUp, { capture: true });
     container.removeEventListener('pointercancel', this.onPointerCancel, { capture: true });
-    this.canvas.removeEventListener('lostpointercapture', this.onPointerUp);
+    this.canvas.removeEventListener('lostpointercapture', this.onLostCapture);
     window.removeEventListener('keydown', this.onKeyDown, { capture: true });
     window.removeEventListener('keyup', this.onKeyUp, { capture: true });
     window.removeEventListener('blur', this.onBlur);
