@@ -238,7 +238,7 @@ describe('Green coordinates (wasm), special cases and oracle', () => {
     const core = await loadCoreForTests();
     const points = every(readMeshFile(fixturePath('spot.obj')).positions, 2);
     const whole = computeGreenCoordinates(core, points, cage.positions, cage.triangles);
-    const sliced = await bindPoints(core, points, cage.positions, cage.triangles, () => {}, 'green');
+    const sliced = await bindPoints(core, points, cage.positions, cage.triangles, () => {}, 'green', 'element-major', 256);
     expect(sliced.length).toBe(whole.length);
     expect(worstDifference(sliced, whole)).toBe(0);
   });

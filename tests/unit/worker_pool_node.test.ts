@@ -1,10 +1,13 @@
 // The one core worker pool on Node worker_threads through the endpoint adapter (what the CLI
-// uses): chunked binding in point order against the kernel called directly, the point-major
-// layout as the transpose of the element-major one, and a worker failure injected from the
-// test (a dying endpoint) rejecting with WorkerCrashError while the next request gets a fresh
-// worker.
+// uses): chunked binding against the kernel called directly, the point-major layout as the
+// transpose of the element-major one, and a worker failure injected from the test (a dying
+// endpoint) rejecting with WorkerCrashError while the next request gets a fresh worker. Then
+// the chunk scheduling on in-process endpoints whose replies the test holds back: a worker busy
+// with another request gets no chunks, and workers get new chunks while the consumer is busy.
 import { afterAll, describe, expect, it } from 'vitest';
-import { CoreWorkerPool, WorkerCrashError, type CoreEndpoint } from '../../web/core/worker_pool';
+import { BIND_QUEUE_DEPTH, CoreWorkerPool, WorkerCrashError, type CoreEndpoint } from '../../web/core/worker_pool';
+import { handleRequest } from '../../web/core/core_handlers';
+import type { CoreReply, CoreRequest } from '../../web/core/worker_protocol';
 import { nodeCoreEndpoint, nodeCorePool } from '../../web/cli/node_endpoint';
 import { computeWeights } from '../../web/core/mvc';
 import { fixturePath, loadCoreForTests } from './support/load_core';
@@ -19,23 +22,27 @@ describe('CoreWorkerPool over Node worker_threads', () => {
   const pool = nodeCorePool(2);
   afterAll(() => pool.dispose());
 
-  it('delivers chunks in point order, equal to the kernel run on the whole mesh', async () => {
+  it('delivers every chunk once, one at a time; assembled, bit for bit the kernel run on the whole mesh in one call', async () => {
     const core = await loadCoreForTests();
     const expected = computeWeights(core, mesh.positions, cage.positions, cage.triangles);
     const firsts: number[] = [];
     const assembled = new Float32Array(n * c);
     const progress: number[] = [];
+    let inside = 0;
     await pool.bindChunks(mesh.positions, cage.positions, cage.triangles, {
-      chunkPoints: 700, // 5 chunks, the last one short
+      chunkPoints: 97, // 31 chunks, the last one short
       consume: async (chunk) => {
+        expect(inside++).toBe(0); // never two at once
         firsts.push(chunk.firstPoint);
-        await new Promise((r) => setTimeout(r, 5)); // a slow consumer: the workers wait, order holds
+        expect(chunk.pointCount).toBe(Math.min(97, n - chunk.firstPoint));
+        await new Promise((r) => setTimeout(r, 2)); // a slow consumer
         for (let v = 0; v < c; v++) assembled.set(chunk.weights.subarray(v * chunk.pointCount, (v + 1) * chunk.pointCount), v * n + chunk.firstPoint);
+        inside--;
       },
       onProgress: (f) => progress.push(f),
     });
-    expect(firsts).toEqual([0, 700, 1400, 2100, 2800]);
-    expect(progress.at(-1)).toBe(1);
+    expect([...firsts].sort((a, b) => a - b)).toEqual(Array.from({ length: Math.ceil(n / 97) }, (_, i) => 97 * i));
+    expect(progress).toEqual(firsts.map((_, i) => (i + 1) / firsts.length));
     expect(assembled).toEqual(expected);
   });
 
@@ -80,5 +87,82 @@ describe('a dying worker', () => {
     } finally {
       pool.dispose();
     }
+  });
+});
+
+/**
+ * A worker stand-in on this thread: answers requests with the real handlers on a later task,
+ * except the types in `held`, whose replies wait for release(). Counts what it was sent.
+ */
+function inProcessEndpoint(held: string[] = []) {
+  const received: CoreRequest[] = [];
+  let inFlight = 0, mostInFlight = 0;
+  const waiting: (() => void)[] = [];
+  const endpoint: CoreEndpoint & { received: CoreRequest[]; mostInFlight(): number; release(): void } = {
+    received,
+    onmessage: null,
+    onerror: null,
+    onmessageerror: null,
+    terminate() {},
+    mostInFlight: () => mostInFlight,
+    release: () => waiting.splice(0).forEach((go) => go()),
+    postMessage(message: CoreRequest) {
+      received.push(message);
+      mostInFlight = Math.max(mostInFlight, ++inFlight);
+      const answer = async () => {
+        const value = await handleRequest(await loadCoreForTests(), message, () => {});
+        inFlight--;
+        endpoint.onmessage?.({ data: { type: 'result', id: message.id, value } as CoreReply });
+      };
+      if (held.includes(message.type)) waiting.push(() => void answer());
+      else setTimeout(() => void answer());
+    },
+  };
+  return endpoint;
+}
+
+describe('chunk scheduling', () => {
+  const points = mesh.positions.subarray(0, 3 * 1200);
+  const chunks = (e: { received: CoreRequest[] }) => e.received.filter((r) => r.type === 'mvc').length;
+
+  it('gives no chunks to a worker busy with another request; the bind finishes on the others', async () => {
+    const endpoints = [inProcessEndpoint(['evaluateCage']), inProcessEndpoint()];
+    const pool = new CoreWorkerPool(() => endpoints.shift()!, 2);
+    const [busy, free] = [...endpoints];
+    const check = pool.request('evaluateCage', { meshPositions: mesh.positions.slice(), meshTriangles: mesh.triangles.slice(), cagePositions: cage.positions.slice(), cageTriangles: cage.triangles.slice() }, { slot: 0 });
+    let consumed = 0;
+    await pool.bindChunks(points, cage.positions, cage.triangles, { chunkPoints: 100, consume: () => void consumed++ });
+    expect(consumed).toBe(12);
+    expect(chunks(busy)).toBe(0);
+    expect(chunks(free)).toBe(12);
+    expect(free.mostInFlight()).toBe(BIND_QUEUE_DEPTH);
+    busy.release(); // the check was still running all along
+    expect((await check).closed).toBe(true);
+    pool.dispose();
+  });
+
+  it('sends workers their next chunks while the consumer is still busy, up to 4 × workers ahead of it', async () => {
+    const endpoints = [inProcessEndpoint(), inProcessEndpoint()];
+    const all = [...endpoints];
+    const pool = new CoreWorkerPool(() => endpoints.shift()!, 2);
+    let unblock!: () => void;
+    const blocked = new Promise<void>((r) => (unblock = r));
+    let consumed = 0;
+    const bind = pool.bindChunks(points, cage.positions, cage.triangles, {
+      chunkPoints: 100,
+      consume: async () => {
+        if (consumed++ === 0) await blocked; // the first chunk taken holds the consumer
+      },
+    });
+    // Wait until the workers have nothing left to do while the consumer is held.
+    for (let i = 0; i < 200 && !(chunks(all[0]) + chunks(all[1]) === 8 && pool.busy === 0); i++) await new Promise((r) => setTimeout(r, 5));
+    expect(chunks(all[0]) + chunks(all[1])).toBe(8); // more than the 2 × 2 queued at the start: results freed room
+    expect(pool.busy).toBe(0);
+    expect(consumed).toBe(1);
+    unblock();
+    await bind;
+    expect(consumed).toBe(12);
+    for (const e of all) expect(e.mostInFlight()).toBeLessThanOrEqual(BIND_QUEUE_DEPTH);
+    pool.dispose();
   });
 });

@@ -19,6 +19,7 @@ import { TaskRunner, type Task } from './task_runner';
 import { MemoryMeter, measureFootprint } from './memory_meter';
 import { DocumentLoader } from './document_loader';
 import { bindScene, disposeScene, type Scene } from './scene_builder';
+import { CageCheckCache } from './cage_check_cache';
 import { meshKey, type CageDocument, type CameraState, type MeshDocument, type ShownState } from './documents';
 import { copyToClipboard, shareFragment } from './sharing';
 import { cageOfSession, sessionOf, type SavedSession } from './session_format';
@@ -65,6 +66,8 @@ export class App {
     selection: () => this.interaction.selection,
     requestFrame: () => this.viewer.requestFrame(),
   });
+  /** The last cage check's report, so binding the same mesh and cage again reuses it. */
+  private readonly checks = new CageCheckCache();
   private readonly upAxes = new UpAxisMemory(typeof localStorage === 'undefined' ? null : localStorage);
   scene: Scene | null = null;
   private readyWaiters: (() => void)[] = [];
@@ -310,7 +313,7 @@ export class App {
 
   /** Binds the mesh to the cage (the one path every bind takes) and, once ready, shows it. */
   private async install(mesh: MeshDocument, cage: CageDocument, task: Task, kind = this.coordinates): Promise<void> {
-    const scene = await bindScene({ core: this.core, pool: this.pool, status: this.status }, mesh, cage, task, kind);
+    const scene = await bindScene({ core: this.core, pool: this.pool, status: this.status, checks: this.checks }, mesh, cage, task, kind);
     this.show(scene);
   }
 

@@ -15,6 +15,7 @@ import { CageView } from './cage_view';
 import type { CageDocument, MeshDocument } from './documents';
 import type { StatusLine } from './status_line';
 import type { Task } from './task_runner';
+import type { CageCheckCache } from './cage_check_cache';
 
 /** Coordinates above this many bytes are refused before binding: the weights (MVC) or φ (Green)
  *  in the store chosen for the mesh (weight_store.ts), plus 4 bytes per mesh vertex × cage face
@@ -40,6 +41,7 @@ export interface BindContext {
   core: CoreModule;
   pool: CoreWorkerPool;
   status: StatusLine;
+  checks: CageCheckCache;
 }
 
 /** Binds `mesh` to `cage` (and measures the cage's quality on the way); the cage gets its report. */
@@ -50,7 +52,7 @@ export async function bindScene(
   task: Task,
   kind: CoordinateKind = 'mvc',
 ): Promise<Scene> {
-  const { core, pool, status } = context;
+  const { core, pool, status, checks } = context;
   const mesh = meshDoc.mesh;
   const pointCount = mesh.positions.length / 3;
   const cageCount = cage.positions.length / 3;
@@ -66,47 +68,68 @@ export async function bindScene(
     );
   }
   const start = performance.now();
-  const quality = pool.request('evaluateCage', {
-    meshPositions: mesh.positions.slice(),
-    meshTriangles: mesh.triangles.slice(),
-    cagePositions: cage.positions.slice(),
-    cageTriangles: cage.triangles.slice(),
+  // The cage check runs beside the binding, in one worker (bindChunks gives that worker no
+  // chunks until it is done); binding the same mesh and cage again reuses its report.
+  const known = checks.find(mesh, cage);
+  const quality = known
+    ? null
+    : pool.request('evaluateCage', {
+        meshPositions: mesh.positions.slice(),
+        meshTriangles: mesh.triangles.slice(),
+        cagePositions: cage.positions.slice(),
+        cageTriangles: cage.triangles.slice(),
+      });
+  quality?.catch(() => undefined); // awaited below; a bind failure must not leave it unhandled
+  // The chunks go out first, so the workers start while this thread sets up the
+  // interpolator. It takes each chunk as it arrives (in the weights' store): nothing waits for
+  // the whole matrix, no copy of it is ever held, and this thread's work comes in small pieces
+  // between the workers' results. (A chunk arrives in a later task, after the constructor.)
+  let interpolator: (Deformation & { dispose(): void }) | undefined;
+  const label = `Binding ${pointCount.toLocaleString('en')} vertices to ${cageCount} cage vertices (${COORDINATE_LABELS[kind]} coordinates)`;
+  const binding = pool.bindChunks(mesh.positions, cage.positions, cage.triangles, {
+    kind,
+    chunkPoints: bindChunkPoints(pointCount, pool.size),
+    consume: (block) => {
+      task.check();
+      if (interpolator instanceof GreenInterpolator) interpolator.setCoordinateColumns(block.firstPoint, block.weights, block.pointCount);
+      else (interpolator as Interpolator).setWeightColumns(block.firstPoint, block.weights, block.pointCount);
+    },
+    onProgress: (fraction) => {
+      const elapsed = (performance.now() - start) / 1000;
+      status.progress(label, fraction, fraction > 0.02 ? (elapsed * (1 - fraction)) / fraction : null);
+    },
   });
-  quality.catch(() => undefined); // awaited below; a bind failure must not leave it unhandled
-  // The interpolator exists from the start and takes each chunk as it arrives (in the weights'
-  // store), so nothing waits for the whole matrix, no copy of it is ever held, and the main
-  // thread's work comes in small pieces between the workers' results.
-  const interpolator: Deformation & { dispose(): void } =
-    kind === 'green'
-      ? new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { store })
-      : new Interpolator(core, mesh.positions, cage.positions, { store });
+  binding.catch(() => undefined); // awaited below
+  let meshView: MeshView | undefined, cageView: CageView | undefined;
   try {
-    const label = `Binding ${pointCount.toLocaleString('en')} vertices to ${cageCount} cage vertices (${COORDINATE_LABELS[kind]} coordinates)`;
-    await pool.bindChunks(mesh.positions, cage.positions, cage.triangles, {
-      kind,
-      chunkPoints: bindChunkPoints(pointCount, pool.size),
-      consume: (block) => {
-        task.check();
-        if (interpolator instanceof GreenInterpolator) interpolator.setCoordinateColumns(block.firstPoint, block.weights, block.pointCount);
-        else (interpolator as Interpolator).setWeightColumns(block.firstPoint, block.weights, block.pointCount);
-      },
-      onProgress: (fraction) => {
-        const elapsed = (performance.now() - start) / 1000;
-        status.progress(label, fraction, fraction > 0.02 ? (elapsed * (1 - fraction)) / fraction : null);
-      },
-    });
-    cage.quality = await quality;
+    interpolator =
+      kind === 'green'
+        ? new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { store })
+        : new Interpolator(core, mesh.positions, cage.positions, { store });
+    await binding;
     task.check();
     // The binding itself (workers computing, blocks arriving) as a User Timing entry, so tools
     // and tests can tell what the main thread did meanwhile (e.g. 'longtask' entries).
     performance.measure(BIND_MEASURE, { start, end: performance.now() });
     const pose = new CagePose(cage.positions);
-    const meshView = new MeshView(interpolator.full(pose.display), Uint32Array.from(mesh.triangles));
-    const cageView = new CageView(cage.positions, cage.triangles);
+    meshView = new MeshView(interpolator.full(pose.display), Uint32Array.from(mesh.triangles));
+    cageView = new CageView(cage.positions, cage.triangles);
     status.done(`bound ${pointCount}×${cageCount}, ${COORDINATE_LABELS[kind]} (${(bytes / 2 ** 20).toFixed(1)} MiB, ${store})`, performance.now() - start);
+    if (known) cage.quality = known;
+    else {
+      status.progress('Checking the cage against the mesh…');
+      const report = await quality!;
+      task.check();
+      status.done('cage checked', performance.now() - start);
+      checks.remember(mesh, cage, report);
+      cage.quality = report;
+    }
     return { mesh: meshDoc, cage, meshView, cageView, kind, interpolator, deformer: new Deformer(interpolator, pose, meshView, cageView) };
   } catch (error) {
-    interpolator.dispose(); // the weights are the largest block of the heap
+    if (!interpolator) pool.cancelAll('binding failed'); // its heap blocks could not be had: stop the workers
+    interpolator?.dispose(); // the weights are the largest block of the heap
+    meshView?.dispose();
+    cageView?.dispose();
     throw error;
   }
 }

@@ -9,8 +9,12 @@ import { coordinateColumns, type CoordinateKind } from './coordinate_kind';
 import { evaluateCage, generateCage } from './cage';
 import { prepareCage } from './cage_checks';
 
-/** Points per wasm call when binding: small enough for frequent progress, large enough to amortize the call. */
-const MVC_SLICE_POINTS = 256;
+/**
+ * Points per wasm call when binding: at least the pool's largest chunk (scene_builder.ts), so a
+ * chunk is one call whose element-major output is the block itself (no copy per cage row);
+ * a larger request is sliced for progress.
+ */
+const BIND_SLICE_POINTS = 32768;
 
 export type ProgressSink = (progress: ProgressInfo) => void;
 
@@ -55,18 +59,24 @@ export async function bindPoints(
   progress: ProgressSink,
   kind: CoordinateKind = 'mvc',
   order: BlockOrder = 'element-major',
+  slicePoints = BIND_SLICE_POINTS,
 ): Promise<Float32Array> {
   const pointCount = points.length / 3;
   const cageCount = coordinateColumns(kind, cageVertices.length / 3, cageTriangles.length / 3);
   const kernel = kind === 'green' ? computeGreenCoordinates : computeWeights;
+  if (pointCount > 0 && pointCount <= slicePoints) {
+    const block = kernel(core, points, cageVertices, cageTriangles, order);
+    progress({ fraction: 1, step: 'bind' });
+    return block;
+  }
   const block = new Float32Array(pointCount * cageCount);
   let lastYield = performance.now();
-  for (let first = 0; first < pointCount; first += MVC_SLICE_POINTS) {
+  for (let first = 0; first < pointCount; first += slicePoints) {
     if (performance.now() - lastYield > YIELD_INTERVAL_MS) {
       await nextTask();
       lastYield = performance.now();
     }
-    const count = Math.min(MVC_SLICE_POINTS, pointCount - first);
+    const count = Math.min(slicePoints, pointCount - first);
     const slice = kernel(core, points.subarray(3 * first, 3 * (first + count)), cageVertices, cageTriangles, order);
     if (order === 'point-major') {
       block.set(slice, first * cageCount); // the slice's rows are points first … first + count − 1

@@ -68,15 +68,20 @@ export interface ChunkedBindOptions {
    * BlockOutput); the chunks passed to consume are then empty.
    */
   output?: (firstPoint: number) => BlockOutput;
-  /** Gets every chunk in point order; awaited, so a slow consumer holds the workers back. */
+  /** Gets every chunk once, one at a time, in the order they finish; awaited (at most 4 × workers chunks are out ahead of it). */
   consume?(chunk: BindBlock): Promise<void> | void;
   onProgress?: (fraction: number) => void;
 }
+
+/** Chunk requests kept queued on each worker while binding. */
+export const BIND_QUEUE_DEPTH = 2;
 
 export class CoreWorkerPool {
   private readonly slots: (Slot | null)[];
   private nextId = 1;
   private nextSlot = 0;
+  /** Called after any request settles (bindChunks uses it to fill a slot that became free). */
+  private readonly settledListeners = new Set<() => void>();
   /** Called when a worker dies, with a readable reason; the pool has already replaced it. */
   onWorkerDied: ((reason: string) => void) | null = null;
 
@@ -109,71 +114,72 @@ export class CoreWorkerPool {
   }
 
   /**
-   * Binds in chunks of `chunkPoints` points. Each worker pulls the next chunk as soon as it is
-   * free (two requests in flight per worker, so it never waits for a message round trip), so a
-   * worker busy with something else (a cage check) does not hold the others back. Chunks are
-   * delivered in point order; at most 4 × size of them are issued ahead of the consumer, so
-   * memory stays bounded whatever the mesh size. On a failure the workers are stopped and it
-   * rethrows.
+   * Binds in chunks of `chunkPoints` points over all the workers. Each worker is kept
+   * `BIND_QUEUE_DEPTH` chunks deep, so when it finishes one the next is already in its queue
+   * (no round trip through this thread), and it gets the next chunk as soon as a result
+   * arrives, before the consumer has taken it. A worker busy with a request of another kind
+   * (a cage check) is given no chunks until it is free, so nothing of the bind waits behind it.
+   * Chunks are consumed one at a time in the order they finish (`firstPoint` says where each
+   * goes); at most 4 × size of them are out ahead of the consumer, so memory stays bounded
+   * whatever the mesh size. On a failure the workers are stopped and it rethrows.
    */
-  async bindChunks(points: Float64Array, cageVertices: Float64Array, cageTriangles: Int32Array, options: ChunkedBindOptions): Promise<void> {
+  bindChunks(points: Float64Array, cageVertices: Float64Array, cageTriangles: Int32Array, options: ChunkedBindOptions): Promise<void> {
     const { kind = 'mvc', order = 'element-major', chunkPoints, output, consume, onProgress } = options;
     const pointCount = points.length / 3;
     const chunkCount = Math.ceil(pointCount / chunkPoints);
     const ahead = 4 * this.size;
-    // Each entry is dropped once its block is consumed: a settled promise keeps its value, so
-    // keeping them would hold every block until the bind ends (for 1M × 200, 800 MB of float32).
-    const results: ({ promise: Promise<Float32Array>; resolve(weights: Float32Array): void; reject(error: unknown): void } | null)[] = Array.from(
-      { length: chunkCount },
-      () => {
-        let resolve!: (weights: Float32Array) => void, reject!: (error: unknown) => void;
-        const promise = new Promise<Float32Array>((res, rej) => ((resolve = res), (reject = rej)));
-        promise.catch(() => undefined); // awaited in order below; this only keeps later rejections handled
-        return { promise, resolve, reject };
-      },
-    );
+    const ours = new Array<number>(this.size).fill(0); // chunk requests in flight per slot
     let issued = 0;
     let consumed = 0;
-    let stopped = false;
-    let wakeIssuers: (() => void)[] = [];
-    const issuer = async (slot: number) => {
-      while (!stopped && issued < chunkCount) {
-        if (issued - consumed >= ahead) {
-          await new Promise<void>((resolve) => wakeIssuers.push(resolve));
-          continue;
+    let failed = false;
+    let consuming: Promise<void> = Promise.resolve();
+    return new Promise<void>((resolve, reject) => {
+      const fail = (error: unknown) => {
+        if (failed) return;
+        failed = true;
+        this.settledListeners.delete(pump);
+        this.cancelAll('binding failed');
+        reject(error);
+      };
+      // Only this step of the chain refers to the block, so it is garbage once consumed (for
+      // 1M × 200 holding every block would be 800 MB of float32).
+      const take = (chunk: BindBlock) => {
+        consuming = consuming
+          .then(async () => {
+            if (failed) return;
+            await consume?.(chunk);
+            consumed++;
+            onProgress?.(consumed / chunkCount);
+            if (consumed === chunkCount) {
+              this.settledListeners.delete(pump);
+              resolve();
+            } else pump();
+          })
+          .catch(fail);
+      };
+      // Issues chunks to every slot that has room and runs nothing else.
+      const pump = () => {
+        for (let slot = 0; slot < this.size && !failed; slot++) {
+          while (issued < chunkCount && issued - consumed < ahead && ours[slot] < BIND_QUEUE_DEPTH && this.pendingOn(slot) === ours[slot]) {
+            const first = issued++ * chunkPoints;
+            const count = Math.min(chunkPoints, pointCount - first);
+            ours[slot]++;
+            const payload = { points: points.slice(3 * first, 3 * (first + count)), cageVertices: cageVertices.slice(), cageTriangles: cageTriangles.slice(), order, output: output?.(first) };
+            this.request(kind, payload, { slot }).then(
+              (weights) => {
+                ours[slot]--;
+                pump();
+                take({ firstPoint: first, pointCount: count, weights });
+              },
+              fail,
+            );
+          }
         }
-        const chunk = issued++;
-        const first = chunk * chunkPoints;
-        const count = Math.min(chunkPoints, pointCount - first);
-        try {
-          const payload = { points: points.slice(3 * first, 3 * (first + count)), cageVertices: cageVertices.slice(), cageTriangles: cageTriangles.slice(), order, output: output?.(first) };
-          results[chunk]?.resolve(await this.request(kind, payload, { slot }));
-        } catch (error) {
-          results[chunk]?.reject(error);
-          return;
-        }
-      }
-    };
-    const issuers = Array.from({ length: 2 * this.size }, (_, i) => issuer(i % this.size));
-    try {
-      for (let chunk = 0; chunk < chunkCount; chunk++) {
-        const weights = await results[chunk]!.promise;
-        results[chunk] = null;
-        const first = chunk * chunkPoints;
-        await consume?.({ firstPoint: first, pointCount: Math.min(chunkPoints, pointCount - first), weights });
-        consumed++;
-        const waiting = wakeIssuers;
-        wakeIssuers = [];
-        for (const wake of waiting) wake();
-        onProgress?.((chunk + 1) / chunkCount);
-      }
-      await Promise.all(issuers);
-    } catch (error) {
-      stopped = true;
-      for (const wake of wakeIssuers) wake();
-      this.cancelAll('binding failed');
-      throw error;
-    }
+      };
+      if (chunkCount === 0) return resolve();
+      this.settledListeners.add(pump); // a slot that was busy with something else may be free now
+      pump();
+    });
   }
 
   /** Loads the core in every worker (an empty bind each), so later timings leave start-up out. */
@@ -199,6 +205,11 @@ export class CoreWorkerPool {
   /** How many requests are in flight. */
   get busy(): number {
     return this.slots.reduce((n, s) => n + (s?.pending.size ?? 0), 0);
+  }
+
+  /** Requests in flight on one slot. */
+  private pendingOn(index: number): number {
+    return this.slots[index]?.pending.size ?? 0;
   }
 
   private slot(index: number): Slot {
@@ -234,6 +245,7 @@ export class CoreWorkerPool {
       error.name = reply.name;
       pending.reject(error);
     }
+    for (const listener of [...this.settledListeners]) listener();
   }
 
   private died(index: number, slot: Slot, reason: string) {

@@ -1,0 +1,222 @@
+// Binding in the page against the kernel alone, same run. For each generated torus (43k, 164k
+// and 1M vertices) the built page (vite preview, headless chromium, 2 workers on this machine)
+// opens the mesh, which generates a cage (target 400 faces, set in the panel): that first bind
+// runs the cage check beside it. The same cage is then opened again as a cage file several
+// times (the check's report is reused: the bind alone), and each bind's time is read from the
+// page's own status line ("bound N×C … in X s"; parsing, cage generation and the cage check are
+// separate steps). Before every bind and after the last, the MVC kernel alone is timed in Node
+// on the same wasm build (1 thread, heap copies outside the timing, as bench/mvc_wasm.bench.ts
+// does) on a strided sample of the same mesh's points against the same cage.
+//
+//   npx tsx bench/page_bind.bench.ts [--sizes 43k,164k,1m] [--reps 5] [--port 4301] [--build no]
+//
+// It builds the page first (vite build) unless --build no. Prints one JSON line last: per mesh,
+// pairs, kernel ns/pair (1 worker), page ns/pair with the page's workers, and
+// page ÷ (kernel ÷ workers) — the issue's goal is ≤ 1.3 — as the median of each bind's ratio to
+// the kernel figures measured either side of it.
+import { spawn, spawnSync, type ChildProcess } from 'node:child_process';
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { chromium, type Page } from 'playwright';
+import { loadCoreModule, type CoreModule } from '../web/core/wasm_module';
+import { parseObj } from '../web/core/obj_parser';
+import { torusObj } from '../tests/support/torus';
+
+const args = new Map<string, string>();
+for (let i = 2; i < process.argv.length; i += 2) args.set(process.argv[i].replace(/^--/, ''), process.argv[i + 1]);
+const port = Number(args.get('port') ?? process.env.E2E_PORT ?? 4181);
+const reps = Number(args.get('reps') ?? 5);
+const TARGET_FACES = 400;
+/** Torus grids: around × tube vertices. */
+const SIZES: Record<string, [number, number]> = { '43k': [208, 208], '164k': [405, 405], '1m': [1000, 1000] };
+const sizes = (args.get('sizes') ?? '43k,164k,1m').split(',');
+
+async function startPreview(): Promise<{ url: string; server: ChildProcess | null }> {
+  if (args.get('url')) return { url: args.get('url')!, server: null };
+  const url = `http://127.0.0.1:${port}`;
+  const root = fileURLToPath(new URL('..', import.meta.url));
+  const vite = fileURLToPath(new URL('../node_modules/vite/bin/vite.js', import.meta.url));
+  const server = spawn(process.execPath, [vite, 'preview', '--bypass-lock', '--host', '127.0.0.1', '--port', String(port), '--strictPort'], { cwd: root, stdio: 'ignore' });
+  process.on('exit', () => server.kill());
+  for (let i = 0; i < 120; i++) {
+    try {
+      if ((await fetch(url)).ok) return { url, server };
+    } catch {
+      // not up yet
+    }
+    await new Promise((r) => setTimeout(r, 500));
+  }
+  server.kill();
+  throw new Error('vite preview did not start (run `npx vite build` first)');
+}
+
+function median(xs: number[]): number {
+  const s = [...xs].sort((a, b) => a - b);
+  return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
+}
+const round = (x: number, digits = 2) => Math.round(x * 10 ** digits) / 10 ** digits;
+
+/** Median ns per point–triangle pair of the MVC kernel on 1 thread, `samples` timings of ≥ 0.25 s. */
+function kernelNsPerPair(core: CoreModule, points: Float64Array, cage: Float64Array, triangles: Int32Array, samples: number): number {
+  const n = points.length / 3, c = cage.length / 3, t = triangles.length / 3;
+  const copy = (a: Float64Array | Int32Array) => {
+    const p = core._malloc(a.byteLength) >>> 0;
+    core.HEAPU8.set(new Uint8Array(a.buffer, a.byteOffset, a.byteLength), p);
+    return p;
+  };
+  const pp = copy(points), cp = copy(cage), tp = copy(triangles);
+  const out = core._malloc(4 * n * c) >>> 0;
+  const run = () => {
+    if (core._cd_mvc_weights(pp, n, cp, c, tp, t, out) !== 0) throw new Error('kernel failed');
+  };
+  run(); // warm up
+  const ns: number[] = [];
+  for (let s = 0; s < samples; s++) {
+    let calls = 0;
+    const start = performance.now();
+    let now = start;
+    do {
+      run();
+      calls++;
+      now = performance.now();
+    } while (now - start < 250);
+    ns.push(((now - start) * 1e6) / (calls * n * t));
+  }
+  for (const p of [pp, cp, tp, out]) core._free(p);
+  return median(ns);
+}
+
+/** Every `stride`-th point, about `count` of them. */
+function strided(positions: Float64Array, count: number): Float64Array {
+  const n = positions.length / 3;
+  const stride = Math.max(1, Math.floor(n / count));
+  const out = new Float64Array(3 * Math.ceil(n / stride));
+  for (let i = 0, k = 0; i < n; i += stride, k++) out.set(positions.subarray(3 * i, 3 * i + 3), 3 * k);
+  return out;
+}
+
+async function waitIdle(page: Page, what: string) {
+  await page.evaluate(() => window.cageApp.ready());
+  const error = await page.evaluate(() => window.cageApp.state().error);
+  if (error) throw new Error(`${what}: ${error}`);
+}
+
+/** Seconds of the last status-line step starting with `prefix` ("bound …", "cage checked"), or null. */
+async function stepSeconds(page: Page, prefix: string): Promise<number | null> {
+  const status = (await page.locator('#status').textContent()) ?? '';
+  const steps = status.split(/ · |\n/).map((s) => s.trim()).filter((s) => s.startsWith(prefix)).map((s) => / in ([\d.]+) (ms|s)$/.exec(s));
+  const m = steps.pop();
+  return m ? Number(m[1]) / (m[2] === 'ms' ? 1000 : 1) : null;
+}
+async function boundSeconds(page: Page): Promise<number> {
+  const s = await stepSeconds(page, 'bound ');
+  if (s === null) throw new Error('no bind step in the status line');
+  return s;
+}
+
+async function main() {
+  if (args.get('build') !== 'no') {
+    const root = fileURLToPath(new URL('..', import.meta.url));
+    const vite = fileURLToPath(new URL('../node_modules/vite/bin/vite.js', import.meta.url));
+    const built = spawnSync(process.execPath, [vite, 'build', '--logLevel', 'warn'], { cwd: root, stdio: ['ignore', 'ignore', 'inherit'] });
+    if (built.status !== 0) throw new Error('vite build failed');
+  }
+  const core = await loadCoreModule({ wasmBinary: readFileSync(fileURLToPath(new URL('../web/core/generated/cagedeform_core.wasm', import.meta.url))) });
+  const { url } = await startPreview();
+  const browser = await chromium.launch({
+    executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
+    args: ['--no-sandbox', '--disable-gpu', '--enable-unsafe-swiftshader', '--use-angle=swiftshader', '--disable-background-networking'],
+  });
+  const rows: Record<string, unknown>[] = [];
+  try {
+    for (const size of sizes) {
+      const [around, tube] = SIZES[size];
+      const obj = torusObj(around, tube);
+      const name = `torus${size}.obj`;
+      const page = await browser.newPage({ viewport: { width: 1100, height: 750 } });
+      page.on('pageerror', (e) => console.error('page error:', e.message));
+      await page.route(`**/bench-mesh/${name}`, (route) => route.fulfill({ body: obj, contentType: 'text/plain' }));
+      await page.goto(url + '/?sample=spot');
+      await page.waitForFunction(() => 'cageApp' in window);
+      await waitIdle(page, 'opening the page');
+      const target = page.locator('.lil-controller', { hasText: 'Target faces' }).locator('input');
+      await target.fill(String(TARGET_FACES));
+      await target.press('Enter');
+      await page.evaluate(async (file) => {
+        const bytes = new Uint8Array(await (await fetch('/bench-mesh/' + file)).arrayBuffer());
+        return window.cageApp.loadFile(file, bytes, 'mesh');
+      }, name);
+      await waitIdle(page, `opening ${name}`);
+      const state = (await page.evaluate(() => window.cageApp.state()))!;
+      const cageObj = await page.evaluate(() => window.cageApp.exportObj('cage'));
+      const cage = parseObj('cage.obj', cageObj);
+      const mesh = parseObj(name, obj);
+      const workers = await page.evaluate(() => navigator.hardwareConcurrency);
+      const n = state.mesh!.vertexCount, t = state.cage!.triangleCount;
+      const pairs = n * t;
+      // The kernel is timed before every bind and after the last one; each bind's ratio is taken
+      // against the mean of the kernel figures on either side of it, so load from other
+      // processes hits both alike (the median of those ratios is reported).
+      const sample = strided(mesh.positions, 8192);
+      const kernel = () => kernelNsPerPair(core, sample, cage.positions, cage.triangles, 3);
+      // The first bind of a new cage runs the cage check beside it (one worker busy with it);
+      // opening the same cage again reuses the check's report: the bind alone.
+      const first = await boundSeconds(page);
+      const check = await stepSeconds(page, 'cage checked');
+      // 1M binds take seconds each in this software-rendered page: fewer repetitions.
+      const count = n > 500_000 ? Math.max(2, Math.ceil(reps / 2)) : reps;
+      const seconds: number[] = [];
+      const kernelNs: number[] = [kernel()];
+      const ratios: number[] = [];
+      for (let r = 0; r < count; r++) {
+        const ok = await page.evaluate((text) => window.cageApp.loadFile('cage.obj', new TextEncoder().encode(text), 'cage'), cageObj);
+        if (!ok) throw new Error('opening the cage again failed');
+        await waitIdle(page, 'binding again');
+        const s = await boundSeconds(page);
+        seconds.push(s);
+        kernelNs.push(kernel());
+        const around = (kernelNs[r] + kernelNs[r + 1]) / 2;
+        ratios.push((s * 1e9) / pairs / (around / workers));
+        console.error(`${name}: bind ${r + 1}/${count}: ${s} s, kernel ${kernelNs[r + 1].toFixed(2)} ns/pair, ratio ${ratios[r].toFixed(2)}`);
+      }
+      await page.close();
+      const pageNs = (median(seconds) * 1e9) / pairs;
+      const row = {
+        mesh: name,
+        vertices: n,
+        cage_vertices: state.cage!.vertexCount,
+        cage_triangles: t,
+        pairs,
+        workers,
+        kernel_ns_per_pair_1_worker: round(median(kernelNs)),
+        kernel_ns_per_pair_samples: kernelNs.map((k) => round(k)),
+        page_bind_s: seconds.map((x) => round(x, 3)),
+        page_bind_s_median: round(median(seconds), 3),
+        page_ns_per_pair: round(pageNs),
+        page_over_kernel_per_workers: round(median(ratios), 3),
+        page_over_kernel_per_workers_each: ratios.map((x) => round(x, 2)),
+        first_bind_with_cage_check_s: first,
+        first_bind_ns_per_pair: round((first * 1e9) / pairs),
+        cage_check_s: check,
+      };
+      console.error(JSON.stringify(row));
+      rows.push(row);
+    }
+  } finally {
+    await browser.close();
+  }
+  console.log(
+    JSON.stringify({
+      benchmark: 'page_bind',
+      unit: `page bind seconds (median of ${reps}; fewer at 1M) from the status line; ns per point-triangle pair`,
+      goal: 'page_over_kernel_per_workers <= 1.3',
+      meshes: rows,
+    }),
+  );
+  process.exit(0);
+}
+
+void main().catch((error) => {
+  console.error(error);
+  process.exit(1);
+});
