@@ -133,7 +133,9 @@ class Kernel {
       const V t2 = t.t2Base - t.t2From0 * t0 - t.t2From1 * t1;
       const V y = t.area * h * (v0.invr * v1.invr * v2.invr), x = e0.k2 + e1.k2 + e2.k2 - 1.0;
       // A small solid angle seen from outside its cone (almost every triangle): atan(y / x).
-      const M narrow = (M)(abs(y) <= 0.41421356237309503 * x) & (M)(x > 0.0);
+      // One comparison (false for x ≤ 0, for 0/0 and for NaN): combining two masks makes
+      // clang narrow and re-widen them with i64x2 shifts, which V8 emulates.
+      const M narrow = (M)(abs(y) < 0.41421356237309503 * x);
       const V omega = 2.0 * (any(~narrow) ? greenmath::atan2<V, M>(y, x) : greenmath::atanSmall(y / x));
       total += omega;
       v0.w += t.a[0] * (t0 * omega + h * (e0.l + t.mm[0] * e1.l + t.mm[2] * e2.l));
