@@ -4,10 +4,10 @@
 import type { CoreModule } from '../core/wasm_module';
 import type { CoreWorkerPool } from '../core/worker_pool';
 import { Interpolator } from '../core/interpolator';
-import { chooseWeightStore, weightBytes } from '../core/weight_store';
+import { chooseWeightStore, type WeightStore } from '../core/weight_store';
 import { GreenInterpolator } from '../core/green_interpolator';
 import type { Deformation } from '../core/deformation';
-import { COORDINATE_LABELS, coordinateColumns, type CoordinateKind } from '../core/coordinate_kind';
+import { COORDINATE_LABELS, coordinateBytes, type CoordinateKind } from '../core/coordinate_kind';
 import { CagePose } from './cage_pose';
 import { Deformer } from './deformer';
 import { MeshView } from './mesh_view';
@@ -17,10 +17,32 @@ import type { StatusLine } from './status_line';
 import type { Task } from './task_runner';
 import type { CageCheckCache } from './cage_check_cache';
 
-/** Coordinates above this many bytes are refused before binding: the weights (MVC) or φ (Green)
- *  in the store chosen for the mesh (weight_store.ts), plus 4 bytes per mesh vertex × cage face
- *  of ψ for Green. */
+/** Coordinates above this many bytes are refused before binding: the weights (MVC) or φ and ψ
+ *  (Green), all in the store chosen for the mesh (weight_store.ts, coordinateBytes). */
 export const WEIGHT_BUDGET_BYTES = 1024 * 1024 * 1024;
+
+/**
+ * The store and bytes of the coordinates binding `pointCount` vertices would hold.
+ * @throws Error (a message for the user) when they exceed WEIGHT_BUDGET_BYTES
+ */
+export function coordinateFootprint(
+  kind: CoordinateKind,
+  pointCount: number,
+  cageVertexCount: number,
+  cageTriangleCount: number,
+): { store: WeightStore; bytes: number } {
+  const store = chooseWeightStore(pointCount, cageVertexCount);
+  const bytes = coordinateBytes(kind, pointCount, cageVertexCount, cageTriangleCount, store);
+  if (bytes > WEIGHT_BUDGET_BYTES) {
+    const what = kind === 'green' ? `Green coordinates (${store})` : `${store} weights`;
+    throw new Error(
+      `Binding ${pointCount.toLocaleString('en')} vertices to ${cageVertexCount} cage vertices needs ` +
+        `${(bytes / 2 ** 20).toFixed(0)} MiB of ${what}, over the ${WEIGHT_BUDGET_BYTES / 2 ** 20} MiB budget. ` +
+        `Use a coarser cage (fewer target faces)${kind === 'green' ? ' or mean value coordinates' : ''}.`,
+    );
+  }
+  return { store, bytes };
+}
 
 /** Name of the performance.measure entry each bind leaves (from the request to the last block). */
 export const BIND_MEASURE = 'cagedeform bind';
@@ -56,17 +78,7 @@ export async function bindScene(
   const mesh = meshDoc.mesh;
   const pointCount = mesh.positions.length / 3;
   const cageCount = cage.positions.length / 3;
-  const store = chooseWeightStore(pointCount, cageCount);
-  const faceColumns = coordinateColumns(kind, cageCount, cage.triangles.length / 3) - cageCount;
-  const bytes = weightBytes(pointCount, cageCount, store) + 4 * pointCount * faceColumns;
-  const what = kind === 'green' ? `Green coordinates (φ in ${store})` : `${store} weights`;
-  if (bytes > WEIGHT_BUDGET_BYTES) {
-    throw new Error(
-      `Binding ${pointCount.toLocaleString('en')} vertices to ${cageCount} cage vertices needs ` +
-        `${(bytes / 2 ** 20).toFixed(0)} MiB of ${what}, over the ${WEIGHT_BUDGET_BYTES / 2 ** 20} MiB budget. ` +
-        `Use a coarser cage (fewer target faces)${kind === 'green' ? ' or mean value coordinates' : ''}.`,
-    );
-  }
+  const { store, bytes } = coordinateFootprint(kind, pointCount, cageCount, cage.triangles.length / 3);
   const start = performance.now();
   // The cage check runs beside the binding, in one worker (bindChunks gives that worker no
   // chunks until it is done); binding the same mesh and cage again reuses its report.

@@ -1,9 +1,11 @@
 // Which generalized barycentric coordinates bind the mesh to the cage: the one definition of
-// the choice, its default, its parsing and the column count it implies.
+// the choice, its default, its parsing and the column count and bytes it implies.
 //   mvc:   mean value coordinates (Ju et al. 2005), one weight per cage vertex — affine
 //          invariant: x' = Σ w_c v'_c
 //   green: Green coordinates (Lipman et al. 2008), one φ per cage vertex then one ψ per cage
 //          face — conformal-ish, detail keeps its shape: x' = Σ φ_c v'_c + Σ ψ_t s_t n'_t
+import { bytesPerWeight, type WeightStore } from './weight_store';
+
 export type CoordinateKind = 'mvc' | 'green';
 
 export const COORDINATE_KINDS: readonly CoordinateKind[] = ['mvc', 'green'];
@@ -28,4 +30,12 @@ export function parseCoordinateKind(value: string): CoordinateKind {
 /** Rows of the coordinate matrix per mesh point: C for MVC, C + T for Green. */
 export function coordinateColumns(kind: CoordinateKind, cageVertexCount: number, cageTriangleCount: number): number {
   return kind === 'green' ? cageVertexCount + cageTriangleCount : cageVertexCount;
+}
+
+/**
+ * Bytes of the coordinate matrix held for N points: every row in `store` — for Green, ψ is kept
+ * in φ's store (green_interpolator.ts), so float16 halves both blocks.
+ */
+export function coordinateBytes(kind: CoordinateKind, pointCount: number, cageVertexCount: number, cageTriangleCount: number, store: WeightStore): number {
+  return bytesPerWeight(store) * pointCount * coordinateColumns(kind, cageVertexCount, cageTriangleCount);
 }
