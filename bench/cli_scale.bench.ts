@@ -126,6 +126,7 @@ try {
   let summary!: { seconds: number; nsPerPair: number; cageTriangles: number };
   for (let rep = 0; rep < reps; rep++) {
     for (const w of workerCounts) {
+      rmSync(outPath, { force: true }); // every run writes a new file, as a user's first run does
       bind = measured([process.execPath, cli, 'bind', meshPath, cagePath, '--out', outPath, '--workers', String(w)]);
       summary = JSON.parse(bind.stdout.trim().split('\n').pop()!);
       runs.get(w)!.wall.push(bind.seconds);

@@ -14,8 +14,12 @@ export interface WorkerScope {
   onmessage: ((event: { data: CoreRequest }) => void) | null;
   postMessage(message: CoreReply, transfer: ArrayBuffer[]): void;
   close(): void;
-  /** Writes all of `bytes` at `byteOffset` of the output `handle` (worker_protocol.ts BlockOutput); only where the runtime has outputs (Node). */
-  writeOutput?(handle: number, bytes: Uint8Array, byteOffset: number): void;
+  /**
+   * Writes all of `bytes` at `byteOffset` of the output `handle` (worker_protocol.ts BlockOutput);
+   * only where the runtime has outputs (Node). Asynchronous, so the next request computes while
+   * the bytes go out; the request is answered once they are written.
+   */
+  writeOutput?(handle: number, bytes: Uint8Array, byteOffset: number): Promise<void>;
 }
 
 export function serveCoreRequests(scope: WorkerScope, loadCore: () => Promise<CoreModule>): void {
@@ -35,7 +39,7 @@ export function serveCoreRequests(scope: WorkerScope, loadCore: () => Promise<Co
       });
       const output = 'output' in request ? request.output : undefined;
       if (output && value instanceof Float32Array) {
-        writeBlock(scope, output, value);
+        await writeBlock(scope, output, value);
         post({ type: 'result', id: request.id, value: new Float32Array(0), heapBytes: core.HEAPU8.byteLength });
         return;
       }
@@ -50,7 +54,7 @@ export function serveCoreRequests(scope: WorkerScope, loadCore: () => Promise<Co
   };
 }
 
-function writeBlock(scope: WorkerScope, output: BlockOutput, block: Float32Array): void {
+function writeBlock(scope: WorkerScope, output: BlockOutput, block: Float32Array): Promise<void> {
   if (!scope.writeOutput) throw new Error('this worker cannot write to an output; ask for the block instead');
-  scope.writeOutput(output.handle, new Uint8Array(block.buffer, block.byteOffset, block.byteLength), output.byteOffset);
+  return scope.writeOutput(output.handle, new Uint8Array(block.buffer, block.byteOffset, block.byteLength), output.byteOffset);
 }
