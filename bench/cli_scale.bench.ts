@@ -75,8 +75,8 @@ function readObjVertices(text: string): number[] {
   return out;
 }
 
-/** Runs a command, returning wall seconds, peak RSS (KiB, process and threads) and stdout. */
-function measured(command: string[]): { seconds: number; maxRssKiB: number; stdout: string } {
+/** Runs a command, returning wall seconds, CPU seconds (user + system, all threads; NaN without /usr/bin/time), peak RSS (KiB) and stdout. */
+function measured(command: string[]): { seconds: number; cpuSeconds: number; maxRssKiB: number; stdout: string } {
   const useTime = existsSync('/usr/bin/time');
   // command[0] is node; the wrapper runs command[1] (a script) with the remaining arguments.
   const argv = useTime ? ['/usr/bin/time', '-v', ...command] : [command[0], '--input-type=module', '-e', rssWrapper, ...command.slice(1)];
@@ -85,7 +85,8 @@ function measured(command: string[]): { seconds: number; maxRssKiB: number; stdo
   const seconds = (performance.now() - start) / 1000;
   if (run.status !== 0) throw new Error(`${command.join(' ')} failed (${run.status}): ${run.stderr}`);
   const rss = useTime ? /Maximum resident set size \(kbytes\): (\d+)/.exec(run.stderr)?.[1] : /maxRssKiB=(\d+)/.exec(run.stderr)?.[1];
-  return { seconds, maxRssKiB: Number(rss), stdout: run.stdout };
+  const cpu = useTime ? ['User', 'System'].map((k) => Number(new RegExp(k + ' time \\(seconds\\): ([\\d.]+)').exec(run.stderr)?.[1])) : [NaN];
+  return { seconds, cpuSeconds: cpu.reduce((a, b) => a + b, 0), maxRssKiB: Number(rss), stdout: run.stdout };
 }
 // Without /usr/bin/time: run the command's node script in-process and report its peak RSS at exit.
 // With -e, process.argv is [node, script, ...args], as the script expects it.
@@ -121,7 +122,7 @@ try {
   const C = cage.length / 3;
 
   const outPath = join(dir, 'w.f32');
-  const runs = new Map<number, { wall: number[]; bind: number[] }>(workerCounts.map((w) => [w, { wall: [], bind: [] }]));
+  const runs = new Map<number, { wall: number[]; bind: number[]; cpu: number[] }>(workerCounts.map((w) => [w, { wall: [], bind: [], cpu: [] }]));
   let bind!: ReturnType<typeof measured>;
   let summary!: { seconds: number; nsPerPair: number; cageTriangles: number };
   for (let rep = 0; rep < reps; rep++) {
@@ -131,11 +132,12 @@ try {
       summary = JSON.parse(bind.stdout.trim().split('\n').pop()!);
       runs.get(w)!.wall.push(bind.seconds);
       runs.get(w)!.bind.push(summary.seconds);
+      runs.get(w)!.cpu.push(bind.cpuSeconds);
     }
   }
   const byWorkers = workerCounts.map((w) => {
     const r = runs.get(w)!;
-    return { workers: w, wallSeconds: round(median(r.wall), 3), bindSeconds: round(median(r.bind), 3), otherSeconds: round(median(r.wall) - median(r.bind), 3), nsPerPair: round((median(r.bind) * 1e9) / (N * summary.cageTriangles), 2), runsWall: r.wall.map((x) => round(x, 2)), runsBind: r.bind.map((x) => round(x, 2)) };
+    return { workers: w, wallSeconds: round(median(r.wall), 3), bindSeconds: round(median(r.bind), 3), otherSeconds: round(median(r.wall) - median(r.bind), 3), cpuSeconds: round(median(r.cpu), 3), nsPerPair: round((median(r.bind) * 1e9) / (N * summary.cageTriangles), 2), runsWall: r.wall.map((x) => round(x, 2)), runsBind: r.bind.map((x) => round(x, 2)) };
   });
   const first = byWorkers[0];
   const matrixBytes = 4 * N * C;
