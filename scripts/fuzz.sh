@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Native libFuzzer runs over the C++ core (not part of npm test or CI):
-#   tests/fuzz/{mvc,cage,topology}_fuzz.cpp built with clang, ASan and UBSan into build/fuzz,
+#   tests/fuzz/{mvc,green,cage,topology}_fuzz.cpp built with clang, ASan and UBSan into build/fuzz,
 #   each run for FUZZ_SECONDS (default 60) on its corpus tests/fuzz/corpus/<target>/, which is
 #   then minimized with -merge=1 so it stays small. Crashing inputs go to tests/fuzz/crashes/.
 #
@@ -14,7 +14,7 @@ cd "$(dirname "$0")/.."
 
 seconds="${FUZZ_SECONDS:-60}"
 targets=("$@")
-[[ ${#targets[@]} -eq 0 ]] && targets=(mvc cage topology)
+[[ ${#targets[@]} -eq 0 ]] && targets=(mvc green cage topology)
 
 # Compiler: clang++-14 (Debian) or any clang++, plus the libFuzzer runtime (libclang-rt-14-dev).
 cxx="${CXX_FUZZ:-$(command -v clang++-14 || command -v clang++ || true)}"

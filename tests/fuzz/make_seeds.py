@@ -17,9 +17,11 @@ def i8(*values):
 
 
 def write(target, name, data):
-    folder = HERE / 'corpus' / target
-    folder.mkdir(parents=True, exist_ok=True)
-    (folder / ('seed-' + name)).write_bytes(data)
+    # green_fuzz decodes mvc_fuzz's layout (coordinate_cases.h): it starts from the same seeds.
+    for t in (['mvc', 'green'] if target == 'mvc' else [target]):
+        folder = HERE / 'corpus' / t
+        folder.mkdir(parents=True, exist_ok=True)
+        (folder / ('seed-' + name)).write_bytes(data)
 
 
 # ---- mvc_fuzz: [mode] [scale] cage [#points] points ----------------------------------------

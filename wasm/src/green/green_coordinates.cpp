@@ -17,6 +17,7 @@
 #include "green/green_coordinates.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <vector>
 
@@ -29,6 +30,16 @@ namespace cagedeform {
 namespace {
 
 using namespace simd;
+
+// Values beyond float32's range stored as ±FLT_MAX (the exterior extension of a point 1e300
+// away, ψ of a cage 1e300 wide): finite, as promised.
+inline float saturate(double x) { return static_cast<float>(std::clamp(x, -double(FLT_MAX), double(FLT_MAX))); }
+template <class V> inline V saturate(V x) {
+  using M = typename Traits<V>::Mask;
+  const V top = V{} + double(FLT_MAX);
+  x = select((M)(x > top), top, x);
+  return select((M)(x < -top), -top, x);
+}
 
 template <class V> struct VertexTerms { V ux, uy, uz, r, invr, w; };  // w: accumulated φ
 template <class V> struct EdgeTerms { V k2, l; };
@@ -75,17 +86,24 @@ class Kernel {
     for (int l = 0; l < L; ++l) all = all && inside[l];
     if (all) {
       for (int v = 0; v < n; ++v) storeFloats(coordinates + cage_.vertexIds[v] * stride + first, vertices_[v].w);
-      for (size_t t = 0; t < psi_.size(); ++t)
-        storeFloats(coordinates + psiBase + cage_.triangles[t].face * stride + first, psi_[t] * cage_.diagonal);
+      // ψ has the unit of length: only for cages wider than float32's range can it leave it.
+      float* psiRows = coordinates + psiBase + first;
+      if (cage_.diagonal > 1e30) {
+        for (size_t t = 0; t < psi_.size(); ++t)
+          storeFloats(psiRows + cage_.triangles[t].face * stride, saturate(psi_[t] * cage_.diagonal));
+      } else {
+        for (size_t t = 0; t < psi_.size(); ++t)
+          storeFloats(psiRows + cage_.triangles[t].face * stride, psi_[t] * cage_.diagonal);
+      }
       return;
     }
     for (int l = 0; l < count; ++l) {
       const double x[3] = {px[l], py[l], pz[l]};
       if (!inside[l]) finishOutside(x, l, std::isfinite(solidAngle[l]));
       const size_t p = static_cast<size_t>(first + l);
-      for (int v = 0; v < n; ++v) coordinates[cage_.vertexIds[v] * stride + p] = static_cast<float>(vertices_[v].w[l]);
+      for (int v = 0; v < n; ++v) coordinates[cage_.vertexIds[v] * stride + p] = saturate(vertices_[v].w[l]);
       for (size_t t = 0; t < psi_.size(); ++t)
-        coordinates[psiBase + cage_.triangles[t].face * stride + p] = static_cast<float>(psi_[t][l] * cage_.diagonal);
+        coordinates[psiBase + cage_.triangles[t].face * stride + p] = saturate(psi_[t][l] * cage_.diagonal);
     }
   }
 

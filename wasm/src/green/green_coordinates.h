@@ -48,7 +48,9 @@ namespace cagedeform {
 // Near faces, no clamping is needed: no term divides by h, and as x approaches a face from
 // inside the values tend to their limits (Ω → 2π). Only points ON the cage are clamped:
 // within kGreenMinVertexDistance of a vertex the distance is clamped, on an edge its cos²(θ/2)
-// (green_cage.h); points exactly on a face get the limit from inside. Every output is finite.
+// (green_cage.h); points exactly on a face get the limit from inside. Every output is finite:
+// values beyond float32's range (ψ of a cage wider than ~1e38, the exterior extension of a point
+// ~1e38 cage sizes away) are stored as ±FLT_MAX.
 //
 // Points OUTSIDE the cage (total solid angle below 2π) get the paper's extension through the
 // cage triangle nearest to them (Sec. 3.3): with x = Σ_i α_i p_i + α_4 n (α_i the barycentric
