@@ -76,9 +76,12 @@ Status evaluateCage(const TriangleMesh& inputMesh, const TriangleMesh& inputCage
   quality.outward = topo.outward();
 
   const std::vector<Vec3> meshV = positions(mesh), cageV = positions(cage);
-  const std::vector<Triangle3> meshT = corners(mesh, meshV), cageT = corners(cage, cageV);
+  const std::vector<Triangle3> cageT = corners(cage, cageV);
   TriangleBvh meshBvh, cageBvh;
-  meshBvh.build(meshT);
+  // The mesh's triangles live only in its tree (for a 2M-triangle mesh a second copy is 144 MB);
+  // the sums and maxima below read them in the tree's order.
+  meshBvh.build(corners(mesh, meshV));
+  const std::vector<Triangle3>& meshT = meshBvh.triangles();
   cageBvh.build(cageT);
   const double tol = touchTolerance(mesh);
 

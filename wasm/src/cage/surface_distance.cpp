@@ -48,14 +48,16 @@ double directedSurfaceDistance(const std::vector<Triangle3>& from, const Triangl
     best = std::max(best, s.d);
     return s;
   };
-  // Corners first, so the bound prunes most triangles before any split.
-  std::vector<Piece> roots(from.size());
-  for (size_t f = 0; f < from.size(); ++f) {
-    for (int k = 0; k < 3; ++k) roots[f].s[k] = sample(from[f].p[k]);
-    roots[f].depth = 0;
-  }
+  // Corners first, so the bound prunes most triangles before any split. The corner samples
+  // are not kept (a Piece is ~320 bytes: 640 MB for a 2M-triangle mesh); each root measures
+  // its corners again, which finds the same values, so the result is as if they were kept.
+  for (const Triangle3& t : from)
+    for (int k = 0; k < 3; ++k) best = std::max(best, std::sqrt(to.squaredDistance(t.p[k])));
   std::vector<Piece> stack;
-  for (const Piece& root : roots) {
+  for (const Triangle3& triangle : from) {
+    Piece root;
+    for (int k = 0; k < 3; ++k) root.s[k] = sample(triangle.p[k]);
+    root.depth = 0;
     stack.push_back(root);
     while (!stack.empty()) {
       const Piece t = stack.back();

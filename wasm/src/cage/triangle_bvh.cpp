@@ -76,11 +76,26 @@ void TriangleBvh::build(std::vector<Triangle3> triangles, std::vector<int32_t> i
     stack.push_back({left + 1, mid, task.end, task.depth + 1, rightCenters});
     stack.push_back({left, task.begin, mid, task.depth + 1, leftCenters});
   }
-  triangles_.resize(n);
-  ids_.resize(n);
+  // Slot k takes triangle items[k].slot: permuted in place, cycle by cycle (marking placed slots
+  // with -1), so a large mesh's triangles are not held twice.
+  triangles_ = std::move(triangles);
+  ids_ = std::move(ids);
   for (int32_t k = 0; k < n; ++k) {
-    triangles_[k] = triangles[items[k].slot];
-    ids_[k] = ids[items[k].slot];
+    if (items[k].slot < 0) continue;
+    const Triangle3 first = triangles_[k];
+    const int32_t firstId = ids_[k];
+    for (int32_t to = k;;) {
+      const int32_t from = items[to].slot;
+      items[to].slot = -1;
+      if (from == k) {
+        triangles_[to] = first;
+        ids_[to] = firstId;
+        break;
+      }
+      triangles_[to] = triangles_[from];
+      ids_[to] = ids_[from];
+      to = from;
+    }
   }
   computeBoxes();
 }

@@ -33,6 +33,8 @@ class TriangleBvh {
   bool empty() const { return triangles_.empty(); }
   const Aabb& bounds() const { return nodes_.front().box; }
   const std::vector<Node>& nodes() const { return nodes_; }
+  // The triangles in the tree's slot order (a permutation of those given to build()).
+  const std::vector<Triangle3>& triangles() const { return triangles_; }
 
   // Visits every triangle in a leaf whose node boxes all pass `boxTest(const Aabb&)`;
   // `visit(int32_t id, const Triangle3&)` returns false to stop early.
