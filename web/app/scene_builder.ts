@@ -2,7 +2,7 @@
 // main thread's interpolator, views built). Nothing is shown until the scene is complete, so a
 // failure or a cancel leaves the current scene as it was. Every bind goes through bindScene.
 import type { CoreModule } from '../core/wasm_module';
-import type { CoreWorkerPool } from '../core/worker_pool';
+import type { BlockValues, CoreWorkerPool } from '../core/worker_pool';
 import { Interpolator } from '../core/interpolator';
 import { chooseWeightStore, type WeightStore } from '../core/weight_store';
 import { GreenInterpolator } from '../core/green_interpolator';
@@ -44,6 +44,9 @@ export function coordinateFootprint(
   return { store, bytes };
 }
 
+/** Weights above this wait for the cage check to finish before they are allocated (bindScene). */
+export const CHECK_FIRST_ABOVE_BYTES = 256 * 2 ** 20;
+
 /** Name of the performance.measure entry each bind leaves (from the request to the last block). */
 export const BIND_MEASURE = 'cagedeform bind';
 
@@ -79,10 +82,9 @@ export async function bindScene(
   const pointCount = mesh.positions.length / 3;
   const cageCount = cage.positions.length / 3;
   const { store, bytes } = coordinateFootprint(kind, pointCount, cageCount, cage.triangles.length / 3);
-  const start = performance.now();
   // The cage check runs beside the binding, in one worker (bindChunks gives that worker no
   // chunks until it is done); binding the same mesh and cage again reuses its report.
-  const known = checks.find(mesh, cage);
+  let known = checks.find(mesh, cage);
   const quality = known
     ? null
     : pool.request('evaluateCage', {
@@ -92,19 +94,37 @@ export async function bindScene(
         cageTriangles: cage.triangles.slice(),
       });
   quality?.catch(() => undefined); // awaited below; a bind failure must not leave it unhandled
+  // Checking the cage against a large mesh takes about as much worker memory as the weights
+  // take here (0.5 GB each for a million vertices): then it runs first, and its worker is
+  // replaced before the weights are allocated (the pool recycles large heaps), so the two
+  // never sit in memory together.
+  if (quality && bytes > CHECK_FIRST_ABOVE_BYTES) {
+    const checkStart = performance.now();
+    status.progress(`Checking the cage against ${pointCount.toLocaleString('en')} vertices…`);
+    known = await quality;
+    task.check();
+    status.done('cage checked', performance.now() - checkStart);
+    checks.remember(mesh, cage, known);
+  }
+  const start = performance.now();
   // The chunks go out first, so the workers start while this thread sets up the
   // interpolator. It takes each chunk as it arrives (in the weights' store): nothing waits for
   // the whole matrix, no copy of it is ever held, and this thread's work comes in small pieces
   // between the workers' results. (A chunk arrives in a later task, after the constructor.)
   let interpolator: (Deformation & { dispose(): void }) | undefined;
   const label = `Binding ${pointCount.toLocaleString('en')} vertices to ${cageCount} cage vertices (${COORDINATE_LABELS[kind]} coordinates)`;
-  const binding = pool.bindChunks(mesh.positions, cage.positions, cage.triangles, {
+  const binding = pool.bindChunks<BlockValues>(mesh.positions, cage.positions, cage.triangles, {
     kind,
+    // MVC blocks come in the store's own format, converted in the workers (half the bytes in
+    // flight, and this thread only copies them into place); Green's ψ scaling stays here.
+    store: kind === 'mvc' ? store : 'float32',
     chunkPoints: bindChunkPoints(pointCount, pool.size),
     consume: (block) => {
       task.check();
-      if (interpolator instanceof GreenInterpolator) interpolator.setCoordinateColumns(block.firstPoint, block.weights, block.pointCount);
-      else (interpolator as Interpolator).setWeightColumns(block.firstPoint, block.weights, block.pointCount);
+      if (interpolator instanceof GreenInterpolator) {
+        if (!(block.weights instanceof Float32Array)) throw new Error('Green coordinates arrive as float32');
+        interpolator.setCoordinateColumns(block.firstPoint, block.weights, block.pointCount);
+      } else (interpolator as Interpolator).setWeightColumns(block.firstPoint, block.weights, block.pointCount);
     },
     onProgress: (fraction) => {
       const elapsed = (performance.now() - start) / 1000;

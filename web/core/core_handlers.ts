@@ -8,6 +8,7 @@ import { computeGreenCoordinates } from './green';
 import { coordinateColumns, type CoordinateKind } from './coordinate_kind';
 import { evaluateCage, generateCage } from './cage';
 import { prepareCage } from './cage_checks';
+import { encodeWeights16, type WeightStore } from './weight_store';
 
 /**
  * Points per wasm call when binding: at least the pool's largest chunk (scene_builder.ts), so a
@@ -30,7 +31,7 @@ export async function handleRequest(
     case 'parse':
       return readMeshFile(request.name, new Uint8Array(request.bytes));
     case 'mvc':
-      return bindPoints(core, request.points, request.cageVertices, request.cageTriangles, progress, 'mvc', request.order);
+      return bindPoints(core, request.points, request.cageVertices, request.cageTriangles, progress, 'mvc', request.order, BIND_SLICE_POINTS, request.store);
     case 'green':
       return bindPoints(core, request.points, request.cageVertices, request.cageTriangles, progress, 'green', request.order);
     case 'generateCage':
@@ -49,7 +50,8 @@ export async function handleRequest(
  * Weights of `points` against the cage, in slices so progress can be reported.
  * Returns the block for all the points, one row per cage vertex (MVC) or per cage vertex then
  * per cage face (Green, coordinate_kind.ts): block[row * pointCount + p] ('element-major') or
- * block[p * rows + row] ('point-major').
+ * block[p * rows + row] ('point-major'). With `store` 'float16' (MVC, element-major) the block
+ * holds the float16 store's codes, converted here in the worker, slice by slice.
  */
 export async function bindPoints(
   core: CoreModule,
@@ -60,16 +62,19 @@ export async function bindPoints(
   kind: CoordinateKind = 'mvc',
   order: BlockOrder = 'element-major',
   slicePoints = BIND_SLICE_POINTS,
-): Promise<Float32Array> {
+  store: WeightStore = 'float32',
+): Promise<Float32Array | Uint16Array> {
   const pointCount = points.length / 3;
   const cageCount = coordinateColumns(kind, cageVertices.length / 3, cageTriangles.length / 3);
   const kernel = kind === 'green' ? computeGreenCoordinates : computeWeights;
+  const encode = store === 'float16';
+  if (encode && (kind !== 'mvc' || order !== 'element-major')) throw new RangeError('float16 blocks are made for element-major MVC weights only');
   if (pointCount > 0 && pointCount <= slicePoints) {
     const block = kernel(core, points, cageVertices, cageTriangles, order);
     progress({ fraction: 1, step: 'bind' });
-    return block;
+    return encode ? encodeWeights16(core, block) : block;
   }
-  const block = new Float32Array(pointCount * cageCount);
+  const block = encode ? new Uint16Array(pointCount * cageCount) : new Float32Array(pointCount * cageCount);
   let lastYield = performance.now();
   for (let first = 0; first < pointCount; first += slicePoints) {
     if (performance.now() - lastYield > YIELD_INTERVAL_MS) {
@@ -77,7 +82,8 @@ export async function bindPoints(
       lastYield = performance.now();
     }
     const count = Math.min(slicePoints, pointCount - first);
-    const slice = kernel(core, points.subarray(3 * first, 3 * (first + count)), cageVertices, cageTriangles, order);
+    const computed = kernel(core, points.subarray(3 * first, 3 * (first + count)), cageVertices, cageTriangles, order);
+    const slice = encode ? encodeWeights16(core, computed) : computed;
     if (order === 'point-major') {
       block.set(slice, first * cageCount); // the slice's rows are points first … first + count − 1
     } else {

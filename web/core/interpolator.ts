@@ -18,6 +18,7 @@
 // them (.slice()) to keep them, and re-read them after any call.
 import type { CoreModule } from './wasm_module';
 import { CoreError } from './status';
+import { zeroNewBlock } from './wasm_heap';
 import { WEIGHT_STORES, bytesPerWeight, chooseWeightStore, type WeightStore, type WeightStoreChoice } from './weight_store';
 
 export interface InterpolatorOptions {
@@ -80,6 +81,7 @@ export class Interpolator {
       return pointer;
     };
     const weightBytes = bytesPerWeight(this.store) * n * c;
+    const heapBefore = core.HEAPU8.byteLength;
     this.weights = alloc(weightBytes);
     this.rest = alloc(12 * n);
     this.base = alloc(12 * n);
@@ -87,7 +89,7 @@ export class Interpolator {
     this.vectors = alloc(24 * c);
     this.indices = alloc(4 * c);
     // Zero weights until the blocks arrive: unbound points stay at rest.
-    core.HEAPU8.fill(0, this.weights, this.weights + weightBytes);
+    zeroNewBlock(core, this.weights, weightBytes, heapBefore);
     new Float32Array(core.HEAPU8.buffer, this.rest, 3 * n).set(rest);
     this.restCage = restCage.slice();
     this.outCage = new Float64Array(3 * c);

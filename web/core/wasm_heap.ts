@@ -57,3 +57,15 @@ export function check(status: number, context: string): void {
   if (status !== 0) throw new CoreError(status, context);
 }
 export { statusMessage };
+
+/**
+ * Zeroes the `bytes` at `pointer`, a block malloc'd while the heap was `heapBytesBefore` long.
+ * Memory past that length came from memory.grow, which WebAssembly gives zeroed, and malloc
+ * writes no header inside a block, so only the part that was heap before is written: a large
+ * first block (the weights) is then not touched page by page on the caller's thread (for 1M × 200
+ * float16 weights that took 0.2–0.4 s of the main thread in one piece).
+ */
+export function zeroNewBlock(core: CoreModule, pointer: number, bytes: number, heapBytesBefore: number): void {
+  const end = pointer + bytes;
+  if (pointer < heapBytesBefore) core.HEAPU8.fill(0, pointer, Math.min(end, heapBytesBefore));
+}

@@ -10,6 +10,9 @@
 // that is ≤ 0.98e-4 + 1.2e-6 of the diagonal; the rest pose stays exact (README "Memory and
 // limits"; measured on the fixtures: ≤ 6.2e-5).
 
+import type { CoreModule } from './wasm_module';
+import { withHeap } from './wasm_heap';
+
 /** The values match cagedeform::WeightStore in wasm/src/mvc/interpolate.h. */
 export const WEIGHT_STORES = { float32: 0, float16: 1 } as const;
 export type WeightStore = keyof typeof WEIGHT_STORES;
@@ -30,4 +33,18 @@ export function weightBytes(pointCount: number, cageVertexCount: number, store: 
 export function chooseWeightStore(pointCount: number, cageVertexCount: number, choice: WeightStoreChoice = 'auto'): WeightStore {
   if (choice !== 'auto') return choice;
   return weightBytes(pointCount, cageVertexCount, 'float32') > COMPACT_ABOVE_BYTES ? 'float16' : 'float32';
+}
+
+/**
+ * The float16 store's codes of `values` (wasm/src/mvc/float16_weights.h, converted in wasm), so
+ * a worker can send a block in the store's own format: half the bytes, nothing to convert on
+ * the receiving thread.
+ */
+export function encodeWeights16(core: CoreModule, values: Float32Array): Uint16Array {
+  return withHeap(core, (heap) => {
+    const input = heap.copyIn(values);
+    const output = heap.alloc(2 * values.length);
+    core._cd_floats_to_weights16(input, values.length, output);
+    return new Uint16Array(core.HEAPU8.buffer, output, values.length).slice();
+  });
 }

@@ -2,6 +2,7 @@
 // cancellation by terminating (a wasm call cannot be interrupted), and replacement of a worker
 // that died so the next request finds a fresh one.
 import type { CoordinateKind } from './coordinate_kind';
+import type { WeightStore } from './weight_store';
 import { transferablesOf, type BlockOrder, type BlockOutput, type CoreReply, type CoreRequest, type ProgressInfo, type RequestType, type ResultOf } from './worker_protocol';
 
 type Payload<T extends RequestType> = Omit<Extract<CoreRequest, { type: T }>, 'type' | 'id'>;
@@ -51,16 +52,24 @@ interface Slot {
   heapBytes: number;
 }
 
-export interface BindBlock {
+/** A bind block's values: float32, or the float16 store's codes (weight_store.ts). */
+export type BlockValues = Float32Array | Uint16Array;
+
+export interface BindBlock<W extends BlockValues = Float32Array> {
   firstPoint: number;
   pointCount: number;
-  /** Row-major by cage element (coordinate_kind.ts): weights[row * pointCount + p], unless a point-major order was asked for. */
-  weights: Float32Array;
+  /**
+   * Row-major by cage element (coordinate_kind.ts): weights[row * pointCount + p], unless a
+   * point-major order was asked for; the float16 store's codes when `store: 'float16'` was.
+   */
+  weights: W;
 }
 
-export interface ChunkedBindOptions {
+export interface ChunkedBindOptions<W extends BlockValues = Float32Array> {
   kind?: CoordinateKind;
   order?: BlockOrder;
+  /** 'float16': the workers send MVC blocks in the float16 store (half the bytes, converted there). */
+  store?: W extends Uint16Array ? WeightStore : 'float32';
   /** Points per request. */
   chunkPoints: number;
   /**
@@ -69,12 +78,15 @@ export interface ChunkedBindOptions {
    */
   output?: (firstPoint: number) => BlockOutput;
   /** Gets every chunk once, one at a time, in the order they finish; awaited (at most 4 × workers chunks are out ahead of it). */
-  consume?(chunk: BindBlock): Promise<void> | void;
+  consume?(chunk: BindBlock<W>): Promise<void> | void;
   onProgress?: (fraction: number) => void;
 }
 
 /** Chunk requests kept queued on each worker while binding. */
 export const BIND_QUEUE_DEPTH = 2;
+
+/** A worker whose wasm heap grew past this is replaced once it is idle (recycleIfLarge). */
+export const RECYCLE_HEAP_BYTES = 256 * 2 ** 20;
 
 export class CoreWorkerPool {
   private readonly slots: (Slot | null)[];
@@ -123,8 +135,13 @@ export class CoreWorkerPool {
    * goes); at most 4 × size of them are out ahead of the consumer, so memory stays bounded
    * whatever the mesh size. On a failure the workers are stopped and it rethrows.
    */
-  bindChunks(points: Float64Array, cageVertices: Float64Array, cageTriangles: Int32Array, options: ChunkedBindOptions): Promise<void> {
-    const { kind = 'mvc', order = 'element-major', chunkPoints, output, consume, onProgress } = options;
+  bindChunks<W extends BlockValues = Float32Array>(
+    points: Float64Array,
+    cageVertices: Float64Array,
+    cageTriangles: Int32Array,
+    options: ChunkedBindOptions<W>,
+  ): Promise<void> {
+    const { kind = 'mvc', order = 'element-major', store, chunkPoints, output, consume, onProgress } = options;
     const pointCount = points.length / 3;
     const chunkCount = Math.ceil(pointCount / chunkPoints);
     const ahead = 4 * this.size;
@@ -143,7 +160,7 @@ export class CoreWorkerPool {
       };
       // Only this step of the chain refers to the block, so it is garbage once consumed (for
       // 1M × 200 holding every block would be 800 MB of float32).
-      const take = (chunk: BindBlock) => {
+      const take = (chunk: BindBlock<W>) => {
         consuming = consuming
           .then(async () => {
             if (failed) return;
@@ -164,12 +181,13 @@ export class CoreWorkerPool {
             const first = issued++ * chunkPoints;
             const count = Math.min(chunkPoints, pointCount - first);
             ours[slot]++;
-            const payload = { points: points.slice(3 * first, 3 * (first + count)), cageVertices: cageVertices.slice(), cageTriangles: cageTriangles.slice(), order, output: output?.(first) };
+            const payload = { points: points.slice(3 * first, 3 * (first + count)), cageVertices: cageVertices.slice(), cageTriangles: cageTriangles.slice(), order, output: output?.(first), ...(store ? { store } : {}) };
             this.request(kind, payload, { slot }).then(
               (weights) => {
                 ours[slot]--;
                 pump();
-                take({ firstPoint: first, pointCount: count, weights });
+                // The store asked for decides the block type (float16 → Uint16Array), which W states.
+                take({ firstPoint: first, pointCount: count, weights: weights as W });
               },
               fail,
             );
@@ -237,6 +255,7 @@ export class CoreWorkerPool {
     slot.pending.delete(reply.id);
     if (reply.type === 'result') {
       pending.resolve(reply.value);
+      this.recycleIfLarge(index, slot);
     } else if (reply.fatal) {
       pending.reject(new WorkerCrashError(reply.message));
       this.died(index, slot, reply.message);
@@ -246,6 +265,17 @@ export class CoreWorkerPool {
       pending.reject(error);
     }
     for (const listener of [...this.settledListeners]) listener();
+  }
+
+  /**
+   * A wasm heap never shrinks: a worker that grew past RECYCLE_HEAP_BYTES (a cage generated or
+   * checked for a million-vertex mesh takes 0.5–0.7 GB) is stopped once idle, and the next
+   * request starts a fresh one, so the memory is not held through the binding that follows.
+   */
+  private recycleIfLarge(index: number, slot: Slot) {
+    if (slot.heapBytes <= RECYCLE_HEAP_BYTES || slot.pending.size > 0 || this.slots[index] !== slot) return;
+    this.slots[index] = null;
+    slot.worker.terminate();
   }
 
   private died(index: number, slot: Slot, reason: string) {

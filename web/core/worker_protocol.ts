@@ -4,6 +4,7 @@
 import type { ParsedMesh } from './mesh_types';
 import type { CageQuality, CageSettings, GeneratedCageResult } from './cage';
 import type { PreparedCage } from './cage_checks';
+import type { WeightStore } from './weight_store';
 
 /** What a cage check reports and a generated cage carries (one definition, in cage.ts). */
 export type CageQualityReport = CageQuality;
@@ -29,7 +30,8 @@ export interface BlockOutput {
 
 export type CoreRequest =
   | { type: 'parse'; id: number; name: string; bytes: ArrayBuffer }
-  | { type: 'mvc'; id: number; points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array; order?: BlockOrder; output?: BlockOutput }
+  /** `store: 'float16'` (element-major blocks only) answers with the float16 store's codes instead of float32 (weight_store.ts). */
+  | { type: 'mvc'; id: number; points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array; order?: BlockOrder; output?: BlockOutput; store?: WeightStore }
   | { type: 'green'; id: number; points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array; order?: BlockOrder; output?: BlockOutput }
   | { type: 'generateCage'; id: number; positions: Float64Array; triangles: Int32Array; settings: CageSettings }
   | {
@@ -49,7 +51,7 @@ export type RequestType = CoreRequest['type'];
 export interface ResultOf {
   parse: ParsedMesh;
   /** MVC weights of the request's points, C rows, laid out as the request's `order` says (empty when written to an `output`). */
-  mvc: Float32Array;
+  mvc: Float32Array | Uint16Array;
   /** Green coordinates of the request's points, (C + T) rows: φ then ψ, laid out as `order` says (empty when written to an `output`). */
   green: Float32Array;
   generateCage: GeneratedCage;
