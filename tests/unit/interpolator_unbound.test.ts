@@ -39,8 +39,8 @@ describe('Interpolator before its weights arrive', () => {
         for (let i = 0; i < out.length; i++) {
           if (!(Math.abs(out[i] - Math.fround(rest[i])) <= slack)) throw new Error(`point ${Math.floor(i / 3)} moved`);
         }
-        if (firstOut) expect(out).toEqual(firstOut); // fresh and reused memory: the same zero codes
-        else firstOut = out.slice();
+        if (!firstOut) firstOut = out.slice();
+        else for (let i = 0; i < out.length; i++) if (out[i] !== firstOut[i]) throw new Error(`fresh and reused memory differ at ${i}`);
       };
       // 1. The heap grows for the weights: the block is fresh memory.
       const before = core.HEAPU8.byteLength;
