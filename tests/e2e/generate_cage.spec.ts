@@ -39,3 +39,18 @@ test('Generate cage builds an enclosing cage, binds it, and the mesh deforms wit
   await stretch.press('Enter');
   await expect.poll(async () => (await positions(page, 'mesh'))[1]).not.toBe(bound[1]);
 });
+
+test('the Cage folder shows one size field, the one Cage size by chooses', async ({ page }) => {
+  await openApp(page);
+  const field = (name: string) => page.locator('.lil-controller', { hasText: name }).filter({ has: page.locator('input') });
+  const chooser = page.locator('.lil-controller', { hasText: 'Cage size by' }).locator('select');
+  await expect(chooser).toBeVisible();
+  await expect(field('Target faces')).toBeVisible();
+  await expect(field('Sparseness s_F')).toBeHidden();
+  await chooser.selectOption({ label: 'Sparseness s_F' });
+  await expect(field('Sparseness s_F')).toBeVisible();
+  await expect(field('Target faces')).toBeHidden();
+  await chooser.selectOption({ label: 'Target faces' });
+  await expect(field('Target faces')).toBeVisible();
+  await expect(field('Sparseness s_F')).toBeHidden();
+});

@@ -4,6 +4,7 @@
 // endpoint) rejecting with WorkerCrashError while the next request gets a fresh worker. Then
 // the chunk scheduling on in-process endpoints whose replies the test holds back: a worker busy
 // with another request gets no chunks, and workers get new chunks while the consumer is busy.
+// A request whose arrays an earlier one transferred is refused instead of hanging.
 import { afterAll, describe, expect, it } from 'vitest';
 import { BIND_QUEUE_DEPTH, CoreWorkerPool, WorkerCrashError, type CoreEndpoint } from '../../web/core/worker_pool';
 import { handleRequest } from '../../web/core/core_handlers';
@@ -54,6 +55,27 @@ describe('CoreWorkerPool over Node worker_threads', () => {
     }
     const [byElement, byPoint] = blocks;
     for (let p = 0; p < 300; p++) for (let v = 0; v < c; v++) expect(byPoint[p * c + v]).toBe(byElement[v * 300 + p]);
+  });
+});
+
+describe('a request whose arrays were already transferred', () => {
+  it('is refused at once, naming the array (Node would drop the message and the request wait forever); the pool still works', async () => {
+    const pool = nodeCorePool(1);
+    try {
+      const args = { points: mesh.positions.slice(0, 30), cageVertices: cage.positions.slice(), cageTriangles: cage.triangles.slice() };
+      expect((await pool.request('mvc', args)).length).toBe(10 * c);
+      expect(args.points.length).toBe(0); // transferred with the first request
+      const again = await Promise.race([
+        pool.request('mvc', args).then(() => 'resolved', (e: Error) => e.message),
+        new Promise((resolve) => setTimeout(() => resolve('still waiting after 5 s'), 5000)),
+      ]);
+      expect(again).toMatch(/cannot send the mvc request: its points was already transferred to a worker/);
+      expect(pool.busy).toBe(0);
+      // An empty array is not a transferred one.
+      expect((await pool.request('mvc', { points: new Float64Array(0), cageVertices: cage.positions.slice(), cageTriangles: cage.triangles.slice() })).length).toBe(0);
+    } finally {
+      pool.dispose();
+    }
   });
 });
 

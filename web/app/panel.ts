@@ -91,15 +91,22 @@ export class Panel {
     file.add(this.values, 'copyLink').name('Copy link');
 
     const cage = this.gui.addFolder('Cage');
-    // The two fields are plain number boxes (their accepted range is checked by the core's
-    // cageSettingsProblem when generating); editing one makes it the one used.
-    this.cageKindController = cage.add(this.values, 'cageKind', { 'Target faces': 'faces', 'Sparseness s_F': 'sparseness' }).name('Cage size by');
-    const useKind = (kind: CageSettingsKind) => () => {
-      this.values.cageKind = kind;
-      this.cageKindController.updateDisplay();
+    // One size field at a time: the chooser says which one the generator uses and only that one
+    // is shown (both at once read as if both applied). The fields are plain number boxes; their
+    // accepted range is checked by the core's cageSettingsProblem when generating.
+    const targetFaces = cage.add(this.values, 'targetFaces').step(1).name('Target faces');
+    const sparseness = cage.add(this.values, 'sparseness').step(0.01).name('Sparseness s_F');
+    const showKind = (kind: CageSettingsKind) => {
+      targetFaces.show(kind === 'faces');
+      sparseness.show(kind === 'sparseness');
     };
-    cage.add(this.values, 'targetFaces').step(1).name('Target faces').onChange(useKind('faces'));
-    cage.add(this.values, 'sparseness').step(0.01).name('Sparseness s_F').onChange(useKind('sparseness'));
+    this.cageKindController = cage
+      .add(this.values, 'cageKind', { 'Target faces': 'faces', 'Sparseness s_F': 'sparseness' })
+      .name('Cage size by')
+      .onChange(showKind);
+    // The chooser above its field.
+    targetFaces.domElement.before(this.cageKindController.domElement);
+    showKind(this.values.cageKind);
     cage.add(this.values, 'generate').name('Generate cage');
     cage.add(this.values, 'showCage').name('Show cage').onChange((on: boolean) => actions.cageVisibility(on));
     this.report = document.createElement('pre');

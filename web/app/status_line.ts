@@ -2,6 +2,8 @@
 // long each finished step took.
 export class StatusLine {
   private readonly steps: string[] = [];
+  /** The last note, shown under the steps until the next reset or note (so an action's end keeps it). */
+  private lastNote = '';
 
   constructor(private readonly element: HTMLElement) {}
 
@@ -26,17 +28,19 @@ export class StatusLine {
   /** Starts a new list of finished steps (e.g. for a new file). */
   reset(): void {
     this.steps.length = 0;
+    this.lastNote = '';
   }
 
   /** Records a finished step with its duration and shows the list. */
   done(what: string, milliseconds?: number): void {
     this.steps.push(milliseconds === undefined ? what : what + ' in ' + formatMilliseconds(milliseconds));
-    this.element.textContent = this.steps.join(' · ');
+    this.element.textContent = this.steps.join(' · ') + (this.lastNote ? '\n' + this.lastNote : '');
     this.element.dataset.state = 'idle';
   }
 
-  /** Replaces the line with a plain note (e.g. hints), keeping the step list. */
+  /** Shows a plain note (e.g. hints) under the step list, in place of the last one. */
   note(text: string): void {
+    this.lastNote = text;
     this.element.textContent = (this.steps.length ? this.steps.join(' · ') + '\n' : '') + text;
     this.element.dataset.state = 'idle';
   }

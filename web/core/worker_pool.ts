@@ -29,6 +29,16 @@ interface Pending {
   onProgress?: (progress: ProgressInfo) => void;
 }
 
+/** Whether `buffer` was transferred away (Node 20 has no ArrayBuffer.prototype.detached). */
+function isDetached(buffer: ArrayBuffer): boolean {
+  try {
+    new Uint8Array(buffer);
+    return false;
+  } catch {
+    return true;
+  }
+}
+
 /** A handler whose event parameter is checked both ways, so a DOM Worker's handlers fit. */
 type Handler<E> = { bivarianceHack(event: E): void }['bivarianceHack'];
 
@@ -110,6 +120,12 @@ export class CoreWorkerPool {
     payload: Payload<T>,
     options: { onProgress?: (progress: ProgressInfo) => void; slot?: number } = {},
   ): Promise<ResultOf[T]> {
+    const transfer = transferablesOf(payload);
+    if (transfer.some(isDetached)) {
+      // Node's worker_threads drop such a message without a word: the request would wait forever.
+      const field = Object.entries(payload).find(([, v]) => ArrayBuffer.isView(v) && v.buffer instanceof ArrayBuffer && isDetached(v.buffer))?.[0];
+      return Promise.reject(new Error(`cannot send the ${type} request: ${field ? `its ${field}` : 'one of its arrays'} was already transferred to a worker by an earlier request (each request needs its own arrays: pass copies)`));
+    }
     const index = options.slot ?? this.nextSlot++ % this.size;
     const slot = this.slot(index);
     const id = this.nextId++;
@@ -117,7 +133,7 @@ export class CoreWorkerPool {
     return new Promise<ResultOf[T]>((resolve, reject) => {
       slot.pending.set(id, { resolve: resolve as (v: unknown) => void, reject, onProgress: options.onProgress });
       try {
-        slot.worker.postMessage(message, transferablesOf(payload));
+        slot.worker.postMessage(message, transfer);
       } catch (error) {
         slot.pending.delete(id);
         reject(error instanceof Error ? error : new Error(String(error)));
