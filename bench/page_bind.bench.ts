@@ -1,7 +1,8 @@
 // Binding in the page against the kernel alone, same run. For each generated torus (43k, 164k
 // and 1M vertices) the built page (vite preview, headless chromium, 2 workers on this machine)
 // opens the mesh, which generates a cage (target 400 faces, set in the panel): that first bind
-// runs the cage check beside it. The same cage is then opened again as a cage file several
+// runs the cage check beside it (before it at 1M: scene_builder.ts CHECK_FIRST_ABOVE_BYTES), and
+// that opening gives load → deformable seconds and its peak memory (cageApp.memory()). The same cage is then opened again as a cage file several
 // times (the check's report is reused: the bind alone), and each bind's time is read from the
 // page's own status line ("bound N×C … in X s"; parsing, cage generation and the cage check are
 // separate steps). Before every bind and after the last, the MVC kernel alone is timed in Node
@@ -142,9 +143,13 @@ async function main() {
       const target = page.locator('.lil-controller', { hasText: 'Target faces' }).locator('input');
       await target.fill(String(TARGET_FACES));
       await target.press('Enter');
-      await page.evaluate(async (file) => {
+      // Load → deformable: from handing the file over to the page being ready for a drag.
+      const opened = await page.evaluate(async (file) => {
         const bytes = new Uint8Array(await (await fetch('/bench-mesh/' + file)).arrayBuffer());
-        return window.cageApp.loadFile(file, bytes, 'mesh');
+        const start = performance.now();
+        await window.cageApp.loadFile(file, bytes, 'mesh');
+        await window.cageApp.ready();
+        return { seconds: (performance.now() - start) / 1000, peak: window.cageApp.memory().peak };
       }, name);
       await waitIdle(page, `opening ${name}`);
       const state = (await page.evaluate(() => window.cageApp.state()))!;
@@ -198,6 +203,13 @@ async function main() {
         first_bind_with_cage_check_s: first,
         first_bind_ns_per_pair: round((first * 1e9) / pairs),
         cage_check_s: check,
+        load_to_deformable_s: round(opened.seconds, 2),
+        load_peak_memory_mib: opened.peak && {
+          total: Math.round(opened.peak.totalBytes / 2 ** 20),
+          page_wasm: Math.round(opened.peak.pageWasmBytes / 2 ** 20),
+          worker_wasm: opened.peak.workerWasmBytes.map((b) => Math.round(b / 2 ** 20)),
+          page_js: opened.peak.jsHeapBytes === null ? null : Math.round(opened.peak.jsHeapBytes / 2 ** 20),
+        },
       };
       console.error(JSON.stringify(row));
       rows.push(row);
