@@ -4,7 +4,7 @@
 // The browser's entry is core.worker.ts, Node's web/cli/core_worker_node.ts.
 import type { CoreModule } from './wasm_module';
 import { handleRequest } from './core_handlers';
-import { transferablesOf, type BlockOutput, type CoreReply, type CoreRequest } from './worker_protocol';
+import { transferablesOf, type CoreReply, type CoreRequest } from './worker_protocol';
 
 /** Progress messages at least this far apart, so the page is not flooded. */
 const PROGRESS_INTERVAL_MS = 50;
@@ -31,15 +31,16 @@ export function serveCoreRequests(scope: WorkerScope, loadCore: () => Promise<Co
     try {
       corePromise ??= loadCore();
       const core = await corePromise;
+      const output = 'output' in request ? request.output : undefined;
+      if (output && !scope.writeOutput) throw new Error('this worker cannot write to an output; ask for the block instead');
       const value = await handleRequest(core, request, (progress) => {
         const now = performance.now();
         if (now - lastProgress < PROGRESS_INTERVAL_MS && progress.fraction < 1) return;
         lastProgress = now;
         post({ type: 'progress', id: request.id, progress, heapBytes: core.HEAPU8.byteLength });
       });
-      const output = 'output' in request ? request.output : undefined;
-      if (output && value instanceof Float32Array) {
-        await writeBlock(scope, output, value);
+      if (output && scope.writeOutput && value instanceof Float32Array) {
+        await scope.writeOutput(output.handle, new Uint8Array(value.buffer, value.byteOffset, value.byteLength), output.byteOffset);
         post({ type: 'result', id: request.id, value: new Float32Array(0), heapBytes: core.HEAPU8.byteLength });
         return;
       }
@@ -52,9 +53,4 @@ export function serveCoreRequests(scope: WorkerScope, loadCore: () => Promise<Co
       if (fatal) scope.close();
     }
   };
-}
-
-function writeBlock(scope: WorkerScope, output: BlockOutput, block: Float32Array): Promise<void> {
-  if (!scope.writeOutput) throw new Error('this worker cannot write to an output; ask for the block instead');
-  return scope.writeOutput(output.handle, new Uint8Array(block.buffer, block.byteOffset, block.byteLength), output.byteOffset);
 }
