@@ -5,12 +5,12 @@
 //     (both wasm; compare with bench_mvc for the native reference), and the throughput of 2
 //     worker_threads (points split in halves) relative to 1 worker;
 //   - the Green coordinates kernel on the same points in the same run: ns per pair and its
-//     ratio to MVC (green_over_mvc);
+//     ratio to MVC (green_over_mvc), interleaved, in CPU time;
 //   - interpolation (displacement form) of 100k points × 300 cage vertices and 1M × 200, in
 //     the float32 and the float16 weight store (random normalized weights): full frame and a
 //     10%-moved frame, median ms.
 //     And the Green full frame (φ pass, per-face s n' − n from the cage, ψ pass over 596
-//     faces) against the MVC full frame for 100k × 300, same run.
+//     faces) against the MVC full frame for 100k × 300, same run, in CPU time.
 //
 //   bash wasm/build.sh && npx tsx bench/mvc_wasm.bench.ts [--seconds 0.25] [--reps 5] [--part mvc|interpolation|green-frame]
 import { existsSync, readFileSync } from 'node:fs';
@@ -89,17 +89,27 @@ function median(values: number[]): number {
   return s[Math.floor(s.length / 2)];
 }
 
-/** Median over `reps` of seconds per call, each measurement repeating for >= `budget` s. */
-function timePerCall(run: () => void, budget: number, reps: number): number {
+/** Milliseconds of CPU time this process has used (all threads; the kernels run on this one). */
+function cpuMs(): number {
+  const { user, system } = process.cpuUsage();
+  return (user + system) / 1000;
+}
+
+/**
+ * Median over `reps` of seconds per call, each measurement repeating for >= `budget` s of
+ * wall time — or, with `clock` = cpuMs, of this process's CPU time, which time slices lost to
+ * other processes do not inflate (the same-run Green/MVC ratios use it).
+ */
+function timePerCall(run: () => void, budget: number, reps: number, clock: () => number = () => performance.now()): number {
   const samples: number[] = [];
   for (let r = 0; r < reps; r++) {
     let calls = 0;
-    const start = performance.now();
+    const start = clock();
     let now = start;
     do {
       run();
       calls++;
-      now = performance.now();
+      now = clock();
     } while (now - start < budget * 1000);
     samples.push((now - start) / 1000 / calls);
   }
@@ -177,13 +187,13 @@ async function main(): Promise<void> {
     const fastNs = (timePerCall(() => fast.run(), budget, reps) * 1e9) / (fastCount * t);
     fast.free();
     // Green against MVC on the same points, interleaved so that load from other processes hits
-    // both alike: the ratio is the median over adjacent (MVC, Green) measurements.
+    // both alike, in CPU time: the ratio is the median over adjacent (MVC, Green) measurements.
     const green = prepare(core, problem, false, true);
     const mvcAgain = prepare(core, problem);
     const pairRatios: number[] = [], greenSamples: number[] = [];
     for (let r = 0; r < 3 * reps; r++) {
-      const mvcSample = timePerCall(() => mvcAgain.run(), budget / 3, 1);
-      const greenSample = timePerCall(() => green.run(), budget / 3, 1);
+      const mvcSample = timePerCall(() => mvcAgain.run(), budget / 3, 1, cpuMs);
+      const greenSample = timePerCall(() => green.run(), budget / 3, 1, cpuMs);
       pairRatios.push(greenSample / mvcSample);
       greenSamples.push((greenSample * 1e9) / (fastCount * t));
     }
@@ -337,19 +347,20 @@ function benchGreenFrame(core: CoreModule, n: number, c: number, frames: number)
     const view = new Float64Array(core.HEAPU8.buffer, posed, 3 * c);
     const d = new Float64Array(core.HEAPU8.buffer, displacement, 3 * c);
     for (let k = 0; k < 3 * c; k++) d[k] = (view[k] = cage[k] * (1 + 0.01 * (i + 1))) - cage[k];
-    let start = performance.now();
+    // CPU time per frame (see timePerCall): the ratios are what the goals are stated in.
+    let start = cpuMs();
     core._cd_interpolate_full(phi, float32, n, c, displacement, base, out);
-    const mvc = performance.now() - start;
-    start = performance.now();
+    const mvc = cpuMs() - start;
+    start = cpuMs();
     core._cd_interpolate_full(phi, float32, n, c, displacement, base, out);
     core._cd_green_face_vectors(rest, posed, rest, tris, orientation, 0, f, vectors);
     core._cd_green_add_face_columns(psi, n, 0, f, vectors, out);
-    const green = performance.now() - start;
-    start = performance.now();
+    const green = cpuMs() - start;
+    start = cpuMs();
     core._cd_interpolate_full(phi, float32, n, c, displacement, base, out);
     core._cd_green_face_vectors(rest, posed, rest, tris, orientation, 0, f, vectors);
     core._cd_green_add_face_columns16(psi16, 1, n, 0, f, vectors, out);
-    const green16 = performance.now() - start;
+    const green16 = cpuMs() - start;
     if (i > 0) mvcMs.push(mvc), greenMs.push(green), frameRatios.push(green / mvc); // the first frame warms up
     if (i > 0) green16Ms.push(green16), frame16Ratios.push(green16 / mvc);
   }

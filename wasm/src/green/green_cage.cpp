@@ -38,33 +38,12 @@ int greenCageOrientation(const double* cageVertices, const int32_t* cageTriangle
 Status prepareGreenCage(const double* cageVertices, int cageVertexCount, const int32_t* cageTriangles,
                         int cageTriangleCount, GreenCage& cage) {
   cage = GreenCage();
-  cage.originalVertexCount = cageVertexCount;
+  const Status status = beginNormalizedCage(cageVertices, cageVertexCount, cageTriangles, cageTriangleCount, cage);
+  if (status != Status::Ok) return status;
+  const double diagonal = cage.diagonal;
   cage.originalTriangleCount = cageTriangleCount;
-  const double diagonal = cageDiagonal(cageVertices, cageTriangles, cageTriangleCount);
-  if (!(diagonal > 0) || !std::isfinite(diagonal)) return diagonal > 0 ? Status::NonFiniteInput : Status::EmptyMesh;
-  cage.diagonal = diagonal;
-  cage.scale = 1.0 / diagonal;
   cage.orientation = greenCageOrientation(cageVertices, cageTriangles, cageTriangleCount);
-
-  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-  for (int i = 0; i < 3 * cageTriangleCount; ++i)
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = std::min(lo[k], cageVertices[3 * cageTriangles[i] + k]);
-      hi[k] = std::max(hi[k], cageVertices[3 * cageTriangles[i] + k]);
-    }
-  for (int k = 0; k < 3; ++k) cage.centre[k] = 0.5 * lo[k] + 0.5 * hi[k];
-
-  std::vector<int32_t> local(cageVertexCount, -1);
-  auto localIndex = [&](int32_t v) {
-    if (local[v] < 0) {
-      local[v] = static_cast<int32_t>(cage.vertexIds.size());
-      cage.vertexIds.push_back(v);
-      cage.x.push_back((cageVertices[3 * v + 0] - cage.centre[0]) * cage.scale);
-      cage.y.push_back((cageVertices[3 * v + 1] - cage.centre[1]) * cage.scale);
-      cage.z.push_back((cageVertices[3 * v + 2] - cage.centre[2]) * cage.scale);
-    }
-    return local[v];
-  };
+  LocalVertices localIndex(cageVertices, cage);
 
   struct HalfEdge { uint64_t key; int32_t triangle, corner; };
   std::vector<HalfEdge> halfEdges;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/status.h"
+#include "mvc/mvc_cage.h"
 
 namespace cagedeform {
 
@@ -41,16 +42,10 @@ struct GreenTriangle {
   double mm[3];          // m[0]·m[1], m[1]·m[2], m[2]·m[0]
 };
 
-struct GreenCage {
-  double centre[3] = {0, 0, 0};  // normalized = (p − centre) · scale
-  double scale = 1.0;            // 1 / bounding-box diagonal
-  double diagonal = 1.0;
-  int originalVertexCount = 0;
+// The frame, vertex and edge lists as for MVC (mvc/mvc_cage.h's NormalizedCage).
+struct GreenCage : NormalizedCage {
   int originalTriangleCount = 0;
   int orientation = 1;                    // greenCageOrientation of the input
-  std::vector<int32_t> vertexIds;         // local vertex -> original cage vertex index
-  std::vector<double> x, y, z;            // normalized positions of the local vertices
-  std::vector<int32_t> edgeA, edgeB;      // unique undirected edges (local indices)
   std::vector<double> edgeLength;         // normalized
   std::vector<GreenTriangle> triangles;   // non-degenerate triangles
 };

@@ -69,12 +69,7 @@ class Kernel {
   void run(const double* points, int pointCount, int first, float* coordinates) {
     const int count = std::min(L, pointCount - first);
     V px, py, pz;
-    for (int l = 0; l < L; ++l) {
-      const double* p = points + 3 * std::min(first + l, pointCount - 1);
-      px[l] = (p[0] - cage_.centre[0]) * cage_.scale;
-      py[l] = (p[1] - cage_.centre[1]) * cage_.scale;
-      pz[l] = (p[2] - cage_.centre[2]) * cage_.scale;
-    }
+    loadNormalizedLanes(cage_, points, pointCount, first, px, py, pz);
     const V solidAngle = evaluate(px, py, pz);
 
     const int n = static_cast<int>(vertices_.size());

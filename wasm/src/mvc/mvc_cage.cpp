@@ -57,13 +57,11 @@ double cageDiagonal(const double* cageVertices, const int32_t* cageTriangles, in
   return m * std::sqrt(a * a + b * b + c * c);
 }
 
-Status prepareMvcCage(const double* cageVertices, int cageVertexCount, const int32_t* cageTriangles,
-                      int cageTriangleCount, MvcCage& cage) {
-  cage = MvcCage();
+Status beginNormalizedCage(const double* cageVertices, int cageVertexCount, const int32_t* cageTriangles,
+                           int cageTriangleCount, NormalizedCage& cage) {
   cage.originalVertexCount = cageVertexCount;
   const double diagonal = cageDiagonal(cageVertices, cageTriangles, cageTriangleCount);
   if (!(diagonal > 0) || !std::isfinite(diagonal)) return diagonal > 0 ? Status::NonFiniteInput : Status::EmptyMesh;
-
   // Centre and scale from the referenced vertices' bounding box.
   double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
   for (int i = 0; i < 3 * cageTriangleCount; ++i)
@@ -72,19 +70,18 @@ Status prepareMvcCage(const double* cageVertices, int cageVertexCount, const int
       hi[k] = std::max(hi[k], cageVertices[3 * cageTriangles[i] + k]);
     }
   for (int k = 0; k < 3; ++k) cage.centre[k] = 0.5 * lo[k] + 0.5 * hi[k];
+  cage.diagonal = diagonal;
   cage.scale = 1.0 / diagonal;
+  return Status::Ok;
+}
 
-  std::vector<int32_t> local(cageVertexCount, -1);
-  auto localIndex = [&](int32_t v) {
-    if (local[v] < 0) {
-      local[v] = static_cast<int32_t>(cage.vertexIds.size());
-      cage.vertexIds.push_back(v);
-      cage.x.push_back((cageVertices[3 * v + 0] - cage.centre[0]) * cage.scale);
-      cage.y.push_back((cageVertices[3 * v + 1] - cage.centre[1]) * cage.scale);
-      cage.z.push_back((cageVertices[3 * v + 2] - cage.centre[2]) * cage.scale);
-    }
-    return local[v];
-  };
+Status prepareMvcCage(const double* cageVertices, int cageVertexCount, const int32_t* cageTriangles,
+                      int cageTriangleCount, MvcCage& cage) {
+  cage = MvcCage();
+  const Status status = beginNormalizedCage(cageVertices, cageVertexCount, cageTriangles, cageTriangleCount, cage);
+  if (status != Status::Ok) return status;
+  const double diagonal = cage.diagonal;
+  LocalVertices localIndex(cageVertices, cage);
 
   // Directed half-edges of the kept triangles, keyed by (min, max) so both directions meet.
   struct HalfEdge { uint64_t key; int32_t triangle, corner; bool reversed; };

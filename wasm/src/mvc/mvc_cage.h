@@ -35,6 +35,59 @@ bool isDegenerateTriangle(const double* a, const double* b, const double* c, dou
 // Bounding-box diagonal of the vertices that triangles reference (0 when none).
 double cageDiagonal(const double* cageVertices, const int32_t* cageTriangles, int cageTriangleCount);
 
+// The frame both coordinate kernels (MVC, green/green_cage.h) work in: positions relative to
+// the bounding-box centre of the vertices triangles reference, in units of its diagonal, and
+// those vertices in first-use order.
+struct NormalizedCage {
+  double centre[3] = {0, 0, 0};  // normalized = (p − centre) · scale
+  double scale = 1.0;            // 1 / bounding-box diagonal
+  double diagonal = 1.0;
+  int originalVertexCount = 0;
+  std::vector<int32_t> vertexIds;         // local vertex -> original cage vertex index
+  std::vector<double> x, y, z;            // normalized positions of the local vertices
+  std::vector<int32_t> edgeA, edgeB;      // unique undirected edges (local indices)
+};
+
+// Sets the frame of `cage` (centre, scale, diagonal, originalVertexCount); lists stay empty.
+// @return EmptyMesh for a cage of zero size, NonFiniteInput when it is too large for doubles, else Ok
+Status beginNormalizedCage(const double* cageVertices, int cageVertexCount, const int32_t* cageTriangles,
+                           int cageTriangleCount, NormalizedCage& cage);
+
+// Local index of cage vertex v, appending it (id and normalized position) at its first use.
+class LocalVertices {
+ public:
+  LocalVertices(const double* cageVertices, NormalizedCage& cage)
+      : cageVertices_(cageVertices), cage_(cage), local_(cage.originalVertexCount, -1) {}
+  int32_t operator()(int32_t v) {
+    if (local_[v] < 0) {
+      local_[v] = static_cast<int32_t>(cage_.vertexIds.size());
+      cage_.vertexIds.push_back(v);
+      cage_.x.push_back((cageVertices_[3 * v + 0] - cage_.centre[0]) * cage_.scale);
+      cage_.y.push_back((cageVertices_[3 * v + 1] - cage_.centre[1]) * cage_.scale);
+      cage_.z.push_back((cageVertices_[3 * v + 2] - cage_.centre[2]) * cage_.scale);
+    }
+    return local_[v];
+  }
+
+ private:
+  const double* cageVertices_;
+  NormalizedCage& cage_;
+  std::vector<int32_t> local_;
+};
+
+// Points [first, first + lanes) of `points` in the cage's normalized frame, one per SIMD lane
+// of V; lanes past pointCount repeat the last point (their results are not stored).
+template <class V>
+void loadNormalizedLanes(const NormalizedCage& cage, const double* points, int pointCount, int first, V& px, V& py,
+                         V& pz) {
+  for (int l = 0; l < static_cast<int>(sizeof(V) / sizeof(double)); ++l) {
+    const double* p = points + 3 * (first + l < pointCount ? first + l : pointCount - 1);
+    px[l] = (p[0] - cage.centre[0]) * cage.scale;
+    py[l] = (p[1] - cage.centre[1]) * cage.scale;
+    pz[l] = (p[2] - cage.centre[2]) * cage.scale;
+  }
+}
+
 struct MvcTriangle {
   int32_t v[3];       // local vertex indices
   int32_t e[3];       // e[i]: edge opposite corner i, i.e. (v[i+1], v[i+2])
@@ -42,13 +95,7 @@ struct MvcTriangle {
   double planeTol;    // kMvcPlaneTolerance × twice the (normalized) area
 };
 
-struct MvcCage {
-  double centre[3] = {0, 0, 0};  // normalized = (p − centre) · scale
-  double scale = 1.0;            // 1 / bounding-box diagonal
-  int originalVertexCount = 0;
-  std::vector<int32_t> vertexIds;         // local vertex -> original cage vertex index
-  std::vector<double> x, y, z;            // normalized positions of the local vertices
-  std::vector<int32_t> edgeA, edgeB;      // unique undirected edges (local indices)
+struct MvcCage : NormalizedCage {
   std::vector<MvcTriangle> triangles;     // non-degenerate triangles, sorted by pattern
   int32_t patternStart[9] = {};           // triangles of pattern q: [patternStart[q], patternStart[q+1])
 };
