@@ -143,8 +143,13 @@ export async function bindScene(
     // The binding itself (workers computing, blocks arriving) as a User Timing entry, so tools
     // and tests can tell what the main thread did meanwhile (e.g. 'longtask' entries).
     performance.measure(BIND_MEASURE, { start, end: performance.now() });
+    // The views are built in a task of their own, not after the last block in the same one
+    // (for 1M vertices that is a few hundred ms: the first full frame, normals, bounds).
+    await new Promise((resolve) => setTimeout(resolve, 0));
+    task.check();
     const pose = new CagePose(cage.positions);
-    meshView = new MeshView(interpolator.full(pose.display), Uint32Array.from(mesh.triangles));
+    // The parser's indices are valid (non-negative), so the index buffer is a view of them, not a copy (24 MB at 1M vertices).
+    meshView = new MeshView(interpolator.full(pose.display), new Uint32Array(mesh.triangles.buffer, mesh.triangles.byteOffset, mesh.triangles.length));
     cageView = new CageView(cage.positions, cage.triangles);
     status.done(`bound ${pointCount}×${cageCount}, ${COORDINATE_LABELS[kind]} (${(bytes / 2 ** 20).toFixed(1)} MiB, ${store})`, performance.now() - start);
     if (known) cage.quality = known;
