@@ -16,7 +16,7 @@
 // page ÷ (kernel ÷ workers) — the issue's goal is ≤ 1.3 — as the median of each bind's ratio to
 // the kernel figures measured either side of it.
 import { spawn, spawnSync, type ChildProcess } from 'node:child_process';
-import { readFileSync } from 'node:fs';
+import { readdirSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { chromium, type Page } from 'playwright';
 import { loadCoreModule, type CoreModule } from '../web/core/wasm_module';
@@ -57,8 +57,11 @@ function median(xs: number[]): number {
 }
 const round = (x: number, digits = 2) => Math.round(x * 10 ** digits) / 10 ** digits;
 
-/** Median ns per point–triangle pair of the MVC kernel on 1 thread, `samples` timings of ≥ 0.25 s. */
-function kernelNsPerPair(core: CoreModule, points: Float64Array, cage: Float64Array, triangles: Int32Array, samples: number): number {
+/**
+ * Median ns per point–triangle pair of the MVC kernel on 1 thread, `samples` timings of ≥ 0.25 s:
+ * wall clock, and CPU time of this process (which runs nothing else meanwhile).
+ */
+function kernelNsPerPair(core: CoreModule, points: Float64Array, cage: Float64Array, triangles: Int32Array, samples: number): { wall: number; cpu: number } {
   const n = points.length / 3, c = cage.length / 3, t = triangles.length / 3;
   const copy = (a: Float64Array | Int32Array) => {
     const p = core._malloc(a.byteLength) >>> 0;
@@ -71,9 +74,10 @@ function kernelNsPerPair(core: CoreModule, points: Float64Array, cage: Float64Ar
     if (core._cd_mvc_weights(pp, n, cp, c, tp, t, out) !== 0) throw new Error('kernel failed');
   };
   run(); // warm up
-  const ns: number[] = [];
+  const ns: number[] = [], cpuNs: number[] = [];
   for (let s = 0; s < samples; s++) {
     let calls = 0;
+    const cpu = process.cpuUsage();
     const start = performance.now();
     let now = start;
     do {
@@ -81,10 +85,12 @@ function kernelNsPerPair(core: CoreModule, points: Float64Array, cage: Float64Ar
       calls++;
       now = performance.now();
     } while (now - start < 250);
+    const used = process.cpuUsage(cpu);
     ns.push(((now - start) * 1e6) / (calls * n * t));
+    cpuNs.push(((used.user + used.system) * 1e3) / (calls * n * t));
   }
   for (const p of [pp, cp, tp, out]) core._free(p);
-  return median(ns);
+  return { wall: median(ns), cpu: median(cpuNs) };
 }
 
 /** Every `stride`-th point, about `count` of them. */
@@ -96,10 +102,59 @@ function strided(positions: Float64Array, count: number): Float64Array {
   return out;
 }
 
+/** Waits until the page is idle, with the new scene drawn (software WebGL: drawing a large mesh
+ *  takes a few hundred ms of CPU, which must not overlap the next kernel timing). */
+/**
+ * CPU seconds used so far by the page's workers and by its main thread: the DedicatedWorker and
+ * main threads of the renderer processes this bench started (Linux /proc; null elsewhere). Under
+ * load from other processes the wall-clock ratio says little; this says what the workers spent.
+ */
+function pageCpuSeconds(): { workers: number; main: number } | null {
+  try {
+    const tick = 0.01; // USER_HZ
+    const children = new Map<number, number[]>();
+    const cmd = new Map<number, string>();
+    for (const d of readdirSync('/proc')) {
+      if (!/^\d+$/.test(d)) continue;
+      try {
+        const stat = readFileSync(`/proc/${d}/stat`, 'utf8');
+        const ppid = Number(stat.slice(stat.lastIndexOf(')') + 2).split(' ')[1]);
+        children.set(ppid, [...(children.get(ppid) ?? []), Number(d)]);
+        cmd.set(Number(d), readFileSync(`/proc/${d}/cmdline`, 'utf8'));
+      } catch {
+        // gone
+      }
+    }
+    const mine: number[] = [];
+    const walk = (pid: number) => (children.get(pid) ?? []).forEach((c) => (mine.push(c), walk(c)));
+    walk(process.pid);
+    let workers = 0, main = 0;
+    for (const pid of mine.filter((p) => cmd.get(p)?.includes('--type=renderer'))) {
+      for (const tid of readdirSync(`/proc/${pid}/task`)) {
+        try {
+          const stat = readFileSync(`/proc/${pid}/task/${tid}/stat`, 'utf8');
+          const comm = stat.slice(stat.indexOf('(') + 1, stat.lastIndexOf(')'));
+          const f = stat.slice(stat.lastIndexOf(')') + 2).split(' ');
+          const seconds = (Number(f[11]) + Number(f[12])) * tick;
+          if (comm.startsWith('DedicatedWorker')) workers += seconds;
+          else if (tid === String(pid)) main += seconds;
+        } catch {
+          // gone
+        }
+      }
+    }
+    return { workers, main };
+  } catch {
+    return null;
+  }
+}
+
 async function waitIdle(page: Page, what: string) {
   await page.evaluate(() => window.cageApp.ready());
   const error = await page.evaluate(() => window.cageApp.state().error);
   if (error) throw new Error(`${what}: ${error}`);
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  await new Promise((r) => setTimeout(r, 500));
 }
 
 /** Seconds of the last status-line step starting with `prefix` ("bound …", "cage checked"), or null. */
@@ -171,19 +226,27 @@ async function main() {
       // 1M binds take seconds each in this software-rendered page: fewer repetitions.
       const count = n > 500_000 ? Math.max(2, Math.ceil(reps / 2)) : reps;
       const seconds: number[] = [];
-      const kernelNs: number[] = [kernel()];
+      const kernels = [kernel()];
       const ratios: number[] = [];
+      let workerCpu = 0, mainCpu = 0, cpuKnown = true;
       for (let r = 0; r < count; r++) {
+        const before = pageCpuSeconds();
         const ok = await page.evaluate((text) => window.cageApp.loadFile('cage.obj', new TextEncoder().encode(text), 'cage'), cageObj);
         if (!ok) throw new Error('opening the cage again failed');
+        await page.evaluate(() => window.cageApp.ready());
+        const after = pageCpuSeconds(); // before the new scene is drawn (waitIdle)
+        if (before && after) (workerCpu += after.workers - before.workers), (mainCpu += after.main - before.main);
+        else cpuKnown = false;
         await waitIdle(page, 'binding again');
         const s = await boundSeconds(page);
         seconds.push(s);
-        kernelNs.push(kernel());
-        const around = (kernelNs[r] + kernelNs[r + 1]) / 2;
+        kernels.push(kernel());
+        const around = (kernels[r].wall + kernels[r + 1].wall) / 2;
         ratios.push((s * 1e9) / pairs / (around / workers));
-        console.error(`${name}: bind ${r + 1}/${count}: ${s} s, kernel ${kernelNs[r + 1].toFixed(2)} ns/pair, ratio ${ratios[r].toFixed(2)}`);
+        console.error(`${name}: bind ${r + 1}/${count}: ${s} s, kernel ${kernels[r + 1].wall.toFixed(2)} ns/pair, ratio ${ratios[r].toFixed(2)}`);
       }
+      const kernelNs = kernels.map((k) => k.wall);
+      const kernelCpuNs = median(kernels.map((k) => k.cpu));
       await page.close();
       const pageNs = (median(seconds) * 1e9) / pairs;
       const row = {
@@ -210,6 +273,12 @@ async function main() {
           worker_wasm: opened.peak.workerWasmBytes.map((b) => Math.round(b / 2 ** 20)),
           page_js: opened.peak.jsHeapBytes === null ? null : Math.round(opened.peak.jsHeapBytes / 2 ** 20),
         },
+        // CPU time (Linux /proc): what the page's workers spent per pair against the kernel's
+        // CPU per pair, and the page main thread's CPU during the binds, per bind.
+        kernel_cpu_ns_per_pair: round(kernelCpuNs),
+        page_workers_cpu_ns_per_pair: cpuKnown ? round((workerCpu * 1e9) / (count * pairs)) : null,
+        page_workers_cpu_over_kernel_cpu: cpuKnown ? round((workerCpu * 1e9) / (count * pairs) / kernelCpuNs, 3) : null,
+        page_main_thread_cpu_s_per_bind: cpuKnown ? round(mainCpu / count, 3) : null,
       };
       console.error(JSON.stringify(row));
       rows.push(row);

@@ -85,14 +85,17 @@ export async function bindScene(
   // The cage check runs beside the binding, in one worker (bindChunks gives that worker no
   // chunks until it is done); binding the same mesh and cage again reuses its report.
   let known = checks.find(mesh, cage);
+  let checkedAt = 0;
   const quality = known
     ? null
-    : pool.request('evaluateCage', {
-        meshPositions: mesh.positions.slice(),
-        meshTriangles: mesh.triangles.slice(),
-        cagePositions: cage.positions.slice(),
-        cageTriangles: cage.triangles.slice(),
-      });
+    : pool
+        .request('evaluateCage', {
+          meshPositions: mesh.positions.slice(),
+          meshTriangles: mesh.triangles.slice(),
+          cagePositions: cage.positions.slice(),
+          cageTriangles: cage.triangles.slice(),
+        })
+        .then((report) => ((checkedAt = performance.now()), report));
   quality?.catch(() => undefined); // awaited below; a bind failure must not leave it unhandled
   // Checking the cage against a large mesh takes about as much worker memory as the weights
   // take here (0.5 GB each for a million vertices): then it runs first, and its worker is
@@ -157,7 +160,7 @@ export async function bindScene(
       status.progress('Checking the cage against the mesh…');
       const report = await quality!;
       task.check();
-      status.done('cage checked', performance.now() - start);
+      status.done('cage checked', checkedAt - start); // it may have finished before the binding
       checks.remember(mesh, cage, report);
       cage.quality = report;
     }

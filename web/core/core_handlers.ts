@@ -9,6 +9,7 @@ import { coordinateColumns, type CoordinateKind } from './coordinate_kind';
 import { evaluateCage, generateCage } from './cage';
 import { prepareCage } from './cage_checks';
 import { encodeWeights16, type WeightStore } from './weight_store';
+import { warmUpKernel } from './kernel_warm_up';
 
 /**
  * Points per wasm call when binding: at least the pool's largest chunk (scene_builder.ts), so a
@@ -31,8 +32,10 @@ export async function handleRequest(
     case 'parse':
       return readMeshFile(request.name, new Uint8Array(request.bytes));
     case 'mvc':
+      if (request.points.length > 0) warmUpKernel(core, 'mvc');
       return bindPoints(core, request.points, request.cageVertices, request.cageTriangles, progress, 'mvc', request.order, BIND_SLICE_POINTS, request.store);
     case 'green':
+      if (request.points.length > 0) warmUpKernel(core, 'green');
       return bindPoints(core, request.points, request.cageVertices, request.cageTriangles, progress, 'green', request.order);
     case 'generateCage':
       return generateCage(core, request.positions, request.triangles, request.settings, (step, fraction) => {
