@@ -136,6 +136,22 @@ inline void dump(const Cage& cage, const std::vector<double>& P) {
 }
 
 
+// The checks every kernel's status must pass: in range; the one the arguments call for
+// (InvalidArgument for a bad index before NonFiniteInput before EmptyMesh); for valid
+// arguments Ok, EmptyMesh (all triangles degenerate) or NonFiniteInput (a cage wider than
+// DBL_MAX).
+inline void requireCoordinateStatus(cagedeform::Status status, const Cage& cage, const std::vector<double>& P) {
+  const int code = static_cast<int>(status);
+  require(code >= 0 && code <= static_cast<int>(Status::InternalError), "status out of range", code);
+  const Status expected = expectedStatus(cage, P);
+  if (expected != Status::Ok) {
+    require(status == expected, "status differs from the argument checks", code);
+  } else {
+    require(status == Status::Ok || status == Status::EmptyMesh || status == Status::NonFiniteInput,
+            "unexpected status for valid arguments", code);
+  }
+}
+
 // Decodes [mode] [scale] cage [#points] points (mvc_fuzz.cpp's layout). near[p]: false for a
 // far-away point.
 struct CoordinateCase {

@@ -56,15 +56,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const size_t rows = static_cast<size_t>(nC) + nT;
   std::vector<float> G(rows * nP + 1, -7.0f);
   const Status status = cagedeform::greenCoordinates(P.data(), nP, cage.V.data(), nC, cage.F.data(), nT, G.data());
-  const int code = static_cast<int>(status);
-  require(code >= 0 && code <= static_cast<int>(Status::InternalError), "status out of range", code);
-  const Status expected = expectedStatus(cage, P);
-  if (expected != Status::Ok) {
-    require(status == expected, "status differs from the argument checks", code);
-  } else {
-    require(status == Status::Ok || status == Status::EmptyMesh || status == Status::NonFiniteInput,
-            "unexpected status for valid arguments", code);
-  }
+  requireCoordinateStatus(status, cage, P);
   std::vector<double> R(rows * nP + 1, -7.0);
   const Status reference =
       cagedeform::greenCoordinatesReference(P.data(), nP, cage.V.data(), nC, cage.F.data(), nT, R.data());

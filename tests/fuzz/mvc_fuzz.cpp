@@ -39,16 +39,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::vector<float> W(static_cast<size_t>(nC) * nP + 1, -7.0f);
   const Status status =
       cagedeform::meanValueCoordinates(P.data(), nP, cage.V.data(), nC, cage.F.data(), nT, W.data());
-  const int code = static_cast<int>(status);
-  require(code >= 0 && code <= static_cast<int>(Status::InternalError), "status out of range", code);
-  const Status expected = expectedStatus(cage, P);
-  if (expected != Status::Ok) {
-    require(status == expected, "status differs from the argument checks", code);
-  } else {
-    // All triangles degenerate: EmptyMesh; a cage wider than DBL_MAX: NonFiniteInput.
-    require(status == Status::Ok || status == Status::EmptyMesh || status == Status::NonFiniteInput,
-            "unexpected status for valid arguments", code);
-  }
+  requireCoordinateStatus(status, cage, P);
 
   std::vector<double> R(static_cast<size_t>(nC) * nP + 1, -7.0);
   const Status reference =
