@@ -2,12 +2,15 @@
 // for every fixture mesh (or every mesh of ../shared/data/meshes with --shared), and for
 // bunny.obj Loop-subdivided once (~151k vertices), the >= 100k-vertex case whose target is
 // <= 1 s; at s_F = 0.5 or at each of the --faces counts. Also rates each cage (closed,
-// manifold, outward, inside, intersections, meanDistance, hausdorff, volumeRatio). Prints one
-// JSON object; `cpuSeconds` (process CPU time) is the figure to trust on a busy machine,
-// `seconds` are the core's steady-clock steps.
+// manifold, outward, inside, intersections, meanDistance, hausdorff, volumeRatio), and the
+// reference cages beside the meshes (<mesh>_cage<N>.obj by nested cages, <mesh>_lazycage<N>.obj)
+// the same way. Prints one JSON object, and with --faces a Markdown table on stderr;
+// `cpuSeconds` (process CPU time) is the figure to trust on a busy machine, `seconds` are
+// the core's steady-clock steps.
 //
-//   bash wasm/build.sh && npx tsx bench/cage_wasm.bench.ts [--runs 3] [--sparseness 0.5] [--faces 300,500,1000] [--shared 1]
+//   bash wasm/build.sh && npx tsx bench/cage_wasm.bench.ts [--runs 3] [--sparseness 0.5] [--faces 300,500,1000] [--shared 1] [--only bunny,spot]
 //   --faces N[,M...]  target face count mode instead of s_F, one result per count
+//   --only A[,B...]   only the meshes whose names contain one of these
 import { existsSync, readFileSync, readdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { evaluateCage, generateCage, type CageSettings } from '../web/core/cage';
@@ -25,6 +28,8 @@ const settings: CageSettings[] = faceCounts.length
 const fixtures = fileURLToPath(new URL('../tests/fixtures/', import.meta.url));
 const sharedMeshes = fileURLToPath(new URL('../../shared/data/meshes/', import.meta.url));
 const meshDir = args.get('shared') && existsSync(sharedMeshes) ? sharedMeshes : fixtures;
+const cageDir = meshDir === fixtures ? fixtures : fileURLToPath(new URL('../../shared/data/cages/', import.meta.url));
+const only = (args.get('only') ?? '').split(',').filter((s) => s !== '');
 
 interface Mesh {
   positions: Float64Array;
@@ -88,13 +93,25 @@ const median = (xs: number[]) => [...xs].sort((p, q) => p - q)[Math.floor(xs.len
 
 const core = await loadCoreModule({ wasmBinary: readFileSync(new URL('../web/core/generated/cagedeform_core.wasm', import.meta.url)) });
 const cases: { name: string; mesh: Mesh }[] = readdirSync(meshDir)
-  .filter((f) => f.endsWith('.obj') && !f.includes('cage'))
+  // Cages among the fixtures: the reference cages and the generator fixtures (spot_faces300_generator1_…).
+  .filter((f) => f.endsWith('.obj') && !f.includes('cage') && !f.includes('generator'))
+  .filter((f) => only.length === 0 || only.some((o) => f.includes(o)))
   .sort()
   .map((f) => ({ name: f.replace(/\.obj$/, ''), mesh: readObj(meshDir + f) }));
-cases.push({ name: 'bunny-loop1', mesh: loopSubdivide(readObj(fixtures + 'bunny.obj')) });
+if (only.length === 0 || only.some((o) => 'bunny-loop1'.includes(o)))
+  cases.push({ name: 'bunny-loop1', mesh: loopSubdivide(readObj(fixtures + 'bunny.obj')) });
+
+type Quality = ReturnType<typeof evaluateCage>;
+const valid = (q: Quality) => q.closed && q.manifold && q.outward && q.insideFraction === 1 && q.intersections === 0 && q.selfIntersections === 0;
+/** One table cell: mean distance / Hausdorff / volume ratio (faces[, CPU seconds]), "!" for a broken promise. */
+const cell = (q: Quality, faces: number, cpuSeconds?: number) =>
+  `${q.meanDistance.toFixed(4)} / ${q.hausdorff.toFixed(3)} / ${q.volumeRatio.toFixed(2)} (${faces}${cpuSeconds === undefined ? '' : `, ${cpuSeconds.toFixed(2)} s`})${valid(q) ? '' : ' !'}`;
+const rows: string[] = [];
 
 const results = [];
+const references = [];
 for (const { name, mesh } of cases) {
+  const cells: string[] = [];
   for (const params of settings) {
     const steps: Record<string, number[]> = {};
     const wall: number[] = [], cpu: number[] = [];
@@ -129,8 +146,25 @@ for (const { name, mesh } of cases) {
       hausdorff: Number(q.hausdorff.toFixed(5)),
       volumeRatio: Number(q.volumeRatio.toFixed(4)),
     });
+    cells.push(cell(q, cage.triangles.length / 3, median(cpu)));
     console.error(`${name} ${JSON.stringify(params)}: ${median(wall).toFixed(3)} s wall, ${median(cpu).toFixed(3)} s cpu`);
   }
+  const nested: string[] = [], lazy: string[] = [];
+  const referenceFiles = existsSync(cageDir) ? readdirSync(cageDir).filter((f) => /^(.*)_(cage|lazycage)\d+\.obj$/.exec(f)?.[1] === name).sort() : [];
+  for (const file of referenceFiles) {
+    const ref = readObj(cageDir + file);
+    const q = evaluateCage(core, mesh.positions, mesh.triangles, ref.positions, ref.triangles);
+    const faces = ref.triangles.length / 3;
+    references.push({ mesh: name, file, faces, meanDistance: Number(q.meanDistance.toFixed(5)), hausdorff: Number(q.hausdorff.toFixed(5)), volumeRatio: Number(q.volumeRatio.toFixed(4)), valid: valid(q) });
+    (file.includes('_lazycage') ? lazy : nested).push(cell(q, faces));
+  }
+  rows.push(`| ${name} | ${cells.join(' | ')} | ${nested.join('<br>') || '–'} | ${lazy.join('<br>') || '–'} |`);
+}
+if (faceCounts.length) {
+  console.error('\nmean distance / Hausdorff (over the bbox diagonal) / volume ratio (faces, CPU seconds); ! = broken promise');
+  console.error(`| mesh | ${faceCounts.map((f) => `${f} faces`).join(' | ')} | nested cages | lazy cage |`);
+  console.error(`|---|${faceCounts.map(() => '---|').join('')}---|---|`);
+  for (const row of rows) console.error(row);
 }
 // One line: scripts/bench.sh keeps the last line of each benchmark.
-console.log(JSON.stringify({ bench: 'cage_wasm', settings, runs, meshes: meshDir === fixtures ? 'tests/fixtures' : '../shared/data/meshes', node: process.version, results }));
+console.log(JSON.stringify({ bench: 'cage_wasm', settings, runs, meshes: meshDir === fixtures ? 'tests/fixtures' : '../shared/data/meshes', node: process.version, results, references }));

@@ -35,6 +35,19 @@ std::vector<std::string> listObj(const std::string& dir) {
   return names;
 }
 
+// <stem>_cage<N>.obj (nested cages) or <stem>_lazycage<N>.obj; not the generator fixtures
+// such as spot_cage300_generator2_c85bf92.obj.
+bool isReferenceCage(const std::string& file, const std::string& stem) {
+  for (const std::string prefix : {stem + "_cage", stem + "_lazycage"}) {
+    if (file.rfind(prefix, 0) != 0 || file.size() <= prefix.size() + 4) continue;
+    const std::string digits = file.substr(prefix.size(), file.size() - prefix.size() - 4);
+    if (file.compare(file.size() - 4, 4, ".obj") == 0 &&
+        std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+      return true;
+  }
+  return false;
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
@@ -82,7 +95,7 @@ int main(int argc, char** argv) {
     cageDir = meshDir;
     names.clear();
     for (const std::string& n : listObj(meshDir))
-      if (n.find("cage") == std::string::npos) names.push_back(n);
+      if (n.find("cage") == std::string::npos && n.find("generator") == std::string::npos) names.push_back(n);
     cageFiles = listObj(meshDir);
   }
 
@@ -157,7 +170,7 @@ int main(int argc, char** argv) {
     bool firstRef = true;
     std::string nested, lazy;
     for (const std::string& file : cageFiles) {
-      if (file.rfind(stem + "_cage", 0) != 0 && file.rfind(stem + "_lazycage", 0) != 0) continue;
+      if (!isReferenceCage(file, stem)) continue;
       const TriangleMesh ref = testing::readObj(cageDir + "/" + file);
       CageQuality q;
       const Status st = evaluateCage(mesh, ref, q);

@@ -4,12 +4,13 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import {
   CAGE_GENERATOR_MIN_VERSION, CAGE_GENERATOR_VERSION, CAGE_SETTINGS_LIMITS, DEFAULT_CAGE_SETTINGS, cageSettingsFromLegacy,
-  cageSettingsProblem, checkCageSettings, generateCage, type CageSettings,
+  cageSettingsProblem, checkCageSettings, evaluateCage, generateCage, type CageSettings,
 } from '../../web/core/cage';
 import { CoreError } from '../../web/core/status';
 import { decodeShareLink, encodeShareLink } from '../../web/core/share_link';
 import { parseObj } from '../../web/core/obj_parser';
-import { upgradeSession } from '../../web/app/session_format';
+import { sessionOf, upgradeSession } from '../../web/app/session_format';
+import type { ShownState } from '../../web/app/documents';
 import { fixturePath, loadCoreForTests } from './support/load_core';
 
 
@@ -53,7 +54,7 @@ describe('cage generator versions', () => {
   it('accepts versions 1 to the current one, refuses others with a reason', () => {
     for (const generator of [CAGE_GENERATOR_MIN_VERSION, CAGE_GENERATOR_VERSION]) expect(cageSettingsProblem({ kind: 'faces', value: 300, generator })).toBeNull();
     for (const generator of [0, 1.5, NaN, '1']) expect(cageSettingsProblem({ kind: 'faces', value: 300, generator })).toMatch(/generator version .* is not a whole number/);
-    expect(cageSettingsProblem({ kind: 'faces', value: 300, generator: CAGE_GENERATOR_VERSION + 1 })).toMatch(/generator version 3 is newer than this app's .*update the app/);
+    expect(cageSettingsProblem({ kind: 'faces', value: 300, generator: CAGE_GENERATOR_VERSION + 1 })).toMatch(new RegExp(`generator version ${CAGE_GENERATOR_VERSION + 1} is newer than this app's .*update the app`));
   });
 
   it('the current version is the wasm core\'s default', async () => {
@@ -75,6 +76,23 @@ describe('cage generator versions', () => {
     expect(v2.positions.length === v1.positions.length && v2.positions.every((x, i) => x === v1.positions[i])).toBe(false);
   });
 
+  it('version 2 rebuilds the cage of a link made at commit c85bf92 exactly, version 3 a tighter one', async () => {
+    // The fixture was written by the c85bf92 build (generator 2, the default then) for
+    // { kind: 'faces', value: 300 } on spot.obj.
+    const core = await loadCoreForTests();
+    const mesh = parseObj('spot.obj', readFileSync(fixturePath('spot.obj')));
+    const reference = parseObj('ref.obj', readFileSync(fixturePath('spot_cage300_generator2_c85bf92.obj')));
+    const v2 = generateCage(core, mesh.positions, mesh.triangles, { kind: 'faces', value: 300, generator: 2 });
+    expect(Array.from(v2.triangles)).toEqual(Array.from(reference.triangles));
+    expect(Array.from(v2.positions)).toEqual(Array.from(reference.positions));
+    const v3 = generateCage(core, mesh.positions, mesh.triangles, { kind: 'faces', value: 300, generator: 3 });
+    const rate = (cage: { positions: Float64Array; triangles: Int32Array }) => evaluateCage(core, mesh.positions, mesh.triangles, cage.positions, cage.triangles);
+    const q2 = rate(v2), q3 = rate(v3);
+    expect(q3).toMatchObject({ closed: true, manifold: true, outward: true, insideFraction: 1, intersections: 0, selfIntersections: 0 });
+    expect(q3.meanDistance).toBeLessThan(q2.meanDistance);
+    expect(q3.volumeRatio).toBeLessThan(q2.volumeRatio);
+  });
+
   it('links record the version: format 2 without it means 2, with it the version written', async () => {
     const rest = new Float64Array([0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1]);
     const pose = (settings: CageSettings, version: 1 | 2) => ({
@@ -83,15 +101,15 @@ describe('cage generator versions', () => {
       restCage: rest, cagePositions: rest,
     });
     for (const version of [1, 2] as const) {
-      for (const generator of [1, 2]) {
+      for (const generator of [1, 2, 3]) {
         const link = await decodeShareLink(await encodeShareLink(pose({ kind: 'faces', value: 300, generator }, version)));
         expect(link.cage).toEqual({ kind: 'generated', settings: { kind: 'faces', value: 300, generator } });
       }
     }
     // Settings without a version are today's generator, and a format-2 link of them is as before.
     const plain = await encodeShareLink(pose({ kind: 'faces', value: 300 }, 2));
-    expect(plain).toBe(await encodeShareLink(pose({ kind: 'faces', value: 300, generator: 2 }, 2)));
-    expect((await decodeShareLink(plain)).cage).toEqual({ kind: 'generated', settings: { kind: 'faces', value: 300, generator: 2 } });
+    expect(plain).toBe(await encodeShareLink(pose({ kind: 'faces', value: 300, generator: CAGE_GENERATOR_VERSION }, 2)));
+    expect((await decodeShareLink(plain)).cage).toEqual({ kind: 'generated', settings: { kind: 'faces', value: 300, generator: CAGE_GENERATOR_VERSION } });
   });
 });
 
@@ -155,6 +173,17 @@ describe('links and sessions made before CageSettings', () => {
     expect(upgradeSession(at(4, faces))?.cage.settings).toEqual({ ...faces, generator: 2 });
     expect(upgradeSession(at(4, { ...faces, generator: 1 }))?.cage.settings).toEqual({ ...faces, generator: 1 });
     expect(upgradeSession(at(4, { ...faces, generator: 99 }))).toBeNull();
+  });
+
+  it('saves the generator version with a generated cage, so the session reopens with today\'s generator', () => {
+    const shown = {
+      mesh: { origin: { kind: 'sample', id: 'spot' }, mesh: { name: 'spot.obj' } },
+      cage: { name: 'generated cage', source: 'generated', positions: new Float64Array(12), triangles: new Int32Array(12), settings: { kind: 'faces', value: 300 } },
+      pose: { positions: new Float64Array(12) }, camera: { position: [0, 0, 3], target: [0, 0, 0] }, coordinates: 'mvc',
+    } as unknown as ShownState;
+    const saved = sessionOf(shown);
+    expect(saved.cage.settings).toEqual({ kind: 'faces', value: 300, generator: CAGE_GENERATOR_VERSION });
+    expect(upgradeSession(saved)?.cage.settings).toEqual({ kind: 'faces', value: 300, generator: CAGE_GENERATOR_VERSION });
   });
 
   it('opens a version 3 session (before keys) without an animation, and keeps a version 4 one', () => {

@@ -6,8 +6,8 @@
 //   4: animation = { settings, playhead, keys } (optional)
 // Generated cages' settings name their generator version (CageSettings.generator); records of
 // versions 1-3 predate the tighter cages (generator 1), version 4 records without it are
-// generator 2. The cage itself is stored, so this matters for links made from a restored session.
-import { cageSettingsFromLegacy, cageSettingsProblem, withCageGenerator, type CageSettings } from '../core/cage';
+// generator 2 (records are written with it since generator 3). The cage itself is stored, so this matters for links made from a restored session.
+import { CAGE_GENERATOR_VERSION, cageSettingsFromLegacy, cageSettingsProblem, withCageGenerator, type CageSettings } from '../core/cage';
 import { DEFAULT_COORDINATE_KIND, isCoordinateKind, type CoordinateKind } from '../core/coordinate_kind';
 import type { PoseSnapshot } from './cage_pose';
 import type { CageDocument, CageSource, ShownState } from './documents';
@@ -47,7 +47,11 @@ export function sessionOf(state: ShownState): SavedSession {
   return {
     version: SESSION_VERSION,
     mesh: origin.kind === 'file' ? { kind: 'file', name: mesh.mesh.name, bytes: origin.bytes } : origin,
-    cage: { name: cage.name, source: cage.source, positions: cage.positions, triangles: cage.triangles, settings: cage.settings, sha256: cage.sha256 },
+    // The generator version is written out: a record without it reads as generator 2.
+    cage: {
+      name: cage.name, source: cage.source, positions: cage.positions, triangles: cage.triangles,
+      settings: cage.settings && withCageGenerator(cage.settings, CAGE_GENERATOR_VERSION), sha256: cage.sha256,
+    },
     pose: state.pose,
     camera: { position: camera.position, target: camera.target, up: camera.up ?? [0, 1, 0] },
     coordinates: state.coordinates,

@@ -12,6 +12,8 @@
 #include "cage/manifold_voxels.h"
 #include "cage/mesh_components.h"
 #include "cage/pca_frame.h"
+#include "cage/point_triangle_distance.h"
+#include "cage/pull_toward_mesh.h"
 #include "cage/simplify_cage.h"
 #include "cage/tighten_cage.h"
 #include "cage/voxelize.h"
@@ -99,6 +101,37 @@ TEST(EncloseCage, BacksOffAShrunkenCageUntilItEncloses) {
   }
 }
 
+TEST(PullTowardMesh, MovesEachFarVertexStraightToTheClearanceAndTheBackOffKeepsMostOfIt) {
+  const VoxelCase s = voxelCage("bunny-small.obj", 16);
+  const CageQuality voxel = expectValid(s, s.V, s.F);
+  const double clearance = 0.005 * s.bvh.bounds().diagonal();
+  std::vector<Vec3> P1 = s.V;
+  pullTowardMesh(s.bvh, clearance, P1);
+  int moved = 0;
+  for (size_t v = 0; v < P1.size(); ++v) {
+    Triangle3 nearest;
+    const double before = std::sqrt(s.bvh.squaredDistance(s.V[v], nearest));
+    const double after = std::sqrt(s.bvh.squaredDistance(P1[v]));
+    if (before <= clearance) {
+      EXPECT_EQ(P1[v], s.V[v]) << v;  // already close enough: untouched
+      continue;
+    }
+    ++moved;
+    EXPECT_NEAR(after, clearance, 1e-9) << v;
+    // On the segment to the nearest mesh point it had.
+    const Vec3 toNearest = closestPointOnTriangle(s.V[v], nearest) - s.V[v];
+    EXPECT_LT(toNearest.normalized().cross((P1[v] - s.V[v]).normalized()).norm(), 1e-9) << v;
+  }
+  EXPECT_GT(moved, static_cast<int>(P1.size()) / 2);
+  std::vector<Vec3> P;
+  EncloseStats stats;
+  ASSERT_EQ(encloseCage(s.bvh, s.reps, s.tol, s.F, s.V, P1, P, stats, Progress()), Status::Ok);
+  EXPECT_FALSE(stats.fellBack);
+  const CageQuality q = expectValid(s, P, s.F);
+  EXPECT_LT(q.meanDistance, 0.7 * voxel.meanDistance);
+  EXPECT_LT(q.volumeRatio, voxel.volumeRatio);
+}
+
 TEST(EncloseCage, KeepsAValidCageUnchanged) {
   const VoxelCase s = voxelCage("cow.obj", 12);
   std::vector<Vec3> P;
@@ -164,7 +197,11 @@ TEST(TightenCage, MovesVerticesCloserButNotBelowTheClearance) {
   const CageQuality before = expectValid(s, V, F);
   const double clearance = 0.01 * s.bvh.bounds().diagonal();
   TightenStats stats;
-  ASSERT_EQ(tightenCage(s.bvh, s.reps, s.tol, clearance, 4, 4, V, F, stats, Progress()), Status::Ok);
+  TightenOptions options;
+  options.clearance = clearance;
+  options.sweeps = 4;
+  options.halvings = 4;
+  ASSERT_EQ(tightenCage(s.bvh, s.reps, s.tol, options, V, F, stats, Progress()), Status::Ok);
   EXPECT_GT(stats.moves, static_cast<int>(V.size()) / 2);
   const CageQuality after = expectValid(s, V, F);
   EXPECT_LT(after.meanDistance, 0.7 * before.meanDistance);

@@ -73,9 +73,10 @@ std::vector<Case> fixtureCases() {
 
 INSTANTIATE_TEST_SUITE_P(Fixtures, FixtureCage, ::testing::ValuesIn(fixtureCases()), caseName);
 
-// Tightness at 500 target faces, as a regression bound. The goal (issue 13, at or below the
-// nested cages of Sacht et al. 2015) is a mean distance <= 0.012 of the diagonal and a volume
-// ratio <= 1.30, met on every fixture (on the shared meshes all but knight's 1.35 volume).
+// Tightness at 500 target faces. The goal (issue 13) is a mean distance <= 0.012 of the
+// diagonal and a volume ratio <= 1.30, at or below the nested cages of Sacht et al. 2015; the
+// bounds below are tighter, as a regression guard: generator 3 measured (2026-12-15) plus
+// about 10 % (distance) and 0.03 (volume). Generator 2 measured 0.0076-0.0105 and 1.11-1.23.
 struct Tightness {
   const char* mesh;
   double meanDistance, volumeRatio;
@@ -83,34 +84,62 @@ struct Tightness {
 
 class FixtureTightness : public ::testing::TestWithParam<Tightness> {};
 
-TEST_P(FixtureTightness, At500FacesStaysWithinTheBound) {
-  const Tightness& bound = GetParam();
-  const TriangleMesh mesh = testing::readObj(testing::fixturePath(bound.mesh));
+CageQuality cageAt500(const TriangleMesh& mesh) {
   CageParams params;
   params.targetFaces = 500;
   TriangleMesh cage;
   CageTimings timings;
-  ASSERT_EQ(generateCage(mesh, params, cage, timings), Status::Ok);
   CageQuality q;
+  EXPECT_EQ(generateCage(mesh, params, cage, timings), Status::Ok);
   cagedeform::testing::expectEnclosingCage(mesh, cage, &q);
   EXPECT_LE(cage.triangleCount(), 500);
+  return q;
+}
+
+TEST_P(FixtureTightness, At500FacesStaysWithinTheBound) {
+  const Tightness& bound = GetParam();
+  const TriangleMesh mesh = testing::readObj(testing::fixturePath(bound.mesh));
+  const CageQuality q = cageAt500(mesh);
   EXPECT_LE(q.meanDistance, bound.meanDistance);
   EXPECT_LE(q.volumeRatio, bound.volumeRatio);
+  EXPECT_LE(q.meanDistance, 0.012);  // the goal itself
+  EXPECT_LE(q.volumeRatio, 1.30);
   EXPECT_GT(q.volumeRatio, 1.0);  // it encloses the mesh, so it cannot hold less
 }
 
 INSTANTIATE_TEST_SUITE_P(Fixtures, FixtureTightness,
-                         ::testing::Values(Tightness{"spot.obj", 0.012, 1.30}, Tightness{"cow.obj", 0.012, 1.30},
-                                           Tightness{"camel.obj", 0.012, 1.30}, Tightness{"man.obj", 0.012, 1.30},
-                                           Tightness{"diplodocus.obj", 0.012, 1.30}, Tightness{"bunny.obj", 0.012, 1.30},
-                                           Tightness{"bunny-small.obj", 0.012, 1.30},
-                                           Tightness{"chinese-dragon.obj", 0.012, 1.30}, Tightness{"horse.obj", 0.012, 1.30}),
+                         ::testing::Values(Tightness{"spot.obj", 0.0071, 1.11}, Tightness{"cow.obj", 0.0061, 1.16},
+                                           Tightness{"camel.obj", 0.0063, 1.22}, Tightness{"man.obj", 0.0054, 1.25},
+                                           Tightness{"diplodocus.obj", 0.0051, 1.16}, Tightness{"bunny.obj", 0.0073, 1.11},
+                                           Tightness{"bunny-small.obj", 0.0064, 1.10},
+                                           Tightness{"chinese-dragon.obj", 0.0078, 1.22}, Tightness{"horse.obj", 0.0061, 1.17}),
                          [](const ::testing::TestParamInfo<Tightness>& info) {
                            std::string name = info.param.mesh;
                            for (char& c : name)
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return name;
                          });
+
+// Against the independent reference: the nested cages at 500 faces of the fixture meshes,
+// rated by the same evaluateCage. Ours must be at least as tight in distance and volume.
+class AgainstNestedCage : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(AgainstNestedCage, At500FacesAtOrBelowTheNestedCage) {
+  const std::string stem = GetParam();
+  const TriangleMesh mesh = testing::readObj(testing::fixturePath(stem + ".obj"));
+  const TriangleMesh nested = testing::readObj(testing::fixturePath(stem + "_cage500.obj"));
+  CageQuality reference;
+  ASSERT_EQ(evaluateCage(mesh, nested, reference), Status::Ok);
+  ASSERT_GE(nested.triangleCount(), 490);  // the reference is a 500-face cage
+  const CageQuality q = cageAt500(mesh);
+  EXPECT_LE(q.meanDistance, reference.meanDistance);
+  EXPECT_LE(q.volumeRatio, reference.volumeRatio);
+  std::printf("    %s: ours %.4f / %.3f, nested %.4f / %.3f\n", stem.c_str(), q.meanDistance, q.volumeRatio,
+              reference.meanDistance, reference.volumeRatio);
+}
+
+INSTANTIATE_TEST_SUITE_P(Fixtures, AgainstNestedCage, ::testing::Values("spot", "bunny", "diplodocus"),
+                         [](const ::testing::TestParamInfo<const char*>& info) { return std::string(info.param); });
 
 }  // namespace
 }  // namespace cagedeform

@@ -14,6 +14,7 @@
 #include "cage/mesh_components.h"
 #include "cage/normalize_coordinates.h"
 #include "cage/pca_frame.h"
+#include "cage/pull_toward_mesh.h"
 #include "cage/simplify_cage.h"
 #include "cage/smooth_cage.h"
 #include "cage/tighten_cage.h"
@@ -36,13 +37,27 @@ struct GeneratorConstants {
   double clearance;  // shrink-wrap clearance, relative to the mean cage edge
   int tightenSweeps;
   int tightenHalvings;  // times a refused shrink-wrap step is halved and retried
+  bool towardNearest;   // the shrink-wrap tries the straight line to the nearest mesh point first
+  // With a target: the smoothed voxel cage is pulled toward the mesh to this fraction of its
+  // mean edge before the enclosure back-off (pull_toward_mesh.h); 0: not.
+  double pullClearance;
 };
 constexpr GeneratorConstants kGenerators[] = {
-    {3, 0, 0.1, 4, 2},         // version 1
-    {30, 15000, 0.02, 8, 4},   // version 2
+    {3, 0, 0.1, 4, 2, false, 0.0},          // version 1
+    {30, 15000, 0.02, 8, 4, false, 0.0},    // version 2
+    {30, 15000, 0.02, 8, 4, true, 0.5},     // version 3
 };
 static_assert(sizeof(kGenerators) / sizeof(kGenerators[0]) == kCageGeneratorVersion - kCageGeneratorMinVersion + 1,
               "one set of constants per generator version");
+
+// `fraction` of the cage's mean edge length (each edge counted once per triangle side),
+// evaluated as versions 1 and 2 always did, so that their cages stay bit for bit the same.
+double ofMeanEdge(double fraction, const std::vector<Vec3>& P, const std::vector<std::array<int32_t, 3>>& F) {
+  double edges = 0.0;
+  for (const auto& f : F)
+    for (int k = 0; k < 3; ++k) edges += (P[f[k]] - P[f[(k + 1) % 3]]).norm();
+  return fraction * edges / std::max<size_t>(1, 3 * F.size());
+}
 
 class Stopwatch {
  public:
@@ -211,6 +226,10 @@ Status generateCage(const TriangleMesh& input, const CageParams& params, Triangl
   if (!enter(kStepEnclose)) return Status::Cancelled;
   std::vector<Vec3> P;
   EncloseStats enclose;
+  // With a target, the fine cage's vertices aim at the mesh (to a clearance), not only at
+  // their smoothed positions: the simplification then starts from a surface near the mesh, so
+  // its quadrics place the coarse vertices near the mesh too. The back-off below keeps it valid.
+  if (params.targetFaces > 0 && gen.pullClearance > 0.0) pullTowardMesh(meshBvh, ofMeanEdge(gen.pullClearance, P1, F), P1);
   status = encloseCage(meshBvh, representatives, tolerance, F, P0, P1, P, enclose, progress);
   if (status != Status::Ok) return status;
   timings.enclose = clock.lap();
@@ -224,13 +243,14 @@ Status generateCage(const TriangleMesh& input, const CageParams& params, Triangl
     if (status != Status::Ok) return status;
     // Coarse cages sit a voxel or so off the mesh: shrink-wrap them, keeping a clearance of a
     // fraction of their mean edge length.
-    double edges = 0.0;
-    for (const auto& f : F)
-      for (int k = 0; k < 3; ++k) edges += (P[f[k]] - P[f[(k + 1) % 3]]).norm();
-    const double clearance = gen.clearance * edges / std::max<size_t>(1, 3 * F.size());
+    const double clearance = ofMeanEdge(gen.clearance, P, F);
+    TightenOptions options;
+    options.clearance = clearance;
+    options.sweeps = gen.tightenSweeps;
+    options.halvings = gen.tightenHalvings;
+    options.towardNearest = gen.towardNearest;
     TightenStats tighten;
-    status = tightenCage(meshBvh, representatives, tolerance, clearance, gen.tightenSweeps, gen.tightenHalvings, P, F, tighten,
-                         progress.part(0.7, 1.0));
+    status = tightenCage(meshBvh, representatives, tolerance, options, P, F, tighten, progress.part(0.7, 1.0));
     if (status != Status::Ok) return status;
   }
   timings.simplify = clock.lap();

@@ -8,9 +8,10 @@
 //  4. outer cells by flood fill, enclosed cells made solid (flood_fill.h); pinching edge or
 //     corner contacts filled (manifold_voxels.h); solid pieces joined (bridge_components.h);
 //  5. the boundary of the solid as a closed, outward 2-manifold (extract_surface.h);
-//  6. implicit cotangent smoothing with the crossing guard (smooth_cage.h), then per-vertex
-//     back-off toward the voxel positions until no cage triangle touches the mesh or another
-//     cage triangle and every mesh vertex is inside (enclose_cage.h);
+//  6. implicit cotangent smoothing with the crossing guard (smooth_cage.h), with a target
+//     (generator 3 on) a pull of those positions toward the mesh (pull_toward_mesh.h), then
+//     per-vertex back-off toward the voxel positions until no cage triangle touches the mesh
+//     or another cage triangle and every mesh vertex is inside (enclose_cage.h);
 //  7. with a target, edge collapses down to it that keep all of that (simplify_cage.h), then
 //     a shrink-wrap toward the mesh under the same checks (tighten_cage.h).
 // Deterministic: the same input gives a byte-identical cage. Timings use a steady clock and
@@ -27,8 +28,12 @@ namespace cagedeform {
 // share link that names a generated cage by its settings and version rebuilds it exactly.
 //   1: target path from a voxel surface of 3x the target faces; shrink-wrap to 0.1 of the mean
 //      edge in 4 sweeps, a refused step halved up to twice (the generator before 2026-12-15);
-//   2: 30x the target faces (at most 15,000); 0.02 of the mean edge, 8 sweeps, up to 4 halvings.
-constexpr int kCageGeneratorVersion = 2;  // the current one, the default
+//   2: 30x the target faces (at most 15,000); 0.02 of the mean edge, 8 sweeps, up to 4 halvings
+//      (the generator of 2026-12-15 before generator 3);
+//   3: as 2, but the smoothed fine cage is pulled toward the mesh (to 0.5 of its mean edge)
+//      before the enclosure back-off, and the shrink-wrap tries the line to the nearest mesh
+//      point before the normal.
+constexpr int kCageGeneratorVersion = 3;  // the current one, the default
 constexpr int kCageGeneratorMinVersion = 1;
 
 struct CageParams {

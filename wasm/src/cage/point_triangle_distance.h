@@ -9,4 +9,7 @@ namespace cagedeform {
 // @return squared Euclidean distance from q to the closed triangle
 double pointTriangleSquaredDistance(const Vec3& q, const Triangle3& t);
 
+// @return the point of the closed triangle nearest to q
+Vec3 closestPointOnTriangle(const Vec3& q, const Triangle3& t);
+
 }  // namespace cagedeform

@@ -1,6 +1,7 @@
 // Shrink-wrapping of a valid coarse cage: sweeps over the vertices (in index order) move each
-// one inward along its area-weighted normal by half its remaining distance to the mesh above
-// a clearance, halving the step up to `halvings` times when CageEditor refuses the move. Each accepted
+// one inward by part of its remaining distance to the mesh above a clearance, along its
+// area-weighted normal (and, when asked, first straight toward its nearest mesh point),
+// halving the step up to `halvings` times when CageEditor refuses the move. Each accepted
 // move keeps the cage closed, manifold, outward, enclosing and free of intersections, and the
 // moved vertex at least `clearance` away from the mesh. Deterministic.
 #pragma once
@@ -14,6 +15,15 @@
 
 namespace cagedeform {
 
+struct TightenOptions {
+  double clearance = 0.0;  // distance to the mesh a vertex move never goes below
+  int sweeps = 8;          // passes over all vertices (fewer when a pass moves nothing)
+  int halvings = 4;        // times a refused step is halved and tried again
+  // Try the straight line to the vertex's nearest mesh point before the normal: it shortens
+  // the vertex's distance by the whole step, and is often free where the normal is blocked.
+  bool towardNearest = false;
+};
+
 struct TightenStats {
   int moves = 0;  // accepted vertex moves over all sweeps
 };
@@ -21,13 +31,11 @@ struct TightenStats {
 // @param[in]     mesh             BVH of the mesh triangles
 // @param[in]     representatives  points that must stay inside (one per mesh piece)
 // @param[in]     tolerance        clearance (length) counted as touching in the checks
-// @param[in]     clearance        distance to the mesh a vertex move never goes below
-// @param[in]     sweeps           passes over all vertices
-// @param[in]     halvings         times a refused step is halved and tried again
+// @param[in]     options          see TightenOptions
 // @param[in,out] V, F             the cage
 // @return Ok or Cancelled
 Status tightenCage(const TriangleBvh& mesh, const std::vector<Vec3>& representatives, double tolerance,
-                   double clearance, int sweeps, int halvings, std::vector<Vec3>& V, std::vector<std::array<int32_t, 3>>& F,
+                   const TightenOptions& options, std::vector<Vec3>& V, std::vector<std::array<int32_t, 3>>& F,
                    TightenStats& stats, const Progress& progress);
 
 }  // namespace cagedeform
