@@ -3,6 +3,7 @@
 // the interpolators' own accounting of their heap blocks.
 import { describe, expect, it } from 'vitest';
 import { coordinateBytes } from '../../web/core/coordinate_kind';
+import { COMPACT_ABOVE_BYTES } from '../../web/core/weight_store';
 import { GreenInterpolator } from '../../web/core/green_interpolator';
 import { Interpolator } from '../../web/core/interpolator';
 import { WEIGHT_BUDGET_BYTES, coordinateFootprint } from '../../web/app/scene_builder';
@@ -26,8 +27,13 @@ describe('coordinate budget', () => {
   });
 
   it('counts float32 rows at 4 bytes and MVC weights only per cage vertex', () => {
-    expect(coordinateFootprint('green', 100_000, 300, 596)).toEqual({ store: 'float32', bytes: 4 * 100_000 * 896 });
+    expect(coordinateFootprint('green', 30_000, 300, 596)).toEqual({ store: 'float32', bytes: 4 * 30_000 * 896 });
     expect(coordinateFootprint('mvc', 100_000, 300, 596)).toEqual({ store: 'float32', bytes: 4 * 100_000 * 300 });
+  });
+
+  it('chooses the store from all of Green\'s columns: 100k × (300 + 596) in float32 would be 342 MiB', () => {
+    // MVC's 300 columns stay float32 (114 MiB, under the 128 MiB threshold); Green's 896 do not.
+    expect(coordinateFootprint('green', 100_000, 300, 596)).toEqual({ store: 'float16', bytes: 2 * 100_000 * 896 });
   });
 
   it('matches the bytes the interpolators hold for their coordinate blocks, in both stores', async () => {
@@ -43,6 +49,23 @@ describe('coordinate budget', () => {
       expect(mvc.heapBytes - 36 * n - 28 * c).toBe(coordinateBytes('mvc', n, c, t, store));
       expect(green.heapBytes - 36 * n - 28 * c - 48 * c - 40 * t).toBe(coordinateBytes('green', n, c, t, store));
       mvc.dispose();
+      green.dispose();
+    }
+  });
+
+  it('lets GreenInterpolator choose its store in auto as the budget does, from φ and ψ together', async () => {
+    const core = await loadCoreForTests();
+    const cage = readMeshFile(fixturePath('spot_cage200.obj'));
+    const c = cage.positions.length / 3, t = cage.triangles.length / 3;
+    // Just enough points that C + T float32 columns pass the threshold while C alone does not.
+    const n = Math.ceil((COMPACT_ABOVE_BYTES + 1) / (4 * (c + t)));
+    expect(4 * n * c).toBeLessThan(COMPACT_ABOVE_BYTES);
+    const rest = new Float64Array(3 * n); // at the origin, inside Spot's cage; weights stay unset
+    const green = new GreenInterpolator(core, rest, cage.positions, cage.triangles);
+    try {
+      expect(coordinateFootprint('green', n, c, t).store).toBe('float16');
+      expect(green.heapBytes - 36 * n - 28 * c - 48 * c - 40 * t).toBe(coordinateBytes('green', n, c, t, 'float16'));
+    } finally {
       green.dispose();
     }
   });

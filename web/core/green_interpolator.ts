@@ -21,6 +21,7 @@
 import type { CoreModule } from './wasm_module';
 import { CoreError } from './status';
 import { Interpolator, type InterpolatorOptions } from './interpolator';
+import { chooseWeightStore } from './weight_store';
 
 export class GreenInterpolator {
   private readonly phi: Interpolator;
@@ -67,7 +68,8 @@ export class GreenInterpolator {
     const pointCount = (this.pointCount = rest.length / 3);
     const c = (this.cageVertexCount = restCage.length / 3);
     const t = (this.cageTriangleCount = cageTriangles.length / 3);
-    this.phi = new Interpolator(core, rest, restCage, options);
+    // φ and ψ share one store; 'auto' decides from all C + T columns, not φ's C alone.
+    this.phi = new Interpolator(core, rest, restCage, { ...options, store: chooseWeightStore(pointCount, c + t, options.store) });
     const blocks: number[] = [];
     const alloc = (bytes: number): number => {
       const pointer = core._malloc(Math.max(bytes, 16)) >>> 0;

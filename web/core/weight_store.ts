@@ -18,7 +18,8 @@ export const WEIGHT_STORES = { float32: 0, float16: 1 } as const;
 export type WeightStore = keyof typeof WEIGHT_STORES;
 export type WeightStoreChoice = WeightStore | 'auto';
 
-/** 'auto' picks float16 once float32 weights would exceed this (100k × 300 stays float32). */
+/** 'auto' picks float16 once float32 coordinates (all columns: C for MVC, C + T for Green)
+ *  would exceed this (MVC at 100k × 300 stays float32; Green there, 358 MB, does not). */
 export const COMPACT_ABOVE_BYTES = 128 * 2 ** 20;
 
 export function bytesPerWeight(store: WeightStore): 2 | 4 {
