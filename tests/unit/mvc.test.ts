@@ -3,8 +3,8 @@
 // consistency of the per-frame interpolation.
 import { describe, expect, it } from 'vitest';
 import { Interpolator } from '../../web/core/interpolator';
-import { chooseWeightStore, weightBytes } from '../../web/core/weight_store';
-import { computeWeights, computeWeightsReference } from '../../web/core/mvc';
+import { chooseWeightStore, encodeWeights16, weightBytes } from '../../web/core/weight_store';
+import { computeWeights, computeWeights16, computeWeightsReference } from '../../web/core/mvc';
 import { fixturePath, loadCoreForTests } from './support/load_core';
 import { readMeshFile } from '../support/read_mesh';
 
@@ -148,6 +148,13 @@ describe('computeWeights (wasm) on spot + spot_cage200', () => {
       worst = Math.max(worst, diff / scale);
     }
     expect(worst).toBeLessThan(5e-7);
+  });
+
+  it('gives, through computeWeights16, the float16 codes of its float32 weights (converted in the heap), bit for bit', async () => {
+    const core = await loadCoreForTests();
+    const codes = computeWeights16(core, mesh.positions, cage.positions, cage.triangles);
+    expect(codes).toBeInstanceOf(Uint16Array);
+    expect(codes).toEqual(encodeWeights16(core, computeWeights(core, mesh.positions, cage.positions, cage.triangles)));
   });
 
   it('refuses bad input with a readable error', async () => {

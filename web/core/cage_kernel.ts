@@ -4,7 +4,7 @@
 // writing `rowsPerPoint(C, T)` rows of #P values, element-major; the float32 kernels can hand
 // them back point-major instead (transposed in the wasm heap, cd_transpose_f32).
 import type { CoreModule } from './wasm_module';
-import { check, withHeap } from './wasm_heap';
+import { check, withHeap, type HeapScope } from './wasm_heap';
 
 export type CageKernel =
   | '_cd_mvc_weights'
@@ -30,6 +30,48 @@ export function runCageKernel<T extends Float32Array | Float64Array>(
   cageTriangles: Int32Array,
   pointMajor = false,
 ): T {
+  if (pointMajor && bytesPerValue !== 4) throw new RangeError('point-major results are float32 only');
+  return callKernel(core, kernel, rows, bytesPerValue, what, points, cageVertices, cageTriangles, (heap, out, values, rowCount, pointCount) => {
+    if (!pointMajor) return read(core, out, values);
+    const transposed = heap.alloc(4 * values);
+    core._cd_transpose_f32(out, rowCount, pointCount, transposed);
+    return read(core, transposed, values);
+  });
+}
+
+/**
+ * A float32 kernel's element-major result as the float16 weight store's codes
+ * (weight_store.ts), converted in the wasm heap right after the call, so the float32 block is
+ * never copied out (half the bytes leave the heap).
+ */
+export function runCageKernel16(
+  core: CoreModule,
+  kernel: '_cd_mvc_weights' | '_cd_green_coordinates',
+  rows: (cageVertexCount: number, cageTriangleCount: number) => number,
+  what: string,
+  points: Float64Array,
+  cageVertices: Float64Array,
+  cageTriangles: Int32Array,
+): Uint16Array {
+  return callKernel(core, kernel, rows, 4, what, points, cageVertices, cageTriangles, (heap, out, values) => {
+    const codes = heap.alloc(2 * values);
+    core._cd_floats_to_weights16(out, values, codes);
+    return new Uint16Array(core.HEAPU8.buffer, codes, values).slice();
+  });
+}
+
+/** Copies the inputs in, runs the kernel into a heap block and lets `take` read it, all in one heap scope. */
+function callKernel<R>(
+  core: CoreModule,
+  kernel: CageKernel,
+  rows: (cageVertexCount: number, cageTriangleCount: number) => number,
+  bytesPerValue: 4 | 8,
+  what: string,
+  points: Float64Array,
+  cageVertices: Float64Array,
+  cageTriangles: Int32Array,
+  take: (heap: HeapScope, out: number, values: number, rowCount: number, pointCount: number) => R,
+): R {
   if (points.length % 3 !== 0 || cageVertices.length % 3 !== 0 || cageTriangles.length % 3 !== 0) {
     throw new RangeError('points, cage vertices and cage triangles must hold whole triples');
   }
@@ -38,7 +80,6 @@ export function runCageKernel<T extends Float32Array | Float64Array>(
   const cageTriangleCount = cageTriangles.length / 3;
   const rowCount = rows(cageVertexCount, cageTriangleCount);
   const values = pointCount * rowCount;
-  if (pointMajor && bytesPerValue !== 4) throw new RangeError('point-major results are float32 only');
   return withHeap(core, (heap) => {
     const out = heap.alloc(bytesPerValue * values);
     check(
@@ -48,9 +89,6 @@ export function runCageKernel<T extends Float32Array | Float64Array>(
       ),
       what,
     );
-    if (!pointMajor) return read(core, out, values);
-    const transposed = heap.alloc(4 * values);
-    core._cd_transpose_f32(out, rowCount, pointCount, transposed);
-    return read(core, transposed, values);
+    return take(heap, out, values, rowCount, pointCount);
   });
 }

@@ -3,12 +3,12 @@
 import type { CoreModule } from './wasm_module';
 import type { BlockOrder, CoreRequest, ProgressInfo, ResultOf } from './worker_protocol';
 import { readMeshFile } from './parse_mesh';
-import { computeWeights } from './mvc';
+import { computeWeights, computeWeights16 } from './mvc';
 import { computeGreenCoordinates } from './green';
 import { coordinateColumns, type CoordinateKind } from './coordinate_kind';
 import { evaluateCage, generateCage } from './cage';
 import { prepareCage } from './cage_checks';
-import { encodeWeights16, type WeightStore } from './weight_store';
+import type { WeightStore } from './weight_store';
 import { warmUpKernel } from './kernel_warm_up';
 
 /**
@@ -73,9 +73,9 @@ export async function bindPoints(
   const encode = store === 'float16';
   if (encode && (kind !== 'mvc' || order !== 'element-major')) throw new RangeError('float16 blocks are made for element-major MVC weights only');
   if (pointCount > 0 && pointCount <= slicePoints) {
-    const block = kernel(core, points, cageVertices, cageTriangles, order);
+    const block = encode ? computeWeights16(core, points, cageVertices, cageTriangles) : kernel(core, points, cageVertices, cageTriangles, order);
     progress({ fraction: 1, step: 'bind' });
-    return encode ? encodeWeights16(core, block) : block;
+    return block;
   }
   const block = encode ? new Uint16Array(pointCount * cageCount) : new Float32Array(pointCount * cageCount);
   let lastYield = performance.now();
@@ -85,8 +85,8 @@ export async function bindPoints(
       lastYield = performance.now();
     }
     const count = Math.min(slicePoints, pointCount - first);
-    const computed = kernel(core, points.subarray(3 * first, 3 * (first + count)), cageVertices, cageTriangles, order);
-    const slice = encode ? encodeWeights16(core, computed) : computed;
+    const part = points.subarray(3 * first, 3 * (first + count));
+    const slice = encode ? computeWeights16(core, part, cageVertices, cageTriangles) : kernel(core, part, cageVertices, cageTriangles, order);
     if (order === 'point-major') {
       block.set(slice, first * cageCount); // the slice's rows are points first … first + count − 1
     } else {

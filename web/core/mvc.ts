@@ -4,7 +4,7 @@
 // sub-range of the points and the caller assembles the blocks (Interpolator.setWeightColumns).
 import type { CoreModule } from './wasm_module';
 import { readF32, readF64 } from './wasm_heap';
-import { runCageKernel } from './cage_kernel';
+import { runCageKernel, runCageKernel16 } from './cage_kernel';
 import type { BlockOrder } from './worker_protocol';
 
 /** One row per cage vertex. */
@@ -27,6 +27,14 @@ export function computeWeights(
   order: BlockOrder = 'element-major',
 ): Float32Array {
   return runCageKernel(core, '_cd_mvc_weights', vertexRows, 4, readF32, 'computing mean value coordinates', points, cageVertices, cageTriangles, order === 'point-major');
+}
+
+/**
+ * The same weights as computeWeights, element-major, as the float16 store's 16-bit codes
+ * (weight_store.ts), converted in the wasm heap: what a worker sends for a float16 store.
+ */
+export function computeWeights16(core: CoreModule, points: Float64Array, cageVertices: Float64Array, cageTriangles: Int32Array): Uint16Array {
+  return runCageKernel16(core, '_cd_mvc_weights', vertexRows, 'computing mean value coordinates', points, cageVertices, cageTriangles);
 }
 
 /**
