@@ -21,6 +21,14 @@ bool tryMove(CageEditor& editor, int32_t v, const Vec3& p, const Vec3& away, dou
   return false;
 }
 
+// Bounds of v's star (its triangles' corners).
+Aabb starBounds(const CageEditor& editor, int32_t v) {
+  Aabb box;
+  for (int32_t f : editor.star(v))
+    for (const Vec3& q : editor.corners(f).p) box.extend(q);
+  return box;
+}
+
 }  // namespace
 
 Status tightenCage(const TriangleBvh& mesh, const std::vector<Vec3>& representatives, double tolerance,
@@ -29,32 +37,66 @@ Status tightenCage(const TriangleBvh& mesh, const std::vector<Vec3>& representat
   stats = TightenStats();
   CageEditor editor(mesh, representatives, tolerance, V, F);
   const int n = static_cast<int>(V.size());
+  // A vertex whose every attempt was refused is refused again as long as no accepted move has
+  // touched the region its attempts were tested in (its star with every position tried, as
+  // the checks see it: the mesh does not change, and only cage triangles overlapping that
+  // region enter them). Such vertices are skipped: the same cage, fewer checks.
+  constexpr size_t kMaxScan = 256;  // moves to look through before simply trying again
+  std::vector<Aabb> moves;          // per accepted move: its star before and after
+  std::vector<int64_t> refusedAt(n, -1);  // moves.size() when v was last refused; -1: try it
+  std::vector<Aabb> refusedRegion(n);
   for (int sweep = 0; sweep < options.sweeps; ++sweep) {
     if (!progress.report(static_cast<double>(sweep) / options.sweeps)) return Status::Cancelled;
     int moved = 0;
     for (int32_t v = 0; v < n; ++v) {
+      if (refusedAt[v] >= 0 && moves.size() - static_cast<size_t>(refusedAt[v]) <= kMaxScan) {
+        bool touched = false;
+        for (size_t k = static_cast<size_t>(refusedAt[v]); k < moves.size() && !touched; ++k)
+          touched = moves[k].overlaps(refusedRegion[v]);
+        if (!touched) {
+          refusedAt[v] = static_cast<int64_t>(moves.size());
+          continue;
+        }
+      }
+      refusedAt[v] = -1;
       const Vec3 p = editor.position(v);
       Triangle3 nearest;
       const double distance = std::sqrt(mesh.squaredDistance(p, nearest));
       const double room = distance - options.clearance;
       if (!(room > 0.0)) continue;
+      Aabb region = starBounds(editor, v);
+      const Aabb before = region;
+      bool accepted = false;
       // Moving by s changes the distance to the mesh by at most s: s < room keeps the clearance.
       if (options.towardNearest) {
         const Vec3 away = p - closestPointOnTriangle(p, nearest);
         const double len = away.norm();
-        if (len > 0.0 && tryMove(editor, v, p, away, len, 0.8 * room, options.halvings)) {
-          ++moved;
-          continue;
+        if (len > 0.0) {
+          accepted = tryMove(editor, v, p, away, len, 0.8 * room, options.halvings);
+          region.extend(p - ((0.8 * room) / len) * away);
         }
       }
-      Vec3 normal = Vec3::Zero();
-      for (int32_t f : editor.star(v)) {
-        const Triangle3 t = editor.corners(f);
-        normal += (t.p[1] - t.p[0]).cross(t.p[2] - t.p[0]);  // area weighted
+      if (!accepted) {
+        Vec3 normal = Vec3::Zero();
+        for (int32_t f : editor.star(v)) {
+          const Triangle3 t = editor.corners(f);
+          normal += (t.p[1] - t.p[0]).cross(t.p[2] - t.p[0]);  // area weighted
+        }
+        const double len = normal.norm();
+        if (len > 0.0) {
+          accepted = tryMove(editor, v, p, normal, len, 0.8 * room, options.halvings);
+          region.extend(p - ((0.8 * room) / len) * normal);
+        }
       }
-      const double len = normal.norm();
-      if (!(len > 0.0)) continue;
-      if (tryMove(editor, v, p, normal, len, 0.8 * room, options.halvings)) ++moved;
+      if (accepted) {
+        ++moved;
+        Aabb box = before;
+        box.extend(starBounds(editor, v));
+        moves.push_back(box);
+      } else {
+        refusedAt[v] = static_cast<int64_t>(moves.size());
+        refusedRegion[v] = region.inflated(2.0 * tolerance + 1e-12 * region.diagonal());
+      }
     }
     stats.moves += moved;
     if (moved == 0) break;
