@@ -168,3 +168,26 @@ test('a reload after a drag restores the mesh, cage and pose', async ({ page }) 
   const stretch = page.locator('.lil-controller', { hasText: 'Stretch x' }).locator('input');
   await expect(stretch).toHaveValue('2');
 });
+
+test('reloading a page whose address holds a link made from a dropped file opens it with the saved file, without asking for it', async ({ page }) => {
+  await openApp(page);
+  await dropAs(page, 'bunny-small.obj', readFileSync(fixture('bunny-small.obj')), 'mesh');
+  await page.waitForFunction(() => window.cageApp.state().mesh?.name === 'bunny-small.obj');
+  await page.evaluate(() => window.cageApp.ready());
+  const rest = await positions(page, 'cage');
+  await dragOneCageVertex(page, 40, -30);
+  await expect.poll(async () => (await positions(page, 'cage')).some((x, i) => x !== rest[i])).toBe(true);
+  await page.locator('.lil-controller', { hasText: 'Copy link' }).locator('button').click();
+  await expect(page.locator('#status')).toContainText(/Link copied|the link is in the address bar/);
+  expect(page.url()).toMatch(/#v\d\./); // the address now holds the link
+  const cage = await positions(page, 'cage');
+  await page.waitForTimeout(1000); // the session is saved 400 ms after the last change
+  await page.reload();
+  await page.waitForFunction(() => 'cageApp' in window);
+  await page.evaluate(() => window.cageApp.ready());
+  const state = await appState(page);
+  expect(state.mesh?.name).toBe('bunny-small.obj');
+  expect(state.error).toBeNull();
+  await expect(page.locator('#message')).not.toContainText('Drop it on the page');
+  expect(relativeDifference(cage, await positions(page, 'cage'))).toBeLessThan(1e-4);
+});

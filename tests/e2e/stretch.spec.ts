@@ -68,6 +68,8 @@ test('dragging the Stretch x slider is one undoable edit', async ({ page }) => {
   await page.mouse.up();
 
   const value = Number(await controller(page, 'Stretch x').locator('input').inputValue());
+  // The release says what was done (the line no longer shows the previous edit's note).
+  await expect(page.locator('#status')).toContainText(`Stretch x ×${value} (Ctrl+Z to undo).`);
   expect(value).toBeGreaterThan(2);
   expect(value).toBeLessThan(3);
   expect(stretchError(await positions(page, 'mesh'), rest, bx, value)).toBeLessThan(1e-4 * diag);

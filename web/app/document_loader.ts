@@ -33,7 +33,10 @@ export class DocumentLoader {
 
   /** A user's mesh file. */
   async meshFile(name: string, bytes: Uint8Array, task: Task): Promise<MeshDocument> {
-    return { mesh: await this.parse(name, bytes, task), origin: { kind: 'file', bytes: bytes.slice().buffer } };
+    const mesh = await this.parse(name, bytes, task);
+    const copy = bytes.slice();
+    this.rememberFile(copy); // the copy the document keeps: no more memory while it is shown
+    return { mesh, origin: { kind: 'file', bytes: copy.buffer } };
   }
 
   /** A user's cage file: checked (closed, manifold) and oriented outward. */
@@ -121,8 +124,33 @@ export class DocumentLoader {
     return { name: parsed.name, positions: parsed.positions, triangles, source, unusedVertices };
   }
 
+  /**
+   * Files the user already gave this page (the saved session's mesh file, files opened here): a
+   * link that names one by its SHA-256 opens with it instead of asking for it again (e.g. after a
+   * reload of a page whose address holds a link made from a dropped file).
+   */
+  private knownFileBytes: Uint8Array | null = null;
+
+  /** Remembers one file (the latest; files can be large) as one the user gave. */
+  rememberFile(bytes: Uint8Array): void {
+    this.knownFileBytes = bytes;
+  }
+
+  private async knownFile(sha256: string): Promise<Uint8Array | null> {
+    const bytes = this.knownFileBytes;
+    return bytes && (await sha256Hex(bytes).catch(() => '')) === sha256 ? bytes : null;
+  }
+
+  /** The file a link names: one the page already has, else the user is asked to drop (or pick) it. */
+  private async askForFile(name: string, sha256: string, role: FileRole, task: Task): Promise<Uint8Array> {
+    const known = await this.knownFile(sha256);
+    task.check();
+    if (known) return known;
+    return this.waitForFile(name, sha256, role, task);
+  }
+
   /** Waits for the user to drop (or pick) the file a link names, and checks its fingerprint. */
-  private askForFile(name: string, sha256: string, role: FileRole, task: Task): Promise<Uint8Array> {
+  private waitForFile(name: string, sha256: string, role: FileRole, task: Task): Promise<Uint8Array> {
     this.banner.warning(`This link uses your own ${role} file ${name}. Drop it on the page (or pick it) to continue.`);
     this.status.progress(`Waiting for ${name} (SHA-256 ${sha256.slice(0, 12)}…)`);
     return new Promise((resolve, reject) => {

@@ -37,6 +37,8 @@ async function start(): Promise<App> {
   const fragment = location.hash.slice(1);
   // Read even when a link is given: if the link fails, the saved work is reopened, not overwritten.
   const saved = requested ? null : await loadSession();
+  // A link made from a dropped file, reloaded: the saved session has that file.
+  if (saved?.mesh.kind === 'file') app.loader.rememberFile(new Uint8Array(saved.mesh.bytes));
   void openFirst(app, fragment, saved, requested ?? DEFAULT_SAMPLE.id);
   // A link pasted into the address bar of an open page (our own links use replaceState,
   // which fires no hashchange).

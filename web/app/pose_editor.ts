@@ -80,7 +80,7 @@ export class PoseEditor {
     target.pose.stretch[axis] = value;
     target.invalidate();
     this.events.changed();
-    if (final) this.commitStretch('stretch ' + 'xyz'[axis]);
+    if (final && this.commitStretch('stretch ' + 'xyz'[axis])) this.events.note(`Stretch ${'xyz'[axis]} ×${value} (Ctrl+Z to undo).`);
   }
 
   /** Reset pose, as an undoable edit. */
@@ -108,10 +108,11 @@ export class PoseEditor {
     return edit !== null;
   }
 
-  private commitStretch(label = 'stretch'): void {
+  /** Records the stretch made since the slider started moving; false when there was none. */
+  private commitStretch(label = 'stretch'): boolean {
     const before = this.stretchBefore;
     this.stretchBefore = null;
-    if (before && this.target) this.recordPose(label, before);
+    return before !== null && this.target !== null && this.recordPose(label, before);
   }
 }
 
