@@ -191,3 +191,25 @@ test('reloading a page whose address holds a link made from a dropped file opens
   await expect(page.locator('#message')).not.toContainText('Drop it on the page');
   expect(relativeDifference(cage, await positions(page, 'cage'))).toBeLessThan(1e-4);
 });
+
+test('reloading a link whose cage is a dropped file opens it with the saved cage, without asking for the file', async ({ page }) => {
+  await openApp(page);
+  await dropAs(page, 'spot_cage500.obj', readFileSync(fixture('spot_cage500.obj')), 'cage');
+  await page.waitForFunction(() => window.cageApp.state().cage?.name === 'spot_cage500.obj');
+  await page.evaluate(() => window.cageApp.ready());
+  const rest = await positions(page, 'cage');
+  await dragOneCageVertex(page, 40, -30);
+  await expect.poll(async () => (await positions(page, 'cage')).some((x, i) => x !== rest[i])).toBe(true);
+  await page.locator('.lil-controller', { hasText: 'Copy link' }).locator('button').click();
+  await expect(page.locator('#status')).toContainText(/Link copied|the link is in the address bar/);
+  const cage = await positions(page, 'cage');
+  await page.waitForTimeout(1000); // the session is saved 400 ms after the last change
+  await page.reload();
+  await page.waitForFunction(() => 'cageApp' in window);
+  await page.evaluate(() => window.cageApp.ready());
+  const state = await appState(page);
+  expect(state.cage?.name).toBe('spot_cage500.obj');
+  expect(state.error).toBeNull();
+  await expect(page.locator('#message')).not.toContainText('Drop it on the page');
+  expect(relativeDifference(cage, await positions(page, 'cage'))).toBeLessThan(1e-4);
+});

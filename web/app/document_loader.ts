@@ -47,6 +47,7 @@ export class DocumentLoader {
     const cage = await this.prepareCage(project ? { name: 'cage of ' + name, positions: project.cage.positions, triangles: project.cage.triangles } : parsed, 'file', task);
     if (project) this.status.done(`${name} is a project file of this app: the cage stored in it (${project.cage.positions.length / 3} vertices) is used, not its mesh.`);
     cage.sha256 = sha256 ?? (await sha256Hex(bytes).catch(() => undefined));
+    this.rememberCage(cage);
     return cage;
   }
 
@@ -88,6 +89,8 @@ export class DocumentLoader {
     if (ref.kind === 'generated') return this.generate(mesh.mesh, ref.settings, task);
     // The cage of a project file is inside the mesh file already given.
     if (mesh.mesh.project && mesh.origin.kind === 'file' && (await sha256Hex(mesh.origin.bytes)) === ref.sha256) return this.projectCage(mesh, task);
+    const known = this.knownCage;
+    if (known && known.sha256 === ref.sha256) return { ...known, positions: known.positions.slice(), triangles: known.triangles.slice() };
     return this.cageFile(ref.name, await this.askForFile(ref.name, ref.sha256, 'cage', task), task, ref.sha256);
   }
 
@@ -130,10 +133,17 @@ export class DocumentLoader {
    * reload of a page whose address holds a link made from a dropped file).
    */
   private knownFileBytes: Uint8Array | null = null;
+  /** A cage file the user gave, as checked then (a saved session keeps the cage, not its bytes). */
+  private knownCage: CageDocument | null = null;
 
   /** Remembers one file (the latest; files can be large) as one the user gave. */
   rememberFile(bytes: Uint8Array): void {
     this.knownFileBytes = bytes;
+  }
+
+  /** Remembers a cage document that came from a file (it names the file by its SHA-256). */
+  rememberCage(cage: CageDocument): void {
+    if (cage.source === 'file' && cage.sha256) this.knownCage = cage;
   }
 
   private async knownFile(sha256: string): Promise<Uint8Array | null> {

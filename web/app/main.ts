@@ -7,6 +7,7 @@ import { createAutomationHook, type CageAppHook } from './automation';
 import { DEFAULT_SAMPLE } from './samples';
 import { openFirst } from './startup';
 import { loadSession } from './persistence';
+import { cageOfSession } from './session_format';
 
 declare global {
   interface Window {
@@ -39,6 +40,7 @@ async function start(): Promise<App> {
   const saved = requested ? null : await loadSession();
   // A link made from a dropped file, reloaded: the saved session has that file.
   if (saved?.mesh.kind === 'file') app.loader.rememberFile(new Uint8Array(saved.mesh.bytes));
+  if (saved) app.loader.rememberCage(cageOfSession(saved));
   void openFirst(app, fragment, saved, requested ?? DEFAULT_SAMPLE.id);
   // A link pasted into the address bar of an open page (our own links use replaceState,
   // which fires no hashchange).
