@@ -11,7 +11,7 @@ export default defineConfig({
   fullyParallel: false,
   workers: 1,
   // One retry in CI (a loaded 2-core machine renders in software). Not needed by the touch test:
-  // it reads what the page did only after the status line reports it.
+  // it reads what the page did only after the status line reports it, and opts out.
   retries: process.env.CI ? 1 : 0,
   reporter: [['list']],
   use: {

@@ -278,6 +278,8 @@ test('the help overlay opens with ? or the ? button and closes with Esc', async 
 });
 
 test.describe('on a touch screen', () => {
+  // No retry: a drag split in two undo steps must fail here, not pass on a second try.
+  test.describe.configure({ retries: 0 });
   test.use({ hasTouch: true });
 
   test('the J and S buttons switch the mode; a tap sets the joint, a touch drag turns the group, the undo button reverts it', async ({ page }) => {
