@@ -3,8 +3,11 @@
 // evaluateCage's meanDistance / hausdorff / volumeRatio on a scaled copy of a mesh.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "cage/cage_quality.h"
 #include "cage/enclosed_volume.h"
@@ -79,6 +82,53 @@ TEST(DirectedSurfaceDistance, FindsInteriorMaximaAndAgreesWithDenseSampling) {
   // spacing of the true maximum.
   const double spacing = 2.0 * 3.5 / n;
   EXPECT_LE(h, sampled + spacing);
+}
+
+// The indexed overload (each vertex measured once) is the triangle-list one with shared
+// corners: on fixture mesh/cage pairs, in both directions, visiting the triangles in a seeded
+// random order, the two agree bit for bit; a vertex no triangle uses is ignored.
+TEST(DirectedSurfaceDistance, IndexedSurfaceMatchesTheTriangleListBitForBit) {
+  const std::pair<const char*, const char*> pairs[] = {{"spot.obj", "spot_cage200.obj"},
+                                                       {"diplodocus.obj", "diplodocus_cage200.obj"},
+                                                       {"man.obj", "man_cage320.obj"}};
+  std::mt19937 rng(12);
+  for (const auto& [meshName, cageName] : pairs) {
+    const TriangleMesh a = testing::readObj(testing::fixturePath(meshName));
+    const TriangleMesh b = testing::readObj(testing::fixturePath(cageName));
+    for (const auto& [from, to] : {std::pair{&a, &b}, std::pair{&b, &a}}) {
+      std::vector<Vec3> points(from->vertexCount());
+      for (int v = 0; v < from->vertexCount(); ++v)
+        points[v] = Vec3(from->vertices[3 * v], from->vertices[3 * v + 1], from->vertices[3 * v + 2]);
+      points.push_back(Vec3(1e3, -1e3, 1e3));  // used by no triangle: must not count
+      std::vector<int32_t> natural(from->triangleCount());
+      for (int f = 0; f < from->triangleCount(); ++f) natural[f] = f;
+      std::vector<int32_t> order = natural;
+      std::shuffle(order.begin(), order.end(), rng);
+      const auto listOf = [&](const std::vector<int32_t>& visit) {
+        std::vector<Triangle3> list;
+        for (const int32_t f : visit)
+          list.push_back({{points[from->triangles[3 * f]], points[from->triangles[3 * f + 1]],
+                           points[from->triangles[3 * f + 2]]}});
+        return list;
+      };
+      std::vector<Triangle3> target;
+      for (int f = 0; f < to->triangleCount(); ++f) {
+        const auto p = [&](int c) {
+          const int v = to->triangles[3 * f + c];
+          return Vec3(to->vertices[3 * v], to->vertices[3 * v + 1], to->vertices[3 * v + 2]);
+        };
+        target.push_back({{p(0), p(1), p(2)}});
+      }
+      const TriangleBvh bvh = bvhOf(target);
+      const double tol = 1e-3 * bvh.bounds().diagonal();
+      const double expected = directedSurfaceDistance(listOf(order), bvh, tol);
+      EXPECT_GT(expected, 0.0) << meshName;
+      EXPECT_EQ(directedSurfaceDistance(points, from->triangles, order, bvh, tol), expected) << meshName;
+      EXPECT_EQ(directedSurfaceDistance(points, from->triangles, {}, bvh, tol),
+                directedSurfaceDistance(listOf(natural), bvh, tol))
+          << meshName;
+    }
+  }
 }
 
 TEST(EvaluateCage, ScaledCopyOfAClosedMeshHasTheCubedVolumeRatio) {

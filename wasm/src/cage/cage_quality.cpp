@@ -119,7 +119,9 @@ Status evaluateCage(const TriangleMesh& inputMesh, const TriangleMesh& inputCage
   if (diagonal > 0.0) {
     quality.meanDistance = sum / cage.vertexCount() / diagonal;
     const double tolerance = kHausdorffTolerance * diagonal;
-    quality.hausdorff = std::max(directedSurfaceDistance(meshT, cageBvh, tolerance),
+    // Mesh -> cage per mesh vertex (each measured once against the small cage tree), the
+    // triangles in the mesh tree's order as before.
+    quality.hausdorff = std::max(directedSurfaceDistance(meshV, mesh.triangles, meshBvh.ids(), cageBvh, tolerance),
                                  directedSurfaceDistance(cageT, meshBvh, tolerance)) /
                         diagonal;
   }

@@ -38,16 +38,36 @@ double upperBound(const Piece& t) {
   return bound;
 }
 
+// Measures q against the target, raising `best`.
+Sample measure(const Vec3& q, const TriangleBvh& to, double& best) {
+  Sample s{q, 0.0, {}};
+  s.d = std::sqrt(to.squaredDistance(q, s.near));
+  best = std::max(best, s.d);
+  return s;
+}
+
+// Splits `root` (and its pieces, depth first in a fixed order) until every piece's bound is
+// within the tolerance of `best`, raising `best` with the midpoints measured.
+void refine(const Piece& root, const TriangleBvh& to, double tolerance, double& best, std::vector<Piece>& stack) {
+  stack.push_back(root);
+  while (!stack.empty()) {
+    const Piece t = stack.back();
+    stack.pop_back();
+    if (upperBound(t) <= best + tolerance || t.depth >= kMaxDepth) continue;
+    Sample m[3];
+    for (int k = 0; k < 3; ++k) m[k] = measure(0.5 * (t.s[k].p + t.s[(k + 1) % 3].p), to, best);  // midpoint of edge k -> k+1
+    const int depth = t.depth + 1;
+    stack.push_back({{t.s[0], m[0], m[2]}, depth});
+    stack.push_back({{m[0], t.s[1], m[1]}, depth});
+    stack.push_back({{m[2], m[1], t.s[2]}, depth});
+    stack.push_back({{m[0], m[1], m[2]}, depth});
+  }
+}
+
 }  // namespace
 
 double directedSurfaceDistance(const std::vector<Triangle3>& from, const TriangleBvh& to, double tolerance) {
   double best = 0.0;
-  const auto sample = [&](const Vec3& q) {
-    Sample s{q, 0.0, {}};
-    s.d = std::sqrt(to.squaredDistance(q, s.near));
-    best = std::max(best, s.d);
-    return s;
-  };
   // Corners first, so the bound prunes most triangles before any split. The corner samples
   // are not kept (a Piece is ~320 bytes: 640 MB for a 2M-triangle mesh); each root measures
   // its corners again, which finds the same values, so the result is as if they were kept.
@@ -56,21 +76,36 @@ double directedSurfaceDistance(const std::vector<Triangle3>& from, const Triangl
   std::vector<Piece> stack;
   for (const Triangle3& triangle : from) {
     Piece root;
-    for (int k = 0; k < 3; ++k) root.s[k] = sample(triangle.p[k]);
+    for (int k = 0; k < 3; ++k) root.s[k] = measure(triangle.p[k], to, best);
     root.depth = 0;
-    stack.push_back(root);
-    while (!stack.empty()) {
-      const Piece t = stack.back();
-      stack.pop_back();
-      if (upperBound(t) <= best + tolerance || t.depth >= kMaxDepth) continue;
-      Sample m[3];
-      for (int k = 0; k < 3; ++k) m[k] = sample(0.5 * (t.s[k].p + t.s[(k + 1) % 3].p));  // midpoint of edge k -> k+1
-      const int depth = t.depth + 1;
-      stack.push_back({{t.s[0], m[0], m[2]}, depth});
-      stack.push_back({{m[0], t.s[1], m[1]}, depth});
-      stack.push_back({{m[2], m[1], t.s[2]}, depth});
-      stack.push_back({{m[0], m[1], m[2]}, depth});
+    refine(root, to, tolerance, best, stack);
+  }
+  return best;
+}
+
+double directedSurfaceDistance(const std::vector<Vec3>& points, const std::vector<int32_t>& triangles,
+                               const std::vector<int32_t>& order, const TriangleBvh& to, double tolerance) {
+  // Each used point is measured once (a mesh vertex is a corner of ~6 triangles), keeping its
+  // distance and nearest target slot: 12 bytes a point instead of a ~100-byte sample.
+  std::vector<double> distance(points.size(), -1.0);
+  std::vector<int32_t> nearest(points.size(), -1);
+  double best = 0.0;
+  for (const int32_t v : triangles)
+    if (distance[v] < 0.0) {
+      distance[v] = std::sqrt(to.nearestSlot(points[v], nearest[v]));
+      best = std::max(best, distance[v]);
     }
+  std::vector<Piece> stack;
+  const size_t count = triangles.size() / 3;
+  for (size_t k = 0; k < count; ++k) {
+    const size_t f = order.empty() ? k : static_cast<size_t>(order[k]);
+    Piece root;
+    for (int c = 0; c < 3; ++c) {
+      const int32_t v = triangles[3 * f + c];
+      root.s[c] = {points[v], distance[v], nearest[v] >= 0 ? to.triangles()[nearest[v]] : Triangle3{}};
+    }
+    root.depth = 0;
+    refine(root, to, tolerance, best, stack);
   }
   return best;
 }

@@ -12,6 +12,7 @@
 // result h satisfies h <= true value <= h + tolerance (up to a depth cap of 24 splits).
 // Deterministic: triangles and children are visited in a fixed order.
 #pragma once
+#include <cstdint>
 #include <vector>
 
 #include "cage/triangle_bvh.h"
@@ -23,5 +24,15 @@ namespace cagedeform {
 // @param[in] tolerance   absolute accuracy (> 0)
 // @return the directed distance, 0 when `from` is empty
 double directedSurfaceDistance(const std::vector<Triangle3>& from, const TriangleBvh& to, double tolerance);
+
+// The same for an indexed surface, measuring each vertex once (the cost for a large mesh
+// against a small target): the same result, bit for bit, as the overload above given the
+// triangles points[triangles[3 f + c]] for f = order[0], order[1], ... (f = 0, 1, ... when
+// `order` is empty).
+// @param[in] points     vertex positions of A (vertices used by no triangle are ignored)
+// @param[in] triangles  A's triangles as vertex index triples (valid indices)
+// @param[in] order      the order to visit A's triangles in (empty, or a permutation)
+double directedSurfaceDistance(const std::vector<Vec3>& points, const std::vector<int32_t>& triangles,
+                               const std::vector<int32_t>& order, const TriangleBvh& to, double tolerance);
 
 }  // namespace cagedeform

@@ -35,6 +35,8 @@ class TriangleBvh {
   const std::vector<Node>& nodes() const { return nodes_; }
   // The triangles in the tree's slot order (a permutation of those given to build()).
   const std::vector<Triangle3>& triangles() const { return triangles_; }
+  // The id of each slot's triangle (ids()[k] belongs to triangles()[k]).
+  const std::vector<int32_t>& ids() const { return ids_; }
 
   // Visits every triangle in a leaf whose node boxes all pass `boxTest(const Aabb&)`;
   // `visit(int32_t id, const Triangle3&)` returns false to stop early.
@@ -63,6 +65,8 @@ class TriangleBvh {
   double squaredDistance(const Vec3& q) const;
   // The same, also giving that triangle's corners (unchanged when empty).
   double squaredDistance(const Vec3& q, Triangle3& closest) const;
+  // The same, giving the nearest triangle's slot in triangles() (-1 when empty).
+  double nearestSlot(const Vec3& q, int32_t& slot) const { return nearest(q, slot); }
 
  private:
   double nearest(const Vec3& q, int32_t& slot) const;
