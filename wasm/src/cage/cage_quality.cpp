@@ -23,6 +23,14 @@ std::vector<Vec3> positions(const TriangleMesh& m) {
   return p;
 }
 
+// The mesh's positions in `frame`, as toFrame computes them, without a copy of its triangles.
+std::vector<Vec3> positionsInFrame(const TriangleMesh& m, const CoordinateFrame& frame) {
+  std::vector<Vec3> p(m.vertexCount());
+  for (int v = 0; v < m.vertexCount(); ++v)
+    for (int k = 0; k < 3; ++k) p[v][k] = (m.vertices[3 * v + k] - frame.centre[k]) / frame.diagonal;
+  return p;
+}
+
 std::vector<Triangle3> corners(const TriangleMesh& m, const std::vector<Vec3>& p) {
   std::vector<Triangle3> t(m.triangleCount());
   for (int f = 0; f < m.triangleCount(); ++f)
@@ -62,12 +70,13 @@ Status evaluateCage(const TriangleMesh& inputMesh, const TriangleMesh& inputCage
   CoordinateFrame unit;
   status = boundingFrame(inputMesh, unit);
   if (status != Status::Ok) return status;
-  TriangleMesh mesh, cage;
+  // The mesh itself is not copied: only its positions are (meshV below), as a large mesh's
+  // arrays would otherwise be held twice more.
+  TriangleMesh cage;
   if (!toFrame(inputCage, unit, cage)) {
     unit = CoordinateFrame();
     toFrame(inputCage, unit, cage);
   }
-  toFrame(inputMesh, unit, mesh);
 
   const TopologyReport topo =
       analyzeTopology(cage.vertices.data(), cage.vertexCount(), cage.triangles.data(), cage.triangleCount());
@@ -75,15 +84,17 @@ Status evaluateCage(const TriangleMesh& inputMesh, const TriangleMesh& inputCage
   quality.manifold = topo.manifold();
   quality.outward = topo.outward();
 
-  const std::vector<Vec3> meshV = positions(mesh), cageV = positions(cage);
+  const std::vector<Vec3> meshV = positionsInFrame(inputMesh, unit), cageV = positions(cage);
   const std::vector<Triangle3> cageT = corners(cage, cageV);
   TriangleBvh meshBvh, cageBvh;
   // The mesh's triangles live only in its tree (for a 2M-triangle mesh a second copy is 144 MB);
   // the sums and maxima below read them in the tree's order.
-  meshBvh.build(corners(mesh, meshV));
+  meshBvh.build(corners(inputMesh, meshV));
   const std::vector<Triangle3>& meshT = meshBvh.triangles();
   cageBvh.build(cageT);
-  const double tol = touchTolerance(mesh);
+  Aabb box;
+  for (const Vec3& p : meshV) box.extend(p);
+  const double tol = 1e-9 * box.diagonal();  // touchTolerance of the mesh in the unit frame
 
   for (const Triangle3& t : cageT) quality.intersections += countMeshHits(meshBvh, t, tol);
   for (int a = 0; a < cage.triangleCount(); ++a) {
@@ -109,10 +120,8 @@ Status evaluateCage(const TriangleMesh& inputMesh, const TriangleMesh& inputCage
     const double w = cycle && windingNumberByRay(cageBvh, q, winding) ? winding : windingNumberDirect(cageV, cageF, q);
     inside += w >= 0.5;
   }
-  quality.insideFraction = static_cast<double>(inside) / mesh.vertexCount();
+  quality.insideFraction = static_cast<double>(inside) / inputMesh.vertexCount();
 
-  Aabb box;
-  for (const Vec3& p : meshV) box.extend(p);
   double sum = 0.0;
   for (const Vec3& p : cageV) sum += std::sqrt(meshBvh.squaredDistance(p));
   const double diagonal = box.diagonal();
@@ -121,7 +130,7 @@ Status evaluateCage(const TriangleMesh& inputMesh, const TriangleMesh& inputCage
     const double tolerance = kHausdorffTolerance * diagonal;
     // Mesh -> cage per mesh vertex (each measured once against the small cage tree), the
     // triangles in the mesh tree's order as before.
-    quality.hausdorff = std::max(directedSurfaceDistance(meshV, mesh.triangles, meshBvh.ids(), cageBvh, tolerance),
+    quality.hausdorff = std::max(directedSurfaceDistance(meshV, inputMesh.triangles, meshBvh.ids(), cageBvh, tolerance),
                                  directedSurfaceDistance(cageT, meshBvh, tolerance)) /
                         diagonal;
   }
