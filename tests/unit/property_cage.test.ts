@@ -145,7 +145,7 @@ describe('cage generation: properties on random meshes (fast-check, seed 2026121
       }),
       { seed: SEED, numRuns: 200 },
     );
-    // 200 generations with the tight target-face path: ~45 s alone, 88–160 s with the machine's
+    // 200 generations with the tight target-face path: 17 s in a CI run, 88–160 s with the machine's
     // two cores loaded by other work, beyond the suite's 60 s default.
   }, 300_000);
 
