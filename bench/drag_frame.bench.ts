@@ -9,10 +9,10 @@
 // Per frame it reports the main-thread work of the frame (pointer handlers + the viewer's
 // animation-frame callback: interpolation, normals, upload, draw) with the GPU work forced to
 // finish (a 1-pixel readPixels), and the interval between drawn frames.
-import { spawn, type ChildProcess } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { chromium, type Page } from 'playwright';
+import type { Page } from 'playwright';
+import { launchChromium, startPreview } from './support/page_server';
 import { clickableVertices, readObjFaces, referenceGroup, view } from '../tests/e2e/support/cage_gestures';
 import { refine, refinedVertexCount, toObj } from './support/refine_mesh';
 
@@ -23,26 +23,6 @@ const moves = Number(args.get('moves') ?? 120);
 // Not 4190: the fetch standard blocks that port (sieve).
 const port = Number(args.get('port') ?? 4180);
 const WIDTH = 1100, HEIGHT = 750;
-
-async function startPreview(): Promise<{ url: string; server: ChildProcess | null }> {
-  if (args.get('url')) return { url: args.get('url')!, server: null };
-  const url = `http://127.0.0.1:${port}`;
-  const root = fileURLToPath(new URL('..', import.meta.url));
-  // Vite's own entry under this Node (not npx), so kill() stops the server itself.
-  const vite = fileURLToPath(new URL('../node_modules/vite/bin/vite.js', import.meta.url));
-  const server = spawn(process.execPath, [vite, 'preview', '--bypass-lock', '--host', '127.0.0.1', '--port', String(port), '--strictPort'], { cwd: root, stdio: 'ignore' });
-  process.on('exit', () => server.kill());
-  for (let i = 0; i < 120; i++) {
-    try {
-      if ((await fetch(url)).ok) return { url, server };
-    } catch {
-      // not up yet
-    }
-    await new Promise((r) => setTimeout(r, 500));
-  }
-  server.kill();
-  throw new Error('vite preview did not start (run `npx vite build` first)');
-}
 
 async function waitFor(page: Page, what: string, test: string, timeoutMs = 600_000) {
   const start = Date.now();
@@ -103,11 +83,8 @@ function stats(xs: number[]): string {
 }
 
 async function main() {
-  const { url, server } = await startPreview();
-  const browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
-    args: ['--no-sandbox', '--disable-gpu', '--enable-unsafe-swiftshader', '--use-angle=swiftshader', '--disable-background-networking'],
-  });
+  const { url, server } = await startPreview(port, args.get('url'));
+  const browser = await launchChromium();
   try {
     const page = await browser.newPage({ viewport: { width: WIDTH, height: HEIGHT } });
     page.on('pageerror', (e) => console.error('page error:', e.message));

@@ -15,10 +15,10 @@
 // pairs, kernel ns/pair (1 worker), page ns/pair with the page's workers, and
 // page ÷ (kernel ÷ workers) — the issue's goal is ≤ 1.3 — as the median of each bind's ratio to
 // the kernel figures measured either side of it.
-import { spawn, spawnSync, type ChildProcess } from 'node:child_process';
 import { readdirSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { chromium, type Page } from 'playwright';
+import type { Page } from 'playwright';
+import { buildPage, launchChromium, startPreview } from './support/page_server';
 import { loadCoreModule, type CoreModule } from '../web/core/wasm_module';
 import { parseObj } from '../web/core/obj_parser';
 import { torusObj } from '../tests/support/torus';
@@ -31,25 +31,6 @@ const TARGET_FACES = 400;
 /** Torus grids: around × tube vertices. */
 const SIZES: Record<string, [number, number]> = { '43k': [208, 208], '164k': [405, 405], '1m': [1000, 1000] };
 const sizes = (args.get('sizes') ?? '43k,164k,1m').split(',');
-
-async function startPreview(): Promise<{ url: string; server: ChildProcess | null }> {
-  if (args.get('url')) return { url: args.get('url')!, server: null };
-  const url = `http://127.0.0.1:${port}`;
-  const root = fileURLToPath(new URL('..', import.meta.url));
-  const vite = fileURLToPath(new URL('../node_modules/vite/bin/vite.js', import.meta.url));
-  const server = spawn(process.execPath, [vite, 'preview', '--bypass-lock', '--host', '127.0.0.1', '--port', String(port), '--strictPort'], { cwd: root, stdio: 'ignore' });
-  process.on('exit', () => server.kill());
-  for (let i = 0; i < 120; i++) {
-    try {
-      if ((await fetch(url)).ok) return { url, server };
-    } catch {
-      // not up yet
-    }
-    await new Promise((r) => setTimeout(r, 500));
-  }
-  server.kill();
-  throw new Error('vite preview did not start (run `npx vite build` first)');
-}
 
 function median(xs: number[]): number {
   const s = [...xs].sort((a, b) => a - b);
@@ -171,18 +152,10 @@ async function boundSeconds(page: Page): Promise<number> {
 }
 
 async function main() {
-  if (args.get('build') !== 'no') {
-    const root = fileURLToPath(new URL('..', import.meta.url));
-    const vite = fileURLToPath(new URL('../node_modules/vite/bin/vite.js', import.meta.url));
-    const built = spawnSync(process.execPath, [vite, 'build', '--logLevel', 'warn'], { cwd: root, stdio: ['ignore', 'ignore', 'inherit'] });
-    if (built.status !== 0) throw new Error('vite build failed');
-  }
+  if (args.get('build') !== 'no') buildPage();
   const core = await loadCoreModule({ wasmBinary: readFileSync(fileURLToPath(new URL('../web/core/generated/cagedeform_core.wasm', import.meta.url))) });
-  const { url } = await startPreview();
-  const browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
-    args: ['--no-sandbox', '--disable-gpu', '--enable-unsafe-swiftshader', '--use-angle=swiftshader', '--disable-background-networking'],
-  });
+  const { url } = await startPreview(port, args.get('url'));
+  const browser = await launchChromium();
   const rows: Record<string, unknown>[] = [];
   try {
     for (const size of sizes) {
