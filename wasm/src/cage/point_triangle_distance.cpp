@@ -5,18 +5,15 @@
 namespace cagedeform {
 namespace {
 
-double pointSegmentSquaredDistance(const Vec3& q, const Vec3& a, const Vec3& b) {
-  const Vec3 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double s = len2 > 0.0 ? std::clamp((q - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + s * ab - q).squaredNorm();
-}
-
 Vec3 closestPointOnSegment(const Vec3& q, const Vec3& a, const Vec3& b) {
   const Vec3 ab = b - a;
   const double len2 = ab.squaredNorm();
   const double s = len2 > 0.0 ? std::clamp((q - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
   return a + s * ab;
+}
+
+double pointSegmentSquaredDistance(const Vec3& q, const Vec3& a, const Vec3& b) {
+  return (closestPointOnSegment(q, a, b) - q).squaredNorm();
 }
 
 }  // namespace
