@@ -21,6 +21,7 @@ import type { Page } from 'playwright';
 import { buildPage, launchChromium, startPreview } from './support/page_server';
 import { loadCoreModule, type CoreModule } from '../web/core/wasm_module';
 import { parseObj } from '../web/core/obj_parser';
+import { statusSteps } from '../tests/support/status_steps';
 import { torusObj } from '../tests/support/torus';
 
 const args = new Map<string, string>();
@@ -141,9 +142,8 @@ async function waitIdle(page: Page, what: string) {
 /** Seconds of the last status-line step starting with `prefix` ("bound …", "cage checked"), or null. */
 async function stepSeconds(page: Page, prefix: string): Promise<number | null> {
   const status = (await page.locator('#status').textContent()) ?? '';
-  const steps = status.split(/ · |\n/).map((s) => s.trim()).filter((s) => s.startsWith(prefix)).map((s) => / in ([\d.]+) (ms|s)$/.exec(s));
-  const m = steps.pop();
-  return m ? Number(m[1]) / (m[2] === 'ms' ? 1000 : 1) : null;
+  const step = statusSteps(status).filter(([label]) => label.startsWith(prefix)).pop();
+  return step ? step[1] : null;
 }
 async function boundSeconds(page: Page): Promise<number> {
   const s = await stepSeconds(page, 'bound ');

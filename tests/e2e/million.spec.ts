@@ -17,6 +17,7 @@ import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { expect, test } from '@playwright/test';
 import config from '../../playwright.config';
+import { statusSteps } from '../support/status_steps';
 import { torusObj } from '../support/torus';
 import { loadCoreModule } from '../../web/core/wasm_module';
 import { computeWeights } from '../../web/core/mvc';
@@ -189,13 +190,7 @@ test('a 1M-vertex mesh loads, gets a cage, binds and follows a mouse drag; peak 
   const measuredPeak = samples.reduce((m, s) => (s.uaBytes + s.wasm > m.uaBytes + m.wasm ? s : m));
 
   const whileBinding = longTasks.filter(([t, d]) => t < bind.end && t + d > bind.start);
-  const steps = Object.fromEntries(
-    status
-      .split(/ · |\n/)
-      .map((part) => /^(.*?) in ([\d.]+) (ms|s)$/.exec(part.trim()))
-      .filter((m): m is RegExpExecArray => m !== null)
-      .map((m) => [m[1], Number(m[2]) / (m[3] === 'ms' ? 1000 : 1)]),
-  );
+  const steps = Object.fromEntries(statusSteps(status));
   const mib = (b: number) => Math.round(b / 2 ** 20);
   console.log(
     JSON.stringify({

@@ -1,4 +1,5 @@
 import { expect, test } from '@playwright/test';
+import { statusSteps } from '../support/status_steps';
 import { torusObj } from '../support/torus';
 
 // A 250k-vertex mesh through the real page: read, cage generated (target 600 faces, set in the
@@ -47,13 +48,7 @@ test('a 250k-vertex mesh is read, caged, bound and shown; step times are printed
   expect(await page.evaluate(() => window.cageApp.meshPositions().every(Number.isFinite))).toBe(true);
 
   // "name: … in 1.23 s · cage generated: … in … · bound … in … · ready in …"
-  const steps = Object.fromEntries(
-    status
-      .split(/ · |\n/)
-      .map((part) => /^(.*?) in ([\d.]+) (ms|s)$/.exec(part.trim()))
-      .filter((m): m is RegExpExecArray => m !== null)
-      .map((m) => [m[1], Number(m[2]) / (m[3] === 'ms' ? 1000 : 1)]),
-  );
+  const steps = Object.fromEntries(statusSteps(status));
   console.log(
     JSON.stringify({
       scale: { vertices: state.mesh!.vertexCount, triangles: state.mesh!.triangleCount, cageVertices: state.cage!.vertexCount, cageTriangles: state.cage!.triangleCount },
