@@ -4,10 +4,10 @@
 import type { CoreModule } from '../core/wasm_module';
 import type { BlockValues, CoreWorkerPool } from '../core/worker_pool';
 import { Interpolator } from '../core/interpolator';
-import { chooseWeightStore, type WeightStore } from '../core/weight_store';
+import type { WeightStore } from '../core/weight_store';
 import { GreenInterpolator } from '../core/green_interpolator';
 import type { Deformation } from '../core/deformation';
-import { COORDINATE_LABELS, coordinateBytes, coordinateColumns, type CoordinateKind } from '../core/coordinate_kind';
+import { COORDINATE_LABELS, chooseCoordinateStore, coordinateBytes, type CoordinateKind } from '../core/coordinate_kind';
 import { CagePose } from './cage_pose';
 import { Deformer } from './deformer';
 import { MeshView } from './mesh_view';
@@ -31,8 +31,7 @@ export function coordinateFootprint(
   cageVertexCount: number,
   cageTriangleCount: number,
 ): { store: WeightStore; bytes: number } {
-  // Green's φ and ψ share one store, chosen from all their columns (as GreenInterpolator does).
-  const store = chooseWeightStore(pointCount, coordinateColumns(kind, cageVertexCount, cageTriangleCount));
+  const store = chooseCoordinateStore(kind, pointCount, cageVertexCount, cageTriangleCount);
   const bytes = coordinateBytes(kind, pointCount, cageVertexCount, cageTriangleCount, store);
   if (bytes > WEIGHT_BUDGET_BYTES) {
     const what = kind === 'green' ? `Green coordinates (${store})` : `${store} weights`;

@@ -4,7 +4,7 @@
 //          invariant: x' = Σ w_c v'_c
 //   green: Green coordinates (Lipman et al. 2008), one φ per cage vertex then one ψ per cage
 //          face — conformal-ish, detail keeps its shape: x' = Σ φ_c v'_c + Σ ψ_t s_t n'_t
-import { bytesPerWeight, type WeightStore } from './weight_store';
+import { bytesPerWeight, chooseWeightStore, type WeightStore, type WeightStoreChoice } from './weight_store';
 
 export type CoordinateKind = 'mvc' | 'green';
 
@@ -38,4 +38,9 @@ export function coordinateColumns(kind: CoordinateKind, cageVertexCount: number,
  */
 export function coordinateBytes(kind: CoordinateKind, pointCount: number, cageVertexCount: number, cageTriangleCount: number, store: WeightStore): number {
   return bytesPerWeight(store) * pointCount * coordinateColumns(kind, cageVertexCount, cageTriangleCount);
+}
+
+/** The store for N points: 'auto' decides from all the kind's columns (φ and ψ for Green share one store). */
+export function chooseCoordinateStore(kind: CoordinateKind, pointCount: number, cageVertexCount: number, cageTriangleCount: number, choice: WeightStoreChoice = 'auto'): WeightStore {
+  return chooseWeightStore(pointCount, coordinateColumns(kind, cageVertexCount, cageTriangleCount), choice);
 }

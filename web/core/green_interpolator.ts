@@ -21,7 +21,7 @@
 import type { CoreModule } from './wasm_module';
 import { CoreError } from './status';
 import { Interpolator, type InterpolatorOptions } from './interpolator';
-import { chooseWeightStore } from './weight_store';
+import { chooseCoordinateStore } from './coordinate_kind';
 
 export class GreenInterpolator {
   private readonly phi: Interpolator;
@@ -69,7 +69,7 @@ export class GreenInterpolator {
     const c = (this.cageVertexCount = restCage.length / 3);
     const t = (this.cageTriangleCount = cageTriangles.length / 3);
     // φ and ψ share one store; 'auto' decides from all C + T columns, not φ's C alone.
-    this.phi = new Interpolator(core, rest, restCage, { ...options, store: chooseWeightStore(pointCount, c + t, options.store) });
+    this.phi = new Interpolator(core, rest, restCage, { ...options, store: chooseCoordinateStore('green', pointCount, c, t, options.store) });
     const blocks: number[] = [];
     const alloc = (bytes: number): number => {
       const pointer = core._malloc(Math.max(bytes, 16)) >>> 0;
