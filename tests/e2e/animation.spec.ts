@@ -428,3 +428,43 @@ test('overlapping key markers on a long clip: a click takes the key nearest to t
   await page.mouse.click(x(first) + 1, markerY.y + markerY.height / 2);
   expect(await page.evaluate(() => window.cageApp.time())).toBe(20);
 });
+
+test('a Green export bakes in slices: its progress shows, Cancel stops it with nothing downloaded or changed, and a second export completes', async ({ page }) => {
+  test.setTimeout(240_000);
+  await openApp(page, '?sample=man');
+  await page.locator('.lil-controller', { hasText: 'Coordinates' }).locator('select').selectOption({ label: 'Green' });
+  await page.waitForFunction(() => window.cageApp.coordinates() === 'green' && !window.cageApp.state().busy);
+  const duration = await page.evaluate(() => Number((document.querySelector('.timeline-tick:last-child') as HTMLElement).textContent));
+  const { pairs, screen } = await twoLimbs(page);
+  await page.keyboard.press('k');
+  await clickTimeline(page, 1, duration);
+  await sDrag(page, screen[pairs[0].joint], screen[pairs[0].click], 35);
+  await page.keyboard.press('k');
+  const keys = await page.evaluate(() => window.cageApp.keys());
+  expect(keys).toHaveLength(2);
+  const cage = await positions(page, 'cage');
+  const mesh = await positions(page, 'mesh');
+
+  let downloads = 0;
+  page.on('download', () => downloads++);
+  const exportButton = page.locator('.lil-controller', { hasText: 'Export animation (GLB)' }).locator('button');
+  await exportButton.click();
+  // The bake reports itself in the status line and leaves the page free to take a key press.
+  await expect(page.locator('#status')).toContainText('Baking the animation for Green coordinates', { timeout: 60_000 });
+  await page.locator('#cancel').click();
+  await expect(page.locator('#status')).toContainText('cancelled');
+  await expect(page.locator('#cancel')).toBeHidden();
+  await page.waitForTimeout(500);
+  expect(downloads).toBe(0);
+  expect(await page.evaluate(() => window.cageApp.keys())).toEqual(keys);
+  expect(await positions(page, 'cage')).toEqual(cage);
+  expect(await positions(page, 'mesh')).toEqual(mesh);
+  expect((await page.evaluate(() => window.cageApp.state())).error).toBeNull();
+
+  // The same export left to finish: a GLB of baked samples that the validator accepts.
+  const [download] = await Promise.all([page.waitForEvent('download', { timeout: 120_000 }), exportButton.click()]);
+  const bytes = new Uint8Array(readFileSync((await download.path())!));
+  expect((await validator.validateBytes(bytes)).issues.numErrors).toBe(0);
+  await expect(page.locator('#status')).toContainText('baked as');
+  expect(await positions(page, 'mesh')).toEqual(mesh); // the pose shown is untouched by the bake
+});

@@ -11,7 +11,7 @@ import { loadCoreForTests } from './support/load_core';
 import { GreenInterpolator } from '../../web/core/green_interpolator';
 import { computeGreenCoordinates } from '../../web/core/green';
 import { CurveEvaluator, basisVector } from '../../web/core/animation/cage_curve';
-import { BakeLimitError, bakeSamples, derivativeWeights, sampleSlopes } from '../../web/core/gltf/bake';
+import { BakeLimitError, bakeSamples, bakeSamplesAsync, derivativeWeights, sampleSlopes } from '../../web/core/gltf/bake';
 
 async function validate(bytes: Uint8Array) {
   const report = await validator.validateBytes(bytes, { maxIssues: 50 });
@@ -215,6 +215,41 @@ describe('GLB export of a deformation not linear in the cage (Green coordinates)
     expect(apply(inSlopes[3])).toBeCloseTo(-1, 12);
     expect(apply(outSlopes[3])).toBeCloseTo(1, 12);
     for (let k = 1; k < times.length - 1; k++) expect(apply(outSlopes[k])).toBeCloseTo(times[k] < 1 ? -1 : 1, 12);
+  });
+
+  it('bakes in slices that give the event loop turns, with the same samples, and stops when cancelled', async () => {
+    // A curve with a kink and fast wiggles: the bake needs several rounds of splits.
+    const calls: number[] = [];
+    const motion = (t: number) => { calls.push(t); return Float32Array.of(Math.sin(9 * t), Math.abs(t - 0.4), t * t * t); };
+    const sync = bakeSamples([0, 0.4, 1], motion, 1e-4, 1e-4);
+    const syncCalls = calls.splice(0);
+    expect(sync.times.length).toBeGreaterThan(8);
+    let turns = 0, pauses = 0;
+    const samplesSeen: number[] = [];
+    const timer = setInterval(() => turns++, 0);
+    try {
+      const paced = await bakeSamplesAsync([0, 0.4, 1], motion, 1e-4, 1e-4, {
+        sliceMs: 0,
+        progress: (p) => { pauses++; samplesSeen.push(p.samples); },
+      });
+      expect(paced.times).toEqual(sync.times);
+      expect(paced.meshes).toEqual(sync.meshes);
+      expect(paced.inSlopes).toEqual(sync.inSlopes);
+      expect(calls.splice(0)).toEqual(syncCalls);
+    } finally {
+      clearInterval(timer);
+    }
+    // One pause per mesh evaluated (sliceMs 0), and other tasks ran meanwhile.
+    expect(pauses).toBeGreaterThanOrEqual(syncCalls.length);
+    expect(turns).toBeGreaterThan(0);
+    expect(samplesSeen.at(-1)).toBe(sync.times.length);
+
+    // A check that throws (the user cancelled) stops the bake: no further meshes are asked for.
+    class Stop extends Error {}
+    let checks = 0;
+    const stopped = bakeSamplesAsync([0, 0.4, 1], motion, 1e-4, 1e-4, { sliceMs: 0, check: () => { if (++checks === 3) throw new Stop(); } });
+    await expect(stopped).rejects.toBeInstanceOf(Stop);
+    expect(calls.length).toBe(3);
   });
 
   it('stops with a message when the bound needs more samples than allowed', () => {

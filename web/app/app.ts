@@ -134,6 +134,8 @@ export class App {
       warning: (text) => this.banner.warning(text),
       error: (text) => this.banner.error(text),
       saveSoon: () => this.saveSoon(),
+      busy: () => this.busy,
+      runTask: (what, body) => this.tasks.run(what, {}, (task) => body({ check: () => task.check(), progress: (text) => this.status.progress(text) })),
     });
     this.panel = new Panel({
       loadSample: (id) => void this.loadSample(id),

@@ -4,7 +4,7 @@ import { writeCageObj, writeObj } from '../core/obj_writer';
 import { writeAnimationGlb, writePoseGlb } from '../core/gltf/glb_writer';
 import type { Scene } from './scene_builder';
 import type { Animator } from './animation/animator';
-import { bakeSamples, type BakedSamples } from '../core/gltf/bake';
+import { bakeSamplesAsync, type BakedSamples, type BakePacing } from '../core/gltf/bake';
 import type { AnimationSettings } from '../core/animation/key_track';
 import { derivedName, downloadText } from './download';
 
@@ -19,16 +19,18 @@ export async function exportPoseGlb(scene: Scene): Promise<Uint8Array> {
 
 /**
  * The animation as GLB: the rest mesh, one morph target per key (its mesh through the same
- * interpolator that shows it), the weight animation and the project (cage, keys, settings).
+ * interpolator that shows it), the weight animation and the project (cage, keys, settings),
+ * all as they were when the export started. A Green bake runs in slices (`pacing`: progress,
+ * cancel), leaving the page responsive.
  */
-export async function exportAnimationGlb(scene: Scene, animator: Animator, report?: AnimationExportReport): Promise<Uint8Array> {
+export async function exportAnimationGlb(scene: Scene, animator: Animator, report?: AnimationExportReport, pacing: BakePacing = {}): Promise<Uint8Array> {
   const state = animator.state();
   if (state.keys.length === 0) throw new Error('the animation has no keys yet: press K (or + Key) to store poses first');
   scene.deformer.flush();
   const keyMeshes = animator.keyDisplays().map((display) => scene.interpolator.full(display).slice());
-  // MVC is linear in the cage, so the keys are exact morph targets; Green is not: baked samples.
-  const baked = LINEAR_IN_CAGE[scene.kind] ? undefined : bakeScene(scene, animator, state.settings);
   scene.deformer.invalidate(); // the interpolator's output is the shown pose's again on the next frame
+  // MVC is linear in the cage, so the keys are exact morph targets; Green is not: baked samples.
+  const baked = LINEAR_IN_CAGE[scene.kind] ? undefined : await bakeScene(scene, animator.frozenCurve(), state.settings, pacing, state.keys.map((k) => k.time));
   const result = await writeAnimationGlb({
     mesh: scene.mesh.mesh,
     keyMeshes,
@@ -57,17 +59,30 @@ export function exportMessage(name: string, bytes: number, report: AnimationExpo
 const LINEAR_IN_CAGE: Record<Scene['kind'], boolean> = { mvc: true, green: false };
 
 /** Samples within 1e-4 of the rest mesh's diagonal (checked at quarter points, half that), no closer than an eighth of a frame. */
-function bakeScene(scene: Scene, animator: Animator, settings: AnimationSettings): BakedSamples {
+async function bakeScene(
+  scene: Scene,
+  cageAt: (t: number, out: Float64Array) => void,
+  settings: AnimationSettings,
+  pacing: BakePacing,
+  keyTimes: readonly number[],
+): Promise<BakedSamples> {
   const rest = scene.mesh.mesh.positions;
   const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
   for (let i = 0; i < rest.length; i++) { lo[i % 3] = Math.min(lo[i % 3], rest[i]); hi[i % 3] = Math.max(hi[i % 3], rest[i]); }
   const diagonal = Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
   const cage = new Float64Array(scene.cage.positions.length);
-  const starts = [...new Set([0, ...animator.keys.map((k) => k.time), settings.duration])].sort((a, b) => a - b);
-  return bakeSamples(starts, (t) => {
-    animator.cageAt(t, cage);
+  const starts = [...new Set([0, ...keyTimes, settings.duration])].sort((a, b) => a - b);
+  const meshAt = (t: number) => {
+    cageAt(t, cage);
     return scene.interpolator.full(cage).slice();
-  }, 1e-4 * diagonal, 1 / (8 * settings.fps));
+  };
+  // Frames drawn during a pause must not build on the bake's last output.
+  const paced: BakePacing = { ...pacing, progress: (p) => { scene.deformer.invalidate(); pacing.progress?.(p); } };
+  try {
+    return await bakeSamplesAsync(starts, meshAt, 1e-4 * diagonal, 1 / (8 * settings.fps), paced);
+  } finally {
+    scene.deformer.invalidate();
+  }
 }
 
 export function exportObj(scene: Scene, kind: ExportKind): string {

@@ -10,6 +10,8 @@ import type { PoseEditor } from '../pose_editor';
 import type { Scene } from '../scene_builder';
 import { exportAnimationGlb, exportMessage, exportPoseGlb, type AnimationExportReport, type GlbKind } from '../exporting';
 import { derivedName, downloadBytes } from '../download';
+import type { BakePacing } from '../../core/gltf/bake';
+import { CancelledError } from '../../core/worker_pool';
 
 export interface AnimationHooks {
   scene(): Scene | null;
@@ -20,6 +22,20 @@ export interface AnimationHooks {
   warning(text: string): void;
   error(text: string): void;
   saveSoon(): void;
+  /** Whether another action (open, generate, bind) is running. */
+  busy(): boolean;
+  /**
+   * Runs `body` as the page's current action (status line, Cancel, Esc); resolves true when it
+   * completed, false when it was cancelled or failed (the failure is then shown).
+   */
+  runTask(what: string, body: (task: ExportTask) => Promise<void>): Promise<boolean>;
+}
+
+/** The running export, as it sees the page's action. */
+export interface ExportTask {
+  /** Throws when the user cancelled. */
+  check(): void;
+  progress(text: string): void;
 }
 
 export class AnimationController {
@@ -93,25 +109,47 @@ export class AnimationController {
   }
 
   /** The GLB of the animation (exporting.ts) or of the pose shown. */
-  async exportGlb(kind: GlbKind, report?: AnimationExportReport): Promise<Uint8Array> {
+  async exportGlb(kind: GlbKind, report?: AnimationExportReport, pacing?: BakePacing): Promise<Uint8Array> {
     const scene = this.hooks.scene();
     if (!scene) throw new Error('Nothing to export yet.');
-    const bytes = kind === 'pose' ? await exportPoseGlb(scene) : await exportAnimationGlb(scene, this.animator, report);
-    this.hooks.requestFrame();
-    return bytes;
+    try {
+      return kind === 'pose' ? await exportPoseGlb(scene) : await exportAnimationGlb(scene, this.animator, report, pacing);
+    } finally {
+      this.hooks.requestFrame();
+    }
   }
 
+  /**
+   * Exports and hands the file to the browser, as the page's action: a Green bake shows its
+   * progress and can be cancelled (Cancel or Esc), which downloads nothing and changes nothing.
+   */
   async downloadGlb(kind: GlbKind): Promise<void> {
-    try {
-      const report: AnimationExportReport = {};
-      const bytes = await this.exportGlb(kind, report);
-      const name = derivedName(this.hooks.scene()!.mesh.mesh.name, kind === 'animation' ? 'animation' : 'pose', '.glb');
-      const message = exportMessage(name, bytes.length, report);
-      // A large baked file is announced before the browser is handed it.
-      if (message.warn) this.hooks.warning(message.text); else this.hooks.note(message.text);
-      downloadBytes(name, bytes, 'model/gltf-binary');
-    } catch (error) {
-      this.hooks.error('Could not export: ' + (error instanceof Error ? error.message : String(error)));
+    const scene = this.hooks.scene();
+    if (this.hooks.busy()) {
+      this.hooks.error('Could not export yet: wait for the current action to finish, or press Cancel.');
+      return;
     }
+    if (!scene) return;
+    const report: AnimationExportReport = {};
+    let bytes: Uint8Array | null = null;
+    const done = await this.hooks.runTask(kind === 'animation' ? 'Exporting the animation' : 'Exporting the pose', async (task) => {
+      const pacing: BakePacing = {
+        check: () => task.check(),
+        progress: (p) => task.progress(`Baking the animation for Green coordinates: ${p.samples} samples so far, ${p.evaluated} meshes evaluated`),
+      };
+      try {
+        bytes = await this.exportGlb(kind, report, pacing);
+      } catch (error) {
+        if (error instanceof CancelledError) throw error;
+        throw new Error('Could not export: ' + (error instanceof Error ? error.message : String(error)));
+      }
+      task.check();
+    });
+    if (!done || !bytes) return;
+    const name = derivedName(scene.mesh.mesh.name, kind === 'animation' ? 'animation' : 'pose', '.glb');
+    const message = exportMessage(name, (bytes as Uint8Array).length, report);
+    // A large baked file is announced before the browser is handed it.
+    if (message.warn) this.hooks.warning(message.text); else this.hooks.note(message.text);
+    downloadBytes(name, bytes, 'model/gltf-binary');
   }
 }

@@ -240,6 +240,20 @@ export class Animator {
     if (this.track) this.curve.evaluate(this.track.times, this.track.displayed, this.settings.interpolation, t, out);
   }
 
+  /**
+   * cageAt over a copy of the keys as they are now: a bake that yields to the page between
+   * samples keeps blending these even if the keys are edited meanwhile.
+   */
+  frozenCurve(): (t: number, out: Float64Array) => void {
+    const track = this.track;
+    if (!track) return () => {};
+    const times = track.times.slice(0, track.length);
+    const displayed = track.displayed.map((cage) => cage.slice());
+    const interpolation = this.settings.interpolation;
+    const curve = new CurveEvaluator();
+    return (t, out) => void curve.evaluate(times, displayed, interpolation, t, out);
+  }
+
   /** The displayed cages of the keys, in time order (for export). */
   keyDisplays(): readonly Float64Array[] {
     return this.track?.displayed ?? [];

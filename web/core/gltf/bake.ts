@@ -99,6 +99,14 @@ export function playBaked(baked: BakedSamples, k: number, s: number, out: Float6
   }
 }
 
+/** Where a bake is: after each mesh it asked for. */
+export interface BakeProgress {
+  /** Samples so far. */
+  samples: number;
+  /** Meshes evaluated so far (samples and check points). */
+  evaluated: number;
+}
+
 /**
  * @param startTimes  increasing times that must be samples (the keys, 0, the duration); they are
  *                    also the breaks where the motion may not be smooth
@@ -114,10 +122,73 @@ export function bakeSamples(
   minGap: number,
   maxSamples = 256,
 ): BakedSamples {
+  const steps = bakeSteps(startTimes, meshAt, bound, minGap, maxSamples);
+  for (;;) {
+    const step = steps.next();
+    if (step.done) return step.value;
+  }
+}
+
+/** How an asynchronous bake shares the thread: see bakeSamplesAsync. */
+export interface BakePacing {
+  /** Called before each pause, with where the bake is. */
+  progress?(progress: BakeProgress): void;
+  /** Called after each pause; throws to stop the bake (e.g. the user cancelled). */
+  check?(): void;
+  /** Longest run between pauses, in ms (default 30). */
+  sliceMs?: number;
+}
+
+/**
+ * bakeSamples in slices: after each mesh, once `sliceMs` have passed since the last pause, it
+ * reports progress and gives the event loop a turn, so a page stays responsive and can cancel.
+ * The samples are exactly bakeSamples' (the same steps in the same order).
+ */
+export async function bakeSamplesAsync(
+  startTimes: readonly number[],
+  meshAt: (t: number) => Float32Array,
+  bound: number,
+  minGap: number,
+  pacing: BakePacing,
+  maxSamples = 256,
+): Promise<BakedSamples> {
+  const sliceMs = pacing.sliceMs ?? 30;
+  const steps = bakeSteps(startTimes, meshAt, bound, minGap, maxSamples);
+  let since = performance.now();
+  for (;;) {
+    const step = steps.next();
+    if (step.done) return step.value;
+    if (performance.now() - since < sliceMs) continue;
+    pacing.progress?.(step.value);
+    await new Promise<void>((resolve) => setTimeout(resolve, 0));
+    pacing.check?.();
+    since = performance.now();
+  }
+}
+
+/** The bake, one mesh evaluation per step. */
+function* bakeSteps(
+  startTimes: readonly number[],
+  meshAt: (t: number) => Float32Array,
+  bound: number,
+  minGap: number,
+  maxSamples: number,
+): Generator<BakeProgress, BakedSamples, void> {
+  const progress: BakeProgress = { samples: 0, evaluated: 0 };
+  const evaluate = (t: number) => {
+    const mesh = meshAt(t);
+    progress.evaluated++;
+    return mesh;
+  };
   const tolerance = TOLERANCE * bound;
   const breaks = new Set(startTimes);
   let times = [...startTimes];
-  let meshes = times.map((t) => meshAt(t));
+  let meshes: Float32Array[] = [];
+  for (const t of times) {
+    meshes.push(evaluate(t));
+    progress.samples = meshes.length;
+    yield progress;
+  }
   const blend = new Float64Array(meshes[0].length);
   // The true meshes at the last round's check points: after a split they are the new samples
   // and the new intervals' midpoints, and unchanged intervals are checked again.
@@ -126,7 +197,7 @@ export function bakeSamples(
     const baked: BakedSamples = { times, meshes, ...sampleSlopes(times, times.map((t) => breaks.has(t))) };
     const seen = new Map<number, Float32Array>();
     const truth = (t: number) => {
-      const m = seen.get(t) ?? checked.get(t) ?? meshAt(t);
+      const m = seen.get(t) ?? checked.get(t) ?? evaluate(t);
       seen.set(t, m);
       return m;
     };
@@ -134,13 +205,18 @@ export function bakeSamples(
     for (let k = 0; k + 1 < times.length; k++) {
       const gap = times[k + 1] - times[k];
       if (gap <= minGap) continue;
-      const off = CHECKS.some((s) => {
+      for (const s of CHECKS) {
+        const before = progress.evaluated;
         const want = truth(times[k] + s * gap);
         playBaked(baked, k, s, blend);
-        for (let i = 0; i < blend.length; i++) if (Math.abs(blend[i] - want[i]) > tolerance) return true;
-        return false;
-      });
-      if (off) split.push(k);
+        let off = false;
+        for (let i = 0; i < blend.length && !off; i++) off = Math.abs(blend[i] - want[i]) > tolerance;
+        if (progress.evaluated !== before) yield progress;
+        if (off) {
+          split.push(k);
+          break;
+        }
+      }
     }
     checked = seen;
     if (split.length === 0) return baked;
@@ -161,5 +237,7 @@ export function bakeSamples(
     }
     times = nextTimes;
     meshes = nextMeshes;
+    progress.samples = times.length;
+    yield progress;
   }
 }
