@@ -1,24 +1,12 @@
 import { expect, test } from '@playwright/test';
-import { appState, openApp, positions } from './support/page';
+import { appState, openApp, positions, slowWorkerProgress } from './support/page';
 
 // Cancelling leaves no half state: what was shown stays, and the next action works.
 test('Cancel stops a binding in flight; the shown scene stays and the next load works', async ({ page }) => {
   await openApp(page);
   const cage = await positions(page, 'cage');
   const mesh = await positions(page, 'mesh');
-  // Slow every worker down on its binding progress so the click lands mid-binding.
-  for (const worker of page.workers()) {
-    await worker.evaluate(() => {
-      const post = self.postMessage.bind(self);
-      (self as unknown as { postMessage: unknown }).postMessage = (message: { type: string }, transfer?: Transferable[]) => {
-        if (message.type === 'progress') {
-          const until = performance.now() + 300;
-          while (performance.now() < until);
-        }
-        post(message, transfer ?? []);
-      };
-    });
-  }
+  await slowWorkerProgress(page);
   await expect(page.locator('#cancel')).toBeHidden();
   await page.locator('.lil-controller', { hasText: 'Sample' }).locator('select').selectOption({ label: 'Man (17,495 vertices)' });
   await expect(page.locator('#status')).toContainText('Binding 17,495 vertices');

@@ -3,7 +3,7 @@
 // the coordinates and the cage (the stretch factor and normals written independently of the
 // app); the influence colours follow the selection; links and reloads keep the choice.
 import { expect, test, type Page } from '@playwright/test';
-import { openApp, positions } from './support/page';
+import { openApp, positions, slowWorkerProgress } from './support/page';
 import {
   at, clickableVertices, diagonal, maxAbsDiff, projectCage, readObjFaces, referenceGroup, safeOnScreen, view, type Screen,
 } from './support/cage_gestures';
@@ -160,7 +160,9 @@ test('Coordinates → Green rebinds keeping the pose; an S-drag moves the mesh t
 test('cancelling the switch to Green keeps mean value coordinates, the mesh and the pose', async ({ page }) => {
   await openApp(page, '?sample=man');
   const mesh = await positions(page, 'mesh');
+  await slowWorkerProgress(page);
   await controller(page, 'Coordinates').locator('select').selectOption({ label: 'Green' });
+  await expect(page.locator('#status')).toContainText('Binding');
   await page.locator('#cancel').click();
   await expect(page.locator('#status')).toContainText('cancelled');
   await expect(page.locator('#cancel')).toBeHidden();

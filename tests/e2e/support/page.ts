@@ -36,3 +36,19 @@ export async function nonBackgroundFraction(page: Page): Promise<number> {
     return differing / (data.length / 4);
   });
 }
+
+/** Makes every worker stall for `ms` on each progress message, so a click lands mid-binding. */
+export async function slowWorkerProgress(page: Page, ms = 300): Promise<void> {
+  for (const worker of page.workers()) {
+    await worker.evaluate((ms) => {
+      const post = self.postMessage.bind(self);
+      (self as unknown as { postMessage: unknown }).postMessage = (message: { type: string }, transfer?: Transferable[]) => {
+        if (message.type === 'progress') {
+          const until = performance.now() + ms;
+          while (performance.now() < until);
+        }
+        post(message, transfer ?? []);
+      };
+    }, ms);
+  }
+}
