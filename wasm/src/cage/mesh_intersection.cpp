@@ -11,11 +11,12 @@ void forEachHit(const TriangleBvh& mesh, const Triangle3& t, double tolerance, O
   const Aabb box = triangleBounds(t).inflated(tolerance);
   const Vec3 slack = Vec3::Constant(tolerance);
   const TriangleBoxTester tester(t.p[0], t.p[1], t.p[2]);
+  const TriangleTester pair(t, tolerance);
   mesh.traverse(
       [&](const Aabb& node) { return node.overlaps(box) && tester.overlaps(node.center(), node.halfSize() + slack); },
       [&](int32_t, const Triangle3& m) {
         if (!triangleBounds(m).overlaps(box)) return true;
-        if (trianglesIntersect(t, m, tolerance)) return onHit();
+        if (pair.intersects(m)) return onHit();
         return true;
       });
 }

@@ -6,15 +6,7 @@
 namespace cagedeform {
 namespace {
 
-// A convex hull of 1 to 3 points with its edge directions and (for a proper triangle) normal.
-struct Hull {
-  Vec3 p[3];
-  int count = 0;
-  Vec3 edge[3];
-  int edges = 0;
-  Vec3 normal = Vec3::Zero();
-  bool degenerate = true;
-};
+using Hull = SatHull;
 
 Hull makeTriangleHull(const Triangle3& t) {
   Hull h;
@@ -39,33 +31,47 @@ Hull makeSegmentHull(const Vec3& p, const Vec3& q) {
   return h;
 }
 
-// True when the projections onto `axis` are apart by more than tol (in length units).
-inline bool separatedAlong(const Vec3& rawAxis, const Hull& a, const Hull& b, double tol) {
-  // Scaled to a largest component of 1, the axis's squared norm (a sixth power of the
-  // coordinates for edge × edge axes) neither overflows nor underflows at any mesh scale.
+// The axis scaled to a largest component of 1: its squared norm (a sixth power of the
+// coordinates for edge x edge axes) then neither overflows nor underflows at any mesh scale.
+// @return false for a zero or non-finite axis (which never separates)
+inline bool scaleAxis(const Vec3& rawAxis, Vec3& axis, double& len2) {
   const double largest = rawAxis.cwiseAbs().maxCoeff();
   if (!(largest > 0) || !std::isfinite(largest)) return false;
-  const Vec3 axis = rawAxis / largest;
-  const double len2 = axis.squaredNorm();
-  double minA = axis.dot(a.p[0]), maxA = minA;
-  for (int k = 1; k < a.count; ++k) {
-    const double d = axis.dot(a.p[k]);
-    minA = std::min(minA, d);
-    maxA = std::max(maxA, d);
+  axis = rawAxis / largest;
+  len2 = axis.squaredNorm();
+  return true;
+}
+
+inline void project(const Vec3& axis, const Vec3* p, int count, double& lo, double& hi) {
+  lo = axis.dot(p[0]);
+  hi = lo;
+  for (int k = 1; k < count; ++k) {
+    const double d = axis.dot(p[k]);
+    lo = std::min(lo, d);
+    hi = std::max(hi, d);
   }
-  double minB = axis.dot(b.p[0]), maxB = minB;
-  for (int k = 1; k < b.count; ++k) {
-    const double d = axis.dot(b.p[k]);
-    minB = std::min(minB, d);
-    maxB = std::max(maxB, d);
-  }
+}
+
+// The intervals [minA, maxA] and [minB, maxB] on a scaled axis of squared norm len2 are
+// apart by more than tol (in length units).
+inline bool gapExceeds(double minA, double maxA, double minB, double maxB, double len2, double tol) {
   const double gap = std::max(minB - maxA, minA - maxB);
   return gap > 0.0 && gap * gap > tol * tol * len2;
 }
 
-bool hullsIntersect(const Hull& a, const Hull& b, double tol) {
-  // Plane normals first: they reject most pairs.
-  if (separatedAlong(a.normal, a, b, tol) || separatedAlong(b.normal, a, b, tol)) return false;
+// True when the projections onto `axis` are apart by more than tol (in length units).
+inline bool separatedAlong(const Vec3& rawAxis, const Hull& a, const Hull& b, double tol) {
+  Vec3 axis;
+  double len2, minA, maxA, minB, maxB;
+  if (!scaleAxis(rawAxis, axis, len2)) return false;
+  project(axis, a.p, a.count, minA, maxA);
+  project(axis, b.p, b.count, minB, maxB);
+  return gapExceeds(minA, maxA, minB, maxB, len2, tol);
+}
+
+// The test on every candidate axis but a's plane normal (which the caller has tried).
+bool hullsIntersectBesidesNormalOfA(const Hull& a, const Hull& b, double tol) {
+  if (separatedAlong(b.normal, a, b, tol)) return false;
   for (int i = 0; i < a.edges; ++i)
     for (int j = 0; j < b.edges; ++j)
       if (separatedAlong(a.edge[i].cross(b.edge[j]), a, b, tol)) return false;
@@ -101,6 +107,12 @@ bool hullsIntersect(const Hull& a, const Hull& b, double tol) {
   return true;
 }
 
+
+bool hullsIntersect(const Hull& a, const Hull& b, double tol) {
+  // Plane normals first: they reject most pairs.
+  return !separatedAlong(a.normal, a, b, tol) && hullsIntersectBesidesNormalOfA(a, b, tol);
+}
+
 // Both p and q are farther than tol from the plane of t, on the same side.
 bool strictlyOneSide(const Triangle3& t, const Vec3& p, const Vec3& q, double tol) {
   const Vec3 n = (t.p[1] - t.p[0]).cross(t.p[2] - t.p[0]);
@@ -116,6 +128,21 @@ bool trianglesIntersect(const Triangle3& a, const Triangle3& b, double tolerance
   return hullsIntersect(makeTriangleHull(a), makeTriangleHull(b), tolerance);
 }
 
+
+TriangleTester::TriangleTester(const Triangle3& a, double tolerance)
+    : a_(makeTriangleHull(a)), tol_(tolerance) {
+  hasNormal_ = scaleAxis(a_.normal, normal_, normalLen2_);
+  if (hasNormal_) project(normal_, a_.p, a_.count, minA_, maxA_);
+}
+
+bool TriangleTester::intersects(const Triangle3& b) const {
+  if (hasNormal_) {
+    double minB, maxB;
+    project(normal_, b.p, 3, minB, maxB);
+    if (gapExceeds(minA_, maxA_, minB, maxB, normalLen2_, tol_)) return false;
+  }
+  return hullsIntersectBesidesNormalOfA(a_, makeTriangleHull(b), tol_);
+}
 bool segmentTriangleIntersect(const Vec3& p, const Vec3& q, const Triangle3& t, double tolerance) {
   return hullsIntersect(makeSegmentHull(p, q), makeTriangleHull(t), tolerance);
 }
