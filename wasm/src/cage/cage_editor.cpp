@@ -81,8 +81,17 @@ bool CageEditor::replacementIsValid() {
     const Vec3 nNew = (after.p[1] - after.p[0]).cross(after.p[2] - after.p[0]);
     if (!(nNew.dot(nOld) > 0.0) || degenerateTriangle(after) || quality(after) < kMinQuality) return false;
   }
-  for (const Triangle3& t : newTri_)
-    if (triangleHitsMesh(mesh_, t, tol_)) return false;
+  // The triangle that last touched the mesh first: a refused move is usually retried with a
+  // smaller step, and a query that finds a contact stops early while one that does not visits
+  // everything near the triangle. The order of the checks does not change the answer.
+  size_t first = 0;
+  while (first < survivor_.size() && survivor_[first] != lastMeshContact_) ++first;
+  if (first < newTri_.size() && triangleHitsMesh(mesh_, newTri_[first], tol_)) return false;
+  for (size_t i = 0; i < newTri_.size(); ++i)
+    if (i != first && triangleHitsMesh(mesh_, newTri_[i], tol_)) {
+      lastMeshContact_ = survivor_[i];
+      return false;
+    }
   for (size_t i = 0; i < newTri_.size(); ++i)
     for (size_t j = i + 1; j < newTri_.size(); ++j)
       if (meshTrianglesIntersect(newIdx_[i].data(), newTri_[i], newIdx_[j].data(), newTri_[j], tol_)) return false;

@@ -72,6 +72,7 @@ class CageEditor {
   std::vector<std::array<int32_t, 3>> newIdx_;
   std::vector<Triangle3> newTri_;
   int32_t shared0_ = -1, shared1_ = -1;
+  int32_t lastMeshContact_ = -1;  // the patch triangle whose replacement last touched the mesh
   int aliveVertices_ = 0, aliveTriangles_ = 0;
 };
 
