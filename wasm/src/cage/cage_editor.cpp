@@ -24,7 +24,7 @@ double quality(const Triangle3& t) {
 
 CageEditor::CageEditor(const TriangleBvh& mesh, const std::vector<Vec3>& representatives, double tolerance,
                        std::vector<Vec3>& V, std::vector<std::array<int32_t, 3>>& F)
-    : mesh_(mesh), reps_(representatives), tol_(tolerance), V_(V), F_(F) {
+    : mesh_(mesh), meshContacts_(mesh), reps_(representatives), tol_(tolerance), V_(V), F_(F) {
   const int n = static_cast<int>(V_.size());
   const int m = static_cast<int>(F_.size());
   vertexAlive_.assign(n, 1);
@@ -86,9 +86,9 @@ bool CageEditor::replacementIsValid() {
   // everything near the triangle. The order of the checks does not change the answer.
   size_t first = 0;
   while (first < survivor_.size() && survivor_[first] != lastMeshContact_) ++first;
-  if (first < newTri_.size() && triangleHitsMesh(mesh_, newTri_[first], tol_)) return false;
+  if (first < newTri_.size() && meshContacts_.hits(newTri_[first], tol_)) return false;
   for (size_t i = 0; i < newTri_.size(); ++i)
-    if (i != first && triangleHitsMesh(mesh_, newTri_[i], tol_)) {
+    if (i != first && meshContacts_.hits(newTri_[i], tol_)) {
       lastMeshContact_ = survivor_[i];
       return false;
     }

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "cage/mesh_intersection.h"
 #include "cage/triangle_bvh.h"
 
 namespace cagedeform {
@@ -59,6 +60,7 @@ class CageEditor {
   void rebuildCageBvh();
 
   const TriangleBvh& mesh_;
+  MeshContactQuery meshContacts_;
   const std::vector<Vec3>& reps_;
   const double tol_;
   std::vector<Vec3>& V_;
