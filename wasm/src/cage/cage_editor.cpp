@@ -31,7 +31,7 @@ CageEditor::CageEditor(const TriangleBvh& mesh, const std::vector<Vec3>& represe
   triangleAlive_.assign(m, 1);
   triangleStamp_.assign(m, 1);
   builtStamp_.assign(m, 0);
-  inRecent_.assign(m, 0);
+  recentIndex_.assign(m, -1);
   inPatch_.assign(m, 0);
   star_.assign(n, {});
   for (int32_t f = 0; f < m; ++f)
@@ -58,18 +58,21 @@ void CageEditor::rebuildCageBvh() {
     tris.push_back(corners(f));
     ids.push_back(f);
     builtStamp_[f] = triangleStamp_[f];
-    inRecent_[f] = 0;
   }
+  for (int32_t f : recent_) recentIndex_[f] = -1;
   recent_.clear();
+  recentBox_.clear();
   cageBvh_.build(std::move(tris), std::move(ids));
 }
 
 void CageEditor::touch(int32_t f) {
   ++triangleStamp_[f];
-  if (!inRecent_[f]) {
-    inRecent_[f] = 1;
+  if (recentIndex_[f] < 0) {
+    recentIndex_[f] = static_cast<int32_t>(recent_.size());
     recent_.push_back(f);
+    recentBox_.emplace_back();
   }
+  recentBox_[recentIndex_[f]] = triangleBounds(corners(f));
 }
 
 bool CageEditor::replacementIsValid() {
@@ -95,31 +98,34 @@ bool CageEditor::replacementIsValid() {
   for (size_t i = 0; i < newTri_.size(); ++i)
     for (size_t j = i + 1; j < newTri_.size(); ++j)
       if (meshTrianglesIntersect(newIdx_[i].data(), newTri_[i], newIdx_[j].data(), newTri_[j], tol_)) return false;
+  // The rest of the cage near the patch: the BVH entries still current (a triangle changed
+  // since the build is in recent_ instead), then recent_, in one pass over each for the whole
+  // patch. Every pair (new triangle, other triangle) whose bounds overlap is tested, whatever
+  // the order, so the answer does not depend on how the candidates are found.
   for (int32_t f : patch_) inPatch_[f] = 1;
-  // Triangles changed since the BVH build that come near the new patch at all: one pass over
-  // recent_ instead of one per new triangle.
   Aabb patchBox;
   for (const Triangle3& t : newTri_) patchBox.extend(triangleBounds(t));
   patchBox = patchBox.inflated(tol_);
-  nearRecent_.clear();
-  for (int32_t g : recent_)
-    if (triangleAlive_[g] && !inPatch_[g] && triangleBounds(corners(g)).overlaps(patchBox)) nearRecent_.push_back(g);
+  near_.clear();
+  cageBvh_.traverse([&](const Aabb& node) { return node.overlaps(patchBox); },
+                    [&](int32_t g, const Triangle3& tg) {
+                      if (triangleAlive_[g] && !inPatch_[g] && builtStamp_[g] == triangleStamp_[g]) {
+                        const Aabb box = triangleBounds(tg);
+                        if (box.overlaps(patchBox)) near_.push_back({g, box});
+                      }
+                      return true;
+                    });
+  for (size_t r = 0; r < recent_.size(); ++r) {
+    const int32_t g = recent_[r];
+    if (triangleAlive_[g] && !inPatch_[g] && recentBox_[r].overlaps(patchBox)) near_.push_back({g, recentBox_[r]});
+  }
   bool clear = true;
   for (size_t i = 0; i < newTri_.size() && clear; ++i) {
     const Triangle3& t = newTri_[i];
     const Aabb box = triangleBounds(t).inflated(tol_);
-    const auto test = [&](int32_t g, const Triangle3& tg) {
-      if (triangleBounds(tg).overlaps(box) && meshTrianglesIntersect(newIdx_[i].data(), t, F_[g].data(), tg, tol_))
+    for (size_t k = 0; k < near_.size() && clear; ++k)
+      if (near_[k].box.overlaps(box) && meshTrianglesIntersect(newIdx_[i].data(), t, F_[near_[k].id].data(), corners(near_[k].id), tol_))
         clear = false;
-      return clear;
-    };
-    // BVH entries are current unless the triangle changed since the build (then it is in recent_).
-    cageBvh_.traverse([&](const Aabb& node) { return node.overlaps(box); },
-                      [&](int32_t g, const Triangle3& tg) {
-                        if (!triangleAlive_[g] || inPatch_[g] || builtStamp_[g] != triangleStamp_[g]) return true;
-                        return test(g, tg);
-                      });
-    for (size_t r = 0; r < nearRecent_.size() && clear; ++r) test(nearRecent_[r], corners(nearRecent_[r]));
   }
   for (int32_t f : patch_) inPatch_[f] = 0;
   if (!clear) return false;

@@ -66,11 +66,19 @@ class CageEditor {
   std::vector<Vec3>& V_;
   std::vector<std::array<int32_t, 3>>& F_;
 
-  std::vector<char> vertexAlive_, triangleAlive_, inRecent_, inPatch_;
+  std::vector<char> vertexAlive_, triangleAlive_, inPatch_;
   std::vector<uint32_t> triangleStamp_, builtStamp_;
   std::vector<std::vector<int32_t>> star_;
   TriangleBvh cageBvh_;
-  std::vector<int32_t> recent_, nearRecent_, patch_, survivor_, scratchA_, scratchB_;
+  // Triangles changed since the BVH build, their current bounds, and each one's place there (-1: none).
+  std::vector<int32_t> recent_, recentIndex_;
+  std::vector<Aabb> recentBox_;
+  struct Nearby {
+    int32_t id;
+    Aabb box;
+  };
+  std::vector<Nearby> near_;  // the rest of the cage near the patch being tested
+  std::vector<int32_t> patch_, survivor_, scratchA_, scratchB_;
   std::vector<std::array<int32_t, 3>> newIdx_;
   std::vector<Triangle3> newTri_;
   int32_t shared0_ = -1, shared1_ = -1;
