@@ -163,7 +163,7 @@ bool CageEditor::moveIsValid(int32_t v, const Vec3& x) {
 void CageEditor::applyMove(int32_t v, const Vec3& x) {
   V_[v] = x;
   for (int32_t f : star_[v]) touch(f);
-  if (static_cast<int>(recent_.size()) > std::max(64, aliveTriangles_ / 8)) rebuildCageBvh();
+  if (static_cast<int>(recent_.size()) > std::max(64, aliveTriangles_ / 3)) rebuildCageBvh();
 }
 
 bool CageEditor::linkCondition(int32_t a, int32_t b, int32_t& shared0, int32_t& shared1) {
