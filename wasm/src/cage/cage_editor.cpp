@@ -29,9 +29,7 @@ CageEditor::CageEditor(const TriangleBvh& mesh, const std::vector<Vec3>& represe
   const int m = static_cast<int>(F_.size());
   vertexAlive_.assign(n, 1);
   triangleAlive_.assign(m, 1);
-  triangleStamp_.assign(m, 1);
-  builtStamp_.assign(m, 0);
-  recentIndex_.assign(m, -1);
+  slotOf_.assign(m, -1);
   inPatch_.assign(m, 0);
   star_.assign(n, {});
   for (int32_t f = 0; f < m; ++f)
@@ -57,23 +55,14 @@ void CageEditor::rebuildCageBvh() {
     if (!triangleAlive_[f]) continue;
     tris.push_back(corners(f));
     ids.push_back(f);
-    builtStamp_[f] = triangleStamp_[f];
   }
-  for (int32_t f : recent_) recentIndex_[f] = -1;
-  recent_.clear();
-  recentBox_.clear();
   cageBvh_.build(std::move(tris), std::move(ids));
+  cageBvh_.enableUpdates();
+  builtTriangles_ = aliveTriangles_;
+  for (int32_t k = 0; k < cageBvh_.size(); ++k) slotOf_[cageBvh_.ids()[k]] = k;
 }
 
-void CageEditor::touch(int32_t f) {
-  ++triangleStamp_[f];
-  if (recentIndex_[f] < 0) {
-    recentIndex_[f] = static_cast<int32_t>(recent_.size());
-    recent_.push_back(f);
-    recentBox_.emplace_back();
-  }
-  recentBox_[recentIndex_[f]] = triangleBounds(corners(f));
-}
+void CageEditor::touch(int32_t f) { cageBvh_.update(slotOf_[f], corners(f)); }
 
 bool CageEditor::replacementIsValid() {
   Aabb region;
@@ -98,10 +87,9 @@ bool CageEditor::replacementIsValid() {
   for (size_t i = 0; i < newTri_.size(); ++i)
     for (size_t j = i + 1; j < newTri_.size(); ++j)
       if (meshTrianglesIntersect(newIdx_[i].data(), newTri_[i], newIdx_[j].data(), newTri_[j], tol_)) return false;
-  // The rest of the cage near the patch: the BVH entries still current (a triangle changed
-  // since the build is in recent_ instead), then recent_, in one pass over each for the whole
-  // patch. Every pair (new triangle, other triangle) whose bounds overlap is tested, whatever
-  // the order, so the answer does not depend on how the candidates are found.
+  // The rest of the cage near the patch, in one BVH pass for the whole patch. Every pair (new
+  // triangle, other triangle) whose bounds overlap is tested, whatever the order, so the answer
+  // does not depend on how the candidates are found.
   for (int32_t f : patch_) inPatch_[f] = 1;
   Aabb patchBox;
   for (const Triangle3& t : newTri_) patchBox.extend(triangleBounds(t));
@@ -109,16 +97,12 @@ bool CageEditor::replacementIsValid() {
   near_.clear();
   cageBvh_.traverse([&](const Aabb& node) { return node.overlaps(patchBox); },
                     [&](int32_t g, const Triangle3& tg) {
-                      if (triangleAlive_[g] && !inPatch_[g] && builtStamp_[g] == triangleStamp_[g]) {
+                      if (triangleAlive_[g] && !inPatch_[g]) {
                         const Aabb box = triangleBounds(tg);
                         if (box.overlaps(patchBox)) near_.push_back({g, box});
                       }
                       return true;
                     });
-  for (size_t r = 0; r < recent_.size(); ++r) {
-    const int32_t g = recent_[r];
-    if (triangleAlive_[g] && !inPatch_[g] && recentBox_[r].overlaps(patchBox)) near_.push_back({g, recentBox_[r]});
-  }
   bool clear = true;
   for (size_t i = 0; i < newTri_.size() && clear; ++i) {
     const Triangle3& t = newTri_[i];
@@ -163,7 +147,9 @@ bool CageEditor::moveIsValid(int32_t v, const Vec3& x) {
 void CageEditor::applyMove(int32_t v, const Vec3& x) {
   V_[v] = x;
   for (int32_t f : star_[v]) touch(f);
-  if (static_cast<int>(recent_.size()) > std::max(64, aliveTriangles_ / 3)) rebuildCageBvh();
+  // The tree keeps the dead triangles' slots and grows looser as triangles merge: rebuilt
+  // when half of those it was built with are gone.
+  if (2 * aliveTriangles_ < builtTriangles_) rebuildCageBvh();
 }
 
 bool CageEditor::linkCondition(int32_t a, int32_t b, int32_t& shared0, int32_t& shared1) {

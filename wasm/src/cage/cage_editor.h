@@ -2,8 +2,8 @@
 // replaces a patch of triangles, and is accepted only when the replacement
 //  - neither flips, degenerates nor badly squashes a triangle (orientation and quality),
 //  - does not touch the mesh (mesh BVH, SAT test with tolerance),
-//  - does not intersect the rest of the cage (a cage BVH rebuilt now and then, plus the
-//    triangles changed since the last rebuild) or itself,
+//  - does not intersect the rest of the cage (a cage BVH refitted along the path of each
+//    changed triangle, rebuilt when half of its triangles are gone) or itself,
 //  - does not move a mesh piece's representative across the cage (the winding number of
 //    the closed surface "new patch minus old patch" must stay 0 there).
 // Shared by simplify_cage (collapses) and tighten_cage (moves).
@@ -67,12 +67,11 @@ class CageEditor {
   std::vector<std::array<int32_t, 3>>& F_;
 
   std::vector<char> vertexAlive_, triangleAlive_, inPatch_;
-  std::vector<uint32_t> triangleStamp_, builtStamp_;
   std::vector<std::vector<int32_t>> star_;
+  // The cage BVH, kept current by point updates (dead triangles stay in it until a rebuild).
   TriangleBvh cageBvh_;
-  // Triangles changed since the BVH build, their current bounds, and each one's place there (-1: none).
-  std::vector<int32_t> recent_, recentIndex_;
-  std::vector<Aabb> recentBox_;
+  std::vector<int32_t> slotOf_;  // per triangle: its slot in cageBvh_
+  int builtTriangles_ = 0;       // alive triangles at the last build
   struct Nearby {
     int32_t id;
     Aabb box;

@@ -80,6 +80,8 @@ void TriangleBvh::build(std::vector<Triangle3> triangles, std::vector<int32_t> i
   // with -1), so a large mesh's triangles are not held twice.
   triangles_ = std::move(triangles);
   ids_ = std::move(ids);
+  parent_.clear();
+  leafOf_.clear();
   for (int32_t k = 0; k < n; ++k) {
     if (items[k].slot < 0) continue;
     const Triangle3 first = triangles_[k];
@@ -98,6 +100,32 @@ void TriangleBvh::build(std::vector<Triangle3> triangles, std::vector<int32_t> i
     }
   }
   computeBoxes();
+}
+
+void TriangleBvh::enableUpdates() {
+  parent_.assign(nodes_.size(), -1);
+  leafOf_.assign(triangles_.size(), -1);
+  for (int32_t i = 0; i < static_cast<int32_t>(nodes_.size()); ++i) {
+    const Node& node = nodes_[i];
+    if (node.count > 0) {
+      for (int32_t k = node.first; k < node.first + node.count; ++k) leafOf_[k] = i;
+    } else if (!triangles_.empty()) {
+      parent_[node.first] = parent_[node.first + 1] = i;
+    }
+  }
+}
+
+void TriangleBvh::update(int32_t slot, const Triangle3& t) {
+  triangles_[slot] = t;
+  int32_t i = leafOf_[slot];
+  Aabb box;
+  for (int32_t k = nodes_[i].first; k < nodes_[i].first + nodes_[i].count; ++k) box.extend(triangleBounds(triangles_[k]));
+  nodes_[i].box = box;
+  for (i = parent_[i]; i >= 0; i = parent_[i]) {
+    Node& node = nodes_[i];
+    node.box = nodes_[node.first].box;
+    node.box.extend(nodes_[node.first + 1].box);
+  }
 }
 
 void TriangleBvh::computeBoxes() {

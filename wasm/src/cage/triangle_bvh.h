@@ -29,6 +29,12 @@ class TriangleBvh {
     computeBoxes();
   }
 
+  // Point updates, for a tree whose triangles move one at a time: after enableUpdates(),
+  // update(slot, t) gives slot's triangle the corners t and recomputes the boxes on its way to
+  // the root (the others stay exact), O(depth). A new build() turns them off.
+  void enableUpdates();
+  void update(int32_t slot, const Triangle3& t);
+
   int size() const { return static_cast<int>(triangles_.size()); }
   bool empty() const { return triangles_.empty(); }
   const Aabb& bounds() const { return nodes_.front().box; }
@@ -75,6 +81,7 @@ class TriangleBvh {
   std::vector<Node> nodes_;
   std::vector<Triangle3> triangles_;
   std::vector<int32_t> ids_;
+  std::vector<int32_t> parent_, leafOf_;  // per node (-1 at the root), per slot; for update()
 };
 
 }  // namespace cagedeform
