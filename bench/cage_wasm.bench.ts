@@ -8,13 +8,20 @@
 // `cpuSeconds` (process CPU time) is the figure to trust on a busy machine, `seconds` are
 // the core's steady-clock steps.
 //
-//   bash wasm/build.sh && npx tsx bench/cage_wasm.bench.ts [--runs 3] [--sparseness 0.5] [--faces 300,500,1000] [--shared 1] [--only bunny,spot]
+//   bash wasm/build.sh && npx tsx bench/cage_wasm.bench.ts [--runs 3] [--sparseness 0.5] [--faces 300,500,1000] [--shared 1] [--only bunny,spot] [--generator N] [--baseline DIR]
 //   --faces N[,M...]  target face count mode instead of s_F, one result per count
 //   --only A[,B...]   only the meshes whose names contain one of these
+//   --generator N     this cage generator version instead of the default
+//   --baseline DIR    a directory with another build's cagedeform_core.mjs and .wasm (e.g. main's
+//                     web/core/generated copied away): its runs alternate with this build's on
+//                     the same settings (a paired comparison on a busy machine); each result adds
+//                     baselineCpuSeconds, speedup (baseline / this, CPU medians) and sameCage
+//                     (the two cages equal bit for bit)
 import { existsSync, readFileSync, readdirSync } from 'node:fs';
-import { fileURLToPath } from 'node:url';
+import { resolve } from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
 import { evaluateCage, generateCage, type CageSettings } from '../web/core/cage';
-import { loadCoreModule } from '../web/core/wasm_module';
+import { loadCoreModule, type CoreModule } from '../web/core/wasm_module';
 import { readMeshFile as readObj } from '../tests/support/read_mesh';
 
 const args = new Map<string, string>();
@@ -22,14 +29,17 @@ for (let i = 2; i < process.argv.length; i += 2) args.set(process.argv[i].replac
 const runs = Number(args.get('runs') ?? 3);
 const sparseness = Number(args.get('sparseness') ?? 0.5);
 const faceCounts = (args.get('faces') ?? '').split(',').map(Number).filter((f) => f > 0);
-const settings: CageSettings[] = faceCounts.length
+const generator = args.has('generator') ? Number(args.get('generator')) : undefined;
+const settings: CageSettings[] = (faceCounts.length
   ? faceCounts.map((value) => ({ kind: 'faces' as const, value }))
-  : [{ kind: 'sparseness', value: sparseness }];
+  : [{ kind: 'sparseness' as const, value: sparseness }]
+).map((s) => (generator === undefined ? s : { ...s, generator }));
 const fixtures = fileURLToPath(new URL('../tests/fixtures/', import.meta.url));
 const sharedMeshes = fileURLToPath(new URL('../../shared/data/meshes/', import.meta.url));
 const meshDir = args.get('shared') && existsSync(sharedMeshes) ? sharedMeshes : fixtures;
 const cageDir = meshDir === fixtures ? fixtures : fileURLToPath(new URL('../../shared/data/cages/', import.meta.url));
 const only = (args.get('only') ?? '').split(',').filter((s) => s !== '');
+const baselineDir = args.get('baseline');
 
 interface Mesh {
   positions: Float64Array;
@@ -92,6 +102,15 @@ function loopSubdivide(mesh: Mesh): Mesh {
 const median = (xs: number[]) => [...xs].sort((p, q) => p - q)[Math.floor(xs.length / 2)];
 
 const core = await loadCoreModule({ wasmBinary: readFileSync(new URL('../web/core/generated/cagedeform_core.wasm', import.meta.url)) });
+// The baseline build's own glue: another build's minified import names need not match ours.
+const baseline = baselineDir
+  ? ((await (await import(pathToFileURL(resolve(baselineDir, 'cagedeform_core.mjs')).href)).default({
+      wasmBinary: readFileSync(resolve(baselineDir, 'cagedeform_core.wasm')),
+    })) as CoreModule)
+  : undefined;
+const sameCage = (a: { positions: Float64Array; triangles: Int32Array }, b: { positions: Float64Array; triangles: Int32Array }) =>
+  a.positions.length === b.positions.length && a.triangles.length === b.triangles.length &&
+  a.positions.every((x, i) => Object.is(x, b.positions[i])) && a.triangles.every((x, i) => x === b.triangles[i]);
 const cases: { name: string; mesh: Mesh }[] = readdirSync(meshDir)
   // Cages among the fixtures: the reference cages and the generator fixtures (spot_faces300_generator1_…).
   .filter((f) => f.endsWith('.obj') && !f.includes('cage') && !f.includes('generator'))
@@ -114,9 +133,16 @@ for (const { name, mesh } of cases) {
   const cells: string[] = [];
   for (const params of settings) {
     const steps: Record<string, number[]> = {};
-    const wall: number[] = [], cpu: number[] = [];
+    const wall: number[] = [], cpu: number[] = [], baselineCpu: number[] = [];
     let cage = generateCage(core, mesh.positions, mesh.triangles, params);  // warm-up, also the checked cage
+    const baselineCage = baseline && generateCage(baseline, mesh.positions, mesh.triangles, params);
     for (let r = 0; r < runs; ++r) {
+      if (baseline) {
+        const cpuStart = process.cpuUsage();
+        generateCage(baseline, mesh.positions, mesh.triangles, params);
+        const used = process.cpuUsage(cpuStart);
+        baselineCpu.push((used.user + used.system) / 1e6);
+      }
       const start = performance.now(), cpuStart = process.cpuUsage();
       cage = generateCage(core, mesh.positions, mesh.triangles, params);
       wall.push((performance.now() - start) / 1000);
@@ -145,9 +171,15 @@ for (const { name, mesh } of cases) {
       meanDistance: Number(q.meanDistance.toFixed(5)),
       hausdorff: Number(q.hausdorff.toFixed(5)),
       volumeRatio: Number(q.volumeRatio.toFixed(4)),
+      ...(baselineCage && {
+        baselineCpuSeconds: Number(median(baselineCpu).toFixed(4)),
+        speedup: Number((median(baselineCpu) / median(cpu)).toFixed(3)),
+        sameCage: sameCage(cage, baselineCage),
+      }),
     });
     cells.push(cell(q, cage.triangles.length / 3, median(cpu)));
-    console.error(`${name} ${JSON.stringify(params)}: ${median(wall).toFixed(3)} s wall, ${median(cpu).toFixed(3)} s cpu`);
+    const compared = baselineCage ? `; baseline ${median(baselineCpu).toFixed(3)} s cpu, ${sameCage(cage, baselineCage) ? 'same cage' : 'another cage'}` : '';
+    console.error(`${name} ${JSON.stringify(params)}: ${median(wall).toFixed(3)} s wall, ${median(cpu).toFixed(3)} s cpu${compared}`);
   }
   const nested: string[] = [], lazy: string[] = [];
   const referenceFiles = existsSync(cageDir) ? readdirSync(cageDir).filter((f) => /^(.*)_(cage|lazycage)\d+\.obj$/.exec(f)?.[1] === name).sort() : [];
@@ -167,4 +199,4 @@ if (faceCounts.length) {
   for (const row of rows) console.error(row);
 }
 // One line: scripts/bench.sh keeps the last line of each benchmark.
-console.log(JSON.stringify({ bench: 'cage_wasm', settings, runs, meshes: meshDir === fixtures ? 'tests/fixtures' : '../shared/data/meshes', node: process.version, results, references }));
+console.log(JSON.stringify({ bench: 'cage_wasm', settings, runs, meshes: meshDir === fixtures ? 'tests/fixtures' : '../shared/data/meshes', node: process.version, ...(baselineDir && { baseline: baselineDir }), results, references }));
