@@ -15,14 +15,17 @@
 // pairs, kernel ns/pair (1 worker), page ns/pair with the page's workers, and
 // page ÷ (kernel ÷ workers) — the issue's goal is ≤ 1.3 — as the median of each bind's ratio to
 // the kernel figures measured either side of it.
-import { readdirSync, readFileSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import type { Page } from 'playwright';
 import { buildPage, launchChromium, startPreview } from './support/page_server';
-import { loadCoreModule, type CoreModule } from '../web/core/wasm_module';
+import { loadCoreModule } from '../web/core/wasm_module';
 import { parseObj } from '../web/core/obj_parser';
 import { statusSteps } from '../tests/support/status_steps';
+import { BIND_MEASURE } from '../web/app/scene_builder';
 import { torusObj } from '../tests/support/torus';
+import { pageCpuSeconds } from './support/page_cpu';
+import { nodeKernelTiming, pageKernelTiming, startPageKernelWorker, stopPageKernelWorker } from './support/kernel_timing';
 
 const args = new Map<string, string>();
 for (let i = 2; i < process.argv.length; i += 2) args.set(process.argv[i].replace(/^--/, ''), process.argv[i + 1]);
@@ -39,42 +42,6 @@ function median(xs: number[]): number {
 }
 const round = (x: number, digits = 2) => Math.round(x * 10 ** digits) / 10 ** digits;
 
-/**
- * Median ns per point–triangle pair of the MVC kernel on 1 thread, `samples` timings of ≥ 0.25 s:
- * wall clock, and CPU time of this process (which runs nothing else meanwhile).
- */
-function kernelNsPerPair(core: CoreModule, points: Float64Array, cage: Float64Array, triangles: Int32Array, samples: number): { wall: number; cpu: number } {
-  const n = points.length / 3, c = cage.length / 3, t = triangles.length / 3;
-  const copy = (a: Float64Array | Int32Array) => {
-    const p = core._malloc(a.byteLength) >>> 0;
-    core.HEAPU8.set(new Uint8Array(a.buffer, a.byteOffset, a.byteLength), p);
-    return p;
-  };
-  const pp = copy(points), cp = copy(cage), tp = copy(triangles);
-  const out = core._malloc(4 * n * c) >>> 0;
-  const run = () => {
-    if (core._cd_mvc_weights(pp, n, cp, c, tp, t, out) !== 0) throw new Error('kernel failed');
-  };
-  run(); // warm up
-  const ns: number[] = [], cpuNs: number[] = [];
-  for (let s = 0; s < samples; s++) {
-    let calls = 0;
-    const cpu = process.cpuUsage();
-    const start = performance.now();
-    let now = start;
-    do {
-      run();
-      calls++;
-      now = performance.now();
-    } while (now - start < 250);
-    const used = process.cpuUsage(cpu);
-    ns.push(((now - start) * 1e6) / (calls * n * t));
-    cpuNs.push(((used.user + used.system) * 1e3) / (calls * n * t));
-  }
-  for (const p of [pp, cp, tp, out]) core._free(p);
-  return { wall: median(ns), cpu: median(cpuNs) };
-}
-
 /** Every `stride`-th point, about `count` of them. */
 function strided(positions: Float64Array, count: number): Float64Array {
   const n = positions.length / 3;
@@ -86,51 +53,6 @@ function strided(positions: Float64Array, count: number): Float64Array {
 
 /** Waits until the page is idle, with the new scene drawn (software WebGL: drawing a large mesh
  *  takes a few hundred ms of CPU, which must not overlap the next kernel timing). */
-/**
- * CPU seconds used so far by the page's workers and by its main thread: the DedicatedWorker and
- * main threads of the renderer processes this bench started (Linux /proc; null elsewhere). Under
- * load from other processes the wall-clock ratio says little; this says what the workers spent.
- */
-function pageCpuSeconds(): { workers: number; main: number } | null {
-  try {
-    const tick = 0.01; // USER_HZ
-    const children = new Map<number, number[]>();
-    const cmd = new Map<number, string>();
-    for (const d of readdirSync('/proc')) {
-      if (!/^\d+$/.test(d)) continue;
-      try {
-        const stat = readFileSync(`/proc/${d}/stat`, 'utf8');
-        const ppid = Number(stat.slice(stat.lastIndexOf(')') + 2).split(' ')[1]);
-        children.set(ppid, [...(children.get(ppid) ?? []), Number(d)]);
-        cmd.set(Number(d), readFileSync(`/proc/${d}/cmdline`, 'utf8'));
-      } catch {
-        // gone
-      }
-    }
-    const mine: number[] = [];
-    const walk = (pid: number) => (children.get(pid) ?? []).forEach((c) => (mine.push(c), walk(c)));
-    walk(process.pid);
-    let workers = 0, main = 0;
-    for (const pid of mine.filter((p) => cmd.get(p)?.includes('--type=renderer'))) {
-      for (const tid of readdirSync(`/proc/${pid}/task`)) {
-        try {
-          const stat = readFileSync(`/proc/${pid}/task/${tid}/stat`, 'utf8');
-          const comm = stat.slice(stat.indexOf('(') + 1, stat.lastIndexOf(')'));
-          const f = stat.slice(stat.lastIndexOf(')') + 2).split(' ');
-          const seconds = (Number(f[11]) + Number(f[12])) * tick;
-          if (comm.startsWith('DedicatedWorker')) workers += seconds;
-          else if (tid === String(pid)) main += seconds;
-        } catch {
-          // gone
-        }
-      }
-    }
-    return { workers, main };
-  } catch {
-    return null;
-  }
-}
-
 async function waitIdle(page: Page, what: string) {
   await page.evaluate(() => window.cageApp.ready());
   const error = await page.evaluate(() => window.cageApp.state().error);
@@ -153,7 +75,9 @@ async function boundSeconds(page: Page): Promise<number> {
 
 async function main() {
   if (args.get('build') !== 'no') buildPage();
-  const core = await loadCoreModule({ wasmBinary: readFileSync(fileURLToPath(new URL('../web/core/generated/cagedeform_core.wasm', import.meta.url))) });
+  const wasm = readFileSync(fileURLToPath(new URL('../web/core/generated/cagedeform_core.wasm', import.meta.url)));
+  const moduleSource = readFileSync(fileURLToPath(new URL('../web/core/generated/cagedeform_core.mjs', import.meta.url)), 'utf8');
+  const core = await loadCoreModule({ wasmBinary: wasm });
   const { url } = await startPreview(port, args.get('url'));
   const browser = await launchChromium();
   const rows: Record<string, unknown>[] = [];
@@ -187,20 +111,37 @@ async function main() {
       const workers = await page.evaluate(() => navigator.hardwareConcurrency);
       const n = state.mesh!.vertexCount, t = state.cage!.triangleCount;
       const pairs = n * t;
-      // The kernel is timed before every bind and after the last one; each bind's ratio is taken
-      // against the mean of the kernel figures on either side of it, so load from other
-      // processes hits both alike (the median of those ratios is reported).
+      // The kernel is timed before every bind and after the last one, in Node and in a worker
+      // of this page (the same wasm and timing loop in both: support/kernel_timing.ts); each
+      // bind's ratio is taken against the mean of the kernel figures on either side of it, so
+      // load from other processes hits both alike (the median of those ratios is reported).
       const sample = strided(mesh.positions, 8192);
-      const kernel = () => kernelNsPerPair(core, sample, cage.positions, cage.triangles, 3);
+      await startPageKernelWorker(page, moduleSource, wasm);
+      // Node and the page worker take turns, one sample of ≥ 250 ms each, three times: both see
+      // the same load from other processes.
+      const kernel = async () => {
+        const node: number[] = [], nodeCpu: number[] = [], inPage: number[] = [], inPageCpu: (number | null)[] = [];
+        for (let turn = 0; turn < 3; turn++) {
+          const k = nodeKernelTiming(core, sample, cage.positions, cage.triangles, 1);
+          node.push(k.wallNsPerPair), nodeCpu.push(k.cpuNsPerPair);
+          const before = pageCpuSeconds();
+          const p = await pageKernelTiming(page, sample, cage.positions, cage.triangles, 1);
+          const after = pageCpuSeconds(); // the page's own workers are idle meanwhile
+          inPage.push(p.wallNsPerPair);
+          inPageCpu.push(before && after ? ((after.workers - before.workers) * 1e9) / (p.allCalls * p.pairsPerCall) : null);
+        }
+        const known = inPageCpu.every((x) => x !== null);
+        return { wall: median(node), cpu: median(nodeCpu), pageWall: median(inPage), pageCpu: known ? median(inPageCpu as number[]) : null };
+      };
       // The first bind of a new cage runs the cage check beside it (one worker busy with it);
       // opening the same cage again reuses the check's report: the bind alone.
       const first = await boundSeconds(page);
       const check = await stepSeconds(page, 'cage checked');
       // 1M binds take seconds each in this software-rendered page: fewer repetitions.
       const count = n > 500_000 ? Math.max(2, Math.ceil(reps / 2)) : reps;
-      const seconds: number[] = [];
-      const kernels = [kernel()];
-      const ratios: number[] = [];
+      const seconds: number[] = [], blockSeconds: number[] = [];
+      const kernels = [await kernel()];
+      const ratios: number[] = [], pageKernelRatios: number[] = [];
       let workerCpu = 0, mainCpu = 0, cpuKnown = true;
       for (let r = 0; r < count; r++) {
         const before = pageCpuSeconds();
@@ -213,15 +154,26 @@ async function main() {
         await waitIdle(page, 'binding again');
         const s = await boundSeconds(page);
         seconds.push(s);
-        kernels.push(kernel());
+        blockSeconds.push(await page.evaluate((name) => performance.getEntriesByName(name).pop()!.duration / 1000, BIND_MEASURE));
+        kernels.push(await kernel());
         const around = (kernels[r].wall + kernels[r + 1].wall) / 2;
+        const aroundInPage = (kernels[r].pageWall + kernels[r + 1].pageWall) / 2;
         ratios.push((s * 1e9) / pairs / (around / workers));
-        console.error(`${name}: bind ${r + 1}/${count}: ${s} s, kernel ${kernels[r + 1].wall.toFixed(2)} ns/pair, ratio ${ratios[r].toFixed(2)}`);
+        pageKernelRatios.push((s * 1e9) / pairs / (aroundInPage / workers));
+        console.error(
+          `${name}: bind ${r + 1}/${count}: ${s} s (blocks ${blockSeconds[r].toFixed(3)} s), kernel ${kernels[r + 1].wall.toFixed(2)} ns/pair in Node, ` +
+            `${kernels[r + 1].pageWall.toFixed(2)} in a page worker; ratio ${ratios[r].toFixed(2)} (${pageKernelRatios[r].toFixed(2)} to the page worker's kernel)`,
+        );
       }
+      await stopPageKernelWorker(page);
       const kernelNs = kernels.map((k) => k.wall);
+      const pageKernelNs = kernels.map((k) => k.pageWall);
       const kernelCpuNs = median(kernels.map((k) => k.cpu));
+      const pageKernelCpu = kernels.map((k) => k.pageCpu);
+      const pageKernelCpuNs = pageKernelCpu.every((x) => x !== null) ? median(pageKernelCpu as number[]) : null;
       await page.close();
       const pageNs = (median(seconds) * 1e9) / pairs;
+      const workerCpuNs = (workerCpu * 1e9) / (count * pairs);
       const row = {
         mesh: name,
         vertices: n,
@@ -231,11 +183,20 @@ async function main() {
         workers,
         kernel_ns_per_pair_1_worker: round(median(kernelNs)),
         kernel_ns_per_pair_samples: kernelNs.map((k) => round(k)),
+        // The same kernel and timing loop in a dedicated worker of the page (Chromium's V8).
+        kernel_in_page_worker_ns_per_pair_1_worker: round(median(pageKernelNs)),
+        kernel_in_page_worker_ns_per_pair_samples: pageKernelNs.map((k) => round(k)),
+        kernel_in_page_worker_over_node: round(median(kernels.map((k) => k.pageWall / k.wall)), 3),
         page_bind_s: seconds.map((x) => round(x, 3)),
         page_bind_s_median: round(median(seconds), 3),
+        // From the request to the last block in place (the "cagedeform bind" measure): the
+        // status line's bind step also builds the views (first full frame, normals).
+        page_blocks_s_median: round(median(blockSeconds), 3),
         page_ns_per_pair: round(pageNs),
         page_over_kernel_per_workers: round(median(ratios), 3),
         page_over_kernel_per_workers_each: ratios.map((x) => round(x, 2)),
+        page_over_page_worker_kernel_per_workers: round(median(pageKernelRatios), 3),
+        page_over_page_worker_kernel_per_workers_each: pageKernelRatios.map((x) => round(x, 2)),
         first_bind_with_cage_check_s: first,
         first_bind_ns_per_pair: round((first * 1e9) / pairs),
         cage_check_s: check,
@@ -247,10 +208,13 @@ async function main() {
           page_js: opened.peak.jsHeapBytes === null ? null : Math.round(opened.peak.jsHeapBytes / 2 ** 20),
         },
         // CPU time (Linux /proc): what the page's workers spent per pair against the kernel's
-        // CPU per pair, and the page main thread's CPU during the binds, per bind.
+        // CPU per pair (in Node, and in the page's kernel worker), and the page main thread's
+        // CPU during the binds, per bind.
         kernel_cpu_ns_per_pair: round(kernelCpuNs),
-        page_workers_cpu_ns_per_pair: cpuKnown ? round((workerCpu * 1e9) / (count * pairs)) : null,
-        page_workers_cpu_over_kernel_cpu: cpuKnown ? round((workerCpu * 1e9) / (count * pairs) / kernelCpuNs, 3) : null,
+        kernel_in_page_worker_cpu_ns_per_pair: pageKernelCpuNs === null ? null : round(pageKernelCpuNs),
+        page_workers_cpu_ns_per_pair: cpuKnown ? round(workerCpuNs) : null,
+        page_workers_cpu_over_kernel_cpu: cpuKnown ? round(workerCpuNs / kernelCpuNs, 3) : null,
+        page_workers_cpu_over_page_worker_kernel_cpu: cpuKnown && pageKernelCpuNs !== null ? round(workerCpuNs / pageKernelCpuNs, 3) : null,
         page_main_thread_cpu_s_per_bind: cpuKnown ? round(mainCpu / count, 3) : null,
       };
       console.error(JSON.stringify(row));

@@ -2,7 +2,9 @@
 // in float16, which has no zero, code 0 is 2^-25, so within 8 · 2^-25 · |move| of rest),
 // whether its block is fresh memory from a heap growth (not written, zero by WebAssembly's
 // rules) or memory another block used before (written) — and float16 blocks made in a worker
-// (encodeWeights16) land as the interpolator's own conversion would.
+// (encodeWeights16) land as the interpolator's own conversion would. With filledByBlocks (a
+// chunked bind) nothing is zeroed: frames are refused until every point's block was given,
+// then the mesh is the same as from zeroed memory, whatever the reused memory held.
 import { describe, expect, it } from 'vitest';
 import { Interpolator } from '../../web/core/interpolator';
 import { encodeWeights16 } from '../../web/core/weight_store';
@@ -77,4 +79,33 @@ describe('Interpolator before its weights arrive', () => {
     expect(b.full(moved).slice()).toEqual(a.full(moved).slice());
     await expect(bindPoints(core, points, cage.positions, cage.triangles, () => {}, 'green', 'element-major', undefined, 'float16')).rejects.toThrow(/MVC/);
   });
+
+  for (const store of ['float32', 'float16'] as const) {
+    it(`${store}, filledByBlocks: refuses frames until every point's block was given, then the same mesh as a zeroed interpolator, in dirty reused memory`, async () => {
+      const core = await loadCoreModule({ wasmBinary: wasm });
+      const cage = cube(), n = 3000, chunk = 700;
+      const points = randomPoints(n, 5);
+      const weights = (await bindPoints(core, points, cage.positions, cage.triangles, () => {}, 'mvc')) as Float32Array;
+      const moved = cage.positions.map((x, i) => x + 0.05 * ((i % 5) - 2));
+      const reference = new Interpolator(core, points, cage.positions, { store });
+      reference.setWeightColumns(0, weights, n);
+      const expected = reference.full(moved).slice();
+      reference.dispose();
+      // Memory a dirty block left: the next interpolator's weights land on it.
+      const dirty = core._malloc(4 * n * 8) >>> 0;
+      core.HEAPU8.fill(0x3c, dirty, dirty + 4 * n * 8);
+      core._free(dirty);
+      const interpolator = new Interpolator(core, points, cage.positions, { store, filledByBlocks: true });
+      expect((interpolator as unknown as { weights: number }).weights).toBe(dirty);
+      for (let first = 0; first < n; first += chunk) {
+        expect(() => interpolator.full(moved)).toThrow(/before the weights of \d+ of its 3000 points/);
+        const count = Math.min(chunk, n - first);
+        const block = new Float32Array(8 * count);
+        for (let v = 0; v < 8; v++) block.set(weights.subarray(v * n + first, v * n + first + count), v * count);
+        interpolator.setWeightColumns(first, block, count);
+      }
+      expect(interpolator.full(moved).slice()).toEqual(expected);
+      interpolator.dispose();
+    });
+  }
 });

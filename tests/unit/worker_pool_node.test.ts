@@ -10,7 +10,7 @@ import { BIND_QUEUE_DEPTH, CoreWorkerPool, WorkerCrashError, type CoreEndpoint }
 import { handleRequest } from '../../web/core/core_handlers';
 import type { CoreReply, CoreRequest } from '../../web/core/worker_protocol';
 import { nodeCoreEndpoint, nodeCorePool } from '../../web/cli/node_endpoint';
-import { computeWeights } from '../../web/core/mvc';
+import { computeWeights, computeWeights16 } from '../../web/core/mvc';
 import { fixturePath, loadCoreForTests } from './support/load_core';
 import { readMeshFile } from '../support/read_mesh';
 
@@ -45,6 +45,29 @@ describe('CoreWorkerPool over Node worker_threads', () => {
     expect([...firsts].sort((a, b) => a - b)).toEqual(Array.from({ length: Math.ceil(n / 97) }, (_, i) => 97 * i));
     expect(progress).toEqual(firsts.map((_, i) => (i + 1) / firsts.length));
     expect(assembled).toEqual(expected);
+  });
+
+  it('with reuseBlocks, lays later blocks in the buffers of consumed ones (the short last one in a larger buffer), the same values as without', async () => {
+    const core = await loadCoreForTests();
+    const expected = computeWeights(core, mesh.positions, cage.positions, cage.triangles);
+    const expected16 = computeWeights16(core, mesh.positions, cage.positions, cage.triangles);
+    for (const store of ['float32', 'float16'] as const) {
+      const assembled = store === 'float16' ? new Uint16Array(n * c) : new Float32Array(n * c);
+      let larger = 0;
+      await pool.bindChunks<Float32Array | Uint16Array>(mesh.positions, cage.positions, cage.triangles, {
+        chunkPoints: 97,
+        store,
+        reuseBlocks: true,
+        consume: (chunk) => {
+          expect(chunk.weights.length).toBe(chunk.pointCount * c);
+          if (chunk.weights.buffer.byteLength > chunk.weights.byteLength) larger++;
+          for (let v = 0; v < c; v++) assembled.set(chunk.weights.subarray(v * chunk.pointCount, (v + 1) * chunk.pointCount), v * n + chunk.firstPoint);
+          chunk.weights.fill(7); // what consume leaves in a buffer must not reach a later block
+        },
+      });
+      expect(assembled).toEqual(store === 'float16' ? expected16 : expected);
+      expect(larger).toBe(1); // only the short last chunk, and it came in a reused buffer
+    }
   });
 
   it('lays a point-major chunk out as the transpose of the element-major one', async () => {

@@ -122,6 +122,7 @@ export async function bindScene(
     // flight, and this thread only copies them into place); Green's ψ scaling stays here.
     store: kind === 'mvc' ? store : 'float32',
     chunkPoints: bindChunkPoints(pointCount, pool.size),
+    reuseBlocks: true, // consume copies each block into the interpolator's heap
     consume: (block) => {
       task.check();
       if (interpolator instanceof GreenInterpolator) {
@@ -139,8 +140,8 @@ export async function bindScene(
   try {
     interpolator =
       kind === 'green'
-        ? new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { store })
-        : new Interpolator(core, mesh.positions, cage.positions, { store });
+        ? new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { store, filledByBlocks: true })
+        : new Interpolator(core, mesh.positions, cage.positions, { store, filledByBlocks: true });
     await binding;
     task.check();
     // The binding itself (workers computing, blocks arriving) as a User Timing entry, so tools

@@ -11,11 +11,12 @@ export async function bindInterpolator(
   cage: { positions: Float64Array; triangles: Int32Array },
 ): Promise<Interpolator> {
   const core = await loadNodeCore();
-  const interpolator = new Interpolator(core, points, cage.positions);
+  const interpolator = new Interpolator(core, points, cage.positions, { filledByBlocks: true });
   const pool = nodeCorePool(Math.min(availableParallelism(), 8));
   try {
     await pool.bindChunks(points, cage.positions, cage.triangles, {
       chunkPoints: 8192,
+      reuseBlocks: true, // copied into the interpolator's heap
       consume: (chunk) => interpolator.setWeightColumns(chunk.firstPoint, chunk.weights, chunk.pointCount),
     });
   } catch (error) {

@@ -31,14 +31,15 @@ export async function deformCommand(args: string[]): Promise<object> {
   const pointCount = mesh.positions.length / 3;
   const green = kind === 'green';
   const interpolator = green
-    ? new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles)
-    : new Interpolator(core, mesh.positions, cage.positions);
+    ? new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { filledByBlocks: true })
+    : new Interpolator(core, mesh.positions, cage.positions, { filledByBlocks: true });
   try {
     const pool = nodeCorePool(Math.min(availableParallelism(), 8));
     try {
       await pool.bindChunks(mesh.positions, cage.positions, cage.triangles, {
         kind,
         chunkPoints: 8192,
+        reuseBlocks: true, // copied into the interpolator's heap
         consume: (chunk) =>
           interpolator instanceof GreenInterpolator
             ? interpolator.setCoordinateColumns(chunk.firstPoint, chunk.weights, chunk.pointCount)

@@ -4,7 +4,7 @@
 // writing `rowsPerPoint(C, T)` rows of #P values, element-major; the float32 kernels can hand
 // them back point-major instead (transposed in the wasm heap, cd_transpose_f32).
 import type { CoreModule } from './wasm_module';
-import { check, withHeap, type HeapScope } from './wasm_heap';
+import { check, readInto, withHeap, type HeapScope } from './wasm_heap';
 
 export type CageKernel =
   | '_cd_mvc_weights'
@@ -16,6 +16,7 @@ export type CageKernel =
  * @param rows          output rows for C cage vertices and T cage triangles (MVC: C; Green: C + T)
  * @param bytesPerValue 4 for the float32 kernels, 8 for the float64 references
  * @param pointMajor    return result[p * rows + row] instead of result[row * #P + p] (float32 only)
+ * @param into          float32 only: a buffer to lay the result in when it is large enough (wasm_heap.ts readInto)
  * @throws RangeError when an array does not hold whole triples; CoreError from the kernel
  */
 export function runCageKernel<T extends Float32Array | Float64Array>(
@@ -29,20 +30,22 @@ export function runCageKernel<T extends Float32Array | Float64Array>(
   cageVertices: Float64Array,
   cageTriangles: Int32Array,
   pointMajor = false,
+  into?: ArrayBuffer,
 ): T {
-  if (pointMajor && bytesPerValue !== 4) throw new RangeError('point-major results are float32 only');
+  if ((pointMajor || into) && bytesPerValue !== 4) throw new RangeError('point-major results and results into a given buffer are float32 only');
+  const take = (pointer: number, values: number) => (into ? (readInto(core, Float32Array, pointer, values, into) as T) : read(core, pointer, values));
   return callKernel(core, kernel, rows, bytesPerValue, what, points, cageVertices, cageTriangles, (heap, out, values, rowCount, pointCount) => {
-    if (!pointMajor) return read(core, out, values);
+    if (!pointMajor) return take(out, values);
     const transposed = heap.alloc(4 * values);
     core._cd_transpose_f32(out, rowCount, pointCount, transposed);
-    return read(core, transposed, values);
+    return take(transposed, values);
   });
 }
 
 /**
  * A float32 kernel's element-major result as the float16 weight store's codes
  * (weight_store.ts), converted in the wasm heap right after the call, so the float32 block is
- * never copied out (half the bytes leave the heap).
+ * never copied out (half the bytes leave the heap); laid in `into` when it is large enough (readInto).
  */
 export function runCageKernel16(
   core: CoreModule,
@@ -52,11 +55,12 @@ export function runCageKernel16(
   points: Float64Array,
   cageVertices: Float64Array,
   cageTriangles: Int32Array,
+  into?: ArrayBuffer,
 ): Uint16Array {
   return callKernel(core, kernel, rows, 4, what, points, cageVertices, cageTriangles, (heap, out, values) => {
     const codes = heap.alloc(2 * values);
     core._cd_floats_to_weights16(out, values, codes);
-    return new Uint16Array(core.HEAPU8.buffer, codes, values).slice();
+    return readInto(core, Uint16Array, codes, values, into);
   });
 }
 

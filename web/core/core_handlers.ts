@@ -33,10 +33,10 @@ export async function handleRequest(
       return readMeshFile(request.name, new Uint8Array(request.bytes));
     case 'mvc':
       if (request.points.length > 0) warmUpKernel(core, 'mvc');
-      return bindPoints(core, request.points, request.cageVertices, request.cageTriangles, progress, 'mvc', request.order, BIND_SLICE_POINTS, request.store);
+      return bindPoints(core, request.points, request.cageVertices, request.cageTriangles, progress, 'mvc', request.order, BIND_SLICE_POINTS, request.store, request.into);
     case 'green':
       if (request.points.length > 0) warmUpKernel(core, 'green');
-      return bindPoints(core, request.points, request.cageVertices, request.cageTriangles, progress, 'green', request.order);
+      return bindPoints(core, request.points, request.cageVertices, request.cageTriangles, progress, 'green', request.order, BIND_SLICE_POINTS, 'float32', request.into);
     case 'generateCage':
       return generateCage(core, request.positions, request.triangles, request.settings, (step, fraction) => {
         progress({ step, fraction });
@@ -54,7 +54,8 @@ export async function handleRequest(
  * Returns the block for all the points, one row per cage vertex (MVC) or per cage vertex then
  * per cage face (Green, coordinate_kind.ts): block[row * pointCount + p] ('element-major') or
  * block[p * rows + row] ('point-major'). With `store` 'float16' (MVC, element-major) the block
- * holds the float16 store's codes, converted here in the worker, slice by slice.
+ * holds the float16 store's codes, converted here in the worker, slice by slice. The block is
+ * laid in `into` when that is large enough (a view of its start; wasm_heap.ts readInto).
  */
 export async function bindPoints(
   core: CoreModule,
@@ -66,6 +67,7 @@ export async function bindPoints(
   order: BlockOrder = 'element-major',
   slicePoints = BIND_SLICE_POINTS,
   store: WeightStore = 'float32',
+  into?: ArrayBuffer,
 ): Promise<Float32Array | Uint16Array> {
   const pointCount = points.length / 3;
   const cageCount = coordinateColumns(kind, cageVertices.length / 3, cageTriangles.length / 3);
@@ -73,11 +75,13 @@ export async function bindPoints(
   const encode = store === 'float16';
   if (encode && (kind !== 'mvc' || order !== 'element-major')) throw new RangeError('float16 blocks are made for element-major MVC weights only');
   if (pointCount > 0 && pointCount <= slicePoints) {
-    const block = encode ? computeWeights16(core, points, cageVertices, cageTriangles) : kernel(core, points, cageVertices, cageTriangles, order);
+    const block = encode ? computeWeights16(core, points, cageVertices, cageTriangles, into) : kernel(core, points, cageVertices, cageTriangles, order, into);
     progress({ fraction: 1, step: 'bind' });
     return block;
   }
-  const block = encode ? new Uint16Array(pointCount * cageCount) : new Float32Array(pointCount * cageCount);
+  const values = pointCount * cageCount;
+  const fits = into !== undefined && into.byteLength >= values * (encode ? 2 : 4);
+  const block = encode ? (fits ? new Uint16Array(into, 0, values) : new Uint16Array(values)) : fits ? new Float32Array(into, 0, values) : new Float32Array(values);
   let lastYield = performance.now();
   for (let first = 0; first < pointCount; first += slicePoints) {
     if (performance.now() - lastYield > YIELD_INTERVAL_MS) {

@@ -9,6 +9,9 @@ import { transferablesOf, type CoreReply, type CoreRequest } from './worker_prot
 /** Progress messages at least this far apart, so the page is not flooded. */
 const PROGRESS_INTERVAL_MS = 50;
 
+/** Buffers kept for blocks written to an output: one per request that can be in flight on a worker (worker_pool.ts BIND_QUEUE_DEPTH). */
+const SPARE_OUTPUT_BUFFERS = 2;
+
 /** The parts of a worker's global scope the loop uses (a dedicated worker's, or an adapter's). */
 export interface WorkerScope {
   onmessage: ((event: { data: CoreRequest }) => void) | null;
@@ -25,14 +28,18 @@ export interface WorkerScope {
 export function serveCoreRequests(scope: WorkerScope, loadCore: () => Promise<CoreModule>): void {
   let corePromise: Promise<CoreModule> | undefined;
   const post = (reply: CoreReply, transfer: ArrayBuffer[] = []) => scope.postMessage(reply, transfer);
+  // A block written to an output stays here: its buffer takes the next such block, so a worker
+  // does not touch fresh memory for every chunk (readInto in wasm_heap.ts).
+  const spareOutputs: ArrayBuffer[] = [];
   scope.onmessage = async (event) => {
-    const request = event.data;
+    let request = event.data;
     let lastProgress = 0;
     try {
       corePromise ??= loadCore();
       const core = await corePromise;
       const output = 'output' in request ? request.output : undefined;
       if (output && !scope.writeOutput) throw new Error('this worker cannot write to an output; ask for the block instead');
+      if (output && (request.type === 'mvc' || request.type === 'green') && !request.into) request = { ...request, into: spareOutputs.pop() };
       const value = await handleRequest(core, request, (progress) => {
         const now = performance.now();
         if (now - lastProgress < PROGRESS_INTERVAL_MS && progress.fraction < 1) return;
@@ -41,6 +48,7 @@ export function serveCoreRequests(scope: WorkerScope, loadCore: () => Promise<Co
       });
       if (output && scope.writeOutput && value instanceof Float32Array) {
         await scope.writeOutput(output.handle, new Uint8Array(value.buffer, value.byteOffset, value.byteLength), output.byteOffset);
+        if (value.buffer instanceof ArrayBuffer && spareOutputs.length < SPARE_OUTPUT_BUFFERS) spareOutputs.push(value.buffer);
         post({ type: 'result', id: request.id, value: new Float32Array(0), heapBytes: core.HEAPU8.byteLength });
         return;
       }

@@ -15,6 +15,7 @@ const elementRows = (cageVertexCount: number, cageTriangleCount: number) => cage
 /**
  * Optimized Green coordinates (float32) of every point with respect to a closed,
  * consistently oriented triangle cage (either orientation).
+ * @param into  a buffer to lay the result in when it is large enough (a view of it is returned; wasm_heap.ts readInto)
  * @returns (#C + #T)×#P float32: φ rows then ψ rows
  * @throws CoreError on invalid input (index out of range, NaN/Inf, no triangles)
  */
@@ -24,8 +25,9 @@ export function computeGreenCoordinates(
   cageVertices: Float64Array,
   cageTriangles: Int32Array,
   order: BlockOrder = 'element-major',
+  into?: ArrayBuffer,
 ): Float32Array {
-  return runCageKernel(core, '_cd_green_coordinates', elementRows, 4, readF32, 'computing Green coordinates', points, cageVertices, cageTriangles, order === 'point-major');
+  return runCageKernel(core, '_cd_green_coordinates', elementRows, 4, readF32, 'computing Green coordinates', points, cageVertices, cageTriangles, order === 'point-major', into);
 }
 
 /** The same in double from the paper's Algorithm 1 (interior points only): the test oracle. */

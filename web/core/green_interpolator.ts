@@ -55,7 +55,7 @@ export class GreenInterpolator {
    * @param rest           N×3 rest positions of the deformed points
    * @param restCage       C×3, the cage the coordinates are computed for
    * @param cageTriangles  T×3, as given to the Green kernel
-   * @param options        the φ block's store (ψ follows it)
+   * @param options        the φ block's store (ψ follows it); filledByBlocks as for Interpolator
    * @throws CoreError (out of memory) when the heap cannot hold the blocks
    */
   constructor(
@@ -94,7 +94,9 @@ export class GreenInterpolator {
     this.referenceBlock = alloc(24 * c);
     this.faces = alloc(4 * t);
     this.vectors = alloc(24 * t);
-    new Uint8Array(core.HEAPU8.buffer, this.psi, (this.psi16 ? 2 : 4) * pointCount * t).fill(0);
+    // Zero until the blocks arrive, unless every point's block comes before any frame (the φ
+    // interpolator then refuses frames until it has them all).
+    if (!options.filledByBlocks) new Uint8Array(core.HEAPU8.buffer, this.psi, (this.psi16 ? 2 : 4) * pointCount * t).fill(0);
     new Float64Array(core.HEAPU8.buffer, this.rest, 3 * c).set(restCage);
     new Int32Array(core.HEAPU8.buffer, this.triangles, 3 * t).set(cageTriangles);
     this.orientation = core._cd_green_orientation(this.rest, this.triangles, t);

@@ -24,6 +24,13 @@ import { WEIGHT_STORES, bytesPerWeight, chooseWeightStore, type WeightStore, typ
 export interface InterpolatorOptions {
   /** Weight precision; 'auto' (the default) picks float16 for large matrices (weight_store.ts). */
   store?: WeightStoreChoice;
+  /**
+   * Every point's columns will be given by setWeightColumns before the first frame (a chunked
+   * bind, each point once): the weights are then not zeroed first (for 1M × 200 that is 381 MB
+   * written on the caller's thread for nothing), and a frame asked for before all the points
+   * were given throws instead of reading what the heap held.
+   */
+  filledByBlocks?: boolean;
 }
 
 export class Interpolator {
@@ -46,6 +53,8 @@ export class Interpolator {
   private snapshotValid = false;
   private readonly seen: Uint8Array;
   private disposed = false;
+  /** Points still to be given by setWeightColumns (filledByBlocks; 0 otherwise): frames wait for 0. */
+  private unfilledPoints: number;
   /** Views of the heap blocks, rebuilt only when memory growth replaces the buffer. */
   private views?: { buffer: ArrayBufferLike; out: Float32Array; vectors: Float64Array; indices: Int32Array; weights: Float32Array | Uint16Array };
   /** Value of every 16-bit weight code, built on first use by sumColumns (256 KB). */
@@ -88,8 +97,10 @@ export class Interpolator {
     this.out = alloc(12 * n);
     this.vectors = alloc(24 * c);
     this.indices = alloc(4 * c);
-    // Zero weights until the blocks arrive: unbound points stay at rest.
-    zeroNewBlock(core, this.weights, weightBytes, heapBefore);
+    // Zero weights until the blocks arrive: unbound points stay at rest (unless every point's
+    // block is to come before any frame).
+    this.unfilledPoints = options.filledByBlocks ? n : 0;
+    if (!options.filledByBlocks) zeroNewBlock(core, this.weights, weightBytes, heapBefore);
     new Float32Array(core.HEAPU8.buffer, this.rest, 3 * n).set(rest);
     this.restCage = restCage.slice();
     this.outCage = new Float64Array(3 * c);
@@ -120,6 +131,7 @@ export class Interpolator {
     }
     this.outValid = false;
     this.snapshotValid = false;
+    if (this.unfilledPoints > 0) this.unfilledPoints = Math.max(0, this.unfilledPoints - blockPointCount);
     if (block instanceof Uint16Array) {
       if (this.store !== 'float16') throw new RangeError('a float16 block needs the float16 weight store');
       const heap = new Uint16Array(this.core.HEAPU8.buffer, this.weights, n * c);
@@ -150,7 +162,7 @@ export class Interpolator {
    * @returns N×3 float32 view of the heap (see the note at the top of this file)
    */
   full(cage: Float64Array): Float32Array {
-    this.checkAlive();
+    this.checkReady();
     this.checkCage(cage);
     const vectors = this.heapViews().vectors;
     for (let i = 0; i < vectors.length; i++) vectors[i] = cage[i] - this.restCage[i];
@@ -166,7 +178,7 @@ export class Interpolator {
    * corresponds to exactly this cage.
    */
   beginMoved(cage: Float64Array): void {
-    this.checkAlive();
+    this.checkReady();
     this.checkCage(cage);
     if (!this.outValid || !sameValues(this.outCage, cage)) this.full(cage);
     this.core.HEAPU8.copyWithin(this.base, this.out, this.out + 12 * this.pointCount);
@@ -182,7 +194,7 @@ export class Interpolator {
    * @returns N×3 float32 view of the heap (see the note at the top of this file)
    */
   moved(indices: Int32Array, cage: Float64Array): Float32Array {
-    this.checkAlive();
+    this.checkReady();
     this.checkCage(cage);
     if (!this.snapshotValid) this.beginMoved(cage);
     const c = this.cageVertexCount;
@@ -213,7 +225,7 @@ export class Interpolator {
    * @param target  N float32, overwritten
    */
   sumColumns(indices: ArrayLike<number>, target: Float32Array): void {
-    this.checkAlive();
+    this.checkReady();
     const n = this.pointCount;
     if (target.length !== n) throw new RangeError(`expected ${n} values, got ${target.length}`);
     target.fill(0);
@@ -285,6 +297,12 @@ export class Interpolator {
 
   private checkAlive(): void {
     if (this.disposed) throw new Error('Interpolator used after dispose()');
+  }
+
+  /** Before reading the weights: alive, and (filledByBlocks) every point's columns given. */
+  private checkReady(): void {
+    this.checkAlive();
+    if (this.unfilledPoints > 0) throw new Error(`Interpolator used before the weights of ${this.unfilledPoints} of its ${this.pointCount} points were given (filledByBlocks)`);
   }
 }
 

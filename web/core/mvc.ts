@@ -16,6 +16,7 @@ const vertexRows = (cageVertexCount: number) => cageVertexCount;
  * @param cageVertices   #C×3 cage positions
  * @param cageTriangles  #T×3 0-based indices (either consistent orientation)
  * @param order          'element-major' (default) or 'point-major' (weights[p * #C + c], a file's rows)
+ * @param into           a buffer to lay the weights in when it is large enough (a view of it is returned; wasm_heap.ts readInto)
  * @returns #C×#P float32, weights[c * #P + p]
  * @throws CoreError on invalid input (index out of range, NaN/Inf, no triangles)
  */
@@ -25,16 +26,17 @@ export function computeWeights(
   cageVertices: Float64Array,
   cageTriangles: Int32Array,
   order: BlockOrder = 'element-major',
+  into?: ArrayBuffer,
 ): Float32Array {
-  return runCageKernel(core, '_cd_mvc_weights', vertexRows, 4, readF32, 'computing mean value coordinates', points, cageVertices, cageTriangles, order === 'point-major');
+  return runCageKernel(core, '_cd_mvc_weights', vertexRows, 4, readF32, 'computing mean value coordinates', points, cageVertices, cageTriangles, order === 'point-major', into);
 }
 
 /**
  * The same weights as computeWeights, element-major, as the float16 store's 16-bit codes
  * (weight_store.ts), converted in the wasm heap: what a worker sends for a float16 store.
  */
-export function computeWeights16(core: CoreModule, points: Float64Array, cageVertices: Float64Array, cageTriangles: Int32Array): Uint16Array {
-  return runCageKernel16(core, '_cd_mvc_weights', vertexRows, 'computing mean value coordinates', points, cageVertices, cageTriangles);
+export function computeWeights16(core: CoreModule, points: Float64Array, cageVertices: Float64Array, cageTriangles: Int32Array, into?: ArrayBuffer): Uint16Array {
+  return runCageKernel16(core, '_cd_mvc_weights', vertexRows, 'computing mean value coordinates', points, cageVertices, cageTriangles, into);
 }
 
 /**

@@ -48,6 +48,25 @@ export function readF64(core: CoreModule, pointer: number, count: number): Float
 export function readF32(core: CoreModule, pointer: number, count: number): Float32Array {
   return new Float32Array(core.HEAPU8.buffer, pointer >>> 0, count).slice();
 }
+/**
+ * `count` values of `Type` at `pointer`, copied into the start of `into` when it holds them (a
+ * view of it: its pages are already in use, so none is touched for the first time), else into
+ * a new array. A bind chunk's block is 10–30 MB: fresh memory costs its page faults on every
+ * chunk.
+ */
+export function readInto<T extends Float32Array | Uint16Array>(
+  core: CoreModule,
+  Type: { new (buffer: ArrayBufferLike, byteOffset?: number, length?: number): T; BYTES_PER_ELEMENT: number },
+  pointer: number,
+  count: number,
+  into?: ArrayBuffer,
+): T {
+  const source = new Type(core.HEAPU8.buffer, pointer >>> 0, count);
+  if (!into || into.byteLength < count * Type.BYTES_PER_ELEMENT) return source.slice() as T;
+  const target = new Type(into, 0, count);
+  target.set(source);
+  return target;
+}
 export function readI32(core: CoreModule, pointer: number, count: number): Int32Array {
   return new Int32Array(core.HEAPU8.buffer, pointer >>> 0, count).slice();
 }

@@ -89,6 +89,12 @@ export interface ChunkedBindOptions<W extends BlockValues = Float32Array> {
   output?: (firstPoint: number) => BlockOutput;
   /** Gets every chunk once, one at a time, in the order they finish; awaited (at most 4 × workers chunks are out ahead of it). */
   consume?(chunk: BindBlock<W>): Promise<void> | void;
+  /**
+   * consume copies what it keeps of a block (an interpolator copies it into its heap): each
+   * block's buffer then goes back to a worker with a later chunk, which lays its block in it,
+   * so after the first few chunks no new memory is touched on either side.
+   */
+  reuseBlocks?: boolean;
   onProgress?: (fraction: number) => void;
 }
 
@@ -149,7 +155,8 @@ export class CoreWorkerPool {
    * (a cage check) is given no chunks until it is free, so nothing of the bind waits behind it.
    * Chunks are consumed one at a time in the order they finish (`firstPoint` says where each
    * goes); at most 4 × size of them are out ahead of the consumer, so memory stays bounded
-   * whatever the mesh size. On a failure the workers are stopped and it rethrows.
+   * whatever the mesh size. With `reuseBlocks` the buffers of consumed blocks go out again with
+   * later chunks. On a failure the workers are stopped and it rethrows.
    */
   bindChunks<W extends BlockValues = Float32Array>(
     points: Float64Array,
@@ -157,7 +164,7 @@ export class CoreWorkerPool {
     cageTriangles: Int32Array,
     options: ChunkedBindOptions<W>,
   ): Promise<void> {
-    const { kind = 'mvc', order = 'element-major', store, chunkPoints, output, consume, onProgress } = options;
+    const { kind = 'mvc', order = 'element-major', store, chunkPoints, output, consume, onProgress, reuseBlocks = false } = options;
     const pointCount = points.length / 3;
     const chunkCount = Math.ceil(pointCount / chunkPoints);
     const ahead = 4 * this.size;
@@ -166,6 +173,7 @@ export class CoreWorkerPool {
     let consumed = 0;
     let failed = false;
     let consuming: Promise<void> = Promise.resolve();
+    const spare: ArrayBuffer[] = []; // consumed blocks' buffers (reuseBlocks)
     return new Promise<void>((resolve, reject) => {
       const fail = (error: unknown) => {
         if (failed) return;
@@ -181,6 +189,8 @@ export class CoreWorkerPool {
           .then(async () => {
             if (failed) return;
             await consume?.(chunk);
+            const buffer = chunk.weights.buffer;
+            if (reuseBlocks && buffer instanceof ArrayBuffer && buffer.byteLength > 0) spare.push(buffer);
             consumed++;
             onProgress?.(consumed / chunkCount);
             if (consumed === chunkCount) {
@@ -197,7 +207,8 @@ export class CoreWorkerPool {
             const first = issued++ * chunkPoints;
             const count = Math.min(chunkPoints, pointCount - first);
             ours[slot]++;
-            const payload = { points: points.slice(3 * first, 3 * (first + count)), cageVertices: cageVertices.slice(), cageTriangles: cageTriangles.slice(), order, output: output?.(first), ...(store ? { store } : {}) };
+            const into = spare.pop();
+            const payload = { points: points.slice(3 * first, 3 * (first + count)), cageVertices: cageVertices.slice(), cageTriangles: cageTriangles.slice(), order, output: output?.(first), ...(store ? { store } : {}), ...(into ? { into } : {}) };
             this.request(kind, payload, { slot }).then(
               (weights) => {
                 ours[slot]--;

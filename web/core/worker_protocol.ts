@@ -30,9 +30,13 @@ export interface BlockOutput {
 
 export type CoreRequest =
   | { type: 'parse'; id: number; name: string; bytes: ArrayBuffer }
-  /** `store: 'float16'` (element-major blocks only) answers with the float16 store's codes instead of float32 (weight_store.ts). */
-  | { type: 'mvc'; id: number; points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array; order?: BlockOrder; output?: BlockOutput; store?: WeightStore }
-  | { type: 'green'; id: number; points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array; order?: BlockOrder; output?: BlockOutput }
+  /**
+   * `store: 'float16'` (element-major blocks only) answers with the float16 store's codes instead of float32 (weight_store.ts).
+   * `into`: a buffer the caller is done with (an earlier block's, sent back), in which the block is laid and returned
+   * when it is large enough, so no new memory is touched for it (the answer is then a view of its first bytes).
+   */
+  | { type: 'mvc'; id: number; points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array; order?: BlockOrder; output?: BlockOutput; store?: WeightStore; into?: ArrayBuffer }
+  | { type: 'green'; id: number; points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array; order?: BlockOrder; output?: BlockOutput; into?: ArrayBuffer }
   | { type: 'generateCage'; id: number; positions: Float64Array; triangles: Int32Array; settings: CageSettings }
   | {
       type: 'evaluateCage';
