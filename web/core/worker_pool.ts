@@ -190,7 +190,8 @@ export class CoreWorkerPool {
             if (failed) return;
             await consume?.(chunk);
             const buffer = chunk.weights.buffer;
-            if (reuseBlocks && buffer instanceof ArrayBuffer && buffer.byteLength > 0) spare.push(buffer);
+            // Kept only for a chunk still to be issued, so no block outlives the binding here.
+            if (reuseBlocks && buffer instanceof ArrayBuffer && buffer.byteLength > 0 && spare.length < chunkCount - issued) spare.push(buffer);
             consumed++;
             onProgress?.(consumed / chunkCount);
             if (consumed === chunkCount) {
