@@ -1,6 +1,7 @@
 // The worker request loop's outputs (worker_protocol.ts BlockOutput): a bind asked to write its
 // block gets it written, point-major, at the given offset through the scope, and answers with an
-// empty block; a scope that cannot write outputs (the browser's) answers with an error.
+// empty block, the next such block laid in the same buffer; a scope that cannot write outputs
+// (the browser's) answers with an error.
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { serveCoreRequests, type WorkerScope } from '../../web/core/core_worker_loop';
@@ -50,6 +51,21 @@ describe('core worker loop outputs', async () => {
     const elementMajor = computeWeights(await loadCoreForTests(), points, cage.positions, cage.triangles);
     expect(written.length).toBe(37 * C);
     for (let p = 0; p < 37; p++) for (let c = 0; c < C; c++) expect(written[p * C + c]).toBe(elementMajor[c * 37 + p]);
+  });
+
+  it('lays the next written block in the buffer of one already written (no new memory per chunk), each block still its own points', async () => {
+    const writes: { buffer: ArrayBufferLike; values: Float32Array }[] = [];
+    const send = loop(async (_handle, bytes) => void writes.push({ buffer: bytes.buffer, values: new Float32Array(bytes.buffer, bytes.byteOffset, bytes.byteLength / 4).slice() }));
+    const core = await loadCoreForTests();
+    const C = cage.positions.length / 3;
+    for (let k = 0; k < 3; k++) {
+      const part = mesh.positions.slice(3 * 37 * k, 3 * 37 * (k + 1));
+      await send({ type: 'mvc', id: k, points: part.slice(), cageVertices: cage.positions.slice(), cageTriangles: cage.triangles.slice(), order: 'point-major', output: { handle: 5, byteOffset: 0 } });
+      expect(writes[k].values).toEqual(computeWeights(core, part, cage.positions, cage.triangles, 'point-major'));
+      expect(writes[k].values.length).toBe(37 * C);
+    }
+    expect(writes[1].buffer).toBe(writes[0].buffer);
+    expect(writes[2].buffer).toBe(writes[0].buffer);
   });
 
   it('answers with an error when the scope cannot write outputs, and with the block when none is asked for', async () => {

@@ -230,8 +230,9 @@ export class CoreWorkerPool {
 
   /** Loads the core in every worker (an empty bind each), so later timings leave start-up out. */
   async warmUp(): Promise<void> {
-    const none = { points: new Float64Array(0), cageVertices: new Float64Array(0), cageTriangles: new Int32Array(0) };
-    await Promise.all(Array.from({ length: this.size }, (_, slot) => this.request('mvc', none, { slot })));
+    // Arrays of its own for each request: the first one's are transferred as it is posted.
+    const none = () => ({ points: new Float64Array(0), cageVertices: new Float64Array(0), cageTriangles: new Int32Array(0) });
+    await Promise.all(Array.from({ length: this.size }, (_, slot) => this.request('mvc', none(), { slot })));
   }
 
   /** Stops everything in flight: the workers are terminated and replaced on next use. */
