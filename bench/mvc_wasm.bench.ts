@@ -17,7 +17,7 @@ import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { Worker, isMainThread, parentPort, workerData } from 'node:worker_threads';
 import { Interpolator } from '../web/core/interpolator';
-import { WEIGHT_STORES, weightBytes, type WeightStore } from '../web/core/weight_store';
+import { WEIGHT_STORES, fixed16Bytes, weightBytes, type WeightStore } from '../web/core/weight_store';
 import { loadCoreModule, type CoreModule } from '../web/core/wasm_module';
 import { readMeshFile as readObj } from '../tests/support/read_mesh';
 
@@ -318,31 +318,43 @@ function benchInterpolation(core: CoreModule, n: number, c: number, store: Weigh
 }
 
 /**
- * Median ms of a Green full frame (φ pass = the MVC kernel on the φ block, per-face s n' from
- * the cage, ψ pass) and of the MVC full frame on the same φ block, alternating, same run.
- * The cage's 2c − 4 faces (a closed genus-0 cage's count) are random triples: the cost does
- * not depend on the topology.
+ * Median ms of a Green full frame in each of its stores, against the MVC full frame (float32,
+ * what 'auto' picks for MVC at this size) on the same φ values, alternating, same run, CPU
+ * time: float32 and float16 (φ pass = the MVC kernel on the φ block, per-face s n' from the
+ * cage, ψ pass), and fixed16 (φ and ψ rows in one pass of integer dot products,
+ * wasm/src/green/fixed16_coordinates.h). The cage's 2c − 4 faces (a closed genus-0 cage's
+ * count) are random triples: the cost does not depend on the topology.
  */
 function benchGreenFrame(core: CoreModule, n: number, c: number, frames: number): Record<string, number> {
   let seed = 777;
   const next = () => ((seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0) / 4294967296);
   const f = 2 * c - 4;
+  const rows = c + f, pairCount = Math.ceil(rows / 2);
   const triangles = new Int32Array(3 * f);
   for (let t = 0; t < f; t++) for (let k = 0; k < 3; k++) triangles[3 * t + k] = (t + k * 97) % c;
   const cage = new Float64Array(3 * c).map(() => next() * 10);
   const alloc = (bytes: number) => core._malloc(bytes) >>> 0;
-  const phi = alloc(4 * n * c), psi = alloc(4 * n * f), psi16 = alloc(2 * n * f), base = alloc(12 * n), out = alloc(12 * n);
+  const phi = alloc(4 * n * c), psi = alloc(4 * n * f), phi16 = alloc(2 * n * c), psi16 = alloc(2 * n * f), base = alloc(12 * n), out = alloc(12 * n);
+  const codes = alloc(2 * core._cd_fixed16_code_count(n, rows)), scales = alloc(4 * core._cd_fixed16_scale_count(n, rows));
   const rest = alloc(24 * c), posed = alloc(24 * c), displacement = alloc(24 * c), tris = alloc(12 * f), vectors = alloc(24 * f);
+  const rowVectors = alloc(48 * pairCount); // fixed16: φ rows' displacements, then ψ rows' s n' − n
   new Float32Array(core.HEAPU8.buffer, phi, n * c).forEach((_, i, a) => (a[i] = next() / c));
   new Float32Array(core.HEAPU8.buffer, psi, n * f).forEach((_, i, a) => (a[i] = 0.01 * (next() - 0.5)));
   new Float32Array(core.HEAPU8.buffer, base, 3 * n).forEach((_, i, a) => (a[i] = next() * 10));
-  core._cd_floats_to_weights16(psi, n * f, psi16); // the compact ψ store (scale 1: |ψ| < 0.01 here)
+  core._cd_floats_to_weights16(phi, n * c, phi16);
+  core._cd_floats_to_weights16(psi, n * f, psi16); // the float16 ψ store (scale 1: |ψ| < 0.01 here)
+  if (!core._cd_fixed16_quantize(phi, n, 0, c, 0, n, n, rows, codes, scales) || !core._cd_fixed16_quantize(psi, n, c, f, 0, n, n, rows, codes, scales)) {
+    throw new Error('fixed16 quantization refused the block');
+  }
+  new Float64Array(core.HEAPU8.buffer, rowVectors, 6 * pairCount).fill(0);
   new Float64Array(core.HEAPU8.buffer, rest, 3 * c).set(cage);
   new Int32Array(core.HEAPU8.buffer, tris, 3 * f).set(triangles);
   const orientation = core._cd_green_orientation(rest, tris, f);
-  const float32 = WEIGHT_STORES.float32;
-  const mvcMs: number[] = [], greenMs: number[] = [], frameRatios: number[] = [];
-  const green16Ms: number[] = [], frame16Ratios: number[] = [];
+  const { float32, float16 } = WEIGHT_STORES;
+  const mvcMs: number[] = [];
+  const stores = ['float32', 'float16', 'fixed16'] as const;
+  const greenMs = { float32: [] as number[], float16: [] as number[], fixed16: [] as number[] };
+  const ratios = { float32: [] as number[], float16: [] as number[], fixed16: [] as number[] };
   for (let i = 0; i < frames + 1; i++) {
     const view = new Float64Array(core.HEAPU8.buffer, posed, 3 * c);
     const d = new Float64Array(core.HEAPU8.buffer, displacement, 3 * c);
@@ -351,29 +363,36 @@ function benchGreenFrame(core: CoreModule, n: number, c: number, frames: number)
     let start = cpuMs();
     core._cd_interpolate_full(phi, float32, n, c, displacement, base, out);
     const mvc = cpuMs() - start;
+    const frame: Record<(typeof stores)[number], number> = { float32: 0, float16: 0, fixed16: 0 };
     start = cpuMs();
     core._cd_interpolate_full(phi, float32, n, c, displacement, base, out);
     core._cd_green_face_vectors(rest, posed, rest, tris, orientation, 0, f, vectors);
     core._cd_green_add_face_columns(psi, n, 0, f, vectors, out);
-    const green = cpuMs() - start;
+    frame.float32 = cpuMs() - start;
     start = cpuMs();
-    core._cd_interpolate_full(phi, float32, n, c, displacement, base, out);
+    core._cd_interpolate_full(phi16, float16, n, c, displacement, base, out);
     core._cd_green_face_vectors(rest, posed, rest, tris, orientation, 0, f, vectors);
     core._cd_green_add_face_columns16(psi16, 1, n, 0, f, vectors, out);
-    const green16 = cpuMs() - start;
-    if (i > 0) mvcMs.push(mvc), greenMs.push(green), frameRatios.push(green / mvc); // the first frame warms up
-    if (i > 0) green16Ms.push(green16), frame16Ratios.push(green16 / mvc);
+    frame.float16 = cpuMs() - start;
+    start = cpuMs();
+    core.HEAPU8.copyWithin(rowVectors, displacement, displacement + 24 * c);
+    core._cd_green_face_vectors(rest, posed, rest, tris, orientation, 0, f, rowVectors + 24 * c);
+    core._cd_fixed16_add_pairs(codes, scales, n, rows, 0, pairCount, rowVectors, base, out);
+    frame.fixed16 = cpuMs() - start;
+    if (i === 0) continue; // the first frame warms up
+    mvcMs.push(mvc);
+    for (const store of stores) greenMs[store].push(frame[store]), ratios[store].push(frame[store] / mvc);
   }
-  for (const p of [phi, psi, psi16, base, out, rest, posed, displacement, tris, vectors]) core._free(p);
-  return {
-    cage_faces: f,
-    green_full_ms: round(median(greenMs), 3),
-    mvc_full_same_run_ms: round(median(mvcMs), 3),
-    green_full_over_mvc_full: round(median(frameRatios), 3),
-    green_psi16_full_ms: round(median(green16Ms), 3),
-    green_psi16_full_over_mvc_full: round(median(frame16Ratios), 3),
-    green_coordinates_mb: round((4 * n * (c + f)) / 1e6, 1),
-  };
+  for (const p of [phi, psi, phi16, psi16, codes, scales, base, out, rest, posed, displacement, tris, vectors, rowVectors]) core._free(p);
+  const row: Record<string, number> = { cage_faces: f, mvc_full_same_run_ms: round(median(mvcMs), 3) };
+  for (const store of stores) {
+    row[`green_${store}_full_ms`] = round(median(greenMs[store]), 3);
+    row[`green_${store}_full_over_mvc_full`] = round(median(ratios[store]), 3);
+  }
+  row.green_float32_mb = round((4 * n * rows) / 1e6, 1);
+  row.green_float16_mb = round((2 * n * rows) / 1e6, 1);
+  row.green_fixed16_mb = round(fixed16Bytes(n, rows) / 1e6, 1);
+  return row;
 }
 
 function round(x: number, digits = 2): number {

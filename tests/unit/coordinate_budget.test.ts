@@ -1,28 +1,32 @@
 // The page's coordinate budget counts what binding will really hold: every row (φ and ψ for
-// Green) in the store chosen for the mesh — float16 halves ψ as well as φ — and agrees with
-// the interpolators' own accounting of their heap blocks.
+// Green) in the store chosen for the mesh — the compact stores halve ψ as well as φ, and
+// fixed16 adds its per-block scales — and agrees with the interpolators' own accounting of
+// their heap blocks.
 import { describe, expect, it } from 'vitest';
 import { coordinateBytes } from '../../web/core/coordinate_kind';
-import { COMPACT_ABOVE_BYTES } from '../../web/core/weight_store';
+import { COMPACT_ABOVE_BYTES, FIXED16_BLOCK_POINTS, fixed16Bytes } from '../../web/core/weight_store';
 import { GreenInterpolator } from '../../web/core/green_interpolator';
 import { Interpolator } from '../../web/core/interpolator';
-import { WEIGHT_BUDGET_BYTES, coordinateFootprint } from '../../web/app/scene_builder';
+import { WEIGHT_BUDGET_BYTES, bindChunkPoints, coordinateFootprint } from '../../web/app/scene_builder';
 import { fixturePath, loadCoreForTests } from './support/load_core';
 import { readMeshFile } from '../support/read_mesh';
 
 describe('coordinate budget', () => {
-  it('counts Green ψ in the float16 store at 2 bytes, so a mesh that fits is not refused', () => {
-    // 800k × (200 + 396) in float16: 2·800k·596 = 909 MiB, under the 1 GiB budget. Counting ψ
-    // at 4 bytes (the old figure) made it 1.48 GiB and refused it.
+  it('counts Green ψ in the compact store at 2 bytes (plus fixed16 scales), so a mesh that fits is not refused', () => {
+    // 800k × (200 + 396) in fixed16: 2·800k·596 bytes of codes (909 MiB) and one 4-byte scale
+    // per 1024 points and row (1.8 MiB), under the 1 GiB budget. Counting ψ at 4 bytes (an old
+    // figure) made it 1.48 GiB and refused it.
     const { store, bytes } = coordinateFootprint('green', 800_000, 200, 396);
-    expect(store).toBe('float16');
-    expect(bytes).toBe(2 * 800_000 * 596);
+    expect(store).toBe('fixed16');
+    expect(bytes).toBe(2 * 800_000 * 596 + 4 * Math.ceil(800_000 / FIXED16_BLOCK_POINTS) * 596);
     expect(bytes).toBeLessThan(WEIGHT_BUDGET_BYTES);
     expect(2 * 800_000 * 200 + 4 * 800_000 * 396).toBeGreaterThan(WEIGHT_BUDGET_BYTES);
+    // An odd row count stores one zero partner row: 199 + 394 = 593 rows take 297 row pairs.
+    expect(fixed16Bytes(800_000, 593)).toBe(4 * 297 * 800_000 + 4 * 782 * 593);
   });
 
   it('refuses what does not fit, with the true figure in the message', () => {
-    expect(() => coordinateFootprint('green', 1_000_000, 200, 396)).toThrow(/1137 MiB of Green coordinates \(float16\), over the 1024 MiB budget/);
+    expect(() => coordinateFootprint('green', 1_000_000, 200, 396)).toThrow(/1139 MiB of Green coordinates \(fixed16\), over the 1024 MiB budget/);
     expect(() => coordinateFootprint('mvc', 1_000_000, 200, 396)).not.toThrow();
   });
 
@@ -33,10 +37,10 @@ describe('coordinate budget', () => {
 
   it('chooses the store from all of Green\'s columns: 100k × (300 + 596) in float32 would be 342 MiB', () => {
     // MVC's 300 columns stay float32 (114 MiB, under the 128 MiB threshold); Green's 896 do not.
-    expect(coordinateFootprint('green', 100_000, 300, 596)).toEqual({ store: 'float16', bytes: 2 * 100_000 * 896 });
+    expect(coordinateFootprint('green', 100_000, 300, 596)).toEqual({ store: 'fixed16', bytes: 2 * 100_000 * 896 + 4 * 98 * 896 });
   });
 
-  it('matches the bytes the interpolators hold for their coordinate blocks, in both stores', async () => {
+  it('matches the bytes the interpolators hold for their coordinate blocks, in every store', async () => {
     const core = await loadCoreForTests();
     const mesh = readMeshFile(fixturePath('spot.obj'));
     const cage = readMeshFile(fixturePath('spot_cage200.obj'));
@@ -45,12 +49,17 @@ describe('coordinate budget', () => {
       const mvc = new Interpolator(core, mesh.positions, cage.positions, { store });
       const green = new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { store });
       // Besides the coordinates: positions 36·N and scratch 28·C (interpolator.ts), and for
-      // Green its cage, face and vector blocks, 48·C + 40·T (green_interpolator.ts).
+      // Green its cage, face and vector blocks, 48·C + 40·T (green_float_interpolator.ts).
       expect(mvc.heapBytes - 36 * n - 28 * c).toBe(coordinateBytes('mvc', n, c, t, store));
       expect(green.heapBytes - 36 * n - 28 * c - 48 * c - 40 * t).toBe(coordinateBytes('green', n, c, t, store));
       mvc.dispose();
       green.dispose();
     }
+    // fixed16: positions 36·N and 72·C + 40·T + 52·ceil((C + T)/2) (green_fixed16_interpolator.ts).
+    const green = new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { store: 'fixed16' });
+    expect(green.heapBytes - 36 * n - 72 * c - 40 * t - 52 * Math.ceil((c + t) / 2)).toBe(coordinateBytes('green', n, c, t, 'fixed16'));
+    green.dispose();
+    expect(() => coordinateBytes('mvc', n, c, t, 'fixed16')).toThrow(/Green coordinates only/);
   });
 
   it('lets GreenInterpolator choose its store in auto as the budget does, from φ and ψ together', async () => {
@@ -63,10 +72,22 @@ describe('coordinate budget', () => {
     const rest = new Float64Array(3 * n); // at the origin, inside Spot's cage; weights stay unset
     const green = new GreenInterpolator(core, rest, cage.positions, cage.triangles);
     try {
-      expect(coordinateFootprint('green', n, c, t).store).toBe('float16');
-      expect(green.heapBytes - 36 * n - 28 * c - 48 * c - 40 * t).toBe(coordinateBytes('green', n, c, t, 'float16'));
+      expect(coordinateFootprint('green', n, c, t).store).toBe('fixed16');
+      expect(green.store).toBe('fixed16');
+      expect(green.heapBytes - 36 * n - 72 * c - 40 * t - 52 * Math.ceil((c + t) / 2)).toBe(coordinateBytes('green', n, c, t, 'fixed16'));
     } finally {
       green.dispose();
+    }
+    expect(coordinateFootprint('green', n - 1000, c, t).store).toBe('float32');
+  });
+
+  it('binds in chunks of whole fixed16 blocks, 1,024 to 32,768 points, about eight per worker', () => {
+    for (const [n, workers] of [[500, 2], [17_495, 2], [250_000, 2], [1_000_000, 8], [100_000, 3]]) {
+      const chunk = bindChunkPoints(n, workers);
+      expect(chunk % FIXED16_BLOCK_POINTS).toBe(0);
+      expect(chunk).toBeGreaterThanOrEqual(1024);
+      expect(chunk).toBeLessThanOrEqual(32768);
+      if (chunk > 1024 && chunk < 32768) expect(Math.ceil(n / chunk)).toBeGreaterThanOrEqual(8 * workers);
     }
   });
 });

@@ -7,6 +7,7 @@ import { computeGreenCoordinates, computeGreenCoordinatesReference, greenFaceVec
 import { computeWeights } from '../../web/core/mvc';
 import { bindPoints } from '../../web/core/core_handlers';
 import { GreenInterpolator } from '../../web/core/green_interpolator';
+import { FIXED16_BLOCK_POINTS } from '../../web/core/weight_store';
 import { fixturePath, loadCoreForTests } from './support/load_core';
 import { readMeshFile } from '../support/read_mesh';
 
@@ -130,7 +131,7 @@ describe.each(PAIRS)('Green coordinates (wasm) on %s + %s', (meshName, cageName)
     expect(worstDifference(combine(w, n, moved, faces), mapAll(points, similarity))).toBeLessThan(1e-5 * s * meshDiagonal);
   });
 
-  it('stays within 1e-4 of the diagonal of float64 in both stores for cage moves up to 20% of it', async () => {
+  it('stays within 1e-4 of the diagonal of float64 in every store for cage moves up to 20% of it', async () => {
     const core = await loadCoreForTests();
     const points = every(mesh.positions, 5);
     const n = points.length / 3;
@@ -146,9 +147,10 @@ describe.each(PAIRS)('Green coordinates (wasm) on %s + %s', (meshName, cageName)
     }
     const truth = combine(w64, n, posed, greenFaceVectors(core, cage.positions, posed, cage.triangles));
     const worst: Record<string, number> = {};
-    for (const store of ['float32', 'float16'] as const) {
+    for (const store of ['float32', 'float16', 'fixed16'] as const) {
       const interpolator = new GreenInterpolator(core, points, cage.positions, cage.triangles, { store });
       try {
+        expect(interpolator.store).toBe(store);
         interpolator.setCoordinateColumns(0, w32, n);
         worst[store] = worstDifference(interpolator.full(posed), truth);
         // A drag of a few vertices from the rest cage to their posed places: the moved() path.
@@ -163,11 +165,12 @@ describe.each(PAIRS)('Green coordinates (wasm) on %s + %s', (meshName, cageName)
         interpolator.dispose();
       }
     }
-    console.log(`${cageName}: worst error vs float64 / diagonal: float32 ${(worst.float32 / meshDiagonal).toExponential(2)}, float16 ${(worst.float16 / meshDiagonal).toExponential(2)}`);
-    expect(worst.float32).toBeLessThan(1e-4 * meshDiagonal);
-    expect(worst.float16).toBeLessThan(1e-4 * meshDiagonal);
-    // The compact store does lose precision (it is not silently float32).
+    const figure = (store: string) => `${store} ${(worst[store] / meshDiagonal).toExponential(2)}`;
+    console.log(`${cageName}: worst error vs float64 / diagonal: ${['float32', 'float16', 'fixed16'].map(figure).join(', ')}`);
+    for (const store of ['float32', 'float16', 'fixed16']) expect(worst[store]).toBeLessThan(1e-4 * meshDiagonal);
+    // The compact stores do lose precision (they are not silently float32).
     expect(worst.float16).toBeGreaterThan(worst.float32);
+    expect(worst.fixed16).toBeGreaterThan(worst.float32);
   });
 
   it('keeps angles better than MVC under a 2× stretch along x', async () => {
@@ -244,7 +247,9 @@ describe('Green coordinates (wasm), special cases and oracle', () => {
   });
 });
 
-describe('GreenInterpolator (wasm) on spot + spot_cage200', () => {
+// float32 within float32 rounding of Σφv' + Σψ s n'; fixed16 within its rounding (the bound in
+// wasm/src/green/fixed16_coordinates.h; 2e-5 of the diagonal on the fixtures' random poses).
+describe.each([['float32', 1e-5], ['fixed16', 1e-4]] as const)('GreenInterpolator (wasm, %s) on spot + spot_cage200', (store, tolerance) => {
   const mesh = readMeshFile(fixturePath('spot.obj'));
   const cage = readMeshFile(fixturePath('spot_cage200.obj'));
   const n = mesh.positions.length / 3;
@@ -253,19 +258,20 @@ describe('GreenInterpolator (wasm) on spot + spot_cage200', () => {
   it('gives Σφv\' + Σψ s n\' for a posed cage, and the same through a drag of a few vertices', async () => {
     const core = await loadCoreForTests();
     const w = computeGreenCoordinates(core, mesh.positions, cage.positions, cage.triangles);
-    const interpolator = new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles);
+    const interpolator = new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { store });
     try {
-      // In two blocks, as the workers deliver them.
-      const half = Math.floor(n / 2), rows = w.length / n;
+      // In two blocks, as the workers deliver them (whole fixed16 blocks: the page's chunks are).
+      const half = FIXED16_BLOCK_POINTS * Math.floor(n / 2 / FIXED16_BLOCK_POINTS), rows = w.length / n;
       for (const [first, count] of [[0, half], [half, n - half]]) {
         const block = new Float32Array(rows * count);
         for (let r = 0; r < rows; r++) block.set(w.subarray(r * n + first, r * n + first + count), r * count);
         interpolator.setCoordinateColumns(first, block, count);
       }
-      expect(worstDifference(interpolator.full(cage.positions), mesh.positions)).toBeLessThan(1e-5 * d);
+      // The rest pose is the input positions (as float32) bit for bit.
+      expect(Array.from(interpolator.full(cage.positions))).toEqual(Array.from(new Float32Array(mesh.positions)));
       const posed = mapAll(cage.positions, ([x, y, z]) => [1.3 * x, y + 0.1 * x, 0.8 * z]);
       const expected = combine(w, n, posed, greenFaceVectors(core, cage.positions, posed, cage.triangles));
-      expect(worstDifference(interpolator.full(posed), expected)).toBeLessThan(1e-5 * d);
+      expect(worstDifference(interpolator.full(posed), expected)).toBeLessThan(tolerance * d);
 
       interpolator.beginMoved(posed);
       const dragged = posed.slice();
@@ -274,17 +280,89 @@ describe('GreenInterpolator (wasm) on spot + spot_cage200', () => {
         for (const v of moved) dragged[3 * v] += 0.02 * d, dragged[3 * v + 2] -= 0.01 * d;
         const during = interpolator.moved(moved, dragged).slice();
         const truth = combine(w, n, dragged, greenFaceVectors(core, cage.positions, dragged, cage.triangles));
-        expect(worstDifference(during, truth)).toBeLessThan(1e-5 * d);
+        expect(worstDifference(during, truth)).toBeLessThan(tolerance * d);
       }
       // A full update of a pose that moved a few vertices of the rest cage (the faces around
       // them only have s n' − n ≠ 0; the others are skipped) is still Σφv' + Σψ s n'.
       const partly = cage.positions.slice();
       for (const v of moved) partly[3 * v + 1] += 0.05 * d;
       const partlyTruth = combine(w, n, partly, greenFaceVectors(core, cage.positions, partly, cage.triangles));
-      expect(worstDifference(interpolator.full(partly), partlyTruth)).toBeLessThan(1e-5 * d);
+      expect(worstDifference(interpolator.full(partly), partlyTruth)).toBeLessThan(tolerance * d);
       expect(worstDifference(interpolator.full(partly), mesh.positions)).toBeGreaterThan(1e-3 * d);
     } finally {
       interpolator.dispose();
+    }
+  });
+});
+
+describe('GreenInterpolator fixed16 store on spot + spot_cage200', () => {
+  const mesh = readMeshFile(fixturePath('spot.obj'));
+  const cage = readMeshFile(fixturePath('spot_cage200.obj'));
+  const n = mesh.positions.length / 3, c = cage.positions.length / 3;
+
+  it('reads back within half a step of each block\'s scale, sums φ rows for the influence view, and refuses split blocks', async () => {
+    const core = await loadCoreForTests();
+    const w = computeGreenCoordinates(core, mesh.positions, cage.positions, cage.triangles);
+    const rows = w.length / n;
+    const interpolator = new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { store: 'fixed16' });
+    try {
+      const block = w.slice(0, rows * 0); // an empty block is fine; a misaligned one is not
+      interpolator.setCoordinateColumns(0, block, 0);
+      const split = new Float32Array(rows * 100);
+      expect(() => interpolator.setCoordinateColumns(FIXED16_BLOCK_POINTS / 2, split, 100)).toThrow(/whole blocks of 1024 points/);
+      expect(() => interpolator.setCoordinateColumns(0, split, 100)).toThrow(/whole blocks of 1024 points/);
+      interpolator.setCoordinateColumns(0, w, n);
+      const stored = interpolator.copyCoordinates();
+      let worstSteps = 0;
+      for (let r = 0; r < rows; r++) {
+        for (let first = 0; first < n; first += FIXED16_BLOCK_POINTS) {
+          const end = Math.min(n, first + FIXED16_BLOCK_POINTS);
+          let largest = 0;
+          for (let p = first; p < end; p++) largest = Math.max(largest, Math.abs(w[r * n + p]));
+          const step = largest / 32767;
+          for (let p = first; p < end; p++) worstSteps = Math.max(worstSteps, step > 0 ? Math.abs(stored[r * n + p] - w[r * n + p]) / step : 0);
+        }
+      }
+      expect(worstSteps).toBeLessThanOrEqual(0.5 + 1e-3);
+      expect(worstSteps).toBeGreaterThan(0.4); // it is rounded, not a float copy
+      const selection = [0, 7, c - 1];
+      const sum = new Float32Array(n);
+      interpolator.sumColumns(selection, sum);
+      for (let p = 0; p < n; p++) {
+        const expected = selection.reduce((total, v) => total + stored[v * n + p], 0);
+        expect(Math.abs(sum[p] - expected)).toBeLessThan(1e-6);
+      }
+    } finally {
+      interpolator.dispose();
+    }
+  });
+
+  it('with filledByBlocks refuses frames until every point\'s block was given, then matches a zeroed store, in dirty memory', async () => {
+    const core = await loadCoreForTests();
+    const w = computeGreenCoordinates(core, mesh.positions, cage.positions, cage.triangles);
+    const rows = w.length / n;
+    // Dirty the heap where the store will likely land: free a block full of junk first.
+    const junk = core._malloc(4 * rows * n) >>> 0;
+    core.HEAPU8.fill(0x5a, junk, junk + 4 * rows * n);
+    core._free(junk);
+    const filled = new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { store: 'fixed16', filledByBlocks: true });
+    const zeroed = new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { store: 'fixed16' });
+    try {
+      const posed = mapAll(cage.positions, ([x, y, z]) => [1.2 * x, y, z + 0.05 * y]);
+      const first = FIXED16_BLOCK_POINTS;
+      const block = (from: number, count: number) => {
+        const out = new Float32Array(rows * count);
+        for (let r = 0; r < rows; r++) out.set(w.subarray(r * n + from, r * n + from + count), r * count);
+        return out;
+      };
+      filled.setCoordinateColumns(0, block(0, first), first);
+      expect(() => filled.full(posed)).toThrow(/before the coordinates of \d+ of its \d+ points were given/);
+      filled.setCoordinateColumns(first, block(first, n - first), n - first);
+      zeroed.setCoordinateColumns(0, block(0, n), n);
+      expect(Array.from(filled.full(posed))).toEqual(Array.from(zeroed.full(posed)));
+    } finally {
+      filled.dispose();
+      zeroed.dispose();
     }
   });
 });

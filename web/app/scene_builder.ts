@@ -4,10 +4,10 @@
 import type { CoreModule } from '../core/wasm_module';
 import type { BlockValues, CoreWorkerPool } from '../core/worker_pool';
 import { Interpolator } from '../core/interpolator';
-import type { WeightStore } from '../core/weight_store';
+import { FIXED16_BLOCK_POINTS, type CoordinateStore } from '../core/weight_store';
 import { GreenInterpolator } from '../core/green_interpolator';
 import type { Deformation } from '../core/deformation';
-import { COORDINATE_LABELS, chooseCoordinateStore, coordinateBytes, type CoordinateKind } from '../core/coordinate_kind';
+import { COORDINATE_LABELS, chooseCoordinateStore, coordinateBytes, mvcWeightStore, type CoordinateKind } from '../core/coordinate_kind';
 import { CagePose } from './cage_pose';
 import { Deformer } from './deformer';
 import { MeshView } from './mesh_view';
@@ -30,7 +30,7 @@ export function coordinateFootprint(
   pointCount: number,
   cageVertexCount: number,
   cageTriangleCount: number,
-): { store: WeightStore; bytes: number } {
+): { store: CoordinateStore; bytes: number } {
   const store = chooseCoordinateStore(kind, pointCount, cageVertexCount, cageTriangleCount);
   const bytes = coordinateBytes(kind, pointCount, cageVertexCount, cageTriangleCount, store);
   if (bytes > WEIGHT_BUDGET_BYTES) {
@@ -119,8 +119,9 @@ export async function bindScene(
   const binding = pool.bindChunks<BlockValues>(mesh.positions, cage.positions, cage.triangles, {
     kind,
     // MVC blocks come in the store's own format, converted in the workers (half the bytes in
-    // flight, and this thread only copies them into place); Green's ψ scaling stays here.
-    store: kind === 'mvc' ? store : 'float32',
+    // flight, and this thread only copies them into place); Green's are converted here (ψ
+    // scaling, or fixed16 quantization, green_interpolator.ts).
+    store: kind === 'mvc' ? mvcWeightStore(store) : 'float32',
     chunkPoints: bindChunkPoints(pointCount, pool.size),
     reuseBlocks: true, // consume copies each block into the interpolator's heap
     consume: (block) => {
@@ -141,7 +142,7 @@ export async function bindScene(
     interpolator =
       kind === 'green'
         ? new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { store, filledByBlocks: true })
-        : new Interpolator(core, mesh.positions, cage.positions, { store, filledByBlocks: true });
+        : new Interpolator(core, mesh.positions, cage.positions, { store: mvcWeightStore(store), filledByBlocks: true });
     await binding;
     task.check();
     // The binding itself (workers computing, blocks arriving) as a User Timing entry, so tools
@@ -178,10 +179,12 @@ export async function bindScene(
 /**
  * Points per bind request: about eight chunks per worker for steady progress and an even
  * finish, at least 1,024 (each call has a fixed cost) and at most 32,768 (a chunk of 200 cage
- * vertices is then 26 MB of float32 in flight).
+ * vertices is then 26 MB of float32 in flight), in whole FIXED16_BLOCK_POINTS blocks (1,024,
+ * rounded down): the fixed16 store quantizes each block from its own values.
  */
 export function bindChunkPoints(pointCount: number, workers: number): number {
-  return Math.min(32768, Math.max(1024, Math.ceil(pointCount / (8 * workers))));
+  const points = Math.min(32768, Math.ceil(pointCount / (8 * workers)));
+  return Math.max(1, Math.floor(points / FIXED16_BLOCK_POINTS)) * FIXED16_BLOCK_POINTS;
 }
 
 export function disposeScene(scene: Scene): void {

@@ -1,188 +1,74 @@
-// Per-frame deformation with Green coordinates on the main thread:
+// Per-frame deformation with Green coordinates on the main thread,
 //   x' = Σ_c φ_c v'_c + Σ_t ψ_t s_t n'_t,
-// evaluated in displacement form x' = x + Σ_c φ_c (v'_c − v_c) + Σ_t ψ_t (s_t n'_t − n_t)
-// (equal, since x = Σ φ_c v_c + Σ ψ_t n_t): the rest pose is the input positions, and the φ
-// block may use the compact store (interpolator.ts, weight_store.ts).
-// The φ pass is the MVC Interpolator itself (same product on the φ rows); the ψ pass adds,
-// in place on the Interpolator's output block, Σ_t ψ_t (s_t n'_t − n_t) with one vector per
-// face recomputed from the current cage (wasm/src/green/green_interpolate.h). During a drag, the
-// Interpolator updates the moved vertices' φ columns and the ψ pass adds the change of s n'
-// of the faces touching a moved vertex only, so the cost follows the moved count here too.
-//
-// ψ uses the φ block's store: float32, or with float16 ψ / psiScale as the 16-bit codes of
-// mvc/float16_weights.h (relative error ≤ 2^-11, psiScale a power of two ≥ the cage's
-// diagonal, so |ψ / psiScale| < 1 inside). The ψ pass streams T rows per frame, more than
-// the C of φ: halving its bytes is most of the speed of the compact store here.
-//
-// Memory: the Interpolator's bytes (weight_store.ts) plus 4·N·T (or 2·N·T) bytes of ψ (T cage
-// faces) and O(C + T) of scratch, all allocated by the constructor; frames allocate nothing. Returned positions
-// are the Interpolator's heap views (see interpolator.ts: overwritten by the next call,
-// detached when the wasm memory grows).
+// in the store chooseCoordinateStore gives (coordinate_kind.ts; 'auto' from all C + T rows):
+// float32 or float16 (green_float_interpolator.ts: the MVC Interpolator on the φ block, then the
+// ψ pass) or fixed16 (green_fixed16_interpolator.ts: φ and ψ rows in 16-bit fixed point, one
+// pass of integer dot products). This class picks one and forwards to it, so callers hold one
+// type whatever the store.
 import type { CoreModule } from './wasm_module';
-import { CoreError } from './status';
-import { Interpolator, type InterpolatorOptions } from './interpolator';
 import { chooseCoordinateStore } from './coordinate_kind';
+import type { CoordinateStore, CoordinateStoreChoice } from './weight_store';
+import { GreenFloatInterpolator } from './green_float_interpolator';
+import { GreenFixed16Interpolator } from './green_fixed16_interpolator';
+
+export interface GreenInterpolatorOptions {
+  /** 'auto' (the default): float32, or fixed16 for large coordinate blocks (weight_store.ts). */
+  store?: CoordinateStoreChoice;
+  /** Every point's block comes before the first frame: nothing is zeroed first, and a frame asked for earlier throws (as InterpolatorOptions.filledByBlocks). */
+  filledByBlocks?: boolean;
+}
 
 export class GreenInterpolator {
-  private readonly phi: Interpolator;
-  private readonly psi: number;
-  /** Whether ψ is stored as 16-bit codes of ψ / psiScale (with a float16 φ store). */
-  private readonly psi16: boolean;
-  private readonly psiScale: number;
-  private readonly rest: number;
-  private readonly triangles: number;
-  private readonly cageBlock: number;
-  private readonly referenceBlock: number;
-  private readonly faces: number;
-  private readonly vectors: number;
-  private readonly orientation: number;
-  /** Faces around each cage vertex (CSR), for the faces a drag changes. */
-  private readonly faceStart: Int32Array;
-  private readonly faceList: Int32Array;
-  private readonly faceSeen: Uint8Array;
-  private readonly touched: Int32Array;
-  private readonly snapshot: Float64Array;
-  private snapshotValid = false;
-  private disposed = false;
-  /** Views of the small heap blocks, rebuilt only when memory growth replaces the buffer. */
-  private views?: { buffer: ArrayBufferLike; cage: Float64Array; reference: Float64Array; faces: Int32Array; vectors: Float64Array };
-  readonly cageVertexCount: number;
-  readonly cageTriangleCount: number;
-
-  readonly pointCount: number;
+  private readonly impl: GreenFloatInterpolator | GreenFixed16Interpolator;
 
   /**
    * @param rest           N×3 rest positions of the deformed points
    * @param restCage       C×3, the cage the coordinates are computed for
    * @param cageTriangles  T×3, as given to the Green kernel
-   * @param options        the φ block's store (ψ follows it); filledByBlocks as for Interpolator
    * @throws CoreError (out of memory) when the heap cannot hold the blocks
    */
-  constructor(
-    private readonly core: CoreModule,
-    rest: Float64Array | Float32Array,
-    restCage: Float64Array,
-    cageTriangles: Int32Array,
-    options: InterpolatorOptions = {},
-  ) {
-    const pointCount = (this.pointCount = rest.length / 3);
-    const c = (this.cageVertexCount = restCage.length / 3);
-    const t = (this.cageTriangleCount = cageTriangles.length / 3);
-    // φ and ψ share one store; 'auto' decides from all C + T columns, not φ's C alone.
-    this.phi = new Interpolator(core, rest, restCage, { ...options, store: chooseCoordinateStore('green', pointCount, c, t, options.store) });
-    const blocks: number[] = [];
-    const alloc = (bytes: number): number => {
-      const pointer = core._malloc(Math.max(bytes, 16)) >>> 0;
-      if (pointer === 0) {
-        for (const p of blocks) core._free(p);
-        this.phi.dispose();
-        throw new CoreError(6, 'allocating ' + bytes + ' bytes for the Green coordinates');
-      }
-      blocks.push(pointer);
-      return pointer;
-    };
-    this.psi16 = this.phi.store === 'float16';
-    // A power of two ≥ the cage's bounding-box diagonal (exact to divide and multiply by).
-    const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
-    for (let i = 0; i < restCage.length; i++) lo[i % 3] = Math.min(lo[i % 3], restCage[i]), hi[i % 3] = Math.max(hi[i % 3], restCage[i]);
-    const diagonal = Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
-    this.psiScale = 2 ** Math.ceil(Math.log2(diagonal > 0 && Number.isFinite(diagonal) ? diagonal : 1));
-    this.psi = alloc((this.psi16 ? 2 : 4) * pointCount * t);
-    this.rest = alloc(24 * c);
-    this.triangles = alloc(12 * t);
-    this.cageBlock = alloc(24 * c);
-    this.referenceBlock = alloc(24 * c);
-    this.faces = alloc(4 * t);
-    this.vectors = alloc(24 * t);
-    // Zero until the blocks arrive, unless every point's block comes before any frame (the φ
-    // interpolator then refuses frames until it has them all).
-    if (!options.filledByBlocks) new Uint8Array(core.HEAPU8.buffer, this.psi, (this.psi16 ? 2 : 4) * pointCount * t).fill(0);
-    new Float64Array(core.HEAPU8.buffer, this.rest, 3 * c).set(restCage);
-    new Int32Array(core.HEAPU8.buffer, this.triangles, 3 * t).set(cageTriangles);
-    this.orientation = core._cd_green_orientation(this.rest, this.triangles, t);
-
-    this.faceStart = new Int32Array(c + 1);
-    for (const v of cageTriangles) this.faceStart[v + 1]++;
-    for (let v = 0; v < c; v++) this.faceStart[v + 1] += this.faceStart[v];
-    this.faceList = new Int32Array(3 * t);
-    const fill = this.faceStart.slice(0, c);
-    for (let f = 0; f < t; f++) for (let k = 0; k < 3; k++) this.faceList[fill[cageTriangles[3 * f + k]]++] = f;
-    this.faceSeen = new Uint8Array(t);
-    this.touched = new Int32Array(t);
-    this.snapshot = new Float64Array(3 * c);
+  constructor(core: CoreModule, rest: Float64Array | Float32Array, restCage: Float64Array, cageTriangles: Int32Array, options: GreenInterpolatorOptions = {}) {
+    const store = chooseCoordinateStore('green', rest.length / 3, restCage.length / 3, cageTriangles.length / 3, options.store);
+    this.impl =
+      store === 'fixed16'
+        ? new GreenFixed16Interpolator(core, rest, restCage, cageTriangles, options.filledByBlocks)
+        : new GreenFloatInterpolator(core, rest, restCage, cageTriangles, store, options.filledByBlocks);
   }
 
-  /** Bytes held in the wasm heap: the φ block, (4 or 2)·N·T for ψ, and the small blocks. */
+  get store(): CoordinateStore {
+    return this.impl.store;
+  }
+  get pointCount(): number {
+    return this.impl.pointCount;
+  }
+  get cageVertexCount(): number {
+    return this.impl.cageVertexCount;
+  }
+  get cageTriangleCount(): number {
+    return this.impl.cageTriangleCount;
+  }
+  /** Bytes held in the wasm heap (the coordinate store, positions and small blocks). */
   get heapBytes(): number {
-    return this.phi.heapBytes + (this.psi16 ? 2 : 4) * this.pointCount * this.cageTriangleCount + 48 * this.cageVertexCount + 40 * this.cageTriangleCount;
+    return this.impl.heapBytes;
   }
 
   /**
    * Copies the coordinates of points [firstPoint, firstPoint + blockPointCount) into place, as
-   * a worker computed them for that range: (C + T) rows, block[row * blockPointCount + p].
+   * a worker computed them for that range: (C + T) rows, block[row * blockPointCount + p]. In
+   * fixed16 the range must be whole blocks of FIXED16_BLOCK_POINTS (or end at N).
    */
   setCoordinateColumns(firstPoint: number, block: Float32Array, blockPointCount: number): void {
-    this.checkAlive();
-    const c = this.cageVertexCount, t = this.cageTriangleCount, n = this.pointCount;
-    if (block.length !== blockPointCount * (c + t)) {
-      throw new RangeError(`a block for ${blockPointCount} points, ${c} cage vertices and ${t} faces needs ${blockPointCount * (c + t)} values, got ${block.length}`);
-    }
-    this.phi.setWeightColumns(firstPoint, block.subarray(0, c * blockPointCount), blockPointCount);
-    this.snapshotValid = false;
-    if (!this.psi16) {
-      const heap = new Float32Array(this.core.HEAPU8.buffer, this.psi, n * t);
-      for (let f = 0; f < t; f++) {
-        heap.set(block.subarray((c + f) * blockPointCount, (c + f + 1) * blockPointCount), f * n + firstPoint);
-      }
-      return;
-    }
-    // ψ / psiScale → 16-bit codes one row at a time through a scratch block (bind time, not per frame).
-    const scratch = this.core._malloc(Math.max(4 * blockPointCount, 16)) >>> 0;
-    if (scratch === 0) throw new CoreError(6, 'allocating ' + 4 * blockPointCount + ' bytes to convert Green coordinates');
-    try {
-      const inverse = 1 / this.psiScale;
-      for (let f = 0; f < t; f++) {
-        const row = new Float32Array(this.core.HEAPU8.buffer, scratch, blockPointCount);
-        const from = (c + f) * blockPointCount;
-        for (let p = 0; p < blockPointCount; p++) row[p] = block[from + p] * inverse;
-        this.core._cd_floats_to_weights16(scratch, blockPointCount, this.psi + 2 * (f * n + firstPoint));
-      }
-    } finally {
-      this.core._free(scratch);
-    }
+    this.impl.setCoordinateColumns(firstPoint, block, blockPointCount);
   }
 
-  /** Deformed positions for `cage` (C×3), reading every coordinate. N×3 float32 heap view. */
+  /** Deformed positions for `cage` (C×3). N×3 float32 heap view (see interpolator.ts). */
   full(cage: Float64Array): Float32Array {
-    this.checkAlive();
-    const out = this.phi.full(cage);
-    this.heapViews().cage.set(cage);
-    const t = this.cageTriangleCount;
-    // Displacement form: the φ pass gave rest + Σ φ_c (v'_c − v_c), so the ψ pass adds s n' − n.
-    this.core._cd_green_face_vectors(this.rest, this.cageBlock, this.rest, this.triangles, this.orientation, 0, t, this.vectors);
-    // A face none of whose corners moved has s n' − n = 0 exactly (the same arithmetic on the
-    // same numbers): its ψ row is skipped, so a pose that moves part of the cage reads only the
-    // rows of the faces it changed.
-    const views = this.heapViews();
-    const vectors = views.vectors, faces = views.faces;
-    let count = 0;
-    for (let f = 0; f < t; f++) {
-      const x = vectors[3 * f], y = vectors[3 * f + 1], z = vectors[3 * f + 2];
-      if (x === 0 && y === 0 && z === 0) continue;
-      faces[count] = f;
-      vectors[3 * count] = x, vectors[3 * count + 1] = y, vectors[3 * count + 2] = z;
-      count++;
-    }
-    this.addFaceColumns(count, out);
-    return out;
+    return this.impl.full(cage);
   }
 
   /** Starts a drag from `cage`: positions are recomputed for it and become the base. */
   beginMoved(cage: Float64Array): void {
-    this.full(cage);
-    this.phi.beginMoved(cage); // the output just computed is for this cage: it becomes the base
-    this.snapshot.set(cage);
-    this.snapshotValid = true;
+    this.impl.beginMoved(cage);
   }
 
   /**
@@ -190,95 +76,20 @@ export class GreenInterpolator {
    * others are where they were at beginMoved). N×3 float32 heap view.
    */
   moved(indices: Int32Array, cage: Float64Array): Float32Array {
-    this.checkAlive();
-    if (!this.snapshotValid) this.beginMoved(cage);
-    const out = this.phi.moved(indices, cage);
-    let count = 0;
-    for (let j = 0; j < indices.length; j++) {
-      const v = indices[j];
-      for (let k = this.faceStart[v]; k < this.faceStart[v + 1]; k++) {
-        const f = this.faceList[k];
-        if (this.faceSeen[f]) continue;
-        this.faceSeen[f] = 1;
-        this.touched[count++] = f;
-      }
-    }
-    const views = this.heapViews();
-    const heapFaces = views.faces;
-    for (let j = 0; j < count; j++) {
-      heapFaces[j] = this.touched[j];
-      this.faceSeen[this.touched[j]] = 0;
-    }
-    views.cage.set(cage);
-    views.reference.set(this.snapshot);
-    this.core._cd_green_face_vectors(this.rest, this.cageBlock, this.referenceBlock, this.triangles, this.orientation, this.faces, count, this.vectors);
-    this.addFaceColumns(count, out);
-    return out;
+    return this.impl.moved(indices, cage);
   }
 
   /** target[p] = Σ_k φ_{indices[k]}(p) (the influence view), reading only those columns. */
   sumColumns(indices: ArrayLike<number>, target: Float32Array): void {
-    this.phi.sumColumns(indices, target);
+    this.impl.sumColumns(indices, target);
   }
 
-  /** out += Σ_k ψ_{faces[k]} vectors[k] over the first `count` heap faces and vectors. */
-  private addFaceColumns(count: number, out: Float32Array): void {
-    if (this.psi16) this.core._cd_green_add_face_columns16(this.psi, this.psiScale, this.pointCount, this.faces, count, this.vectors, out.byteOffset);
-    else this.core._cd_green_add_face_columns(this.psi, this.pointCount, this.faces, count, this.vectors, out.byteOffset);
-  }
-
-  /** A copy of all coordinates, (C + T) rows of N: φ rows then ψ rows (tests, export). */
+  /** A copy of all coordinates as stored, (C + T) rows of N: φ rows then ψ rows (tests, export). */
   copyCoordinates(): Float32Array {
-    this.checkAlive();
-    const n = this.pointCount, c = this.cageVertexCount, t = this.cageTriangleCount;
-    const out = new Float32Array(n * (c + t));
-    const one = new Int32Array(1);
-    for (let v = 0; v < c; v++) {
-      one[0] = v;
-      this.phi.sumColumns(one, out.subarray(v * n, (v + 1) * n));
-    }
-    if (!this.psi16) {
-      out.set(new Float32Array(this.core.HEAPU8.buffer, this.psi, n * t), c * n);
-      return out;
-    }
-    const scratch = this.core._malloc(Math.max(4 * n, 16)) >>> 0;
-    if (scratch === 0) throw new CoreError(6, 'allocating ' + 4 * n + ' bytes to read Green coordinates');
-    try {
-      for (let f = 0; f < t; f++) {
-        this.core._cd_weights16_to_floats(this.psi + 2 * f * n, n, scratch);
-        const row = out.subarray((c + f) * n, (c + f + 1) * n);
-        row.set(new Float32Array(this.core.HEAPU8.buffer, scratch, n));
-        for (let p = 0; p < n; p++) row[p] *= this.psiScale;
-      }
-    } finally {
-      this.core._free(scratch);
-    }
-    return out;
+    return this.impl.copyCoordinates();
   }
 
   dispose(): void {
-    if (this.disposed) return;
-    this.disposed = true;
-    this.phi.dispose();
-    for (const p of [this.psi, this.rest, this.triangles, this.cageBlock, this.referenceBlock, this.faces, this.vectors]) this.core._free(p);
-  }
-
-  private heapViews() {
-    const buffer = this.core.HEAPU8.buffer;
-    if (this.views?.buffer !== buffer) {
-      const c = this.cageVertexCount;
-      this.views = {
-        buffer,
-        cage: new Float64Array(buffer, this.cageBlock, 3 * c),
-        reference: new Float64Array(buffer, this.referenceBlock, 3 * c),
-        faces: new Int32Array(buffer, this.faces, this.cageTriangleCount),
-        vectors: new Float64Array(buffer, this.vectors, 3 * this.cageTriangleCount),
-      };
-    }
-    return this.views;
-  }
-
-  private checkAlive(): void {
-    if (this.disposed) throw new Error('GreenInterpolator used after dispose()');
+    this.impl.dispose();
   }
 }

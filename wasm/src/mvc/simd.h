@@ -27,6 +27,8 @@ typedef int64_t i64x2 __attribute__((vector_size(16)));
 typedef double f64x4 __attribute__((vector_size(32)));
 typedef int64_t i64x4 __attribute__((vector_size(32)));
 typedef float f32x4 __attribute__((vector_size(16)));
+typedef int16_t i16x8 __attribute__((vector_size(16)));
+typedef int32_t i32x4 __attribute__((vector_size(16)));
 
 template <class V> struct Traits;
 template <> struct Traits<f64x2> { using Mask = i64x2; static constexpr int lanes = 2; };
@@ -80,6 +82,22 @@ inline bool any(i64x2 mask) {
   return (mask[0] | mask[1]) != 0;
 #endif
 }
+
+// Lane i of the result is a[2i]·b[2i] + a[2i+1]·b[2i+1], exact in int32 (it overflows only
+// for a = b = (−32768, −32768)): wasm i32x4.dot_i16x8_s, SSE2 pmaddwd.
+inline i32x4 dotPairs(i16x8 a, i16x8 b) {
+#if CD_SIMD_WASM
+  return (i32x4)wasm_i32x4_dot_i16x8((v128_t)a, (v128_t)b);
+#elif CD_SIMD_SSE2
+  return (i32x4)_mm_madd_epi16((__m128i)a, (__m128i)b);
+#else
+  i32x4 r;
+  for (int i = 0; i < 4; ++i) r[i] = int32_t(a[2 * i]) * b[2 * i] + int32_t(a[2 * i + 1]) * b[2 * i + 1];
+  return r;
+#endif
+}
+
+inline f32x4 toFloat(i32x4 a) { return __builtin_convertvector(a, f32x4); }
 
 // f64x4 helpers: split into halves, apply the f64x2 operation, join.
 inline f64x2 lo(f64x4 a) { f64x2 h; std::memcpy(&h, &a, 16); return h; }
