@@ -9,7 +9,12 @@
 // on the same wasm build (1 thread, heap copies outside the timing, as bench/mvc_wasm.bench.ts
 // does) on a strided sample of the same mesh's points against the same cage.
 //
-//   npx tsx bench/page_bind.bench.ts [--sizes 43k,164k,1m] [--reps 5] [--port 4301] [--build no]
+//   npx tsx bench/page_bind.bench.ts [--sizes 43k,164k,1m] [--reps 5] [--port 4301] [--build no] [--baseline URL]
+//
+// --baseline URL: another build of the page served at URL (e.g. an older commit's `vite
+// preview`) is opened beside this one, given the same mesh and then this page's cage, and each
+// repetition binds in this page, then in that one, then times the kernel: the same load hits
+// both, and the row adds the baseline's binds, ratios and CPU and the speed-up over it.
 //
 // It builds the page first (vite build) unless --build no. Prints one JSON line last: per mesh,
 // pairs, kernel ns/pair (1 worker), page ns/pair with the page's workers, and
@@ -17,7 +22,7 @@
 // the kernel figures measured either side of it.
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import type { Page } from 'playwright';
+import type { Browser, Page } from 'playwright';
 import { buildPage, launchChromium, startPreview } from './support/page_server';
 import { loadCoreModule } from '../web/core/wasm_module';
 import { parseObj } from '../web/core/obj_parser';
@@ -35,6 +40,7 @@ const TARGET_FACES = 400;
 /** Torus grids: around × tube vertices. */
 const SIZES: Record<string, [number, number]> = { '43k': [208, 208], '164k': [405, 405], '1m': [1000, 1000] };
 const sizes = (args.get('sizes') ?? '43k,164k,1m').split(',');
+const baselineUrl = args.get('baseline');
 
 function median(xs: number[]): number {
   const s = [...xs].sort((a, b) => a - b);
@@ -73,6 +79,44 @@ async function boundSeconds(page: Page): Promise<number> {
   return s;
 }
 
+/** A page of the app at `url` with `name` (served from `obj`) opened in it with a generated cage; how long that took and its peak memory. */
+async function openMesh(browser: Browser, url: string, name: string, obj: string) {
+  const page = await browser.newPage({ viewport: { width: 1100, height: 750 } });
+  page.on('pageerror', (e) => console.error('page error:', e.message));
+  await page.route(`**/bench-mesh/${name}`, (route) => route.fulfill({ body: obj, contentType: 'text/plain' }));
+  await page.goto(url + '/?sample=spot');
+  await page.waitForFunction(() => 'cageApp' in window);
+  await waitIdle(page, 'opening the page');
+  const target = page.locator('.lil-controller', { hasText: 'Target faces' }).locator('input');
+  await target.fill(String(TARGET_FACES));
+  await target.press('Enter');
+  // Load → deformable: from handing the file over to the page being ready for a drag.
+  const opened = await page.evaluate(async (file) => {
+    const bytes = new Uint8Array(await (await fetch('/bench-mesh/' + file)).arrayBuffer());
+    const start = performance.now();
+    await window.cageApp.loadFile(file, bytes, 'mesh');
+    await window.cageApp.ready();
+    return { seconds: (performance.now() - start) / 1000, peak: window.cageApp.memory().peak };
+  }, name);
+  await waitIdle(page, `opening ${name}`);
+  return { page, opened };
+}
+
+/** Opens `cageObj` again in `page` (the check's report is reused: the bind alone); its bind step, the blocks' time and the page's CPU meanwhile. */
+async function rebind(page: Page, cageObj: string) {
+  const before = pageCpuSeconds();
+  const ok = await page.evaluate((text) => window.cageApp.loadFile('cage.obj', new TextEncoder().encode(text), 'cage'), cageObj);
+  if (!ok) throw new Error('opening the cage again failed');
+  await page.evaluate(() => window.cageApp.ready());
+  const after = pageCpuSeconds(); // before the new scene is drawn (waitIdle)
+  await waitIdle(page, 'binding again');
+  return {
+    seconds: await boundSeconds(page),
+    blocks: await page.evaluate((measure) => performance.getEntriesByName(measure).pop()!.duration / 1000, BIND_MEASURE),
+    cpu: before && after ? { workers: after.workers - before.workers, main: after.main - before.main } : null,
+  };
+}
+
 async function main() {
   if (args.get('build') !== 'no') buildPage();
   const wasm = readFileSync(fileURLToPath(new URL('../web/core/generated/cagedeform_core.wasm', import.meta.url)));
@@ -86,26 +130,12 @@ async function main() {
       const [around, tube] = SIZES[size];
       const obj = torusObj(around, tube);
       const name = `torus${size}.obj`;
-      const page = await browser.newPage({ viewport: { width: 1100, height: 750 } });
-      page.on('pageerror', (e) => console.error('page error:', e.message));
-      await page.route(`**/bench-mesh/${name}`, (route) => route.fulfill({ body: obj, contentType: 'text/plain' }));
-      await page.goto(url + '/?sample=spot');
-      await page.waitForFunction(() => 'cageApp' in window);
-      await waitIdle(page, 'opening the page');
-      const target = page.locator('.lil-controller', { hasText: 'Target faces' }).locator('input');
-      await target.fill(String(TARGET_FACES));
-      await target.press('Enter');
-      // Load → deformable: from handing the file over to the page being ready for a drag.
-      const opened = await page.evaluate(async (file) => {
-        const bytes = new Uint8Array(await (await fetch('/bench-mesh/' + file)).arrayBuffer());
-        const start = performance.now();
-        await window.cageApp.loadFile(file, bytes, 'mesh');
-        await window.cageApp.ready();
-        return { seconds: (performance.now() - start) / 1000, peak: window.cageApp.memory().peak };
-      }, name);
-      await waitIdle(page, `opening ${name}`);
+      const { page, opened } = await openMesh(browser, url, name, obj);
       const state = (await page.evaluate(() => window.cageApp.state()))!;
       const cageObj = await page.evaluate(() => window.cageApp.exportObj('cage'));
+      // The baseline build binds the same mesh to this page's cage (its first bind, with the check, is not counted).
+      const baseline = baselineUrl ? (await openMesh(browser, baselineUrl, name, obj)).page : null;
+      if (baseline) await rebind(baseline, cageObj);
       const cage = parseObj('cage.obj', cageObj);
       const mesh = parseObj(name, obj);
       const workers = await page.evaluate(() => navigator.hardwareConcurrency);
@@ -143,26 +173,33 @@ async function main() {
       const kernels = [await kernel()];
       const ratios: number[] = [], pageKernelRatios: number[] = [];
       let workerCpu = 0, mainCpu = 0, cpuKnown = true;
+      const baseSeconds: number[] = [], baseBlocks: number[] = [], baseRatios: number[] = [];
+      let baseWorkerCpu = 0, baseMainCpu = 0;
       for (let r = 0; r < count; r++) {
-        const before = pageCpuSeconds();
-        const ok = await page.evaluate((text) => window.cageApp.loadFile('cage.obj', new TextEncoder().encode(text), 'cage'), cageObj);
-        if (!ok) throw new Error('opening the cage again failed');
-        await page.evaluate(() => window.cageApp.ready());
-        const after = pageCpuSeconds(); // before the new scene is drawn (waitIdle)
-        if (before && after) (workerCpu += after.workers - before.workers), (mainCpu += after.main - before.main);
+        // With a baseline the two pages take turns going first.
+        const baseFirst = baseline && r % 2 === 1 ? await rebind(baseline, cageObj) : null;
+        const bind = await rebind(page, cageObj);
+        if (bind.cpu) (workerCpu += bind.cpu.workers), (mainCpu += bind.cpu.main);
         else cpuKnown = false;
-        await waitIdle(page, 'binding again');
-        const s = await boundSeconds(page);
+        const s = bind.seconds;
         seconds.push(s);
-        blockSeconds.push(await page.evaluate((name) => performance.getEntriesByName(name).pop()!.duration / 1000, BIND_MEASURE));
+        blockSeconds.push(bind.blocks);
+        const base = baseFirst ?? (baseline ? await rebind(baseline, cageObj) : null);
+        if (base) {
+          baseSeconds.push(base.seconds), baseBlocks.push(base.blocks);
+          if (base.cpu) (baseWorkerCpu += base.cpu.workers), (baseMainCpu += base.cpu.main);
+          else cpuKnown = false;
+        }
         kernels.push(await kernel());
         const around = (kernels[r].wall + kernels[r + 1].wall) / 2;
         const aroundInPage = (kernels[r].pageWall + kernels[r + 1].pageWall) / 2;
         ratios.push((s * 1e9) / pairs / (around / workers));
         pageKernelRatios.push((s * 1e9) / pairs / (aroundInPage / workers));
+        if (base) baseRatios.push((base.seconds * 1e9) / pairs / (around / workers));
         console.error(
           `${name}: bind ${r + 1}/${count}: ${s} s (blocks ${blockSeconds[r].toFixed(3)} s), kernel ${kernels[r + 1].wall.toFixed(2)} ns/pair in Node, ` +
-            `${kernels[r + 1].pageWall.toFixed(2)} in a page worker; ratio ${ratios[r].toFixed(2)} (${pageKernelRatios[r].toFixed(2)} to the page worker's kernel)`,
+            `${kernels[r + 1].pageWall.toFixed(2)} in a page worker; ratio ${ratios[r].toFixed(2)} (${pageKernelRatios[r].toFixed(2)} to the page worker's kernel)` +
+            (base ? `; baseline ${base.seconds} s, ratio ${baseRatios[r].toFixed(2)}` : ''),
         );
       }
       await stopPageKernelWorker(page);
@@ -172,6 +209,7 @@ async function main() {
       const pageKernelCpu = kernels.map((k) => k.pageCpu);
       const pageKernelCpuNs = pageKernelCpu.every((x) => x !== null) ? median(pageKernelCpu as number[]) : null;
       await page.close();
+      await baseline?.close();
       const pageNs = (median(seconds) * 1e9) / pairs;
       const workerCpuNs = (workerCpu * 1e9) / (count * pairs);
       const row = {
@@ -216,6 +254,23 @@ async function main() {
         page_workers_cpu_over_kernel_cpu: cpuKnown ? round(workerCpuNs / kernelCpuNs, 3) : null,
         page_workers_cpu_over_page_worker_kernel_cpu: cpuKnown && pageKernelCpuNs !== null ? round(workerCpuNs / pageKernelCpuNs, 3) : null,
         page_main_thread_cpu_s_per_bind: cpuKnown ? round(mainCpu / count, 3) : null,
+        ...(baseline
+          ? {
+              baseline: {
+                url: baselineUrl,
+                page_bind_s: baseSeconds.map((x) => round(x, 3)),
+                page_bind_s_median: round(median(baseSeconds), 3),
+                page_blocks_s_median: round(median(baseBlocks), 3),
+                page_over_kernel_per_workers: round(median(baseRatios), 3),
+                page_over_kernel_per_workers_each: baseRatios.map((x) => round(x, 2)),
+                page_workers_cpu_ns_per_pair: cpuKnown ? round((baseWorkerCpu * 1e9) / (count * pairs)) : null,
+                page_workers_cpu_over_kernel_cpu: cpuKnown ? round((baseWorkerCpu * 1e9) / (count * pairs) / kernelCpuNs, 3) : null,
+                page_main_thread_cpu_s_per_bind: cpuKnown ? round(baseMainCpu / count, 3) : null,
+              },
+              // Paired: each repetition's baseline bind over this page's, median.
+              speedup_over_baseline: round(median(baseSeconds.map((b, i) => b / seconds[i])), 3),
+            }
+          : {}),
       };
       console.error(JSON.stringify(row));
       rows.push(row);

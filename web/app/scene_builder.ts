@@ -47,6 +47,9 @@ export function coordinateFootprint(
 /** Weights above this wait for the cage check to finish before they are allocated (bindScene). */
 export const CHECK_FIRST_ABOVE_BYTES = 256 * 2 ** 20;
 
+/** The bind's progress bar is redrawn at most this often. */
+const PROGRESS_REDRAW_MS = 100;
+
 /** Name of the performance.measure entry each bind leaves (from the request to the last block). */
 export const BIND_MEASURE = 'cagedeform bind';
 
@@ -115,6 +118,7 @@ export async function bindScene(
   // the whole matrix, no copy of it is ever held, and this thread's work comes in small pieces
   // between the workers' results. (A chunk arrives in a later task, after the constructor.)
   let interpolator: (Deformation & { dispose(): void }) | undefined;
+  let shownAt = -Infinity;
   const label = `Binding ${pointCount.toLocaleString('en')} vertices to ${cageCount} cage vertices (${COORDINATE_LABELS[kind]} coordinates)`;
   const binding = pool.bindChunks<BlockValues>(mesh.positions, cage.positions, cage.triangles, {
     kind,
@@ -132,7 +136,12 @@ export async function bindScene(
       } else (interpolator as Interpolator).setWeightColumns(block.firstPoint, block.weights, block.pointCount);
     },
     onProgress: (fraction) => {
-      const elapsed = (performance.now() - start) / 1000;
+      // Redrawn at most every PROGRESS_REDRAW_MS: each redraw is DOM work on this thread, whose
+      // core the workers share (a bind has 16–31 chunks).
+      const now = performance.now();
+      if (fraction < 1 && now - shownAt < PROGRESS_REDRAW_MS) return;
+      shownAt = now;
+      const elapsed = (now - start) / 1000;
       status.progress(label, fraction, fraction > 0.02 ? (elapsed * (1 - fraction)) / fraction : null);
     },
   });
