@@ -22,7 +22,7 @@ export type CageSettings = ({ kind: 'sparseness'; value: number } | { kind: 'fac
 export type CageSettingsKind = CageSettings['kind'];
 
 /** The generator version cages are made with by default (the wasm's cd_cage_generator_version). */
-export const CAGE_GENERATOR_VERSION = 3;
+export const CAGE_GENERATOR_VERSION = 4;
 /** The oldest version still built: 1, the generator before the tighter cages of 2026-12-15. */
 export const CAGE_GENERATOR_MIN_VERSION = 1;
 

@@ -62,12 +62,13 @@ std::vector<Case> fixtureCases() {
     for (double s : {0.2, 0.5, 0.8}) cases.push_back({mesh, s, 0});
     for (int f : {300, 1000}) cases.push_back({mesh, 0.5, f});
   }
-  // The older generator (kept so old share links rebuild their cage) keeps the same promises;
-  // a lighter set, as it is no longer the default.
+  // The older generators (kept so old share links rebuild their cage) keep the same promises;
+  // a lighter set, as they are no longer the default.
   for (const char* mesh : {"spot.obj", "man.obj", "horse.obj", "bunny-small.obj"}) {
     cases.push_back({mesh, 0.5, 0, 1});
     cases.push_back({mesh, 0.5, 300, 1});
   }
+  for (const char* mesh : {"spot.obj", "horse.obj"}) cases.push_back({mesh, 0.5, 300, 3});
   return cases;
 }
 
@@ -76,7 +77,8 @@ INSTANTIATE_TEST_SUITE_P(Fixtures, FixtureCage, ::testing::ValuesIn(fixtureCases
 // Tightness at 500 target faces. The goal (issue 13) is a mean distance <= 0.012 of the
 // diagonal and a volume ratio <= 1.30, at or below the nested cages of Sacht et al. 2015; the
 // bounds below are tighter, as a regression guard: generator 3 measured (2026-12-15) plus
-// about 10 % (distance) and 0.03 (volume). Generator 2 measured 0.0076-0.0105 and 1.11-1.23.
+// about 10 % (distance) and 0.03 (volume). Generator 2 measured 0.0076-0.0105 and 1.11-1.23;
+// generator 4 (the default since) 0.0048-0.0072 and 1.07-1.19, within the same bounds.
 struct Tightness {
   const char* mesh;
   double meanDistance, volumeRatio;

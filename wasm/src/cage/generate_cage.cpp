@@ -46,6 +46,7 @@ constexpr GeneratorConstants kGenerators[] = {
     {3, 0, 0.1, 4, 2, false, 0.0},          // version 1
     {30, 15000, 0.02, 8, 4, false, 0.0},    // version 2
     {30, 15000, 0.02, 8, 4, true, 0.5},     // version 3
+    {20, 10000, 0.02, 4, 4, true, 0.4},     // version 4
 };
 static_assert(sizeof(kGenerators) / sizeof(kGenerators[0]) == kCageGeneratorVersion - kCageGeneratorMinVersion + 1,
               "one set of constants per generator version");

@@ -2,8 +2,9 @@
 // improved OBBs for mesh deformation"), made to truly enclose the mesh:
 //  1. PCA frame (pca_frame.h), box in that frame enlarged by 2 % plus 2 empty cell layers;
 //  2. cubic voxel grid with n = sqrt(#V * sparseness / 6) cells across the longest side, or,
-//     for a target face count, the finest n whose voxel surface has at most 30x the target
-//     (at most 15,000 triangles): fine enough to follow the mesh and keep limbs apart;
+//     for a target face count, the finest n whose voxel surface has at most 20x the target
+//     (at most 10,000 triangles; generator version 4): fine enough to follow the mesh and keep
+//     limbs apart;
 //  3. feature cells by exact triangle/box overlap (voxelize.h);
 //  4. outer cells by flood fill, enclosed cells made solid (flood_fill.h); pinching edge or
 //     corner contacts filled (manifold_voxels.h); solid pieces joined (bridge_components.h);
@@ -32,8 +33,11 @@ namespace cagedeform {
 //      (the generator of 2026-12-15 before generator 3);
 //   3: as 2, but the smoothed fine cage is pulled toward the mesh (to 0.5 of its mean edge)
 //      before the enclosure back-off, and the shrink-wrap tries the line to the nearest mesh
-//      point before the normal.
-constexpr int kCageGeneratorVersion = 3;  // the current one, the default
+//      point before the normal (the generator of 2026-12-15 before generator 4);
+//   4: as 3 from a voxel surface of 20x the target faces (at most 10,000), pulled to 0.4 of
+//      its mean edge (about the same distance as 3's finer surface at 0.5), shrink-wrapped in
+//      4 sweeps: about as tight as 3, in about two thirds of the time.
+constexpr int kCageGeneratorVersion = 4;  // the current one, the default
 constexpr int kCageGeneratorMinVersion = 1;
 
 struct CageParams {
