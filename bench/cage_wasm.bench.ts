@@ -16,7 +16,8 @@
 //                     web/core/generated copied away): its runs alternate with this build's on
 //                     the same settings (a paired comparison on a busy machine); each result adds
 //                     baselineCpuSeconds, speedup (baseline / this, CPU medians) and sameCage
-//                     (the two cages equal bit for bit)
+//                     (the two cages equal bit for bit); without --generator each build runs
+//                     its own default generator
 import { existsSync, readFileSync, readdirSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
@@ -135,11 +136,13 @@ for (const { name, mesh } of cases) {
     const steps: Record<string, number[]> = {};
     const wall: number[] = [], cpu: number[] = [], baselineCpu: number[] = [];
     let cage = generateCage(core, mesh.positions, mesh.triangles, params);  // warm-up, also the checked cage
-    const baselineCage = baseline && generateCage(baseline, mesh.positions, mesh.triangles, params);
+    // Settings without a version mean each build's own default.
+    const baselineParams: CageSettings = { ...params, generator: params.generator ?? baseline?._cd_cage_generator_version() };
+    const baselineCage = baseline && generateCage(baseline, mesh.positions, mesh.triangles, baselineParams);
     for (let r = 0; r < runs; ++r) {
       if (baseline) {
         const cpuStart = process.cpuUsage();
-        generateCage(baseline, mesh.positions, mesh.triangles, params);
+        generateCage(baseline, mesh.positions, mesh.triangles, baselineParams);
         const used = process.cpuUsage(cpuStart);
         baselineCpu.push((used.user + used.system) / 1e6);
       }
