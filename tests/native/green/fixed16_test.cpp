@@ -113,6 +113,13 @@ TEST_P(Fixed16Fixture, RandomCageMovesStayWithinTheStatedBound) {
       ASSERT_LE(std::abs(double(back[i]) - values[i]), 0.5 * s.scale(p, r) * (1 + 1e-6) + 0x1p-24 * std::abs(back[i])) << r << " " << p;
     }
   EXPECT_EQ(quantize(values, n, rows, n).codes, s.codes);
+  // One row per call (the scalar path) gives the same codes as pairs in one pass (the SIMD one).
+  Store single(n, rows);
+  for (int r = 0; r < rows; ++r)
+    ASSERT_TRUE(quantizeFixed16(values.data() + static_cast<size_t>(r) * n, n, r, 1, 0, n, n, rows, single.codes.data(),
+                                single.scales.data()));
+  EXPECT_EQ(single.codes, s.codes);
+  EXPECT_EQ(single.scales, s.scales);
 
   std::vector<float> base(mesh.vertices.begin(), mesh.vertices.end());
   const int orientation = greenCageOrientation(cage.vertices.data(), cage.triangles.data(), t);

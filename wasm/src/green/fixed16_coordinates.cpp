@@ -13,6 +13,7 @@ namespace cagedeform {
 namespace {
 
 using simd::f32x4;
+using simd::f64x2;
 using simd::i16x8;
 using simd::i32x4;
 
@@ -70,6 +71,58 @@ constexpr std::array<Accumulate, sizeof...(P)> accumulators(std::integer_sequenc
 // accumulate[P − 1] sums P pairs: a group holds however many non-zero pairs remain, up to G.
 constexpr auto accumulate = accumulators(std::make_integer_sequence<int, G>{});
 
+// Largest |row[i]| over n values (finite).
+float largestMagnitude(const float* row, int n) {
+  typedef uint32_t u32x4 __attribute__((vector_size(16)));
+  f32x4 m = {};
+  int i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const f32x4 a = (f32x4)((u32x4)loadF(row + i) & 0x7fffffffu);
+    m = a > m ? a : m;
+  }
+  float largest = std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
+  for (; i < n; ++i) largest = std::max(largest, std::fabs(row[i]));
+  return largest;
+}
+
+// Scale of a row over a block: largest / 32767 rounded up, so |value| / scale ≤ 32767.
+float blockScale(float largest) {
+  float scale = static_cast<float>(largest / static_cast<double>(kCodeMax));
+  if (static_cast<double>(scale) * kCodeMax < largest) scale = std::nextafter(scale, INFINITY);
+  return scale;
+}
+
+inline int16_t code(float value, double inverse) {
+  return static_cast<int16_t>(std::clamp(std::nearbyint(value * inverse), -double(kCodeMax), double(kCodeMax)));
+}
+
+// The codes of rows a and b (a pair) interleaved: out[2i] = code(a[i]), out[2i + 1] = code(b[i]).
+// Four points at a time in SIMD: round to nearest even in double by adding 1.5 · 2^52 (the
+// integer lands in the low mantissa bits, two's complement), exactly as nearbyint does.
+void quantizePair(const float* a, const float* b, double inverseA, double inverseB, int n, int16_t* out) {
+  typedef float f32x2 __attribute__((vector_size(8)));
+  constexpr double kRound = 6755399441055744.0;  // 1.5 · 2^52
+  const f64x2 ia = f64x2{} + inverseA, ib = f64x2{} + inverseB;
+  const f64x2 top = f64x2{} + double(kCodeMax), bottom = f64x2{} - double(kCodeMax), round = f64x2{} + kRound;
+  const auto codes = [&](f32x2 v, f64x2 inverse) {
+    f64x2 x = __builtin_convertvector(v, f64x2) * inverse;
+    x = x > top ? top : x;
+    x = x < bottom ? bottom : x;
+    return (i16x8)(x + round);  // lanes 0 and 4: the two codes
+  };
+  int i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const f32x4 va = loadF(a + i), vb = loadF(b + i);
+    const i16x8 a01 = codes(f32x2{va[0], va[1]}, ia), a23 = codes(f32x2{va[2], va[3]}, ia);
+    const i16x8 b01 = codes(f32x2{vb[0], vb[1]}, ib), b23 = codes(f32x2{vb[2], vb[3]}, ib);
+    const i16x8 low = __builtin_shufflevector(a01, b01, 0, 8, 4, 12, 0, 8, 4, 12);
+    const i16x8 high = __builtin_shufflevector(a23, b23, 0, 8, 4, 12, 0, 8, 4, 12);
+    const i16x8 both = __builtin_shufflevector(low, high, 0, 1, 2, 3, 8, 9, 10, 11);
+    std::memcpy(out + 2 * i, &both, sizeof both);
+  }
+  for (; i < n; ++i) out[2 * i] = code(a[i], inverseA), out[2 * i + 1] = code(b[i], inverseB);
+}
+
 }  // namespace
 
 bool quantizeFixed16(const float* values, int rowStride, int firstRow, int rows, int firstPoint, int count,
@@ -83,21 +136,23 @@ bool quantizeFixed16(const float* values, int rowStride, int firstRow, int rows,
     const int n = std::min(kFixed16BlockPoints, count - start);
     const size_t block = static_cast<size_t>(firstPoint + start) / kFixed16BlockPoints;
     const size_t offset = 2 * static_cast<size_t>(firstPoint + start);
-    for (int k = 0; k < rows; ++k) {
+    for (int k = 0; k < rows;) {
       const int r = firstRow + k;
       const float* row = values + static_cast<size_t>(k) * rowStride + start;
-      float largest = 0;
-      for (int i = 0; i < n; ++i) largest = std::max(largest, std::fabs(row[i]));
-      // Rounded up, so that |value| / scale ≤ 32767 for every value.
-      float scale = static_cast<float>(largest / static_cast<double>(kCodeMax));
-      if (static_cast<double>(scale) * kCodeMax < largest) scale = std::nextafter(scale, INFINITY);
+      const float scale = blockScale(largestMagnitude(row, n));
       scales[block * rowCount + r] = scale;
       const double inverse = scale > 0 ? 1.0 / scale : 0.0;
       int16_t* out = codes + static_cast<size_t>(r / 2) * rowLength + offset + (r & 1);
-      for (int i = 0; i < n; ++i) {
-        const double code = std::nearbyint(row[i] * inverse);
-        out[2 * i] = static_cast<int16_t>(std::clamp(code, -double(kCodeMax), double(kCodeMax)));
+      if (r % 2 == 0 && k + 1 < rows) {  // both rows of the pair: interleaved in one pass
+        const float* next = row + rowStride;
+        const float nextScale = blockScale(largestMagnitude(next, n));
+        scales[block * rowCount + r + 1] = nextScale;
+        quantizePair(row, next, inverse, nextScale > 0 ? 1.0 / nextScale : 0.0, n, out);
+        k += 2;
+        continue;
       }
+      for (int i = 0; i < n; ++i) out[2 * i] = code(row[i], inverse);
+      ++k;
     }
   }
   if (rowCount % 2 == 1 && firstRow + rows == rowCount) {  // the missing partner of the last row
