@@ -17,7 +17,7 @@ import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { Worker, isMainThread, parentPort, workerData } from 'node:worker_threads';
 import { Interpolator } from '../web/core/interpolator';
-import { WEIGHT_STORES, fixed16Bytes, weightBytes, type WeightStore } from '../web/core/weight_store';
+import { COORDINATE_STORES, WEIGHT_STORES, fixed16Bytes, weightBytes, type CoordinateStore, type WeightStore } from '../web/core/weight_store';
 import { loadCoreModule, type CoreModule } from '../web/core/wasm_module';
 import { readMeshFile as readObj } from '../tests/support/read_mesh';
 
@@ -352,9 +352,8 @@ function benchGreenFrame(core: CoreModule, n: number, c: number, frames: number)
   const orientation = core._cd_green_orientation(rest, tris, f);
   const { float32, float16 } = WEIGHT_STORES;
   const mvcMs: number[] = [];
-  const stores = ['float32', 'float16', 'fixed16'] as const;
-  const greenMs = { float32: [] as number[], float16: [] as number[], fixed16: [] as number[] };
-  const ratios = { float32: [] as number[], float16: [] as number[], fixed16: [] as number[] };
+  const greenMs = Object.fromEntries(COORDINATE_STORES.map((s) => [s, [] as number[]])) as Record<CoordinateStore, number[]>;
+  const ratios = Object.fromEntries(COORDINATE_STORES.map((s) => [s, [] as number[]])) as Record<CoordinateStore, number[]>;
   for (let i = 0; i < frames + 1; i++) {
     const view = new Float64Array(core.HEAPU8.buffer, posed, 3 * c);
     const d = new Float64Array(core.HEAPU8.buffer, displacement, 3 * c);
@@ -363,7 +362,7 @@ function benchGreenFrame(core: CoreModule, n: number, c: number, frames: number)
     let start = cpuMs();
     core._cd_interpolate_full(phi, float32, n, c, displacement, base, out);
     const mvc = cpuMs() - start;
-    const frame: Record<(typeof stores)[number], number> = { float32: 0, float16: 0, fixed16: 0 };
+    const frame: Record<CoordinateStore, number> = { float32: 0, float16: 0, fixed16: 0 };
     start = cpuMs();
     core._cd_interpolate_full(phi, float32, n, c, displacement, base, out);
     core._cd_green_face_vectors(rest, posed, rest, tris, orientation, 0, f, vectors);
@@ -381,11 +380,11 @@ function benchGreenFrame(core: CoreModule, n: number, c: number, frames: number)
     frame.fixed16 = cpuMs() - start;
     if (i === 0) continue; // the first frame warms up
     mvcMs.push(mvc);
-    for (const store of stores) greenMs[store].push(frame[store]), ratios[store].push(frame[store] / mvc);
+    for (const store of COORDINATE_STORES) greenMs[store].push(frame[store]), ratios[store].push(frame[store] / mvc);
   }
   for (const p of [phi, psi, phi16, psi16, codes, scales, base, out, rest, posed, displacement, tris, vectors, rowVectors]) core._free(p);
   const row: Record<string, number> = { cage_faces: f, mvc_full_same_run_ms: round(median(mvcMs), 3) };
-  for (const store of stores) {
+  for (const store of COORDINATE_STORES) {
     row[`green_${store}_full_ms`] = round(median(greenMs[store]), 3);
     row[`green_${store}_full_over_mvc_full`] = round(median(ratios[store]), 3);
   }

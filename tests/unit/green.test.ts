@@ -7,7 +7,7 @@ import { computeGreenCoordinates, computeGreenCoordinatesReference, greenFaceVec
 import { computeWeights } from '../../web/core/mvc';
 import { bindPoints } from '../../web/core/core_handlers';
 import { GreenInterpolator } from '../../web/core/green_interpolator';
-import { FIXED16_BLOCK_POINTS } from '../../web/core/weight_store';
+import { COORDINATE_STORES, FIXED16_BLOCK_POINTS } from '../../web/core/weight_store';
 import { fixturePath, loadCoreForTests } from './support/load_core';
 import { readMeshFile } from '../support/read_mesh';
 
@@ -147,7 +147,7 @@ describe.each(PAIRS)('Green coordinates (wasm) on %s + %s', (meshName, cageName)
     }
     const truth = combine(w64, n, posed, greenFaceVectors(core, cage.positions, posed, cage.triangles));
     const worst: Record<string, number> = {};
-    for (const store of ['float32', 'float16', 'fixed16'] as const) {
+    for (const store of COORDINATE_STORES) {
       const interpolator = new GreenInterpolator(core, points, cage.positions, cage.triangles, { store });
       try {
         expect(interpolator.store).toBe(store);
@@ -166,8 +166,8 @@ describe.each(PAIRS)('Green coordinates (wasm) on %s + %s', (meshName, cageName)
       }
     }
     const figure = (store: string) => `${store} ${(worst[store] / meshDiagonal).toExponential(2)}`;
-    console.log(`${cageName}: worst error vs float64 / diagonal: ${['float32', 'float16', 'fixed16'].map(figure).join(', ')}`);
-    for (const store of ['float32', 'float16', 'fixed16']) expect(worst[store]).toBeLessThan(1e-4 * meshDiagonal);
+    console.log(`${cageName}: worst error vs float64 / diagonal: ${COORDINATE_STORES.map(figure).join(', ')}`);
+    for (const store of COORDINATE_STORES) expect(worst[store]).toBeLessThan(1e-4 * meshDiagonal);
     // The compact stores do lose precision (they are not silently float32).
     expect(worst.float16).toBeGreaterThan(worst.float32);
     expect(worst.fixed16).toBeGreaterThan(worst.float32);

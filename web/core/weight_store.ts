@@ -42,6 +42,8 @@ export function weightBytes(pointCount: number, cageVertexCount: number, store: 
  * rest pose stays exact, and 'auto' picks it for Green where MVC gets float16.
  */
 export type CoordinateStore = WeightStore | 'fixed16';
+/** Every store Green coordinates can be held in (benches and tests go through them all). */
+export const COORDINATE_STORES: readonly CoordinateStore[] = ['float32', 'float16', 'fixed16'];
 export type CoordinateStoreChoice = CoordinateStore | 'auto';
 
 /** Points per fixed16 scale block (kFixed16BlockPoints): bind chunks come in multiples of it. */
