@@ -1,5 +1,7 @@
 #include "cage/mesh_intersection.h"
 
+#include <algorithm>
+
 #include "cage/triangle_box_overlap.h"
 #include "cage/triangle_intersection.h"
 
@@ -53,22 +55,25 @@ bool MeshContactQuery::hits(const Triangle3& t, double tolerance) {
     for (int d = 0; d < pathLength_ && reached; ++d) reached = test.node(nodes[path_[d]].box);
     if (reached && test.triangle(triangles[slot_])) return true;
   }
-  // The traversal of TriangleBvh::traverse, keeping the path to the current node.
+  // The traversal of TriangleBvh::traverse, keeping the path to the current node (in `walk`:
+  // path_ must stay the remembered contact's path when this query finds none).
   struct Entry {
     int32_t node, depth;
   };
   Entry stack[128];
+  int32_t walk[128];
   int top = 0;
   stack[top++] = {0, 0};
   while (top > 0) {
     const Entry e = stack[--top];
     const TriangleBvh::Node& node = nodes[e.node];
-    path_[e.depth] = e.node;
+    walk[e.depth] = e.node;
     if (!test.node(node.box)) continue;
     if (node.count > 0) {
       for (int32_t k = node.first; k < node.first + node.count; ++k)
         if (test.triangle(triangles[k])) {
           pathLength_ = e.depth + 1;
+          std::copy(walk, walk + pathLength_, path_);
           slot_ = k;
           return true;
         }
