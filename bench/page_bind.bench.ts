@@ -58,12 +58,16 @@ function strided(positions: Float64Array, count: number): Float64Array {
 }
 
 /** Waits until the page is idle, with the new scene drawn (software WebGL: drawing a large mesh
- *  takes a few hundred ms of CPU, which must not overlap the next kernel timing). */
+ *  takes a few hundred ms of CPU, which must not overlap the next kernel timing or bind). */
 async function waitIdle(page: Page, what: string) {
   await page.evaluate(() => window.cageApp.ready());
   const error = await page.evaluate(() => window.cageApp.state().error);
   if (error) throw new Error(`${what}: ${error}`);
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  // The page builds its picking trees in idle callbacks after a bind (about a second of CPU at
+  // 1M vertices): two idle periods in a row mean that work is done and cannot overlap the next
+  // timing (the other page's bind, with --baseline).
+  for (let i = 0; i < 2; i++) await page.evaluate(() => new Promise((r) => requestIdleCallback(() => r(null), { timeout: 10_000 })));
   await new Promise((r) => setTimeout(r, 500));
 }
 
