@@ -5,7 +5,11 @@
 // i.e. whether the rows really stream to disk. Prints one JSON object.
 //
 //   npx tsx bench/cli_scale.bench.ts [--vertices 1000000] [--cells 7] [--workers 2] [--cage generated] [--keep DIR]
-//   npx tsx bench/cli_scale.bench.ts --vertices 164000 --workers 1,2 --reps 5
+//   npx tsx bench/cli_scale.bench.ts --vertices 164000 --workers 1,2 --reps 5 [--baseline DIR]
+//
+// --baseline DIR: another checkout of the project (e.g. an older commit, with its own
+// node_modules and wasm build) whose bin/cagedeform.mjs runs after this one's at each worker
+// count, on the same files: the output adds its medians and the paired speed-ups over it.
 //
 // With several worker counts the runs alternate (1, 2, 1, 2, …, `--reps` each) and the output
 // adds, per count, the median wall time of the whole command and of its binding phase (the
@@ -30,6 +34,7 @@ const workerCounts = (args.get('workers') ?? '2').split(',').map(Number);
 const workers = workerCounts[workerCounts.length - 1];
 const reps = Number(args.get('reps') ?? 1);
 const generatedCage = args.get('cage') === 'generated';
+const baselineRoot = args.get('baseline');
 const root = fileURLToPath(new URL('..', import.meta.url));
 const cli = join(root, 'bin/cagedeform.mjs');
 
@@ -122,23 +127,33 @@ try {
   const C = cage.length / 3;
 
   const outPath = join(dir, 'w.f32');
-  const runs = new Map<number, { wall: number[]; bind: number[]; cpu: number[] }>(workerCounts.map((w) => [w, { wall: [], bind: [], cpu: [] }]));
+  type Runs = Map<number, { wall: number[]; bind: number[]; cpu: number[] }>;
+  const newRuns = (): Runs => new Map(workerCounts.map((w) => [w, { wall: [], bind: [], cpu: [] }]));
+  const runs = newRuns(), baseRuns = newRuns();
   let bind!: ReturnType<typeof measured>;
   let summary!: { seconds: number; nsPerPair: number; cageTriangles: number };
+  const runOnce = (command: string, w: number, into: Runs) => {
+    rmSync(outPath, { force: true }); // every run writes a new file, as a user's first run does
+    const run = measured([process.execPath, command, 'bind', meshPath, cagePath, '--out', outPath, '--workers', String(w)]);
+    const result = JSON.parse(run.stdout.trim().split('\n').pop()!);
+    into.get(w)!.wall.push(run.seconds);
+    into.get(w)!.bind.push(result.seconds);
+    into.get(w)!.cpu.push(run.cpuSeconds);
+    return { run, result };
+  };
   for (let rep = 0; rep < reps; rep++) {
     for (const w of workerCounts) {
-      rmSync(outPath, { force: true }); // every run writes a new file, as a user's first run does
-      bind = measured([process.execPath, cli, 'bind', meshPath, cagePath, '--out', outPath, '--workers', String(w)]);
-      summary = JSON.parse(bind.stdout.trim().split('\n').pop()!);
-      runs.get(w)!.wall.push(bind.seconds);
-      runs.get(w)!.bind.push(summary.seconds);
-      runs.get(w)!.cpu.push(bind.cpuSeconds);
+      if (baselineRoot) runOnce(join(baselineRoot, 'bin/cagedeform.mjs'), w, baseRuns);
+      ({ run: bind, result: summary } = runOnce(cli, w, runs)); // this build's last run is the one checked below
     }
   }
-  const byWorkers = workerCounts.map((w) => {
-    const r = runs.get(w)!;
-    return { workers: w, wallSeconds: round(median(r.wall), 3), bindSeconds: round(median(r.bind), 3), otherSeconds: round(median(r.wall) - median(r.bind), 3), cpuSeconds: round(median(r.cpu), 3), nsPerPair: round((median(r.bind) * 1e9) / (N * summary.cageTriangles), 2), runsWall: r.wall.map((x) => round(x, 2)), runsBind: r.bind.map((x) => round(x, 2)) };
-  });
+  const summarize = (all: Runs) =>
+    workerCounts.map((w) => {
+      const r = all.get(w)!;
+      return { workers: w, wallSeconds: round(median(r.wall), 3), bindSeconds: round(median(r.bind), 3), otherSeconds: round(median(r.wall) - median(r.bind), 3), cpuSeconds: round(median(r.cpu), 3), nsPerPair: round((median(r.bind) * 1e9) / (N * summary.cageTriangles), 2), runsWall: r.wall.map((x) => round(x, 2)), runsBind: r.bind.map((x) => round(x, 2)), runsCpu: r.cpu.map((x) => round(x, 2)) };
+    });
+  const byWorkers = summarize(runs);
+  const baseline = baselineRoot ? summarize(baseRuns) : null;
   const first = byWorkers[0];
   const matrixBytes = 4 * N * C;
   const fileBytes = statSync(outPath).size;
@@ -194,6 +209,13 @@ try {
             byWorkers,
             bindSpeedup: byWorkers.map((b) => round(first.bindSeconds / b.bindSeconds, 3)),
             wallSpeedup: byWorkers.map((b) => round(first.wallSeconds / b.wallSeconds, 3)),
+          }
+        : {}),
+      ...(baseline
+        ? {
+            baseline: { root: baselineRoot, byWorkers: baseline, bindSpeedup: baseline.map((b) => round(baseline[0].bindSeconds / b.bindSeconds, 3)), wallSpeedup: baseline.map((b) => round(baseline[0].wallSeconds / b.wallSeconds, 3)) },
+            // Per worker count: the baseline's medians over this build's.
+            overBaseline: byWorkers.map((b, i) => ({ workers: b.workers, wall: round(baseline[i].wallSeconds / b.wallSeconds, 3), bind: round(baseline[i].bindSeconds / b.bindSeconds, 3), cpu: round(baseline[i].cpuSeconds / b.cpuSeconds, 3) })),
           }
         : {}),
     }),
