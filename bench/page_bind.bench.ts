@@ -5,21 +5,24 @@
 // that opening gives load → deformable seconds and its peak memory (cageApp.memory()). The same cage is then opened again as a cage file several
 // times (the check's report is reused: the bind alone), and each bind's time is read from the
 // page's own status line ("bound N×C … in X s"; parsing, cage generation and the cage check are
-// separate steps). Before every bind and after the last, the MVC kernel alone is timed in Node
-// on the same wasm build (1 thread, heap copies outside the timing, as bench/mvc_wasm.bench.ts
-// does) on a strided sample of the same mesh's points against the same cage.
+// separate steps). Before every bind and after the last, the MVC kernel alone is timed on the
+// same wasm build (1 thread, heap copies outside the timing, as bench/mvc_wasm.bench.ts does) on
+// a strided sample of the same mesh's points against the same cage, in Node and in a dedicated
+// worker of the page, turn about (support/kernel_timing.ts: one timing loop for both), so the
+// engine's share of the gap (the same kernel in Chromium's V8 against Node's) is measured too.
 //
 //   npx tsx bench/page_bind.bench.ts [--sizes 43k,164k,1m] [--reps 5] [--port 4301] [--build no] [--baseline URL]
 //
 // --baseline URL: another build of the page served at URL (e.g. an older commit's `vite
 // preview`) is opened beside this one, given the same mesh and then this page's cage, and each
-// repetition binds in this page, then in that one, then times the kernel: the same load hits
+// repetition binds in both pages (taking turns going first), then times the kernel: the same load hits
 // both, and the row adds the baseline's binds, ratios and CPU and the speed-up over it.
 //
 // It builds the page first (vite build) unless --build no. Prints one JSON line last: per mesh,
 // pairs, kernel ns/pair (1 worker), page ns/pair with the page's workers, and
 // page ÷ (kernel ÷ workers) — the issue's goal is ≤ 1.3 — as the median of each bind's ratio to
-// the kernel figures measured either side of it.
+// the kernel figures measured either side of it; the same against the page worker's kernel; and
+// the CPU per pair of the page's workers (Linux /proc) against both kernels' CPU.
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import type { Browser, Page } from 'playwright';
