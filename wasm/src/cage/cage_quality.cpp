@@ -89,7 +89,7 @@ Status evaluateCage(const TriangleMesh& inputMesh, const TriangleMesh& inputCage
   TriangleBvh meshBvh, cageBvh;
   // The mesh's triangles live only in its tree (for a 2M-triangle mesh a second copy is 144 MB);
   // the sums and maxima below read them in the tree's order.
-  meshBvh.build(corners(inputMesh, meshV));
+  meshBvh.build(meshV, inputMesh.triangles);
   const std::vector<Triangle3>& meshT = meshBvh.triangles();
   cageBvh.build(cageT);
   Aabb box;

@@ -207,11 +207,8 @@ Status generateCage(const TriangleMesh& input, const CageParams& params, Triangl
   std::vector<std::array<int32_t, 3>> F;
   extractVoxelSurface(grid, P0, F);
   for (Vec3& p : P0) p = frame.toWorld(p);
-  std::vector<Triangle3> meshTriangles(mesh.triangleCount());
-  for (int f = 0; f < mesh.triangleCount(); ++f)
-    meshTriangles[f] = {{world[mesh.triangles[3 * f]], world[mesh.triangles[3 * f + 1]], world[mesh.triangles[3 * f + 2]]}};
   TriangleBvh meshBvh;
-  meshBvh.build(std::move(meshTriangles));
+  meshBvh.build(world, mesh.triangles);
   std::vector<Vec3> representatives;
   for (int32_t v : componentRepresentatives(nv, mesh.triangles)) representatives.push_back(world[v]);
   const double tolerance = touchTolerance(mesh);

@@ -13,28 +13,22 @@ constexpr int kLeafSize = 4;
 
 constexpr int kMaxMiddleSplitDepth = 48;  // deeper nodes split at the median: depth stays < 48 + 32
 
-}  // namespace
+// Items are partitioned in place, so every pass reads memory sequentially.
+struct Item {
+  Vec3 centroid;
+  int32_t slot;  // index of the triangle in the input order
+};
 
-void TriangleBvh::build(std::vector<Triangle3> triangles, std::vector<int32_t> ids) {
-  const int32_t n = static_cast<int32_t>(triangles.size());
-  if (ids.empty()) {
-    ids.resize(n);
-    std::iota(ids.begin(), ids.end(), 0);
-  }
-  // Items are partitioned in place, so every pass reads memory sequentially.
-  struct Item {
-    Vec3 centroid;
-    int32_t slot;  // index into `triangles`
-  };
-  std::vector<Item> items(n);
+// The nodes over the centroids in `items` (reordered so that every leaf's items are
+// contiguous; leaves refer to those positions).
+void splitNodes(std::vector<Item>& items, std::vector<TriangleBvh::Node>& nodes) {
+  using Node = TriangleBvh::Node;
+  const int32_t n = static_cast<int32_t>(items.size());
   Aabb rootCenters;
-  for (int32_t i = 0; i < n; ++i) {
-    items[i] = {(triangles[i].p[0] + triangles[i].p[1] + triangles[i].p[2]) / 3.0, i};
-    rootCenters.extend(items[i].centroid);
-  }
-  nodes_.clear();
-  nodes_.reserve(n > 0 ? 2 * (n / kLeafSize + 1) : 1);
-  nodes_.push_back(Node());
+  for (const Item& item : items) rootCenters.extend(item.centroid);
+  nodes.clear();
+  nodes.reserve(n > 0 ? 2 * (n / kLeafSize + 1) : 1);
+  nodes.push_back(Node());
   struct Task {
     int32_t node, begin, end, depth;
     Aabb centers;  // bounds of the centroids in [begin, end)
@@ -45,8 +39,8 @@ void TriangleBvh::build(std::vector<Triangle3> triangles, std::vector<int32_t> i
     const Task task = stack.back();
     stack.pop_back();
     if (task.end - task.begin <= kLeafSize) {
-      nodes_[task.node].first = task.begin;
-      nodes_[task.node].count = task.end - task.begin;
+      nodes[task.node].first = task.begin;
+      nodes[task.node].count = task.end - task.begin;
       continue;
     }
     const Vec3 extent = task.centers.hi - task.centers.lo;
@@ -68,14 +62,27 @@ void TriangleBvh::build(std::vector<Triangle3> triangles, std::vector<int32_t> i
     Aabb leftCenters, rightCenters;
     for (auto it = first; it != split; ++it) leftCenters.extend(it->centroid);
     for (auto it = split; it != last; ++it) rightCenters.extend(it->centroid);
-    const int32_t left = static_cast<int32_t>(nodes_.size());
-    nodes_.push_back(Node());
-    nodes_.push_back(Node());
-    nodes_[task.node].first = left;
-    nodes_[task.node].count = 0;
+    const int32_t left = static_cast<int32_t>(nodes.size());
+    nodes.push_back(Node());
+    nodes.push_back(Node());
+    nodes[task.node].first = left;
+    nodes[task.node].count = 0;
     stack.push_back({left + 1, mid, task.end, task.depth + 1, rightCenters});
     stack.push_back({left, task.begin, mid, task.depth + 1, leftCenters});
   }
+}
+
+}  // namespace
+
+void TriangleBvh::build(std::vector<Triangle3> triangles, std::vector<int32_t> ids) {
+  const int32_t n = static_cast<int32_t>(triangles.size());
+  if (ids.empty()) {
+    ids.resize(n);
+    std::iota(ids.begin(), ids.end(), 0);
+  }
+  std::vector<Item> items(n);
+  for (int32_t i = 0; i < n; ++i) items[i] = {(triangles[i].p[0] + triangles[i].p[1] + triangles[i].p[2]) / 3.0, i};
+  splitNodes(items, nodes_);
   // Slot k takes triangle items[k].slot: permuted in place, cycle by cycle (marking placed slots
   // with -1), so a large mesh's triangles are not held twice.
   triangles_ = std::move(triangles);
@@ -99,6 +106,28 @@ void TriangleBvh::build(std::vector<Triangle3> triangles, std::vector<int32_t> i
       to = from;
     }
   }
+  computeBoxes();
+}
+
+void TriangleBvh::build(const std::vector<Vec3>& V, const std::vector<int32_t>& T) {
+  const int32_t n = static_cast<int32_t>(T.size() / 3);
+  const auto corners = [&](int32_t f) { return Triangle3{{V[T[3 * f]], V[T[3 * f + 1]], V[T[3 * f + 2]]}}; };
+  std::vector<Item> items(n);
+  for (int32_t i = 0; i < n; ++i) {
+    const Triangle3 t = corners(i);
+    items[i] = {(t.p[0] + t.p[1] + t.p[2]) / 3.0, i};
+  }
+  splitNodes(items, nodes_);
+  // Gathered straight into the tree's order: independent reads of the (smaller) vertex array
+  // instead of a permutation chasing cycles through the triangles.
+  triangles_.resize(n);
+  ids_.resize(n);
+  for (int32_t k = 0; k < n; ++k) {
+    triangles_[k] = corners(items[k].slot);
+    ids_[k] = items[k].slot;
+  }
+  parent_.clear();
+  leafOf_.clear();
   computeBoxes();
 }
 

@@ -20,6 +20,10 @@ class TriangleBvh {
   // @param[in] triangles  corner positions
   // @param[in] ids        id reported for each triangle (empty = 0..n-1)
   void build(std::vector<Triangle3> triangles, std::vector<int32_t> ids = {});
+  // The same tree as build() of the triangles (V[T[3f]], V[T[3f + 1]], V[T[3f + 2]]) with ids
+  // f, without holding them in input order first: for a large mesh, half the memory, and they
+  // are gathered in the tree's order instead of permuted into it.
+  void build(const std::vector<Vec3>& V, const std::vector<int32_t>& T);
 
   // Replaces every triangle's corners by `corners(id)` (same ids, new positions) and updates
   // the boxes, keeping the tree: cheap when only some triangles moved a little.
