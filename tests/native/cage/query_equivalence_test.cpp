@@ -6,7 +6,8 @@
 //    path fails a node test while the pair test passes needs a gap within ~1e-9 of the
 //    tolerance: random queries do not reach it, the code checks the path all the same);
 //  - a TriangleBvh kept current by update() finds exactly the triangles whose current
-//    bounds overlap a box (brute force over the triangles).
+//    bounds overlap a box (brute force over the triangles);
+//  - TriangleBvh::build(V, T) makes the tree build() makes of the corner triangles.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -140,6 +141,29 @@ TEST(TriangleBvhUpdate, FindsExactlyTheTrianglesWhoseCurrentBoundsOverlap) {
   for (const Triangle3& t : current) all.extend(triangleBounds(t));
   EXPECT_EQ(bvh.bounds().lo, all.lo);
   EXPECT_EQ(bvh.bounds().hi, all.hi);
+}
+
+TEST(TriangleBvhIndexedBuild, MakesTheTreeOfTheCornerTriangles) {
+  for (const char* name : {"bunny-small.obj", "spot.obj", "man.obj"}) {
+    const TriangleMesh mesh = testing::readObj(testing::fixturePath(name));
+    std::vector<Vec3> V(mesh.vertexCount());
+    for (int v = 0; v < mesh.vertexCount(); ++v)
+      V[v] = Vec3(mesh.vertices[3 * v], mesh.vertices[3 * v + 1], mesh.vertices[3 * v + 2]);
+    std::vector<Triangle3> corners(mesh.triangleCount());
+    for (int f = 0; f < mesh.triangleCount(); ++f)
+      for (int k = 0; k < 3; ++k) corners[f].p[k] = V[mesh.triangles[3 * f + k]];
+    TriangleBvh byCorners, byIndex;
+    byCorners.build(corners);
+    byIndex.build(V, mesh.triangles);
+    ASSERT_EQ(byIndex.nodes().size(), byCorners.nodes().size()) << name;
+    for (size_t i = 0; i < byCorners.nodes().size(); ++i) {
+      const TriangleBvh::Node &a = byCorners.nodes()[i], &b = byIndex.nodes()[i];
+      EXPECT_TRUE(a.first == b.first && a.count == b.count && a.box.lo == b.box.lo && a.box.hi == b.box.hi) << name << " node " << i;
+    }
+    EXPECT_EQ(byIndex.ids(), byCorners.ids()) << name;
+    for (int k = 0; k < byCorners.size(); ++k)
+      for (int c = 0; c < 3; ++c) ASSERT_EQ(byIndex.triangles()[k].p[c], byCorners.triangles()[k].p[c]) << name << " slot " << k;
+  }
 }
 
 }  // namespace
