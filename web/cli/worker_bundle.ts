@@ -7,7 +7,6 @@
 // command reads its mesh (an in-memory build each run took ~0.1 s, and its result was only
 // taken once the synchronous mesh parse had let the event loop run, so the workers started
 // after the mesh was read). Where the cache cannot be written, the bundle is a data: URL.
-import { build } from 'esbuild';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { currentBundle, rebuildBundle } from './bundle_cache.mjs';
 
@@ -44,6 +43,7 @@ async function keptOrBuilt(): Promise<URL> {
 }
 
 async function inMemory(): Promise<URL> {
+  const { build } = await import('esbuild'); // only here: loading it costs ~50 ms of every command's start
   const result = await build({ entryPoints: [ENTRY], bundle: true, platform: 'node', format: 'esm', target: 'node20', write: false, logLevel: 'silent', ...OPTIONS });
   return new URL('data:text/javascript;base64,' + Buffer.from(result.outputFiles[0].contents).toString('base64'));
 }

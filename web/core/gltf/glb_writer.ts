@@ -15,7 +15,12 @@
 // samples' own tangents (bake.ts states them).
 //
 // Pose file: the deformed mesh alone (no targets, no animation, no project).
-import { Document, WebIO, type Accessor, type Node } from '@gltf-transform/core';
+import type { Accessor, Document, Node } from '@gltf-transform/core';
+
+// The library is loaded on first use (its module takes ~50–90 ms to load): commands and pages
+// that never write a GLB do not pay for it (the CLI's bind among them).
+type Library = typeof import('@gltf-transform/core');
+const library = (): Promise<Library> => import('@gltf-transform/core');
 import type { ParsedMesh } from '../mesh_types';
 import { computeVertexNormals } from '../vertex_normals';
 import { basisSlopesAtKey } from '../animation/cage_curve';
@@ -77,11 +82,11 @@ interface Built {
 }
 
 /** Document with one node holding the mesh at `positions`. */
-function buildMesh(mesh: ParsedMesh, positions: ArrayLike<number>): Built {
+function buildMesh(gltf: Library, mesh: ParsedMesh, positions: ArrayLike<number>): Built {
   const n = mesh.positions.length / 3;
   checkPositions('the mesh', positions, n);
   const layout = layoutForGltf(mesh);
-  const document = new Document();
+  const document = new gltf.Document();
   document.getRoot().getAsset().generator = GENERATOR;
   const buffer = document.createBuffer();
   const vec3 = (array: Float32Array): Accessor => document.createAccessor().setType('VEC3').setArray(array).setBuffer(buffer);
@@ -97,8 +102,8 @@ function buildMesh(mesh: ParsedMesh, positions: ArrayLike<number>): Built {
   return { document, node, buffer, layout, vertices: n + layout.seamSource.length };
 }
 
-function write(document: Document): Promise<Uint8Array> {
-  return new WebIO().writeBinary(document);
+function write(gltf: Library, document: Document): Promise<Uint8Array> {
+  return new gltf.WebIO().writeBinary(document);
 }
 
 /**
@@ -107,8 +112,9 @@ function write(document: Document): Promise<Uint8Array> {
  * @param positions  3N deformed positions, source vertex order
  */
 export async function writePoseGlb(mesh: ParsedMesh, positions: ArrayLike<number>): Promise<GlbResult> {
-  const built = buildMesh(mesh, positions);
-  return { bytes: await write(built.document), morphTargets: 0, vertices: built.vertices };
+  const gltf = await library();
+  const built = buildMesh(gltf, mesh, positions);
+  return { bytes: await write(gltf, built.document), morphTargets: 0, vertices: built.vertices };
 }
 
 /**
@@ -125,7 +131,8 @@ export async function writeAnimationGlb(input: AnimationGlbInput): Promise<GlbRe
   const targetTimes = baked ? baked.times : keys.map((k) => k.time);
   const K = targetMeshes.length;
   const n = mesh.positions.length / 3;
-  const built = buildMesh(mesh, mesh.positions);
+  const gltf = await library();
+  const built = buildMesh(gltf, mesh, mesh.positions);
   const { document, node, buffer, layout } = built;
   const gltfMesh = node.getMesh()!;
   const primitive = gltfMesh.listPrimitives()[0];
@@ -178,5 +185,5 @@ export async function writeAnimationGlb(input: AnimationGlbInput): Promise<GlbRe
   document.createAnimation('cage animation').addSampler(sampler).addChannel(channel);
 
   document.getRoot().setExtras({ [PROJECT_EXTRAS_KEY]: projectToJson(project, { vertexCount: n, seamSource: layout.seamSource }) });
-  return { bytes: await write(document), morphTargets: K, vertices: built.vertices };
+  return { bytes: await write(gltf, document), morphTargets: K, vertices: built.vertices };
 }

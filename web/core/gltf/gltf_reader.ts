@@ -6,7 +6,7 @@
 // mesh is the one that was exported (positions as stored, float32).
 //
 // The file is checked first (gltf_checks.ts); only then does @gltf-transform/core read it.
-import { Logger, WebIO, type Document, type Node } from '@gltf-transform/core';
+import type { Document, Node } from '@gltf-transform/core';
 import { MeshFormatError, type MeshReadLimits, type ObjRecords, type ParsedMesh } from '../mesh_types';
 import { checkGltfStructure, openGltfContainer } from './gltf_checks';
 import { PROJECT_EXTRAS_KEY, ProjectFormatError, projectFromJson, type ProjectData } from './project_data';
@@ -31,6 +31,8 @@ export interface GltfRead {
 export async function readGltfDocument(name: string, bytes: Uint8Array): Promise<Document> {
   const container = openGltfContainer(name, bytes);
   checkGltfStructure(name, container);
+  // Loaded on first use (its module takes ~50–90 ms to load): reading OBJ, PLY or OFF never needs it.
+  const { Logger, WebIO } = await import('@gltf-transform/core');
   const io = new WebIO().setLogger(new Logger(Logger.Verbosity.SILENT));
   try {
     return container.binary ? await io.readBinary(container.bytes) : await io.readJSON({ json: container.json as never, resources: {} });
