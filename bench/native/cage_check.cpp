@@ -1,7 +1,7 @@
 // evaluateCage on a generated torus (the grid of tests/support/torus.ts) against a cage
 // generated for it: seconds (median of `runs`) and the figures, so a change in speed can be
 // checked for an unchanged result. Prints one JSON object.
-// Usage: bench_cage_check [runs] [around] [tube] [cageFaces]
+// Usage: bench_cage_check [runs] [around] [tube] [cageFaces] [generatorVersion]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
   // The cage is generated for a coarser torus of the same shape (generation is not under test).
   CageParams params;
   params.targetFaces = faces;
+  if (argc > 5) params.generatorVersion = std::atoi(argv[5]);
   TriangleMesh cage;
   CageTimings timings;
   if (generateCage(torus(std::min(around, 200), std::min(tube, 200)), params, cage, timings) != Status::Ok) return 1;
@@ -75,9 +76,12 @@ int main(int argc, char** argv) {
   }
   std::sort(times.begin(), times.end());
   // One run of the main steps alone (in the input frame), to see which dominates.
+  std::vector<Vec3> points(mesh.vertexCount());
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+    points[v] = Vec3(mesh.vertices[3 * v], mesh.vertices[3 * v + 1], mesh.vertices[3 * v + 2]);
   auto t0 = std::chrono::steady_clock::now();
   TriangleBvh meshBvh, cageBvh;
-  meshBvh.build(corners(mesh));
+  meshBvh.build(points, mesh.triangles);  // as evaluateCage builds it
   const double buildMesh = seconds(t0);
   cageBvh.build(corners(cage));
   t0 = std::chrono::steady_clock::now();
@@ -94,9 +98,6 @@ int main(int argc, char** argv) {
   const double winding = seconds(t0);
   const double tol = 1e-3 * meshBvh.bounds().diagonal();
   t0 = std::chrono::steady_clock::now();
-  std::vector<Vec3> points(mesh.vertexCount());
-  for (int v = 0; v < mesh.vertexCount(); ++v)
-    points[v] = Vec3(mesh.vertices[3 * v], mesh.vertices[3 * v + 1], mesh.vertices[3 * v + 2]);
   directedSurfaceDistance(points, mesh.triangles, meshBvh.ids(), cageBvh, tol);
   const double meshToCage = seconds(t0);
   t0 = std::chrono::steady_clock::now();
