@@ -59,3 +59,28 @@ test('the Sample menu shows the name of a file opened with the file picker, and 
   await expect(sampleMenu(page).locator('option:checked')).toHaveText(/^Man/);
   await expect(sampleMenu(page).locator('option', { hasText: 'bunny-small.obj' })).toHaveCount(0);
 });
+
+test('a fresh page waiting for the file a link names: the Sample menu says no mesh is open; picking a sample stops the wait, opens it and nothing replaces it', async ({ page }) => {
+  const { encodeShareLink } = await import('../../web/core/share_link');
+  const cage = new Float64Array([0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1]);
+  const link = await encodeShareLink({
+    version: 1,
+    mesh: { kind: 'file', name: 'mine.obj', sha256: 'b'.repeat(64) },
+    cage: { kind: 'sample', id: 'spot' },
+    restCage: cage,
+    cagePositions: cage,
+    camera: { position: [0, 0, 3], target: [0, 0, 0] },
+  });
+  await page.goto('/#' + link);
+  await expect(page.locator('#status')).toContainText('Waiting for mine.obj');
+  await expect(sampleMenu(page).locator('option:checked')).toHaveText('No mesh open yet');
+  // Man, not the default sample: what startup would fall back to must not replace the user's pick.
+  await sampleMenu(page).selectOption({ label: 'Man (17,495 vertices)' });
+  await page.waitForFunction(() => window.cageApp.state().mesh?.name === 'man.obj');
+  await started(page);
+  await page.waitForTimeout(1000);
+  expect((await appState(page)).mesh?.name).toBe('man.obj');
+  await expect(sampleMenu(page).locator('option:checked')).toHaveText(/^Man/);
+  await expect(sampleMenu(page).locator('option', { hasText: 'No mesh open yet' })).toHaveCount(0);
+  expect((await appState(page)).error).toBeNull();
+});

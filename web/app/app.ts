@@ -249,6 +249,11 @@ export class App {
     return this.scene?.mesh.mesh.name;
   }
 
+  /** Actions started so far (startup tells from it whether the user took over). */
+  actionCount(): number {
+    return this.tasks.startedCount;
+  }
+
   /** Reopens a saved session: its mesh, its cage as saved, its pose and camera. */
   async restoreSession(saved: SavedSession, keepMessage = false): Promise<boolean> {
     return this.tasks.run('Restoring your last session', { keepMessage }, async (task) => {

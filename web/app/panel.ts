@@ -27,13 +27,15 @@ export interface PanelActions {
 }
 
 const SAMPLE_CHOICES: Record<string, string> = Object.fromEntries(SAMPLES.map((s) => [s.label, s.id]));
-/** The Sample menu's value while a file (or URL) is open; no sample has an empty id. */
+/** The Sample menu's value while a file (or URL) is open, or nothing yet; no sample has an empty id. */
 const OPENED_FILE = '';
+/** The menu's entry before any mesh is shown (e.g. while a link waits for its file), so picking any sample is a change. */
+const NO_MESH_YET = 'No mesh open yet';
 
 export class Panel {
   readonly gui = new GUI({ title: 'Cage deform' });
   readonly values = {
-    sample: SAMPLES[0].id,
+    sample: OPENED_FILE,
     upAxis: 'y' as UpAxis,
     openMesh: () => this.actions.openFile('mesh'),
     openCage: () => this.actions.openFile('cage'),
@@ -73,7 +75,7 @@ export class Panel {
   constructor(private readonly actions: PanelActions) {
     const file = this.gui.addFolder('File');
     this.sampleController = file
-      .add(this.values, 'sample', SAMPLE_CHOICES)
+      .add(this.values, 'sample', { [NO_MESH_YET]: OPENED_FILE, ...SAMPLE_CHOICES })
       .name('Sample')
       .onChange((id: string) => {
         if (id !== OPENED_FILE) actions.loadSample(id);
@@ -203,12 +205,11 @@ export class Panel {
     this.upAxisController.updateDisplay();
   }
 
-  /** The menu shows the mesh that is open: a sample, or a file's name as an extra entry. */
+  /** The menu shows the mesh that is open: a sample, or a file's name as an extra entry (nothing yet: its own entry). */
   showMesh(mesh: { name: string; sampleId?: string } | null): void {
-    if (!mesh) return;
-    const entries = mesh.sampleId === undefined ? { ...SAMPLE_CHOICES, [mesh.name]: OPENED_FILE } : SAMPLE_CHOICES;
+    const entries = !mesh ? { [NO_MESH_YET]: OPENED_FILE, ...SAMPLE_CHOICES } : mesh.sampleId === undefined ? { ...SAMPLE_CHOICES, [mesh.name]: OPENED_FILE } : SAMPLE_CHOICES;
     (this.sampleController as unknown as { options(o: Record<string, string>): Controller }).options(entries);
-    this.values.sample = mesh.sampleId ?? OPENED_FILE;
+    this.values.sample = mesh?.sampleId ?? OPENED_FILE;
     this.sampleController.updateDisplay();
   }
 

@@ -22,6 +22,7 @@ export interface RunOptions {
 export class TaskRunner {
   private epoch = 0;
   private running = 0;
+  private started = 0;
   private stopCurrent: (() => void) | null = null;
   /** Called whenever an action starts or ends. */
   onBusyChange: (busy: boolean) => void = () => {};
@@ -38,6 +39,11 @@ export class TaskRunner {
     return this.running > 0;
   }
 
+  /** How many actions were started so far (a caller can tell whether another one began after its own). */
+  get startedCount(): number {
+    return this.started;
+  }
+
   /** Stops the action in flight (its workers are replaced); false when there is none. */
   cancel(): boolean {
     if (!this.busy) return false;
@@ -51,6 +57,7 @@ export class TaskRunner {
   /** Runs `body` as the current action; resolves true when it completed. */
   async run(what: string, options: RunOptions, body: (task: Task) => Promise<void>): Promise<boolean> {
     const epoch = ++this.epoch;
+    this.started++;
     if (this.running > 0) this.pool.cancelAll('superseded by: ' + what);
     this.stopWaiting();
     const task: Task = {
