@@ -18,11 +18,11 @@ import { writeAnimationGlb } from '../web/core/gltf/glb_writer';
 import { encodeShareLink } from '../web/core/share_link';
 import { parseObj } from '../web/core/obj_parser';
 import { rotateBeyond } from '../tests/unit/support/animation_fixture';
+import { median } from './support/median';
 
 const args = new Map<string, string>();
 for (let i = 2; i < process.argv.length; i += 2) args.set(process.argv[i].replace(/^--/, ''), process.argv[i + 1]);
 const reps = Number(args.get('reps') ?? 15);
-const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 const round = (x: number, d = 3) => Math.round(x * 10 ** d) / 10 ** d;
 
 const core = await loadCoreModule({ wasmBinary: readFileSync(fileURLToPath(new URL('../web/core/generated/cagedeform_core.wasm', import.meta.url))) });

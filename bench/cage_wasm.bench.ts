@@ -24,6 +24,7 @@ import { fileURLToPath, pathToFileURL } from 'node:url';
 import { evaluateCage, generateCage, type CageSettings } from '../web/core/cage';
 import { loadCoreModule, type CoreModule } from '../web/core/wasm_module';
 import { readMeshFile as readObj } from '../tests/support/read_mesh';
+import { median } from './support/median';
 
 const args = new Map<string, string>();
 for (let i = 2; i < process.argv.length; i += 2) args.set(process.argv[i].replace(/^--/, ''), process.argv[i + 1]);
@@ -100,7 +101,6 @@ function loopSubdivide(mesh: Mesh): Mesh {
   return { positions: out, triangles: tris };
 }
 
-const median = (xs: number[]) => [...xs].sort((p, q) => p - q)[Math.floor(xs.length / 2)];
 
 const core = await loadCoreModule({ wasmBinary: readFileSync(new URL('../web/core/generated/cagedeform_core.wasm', import.meta.url)) });
 // The baseline build's own glue: another build's minified import names need not match ours.

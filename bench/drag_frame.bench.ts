@@ -15,6 +15,7 @@ import type { Page } from 'playwright';
 import { launchChromium, startPreview } from './support/page_server';
 import { clickableVertices, readObjFaces, referenceGroup, view } from '../tests/e2e/support/cage_gestures';
 import { refine, refinedVertexCount, toObj } from './support/refine_mesh';
+import { median } from './support/median';
 
 const args = new Map<string, string>();
 for (let i = 2; i < process.argv.length; i += 2) args.set(process.argv[i].replace(/^--/, ''), process.argv[i + 1]);
@@ -235,14 +236,13 @@ async function main() {
     console.log(`interval between drawn frames while dragging:   ${stats(intervals)}`);
     console.log(`release (full W·cage recompute):                ${stats(release)}`);
     console.log(`${frames.length} frames drawn for ${moves} pointer moves in ${((dragEnd - dragStart) / 1000).toFixed(2)} s`);
-    const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)] ?? null;
     console.log(
       JSON.stringify({
         meshVertices: state.mesh!.vertexCount,
         cageVertices: state.cage!.vertexCount,
         groupVertices: selected,
-        frameMsMedian: median(frames.map((f) => f.work)),
-        deformMsMedian: median(flushes),
+        frameMsMedian: frames.length ? median(frames.map((f) => f.work)) : null,
+        deformMsMedian: flushes.length ? median(flushes) : null,
         drawOnlyMsMedian: median(orbitFrames),
         frameIntervalMsMedian: median(intervals),
         pointerMoveMsMedian: median(moveHandlers),

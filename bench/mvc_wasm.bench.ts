@@ -20,6 +20,7 @@ import { Interpolator } from '../web/core/interpolator';
 import { COORDINATE_STORES, WEIGHT_STORES, fixed16Bytes, weightBytes, type CoordinateStore, type WeightStore } from '../web/core/weight_store';
 import { loadCoreModule, type CoreModule } from '../web/core/wasm_module';
 import { readMeshFile as readObj } from '../tests/support/read_mesh';
+import { median } from './support/median';
 
 const wasmPath = fileURLToPath(new URL('../web/core/generated/cagedeform_core.wasm', import.meta.url));
 
@@ -84,10 +85,6 @@ function subsample(positions: Float64Array, count: number): Float64Array {
   return out;
 }
 
-function median(values: number[]): number {
-  const s = [...values].sort((a, b) => a - b);
-  return s[Math.floor(s.length / 2)];
-}
 
 /** Milliseconds of CPU time this process has used (all threads; the kernels run on this one). */
 function cpuMs(): number {

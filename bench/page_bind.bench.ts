@@ -34,6 +34,7 @@ import { BIND_MEASURE } from '../web/app/scene_builder';
 import { torusObj } from '../tests/support/torus';
 import { pageCpuSeconds } from './support/page_cpu';
 import { nodeKernelTiming, pageKernelTiming, startPageKernelWorker, stopPageKernelWorker } from './support/kernel_timing';
+import { median } from './support/median';
 
 const args = new Map<string, string>();
 for (let i = 2; i < process.argv.length; i += 2) args.set(process.argv[i].replace(/^--/, ''), process.argv[i + 1]);
@@ -45,10 +46,6 @@ const SIZES: Record<string, [number, number]> = { '43k': [208, 208], '164k': [40
 const sizes = (args.get('sizes') ?? '43k,164k,1m').split(',');
 const baselineUrl = args.get('baseline');
 
-function median(xs: number[]): number {
-  const s = [...xs].sort((a, b) => a - b);
-  return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
-}
 const round = (x: number, digits = 2) => Math.round(x * 10 ** digits) / 10 ** digits;
 
 /** Every `stride`-th point, about `count` of them. */

@@ -2,16 +2,13 @@
 // ray cast, for a ~200k-triangle sphere. Run: npx tsx bench/pick_bvh.bench.ts [segments]
 import * as THREE from 'three';
 import { LazyBvh } from '../web/app/interaction/lazy_bvh';
+import { median } from './support/median';
 
 const segments = Number(process.argv[2] ?? 317); // 317×316×2 ≈ 200k triangles
 const geometry = new THREE.SphereGeometry(1, segments, segments - 1);
 const triangles = geometry.getIndex()!.count / 3;
 const position = geometry.getAttribute('position') as THREE.BufferAttribute;
 
-function median(xs: number[]): number {
-  const s = [...xs].sort((a, b) => a - b);
-  return s[Math.floor(s.length / 2)];
-}
 
 const builds: number[] = [], refits: number[] = [], casts: number[] = [];
 for (let run = 0; run < 5; run++) {
