@@ -4,6 +4,7 @@
 // instead of taking a worker away from the binding.
 import type { ParsedMesh } from '../core/mesh_types';
 import type { CageQualityReport } from '../core/worker_protocol';
+import { sameValues } from '../core/same_values';
 
 interface CageGeometry {
   positions: Float64Array;
@@ -23,10 +24,4 @@ export class CageCheckCache {
   remember(mesh: ParsedMesh, cage: CageGeometry, report: CageQualityReport): void {
     this.last = { mesh, cage: { positions: cage.positions.slice(), triangles: cage.triangles.slice() }, report };
   }
-}
-
-function sameValues(a: ArrayLike<number>, b: ArrayLike<number>): boolean {
-  if (a.length !== b.length) return false;
-  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
-  return true;
 }

@@ -20,6 +20,7 @@ import type { CoreModule } from './wasm_module';
 import { CoreError } from './status';
 import { zeroNewBlock } from './wasm_heap';
 import { FIXED16_BLOCK_POINTS, fixed16Bytes } from './weight_store';
+import { sameValues } from './same_values';
 
 /** Rows quantized per wasm call while binding (a scratch of ROWS_PER_CALL · block points floats). */
 const ROWS_PER_CALL = 16;
@@ -357,9 +358,4 @@ export class GreenFixed16Interpolator {
     this.checkAlive();
     if (this.unfilledPoints > 0) throw new Error(`GreenInterpolator used before the coordinates of ${this.unfilledPoints} of its ${this.pointCount} points were given (filledByBlocks)`);
   }
-}
-
-function sameValues(a: Float64Array, b: Float64Array): boolean {
-  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
-  return true;
 }

@@ -20,6 +20,7 @@ import type { CoreModule } from './wasm_module';
 import { CoreError } from './status';
 import { zeroNewBlock } from './wasm_heap';
 import { WEIGHT_STORES, bytesPerWeight, chooseWeightStore, type WeightStore, type WeightStoreChoice } from './weight_store';
+import { sameValues } from './same_values';
 
 export interface InterpolatorOptions {
   /** Weight precision; 'auto' (the default) picks float16 for large matrices (weight_store.ts). */
@@ -304,9 +305,4 @@ export class Interpolator {
     this.checkAlive();
     if (this.unfilledPoints > 0) throw new Error(`Interpolator used before the weights of ${this.unfilledPoints} of its ${this.pointCount} points were given (filledByBlocks)`);
   }
-}
-
-function sameValues(a: Float64Array, b: Float64Array): boolean {
-  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
-  return true;
 }
