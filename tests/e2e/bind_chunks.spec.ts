@@ -9,7 +9,7 @@ import { bindChunkPoints } from '../../web/app/scene_builder';
 
 // The page binds in chunks spread over its workers and stores them in the order they finish;
 // the weights it ends up with must be the kernel's for the whole mesh in one call, bit for bit
-// (here: the man sample, 17,495 vertices, 18 chunks over 2 workers, against its 162-vertex cage,
+// (here: the man sample, 17,495 vertices, 16 chunks over 2 workers, against its 162-vertex cage,
 // the kernel run in Node on the same wasm build).
 test('the weights bound in the page in many chunks equal the kernel run on the whole mesh, bit for bit', async ({ page }) => {
   await openApp(page, '?sample=man');

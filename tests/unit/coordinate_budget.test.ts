@@ -81,9 +81,18 @@ describe('coordinate budget', () => {
     expect(coordinateFootprint('green', n - 1000, c, t).store).toBe('float32');
   });
 
-  it('binds in chunks of whole fixed16 blocks, 1,024 to 32,768 points, about eight per worker', () => {
-    for (const [n, workers] of [[500, 2], [17_495, 2], [250_000, 2], [1_000_000, 8], [100_000, 3]]) {
+  it('binds in equal chunks, eight per worker, of 1,024 to 32,768 points (MVC and Green in float)', () => {
+    for (const [n, workers] of [[500, 2], [17_495, 2], [43_264, 2], [250_000, 2], [1_000_000, 8], [100_000, 3]]) {
       const chunk = bindChunkPoints(n, workers);
+      expect(chunk).toBeGreaterThanOrEqual(1024);
+      expect(chunk).toBeLessThanOrEqual(32768);
+      if (chunk > 1024 && chunk < 32768) expect(Math.ceil(n / chunk)).toBe(8 * workers);
+    }
+  });
+
+  it('binds the fixed16 store in chunks of whole blocks, 1,024 to 32,768 points, about eight per worker', () => {
+    for (const [n, workers] of [[500, 2], [17_495, 2], [250_000, 2], [1_000_000, 8], [100_000, 3]]) {
+      const chunk = bindChunkPoints(n, workers, true);
       expect(chunk % FIXED16_BLOCK_POINTS).toBe(0);
       expect(chunk).toBeGreaterThanOrEqual(1024);
       expect(chunk).toBeLessThanOrEqual(32768);

@@ -126,7 +126,7 @@ export async function bindScene(
     // flight, and this thread only copies them into place); Green's are converted here (ψ
     // scaling, or fixed16 quantization, green_interpolator.ts).
     store: kind === 'mvc' ? mvcWeightStore(store) : 'float32',
-    chunkPoints: bindChunkPoints(pointCount, pool.size),
+    chunkPoints: bindChunkPoints(pointCount, pool.size, store === 'fixed16'),
     reuseBlocks: true, // consume copies each block into the interpolator's heap
     consume: (block) => {
       task.check();
@@ -188,11 +188,14 @@ export async function bindScene(
 /**
  * Points per bind request: about eight chunks per worker for steady progress and an even
  * finish, at least 1,024 (each call has a fixed cost) and at most 32,768 (a chunk of 200 cage
- * vertices is then 26 MB of float32 in flight), in whole FIXED16_BLOCK_POINTS blocks (1,024,
- * rounded down): the fixed16 store quantizes each block from its own values.
+ * vertices is then 26 MB of float32 in flight). For the fixed16 store (`wholeBlocks`) in whole
+ * FIXED16_BLOCK_POINTS blocks (1,024, rounded down), since it quantizes each block from its own
+ * values; the other stores take equal chunks, 8 × workers of them (an odd count or a short tail
+ * leaves one worker idle at the end: 7% of a 43k-vertex bind with 2 workers).
  */
-export function bindChunkPoints(pointCount: number, workers: number): number {
+export function bindChunkPoints(pointCount: number, workers: number, wholeBlocks = false): number {
   const points = Math.min(32768, Math.ceil(pointCount / (8 * workers)));
+  if (!wholeBlocks) return Math.max(1024, points);
   return Math.max(1, Math.floor(points / FIXED16_BLOCK_POINTS)) * FIXED16_BLOCK_POINTS;
 }
 
