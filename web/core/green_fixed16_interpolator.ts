@@ -21,6 +21,7 @@ import { CoreError } from './status';
 import { zeroNewBlock } from './wasm_heap';
 import { FIXED16_BLOCK_POINTS, fixed16Bytes } from './weight_store';
 import { sameValues } from './same_values';
+import { PendingPoints } from './pending_points';
 
 /** Rows quantized per wasm call while binding (a scratch of ROWS_PER_CALL · block points floats). */
 const ROWS_PER_CALL = 16;
@@ -62,8 +63,8 @@ export class GreenFixed16Interpolator {
   /** Slot of each pair in this frame's pair list, −1 when not in it. */
   private readonly pairSlot: Int32Array;
   private disposed = false;
-  /** Points still to be given by setCoordinateColumns (filledByBlocks; 0 otherwise): frames wait for 0. */
-  private unfilledPoints: number;
+  /** Points still to be given by setCoordinateColumns (filledByBlocks): frames wait until none is left. */
+  private readonly pending: PendingPoints;
   private views?: {
     buffer: ArrayBufferLike;
     out: Float32Array;
@@ -126,7 +127,7 @@ export class GreenFixed16Interpolator {
     this.vectors = alloc(48 * pairs);
     // Zero coordinates until the blocks arrive (codes and scales 0): unbound points stay at rest
     // (unless every point's block is to come before any frame).
-    this.unfilledPoints = filledByBlocks ? n : 0;
+    this.pending = new PendingPoints(n, filledByBlocks);
     if (!filledByBlocks) {
       zeroNewBlock(core, this.codes, codeBytes, heapBefore);
       zeroNewBlock(core, this.scales, scaleBytes, heapBefore);
@@ -175,7 +176,7 @@ export class GreenFixed16Interpolator {
     }
     this.outValid = false;
     this.snapshotValid = false;
-    if (this.unfilledPoints > 0) this.unfilledPoints = Math.max(0, this.unfilledPoints - blockPointCount);
+    this.pending.given(blockPointCount);
     const scratchFloats = Math.min(ROWS_PER_CALL, rows) * blockPointCount;
     const scratch = this.core._malloc(Math.max(4 * scratchFloats, 16)) >>> 0;
     if (scratch === 0) throw new CoreError(6, 'allocating ' + 4 * scratchFloats + ' bytes to convert Green coordinates');
@@ -356,6 +357,6 @@ export class GreenFixed16Interpolator {
   /** Before reading the coordinates: alive, and (filledByBlocks) every point's block given. */
   private checkReady(): void {
     this.checkAlive();
-    if (this.unfilledPoints > 0) throw new Error(`GreenInterpolator used before the coordinates of ${this.unfilledPoints} of its ${this.pointCount} points were given (filledByBlocks)`);
+    this.pending.check('GreenInterpolator', 'coordinates');
   }
 }

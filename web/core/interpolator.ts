@@ -21,6 +21,7 @@ import { CoreError } from './status';
 import { zeroNewBlock } from './wasm_heap';
 import { WEIGHT_STORES, bytesPerWeight, chooseWeightStore, type WeightStore, type WeightStoreChoice } from './weight_store';
 import { sameValues } from './same_values';
+import { PendingPoints } from './pending_points';
 
 export interface InterpolatorOptions {
   /** Weight precision; 'auto' (the default) picks float16 for large matrices (weight_store.ts). */
@@ -54,8 +55,8 @@ export class Interpolator {
   private snapshotValid = false;
   private readonly seen: Uint8Array;
   private disposed = false;
-  /** Points still to be given by setWeightColumns (filledByBlocks; 0 otherwise): frames wait for 0. */
-  private unfilledPoints: number;
+  /** Points still to be given by setWeightColumns (filledByBlocks): frames wait until none is left. */
+  private readonly pending: PendingPoints;
   /** Views of the heap blocks, rebuilt only when memory growth replaces the buffer. */
   private views?: { buffer: ArrayBufferLike; out: Float32Array; vectors: Float64Array; indices: Int32Array; weights: Float32Array | Uint16Array };
   /** Value of every 16-bit weight code, built on first use by sumColumns (256 KB). */
@@ -100,7 +101,7 @@ export class Interpolator {
     this.indices = alloc(4 * c);
     // Zero weights until the blocks arrive: unbound points stay at rest (unless every point's
     // block is to come before any frame).
-    this.unfilledPoints = options.filledByBlocks ? n : 0;
+    this.pending = new PendingPoints(n, options.filledByBlocks ?? false);
     if (!options.filledByBlocks) zeroNewBlock(core, this.weights, weightBytes, heapBefore);
     new Float32Array(core.HEAPU8.buffer, this.rest, 3 * n).set(rest);
     this.restCage = restCage.slice();
@@ -132,7 +133,7 @@ export class Interpolator {
     }
     this.outValid = false;
     this.snapshotValid = false;
-    if (this.unfilledPoints > 0) this.unfilledPoints = Math.max(0, this.unfilledPoints - blockPointCount);
+    this.pending.given(blockPointCount);
     if (block instanceof Uint16Array) {
       if (this.store !== 'float16') throw new RangeError('a float16 block needs the float16 weight store');
       const heap = new Uint16Array(this.core.HEAPU8.buffer, this.weights, n * c);
@@ -303,6 +304,6 @@ export class Interpolator {
   /** Before reading the weights: alive, and (filledByBlocks) every point's columns given. */
   private checkReady(): void {
     this.checkAlive();
-    if (this.unfilledPoints > 0) throw new Error(`Interpolator used before the weights of ${this.unfilledPoints} of its ${this.pointCount} points were given (filledByBlocks)`);
+    this.pending.check('Interpolator', 'weights');
   }
 }
