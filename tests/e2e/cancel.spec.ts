@@ -1,5 +1,5 @@
 import { expect, test } from '@playwright/test';
-import { appState, openApp, positions, slowWorkerProgress } from './support/page';
+import { appState, linkNamingFile, openApp, positions, slowWorkerProgress } from './support/page';
 
 // Cancelling leaves no half state: what was shown stays, and the next action works.
 test('Cancel stops a binding in flight; the shown scene stays and the next load works', async ({ page }) => {
@@ -31,16 +31,7 @@ test('Esc stops waiting for the file a link asks for', async ({ page }) => {
   await openApp(page);
   const link = (await page.evaluate(() => window.cageApp.shareLink())).split('#')[1];
   // A link naming a local file: the page asks for it and waits.
-  const { encodeShareLink } = await import('../../web/core/share_link');
-  const cage = new Float64Array(await positions(page, 'cage'));
-  const fileLink = await encodeShareLink({
-    version: 1,
-    mesh: { kind: 'file', name: 'mine.obj', sha256: 'a'.repeat(64) },
-    cage: { kind: 'sample', id: 'spot' },
-    restCage: cage,
-    cagePositions: cage,
-    camera: { position: [0, 0, 3], target: [0, 0, 0] },
-  });
+  const fileLink = await linkNamingFile('mine.obj', 'a'.repeat(64), new Float64Array(await positions(page, 'cage')));
   expect(link).not.toBe(fileLink);
   await page.evaluate((f) => (location.hash = f), fileLink);
   await expect(page.locator('#status')).toContainText('Waiting for mine.obj');

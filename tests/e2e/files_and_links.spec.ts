@@ -169,11 +169,11 @@ test('a reload after a drag restores the mesh, cage and pose', async ({ page }) 
   await expect(stretch).toHaveValue('2');
 });
 
-test('reloading a page whose address holds a link made from a dropped file opens it with the saved file, without asking for it', async ({ page }) => {
-  await openApp(page);
-  await dropAs(page, 'bunny-small.obj', readFileSync(fixture('bunny-small.obj')), 'mesh');
-  await page.waitForFunction(() => window.cageApp.state().mesh?.name === 'bunny-small.obj');
-  await page.evaluate(() => window.cageApp.ready());
+/**
+ * Drags one cage vertex, copies the link (the address bar then holds it), waits for the
+ * session to be saved and reloads the page; returns the cage shown before the reload.
+ */
+async function poseCopyLinkAndReload(page: Page): Promise<number[]> {
   const rest = await positions(page, 'cage');
   await dragOneCageVertex(page, 40, -30);
   await expect.poll(async () => (await positions(page, 'cage')).some((x, i) => x !== rest[i])).toBe(true);
@@ -185,6 +185,15 @@ test('reloading a page whose address holds a link made from a dropped file opens
   await page.reload();
   await page.waitForFunction(() => 'cageApp' in window);
   await page.evaluate(() => window.cageApp.ready());
+  return cage;
+}
+
+test('reloading a page whose address holds a link made from a dropped file opens it with the saved file, without asking for it', async ({ page }) => {
+  await openApp(page);
+  await dropAs(page, 'bunny-small.obj', readFileSync(fixture('bunny-small.obj')), 'mesh');
+  await page.waitForFunction(() => window.cageApp.state().mesh?.name === 'bunny-small.obj');
+  await page.evaluate(() => window.cageApp.ready());
+  const cage = await poseCopyLinkAndReload(page);
   const state = await appState(page);
   expect(state.mesh?.name).toBe('bunny-small.obj');
   expect(state.error).toBeNull();
@@ -197,16 +206,7 @@ test('reloading a link whose cage is a dropped file opens it with the saved cage
   await dropAs(page, 'spot_cage500.obj', readFileSync(fixture('spot_cage500.obj')), 'cage');
   await page.waitForFunction(() => window.cageApp.state().cage?.name === 'spot_cage500.obj');
   await page.evaluate(() => window.cageApp.ready());
-  const rest = await positions(page, 'cage');
-  await dragOneCageVertex(page, 40, -30);
-  await expect.poll(async () => (await positions(page, 'cage')).some((x, i) => x !== rest[i])).toBe(true);
-  await page.locator('.lil-controller', { hasText: 'Copy link' }).locator('button').click();
-  await expect(page.locator('#status')).toContainText(/Link copied|the link is in the address bar/);
-  const cage = await positions(page, 'cage');
-  await page.waitForTimeout(1000); // the session is saved 400 ms after the last change
-  await page.reload();
-  await page.waitForFunction(() => 'cageApp' in window);
-  await page.evaluate(() => window.cageApp.ready());
+  const cage = await poseCopyLinkAndReload(page);
   const state = await appState(page);
   expect(state.cage?.name).toBe('spot_cage500.obj');
   expect(state.error).toBeNull();

@@ -1,7 +1,7 @@
 // What the page says about what it opened: a damaged link's message stays, naming what was
 // opened instead; the Sample menu names the open file. Real clicks and the real file picker.
 import { expect, test, type Page } from '@playwright/test';
-import { appState, openApp } from './support/page';
+import { appState, linkNamingFile, openApp } from './support/page';
 import { fixture } from './support/files';
 
 const DAMAGED = 'v1.AAAAAAAAAAAAAAAAAAAAAAAA';
@@ -61,16 +61,7 @@ test('the Sample menu shows the name of a file opened with the file picker, and 
 });
 
 test('a fresh page waiting for the file a link names: the Sample menu says no mesh is open; picking a sample stops the wait, opens it and nothing replaces it', async ({ page }) => {
-  const { encodeShareLink } = await import('../../web/core/share_link');
-  const cage = new Float64Array([0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1]);
-  const link = await encodeShareLink({
-    version: 1,
-    mesh: { kind: 'file', name: 'mine.obj', sha256: 'b'.repeat(64) },
-    cage: { kind: 'sample', id: 'spot' },
-    restCage: cage,
-    cagePositions: cage,
-    camera: { position: [0, 0, 3], target: [0, 0, 0] },
-  });
+  const link = await linkNamingFile('mine.obj', 'b'.repeat(64), new Float64Array([0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1]));
   await page.goto('/#' + link);
   await expect(page.locator('#status')).toContainText('Waiting for mine.obj');
   await expect(sampleMenu(page).locator('option:checked')).toHaveText('No mesh open yet');

@@ -1,5 +1,6 @@
 // Shared steps for browser tests: open the app, wait for it, read its state through the hook.
 import { expect, type Page } from '@playwright/test';
+import { encodeShareLink } from '../../../web/core/share_link';
 
 export async function openApp(page: Page, query = ''): Promise<void> {
   const errors: string[] = [];
@@ -51,4 +52,16 @@ export async function slowWorkerProgress(page: Page, ms = 300): Promise<void> {
       };
     }, ms);
   }
+}
+
+/** A link (fragment) whose mesh is a local file the page must ask for, with the sample Spot's cage at `cage`. */
+export function linkNamingFile(name: string, sha256: string, cage: Float64Array): Promise<string> {
+  return encodeShareLink({
+    version: 1,
+    mesh: { kind: 'file', name, sha256 },
+    cage: { kind: 'sample', id: 'spot' },
+    restCage: cage,
+    cagePositions: cage,
+    camera: { position: [0, 0, 3], target: [0, 0, 0] },
+  });
 }
