@@ -60,8 +60,9 @@ export class GreenFixed16Interpolator {
   private readonly vertexSeen: Uint8Array;
   private readonly faceSeen: Uint8Array;
   private readonly movedVertices: Int32Array;
-  /** Slot of each pair in this frame's pair list, −1 when not in it. */
+  /** Slot of each pair in this frame's pair list, −1 when not in it, and the list's length. */
   private readonly pairSlot: Int32Array;
+  private framePairs = 0;
   private disposed = false;
   /** Points still to be given by setCoordinateColumns (filledByBlocks): frames wait until none is left. */
   private readonly pending: PendingPoints;
@@ -253,33 +254,39 @@ export class GreenFixed16Interpolator {
     views.cage.set(this.outCage);
     // The faces' change of s n' since beginMoved.
     this.core._cd_green_face_vectors(this.restCageBlock, this.cageBlock, this.referenceBlock, this.triangles, this.orientation, this.faces, faceCount, this.faceVectors);
-    let pairCount = 0;
-    const slotOf = (row: number): number => {
-      const q = row >> 1;
-      if (this.pairSlot[q] < 0) {
-        this.pairSlot[q] = pairCount;
-        views.pairs[pairCount] = q;
-        views.vectors.fill(0, 6 * pairCount, 6 * pairCount + 6);
-        pairCount++;
-      }
-      return 6 * this.pairSlot[q] + 3 * (row & 1);
-    };
+    this.framePairs = 0;
     for (let j = 0; j < movedCount; j++) {
       const v = this.movedVertices[j];
-      const at = slotOf(v);
+      const at = this.slotOf(v, views.pairs, views.vectors);
       for (let k = 0; k < 3; k++) views.vectors[at + k] = cage[3 * v + k] - this.snapshot[3 * v + k];
       this.vertexSeen[v] = 0;
     }
     for (let j = 0; j < faceCount; j++) {
       const f = views.faces[j];
-      const at = slotOf(c + f);
+      const at = this.slotOf(c + f, views.pairs, views.vectors);
       for (let k = 0; k < 3; k++) views.vectors[at + k] = views.faceVectors[3 * j + k];
       this.faceSeen[f] = 0;
     }
+    const pairCount = this.framePairs;
     for (let j = 0; j < pairCount; j++) this.pairSlot[views.pairs[j]] = -1;
     this.core._cd_fixed16_add_pairs(this.codes, this.scales, this.pointCount, this.rowCount, this.pairs, pairCount, this.vectors, this.base, this.out);
     this.outValid = true;
     return views.out;
+  }
+
+  /**
+   * Where row `row`'s vector goes in this frame's pair list: its pair is added (vectors zeroed)
+   * the first time one of its rows is asked for. A method, not a closure, so moved() allocates nothing.
+   */
+  private slotOf(row: number, pairs: Int32Array, vectors: Float64Array): number {
+    const q = row >> 1;
+    if (this.pairSlot[q] < 0) {
+      const slot = this.framePairs++;
+      this.pairSlot[q] = slot;
+      pairs[slot] = q;
+      vectors.fill(0, 6 * slot, 6 * slot + 6);
+    }
+    return 6 * this.pairSlot[q] + 3 * (row & 1);
   }
 
   /** target[p] = Σ_k φ_{indices[k]}(p) as stored (the influence view), reading only those rows. */
