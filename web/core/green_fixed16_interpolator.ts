@@ -18,7 +18,7 @@
 // detached when the wasm memory grows).
 import type { CoreModule } from './wasm_module';
 import { CoreError } from './status';
-import { zeroNewBlock } from './wasm_heap';
+import { blockAllocator, zeroNewBlock } from './wasm_heap';
 import { FIXED16_BLOCK_POINTS, fixed16Bytes } from './weight_store';
 import { sameValues } from './same_values';
 import { PendingPoints } from './pending_points';
@@ -98,16 +98,7 @@ export class GreenFixed16Interpolator {
     const t = (this.cageTriangleCount = cageTriangles.length / 3);
     const rows = (this.rowCount = c + t);
     const pairs = (this.pairCount = Math.ceil(rows / 2));
-    const blocks: number[] = [];
-    const alloc = (bytes: number): number => {
-      const pointer = core._malloc(Math.max(bytes, 16)) >>> 0;
-      if (pointer === 0) {
-        for (const p of blocks) core._free(p);
-        throw new CoreError(6, 'allocating ' + bytes + ' bytes for the Green coordinates');
-      }
-      blocks.push(pointer);
-      return pointer;
-    };
+    const alloc = blockAllocator(core, 'the Green coordinates');
     const codeBytes = 2 * core._cd_fixed16_code_count(n, rows), scaleBytes = 4 * core._cd_fixed16_scale_count(n, rows);
     if (codeBytes + scaleBytes !== fixed16Bytes(n, rows) || core._cd_fixed16_block_points() !== FIXED16_BLOCK_POINTS) {
       throw new Error('weight_store.ts disagrees with the wasm core about the fixed16 store');

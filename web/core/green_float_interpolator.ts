@@ -21,6 +21,7 @@
 // detached when the wasm memory grows).
 import type { CoreModule } from './wasm_module';
 import { CoreError } from './status';
+import { blockAllocator } from './wasm_heap';
 import { Interpolator } from './interpolator';
 import type { WeightStore } from './weight_store';
 
@@ -72,17 +73,7 @@ export class GreenFloatInterpolator {
     const c = (this.cageVertexCount = restCage.length / 3);
     const t = (this.cageTriangleCount = cageTriangles.length / 3);
     this.phi = new Interpolator(core, rest, restCage, { store, filledByBlocks });
-    const blocks: number[] = [];
-    const alloc = (bytes: number): number => {
-      const pointer = core._malloc(Math.max(bytes, 16)) >>> 0;
-      if (pointer === 0) {
-        for (const p of blocks) core._free(p);
-        this.phi.dispose();
-        throw new CoreError(6, 'allocating ' + bytes + ' bytes for the Green coordinates');
-      }
-      blocks.push(pointer);
-      return pointer;
-    };
+    const alloc = blockAllocator(core, 'the Green coordinates', () => this.phi.dispose());
     this.psi16 = this.phi.store === 'float16';
     // A power of two ≥ the cage's bounding-box diagonal (exact to divide and multiply by).
     const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];

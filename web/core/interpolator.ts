@@ -18,7 +18,7 @@
 // them (.slice()) to keep them, and re-read them after any call.
 import type { CoreModule } from './wasm_module';
 import { CoreError } from './status';
-import { zeroNewBlock } from './wasm_heap';
+import { blockAllocator, zeroNewBlock } from './wasm_heap';
 import { WEIGHT_STORES, bytesPerWeight, chooseWeightStore, type WeightStore, type WeightStoreChoice } from './weight_store';
 import { sameValues } from './same_values';
 import { PendingPoints } from './pending_points';
@@ -80,17 +80,7 @@ export class Interpolator {
     const c = (this.cageVertexCount = restCage.length / 3);
     this.store = chooseWeightStore(n, c, options.store);
     this.storeCode = WEIGHT_STORES[this.store];
-    const blocks: number[] = [];
-    const alloc = (bytes: number): number => {
-      // >>> 0: heap addresses above 2 GB come back from wasm as negative int32.
-      const pointer = core._malloc(Math.max(bytes, 16)) >>> 0;
-      if (pointer === 0) {
-        for (const p of blocks) core._free(p);
-        throw new CoreError(6, 'allocating ' + bytes + ' bytes for the deformation weights');
-      }
-      blocks.push(pointer);
-      return pointer;
-    };
+    const alloc = blockAllocator(core, 'the deformation weights');
     const weightBytes = bytesPerWeight(this.store) * n * c;
     const heapBefore = core.HEAPU8.byteLength;
     this.weights = alloc(weightBytes);

@@ -88,3 +88,23 @@ export function zeroNewBlock(core: CoreModule, pointer: number, bytes: number, h
   const end = pointer + bytes;
   if (pointer < heapBytesBefore) core.HEAPU8.fill(0, pointer, Math.min(end, heapBytesBefore));
 }
+
+/**
+ * An allocator for the blocks a long-lived object keeps (an interpolator's): each call mallocs
+ * `bytes` (at least 16); when one fails, every block it gave is freed, `onFailure` runs and a
+ * CoreError (out of memory) names `what` the blocks are for.
+ */
+export function blockAllocator(core: CoreModule, what: string, onFailure: () => void = () => {}): (bytes: number) => number {
+  const blocks: number[] = [];
+  return (bytes) => {
+    // >>> 0: heap addresses above 2 GB come back from wasm as negative int32.
+    const pointer = core._malloc(Math.max(bytes, 16)) >>> 0;
+    if (pointer === 0) {
+      for (const p of blocks) core._free(p);
+      onFailure();
+      throw new CoreError(6, 'allocating ' + bytes + ' bytes for ' + what);
+    }
+    blocks.push(pointer);
+    return pointer;
+  };
+}
