@@ -7,8 +7,10 @@
 //   - the Green coordinates kernel on the same points in the same run: ns per pair and its
 //     ratio to MVC (green_over_mvc), interleaved, in CPU time;
 //   - interpolation (displacement form) of 100k points × 300 cage vertices and 1M × 200, in
-//     the float32 and the float16 weight store (random normalized weights): full frame and a
-//     10%-moved frame, median ms.
+//     the float32, float16 and fixed16 weight stores (random normalized weights): full frame and
+//     a 10%-moved frame (every 7th vertex: scattered), median ms; for 1M × 200 also a drag of an
+//     edge-connected 10% of a 200-vertex sphere cage's vertices (a polar cap, as an S-group
+//     moves), and for fixed16 with the rows paired as the page pairs them (row_pairing.ts).
 //     And the Green full frame (φ pass, per-face s n' − n from the cage, ψ pass over 596
 //     faces) against the MVC full frame for 100k × 300, same run, in CPU time.
 //
@@ -17,11 +19,14 @@ import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { Worker, isMainThread, parentPort, workerData } from 'node:worker_threads';
 import { Interpolator } from '../web/core/interpolator';
-import { COORDINATE_STORES, WEIGHT_STORES, fixed16Bytes, weightBytes, type CoordinateStore, type WeightStore } from '../web/core/weight_store';
+import { pairedRowOrder } from '../web/core/row_pairing';
+import { ALL_WEIGHT_STORES, WEIGHT_STORES, fixed16Bytes, weightBytes, type WeightStore } from '../web/core/weight_store';
 import { loadCoreModule, type CoreModule } from '../web/core/wasm_module';
 import { readMeshFile as readObj } from '../tests/support/read_mesh';
 import { median } from './support/median';
 
+/** The cage size of the connected-drag figures (sphereCage). */
+const SPHERE_VERTICES = 200;
 const wasmPath = fileURLToPath(new URL('../web/core/generated/cagedeform_core.wasm', import.meta.url));
 
 interface Problem {
@@ -240,10 +245,20 @@ async function main(): Promise<void> {
 
   const interpolation: Record<string, number | string>[] = [];
   for (const [points, cageVertices] of part === 'mvc' || part === 'green-frame' ? [] : [[100_000, 300], [1_000_000, 200]]) {
-    for (const store of ['float32', 'float16'] as const) {
+    for (const store of ALL_WEIGHT_STORES) {
       const row = benchInterpolation(core, points, cageVertices, store, reps);
       console.error(JSON.stringify(row));
       interpolation.push(row);
+    }
+    if (cageVertices === SPHERE_VERTICES) {
+      const sphere = sphereCage();
+      const cap = connectedGroup(sphere, sphere[0], Math.round(0.1 * cageVertices)); // around the north pole
+      for (const [store, rowOrder] of [['float16', undefined], ['fixed16', undefined], ['fixed16', pairedRowOrder(cageVertices, sphere, false)]] as const) {
+        const row = benchInterpolation(core, points, cageVertices, store, reps, { moved: cap, rowOrder });
+        const connected = { points, cage_vertices: cageVertices, store, rows: rowOrder ? 'paired by adjacency' : 'in vertex order', moved_vertices: cap.length, moved_10pct_connected_ms: row.moved_10pct_ms };
+        console.error(JSON.stringify(connected));
+        interpolation.push(connected);
+      }
     }
   }
   const green = part === 'mvc' ? null : benchGreenFrame(core, 100_000, 300, Math.max(15, 3 * reps));
@@ -266,13 +281,20 @@ async function main(): Promise<void> {
  * (random normalized weights, written in blocks as workers would deliver them). Every cage
  * vertex is displaced from its rest position, so a full frame reads every weight.
  */
-function benchInterpolation(core: CoreModule, n: number, c: number, store: WeightStore, reps: number): Record<string, number | string> {
+function benchInterpolation(
+  core: CoreModule,
+  n: number,
+  c: number,
+  store: WeightStore,
+  reps: number,
+  drag: { moved?: Int32Array; rowOrder?: Int32Array } = {},
+): Record<string, number | string> {
   let seed = 12345;
   const next = () => ((seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0) / 4294967296);
   const rest = new Float64Array(3 * n).map(() => next() * 10);
   const restCage = new Float64Array(3 * c).map(() => next() * 10);
-  const interpolator = new Interpolator(core, rest, restCage, { store });
-  const blockPoints = 65536;
+  const interpolator = new Interpolator(core, rest, restCage, { store, rowOrder: drag.rowOrder });
+  const blockPoints = 65536; // a multiple of the fixed16 store's blocks
   const block = new Float32Array(blockPoints * c);
   const sums = new Float64Array(blockPoints);
   for (let first = 0; first < n; first += blockPoints) {
@@ -293,7 +315,7 @@ function benchInterpolation(core: CoreModule, n: number, c: number, store: Weigh
     interpolator.full(cage);
     fullMs.push(performance.now() - start);
   }
-  const moved = new Int32Array(Math.round(0.1 * c)).map((_, i) => (i * 7) % c);
+  const moved = drag.moved ?? new Int32Array(Math.round(0.1 * c)).map((_, i) => (i * 7) % c);
   interpolator.beginMoved(cage);
   const movedMs: number[] = [];
   for (let i = 0; i < 3 * frames; i++) {
@@ -319,7 +341,7 @@ function benchInterpolation(core: CoreModule, n: number, c: number, store: Weigh
  * what 'auto' picks for MVC at this size) on the same φ values, alternating, same run, CPU
  * time: float32 and float16 (φ pass = the MVC kernel on the φ block, per-face s n' from the
  * cage, ψ pass), and fixed16 (φ and ψ rows in one pass of integer dot products,
- * wasm/src/green/fixed16_coordinates.h). The cage's 2c − 4 faces (a closed genus-0 cage's
+ * wasm/src/mvc/fixed16_weights.h). The cage's 2c − 4 faces (a closed genus-0 cage's
  * count) are random triples: the cost does not depend on the topology.
  */
 function benchGreenFrame(core: CoreModule, n: number, c: number, frames: number): Record<string, number> {
@@ -334,23 +356,22 @@ function benchGreenFrame(core: CoreModule, n: number, c: number, frames: number)
   const phi = alloc(4 * n * c), psi = alloc(4 * n * f), phi16 = alloc(2 * n * c), psi16 = alloc(2 * n * f), base = alloc(12 * n), out = alloc(12 * n);
   const codes = alloc(2 * core._cd_fixed16_code_count(n, rows)), scales = alloc(4 * core._cd_fixed16_scale_count(n, rows));
   const rest = alloc(24 * c), posed = alloc(24 * c), displacement = alloc(24 * c), tris = alloc(12 * f), vectors = alloc(24 * f);
-  const rowVectors = alloc(48 * pairCount); // fixed16: φ rows' displacements, then ψ rows' s n' − n
+  const rowVectors = alloc(48 * pairCount); // fixed16: φ rows' displacements, then ψ rows' s n' − n (an odd count's padding 0)
   new Float32Array(core.HEAPU8.buffer, phi, n * c).forEach((_, i, a) => (a[i] = next() / c));
   new Float32Array(core.HEAPU8.buffer, psi, n * f).forEach((_, i, a) => (a[i] = 0.01 * (next() - 0.5)));
   new Float32Array(core.HEAPU8.buffer, base, 3 * n).forEach((_, i, a) => (a[i] = next() * 10));
   core._cd_floats_to_weights16(phi, n * c, phi16);
   core._cd_floats_to_weights16(psi, n * f, psi16); // the float16 ψ store (scale 1: |ψ| < 0.01 here)
-  if (!core._cd_fixed16_quantize(phi, n, 0, c, 0, n, n, rows, codes, scales) || !core._cd_fixed16_quantize(psi, n, c, f, 0, n, n, rows, codes, scales)) {
-    throw new Error('fixed16 quantization refused the block');
-  }
+  core._cd_fixed16_quantize(phi, n, 0, c, rows, n, codes, 2 * n, scales, rows, 0); // φ rows 0..c − 1
+  core._cd_fixed16_quantize(psi, n, c, f, rows, n, codes, 2 * n, scales, rows, 0); // ψ rows c..c + f − 1
   new Float64Array(core.HEAPU8.buffer, rowVectors, 6 * pairCount).fill(0);
   new Float64Array(core.HEAPU8.buffer, rest, 3 * c).set(cage);
   new Int32Array(core.HEAPU8.buffer, tris, 3 * f).set(triangles);
   const orientation = core._cd_green_orientation(rest, tris, f);
   const { float32, float16 } = WEIGHT_STORES;
   const mvcMs: number[] = [];
-  const greenMs = Object.fromEntries(COORDINATE_STORES.map((s) => [s, [] as number[]])) as Record<CoordinateStore, number[]>;
-  const ratios = Object.fromEntries(COORDINATE_STORES.map((s) => [s, [] as number[]])) as Record<CoordinateStore, number[]>;
+  const greenMs = Object.fromEntries(ALL_WEIGHT_STORES.map((s) => [s, [] as number[]])) as Record<WeightStore, number[]>;
+  const ratios = Object.fromEntries(ALL_WEIGHT_STORES.map((s) => [s, [] as number[]])) as Record<WeightStore, number[]>;
   for (let i = 0; i < frames + 1; i++) {
     const view = new Float64Array(core.HEAPU8.buffer, posed, 3 * c);
     const d = new Float64Array(core.HEAPU8.buffer, displacement, 3 * c);
@@ -359,7 +380,7 @@ function benchGreenFrame(core: CoreModule, n: number, c: number, frames: number)
     let start = cpuMs();
     core._cd_interpolate_full(phi, float32, n, c, displacement, base, out);
     const mvc = cpuMs() - start;
-    const frame: Record<CoordinateStore, number> = { float32: 0, float16: 0, fixed16: 0 };
+    const frame: Record<WeightStore, number> = { float32: 0, float16: 0, fixed16: 0 };
     start = cpuMs();
     core._cd_interpolate_full(phi, float32, n, c, displacement, base, out);
     core._cd_green_face_vectors(rest, posed, rest, tris, orientation, 0, f, vectors);
@@ -377,11 +398,11 @@ function benchGreenFrame(core: CoreModule, n: number, c: number, frames: number)
     frame.fixed16 = cpuMs() - start;
     if (i === 0) continue; // the first frame warms up
     mvcMs.push(mvc);
-    for (const store of COORDINATE_STORES) greenMs[store].push(frame[store]), ratios[store].push(frame[store] / mvc);
+    for (const store of ALL_WEIGHT_STORES) greenMs[store].push(frame[store]), ratios[store].push(frame[store] / mvc);
   }
   for (const p of [phi, psi, phi16, psi16, codes, scales, base, out, rest, posed, displacement, tris, vectors, rowVectors]) core._free(p);
   const row: Record<string, number> = { cage_faces: f, mvc_full_same_run_ms: round(median(mvcMs), 3) };
-  for (const store of COORDINATE_STORES) {
+  for (const store of ALL_WEIGHT_STORES) {
     row[`green_${store}_full_ms`] = round(median(greenMs[store]), 3);
     row[`green_${store}_full_over_mvc_full`] = round(median(ratios[store]), 3);
   }
@@ -389,6 +410,48 @@ function benchGreenFrame(core: CoreModule, n: number, c: number, frames: number)
   row.green_float16_mb = round((2 * n * rows) / 1e6, 1);
   row.green_fixed16_mb = round(fixed16Bytes(n, rows) / 1e6, 1);
   return row;
+}
+
+/**
+ * A closed UV sphere's triangles with SPHERE_VERTICES = 2 + 18 · 11 vertices (18 rings of 11 and
+ * two poles), its vertices numbered in a seeded random order: a generated cage's numbering
+ * follows its simplification, not its surface, and ring by ring would pair neighbours by itself.
+ */
+function sphereCage(): Int32Array {
+  const rings = 18, segments = 11;
+  const label = Int32Array.from({ length: SPHERE_VERTICES }, (_, i) => i);
+  let seed = 4242;
+  for (let i = label.length - 1; i > 0; i--) {
+    seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0;
+    const j = seed % (i + 1);
+    [label[i], label[j]] = [label[j], label[i]];
+  }
+  const ring = (r: number, s: number) => label[2 + r * segments + (s % segments)];
+  const north = label[0], south = label[1];
+  const triangles: number[] = [];
+  for (let s = 0; s < segments; s++) {
+    triangles.push(north, ring(0, s), ring(0, s + 1), south, ring(rings - 1, s + 1), ring(rings - 1, s));
+    for (let r = 0; r + 1 < rings; r++) triangles.push(ring(r, s), ring(r + 1, s), ring(r + 1, s + 1), ring(r, s), ring(r + 1, s + 1), ring(r, s + 1));
+  }
+  return Int32Array.from(triangles);
+}
+
+/** `count` vertices edge-connected to `start`, nearest first (breadth-first): what an S-group moves. */
+function connectedGroup(triangles: Int32Array, start: number, count: number): Int32Array {
+  const neighbours = new Map<number, Set<number>>();
+  for (let i = 0; i < triangles.length; i += 3) {
+    for (let k = 0; k < 3; k++) {
+      const a = triangles[i + k], b = triangles[i + ((k + 1) % 3)];
+      if (!neighbours.has(a)) neighbours.set(a, new Set());
+      if (!neighbours.has(b)) neighbours.set(b, new Set());
+      neighbours.get(a)!.add(b), neighbours.get(b)!.add(a);
+    }
+  }
+  const group = [start], seen = new Set(group);
+  for (let i = 0; i < group.length && group.length < count; i++) {
+    for (const u of neighbours.get(group[i]) ?? []) if (!seen.has(u) && group.length < count) seen.add(u), group.push(u);
+  }
+  return Int32Array.from(group);
 }
 
 function round(x: number, digits = 2): number {

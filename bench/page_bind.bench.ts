@@ -33,7 +33,7 @@ import { statusSteps } from '../tests/support/status_steps';
 import { BIND_MEASURE } from '../web/app/scene_builder';
 import { torusObj } from '../tests/support/torus';
 import { pageCpuSeconds } from './support/page_cpu';
-import { nodeKernelTiming, pageKernelTiming, startPageKernelWorker, stopPageKernelWorker } from './support/kernel_timing';
+import { nodeKernelTiming, pageKernelTiming, startPageKernelWorker, stopPageKernelWorker, strided } from './support/kernel_timing';
 import { median } from './support/median';
 
 const args = new Map<string, string>();
@@ -47,15 +47,6 @@ const sizes = (args.get('sizes') ?? '43k,164k,1m').split(',');
 const baselineUrl = args.get('baseline');
 
 const round = (x: number, digits = 2) => Math.round(x * 10 ** digits) / 10 ** digits;
-
-/** Every `stride`-th point, about `count` of them. */
-function strided(positions: Float64Array, count: number): Float64Array {
-  const n = positions.length / 3;
-  const stride = Math.max(1, Math.floor(n / count));
-  const out = new Float64Array(3 * Math.ceil(n / stride));
-  for (let i = 0, k = 0; i < n; i += stride, k++) out.set(positions.subarray(3 * i, 3 * i + 3), 3 * k);
-  return out;
-}
 
 /** Waits until the page is idle, with the new scene drawn (software WebGL: drawing a large mesh
  *  takes a few hundred ms of CPU, which must not overlap the next kernel timing or bind). */

@@ -9,7 +9,8 @@ mkdir -p "$out"
 
 sources=$(find "$here/src" "$here/bindings" -name '*.cpp' | sort)
 if [[ "${1:-}" != "--force" && -f "$out/cagedeform_core.wasm" ]]; then
-  newest=$(find "$here/src" "$here/bindings" "$here/build.sh" -newer "$out/cagedeform_core.wasm" -type f | head -n 1)
+  # -quit, not `| head -n 1`: under pipefail find's SIGPIPE (several newer files) ended the script with 141.
+  newest=$(find "$here/src" "$here/bindings" "$here/build.sh" -newer "$out/cagedeform_core.wasm" -type f -print -quit)
   if [[ -z "$newest" ]]; then
     echo "wasm: up to date ($out/cagedeform_core.wasm)"
     exit 0

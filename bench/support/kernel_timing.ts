@@ -17,7 +17,8 @@ export interface KernelTiming {
 }
 
 /**
- * Body of `(core, points, cage, triangles, samples) => KernelTiming`: copies the inputs into the
+ * Body of `(core, points, cage, triangles, samples, kernel) => KernelTiming` (kernel 'mvc' or
+ * 'green': which of the two coordinate kernels, one C signature): copies the inputs into the
  * heap, runs the kernel once to warm up (V8 tiers wasm up from its baseline compiler on the
  * next call), then `samples` runs of ≥ 250 ms each.
  */
@@ -29,9 +30,11 @@ const TIMING_BODY = `
     return p;
   };
   const pp = copy(points), cp = copy(cage), tp = copy(triangles);
-  const out = core._malloc(4 * n * c) >>> 0;
+  const green = kernel === 'green';
+  const out = core._malloc(4 * n * (green ? c + t : c)) >>> 0;
+  const call = green ? core._cd_green_coordinates : core._cd_mvc_weights;
   const run = () => {
-    if (core._cd_mvc_weights(pp, n, cp, c, tp, t, out) !== 0) throw new Error('kernel failed');
+    if (call(pp, n, cp, c, tp, t, out) !== 0) throw new Error('kernel failed');
   };
   run();
   let allCalls = 1, timedCalls = 0;
@@ -55,13 +58,25 @@ const TIMING_BODY = `
   return { wallNsPerPair: m, timedCalls, allCalls, pairsPerCall: n * t };
 `;
 
-type TimingFunction = (core: CoreModule, points: Float64Array, cage: Float64Array, triangles: Int32Array, samples: number) => KernelTiming;
+/** Every `stride`-th point, about `count` of them: the sample the kernel is timed on. */
+export function strided(positions: Float64Array, count: number): Float64Array {
+  const n = positions.length / 3;
+  const stride = Math.max(1, Math.floor(n / count));
+  const out = new Float64Array(3 * Math.ceil(n / stride));
+  for (let i = 0, k = 0; i < n; i += stride, k++) out.set(positions.subarray(3 * i, 3 * i + 3), 3 * k);
+  return out;
+}
+
+/** The kernel timed: the MVC weights (what page_bind.bench.ts compares with) or Green coordinates. */
+export type TimedKernel = 'mvc' | 'green';
+
+type TimingFunction = (core: CoreModule, points: Float64Array, cage: Float64Array, triangles: Int32Array, samples: number, kernel: TimedKernel) => KernelTiming;
 
 /** The kernel in this process (Node), with its CPU ns per pair over the timed samples and the warm-up. */
-export function nodeKernelTiming(core: CoreModule, points: Float64Array, cage: Float64Array, triangles: Int32Array, samples: number): KernelTiming & { cpuNsPerPair: number } {
-  const time = new Function('core', 'points', 'cage', 'triangles', 'samples', TIMING_BODY) as TimingFunction;
+export function nodeKernelTiming(core: CoreModule, points: Float64Array, cage: Float64Array, triangles: Int32Array, samples: number, kernel: TimedKernel = 'mvc'): KernelTiming & { cpuNsPerPair: number } {
+  const time = new Function('core', 'points', 'cage', 'triangles', 'samples', 'kernel', TIMING_BODY) as TimingFunction;
   const cpu = process.cpuUsage();
-  const timing = time(core, points, cage, triangles, samples);
+  const timing = time(core, points, cage, triangles, samples, kernel);
   const used = process.cpuUsage(cpu);
   return { ...timing, cpuNsPerPair: ((used.user + used.system) * 1e3) / (timing.allCalls * timing.pairsPerCall) };
 }
@@ -76,12 +91,12 @@ export function nodeKernelTiming(core: CoreModule, points: Float64Array, cage: F
  */
 export async function startPageKernelWorker(page: Page, moduleSource: string, wasm: Uint8Array): Promise<void> {
   const workerSource = `import createCoreModule from './core.mjs';
-    function time(core, points, cage, triangles, samples) {${TIMING_BODY}}
+    function time(core, points, cage, triangles, samples, kernel) {${TIMING_BODY}}
     let core;
     onmessage = async (e) => {
       if (e.data.wasm) { core = await createCoreModule({ wasmBinary: e.data.wasm }); postMessage('ready'); return; }
-      const { points, cage, triangles, samples } = e.data;
-      postMessage(time(core, points, cage, triangles, samples));
+      const { points, cage, triangles, samples, kernel } = e.data;
+      postMessage(time(core, points, cage, triangles, samples, kernel));
     };`;
   // The page is cross-origin isolated (vite.config.ts): a worker script must say it embeds under the same policy.
   const headers = { 'Cross-Origin-Embedder-Policy': 'require-corp', 'Cross-Origin-Resource-Policy': 'same-origin' };
@@ -100,16 +115,16 @@ export async function startPageKernelWorker(page: Page, moduleSource: string, wa
 }
 
 /** One timing in the page's kernel worker (startPageKernelWorker first). */
-export function pageKernelTiming(page: Page, points: Float64Array, cage: Float64Array, triangles: Int32Array, samples: number): Promise<KernelTiming> {
+export function pageKernelTiming(page: Page, points: Float64Array, cage: Float64Array, triangles: Int32Array, samples: number, kernel: TimedKernel = 'mvc'): Promise<KernelTiming> {
   return page.evaluate(
-    ({ points, cage, triangles, samples }) =>
+    ({ points, cage, triangles, samples, kernel }) =>
       new Promise<KernelTiming>((resolve, reject) => {
         const worker = (window as unknown as { benchKernelWorker: Worker }).benchKernelWorker;
         worker.onmessage = (e) => resolve(e.data);
         worker.onerror = (e) => reject(new Error('bench kernel worker: ' + e.message));
-        worker.postMessage({ points: new Float64Array(points), cage: new Float64Array(cage), triangles: new Int32Array(triangles), samples });
+        worker.postMessage({ points: new Float64Array(points), cage: new Float64Array(cage), triangles: new Int32Array(triangles), samples, kernel });
       }),
-    { points: [...points], cage: [...cage], triangles: [...triangles], samples },
+    { points: [...points], cage: [...cage], triangles: [...triangles], samples, kernel },
   );
 }
 

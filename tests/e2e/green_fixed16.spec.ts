@@ -1,6 +1,6 @@
 // Green coordinates in the fixed16 store through the real page: a 60k-vertex torus with a
 // generated cage has more float32 Green coordinates than COMPACT_ABOVE_BYTES, so 'auto' binds it
-// in fixed16 (16-bit fixed point, wasm/src/green/fixed16_coordinates.h) over the workers' chunks.
+// in fixed16 (16-bit fixed point, wasm/src/mvc/fixed16_weights.h) over the workers' chunks.
 // The stretch set before the switch is kept, and the mesh is Σφ v' + Σψ s n' of the stored
 // coordinates for it and for a stretch set afterwards, within fixed16's rounding.
 import { expect, test, type Page } from '@playwright/test';

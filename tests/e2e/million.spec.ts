@@ -2,8 +2,8 @@
 // generated cage (the panel's default target), is bound in the workers and then deformed by a
 // real mouse drag of a cage vertex. Asserted: the rest pose is the input bit for bit (as
 // float32); after the drag the mesh is rest + w_v · δ for the dragged vertex v, with w_v
-// computed here, in Node, by the wasm kernel for a sample of points (within the float16
-// store's bound), and every point moved along δ; the peak memory footprint (page and worker
+// computed here, in Node, by the wasm kernel for a sample of points (within the fixed16
+// store's bound, which 'auto' picks at this size), and every point moved along δ; the peak memory footprint (page and worker
 // wasm heaps plus the JavaScript heaps) stays within 1.2 GB, both as the page reports it in its
 // status line and as measured here with performance.measureUserAgentSpecificMemory() (which
 // counts the page's and workers' JavaScript heaps but not wasm memories, so the wasm heaps the
@@ -97,7 +97,7 @@ test('a 1M-vertex mesh loads, gets a cage, binds and follows a mouse drag; peak 
   expect(state.cage?.source).toBe('generated');
   expect(state.error).toBeNull();
   const status = (await page.locator('#status').textContent()) ?? '';
-  expect(status).toMatch(/bound 1000000×\d+, mean value \([\d.]+ MiB, float16\)/);
+  expect(status).toMatch(/bound 1000000×\d+, mean value \([\d.]+ MiB, fixed16\)/);
   expect(status).toMatch(/peak memory \d+ MiB \(page wasm \d+ MiB, worker wasm [\d +]+ MiB, page JS \d+ MiB\)/);
 
   // Rest pose: the displayed mesh is the file's positions as float32, bit for bit (sampled).
@@ -169,8 +169,10 @@ test('a 1M-vertex mesh loads, gets a cage, binds and follows a mouse drag; peak 
   let worst = 0;
   checked.forEach((p, k) => {
     const w = W[v * checked.length + k];
-    // float16 weight rounding (weight_store.ts) plus float32 rounding of the result.
-    const bound = (2 ** -11 * Math.abs(w) + 2 ** -24) * norm(delta) + 1e-6 * diag;
+    // fixed16 rounding (wasm/src/mvc/fixed16_weights.h: (2^-16 + 2^-13) · M · |δ| with M, the
+    // largest weight of the row in the point's block, at most 1 inside the cage) plus float32
+    // rounding of the result.
+    const bound = (2 ** -16 + 2 ** -13) * norm(delta) + 1e-6 * diag;
     const expected: V3 = [0, 1, 2].map((d) => Math.fround(rest[3 * p + d]) + w * delta[d]) as V3;
     const error = norm(sub(at(shown, k), expected));
     worst = Math.max(worst, error / bound);

@@ -207,6 +207,24 @@ describe('links and sessions made before CageSettings', () => {
     expect(upgradeSession(saved)?.cage.settings).toEqual({ kind: 'faces', value: 300, generator: CAGE_GENERATOR_VERSION });
   });
 
+  it('keeps the Precision of a session, and opens records without it (or with one it does not know) as auto', () => {
+    const shown = {
+      mesh: { origin: { kind: 'sample', id: 'spot' }, mesh: { name: 'spot.obj' } },
+      cage: { name: 'spot_cage', source: 'sample', positions: new Float64Array(12), triangles: new Int32Array(12) },
+      pose: { positions: new Float64Array(12) }, camera: { position: [0, 0, 3], target: [0, 0, 0] }, coordinates: 'mvc', precision: 'float16',
+    } as unknown as ShownState;
+    const saved = sessionOf(shown);
+    expect(saved.precision).toBe('float16');
+    expect(upgradeSession(saved)?.precision).toBe('float16');
+    const older = { ...v1(undefined, 'sample'), version: 4, coordinates: 'mvc' }; // saved before Precision
+    expect(upgradeSession(older)).not.toBeNull();
+    expect(upgradeSession(older)?.precision).toBeUndefined();
+    const unknown = upgradeSession({ ...older, precision: 'float8' });
+    expect(unknown).not.toBeNull();
+    expect(unknown).not.toHaveProperty('precision');
+    expect(upgradeSession({ ...older, precision: 'toString' })).not.toHaveProperty('precision');
+  });
+
   it('opens a version 3 session (before keys) without an animation, and keeps a version 4 one', () => {
     const v3 = { ...v1(undefined, 'sample'), version: 3, coordinates: 'mvc' };
     const opened = upgradeSession(v3)!;

@@ -1,7 +1,7 @@
 // The page's coordinate budget counts what binding will really hold: every row (φ and ψ for
 // Green) in the store chosen for the mesh — the compact stores halve ψ as well as φ, and
 // fixed16 adds its per-block scales — and agrees with the interpolators' own accounting of
-// their heap blocks.
+// their heap blocks, for MVC and Green in every store.
 import { describe, expect, it } from 'vitest';
 import { coordinateBytes } from '../../web/core/coordinate_kind';
 import { COMPACT_ABOVE_BYTES, FIXED16_BLOCK_POINTS, fixed16Bytes } from '../../web/core/weight_store';
@@ -27,7 +27,14 @@ describe('coordinate budget', () => {
 
   it('refuses what does not fit, with the true figure in the message', () => {
     expect(() => coordinateFootprint('green', 1_000_000, 200, 396)).toThrow(/1139 MiB of Green coordinates \(fixed16\), over the 1024 MiB budget/);
-    expect(() => coordinateFootprint('mvc', 1_000_000, 200, 396)).not.toThrow();
+    expect(coordinateFootprint('mvc', 1_000_000, 200, 396)).toEqual({ store: 'fixed16', bytes: 2 * 1_000_000 * 200 + 4 * 977 * 200 });
+  });
+
+  it('counts the store asked for (the panel\'s Precision), and suggests a compact one when float32 does not fit', () => {
+    expect(coordinateFootprint('mvc', 100_000, 300, 596, 'fixed16')).toEqual({ store: 'fixed16', bytes: 2 * 100_000 * 300 + 4 * 98 * 300 });
+    expect(coordinateFootprint('green', 1000, 300, 596, 'float16')).toEqual({ store: 'float16', bytes: 2 * 1000 * 896 });
+    expect(() => coordinateFootprint('mvc', 1_500_000, 200, 396, 'float32')).toThrow(/1144 MiB of float32 weights.*or a compact Precision/);
+    expect(coordinateFootprint('mvc', 1_500_000, 200, 396).store).toBe('fixed16');
   });
 
   it('counts float32 rows at 4 bytes and MVC weights only per cage vertex', () => {
@@ -45,21 +52,19 @@ describe('coordinate budget', () => {
     const mesh = readMeshFile(fixturePath('spot.obj'));
     const cage = readMeshFile(fixturePath('spot_cage200.obj'));
     const n = mesh.positions.length / 3, c = cage.positions.length / 3, t = cage.triangles.length / 3;
-    for (const store of ['float32', 'float16'] as const) {
+    for (const store of ['float32', 'float16', 'fixed16'] as const) {
+      // Besides the coordinates: positions 36·N and scratch 28·C (interpolator.ts; fixed16's
+      // pair list and vectors 52·ceil(C/2), fixed16_rows.ts).
       const mvc = new Interpolator(core, mesh.positions, cage.positions, { store });
-      const green = new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { store });
-      // Besides the coordinates: positions 36·N and scratch 28·C (interpolator.ts), and for
-      // Green its cage, face and vector blocks, 48·C + 40·T (green_float_interpolator.ts).
-      expect(mvc.heapBytes - 36 * n - 28 * c).toBe(coordinateBytes('mvc', n, c, t, store));
-      expect(green.heapBytes - 36 * n - 28 * c - 48 * c - 40 * t).toBe(coordinateBytes('green', n, c, t, store));
+      expect(mvc.heapBytes - 36 * n - (store === 'fixed16' ? 52 * Math.ceil(c / 2) : 28 * c)).toBe(coordinateBytes('mvc', n, c, t, store));
       mvc.dispose();
+      const green = new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { store });
+      // Green's cage, face and vector blocks: 48·C + 40·T besides the φ interpolator's
+      // (green_float_interpolator.ts), 72·C + 40·T + 52·ceil((C + T)/2) in fixed16 (green_fixed16_interpolator.ts).
+      const small = store === 'fixed16' ? 72 * c + 40 * t + 52 * Math.ceil((c + t) / 2) : 28 * c + 48 * c + 40 * t;
+      expect(green.heapBytes - 36 * n - small).toBe(coordinateBytes('green', n, c, t, store));
       green.dispose();
     }
-    // fixed16: positions 36·N and 72·C + 40·T + 52·ceil((C + T)/2) (green_fixed16_interpolator.ts).
-    const green = new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { store: 'fixed16' });
-    expect(green.heapBytes - 36 * n - 72 * c - 40 * t - 52 * Math.ceil((c + t) / 2)).toBe(coordinateBytes('green', n, c, t, 'fixed16'));
-    green.dispose();
-    expect(() => coordinateBytes('mvc', n, c, t, 'fixed16')).toThrow(/Green coordinates only/);
   });
 
   it('lets GreenInterpolator choose its store in auto as the budget does, from φ and ψ together', async () => {
@@ -81,7 +86,7 @@ describe('coordinate budget', () => {
     expect(coordinateFootprint('green', n - 1000, c, t).store).toBe('float32');
   });
 
-  it('binds in equal chunks, eight per worker, of 1,024 to 32,768 points (MVC and Green in float)', () => {
+  it('binds in equal chunks, eight per worker, of 1,024 to 32,768 points (the float stores)', () => {
     for (const [n, workers] of [[500, 2], [17_495, 2], [43_264, 2], [250_000, 2], [1_000_000, 8], [100_000, 3]]) {
       const chunk = bindChunkPoints(n, workers);
       expect(chunk).toBeGreaterThanOrEqual(1024);

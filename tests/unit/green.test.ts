@@ -7,7 +7,8 @@ import { computeGreenCoordinates, computeGreenCoordinatesReference, greenFaceVec
 import { computeWeights } from '../../web/core/mvc';
 import { bindPoints } from '../../web/core/core_handlers';
 import { GreenInterpolator } from '../../web/core/green_interpolator';
-import { COORDINATE_STORES, FIXED16_BLOCK_POINTS } from '../../web/core/weight_store';
+import { pairedRowOrder } from '../../web/core/row_pairing';
+import { ALL_WEIGHT_STORES, FIXED16_BLOCK_POINTS } from '../../web/core/weight_store';
 import { fixturePath, loadCoreForTests } from './support/load_core';
 import { readMeshFile } from '../support/read_mesh';
 
@@ -147,7 +148,7 @@ describe.each(PAIRS)('Green coordinates (wasm) on %s + %s', (meshName, cageName)
     }
     const truth = combine(w64, n, posed, greenFaceVectors(core, cage.positions, posed, cage.triangles));
     const worst: Record<string, number> = {};
-    for (const store of COORDINATE_STORES) {
+    for (const store of ALL_WEIGHT_STORES) {
       const interpolator = new GreenInterpolator(core, points, cage.positions, cage.triangles, { store });
       try {
         expect(interpolator.store).toBe(store);
@@ -166,8 +167,8 @@ describe.each(PAIRS)('Green coordinates (wasm) on %s + %s', (meshName, cageName)
       }
     }
     const figure = (store: string) => `${store} ${(worst[store] / meshDiagonal).toExponential(2)}`;
-    console.log(`${cageName}: worst error vs float64 / diagonal: ${COORDINATE_STORES.map(figure).join(', ')}`);
-    for (const store of COORDINATE_STORES) expect(worst[store]).toBeLessThan(1e-4 * meshDiagonal);
+    console.log(`${cageName}: worst error vs float64 / diagonal: ${ALL_WEIGHT_STORES.map(figure).join(', ')}`);
+    for (const store of ALL_WEIGHT_STORES) expect(worst[store]).toBeLessThan(1e-4 * meshDiagonal);
     // The compact stores do lose precision (they are not silently float32).
     expect(worst.float16).toBeGreaterThan(worst.float32);
     expect(worst.fixed16).toBeGreaterThan(worst.float32);
@@ -248,17 +249,19 @@ describe('Green coordinates (wasm), special cases and oracle', () => {
 });
 
 // float32 within float32 rounding of Σφv' + Σψ s n'; fixed16 within its rounding (the bound in
-// wasm/src/green/fixed16_coordinates.h; 2e-5 of the diagonal on the fixtures' random poses).
-describe.each([['float32', 1e-5], ['fixed16', 1e-4]] as const)('GreenInterpolator (wasm, %s) on spot + spot_cage200', (store, tolerance) => {
+// wasm/src/mvc/fixed16_weights.h; 2e-5 of the diagonal on the fixtures' random poses).
+// 'fixed16, paired': the store's rows in the order the page gives them (row_pairing.ts).
+describe.each([['float32', 1e-5, false], ['fixed16', 1e-4, false], ['fixed16', 1e-4, true]] as const)('GreenInterpolator (wasm, %s, paired rows: %s) on spot + spot_cage200', (store, tolerance, paired) => {
   const mesh = readMeshFile(fixturePath('spot.obj'));
   const cage = readMeshFile(fixturePath('spot_cage200.obj'));
   const n = mesh.positions.length / 3;
   const d = diagonal(mesh.positions);
+  const rowOrder = paired ? pairedRowOrder(cage.positions.length / 3, cage.triangles, true) : undefined;
 
   it('gives Σφv\' + Σψ s n\' for a posed cage, and the same through a drag of a few vertices', async () => {
     const core = await loadCoreForTests();
     const w = computeGreenCoordinates(core, mesh.positions, cage.positions, cage.triangles);
-    const interpolator = new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { store });
+    const interpolator = new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { store, rowOrder });
     try {
       // In two blocks, as the workers deliver them (whole fixed16 blocks: the page's chunks are).
       const half = FIXED16_BLOCK_POINTS * Math.floor(n / 2 / FIXED16_BLOCK_POINTS), rows = w.length / n;
@@ -282,6 +285,13 @@ describe.each([['float32', 1e-5], ['fixed16', 1e-4]] as const)('GreenInterpolato
         const truth = combine(w, n, dragged, greenFaceVectors(core, cage.positions, dragged, cage.triangles));
         expect(worstDifference(during, truth)).toBeLessThan(tolerance * d);
       }
+      // A bad index anywhere in the list is refused before anything changes: the next frame
+      // of the same vertices is still right.
+      const c = cage.positions.length / 3;
+      expect(() => interpolator.moved(Int32Array.from([3, 17, c]), dragged)).toThrow(RangeError);
+      for (const v of moved) dragged[3 * v] += 0.02 * d;
+      const afterRefusal = interpolator.moved(moved, dragged).slice();
+      expect(worstDifference(afterRefusal, combine(w, n, dragged, greenFaceVectors(core, cage.positions, dragged, cage.triangles)))).toBeLessThan(tolerance * d);
       // A full update of a pose that moved a few vertices of the rest cage (the faces around
       // them only have s n' − n ≠ 0; the others are skipped) is still Σφv' + Σψ s n'.
       const partly = cage.positions.slice();
@@ -332,6 +342,14 @@ describe('GreenInterpolator fixed16 store on spot + spot_cage200', () => {
         const expected = selection.reduce((total, v) => total + stored[v * n + p], 0);
         expect(Math.abs(sum[p] - expected)).toBeLessThan(1e-6);
       }
+      // Rows kept in the paired order store every value as they are stored without it.
+      const paired = new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { store: 'fixed16', rowOrder: pairedRowOrder(c, cage.triangles, true) });
+      paired.setCoordinateColumns(0, w, n);
+      expect(paired.copyCoordinates()).toEqual(stored);
+      const pairedSum = new Float32Array(n);
+      paired.sumColumns(selection, pairedSum);
+      expect(pairedSum).toEqual(sum);
+      paired.dispose();
     } finally {
       interpolator.dispose();
     }

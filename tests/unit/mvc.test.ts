@@ -4,7 +4,8 @@
 import { describe, expect, it } from 'vitest';
 import { Interpolator } from '../../web/core/interpolator';
 import { chooseWeightStore, encodeWeights16, weightBytes } from '../../web/core/weight_store';
-import { computeWeights, computeWeights16, computeWeightsReference } from '../../web/core/mvc';
+import { computeWeights, computeWeights16, computeWeightsFixed16, computeWeightsReference } from '../../web/core/mvc';
+import { pairedRowOrder } from '../../web/core/row_pairing';
 import { fixturePath, loadCoreForTests } from './support/load_core';
 import { readMeshFile } from '../support/read_mesh';
 
@@ -169,14 +170,14 @@ describe('computeWeights (wasm) on spot + spot_cage200', () => {
   });
 });
 
-describe.each(['float32', 'float16'] as const)('Interpolator (wasm), %s store', (store) => {
+describe.each(['float32', 'float16', 'fixed16'] as const)('Interpolator (wasm), %s store', (store) => {
   it('assembles blocks from point ranges and gives the input positions bit for bit at rest', async () => {
     const core = await loadCoreForTests();
     const interpolator = new Interpolator(core, mesh.positions, cage.positions, { store });
     try {
       expect(interpolator.store).toBe(store);
-      // Two ranges, as two workers would bind them.
-      const split = 1234;
+      // Two ranges, as two workers would bind them (fixed16: whole 1,024-point blocks).
+      const split = store === 'fixed16' ? 2048 : 1234;
       for (const [first, count] of [[0, split], [split, n - split]]) {
         const block = computeWeights(core, mesh.positions.subarray(3 * first, 3 * (first + count)), cage.positions, cage.triangles);
         interpolator.setWeightColumns(first, block, count);
@@ -188,7 +189,7 @@ describe.each(['float32', 'float16'] as const)('Interpolator (wasm), %s store', 
       const nudged = cage.positions.map((x) => x + 1e-3 * meshDiagonal);
       const moved = interpolator.full(nudged);
       expect(maxAbsDifference(moved, mesh.positions.map((x) => x + 1e-3 * meshDiagonal))).toBeLessThan(2e-6 * meshDiagonal);
-      expect(interpolator.heapBytes).toBeGreaterThanOrEqual((store === 'float16' ? 2 : 4) * n * c);
+      expect(interpolator.heapBytes).toBeGreaterThanOrEqual((store === 'float32' ? 4 : 2) * n * c);
     } finally {
       interpolator.dispose();
     }
@@ -199,8 +200,8 @@ describe.each(['float32', 'float16'] as const)('Interpolator (wasm), %s store', 
     const weights = computeWeights(core, mesh.positions, cage.positions, cage.triangles);
     const reference = computeWeightsReference(core, mesh.positions, cage.positions, cage.triangles);
     const interpolator = new Interpolator(core, mesh.positions, cage.positions, { store });
-    // float32 weights agree with the kernel's own weights to float rounding; float16 to the bound of weight_store.ts.
-    const tolerance = store === 'float16' ? 1e-4 : 2e-6;
+    // float32 weights agree with the kernel's own weights to float rounding; float16 and fixed16 to the bounds of weight_store.ts.
+    const tolerance = store === 'float32' ? 2e-6 : 1e-4;
     try {
       interpolator.setWeightColumns(0, weights, n);
       const next = random(77);
@@ -218,7 +219,14 @@ describe.each(['float32', 'float16'] as const)('Interpolator (wasm), %s store', 
       interpolator.beginMoved(posed);
       const again = interpolator.moved(new Int32Array([5]), posed);
       expect(maxAbsDifference(again, full)).toBe(0);
-      expect(() => interpolator.moved(new Int32Array([c]), posed)).toThrow(RangeError);
+      // A bad index anywhere in the list is refused before anything changes: vertex 5 before
+      // it still moves in the next frame (it used to stay marked as seen, and be skipped).
+      expect(() => interpolator.moved(new Int32Array([5, c]), posed)).toThrow(RangeError);
+      const nudged = posed.slice();
+      nudged[15] += 0.02 * meshDiagonal;
+      const afterRefusal = interpolator.moved(new Int32Array([5]), nudged).slice();
+      expect(maxAbsDifference(afterRefusal, combine(reference, n, nudged))).toBeLessThan(tolerance * meshDiagonal);
+      expect(maxAbsDifference(afterRefusal, full)).toBeGreaterThan(1e-3 * meshDiagonal);
       // Back at rest: exact again.
       expect(interpolator.full(cage.positions)).toEqual(Float32Array.from(mesh.positions));
     } finally {
@@ -229,12 +237,13 @@ describe.each(['float32', 'float16'] as const)('Interpolator (wasm), %s store', 
 });
 
 describe('weight store choice', () => {
-  it('keeps float32 up to 128 MiB of float32 weights and picks float16 above, unless told', () => {
+  it('keeps float32 up to 128 MiB of float32 weights and picks fixed16 above, unless told', () => {
     expect(chooseWeightStore(100_000, 300)).toBe('float32');
-    expect(chooseWeightStore(1_000_000, 200)).toBe('float16');
+    expect(chooseWeightStore(1_000_000, 200)).toBe('fixed16');
     expect(chooseWeightStore(1_000_000, 200, 'float32')).toBe('float32');
     expect(chooseWeightStore(10, 10, 'float16')).toBe('float16');
     expect(weightBytes(1_000_000, 200, 'float16')).toBe(400_000_000);
+    expect(weightBytes(1_000_000, 200, 'fixed16')).toBe(400_000_000 + 4 * 977 * 200);
   });
 
   it('stores float16 blocks as given and refuses them for a float32 store', async () => {
@@ -260,6 +269,60 @@ describe('weight store choice', () => {
     } finally {
       f16.dispose();
       f32.dispose();
+    }
+  });
+
+  it('stores fixed16 chunks quantized where they were computed exactly as float32 blocks quantized in place', async () => {
+    const core = await loadCoreForTests();
+    const inPlace = new Interpolator(core, mesh.positions, cage.positions, { store: 'fixed16' });
+    const fromChunks = new Interpolator(core, mesh.positions, cage.positions, { store: 'fixed16', filledByBlocks: true });
+    const f16 = new Interpolator(core, mesh.positions, cage.positions, { store: 'float16' });
+    try {
+      inPlace.setWeightColumns(0, computeWeights(core, mesh.positions, cage.positions, cage.triangles), n);
+      // Three chunks as workers send them: two whole blocks, then the partial last one.
+      for (const [first, count] of [[0, 1024], [1024, 1024], [2048, n - 2048]]) {
+        const chunk = computeWeightsFixed16(core, mesh.positions.subarray(3 * first, 3 * (first + count)), cage.positions, cage.triangles);
+        expect(chunk).toBeInstanceOf(Int16Array);
+        fromChunks.setWeightColumns(first, chunk, count);
+      }
+      const posed = cage.positions.map((x, i) => x + (i % 7) * 0.01);
+      expect(fromChunks.full(posed)).toEqual(inPlace.full(posed).slice());
+      // Rows paired by cage adjacency (row_pairing.ts): chunks quantized in that order give the
+      // store quantized in place in it; each weight is stored exactly as without the order (the
+      // influence view reads the same values), and a drag still gives the reference mesh.
+      const rowOrder = pairedRowOrder(c, cage.triangles, false);
+      const pairedInPlace = new Interpolator(core, mesh.positions, cage.positions, { store: 'fixed16', rowOrder });
+      const paired = new Interpolator(core, mesh.positions, cage.positions, { store: 'fixed16', filledByBlocks: true, rowOrder });
+      try {
+        pairedInPlace.setWeightColumns(0, computeWeights(core, mesh.positions, cage.positions, cage.triangles), n);
+        for (const [first, count] of [[0, 2048], [2048, n - 2048]]) {
+          paired.setWeightColumns(first, computeWeightsFixed16(core, mesh.positions.subarray(3 * first, 3 * (first + count)), cage.positions, cage.triangles, undefined, rowOrder), count);
+        }
+        expect(paired.full(posed)).toEqual(pairedInPlace.full(posed).slice());
+        const columns = [0, 7, c - 1], a = new Float32Array(n), b = new Float32Array(n);
+        paired.sumColumns(columns, a);
+        inPlace.sumColumns(columns, b);
+        expect(a).toEqual(b);
+        const reference = computeWeightsReference(core, mesh.positions, cage.positions, cage.triangles);
+        expect(maxAbsDifference(paired.full(posed), combine(reference, n, posed))).toBeLessThan(1e-4 * meshDiagonal);
+        paired.beginMoved(posed);
+        const dragged = posed.slice();
+        const group = Int32Array.from([rowOrder[0], rowOrder[1], rowOrder[2], 11]);
+        for (const v of group) dragged[3 * v + 1] += 0.05 * meshDiagonal;
+        expect(maxAbsDifference(paired.moved(group, dragged), combine(reference, n, dragged))).toBeLessThan(1e-4 * meshDiagonal);
+        expect(() => new Interpolator(core, mesh.positions, cage.positions, { store: 'fixed16', rowOrder: new Int32Array(c) })).toThrow(/permutation/);
+      } finally {
+        pairedInPlace.dispose();
+        paired.dispose();
+      }
+      // A chunk must start a block and be whole blocks unless it ends the mesh; the float16 store takes no chunks.
+      const chunk = computeWeightsFixed16(core, mesh.positions.subarray(3 * 1000, 3 * 2024), cage.positions, cage.triangles);
+      expect(() => inPlace.setWeightColumns(1000, chunk, 1024)).toThrow(/whole blocks of 1024/);
+      expect(() => f16.setWeightColumns(0, computeWeightsFixed16(core, mesh.positions, cage.positions, cage.triangles), n)).toThrow(/fixed16/);
+    } finally {
+      inPlace.dispose();
+      fromChunks.dispose();
+      f16.dispose();
     }
   });
 });

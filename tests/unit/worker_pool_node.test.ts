@@ -11,6 +11,10 @@ import { handleRequest } from '../../web/core/core_handlers';
 import type { CoreReply, CoreRequest } from '../../web/core/worker_protocol';
 import { nodeCoreEndpoint, nodeCorePool } from '../../web/cli/node_endpoint';
 import { computeWeights, computeWeights16 } from '../../web/core/mvc';
+import { computeGreenCoordinates } from '../../web/core/green';
+import { Interpolator } from '../../web/core/interpolator';
+import { GreenInterpolator } from '../../web/core/green_interpolator';
+import { pairedRowOrder } from '../../web/core/row_pairing';
 import { fixturePath, loadCoreForTests } from './support/load_core';
 import { readMeshFile } from '../support/read_mesh';
 
@@ -68,6 +72,52 @@ describe('CoreWorkerPool over Node worker_threads', () => {
       expect(assembled).toEqual(store === 'float16' ? expected16 : expected);
       expect(larger).toBe(1); // only the short last chunk, and it came in a reused buffer
     }
+  });
+
+  it('binds fixed16 chunks quantized in the workers into the same store as float32 blocks quantized in place (MVC and Green)', async () => {
+    const core = await loadCoreForTests();
+    const posed = cage.positions.map((x, i) => x * (1 + 0.05 * (i % 3)) + 0.01 * (i % 7));
+    // Spot's 2,930 points in chunks of 1,024 (whole scale blocks) and a short last one, buffers reused.
+    const mvcInPlace = new Interpolator(core, mesh.positions, cage.positions, { store: 'fixed16' });
+    mvcInPlace.setWeightColumns(0, computeWeights(core, mesh.positions, cage.positions, cage.triangles), n);
+    const mvc = new Interpolator(core, mesh.positions, cage.positions, { store: 'fixed16', filledByBlocks: true });
+    await pool.bindChunks<Int16Array>(mesh.positions, cage.positions, cage.triangles, {
+      chunkPoints: 1024,
+      store: 'fixed16',
+      reuseBlocks: true,
+      consume: (chunk) => {
+        expect(chunk.weights).toBeInstanceOf(Int16Array);
+        mvc.setWeightColumns(chunk.firstPoint, chunk.weights, chunk.pointCount);
+        chunk.weights.fill(7); // what consume leaves in a buffer must not reach a later block
+      },
+    });
+    expect(mvc.full(posed)).toEqual(mvcInPlace.full(posed).slice());
+    const greenInPlace = new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { store: 'fixed16' });
+    greenInPlace.setCoordinateColumns(0, computeGreenCoordinates(core, mesh.positions, cage.positions, cage.triangles), n);
+    const green = new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { store: 'fixed16', filledByBlocks: true });
+    await pool.bindChunks<Int16Array>(mesh.positions, cage.positions, cage.triangles, {
+      kind: 'green',
+      chunkPoints: 1024,
+      store: 'fixed16',
+      reuseBlocks: true,
+      consume: (chunk) => green.setCoordinateColumns(chunk.firstPoint, chunk.weights, chunk.pointCount),
+    });
+    expect(green.full(posed)).toEqual(greenInPlace.full(posed).slice());
+    // Rows in the page's paired order (row_pairing.ts): the workers quantize in it.
+    const rowOrder = pairedRowOrder(c, cage.triangles, true);
+    const pairedInPlace = new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { store: 'fixed16', rowOrder });
+    pairedInPlace.setCoordinateColumns(0, computeGreenCoordinates(core, mesh.positions, cage.positions, cage.triangles), n);
+    const paired = new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { store: 'fixed16', filledByBlocks: true, rowOrder });
+    await pool.bindChunks<Int16Array>(mesh.positions, cage.positions, cage.triangles, {
+      kind: 'green',
+      chunkPoints: 1024,
+      store: 'fixed16',
+      rowOrder,
+      reuseBlocks: true,
+      consume: (chunk) => paired.setCoordinateColumns(chunk.firstPoint, chunk.weights, chunk.pointCount),
+    });
+    expect(paired.full(posed)).toEqual(pairedInPlace.full(posed).slice());
+    for (const i of [mvcInPlace, mvc, greenInPlace, green, pairedInPlace, paired]) i.dispose();
   });
 
   it('lays a point-major chunk out as the transpose of the element-major one', async () => {

@@ -8,7 +8,6 @@
 #include "green/green_cage.h"
 #include "green/green_coordinates.h"
 #include "green/green_interpolate.h"
-#include "green/fixed16_coordinates.h"
 #include "green/green_reference.h"
 
 extern "C" {
@@ -54,32 +53,6 @@ EMSCRIPTEN_KEEPALIVE void cd_green_add_face_columns16(const uint16_t* psi, doubl
                                                       const int32_t* faces, int faceCount, const double* vectors,
                                                       float* out) {
   cagedeform::addFaceColumns16(psi, psiScale, pointCount, faces, faceCount, vectors, out);
-}
-
-// The fixed16 store of Green coordinates (fixed16_coordinates.h): sizes, quantizing a block of
-// rows, reading rows back, and the per-frame pass.
-EMSCRIPTEN_KEEPALIVE double cd_fixed16_code_count(int pointCount, int rowCount) {
-  return static_cast<double>(cagedeform::fixed16CodeCount(pointCount, rowCount));
-}
-EMSCRIPTEN_KEEPALIVE double cd_fixed16_scale_count(int pointCount, int rowCount) {
-  return static_cast<double>(cagedeform::fixed16ScaleCount(pointCount, rowCount));
-}
-EMSCRIPTEN_KEEPALIVE int cd_fixed16_block_points() { return cagedeform::kFixed16BlockPoints; }
-// 1 when written, 0 when the point range breaks the block alignment (nothing written).
-EMSCRIPTEN_KEEPALIVE int cd_fixed16_quantize(const float* values, int rowStride, int firstRow, int rows, int firstPoint,
-                                             int count, int pointCount, int rowCount, int16_t* codes, float* scales) {
-  return cagedeform::quantizeFixed16(values, rowStride, firstRow, rows, firstPoint, count, pointCount, rowCount, codes,
-                                     scales);
-}
-EMSCRIPTEN_KEEPALIVE void cd_fixed16_dequantize(const int16_t* codes, const float* scales, int pointCount, int rowCount,
-                                                int firstRow, int rows, float* out) {
-  cagedeform::dequantizeFixed16(codes, scales, pointCount, rowCount, firstRow, rows, out);
-}
-// out = base + Σ over pairs (pairs may be null).
-EMSCRIPTEN_KEEPALIVE void cd_fixed16_add_pairs(const int16_t* codes, const float* scales, int pointCount, int rowCount,
-                                               const int32_t* pairs, int pairCount, const double* vectors,
-                                               const float* base, float* out) {
-  cagedeform::addFixed16Pairs(codes, scales, pointCount, rowCount, pairs, pairCount, vectors, base, out);
 }
 
 }  // extern "C"

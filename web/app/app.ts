@@ -8,6 +8,7 @@ import type { CoreWorkerPool } from '../core/worker_pool';
 import { decodeShareLink, applyDisplacement, applyKeys } from '../core/share_link';
 import { cageSettingsProblem, type CageSettings } from '../core/cage';
 import { COORDINATE_LABELS, DEFAULT_COORDINATE_KIND, isCoordinateKind, type CoordinateKind } from '../core/coordinate_kind';
+import type { WeightStoreChoice } from '../core/weight_store';
 import { Viewer } from './viewer';
 import { StatusLine } from './status_line';
 import { MessageBanner } from './message_banner';
@@ -73,6 +74,8 @@ export class App {
   private readyWaiters: (() => void)[] = [];
   /** The coordinates the next bind uses (the shown scene's, once one is shown). */
   coordinates: CoordinateKind = DEFAULT_COORDINATE_KIND;
+  /** The weight store the next bind asks for (the panel's Precision; 'auto' picks by size, weight_store.ts). */
+  precision: WeightStoreChoice = 'auto';
 
   constructor(
     readonly core: CoreModule,
@@ -152,6 +155,7 @@ export class App {
       upAxisChanged: (axis) => this.upAxisChanged(axis),
       cageVisibility: (on) => this.display.setCageVisible(on),
       coordinatesChanged: (kind) => void this.setCoordinates(kind),
+      precisionChanged: (choice) => void this.setPrecision(choice),
       influenceVisibility: (on) => this.display.setInfluenceVisible(on),
     });
     this.interaction = new CageInteraction({
@@ -264,7 +268,16 @@ export class App {
           : await this.loader.meshReference(saved.mesh, 'The saved session', task);
       task.check();
       const cage = cageOfSession(saved);
-      await this.install(mesh, cage, task, saved.coordinates);
+      const precision = this.precision;
+      this.precision = saved.precision ?? 'auto';
+      this.panel.showPrecision(this.precision);
+      try {
+        await this.install(mesh, cage, task, saved.coordinates);
+      } catch (error) {
+        this.precision = precision; // what was shown stays, with its precision
+        this.panel.showPrecision(precision);
+        throw error;
+      }
       if (saved.pose.pose.length === cage.positions.length) this.editor.show(saved.pose);
       if (saved.animation) this.animation.restore(saved.animation, 'The saved session');
       if (saved.camera) this.setCamera(saved.camera);
@@ -311,6 +324,21 @@ export class App {
     return done;
   }
 
+  /**
+   * Sets the weight store (the panel's Precision) and binds again, keeping the pose, as a
+   * switch of coordinates does; on failure or cancel the previous choice stays.
+   */
+  async setPrecision(choice: WeightStoreChoice): Promise<boolean> {
+    if (choice === this.precision) return true;
+    const previous = this.precision;
+    this.precision = choice;
+    if (!this.scene) return true;
+    const done = await this.rebind(choice === 'auto' ? 'Binding with the automatic precision' : `Binding with ${choice} weights`);
+    if (!done) this.precision = previous;
+    this.panel.showPrecision(this.precision);
+    return done;
+  }
+
   private checkedPanelSettings(): CageSettings {
     const settings = this.panel.cageSettings();
     const problem = cageSettingsProblem(settings);
@@ -320,7 +348,7 @@ export class App {
 
   /** Binds the mesh to the cage (the one path every bind takes) and, once ready, shows it. */
   private async install(mesh: MeshDocument, cage: CageDocument, task: Task, kind = this.coordinates): Promise<void> {
-    const scene = await bindScene({ core: this.core, pool: this.pool, status: this.status, checks: this.checks }, mesh, cage, task, kind);
+    const scene = await bindScene({ core: this.core, pool: this.pool, status: this.status, checks: this.checks }, mesh, cage, task, kind, this.precision);
     this.show(scene);
   }
 
@@ -383,7 +411,7 @@ export class App {
     scene.deformer.flush();
     const animation = this.animator.state();
     return {
-      mesh: scene.mesh, cage: scene.cage, pose: scene.deformer.pose.snapshot(), camera: this.camera(), coordinates: scene.kind,
+      mesh: scene.mesh, cage: scene.cage, pose: scene.deformer.pose.snapshot(), camera: this.camera(), coordinates: scene.kind, precision: this.precision,
       animation: animation.keys.length > 0 ? animation : undefined,
     };
   }

@@ -35,6 +35,8 @@ export interface CageAppHook {
   view(): { eye: [number, number, number]; direction: [number, number, number] };
   /** The coordinates the shown mesh is bound with ('mvc' or 'green'), or null. */
   coordinates(): 'mvc' | 'green' | null;
+  /** The weight store the shown mesh is bound in ('float32', 'float16' or 'fixed16'), or null. */
+  weightStore(): string | null;
   /**
    * A copy of the shown mesh's coordinates, row-major by cage element: MVC weights (C rows of
    * N) or Green φ then ψ (C + T rows of N); null when nothing is shown.
@@ -125,6 +127,7 @@ export function createAutomationHook(started: Promise<App>): CageAppHook {
       return { eye: [eye.x, eye.y, eye.z], direction: [direction.x, direction.y, direction.z] };
     },
     coordinates: () => app.scene?.kind ?? null,
+    weightStore: () => app.scene?.interpolator.store ?? null,
     coordinateValues: () => {
       const scene = app.scene;
       if (!scene) return null;

@@ -5,6 +5,7 @@ import type { CageQualityReport } from '../core/worker_protocol';
 import type { CageSettings } from '../core/cage';
 import type { PoseSnapshot } from './cage_pose';
 import type { CoordinateKind } from '../core/coordinate_kind';
+import type { WeightStoreChoice } from '../core/weight_store';
 import type { AnimationState } from './animation/animator';
 
 export type MeshOrigin =
@@ -56,6 +57,8 @@ export interface ShownState {
   camera: CameraState;
   /** The coordinates the mesh is bound with. */
   coordinates: CoordinateKind;
+  /** The Precision asked for (the weight store; 'auto' by size). Sessions record it; links do not (it is this machine's choice). */
+  precision: WeightStoreChoice;
   /** Keys, settings and playhead, when there are keys. */
   animation?: AnimationState;
 }

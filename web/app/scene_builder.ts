@@ -4,10 +4,11 @@
 import type { CoreModule } from '../core/wasm_module';
 import type { BlockValues, CoreWorkerPool } from '../core/worker_pool';
 import { Interpolator } from '../core/interpolator';
-import { FIXED16_BLOCK_POINTS, type CoordinateStore } from '../core/weight_store';
+import { FIXED16_BLOCK_POINTS, type WeightStore, type WeightStoreChoice } from '../core/weight_store';
+import { pairedRowOrder } from '../core/row_pairing';
 import { GreenInterpolator } from '../core/green_interpolator';
 import type { Deformation } from '../core/deformation';
-import { COORDINATE_LABELS, chooseCoordinateStore, coordinateBytes, mvcWeightStore, type CoordinateKind } from '../core/coordinate_kind';
+import { COORDINATE_LABELS, chooseCoordinateStore, chunkStore, coordinateBytes, type CoordinateKind } from '../core/coordinate_kind';
 import { CagePose } from './cage_pose';
 import { Deformer } from './deformer';
 import { MeshView } from './mesh_view';
@@ -22,7 +23,8 @@ import type { CageCheckCache } from './cage_check_cache';
 export const WEIGHT_BUDGET_BYTES = 1024 * 1024 * 1024;
 
 /**
- * The store and bytes of the coordinates binding `pointCount` vertices would hold.
+ * The store and bytes of the coordinates binding `pointCount` vertices would hold, in the
+ * store asked for ('auto': the one weight_store.ts picks for the size).
  * @throws Error (a message for the user) when they exceed WEIGHT_BUDGET_BYTES
  */
 export function coordinateFootprint(
@@ -30,15 +32,16 @@ export function coordinateFootprint(
   pointCount: number,
   cageVertexCount: number,
   cageTriangleCount: number,
-): { store: CoordinateStore; bytes: number } {
-  const store = chooseCoordinateStore(kind, pointCount, cageVertexCount, cageTriangleCount);
+  choice: WeightStoreChoice = 'auto',
+): { store: WeightStore; bytes: number } {
+  const store = chooseCoordinateStore(kind, pointCount, cageVertexCount, cageTriangleCount, choice);
   const bytes = coordinateBytes(kind, pointCount, cageVertexCount, cageTriangleCount, store);
   if (bytes > WEIGHT_BUDGET_BYTES) {
     const what = kind === 'green' ? `Green coordinates (${store})` : `${store} weights`;
     throw new Error(
       `Binding ${pointCount.toLocaleString('en')} vertices to ${cageVertexCount} cage vertices needs ` +
         `${(bytes / 2 ** 20).toFixed(0)} MiB of ${what}, over the ${WEIGHT_BUDGET_BYTES / 2 ** 20} MiB budget. ` +
-        `Use a coarser cage (fewer target faces)${kind === 'green' ? ' or mean value coordinates' : ''}.`,
+        `Use a coarser cage (fewer target faces)${kind === 'green' ? ' or mean value coordinates' : ''}${choice === 'float32' ? ', or a compact Precision' : ''}.`,
     );
   }
   return { store, bytes };
@@ -79,12 +82,13 @@ export async function bindScene(
   cage: CageDocument,
   task: Task,
   kind: CoordinateKind = 'mvc',
+  storeChoice: WeightStoreChoice = 'auto',
 ): Promise<Scene> {
   const { core, pool, status, checks } = context;
   const mesh = meshDoc.mesh;
   const pointCount = mesh.positions.length / 3;
   const cageCount = cage.positions.length / 3;
-  const { store, bytes } = coordinateFootprint(kind, pointCount, cageCount, cage.triangles.length / 3);
+  const { store, bytes } = coordinateFootprint(kind, pointCount, cageCount, cage.triangles.length / 3, storeChoice);
   // The cage check runs beside the binding, in one worker (bindChunks gives that worker no
   // chunks until it is done); binding the same mesh and cage again reuses its report.
   let known = checks.find(mesh, cage);
@@ -120,18 +124,19 @@ export async function bindScene(
   let interpolator: (Deformation & { dispose(): void }) | undefined;
   let shownAt = -Infinity;
   const label = `Binding ${pointCount.toLocaleString('en')} vertices to ${cageCount} cage vertices (${COORDINATE_LABELS[kind]} coordinates)`;
+  // fixed16 keeps edge-adjacent rows side by side, so a drag of connected vertices reads fewer row pairs.
+  const rowOrder = store === 'fixed16' ? pairedRowOrder(cageCount, cage.triangles, kind === 'green') : undefined;
   const binding = pool.bindChunks<BlockValues>(mesh.positions, cage.positions, cage.triangles, {
     kind,
-    // MVC blocks come in the store's own format, converted in the workers (half the bytes in
-    // flight, and this thread only copies them into place); Green's are converted here (ψ
-    // scaling, or fixed16 quantization, green_interpolator.ts).
-    store: kind === 'mvc' ? mvcWeightStore(store) : 'float32',
+    rowOrder,
+    // Blocks come in the store's own format, converted or quantized in the workers (half the
+    // bytes in flight, and this thread only copies them into place).
+    store: chunkStore(kind, store),
     chunkPoints: bindChunkPoints(pointCount, pool.size, store === 'fixed16'),
     reuseBlocks: true, // consume copies each block into the interpolator's heap
     consume: (block) => {
       task.check();
       if (interpolator instanceof GreenInterpolator) {
-        if (!(block.weights instanceof Float32Array)) throw new Error('Green coordinates arrive as float32');
         interpolator.setCoordinateColumns(block.firstPoint, block.weights, block.pointCount);
       } else (interpolator as Interpolator).setWeightColumns(block.firstPoint, block.weights, block.pointCount);
     },
@@ -150,8 +155,8 @@ export async function bindScene(
   try {
     interpolator =
       kind === 'green'
-        ? new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { store, filledByBlocks: true })
-        : new Interpolator(core, mesh.positions, cage.positions, { store: mvcWeightStore(store), filledByBlocks: true });
+        ? new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { store, filledByBlocks: true, rowOrder })
+        : new Interpolator(core, mesh.positions, cage.positions, { store, filledByBlocks: true, rowOrder });
     await binding;
     task.check();
     // The binding itself (workers computing, blocks arriving) as a User Timing entry, so tools

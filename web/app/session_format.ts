@@ -3,12 +3,15 @@
 //   1: cage.params = { sparseness?, targetFaces? } for generated cages
 //   2: cage.settings = CageSettings
 //   3: coordinates = CoordinateKind (older records open with mean value coordinates)
-//   4: animation = { settings, playhead, keys } (optional)
+//   4: animation = { settings, playhead, keys } (optional); precision = WeightStoreChoice
+//      (optional, added later: records without it, or with a value this version does not
+//      know, open with 'auto')
 // Generated cages' settings name their generator version (CageSettings.generator); records of
 // versions 1-3 predate the tighter cages (generator 1), version 4 records without it are
 // generator 2 (records are written with it since generator 3). The cage itself is stored, so this matters for links made from a restored session.
 import { CAGE_GENERATOR_VERSION, cageSettingsFromLegacy, cageSettingsProblem, withCageGenerator, type CageSettings } from '../core/cage';
 import { DEFAULT_COORDINATE_KIND, isCoordinateKind, type CoordinateKind } from '../core/coordinate_kind';
+import { WEIGHT_STORE_CHOICE_LABELS, type WeightStoreChoice } from '../core/weight_store';
 import type { PoseSnapshot } from './cage_pose';
 import type { CageDocument, CageSource, ShownState } from './documents';
 import type { AnimationState } from './animation/animator';
@@ -35,6 +38,8 @@ export interface SavedSession {
   pose: PoseSnapshot;
   camera?: SavedCamera;
   coordinates: CoordinateKind;
+  /** The panel's Precision; absent means 'auto'. */
+  precision?: WeightStoreChoice;
   /** Keys are validated when restored (Animator.restore), like a link's. */
   animation?: AnimationState;
   savedAt: number;
@@ -55,6 +60,7 @@ export function sessionOf(state: ShownState): SavedSession {
     pose: state.pose,
     camera: { position: camera.position, target: camera.target, up: camera.up ?? [0, 1, 0] },
     coordinates: state.coordinates,
+    precision: state.precision,
     animation: state.animation,
     savedAt: Date.now(),
   };
@@ -84,7 +90,9 @@ export function upgradeSession(stored: unknown): SavedSession | null {
   if (!isCoordinateKind((record as { coordinates?: unknown }).coordinates)) return null;
   const cage = withGenerator(record.cage, 2);
   if (cage.settings !== undefined && cageSettingsProblem(cage.settings)) return null;
-  return { ...record, cage } as unknown as SavedSession;
+  const { precision, ...rest } = record as { precision?: unknown };
+  const known = typeof precision === 'string' && Object.hasOwn(WEIGHT_STORE_CHOICE_LABELS, precision);
+  return { ...rest, cage, ...(known ? { precision } : {}) } as unknown as SavedSession;
 }
 
 /** The stored cage with its settings' generator version filled in when absent. */

@@ -36,7 +36,7 @@ export async function bindCommand(args: string[]): Promise<object> {
   const kind = coordinatesOption(values.coordinates);
   const workers = numberOption(values.workers, 'workers', 1, 64) ?? Math.min(availableParallelism(), 8);
   const pool = nodeCorePool(Math.floor(workers));
-  const warm = pool.warmUp();
+  const warm = pool.warmUp(kind);
   warm.catch(() => undefined); // awaited below; a failure is reported there
   let file: Awaited<ReturnType<typeof open>> | undefined;
   let start = performance.now();

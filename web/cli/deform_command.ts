@@ -9,6 +9,8 @@ import { nodeCorePool } from './node_endpoint';
 import { prepareCage } from './prepare_cage';
 import { Interpolator } from '../core/interpolator';
 import { GreenInterpolator } from '../core/green_interpolator';
+import { chunkStore } from '../core/coordinate_kind';
+import type { BlockValues } from '../core/worker_pool';
 import { coordinatesOption } from './bind_command';
 import { writeObj } from '../core/obj_writer';
 
@@ -36,9 +38,10 @@ export async function deformCommand(args: string[]): Promise<object> {
   try {
     const pool = nodeCorePool(Math.min(availableParallelism(), 8));
     try {
-      await pool.bindChunks(mesh.positions, cage.positions, cage.triangles, {
+      await pool.bindChunks<BlockValues>(mesh.positions, cage.positions, cage.triangles, {
         kind,
-        chunkPoints: 8192,
+        chunkPoints: 8192, // whole fixed16 blocks
+        store: chunkStore(kind, interpolator.store), // compact chunks are converted in the workers
         reuseBlocks: true, // copied into the interpolator's heap
         consume: (chunk) =>
           interpolator instanceof GreenInterpolator

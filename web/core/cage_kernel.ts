@@ -5,6 +5,7 @@
 // them back point-major instead (transposed in the wasm heap, cd_transpose_f32).
 import type { CoreModule } from './wasm_module';
 import { check, readInto, withHeap, type HeapScope } from './wasm_heap';
+import { fixed16ChunkLayout } from './weight_store';
 
 export type CageKernel =
   | '_cd_mvc_weights'
@@ -43,25 +44,49 @@ export function runCageKernel<T extends Float32Array | Float64Array>(
 }
 
 /**
- * A float32 kernel's element-major result as the float16 weight store's codes
- * (weight_store.ts), converted in the wasm heap right after the call, so the float32 block is
- * never copied out (half the bytes leave the heap); laid in `into` when it is large enough (readInto).
+ * A float32 kernel's element-major result in a compact store, converted in the wasm heap right
+ * after the call, so the float32 block is never copied out (half the bytes leave the heap):
+ * 'float16', the float16 store's codes; 'fixed16', a chunk of the fixed16 store
+ * (weight_store.ts fixed16ChunkLayout: codes, then the scales of its own blocks — so the points
+ * must start a scale block in the caller's store: the caller's chunks are block-aligned; its
+ * rows in `rowOrder`, the store's, when given: row_pairing.ts). Laid in `into` when it is large
+ * enough (readInto).
  */
-export function runCageKernel16(
+export function runCageKernelEncoded<S extends 'float16' | 'fixed16'>(
   core: CoreModule,
   kernel: '_cd_mvc_weights' | '_cd_green_coordinates',
   rows: (cageVertexCount: number, cageTriangleCount: number) => number,
   what: string,
+  store: S,
   points: Float64Array,
   cageVertices: Float64Array,
   cageTriangles: Int32Array,
   into?: ArrayBuffer,
-): Uint16Array {
-  return callKernel(core, kernel, rows, 4, what, points, cageVertices, cageTriangles, (heap, out, values) => {
+  rowOrder?: Int32Array,
+): S extends 'float16' ? Uint16Array : Int16Array {
+  type Result = S extends 'float16' ? Uint16Array : Int16Array;
+  return callKernel(core, kernel, rows, 4, what, points, cageVertices, cageTriangles, (heap, out, values, rowCount, pointCount) => {
+    if (store === 'fixed16') return quantizeInHeap(core, heap, out, rowCount, pointCount, into, rowOrder) as Result;
     const codes = heap.alloc(2 * values);
     core._cd_floats_to_weights16(out, values, codes);
-    return readInto(core, Uint16Array, codes, values, into);
+    return readInto(core, Uint16Array, codes, values, into) as Result;
   });
+}
+
+/** The fixed16 chunk (as runCageKernelEncoded gives it) of float32 rows already computed: R rows of `pointCount`, element-major. */
+export function quantizeChunk(core: CoreModule, values: Float32Array, rowCount: number, pointCount: number, into?: ArrayBuffer, rowOrder?: Int32Array): Int16Array {
+  if (values.length !== rowCount * pointCount) throw new RangeError(`${rowCount} rows of ${pointCount} points need ${rowCount * pointCount} values, got ${values.length}`);
+  return withHeap(core, (heap) => quantizeInHeap(core, heap, heap.copyIn(values), rowCount, pointCount, into, rowOrder));
+}
+
+function quantizeInHeap(core: CoreModule, heap: HeapScope, values: number, rowCount: number, pointCount: number, into?: ArrayBuffer, rowOrder?: Int32Array): Int16Array {
+  if (rowOrder && rowOrder.length !== rowCount) throw new RangeError(`a row order for ${rowCount} rows has ${rowOrder.length}`);
+  const layout = fixed16ChunkLayout(pointCount, rowCount);
+  const chunk = heap.alloc(layout.bytes);
+  // The order is trusted by the wasm core: web/core/fixed16_rows.ts checks it is a permutation where the store is made.
+  const order = rowOrder ? heap.copyIn(rowOrder) : 0;
+  core._cd_fixed16_quantize(values, pointCount, 0, rowCount, rowCount, pointCount, chunk, 2 * pointCount, chunk + layout.scaleOffset, rowCount, order);
+  return readInto(core, Int16Array, chunk, layout.bytes / 2, into);
 }
 
 /** Copies the inputs in, runs the kernel into a heap block and lets `take` read it, all in one heap scope. */

@@ -4,7 +4,7 @@
 //          invariant: x' = Σ w_c v'_c
 //   green: Green coordinates (Lipman et al. 2008), one φ per cage vertex then one ψ per cage
 //          face — conformal-ish, detail keeps its shape: x' = Σ φ_c v'_c + Σ ψ_t s_t n'_t
-import { COMPACT_ABOVE_BYTES, bytesPerWeight, chooseWeightStore, fixed16Bytes, type CoordinateStore, type CoordinateStoreChoice, type WeightStore } from './weight_store';
+import { chooseWeightStore, weightBytes, type WeightStore, type WeightStoreChoice } from './weight_store';
 
 export type CoordinateKind = 'mvc' | 'green';
 
@@ -33,34 +33,27 @@ export function coordinateColumns(kind: CoordinateKind, cageVertexCount: number,
 }
 
 /**
- * Bytes of the coordinate matrix held for N points: every row in `store` — for Green, φ and ψ
- * share the store (green_interpolator.ts), so float16 and fixed16 halve both blocks; fixed16
- * adds its per-block scales. MVC has no fixed16 store.
+ * Bytes of the coordinate matrix held for N points: every row in `store` (for Green, φ and ψ
+ * share the store, green_interpolator.ts), fixed16 with its per-block scales.
  */
-export function coordinateBytes(kind: CoordinateKind, pointCount: number, cageVertexCount: number, cageTriangleCount: number, store: CoordinateStore): number {
-  const rows = coordinateColumns(kind, cageVertexCount, cageTriangleCount);
-  if (store !== 'fixed16') return bytesPerWeight(store) * pointCount * rows;
-  if (kind !== 'green') throw new RangeError('the fixed16 store is for Green coordinates only');
-  return fixed16Bytes(pointCount, rows);
+export function coordinateBytes(kind: CoordinateKind, pointCount: number, cageVertexCount: number, cageTriangleCount: number, store: WeightStore): number {
+  return weightBytes(pointCount, coordinateColumns(kind, cageVertexCount, cageTriangleCount), store);
 }
 
 /**
- * The store for N points: 'auto' decides from all the kind's columns — float32 up to
- * COMPACT_ABOVE_BYTES, then float16 for MVC and fixed16 for Green (the faster compact store,
- * weight_store.ts). A given store is taken as it is (fixed16 only for Green).
+ * The store for N points: 'auto' decides from all the kind's rows — float32 up to
+ * COMPACT_ABOVE_BYTES, then fixed16 (weight_store.ts). A given store is taken as it is.
  */
-export function chooseCoordinateStore(kind: CoordinateKind, pointCount: number, cageVertexCount: number, cageTriangleCount: number, choice: CoordinateStoreChoice = 'auto'): CoordinateStore {
-  if (kind === 'mvc') {
-    if (choice === 'fixed16') throw new RangeError('the fixed16 store is for Green coordinates only');
-    return chooseWeightStore(pointCount, cageVertexCount, choice);
-  }
-  if (choice !== 'auto') return choice;
-  const rows = coordinateColumns(kind, cageVertexCount, cageTriangleCount);
-  return bytesPerWeight('float32') * pointCount * rows > COMPACT_ABOVE_BYTES ? 'fixed16' : 'float32';
+export function chooseCoordinateStore(kind: CoordinateKind, pointCount: number, cageVertexCount: number, cageTriangleCount: number, choice: WeightStoreChoice = 'auto'): WeightStore {
+  return chooseWeightStore(pointCount, coordinateColumns(kind, cageVertexCount, cageTriangleCount), choice);
 }
 
-/** The MVC weights' store for a choice made by chooseCoordinateStore('mvc', …). */
-export function mvcWeightStore(store: CoordinateStore): WeightStore {
-  if (store === 'fixed16') throw new RangeError('the fixed16 store is for Green coordinates only');
-  return store;
+/**
+ * The store a worker sends bind chunks in for coordinates of `kind` held in `store`: its own
+ * (float16 codes, or fixed16 chunks quantized where they were computed), except Green's
+ * float16 store, whose ψ is scaled by the receiving interpolator (green_float_interpolator.ts),
+ * so those come as float32.
+ */
+export function chunkStore(kind: CoordinateKind, store: WeightStore): WeightStore {
+  return kind === 'green' && store === 'float16' ? 'float32' : store;
 }

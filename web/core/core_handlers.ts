@@ -3,11 +3,12 @@
 import type { CoreModule } from './wasm_module';
 import type { BlockOrder, CoreRequest, ProgressInfo, ResultOf } from './worker_protocol';
 import { readMeshFile } from './parse_mesh';
-import { computeWeights, computeWeights16 } from './mvc';
-import { computeGreenCoordinates } from './green';
+import { computeWeights, computeWeights16, computeWeightsFixed16 } from './mvc';
+import { computeGreenCoordinates, computeGreenCoordinatesFixed16 } from './green';
 import { coordinateColumns, type CoordinateKind } from './coordinate_kind';
 import { evaluateCage, generateCage } from './cage';
 import { prepareCage } from './cage_checks';
+import { quantizeChunk } from './cage_kernel';
 import type { WeightStore } from './weight_store';
 import { warmUpKernel } from './kernel_warm_up';
 
@@ -31,12 +32,14 @@ export async function handleRequest(
   switch (request.type) {
     case 'parse':
       return readMeshFile(request.name, new Uint8Array(request.bytes));
+    // An empty request (CoreWorkerPool.warmUp) warms the kernel too: the CLI's workers then
+    // have its optimized code while the command still reads the mesh, not in the first chunk.
     case 'mvc':
-      if (request.points.length > 0) warmUpKernel(core, 'mvc');
-      return bindPoints(core, request.points, request.cageVertices, request.cageTriangles, progress, 'mvc', request.order, BIND_SLICE_POINTS, request.store, request.into);
+      warmUpKernel(core, 'mvc');
+      return bindPoints(core, request.points, request.cageVertices, request.cageTriangles, progress, 'mvc', request.order, BIND_SLICE_POINTS, request.store, request.into, request.rowOrder);
     case 'green':
-      if (request.points.length > 0) warmUpKernel(core, 'green');
-      return bindPoints(core, request.points, request.cageVertices, request.cageTriangles, progress, 'green', request.order, BIND_SLICE_POINTS, 'float32', request.into);
+      warmUpKernel(core, 'green');
+      return bindPoints(core, request.points, request.cageVertices, request.cageTriangles, progress, 'green', request.order, BIND_SLICE_POINTS, request.store, request.into, request.rowOrder);
     case 'generateCage':
       return generateCage(core, request.positions, request.triangles, request.settings, (step, fraction) => {
         progress({ step, fraction });
@@ -54,8 +57,10 @@ export async function handleRequest(
  * Returns the block for all the points, one row per cage vertex (MVC) or per cage vertex then
  * per cage face (Green, coordinate_kind.ts): block[row * pointCount + p] ('element-major') or
  * block[p * rows + row] ('point-major'). With `store` 'float16' (MVC, element-major) the block
- * holds the float16 store's codes, converted here in the worker, slice by slice. The block is
- * laid in `into` when that is large enough (a view of its start; wasm_heap.ts readInto).
+ * holds the float16 store's codes, converted here in the worker, slice by slice; with 'fixed16'
+ * (element-major, the points starting a scale block) it is a chunk of that store
+ * (weight_store.ts fixed16ChunkLayout), quantized here. The block is laid in `into` when that
+ * is large enough (a view of its start; wasm_heap.ts readInto).
  */
 export async function bindPoints(
   core: CoreModule,
@@ -68,17 +73,28 @@ export async function bindPoints(
   slicePoints = BIND_SLICE_POINTS,
   store: WeightStore = 'float32',
   into?: ArrayBuffer,
-): Promise<Float32Array | Uint16Array> {
+  rowOrder?: Int32Array,
+): Promise<Float32Array | Uint16Array | Int16Array> {
   const pointCount = points.length / 3;
   const cageCount = coordinateColumns(kind, cageVertices.length / 3, cageTriangles.length / 3);
   const kernel = kind === 'green' ? computeGreenCoordinates : computeWeights;
-  const encode = store === 'float16';
-  if (encode && (kind !== 'mvc' || order !== 'element-major')) throw new RangeError('float16 blocks are made for element-major MVC weights only');
+  if (store === 'float16' && kind !== 'mvc') throw new RangeError('float16 blocks are made for MVC weights only');
+  if (store !== 'float32' && order !== 'element-major') throw new RangeError(`${store} blocks are made element-major only`);
+  if (rowOrder && store !== 'fixed16') throw new RangeError('a row order is for fixed16 chunks only');
   if (pointCount > 0 && pointCount <= slicePoints) {
-    const block = encode ? computeWeights16(core, points, cageVertices, cageTriangles, into) : kernel(core, points, cageVertices, cageTriangles, order, into);
+    const block =
+      store === 'float16' ? computeWeights16(core, points, cageVertices, cageTriangles, into)
+      : store === 'fixed16' ? (kind === 'green' ? computeGreenCoordinatesFixed16 : computeWeightsFixed16)(core, points, cageVertices, cageTriangles, into, rowOrder)
+      : kernel(core, points, cageVertices, cageTriangles, order, into);
     progress({ fraction: 1, step: 'bind' });
     return block;
   }
+  if (store === 'fixed16') {
+    // Slices in float32, quantized once at the end: a chunk's codes are row-major over all its points.
+    const values = await bindPoints(core, points, cageVertices, cageTriangles, progress, kind, order, slicePoints, 'float32');
+    return quantizeChunk(core, values as Float32Array, cageCount, pointCount, into, rowOrder);
+  }
+  const encode = store === 'float16';
   const values = pointCount * cageCount;
   const fits = into !== undefined && into.byteLength >= values * (encode ? 2 : 4);
   const block = encode ? (fits ? new Uint16Array(into, 0, values) : new Uint16Array(values)) : fits ? new Float32Array(into, 0, values) : new Float32Array(values);

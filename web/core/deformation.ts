@@ -1,8 +1,12 @@
 // What the page's per-frame code needs from a bound mesh, whichever coordinates bound it:
 // Interpolator (MVC weights) and GreenInterpolator (Green φ and ψ) both provide it.
+import type { WeightStore } from './weight_store';
+
 export interface Deformation {
   readonly pointCount: number;
   readonly cageVertexCount: number;
+  /** The store the coordinates are held in (weight_store.ts). */
+  readonly store: WeightStore;
   /** Bytes held in the wasm heap. */
   readonly heapBytes: number;
   /** Deformed positions for the whole cage (N×3 float32 heap view, see interpolator.ts). */

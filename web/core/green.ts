@@ -6,7 +6,7 @@
 // Points are independent, so workers bind sub-ranges and the caller assembles the blocks.
 import type { CoreModule } from './wasm_module';
 import { readF32, readF64, withHeap } from './wasm_heap';
-import { runCageKernel } from './cage_kernel';
+import { runCageKernel, runCageKernelEncoded } from './cage_kernel';
 import type { BlockOrder } from './worker_protocol';
 
 /** One φ row per cage vertex, then one ψ row per cage triangle. */
@@ -28,6 +28,11 @@ export function computeGreenCoordinates(
   into?: ArrayBuffer,
 ): Float32Array {
   return runCageKernel(core, '_cd_green_coordinates', elementRows, 4, readF32, 'computing Green coordinates', points, cageVertices, cageTriangles, order === 'point-major', into);
+}
+
+/** The same as a chunk of the fixed16 store (φ rows then ψ rows; mvc.ts computeWeightsFixed16). */
+export function computeGreenCoordinatesFixed16(core: CoreModule, points: Float64Array, cageVertices: Float64Array, cageTriangles: Int32Array, into?: ArrayBuffer, rowOrder?: Int32Array): Int16Array {
+  return runCageKernelEncoded(core, '_cd_green_coordinates', elementRows, 'computing Green coordinates', 'fixed16', points, cageVertices, cageTriangles, into, rowOrder);
 }
 
 /** The same in double from the paper's Algorithm 1 (interior points only): the test oracle. */

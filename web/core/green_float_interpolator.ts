@@ -23,7 +23,7 @@ import type { CoreModule } from './wasm_module';
 import { CoreError } from './status';
 import { blockAllocator } from './wasm_heap';
 import { Interpolator } from './interpolator';
-import type { WeightStore } from './weight_store';
+import type { FloatWeightStore } from './weight_store';
 
 export class GreenFloatInterpolator {
   private readonly phi: Interpolator;
@@ -66,7 +66,7 @@ export class GreenFloatInterpolator {
     rest: Float64Array | Float32Array,
     restCage: Float64Array,
     cageTriangles: Int32Array,
-    store: WeightStore,
+    store: FloatWeightStore,
     filledByBlocks = false,
   ) {
     const pointCount = (this.pointCount = rest.length / 3);
@@ -105,8 +105,8 @@ export class GreenFloatInterpolator {
     this.snapshot = new Float64Array(3 * c);
   }
 
-  get store(): WeightStore {
-    return this.phi.store;
+  get store(): FloatWeightStore {
+    return this.psi16 ? 'float16' : 'float32';
   }
 
   /** Bytes held in the wasm heap: the φ block, (4 or 2)·N·T for ψ, and the small blocks. */

@@ -7,15 +7,17 @@
 // type whatever the store.
 import type { CoreModule } from './wasm_module';
 import { chooseCoordinateStore } from './coordinate_kind';
-import type { CoordinateStore, CoordinateStoreChoice } from './weight_store';
+import type { WeightStore, WeightStoreChoice } from './weight_store';
 import { GreenFloatInterpolator } from './green_float_interpolator';
 import { GreenFixed16Interpolator } from './green_fixed16_interpolator';
 
 export interface GreenInterpolatorOptions {
   /** 'auto' (the default): float32, or fixed16 for large coordinate blocks (weight_store.ts). */
-  store?: CoordinateStoreChoice;
+  store?: WeightStoreChoice;
   /** Every point's block comes before the first frame: nothing is zeroed first, and a frame asked for earlier throws (as InterpolatorOptions.filledByBlocks). */
   filledByBlocks?: boolean;
+  /** fixed16 only: the store's row order over φ then ψ rows (InterpolatorOptions.rowOrder; row_pairing.ts). */
+  rowOrder?: Int32Array;
 }
 
 export class GreenInterpolator {
@@ -31,11 +33,11 @@ export class GreenInterpolator {
     const store = chooseCoordinateStore('green', rest.length / 3, restCage.length / 3, cageTriangles.length / 3, options.store);
     this.impl =
       store === 'fixed16'
-        ? new GreenFixed16Interpolator(core, rest, restCage, cageTriangles, options.filledByBlocks)
+        ? new GreenFixed16Interpolator(core, rest, restCage, cageTriangles, options.filledByBlocks, options.rowOrder ?? null)
         : new GreenFloatInterpolator(core, rest, restCage, cageTriangles, store, options.filledByBlocks);
   }
 
-  get store(): CoordinateStore {
+  get store(): WeightStore {
     return this.impl.store;
   }
   get pointCount(): number {
@@ -54,11 +56,16 @@ export class GreenInterpolator {
 
   /**
    * Copies the coordinates of points [firstPoint, firstPoint + blockPointCount) into place, as
-   * a worker computed them for that range: (C + T) rows, block[row * blockPointCount + p]. In
-   * fixed16 the range must be whole blocks of FIXED16_BLOCK_POINTS (or end at N).
+   * a worker computed them for that range: (C + T) rows, block[row * blockPointCount + p], or
+   * (fixed16 store only) a chunk a worker quantized. In fixed16 the range must be whole blocks
+   * of FIXED16_BLOCK_POINTS (or end at N).
    */
-  setCoordinateColumns(firstPoint: number, block: Float32Array, blockPointCount: number): void {
-    this.impl.setCoordinateColumns(firstPoint, block, blockPointCount);
+  setCoordinateColumns(firstPoint: number, block: Float32Array | Uint16Array | Int16Array, blockPointCount: number): void {
+    if (block instanceof Uint16Array) throw new RangeError('Green coordinates take float32 blocks or fixed16 chunks, not float16 codes');
+    if (this.impl instanceof GreenFloatInterpolator) {
+      if (!(block instanceof Float32Array)) throw new RangeError(`a fixed16 chunk needs the fixed16 store (this one is ${this.impl.store})`);
+      this.impl.setCoordinateColumns(firstPoint, block, blockPointCount);
+    } else this.impl.setCoordinateColumns(firstPoint, block, blockPointCount);
   }
 
   /** Deformed positions for `cage` (C×3). N×3 float32 heap view (see interpolator.ts). */

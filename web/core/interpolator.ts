@@ -5,13 +5,15 @@
 //
 // so the rest pose is the input positions bit for bit (as float32) in every weight store, and
 // weight rounding errors grow with how far the cage moved, not with where it is
-// (weight_store.ts states the float16 bound). The kernel pass is generic — out = base + M · V
-// over the columns of a coefficient block — so a second block (another coordinate type's
-// per-face terms) can be added after the weight pass with base = out.
+// (weight_store.ts states the float16 and fixed16 bounds). The float kernels' pass is generic —
+// out = base + M · V over the columns of a coefficient block — so a second block (another
+// coordinate type's per-face terms) can be added after the weight pass with base = out; the
+// fixed16 store (fixed16_rows.ts) has its own pass over a list of rows, the same contract.
 //
-// Memory: bytesPerWeight·N·C for the weights (N points, C cage vertices; 1M × 200 in float16 =
-// 400 MB), 36·N bytes for the rest, base and out positions and 52·C bytes of per-frame
-// scratch. All of it is allocated by the constructor; frames allocate nothing.
+// Memory: weightBytes(N, C, store) for the weights (N points, C cage vertices; 1M × 200 in
+// float16 or fixed16 ≈ 400 MB), 36·N bytes for the rest, base and out positions and 28·C bytes
+// of per-frame scratch (fixed16: 52·ceil(C/2), fixed16_rows.ts). All of it is allocated by the
+// constructor; frames allocate nothing.
 //
 // Returned positions are VIEWS of the heap out block: they are overwritten by the next call
 // and detached when the wasm memory grows (any allocation in the core may grow it). Copy
@@ -19,12 +21,13 @@
 import type { CoreModule } from './wasm_module';
 import { CoreError } from './status';
 import { blockAllocator, zeroNewBlock } from './wasm_heap';
-import { WEIGHT_STORES, bytesPerWeight, chooseWeightStore, type WeightStore, type WeightStoreChoice } from './weight_store';
-import { sameValues } from './same_values';
+import { WEIGHT_STORES, chooseWeightStore, weightBytes, type WeightStore, type WeightStoreChoice } from './weight_store';
+import { Fixed16Rows } from './fixed16_rows';
+import { DragFrame } from './drag_frame';
 import { PendingPoints } from './pending_points';
 
 export interface InterpolatorOptions {
-  /** Weight precision; 'auto' (the default) picks float16 for large matrices (weight_store.ts). */
+  /** Weight precision; 'auto' (the default) picks fixed16 for large matrices (weight_store.ts). */
   store?: WeightStoreChoice;
   /**
    * Every point's columns will be given by setWeightColumns before the first frame (a chunked
@@ -33,27 +36,31 @@ export interface InterpolatorOptions {
    * were given throws instead of reading what the heap held.
    */
   filledByBlocks?: boolean;
+  /**
+   * fixed16 only: the store's row order (row_pairing.ts pairedRowOrder: edge-adjacent cage
+   * vertices side by side, so a drag of connected vertices reads fewer row pairs). Chunks from
+   * workers must be quantized in it (ChunkedBindOptions.rowOrder). Ignored by the float stores.
+   */
+  rowOrder?: Int32Array;
 }
 
 export class Interpolator {
   readonly pointCount: number;
   readonly cageVertexCount: number;
   readonly store: WeightStore;
+  /** The float kernels' store code (−1 for fixed16). */
   private readonly storeCode: number;
+  /** The float stores' weights block (0 for fixed16). */
   private readonly weights: number;
+  private readonly fixed16: Fixed16Rows | null;
   private readonly rest: number;
   private readonly base: number;
   private readonly out: number;
   private readonly vectors: number;
   private readonly indices: number;
   private readonly restCage: Float64Array;
-  /** The cage the out block currently corresponds to, and whether it is valid. */
-  private readonly outCage: Float64Array;
-  private outValid = false;
-  /** The cage at beginMoved (the base block's cage). */
-  private readonly snapshot: Float64Array;
-  private snapshotValid = false;
-  private readonly seen: Uint8Array;
+  /** The cage the out block holds and the one a drag began from. */
+  private readonly frame: DragFrame;
   private disposed = false;
   /** Points still to be given by setWeightColumns (filledByBlocks): frames wait until none is left. */
   private readonly pending: PendingPoints;
@@ -78,52 +85,67 @@ export class Interpolator {
     }
     const n = (this.pointCount = rest.length / 3);
     const c = (this.cageVertexCount = restCage.length / 3);
-    this.store = chooseWeightStore(n, c, options.store);
-    this.storeCode = WEIGHT_STORES[this.store];
+    const store = (this.store = chooseWeightStore(n, c, options.store));
     const alloc = blockAllocator(core, 'the deformation weights');
-    const weightBytes = bytesPerWeight(this.store) * n * c;
-    const heapBefore = core.HEAPU8.byteLength;
-    this.weights = alloc(weightBytes);
+    // Zero weights until the blocks arrive: unbound points stay at rest (unless every point's
+    // block is to come before any frame).
+    const zero = !options.filledByBlocks;
+    if (store === 'fixed16') {
+      this.storeCode = -1;
+      this.weights = 0;
+      this.fixed16 = new Fixed16Rows(core, n, c, alloc, zero, options.rowOrder ?? null);
+    } else {
+      this.storeCode = WEIGHT_STORES[store];
+      const bytes = weightBytes(n, c, store);
+      const heapBefore = core.HEAPU8.byteLength;
+      this.weights = alloc(bytes);
+      this.fixed16 = null;
+      if (zero) zeroNewBlock(core, this.weights, bytes, heapBefore);
+    }
     this.rest = alloc(12 * n);
     this.base = alloc(12 * n);
     this.out = alloc(12 * n);
-    this.vectors = alloc(24 * c);
-    this.indices = alloc(4 * c);
-    // Zero weights until the blocks arrive: unbound points stay at rest (unless every point's
-    // block is to come before any frame).
+    // The float kernels' per-frame vectors and indices (fixed16 keeps its own, by row pair).
+    this.vectors = alloc(this.fixed16 ? 0 : 24 * c);
+    this.indices = alloc(this.fixed16 ? 0 : 4 * c);
     this.pending = new PendingPoints(n, options.filledByBlocks ?? false);
-    if (!options.filledByBlocks) zeroNewBlock(core, this.weights, weightBytes, heapBefore);
     new Float32Array(core.HEAPU8.buffer, this.rest, 3 * n).set(rest);
     this.restCage = restCage.slice();
-    this.outCage = new Float64Array(3 * c);
-    this.snapshot = new Float64Array(3 * c);
-    this.seen = new Uint8Array(c);
+    this.frame = new DragFrame(c);
   }
 
-  /** Bytes held in the wasm heap: the weights in their store plus the position and scratch blocks. */
+  /** Bytes held in the wasm heap: the weights in their store plus the position and per-frame blocks (28·C; fixed16: 52·ceil(C/2)). */
   get heapBytes(): number {
-    return bytesPerWeight(this.store) * this.pointCount * this.cageVertexCount + 36 * this.pointCount + 28 * this.cageVertexCount;
+    const weights = this.fixed16 ? this.fixed16.heapBytes : weightBytes(this.pointCount, this.cageVertexCount, this.store) + 28 * this.cageVertexCount;
+    return weights + 36 * this.pointCount;
   }
 
   /**
    * Copies the weights of points [firstPoint, firstPoint + blockPointCount) into place, as
    * computed (e.g. by a worker) for that range: block[c * blockPointCount + p]. A float32
    * block is converted to the store (in wasm); a Uint16Array block holds binary16 weights and
-   * needs the float16 store.
+   * needs the float16 store; an Int16Array block is a chunk of the fixed16 store as a worker
+   * quantized it (weight_store.ts fixed16ChunkLayout) and needs that store. In fixed16 the range
+   * must be whole FIXED16_BLOCK_POINTS blocks (or end at N).
    */
-  setWeightColumns(firstPoint: number, block: Float32Array | Uint16Array, blockPointCount: number): void {
+  setWeightColumns(firstPoint: number, block: Float32Array | Uint16Array | Int16Array, blockPointCount: number): void {
     this.checkAlive();
     const n = this.pointCount;
     const c = this.cageVertexCount;
     if (!Number.isInteger(firstPoint) || firstPoint < 0 || blockPointCount < 0 || firstPoint + blockPointCount > n) {
       throw new RangeError(`points ${firstPoint}..${firstPoint + blockPointCount} are outside 0..${n}`);
     }
-    if (block.length !== blockPointCount * c) {
+    if (block instanceof Int16Array && !this.fixed16) throw new RangeError('a fixed16 chunk needs the fixed16 weight store');
+    if (!(block instanceof Int16Array) && block.length !== blockPointCount * c) {
       throw new RangeError(`a block for ${blockPointCount} points and ${c} cage vertices needs ${blockPointCount * c} weights, got ${block.length}`);
     }
-    this.outValid = false;
-    this.snapshotValid = false;
+    if (this.fixed16) {
+      if (block instanceof Uint16Array) throw new RangeError('a float16 block needs the float16 weight store');
+      this.fixed16.set(firstPoint, block, blockPointCount); // checks the block alignment first
+    }
+    this.frame.invalidate();
     this.pending.given(blockPointCount);
+    if (this.fixed16) return;
     if (block instanceof Uint16Array) {
       if (this.store !== 'float16') throw new RangeError('a float16 block needs the float16 weight store');
       const heap = new Uint16Array(this.core.HEAPU8.buffer, this.weights, n * c);
@@ -156,11 +178,19 @@ export class Interpolator {
   full(cage: Float64Array): Float32Array {
     this.checkReady();
     this.checkCage(cage);
-    const vectors = this.heapViews().vectors;
-    for (let i = 0; i < vectors.length; i++) vectors[i] = cage[i] - this.restCage[i];
-    this.core._cd_interpolate_full(this.weights, this.storeCode, this.pointCount, this.cageVertexCount, this.vectors, this.rest, this.out);
-    this.outCage.set(cage);
-    this.outValid = true;
+    if (this.fixed16) {
+      const fixed16 = this.fixed16, vectors = fixed16.fullFrameVectors();
+      for (let v = 0; v < this.cageVertexCount; v++) {
+        const at = fixed16.fullIndex(v);
+        for (let k = 0; k < 3; k++) vectors[at + k] = cage[3 * v + k] - this.restCage[3 * v + k];
+      }
+      fixed16.addAll(this.rest, this.out);
+    } else {
+      const vectors = this.heapViews().vectors;
+      for (let i = 0; i < vectors.length; i++) vectors[i] = cage[i] - this.restCage[i];
+      this.core._cd_interpolate_full(this.weights, this.storeCode, this.pointCount, this.cageVertexCount, this.vectors, this.rest, this.out);
+    }
+    this.frame.shown(cage);
     return this.outView();
   }
 
@@ -172,10 +202,9 @@ export class Interpolator {
   beginMoved(cage: Float64Array): void {
     this.checkReady();
     this.checkCage(cage);
-    if (!this.outValid || !sameValues(this.outCage, cage)) this.full(cage);
+    if (!this.frame.shows(cage)) this.full(cage);
     this.core.HEAPU8.copyWithin(this.base, this.out, this.out + 12 * this.pointCount);
-    this.snapshot.set(cage);
-    this.snapshotValid = true;
+    this.frame.began(cage);
   }
 
   /**
@@ -188,26 +217,19 @@ export class Interpolator {
   moved(indices: Int32Array, cage: Float64Array): Float32Array {
     this.checkReady();
     this.checkCage(cage);
-    if (!this.snapshotValid) this.beginMoved(cage);
-    const c = this.cageVertexCount;
-    const { indices: heapIndices, vectors: heapDelta } = this.heapViews();
-    this.outCage.set(this.snapshot);
-    let count = 0;
-    for (let j = 0; j < indices.length; j++) {
-      const v = indices[j];
-      if (!(v >= 0 && v < c)) throw new RangeError(`cage vertex index ${v} is outside 0..${c - 1}`);
-      if (this.seen[v]) continue;
-      this.seen[v] = 1;
-      heapIndices[count] = v;
-      for (let k = 0; k < 3; k++) {
-        heapDelta[3 * count + k] = cage[3 * v + k] - this.snapshot[3 * v + k];
-        this.outCage[3 * v + k] = cage[3 * v + k];
-      }
-      count++;
+    if (!this.frame.dragging) this.beginMoved(cage);
+    const { indices: heapIndices, vectors: floatDelta } = this.heapViews();
+    const fixed16 = this.fixed16, heapDelta = fixed16 ? fixed16.vectorView() : floatDelta;
+    const frame = this.frame, count = frame.collect(indices, cage), snapshot = frame.snapshot;
+    for (let j = 0; j < count; j++) {
+      const v = frame.moved[j];
+      // fixed16: the slot of v's row in its pair; float stores: the next index.
+      const at = fixed16 ? fixed16.listRow(v) : 3 * j;
+      if (!fixed16) heapIndices[j] = v;
+      for (let k = 0; k < 3; k++) heapDelta[at + k] = cage[3 * v + k] - snapshot[3 * v + k];
     }
-    for (let j = 0; j < count; j++) this.seen[heapIndices[j]] = 0;
-    this.core._cd_interpolate_moved(this.weights, this.storeCode, this.pointCount, this.indices, count, this.vectors, this.base, this.out);
-    this.outValid = true;
+    if (fixed16) fixed16.addListed(this.base, this.out);
+    else this.core._cd_interpolate_moved(this.weights, this.storeCode, this.pointCount, this.indices, count, this.vectors, this.base, this.out);
     return this.outView();
   }
 
@@ -226,6 +248,10 @@ export class Interpolator {
     for (let k = 0; k < indices.length; k++) {
       const v = indices[k];
       if (!(v >= 0 && v < this.cageVertexCount)) throw new RangeError(`cage vertex index ${v} is outside 0..${this.cageVertexCount - 1}`);
+      if (this.fixed16) {
+        this.fixed16.addRowTo(v, target);
+        continue;
+      }
       const column = v * n;
       if (table) for (let p = 0; p < n; p++) target[p] += table[weights[column + p]];
       else for (let p = 0; p < n; p++) target[p] += weights[column + p];
@@ -256,7 +282,10 @@ export class Interpolator {
   dispose(): void {
     if (this.disposed) return;
     this.disposed = true;
-    for (const p of [this.weights, this.rest, this.base, this.out, this.vectors, this.indices]) this.core._free(p);
+    const blocks = [this.rest, this.base, this.out, this.vectors, this.indices];
+    if (this.fixed16) blocks.push(...this.fixed16.blocks);
+    else blocks.push(this.weights);
+    for (const p of blocks) this.core._free(p);
   }
 
   private outView(): Float32Array {
@@ -270,12 +299,13 @@ export class Interpolator {
       this.views = {
         buffer,
         out: new Float32Array(buffer, this.out, 3 * this.pointCount),
-        vectors: new Float64Array(buffer, this.vectors, 3 * c),
-        indices: new Int32Array(buffer, this.indices, c),
+        vectors: new Float64Array(buffer, this.vectors, this.fixed16 ? 0 : 3 * c),
+        indices: new Int32Array(buffer, this.indices, this.fixed16 ? 0 : c),
+        // The float stores' block (fixed16 reads through Fixed16Rows).
         weights:
           this.store === 'float16'
             ? new Uint16Array(buffer, this.weights, this.pointCount * c)
-            : new Float32Array(buffer, this.weights, this.pointCount * c),
+            : new Float32Array(buffer, this.weights, this.store === 'float32' ? this.pointCount * c : 0),
       };
     }
     return this.views;

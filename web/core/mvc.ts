@@ -4,7 +4,7 @@
 // sub-range of the points and the caller assembles the blocks (Interpolator.setWeightColumns).
 import type { CoreModule } from './wasm_module';
 import { readF32, readF64 } from './wasm_heap';
-import { runCageKernel, runCageKernel16 } from './cage_kernel';
+import { runCageKernel, runCageKernelEncoded } from './cage_kernel';
 import type { BlockOrder } from './worker_protocol';
 
 /** One row per cage vertex. */
@@ -36,7 +36,16 @@ export function computeWeights(
  * (weight_store.ts), converted in the wasm heap: what a worker sends for a float16 store.
  */
 export function computeWeights16(core: CoreModule, points: Float64Array, cageVertices: Float64Array, cageTriangles: Int32Array, into?: ArrayBuffer): Uint16Array {
-  return runCageKernel16(core, '_cd_mvc_weights', vertexRows, 'computing mean value coordinates', points, cageVertices, cageTriangles, into);
+  return runCageKernelEncoded(core, '_cd_mvc_weights', vertexRows, 'computing mean value coordinates', 'float16', points, cageVertices, cageTriangles, into);
+}
+
+/**
+ * The same weights as a chunk of the fixed16 store (weight_store.ts fixed16ChunkLayout),
+ * quantized in the wasm heap: what a worker sends for a fixed16 store. The points must start a
+ * scale block of the store they go to; `rowOrder` is that store's (fixed16_rows.ts).
+ */
+export function computeWeightsFixed16(core: CoreModule, points: Float64Array, cageVertices: Float64Array, cageTriangles: Int32Array, into?: ArrayBuffer, rowOrder?: Int32Array): Int16Array {
+  return runCageKernelEncoded(core, '_cd_mvc_weights', vertexRows, 'computing mean value coordinates', 'fixed16', points, cageVertices, cageTriangles, into, rowOrder);
 }
 
 /**

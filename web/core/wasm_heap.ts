@@ -54,7 +54,7 @@ export function readF32(core: CoreModule, pointer: number, count: number): Float
  * a new array. A bind chunk's block is 10–30 MB: fresh memory costs its page faults on every
  * chunk.
  */
-export function readInto<T extends Float32Array | Uint16Array>(
+export function readInto<T extends Float32Array | Uint16Array | Int16Array>(
   core: CoreModule,
   Type: { new (buffer: ArrayBufferLike, byteOffset?: number, length?: number): T; BYTES_PER_ELEMENT: number },
   pointer: number,

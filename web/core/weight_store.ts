@@ -1,7 +1,7 @@
 // How the deformation weights are stored: the one owner of the store types, their automatic
-// choice and their footprint. The kernels are in wasm/src/mvc/interpolate.h, the 16-bit float
-// format and its rounding bound in wasm/src/mvc/float16_weights.h; Green coordinates have a
-// third store, fixed16 (wasm/src/green/fixed16_coordinates.h, below).
+// choice and their footprint. The float kernels are in wasm/src/mvc/interpolate.h, the 16-bit
+// float format and its rounding bound in wasm/src/mvc/float16_weights.h, the fixed16 store and
+// its bound in wasm/src/mvc/fixed16_weights.h (below).
 //
 // float16 (binary16's sign and 10-bit mantissa, exponent range 2^-25..2^7) halves the bytes a
 // frame reads. Its weight error |δw| ≤ max(2^-11·|w|, 2^-25); in the displacement form
@@ -14,37 +14,41 @@
 import type { CoreModule } from './wasm_module';
 import { withHeap } from './wasm_heap';
 
-/** The values match cagedeform::WeightStore in wasm/src/mvc/interpolate.h. */
+/** The float stores' codes for the float kernels: the values match cagedeform::WeightStore in wasm/src/mvc/interpolate.h. */
 export const WEIGHT_STORES = { float32: 0, float16: 1 } as const;
-export type WeightStore = keyof typeof WEIGHT_STORES;
-export type WeightStoreChoice = WeightStore | 'auto';
-
-/** 'auto' picks a compact store (float16 for MVC, fixed16 for Green) once float32 coordinates
- *  (all columns: C for MVC, C + T for Green) would exceed this (MVC at 100k × 300 stays
- *  float32; Green there, 358 MB, does not). */
-export const COMPACT_ABOVE_BYTES = 128 * 2 ** 20;
-
-export function bytesPerWeight(store: WeightStore): 2 | 4 {
-  return store === 'float16' ? 2 : 4;
-}
-
-/** Bytes of the weight matrix for N points and C cage vertices in `store`. */
-export function weightBytes(pointCount: number, cageVertexCount: number, store: WeightStore): number {
-  return bytesPerWeight(store) * pointCount * cageVertexCount;
-}
+export type FloatWeightStore = keyof typeof WEIGHT_STORES;
 
 /**
- * The stores of Green coordinates: MVC's two (φ in the weights' store, ψ beside it) and
- * fixed16 — every row (φ and ψ) as 16-bit fixed point with one float scale per (block of
- * FIXED16_BLOCK_POINTS points, row), read by integer dot products two rows at a time. Its
- * error is at most (2^-16 + 2^-11) · Σ_r M_r · |vector_r| per coordinate (M_r the largest
- * |value| of row r in the point's block; the bound and why at the top of the header), the
- * rest pose stays exact, and 'auto' picks it for Green where MVC gets float16.
+ * Every store of coordinate rows (MVC: one row per cage vertex; Green: φ rows then ψ rows, all
+ * in the one store): the two float stores and fixed16 — every row as 16-bit fixed point with
+ * one float scale per (block of FIXED16_BLOCK_POINTS points, row), read by integer dot
+ * products two rows at a time (wasm/src/mvc/fixed16_weights.h). fixed16's error is at most
+ * (2^-16 + 2^-13) · Σ_r M_r · |vector_r| per coordinate (M_r the largest |value| of row r in
+ * the point's block; the bound and why at the top of the header), the rest pose stays exact,
+ * and a frame costs about half of float16's instructions in as many bytes, so it is what
+ * 'auto' picks for large blocks.
  */
-export type CoordinateStore = WeightStore | 'fixed16';
-/** Every store Green coordinates can be held in (benches and tests go through them all). */
-export const COORDINATE_STORES: readonly CoordinateStore[] = ['float32', 'float16', 'fixed16'];
-export type CoordinateStoreChoice = CoordinateStore | 'auto';
+export type WeightStore = FloatWeightStore | 'fixed16';
+export type WeightStoreChoice = WeightStore | 'auto';
+/** Every store (benches and tests go through them all). */
+export const ALL_WEIGHT_STORES: readonly WeightStore[] = ['float32', 'float16', 'fixed16'];
+
+/** The choices as the panel names them (its Precision menu), with what a weight costs. */
+export const WEIGHT_STORE_CHOICE_LABELS: Readonly<Record<WeightStoreChoice, string>> = {
+  auto: 'auto (fixed16 above 128 MiB)',
+  float32: 'float32 (4 bytes)',
+  float16: 'float16 (2 bytes)',
+  fixed16: 'fixed16 (2 bytes)',
+};
+
+/** 'auto' picks the compact store (fixed16) once float32 coordinates (all rows: C for MVC,
+ *  C + T for Green) would exceed this (MVC at 100k × 300 stays float32; Green there, 358 MB,
+ *  does not). */
+export const COMPACT_ABOVE_BYTES = 128 * 2 ** 20;
+
+export function bytesPerWeight(store: FloatWeightStore): 2 | 4 {
+  return store === 'float16' ? 2 : 4;
+}
 
 /** Points per fixed16 scale block (kFixed16BlockPoints): bind chunks come in multiples of it. */
 export const FIXED16_BLOCK_POINTS = 1024;
@@ -54,9 +58,27 @@ export function fixed16Bytes(pointCount: number, rowCount: number): number {
   return 4 * Math.ceil(rowCount / 2) * pointCount + 4 * Math.ceil(pointCount / FIXED16_BLOCK_POINTS) * rowCount;
 }
 
-export function chooseWeightStore(pointCount: number, cageVertexCount: number, choice: WeightStoreChoice = 'auto'): WeightStore {
+/** Bytes of the rows of N points in `store` (R rows: C cage vertices for MVC, C + T for Green). */
+export function weightBytes(pointCount: number, rowCount: number, store: WeightStore): number {
+  return store === 'fixed16' ? fixed16Bytes(pointCount, rowCount) : bytesPerWeight(store) * pointCount * rowCount;
+}
+
+export function chooseWeightStore(pointCount: number, rowCount: number, choice: WeightStoreChoice = 'auto'): WeightStore {
   if (choice !== 'auto') return choice;
-  return weightBytes(pointCount, cageVertexCount, 'float32') > COMPACT_ABOVE_BYTES ? 'float16' : 'float32';
+  return weightBytes(pointCount, rowCount, 'float32') > COMPACT_ABOVE_BYTES ? 'fixed16' : 'float32';
+}
+
+/**
+ * A chunk of the fixed16 store as a worker sends it, quantized where it was computed (its
+ * first point starts a scale block, so its scales are its own): one buffer holding the codes of
+ * the ceil(R/2) row pairs for its `count` points (pair q: codes[q · 2count + 2i + j], as in the
+ * store), then, from `scaleOffset` bytes, the ceil(count / FIXED16_BLOCK_POINTS) × R scales
+ * (scales[b · R + r], as in the store).
+ */
+export function fixed16ChunkLayout(pointCount: number, rowCount: number): { scaleOffset: number; scaleCount: number; bytes: number } {
+  const scaleOffset = 4 * Math.ceil(rowCount / 2) * pointCount;
+  const scaleCount = Math.ceil(pointCount / FIXED16_BLOCK_POINTS) * rowCount;
+  return { scaleOffset, scaleCount, bytes: scaleOffset + 4 * scaleCount };
 }
 
 /**

@@ -62,8 +62,8 @@ interface Slot {
   heapBytes: number;
 }
 
-/** A bind block's values: float32, or the float16 store's codes (weight_store.ts). */
-export type BlockValues = Float32Array | Uint16Array;
+/** A bind block's values: float32, the float16 store's codes, or a chunk of the fixed16 store (weight_store.ts). */
+export type BlockValues = Float32Array | Uint16Array | Int16Array;
 
 export interface BindBlock<W extends BlockValues = Float32Array> {
   firstPoint: number;
@@ -78,8 +78,14 @@ export interface BindBlock<W extends BlockValues = Float32Array> {
 export interface ChunkedBindOptions<W extends BlockValues = Float32Array> {
   kind?: CoordinateKind;
   order?: BlockOrder;
-  /** 'float16': the workers send MVC blocks in the float16 store (half the bytes, converted there). */
-  store?: W extends Uint16Array ? WeightStore : 'float32';
+  /**
+   * 'float16' (MVC) or 'fixed16': the workers send blocks in that store (half the bytes,
+   * converted or quantized there; fixed16 chunks must start scale blocks). W is the type this
+   * gives: Uint16Array for float16, Int16Array for fixed16.
+   */
+  store?: WeightStore;
+  /** fixed16: the store's row order (row_pairing.ts), which the workers quantize in. */
+  rowOrder?: Int32Array;
   /** Points per request. */
   chunkPoints: number;
   /**
@@ -164,7 +170,7 @@ export class CoreWorkerPool {
     cageTriangles: Int32Array,
     options: ChunkedBindOptions<W>,
   ): Promise<void> {
-    const { kind = 'mvc', order = 'element-major', store, chunkPoints, output, consume, onProgress, reuseBlocks = false } = options;
+    const { kind = 'mvc', order = 'element-major', store, rowOrder, chunkPoints, output, consume, onProgress, reuseBlocks = false } = options;
     const pointCount = points.length / 3;
     const chunkCount = Math.ceil(pointCount / chunkPoints);
     const ahead = 4 * this.size;
@@ -209,7 +215,7 @@ export class CoreWorkerPool {
             const count = Math.min(chunkPoints, pointCount - first);
             ours[slot]++;
             const into = spare.pop();
-            const payload = { points: points.slice(3 * first, 3 * (first + count)), cageVertices: cageVertices.slice(), cageTriangles: cageTriangles.slice(), order, output: output?.(first), ...(store ? { store } : {}), ...(into ? { into } : {}) };
+            const payload = { points: points.slice(3 * first, 3 * (first + count)), cageVertices: cageVertices.slice(), cageTriangles: cageTriangles.slice(), order, output: output?.(first), ...(store ? { store } : {}), ...(rowOrder ? { rowOrder: rowOrder.slice() } : {}), ...(into ? { into } : {}) };
             this.request(kind, payload, { slot }).then(
               (weights) => {
                 ours[slot]--;
@@ -228,11 +234,11 @@ export class CoreWorkerPool {
     });
   }
 
-  /** Loads the core in every worker (an empty bind each), so later timings leave start-up out. */
-  async warmUp(): Promise<void> {
+  /** Loads the core in every worker and warms `kind`'s kernel there (an empty bind each), so later timings leave start-up out. */
+  async warmUp(kind: CoordinateKind = 'mvc'): Promise<void> {
     // Arrays of its own for each request: the first one's are transferred as it is posted.
     const none = () => ({ points: new Float64Array(0), cageVertices: new Float64Array(0), cageTriangles: new Int32Array(0) });
-    await Promise.all(Array.from({ length: this.size }, (_, slot) => this.request('mvc', none(), { slot })));
+    await Promise.all(Array.from({ length: this.size }, (_, slot) => this.request(kind, none(), { slot })));
   }
 
   /** Stops everything in flight: the workers are terminated and replaced on next use. */

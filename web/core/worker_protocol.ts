@@ -31,12 +31,14 @@ export interface BlockOutput {
 export type CoreRequest =
   | { type: 'parse'; id: number; name: string; bytes: ArrayBuffer }
   /**
-   * `store: 'float16'` (element-major blocks only) answers with the float16 store's codes instead of float32 (weight_store.ts).
+   * `store: 'float16'` (MVC, element-major) answers with the float16 store's codes instead of float32, `store: 'fixed16'`
+   * (element-major, the points starting a scale block) with a chunk of the fixed16 store (weight_store.ts fixed16ChunkLayout),
+   * its rows in `rowOrder` when given (the store's order, row_pairing.ts).
    * `into`: a buffer the caller is done with (an earlier block's, sent back), in which the block is laid and returned
    * when it is large enough, so no new memory is touched for it (the answer is then a view of its first bytes).
    */
-  | { type: 'mvc'; id: number; points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array; order?: BlockOrder; output?: BlockOutput; store?: WeightStore; into?: ArrayBuffer }
-  | { type: 'green'; id: number; points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array; order?: BlockOrder; output?: BlockOutput; into?: ArrayBuffer }
+  | { type: 'mvc'; id: number; points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array; order?: BlockOrder; output?: BlockOutput; store?: WeightStore; rowOrder?: Int32Array; into?: ArrayBuffer }
+  | { type: 'green'; id: number; points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array; order?: BlockOrder; output?: BlockOutput; store?: 'float32' | 'fixed16'; rowOrder?: Int32Array; into?: ArrayBuffer }
   | { type: 'generateCage'; id: number; positions: Float64Array; triangles: Int32Array; settings: CageSettings }
   | {
       type: 'evaluateCage';
@@ -55,9 +57,9 @@ export type RequestType = CoreRequest['type'];
 export interface ResultOf {
   parse: ParsedMesh;
   /** MVC weights of the request's points, C rows, laid out as the request's `order` says (empty when written to an `output`). */
-  mvc: Float32Array | Uint16Array;
+  mvc: Float32Array | Uint16Array | Int16Array;
   /** Green coordinates of the request's points, (C + T) rows: φ then ψ, laid out as `order` says (empty when written to an `output`). */
-  green: Float32Array;
+  green: Float32Array | Int16Array;
   generateCage: GeneratedCage;
   evaluateCage: CageQualityReport;
   prepareCage: PreparedCage;

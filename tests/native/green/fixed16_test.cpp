@@ -1,20 +1,22 @@
-// The fixed16 store of Green coordinates (green/fixed16_coordinates.h): the stated error bound on
+// The fixed16 store with Green coordinates (mvc/fixed16_weights.h): the stated error bound on
 // every fixture pair under seeded random cage moves (full and partial updates) against a
 // float64 evaluation of the same coordinates and against the float64 reference coordinates,
-// the rest pose bit for bit, no int32 overflow at the extremes, and the block alignment rule.
+// the rest pose bit for bit, no int32 overflow at the extremes, chunks quantized on their own
+// (as workers do) equal to the store quantized in place, and an odd row count's padding.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <random>
 
-#include "green/fixed16_coordinates.h"
+#include "mvc/fixed16_weights.h"
 #include "green_test_util.h"
 
 namespace cagedeform::testing {
 namespace {
 
-constexpr double kBoundFactor = 0x1p-16 + 0x1p-11;  // the header's (2^-16 + 2^-11)
+constexpr double kBoundFactor = (1 + 2 * kFixed16PairsPerFlush) * 0x1p-16;  // the header's (2^-16 + 2G · 2^-16)
 
 struct Store {
   int n = 0, rows = 0;
@@ -26,20 +28,36 @@ struct Store {
   float scale(int p, int r) const { return scales[static_cast<size_t>(p / kFixed16BlockPoints) * rows + r]; }
 };
 
-// Quantizes (rows) × n values given row-major in chunks of `chunk` points, as workers deliver them.
+// Quantizes (rows) × n values given row-major in chunks of `chunk` points (a multiple of a
+// block), as workers deliver them: even chunks into the store in place, in two row ranges
+// (the first odd-sized when rows / 2 is, as a caller converting through a small scratch may);
+// odd chunks on their own, then copied in by pair row (as a worker quantizes its chunk and
+// the page copies it in: web/core/fixed16_rows.ts).
 Store quantize(const std::vector<float>& values, int n, int rows, int chunk) {
   Store s(n, rows);
   std::vector<float> block;
-  for (int first = 0; first < n; first += chunk) {
+  std::vector<int16_t> chunkCodes;
+  std::vector<float> chunkScales;
+  for (int first = 0, index = 0; first < n; first += chunk, ++index) {
     const int count = std::min(chunk, n - first);
+    float* scales = s.scales.data() + static_cast<size_t>(first / kFixed16BlockPoints) * rows;
     block.assign(static_cast<size_t>(rows) * count, 0.0f);
     for (int r = 0; r < rows; ++r)
       std::copy_n(values.begin() + static_cast<size_t>(r) * n + first, count, block.begin() + static_cast<size_t>(r) * count);
-    // Two row ranges, as a caller converting a block through a small scratch would.
-    const int half = rows / 2;
-    EXPECT_TRUE(quantizeFixed16(block.data(), count, 0, half, first, count, n, rows, s.codes.data(), s.scales.data()));
-    EXPECT_TRUE(quantizeFixed16(block.data() + static_cast<size_t>(half) * count, count, half, rows - half, first, count, n,
-                                rows, s.codes.data(), s.scales.data()));
+    if (index % 2 == 0) {
+      const int half = rows / 2;
+      quantizeFixed16(block.data(), count, 0, half, rows, count, s.codes.data() + 2 * first, 2 * n, scales, rows);
+      quantizeFixed16(block.data() + static_cast<size_t>(half) * count, count, half, rows - half, rows, count,
+                      s.codes.data() + 2 * first, 2 * n, scales, rows);
+      continue;
+    }
+    chunkCodes.assign(fixed16CodeCount(count, rows), -1);
+    chunkScales.assign(fixed16ScaleCount(count, rows), -1.0f);
+    quantizeFixed16(block.data(), count, 0, rows, rows, count, chunkCodes.data(), 2 * count, chunkScales.data(), rows);
+    for (int q = 0; q < (rows + 1) / 2; ++q)
+      std::copy_n(chunkCodes.begin() + 2 * static_cast<size_t>(q) * count, 2 * count,
+                  s.codes.begin() + 2 * (static_cast<size_t>(q) * n + first));
+    std::copy(chunkScales.begin(), chunkScales.end(), scales);
   }
   return s;
 }
@@ -116,8 +134,8 @@ TEST_P(Fixed16Fixture, RandomCageMovesStayWithinTheStatedBound) {
   // One row per call (the scalar path) gives the same codes as pairs in one pass (the SIMD one).
   Store single(n, rows);
   for (int r = 0; r < rows; ++r)
-    ASSERT_TRUE(quantizeFixed16(values.data() + static_cast<size_t>(r) * n, n, r, 1, 0, n, n, rows, single.codes.data(),
-                                single.scales.data()));
+    quantizeFixed16(values.data() + static_cast<size_t>(r) * n, n, r, 1, rows, n, single.codes.data(), 2 * n,
+                    single.scales.data(), rows);
   EXPECT_EQ(single.codes, s.codes);
   EXPECT_EQ(single.scales, s.scales);
 
@@ -214,19 +232,30 @@ TEST(Fixed16, GroupSumsAtTheLimitDoNotOverflow) {
   }
 }
 
-TEST(Fixed16, BlocksMustComeWhole) {
+// An odd row count over a partial last block, quantized in chunks both ways: the missing
+// partner's codes are 0 (not what the chunk buffer held), the last row's scale 1/32767 (values 1).
+TEST(Fixed16, OddRowCountsPadWithZeros) {
   const int n = 3 * kFixed16BlockPoints + 5, rows = 3;
+  const Store s = quantize(std::vector<float>(static_cast<size_t>(rows) * n, 1.0f), n, rows, kFixed16BlockPoints);
+  for (int p = 0; p < n; ++p) ASSERT_EQ(s.codes[2 * static_cast<size_t>(n) + 2 * p + 1], 0) << p;
+  EXPECT_FLOAT_EQ(s.scale(n - 1, 2) * 32767, 1.0f);
+}
+
+// A row order (store row r from values row order[r]) gives exactly the store of the values
+// permuted by hand: codes and scales alike.
+TEST(Fixed16, RowOrderPicksTheSourceRows) {
+  const int n = 2 * kFixed16BlockPoints + 7, rows = 5;
+  std::vector<float> values(static_cast<size_t>(rows) * n);
+  for (size_t i = 0; i < values.size(); ++i) values[i] = std::sin(0.37 * static_cast<double>(i)) * (1 + i % 5);
+  const std::vector<int32_t> order = {3, 0, 4, 1, 2};
+  std::vector<float> permuted(values.size());
+  for (int r = 0; r < rows; ++r)
+    std::copy_n(values.begin() + static_cast<size_t>(order[r]) * n, n, permuted.begin() + static_cast<size_t>(r) * n);
+  const Store expected = quantize(permuted, n, rows, n);
   Store s(n, rows);
-  std::vector<float> values(static_cast<size_t>(rows) * n, 1.0f);
-  EXPECT_FALSE(quantizeFixed16(values.data(), n, 0, rows, 1, kFixed16BlockPoints, n, rows, s.codes.data(), s.scales.data()));
-  EXPECT_FALSE(quantizeFixed16(values.data(), n, 0, rows, 0, kFixed16BlockPoints + 1, n, rows, s.codes.data(), s.scales.data()));
-  EXPECT_FALSE(quantizeFixed16(values.data(), n, 2, 2, 0, n, n, rows, s.codes.data(), s.scales.data()));
-  EXPECT_TRUE(quantizeFixed16(values.data(), n, 0, rows, 0, 2 * kFixed16BlockPoints, n, rows, s.codes.data(), s.scales.data()));
-  EXPECT_TRUE(quantizeFixed16(values.data(), n, 0, rows, 2 * kFixed16BlockPoints, kFixed16BlockPoints + 5, n, rows,
-                              s.codes.data(), s.scales.data()));
-  // An odd row count: the missing partner's codes are 0, the scales 1/32767 (values 1).
-  for (int p = 0; p < n; ++p) EXPECT_EQ(s.codes[2 * static_cast<size_t>(n) + 2 * p + 1], 0);
-  EXPECT_FLOAT_EQ(s.scale(0, 2) * 32767, 1.0f);
+  quantizeFixed16(values.data(), n, 0, rows, rows, n, s.codes.data(), 2 * n, s.scales.data(), rows, order.data());
+  EXPECT_EQ(s.codes, expected.codes);
+  EXPECT_EQ(s.scales, expected.scales);
 }
 
 // A row that is 0 over a block (scale 0 there) and a face vector that is 0: both add nothing.

@@ -50,6 +50,7 @@ TEST_P(GreenFixture, CoordinatesAreFiniteAndPhiSumsToOneInside) {
     worst = std::max(worst, std::abs(sum - 1.0));
   }
   ASSERT_GT(inside, n / 2);
+  std::printf("[ sum phi ] %s: worst |Σφ − 1| %.3g over %d inside mesh vertices\n", GetParam().cage, worst, inside);
   EXPECT_LT(worst, 1e-5) << inside << " of " << n << " mesh vertices inside";
 }
 
@@ -66,6 +67,8 @@ TEST_P(GreenFixture, LinearPrecisionAtEveryMeshVertex) {
       worst = std::max(worst, std::abs(x[k] - d.mesh.vertices[3 * p + k]));
     }
   }
+  std::printf("[ linear  ] %s: worst |Σφv + Σψn − x| %.3g (inside) / %.3g (outside) of the diagonal\n", GetParam().cage,
+              worstInside / d.diagonal, worstOutside / d.diagonal);
   EXPECT_LE(worstInside, 1e-5 * d.diagonal);
   EXPECT_LE(worstOutside, 1e-5 * d.diagonal);  // through the exterior extension
 }

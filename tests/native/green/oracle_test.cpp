@@ -3,6 +3,7 @@
 // vertices the app deforms.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 
 #include "green_test_util.h"
@@ -52,6 +53,7 @@ void expectAgreement(const std::vector<double>& points, const TriangleMesh& cage
       worstPsi = std::max(worstPsi, std::abs(fast[i] - reference[i]) / diagonal);
     }
   }
+  std::printf("[ oracle  ] %d points: worst φ error %.3g of Σ|φ|, worst ψ error %.3g of the diagonal\n", n, worstPhi, worstPsi);
   EXPECT_LT(worstPhi, tolerance);
   EXPECT_LT(worstPsi, tolerance);
 }

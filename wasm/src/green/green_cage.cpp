@@ -90,7 +90,7 @@ Status prepareGreenCage(const double* cageVertices, int cageVertexCount, const i
         for (int k = 0; k < 3; ++k) out.m[i][k] = m[k] / lengths[i];
         out.mOffset[i] = dot(out.m[i], a);
       }
-      out.a[i] = lengths[i] / (8.0 * M_PI * out.area);
+      out.a[i] = lengths[i] / (4.0 * M_PI * out.area);
     }
     out.t2Base = twiceArea / lengths[2];
     out.t2From0 = lengths[0] / lengths[2];

@@ -38,7 +38,7 @@ struct GreenTriangle {
   // coefficients ≤ 1, so nothing is amplified.
   double t2Base, t2From0, t2From1;
   double area;
-  double a[3];           // |edge i| / (8π area)
+  double a[3];           // |edge i| / (4π area) (the kernel carries Ω/2 and L/2)
   double mm[3];          // m[0]·m[1], m[1]·m[2], m[2]·m[0]
 };
 

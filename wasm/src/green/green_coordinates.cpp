@@ -9,6 +9,10 @@
 //                        Ω = 2 atan2(A h / (R_0 R_1 R_2), K²_0 + K²_1 + K²_2 − 1)
 //                        then φ_i and ψ as in green_coordinates.h.
 //
+// The loops carry Ω/2 and L/2 (what atan2 and atanh give), with the factors 2 folded into the
+// triangle constants (a_i = |e_i|/(4π A)) and ψ's 1/(2π): two multiplications fewer per edge
+// and triangle.
+//
 // The tan(Ω/2) form is Van Oosterom and Strackee's det / (R_0R_1R_2 + Σ (v_a·v_b) R_c) with
 // det = 2 A h and v_a·v_b = R_a R_b (2K² − 1). Only L and Ω need transcendentals; both come
 // from green_fast_math.h. Lanes whose total solid angle says "outside" are finished by the
@@ -42,7 +46,7 @@ template <class V> inline V saturate(V x) {
 }
 
 template <class V> struct VertexTerms { V ux, uy, uz, r, invr, w; };  // w: accumulated φ
-template <class V> struct EdgeTerms { V k2, l; };
+template <class V> struct EdgeTerms { V k2, l; };  // l: L/2
 
 template <class V>
 class Kernel {
@@ -70,13 +74,13 @@ class Kernel {
     const int count = std::min(L, pointCount - first);
     V px, py, pz;
     loadNormalizedLanes(cage_, points, pointCount, first, px, py, pz);
-    const V solidAngle = evaluate(px, py, pz);
+    const V halfSolidAngle = evaluate(px, py, pz);
 
     const int n = static_cast<int>(vertices_.size());
     const size_t stride = static_cast<size_t>(pointCount);
     const size_t psiBase = static_cast<size_t>(cage_.originalVertexCount) * stride;
-    // Inside: total solid angle 4π; outside 0. Comparisons are false for NaN.
-    const M inside = (M)(solidAngle > 2.0 * M_PI) & (M)(solidAngle < 6.0 * M_PI);
+    // Inside: total solid angle 4π (the sum of Ω/2 is 2π); outside 0. Comparisons are false for NaN.
+    const M inside = (M)(halfSolidAngle > M_PI) & (M)(halfSolidAngle < 3.0 * M_PI);
     bool all = count == L;
     for (int l = 0; l < L; ++l) all = all && inside[l];
     if (all) {
@@ -94,7 +98,7 @@ class Kernel {
     }
     for (int l = 0; l < count; ++l) {
       const double x[3] = {px[l], py[l], pz[l]};
-      if (!inside[l]) finishOutside(x, l, std::isfinite(solidAngle[l]));
+      if (!inside[l]) finishOutside(x, l, std::isfinite(halfSolidAngle[l]));
       const size_t p = static_cast<size_t>(first + l);
       for (int v = 0; v < n; ++v) coordinates[cage_.vertexIds[v] * stride + p] = saturate(vertices_[v].w[l]);
       for (size_t t = 0; t < psi_.size(); ++t)
@@ -103,7 +107,7 @@ class Kernel {
   }
 
  private:
-  // Fills φ (vertices_.w) and ψ (psi_, normalized units); returns the total solid angle.
+  // Fills φ (vertices_.w) and ψ (psi_, normalized units); returns the total solid angle / 2.
   V evaluate(V px, V py, V pz) {
     const int n = static_cast<int>(vertices_.size());
     for (int v = 0; v < n; ++v) {
@@ -119,17 +123,23 @@ class Kernel {
       const double length = edge.length;
       const V w = length / (a.r + b.r);  // sin of the edge's half-angle bound: < 1
       if (!any((M)(w > greenmath::kAtanhSeriesLimit))) {
-        // Far edge (most of them): L = 2 atanh(ℓ / S) by its series, and cos²(θ/2) from the
-        // dot product, which cannot cancel here (θ is small).
+        // Far edge (most of them): L/2 = atanh(ℓ / S) by a polynomial, and cos²(θ/2) from the
+        // dot product, which cannot cancel here (θ ≤ 2 asin(w) ≤ 60°, cos²(θ/2) ≥ 3/4).
         const V dot = a.ux * b.ux + a.uy * b.uy + a.uz * b.uz;
-        *edge.out = {0.5 + 0.5 * dot, greenmath::twiceAtanhSmall(w)};
+        *edge.out = {0.5 + 0.5 * dot, greenmath::atanhSmall(w)};
+        continue;
+      }
+      if (!any((M)(w > greenmath::kAtanhShiftedLimit))) {
+        // Nearer: cos²(θ/2) ≥ 1 − w² = 0.19, so the dot product loses at most 2 bits here.
+        const V dot = a.ux * b.ux + a.uy * b.uy + a.uz * b.uz;
+        *edge.out = {0.5 + 0.5 * dot, greenmath::atanhShifted<V, M>(w)};
         continue;
       }
       const V sx = a.ux + b.ux, sy = a.uy + b.uy, sz = a.uz + b.uz;
       V k2 = 0.25 * (sx * sx + sy * sy + sz * sz);
       k2 = select((M)(k2 > kGreenMinEdgeCos2), k2, V{} + kGreenMinEdgeCos2);
       const V plus = a.r + b.r + length;
-      *edge.out = {k2, greenmath::logRatio<V, M>(plus * plus, 4.0 * a.r * b.r * k2)};
+      *edge.out = {k2, greenmath::halfLogRatio<V, M>(plus * plus, 4.0 * a.r * b.r * k2)};
     }
     V total{};
     for (const TriangleRef& ref : triangleRefs_) {
@@ -149,12 +159,16 @@ class Kernel {
       // One comparison (false for x ≤ 0, for 0/0 and for NaN): combining two masks makes
       // clang narrow and re-widen them with i64x2 shifts, which V8 emulates.
       const M narrow = (M)(abs(y) < 0.41421356237309503 * x);
-      const V omega = 2.0 * (any(~narrow) ? greenmath::atan2<V, M>(y, x) : greenmath::atanSmall(y / x));
+      const V omega = any(~narrow) ? greenmath::atan2<V, M>(y, x) : greenmath::atanSmall(y / x);  // Ω/2
       total += omega;
-      v0.w += t.a[0] * (t0 * omega + h * (e0.l + t.mm[0] * e1.l + t.mm[2] * e2.l));
-      v1.w += t.a[1] * (t1 * omega + h * (e1.l + t.mm[1] * e2.l + t.mm[0] * e0.l));
-      v2.w += t.a[2] * (t2 * omega + h * (e2.l + t.mm[2] * e0.l + t.mm[1] * e1.l));
-      *ref.psi = (t0 * e0.l + t1 * e1.l + t2 * e2.l - h * omega) * (0.25 / M_PI);
+      const V share0 = t.a[0] * (t0 * omega + h * (e0.l + t.mm[0] * e1.l + t.mm[2] * e2.l));
+      const V share1 = t.a[1] * (t1 * omega + h * (e1.l + t.mm[1] * e2.l + t.mm[0] * e0.l));
+      v0.w += share0;
+      v1.w += share1;
+      // The three shares sum to Ω/(4π) (Σ_i |e_i| t_i = 2A, Σ_i |e_i| m_i = 0), so corner 2's
+      // follows from the other two: five operations instead of ten.
+      v2.w += omega * (0.5 / M_PI) - share0 - share1;
+      *ref.psi = (t0 * e0.l + t1 * e1.l + t2 * e2.l - h * omega) * (0.5 / M_PI);
     }
     return total;
   }
@@ -183,7 +197,7 @@ class Kernel {
     double ti[3];
     for (int i = 0; i < 2; ++i) ti[i] = t.mOffset[i] - (t.m[i][0] * x[0] + t.m[i][1] * x[1] + t.m[i][2] * x[2]);
     ti[2] = t.t2Base - t.t2From0 * ti[0] - t.t2From1 * ti[1];
-    for (int i = 0; i < 3; ++i) vertices_[t.v[i]].w[l] += 4.0 * M_PI * t.a[i] * ti[i];  // t_i |e_i| / (2A): barycentric
+    for (int i = 0; i < 3; ++i) vertices_[t.v[i]].w[l] += 2.0 * M_PI * t.a[i] * ti[i];  // t_i |e_i| / (2A): barycentric
     psi_[nearest][l] -= h;  // x = projection − h n
   }
 

@@ -23,6 +23,14 @@
 // few hundred vertices); wide-angle edges are collected and redone in a second short loop;
 // triangles are grouped by edge-orientation pattern so the ±1 signs are compile-time.
 //
+// Constants: clang writes a v128.const at each use, inside the loops, and Chromium 156's V8
+// (Turboshaft) builds each one there on every iteration (a 64-bit immediate, a move into a
+// vector register and a shuffle: 15 per edge in the edge loop), where Node 20's V8 hoisted
+// them out; the kernel cost 1.2× Node's time in Chromium. The vertex and edge loops' constants
+// are therefore values made once per call (Constants, through simd::opaqueSplat), which V8
+// keeps in registers. The triangle loops keep their one or two literals: holding 1.0 there
+// too made Node's register allocator spill more and saved no instruction in Chromium's code.
+//
 // Points closer than the tolerances to a vertex or a triangle plane, and any lane whose sum
 // of weights is not finite, are redone by the scalar robust path (mvc_robust.h).
 #include "mvc/mean_value_coordinates.h"
@@ -44,6 +52,17 @@ using namespace simd;
 template <class V> struct VertexTerms { V ux, uy, uz, invd, w; };  // w: accumulated weight
 template <class V> struct EdgeTerms { V nx, ny, nz, f; };
 
+// The loops' constants as values the compiler cannot fold back into literals (see the top).
+template <class V> struct Constants {
+  V q[13], r[18];  // fastmath::kThetaOverSinQ, kAsinCoreR
+  V quarter = opaqueSplat<V>(0.25), half = opaqueSplat<V>(0.5), one = opaqueSplat<V>(1.0), two = opaqueSplat<V>(2.0);
+  V pi = opaqueSplat<V>(3.14159265358979323846), vertexTolerance = opaqueSplat<V>(kMvcVertexTolerance);
+  Constants() {
+    for (int i = 0; i < 13; ++i) q[i] = opaqueSplat<V>(fastmath::kThetaOverSinQ[i]);
+    for (int i = 0; i < 18; ++i) r[i] = opaqueSplat<V>(fastmath::kAsinCoreR[i]);
+  }
+};
+
 template <class V>
 class Kernel {
  public:
@@ -51,7 +70,7 @@ class Kernel {
   using M = typename Traits<V>::Mask;
 
   explicit Kernel(const MvcCage& cage)
-      : cage_(cage), vertices_(cage.vertexIds.size()), edges_(cage.edgeA.size()), edgeRefs_(cage.edgeA.size()),
+      : cage_(cage), constants_(), vertices_(cage.vertexIds.size()), edges_(cage.edgeA.size()), edgeRefs_(cage.edgeA.size()),
         triangleRefs_(cage.triangles.size()), wideEdges_(cage.edgeA.size() + 1), robust_(cage.vertexIds.size()) {
     // Direct references instead of indices: the loops then do no index arithmetic.
     for (size_t e = 0; e < edgeRefs_.size(); ++e) edgeRefs_[e] = {&vertices_[cage.edgeA[e]], &vertices_[cage.edgeB[e]]};
@@ -108,13 +127,13 @@ class Kernel {
   // Fills the vertices' w with the unnormalized weights; returns lanes that need the robust path.
   M evaluate(V px, V py, V pz) {
     M bad = {};
-    const V vertexTolerance = splat<V>(kMvcVertexTolerance);
+    const Constants<V>& k = constants_;
     const int n = static_cast<int>(vertices_.size());
     for (int v = 0; v < n; ++v) {
       const V ex = cage_.x[v] - px, ey = cage_.y[v] - py, ez = cage_.z[v] - pz;
       const V d = sqrt(ex * ex + ey * ey + ez * ez);
-      const V invd = 1.0 / d;
-      bad |= (M)(d < vertexTolerance);
+      const V invd = k.one / d;
+      bad |= (M)(d < k.vertexTolerance);
       vertices_[v] = {ex * invd, ey * invd, ez * invd, invd, splat<V>(0.0)};
     }
 
@@ -124,21 +143,21 @@ class Kernel {
       const VertexTerms<V>& a = *edgeRefs_[e].a;
       const VertexTerms<V>& b = *edgeRefs_[e].b;
       const V dx = a.ux - b.ux, dy = a.uy - b.uy, dz = a.uz - b.uz;
-      const V z = 0.25 * (dx * dx + dy * dy + dz * dz);  // sin²(θ/2)
-      const V f = 0.5 + 0.5 * z * fastmath::thetaOverSinQ(z);
+      const V z = k.quarter * (dx * dx + dy * dy + dz * dz);  // sin²(θ/2)
+      const V f = k.half + k.half * z * fastmath::thetaOverSinQ(z, k.q);
       edges_[e] = {a.uy * b.uz - a.uz * b.uy, a.uz * b.ux - a.ux * b.uz, a.ux * b.uy - a.uy * b.ux, f};
       // θ > π/3 in some lane: only edges close to the point (a few %), redone below. A
       // branch-free append keeps this loop short and free of the wide path's registers.
       wideEdges_[wideCount] = e;
-      wideCount += any((M)(z > 0.25));
+      wideCount += any((M)(z > k.quarter));
     }
     for (int i = 0; i < wideCount; ++i) {
       const int e = wideEdges_[i];
       const VertexTerms<V>& a = *edgeRefs_[e].a;
       const VertexTerms<V>& b = *edgeRefs_[e].b;
       const V dx = a.ux - b.ux, dy = a.uy - b.uy, dz = a.uz - b.uz;
-      const V z = 0.25 * (dx * dx + dy * dy + dz * dz);
-      edges_[e].f = select((M)(z > 0.25), wideAngleF(a, b, z), edges_[e].f);
+      const V z = k.quarter * (dx * dx + dy * dy + dz * dz);
+      edges_[e].f = select((M)(z > k.quarter), wideAngleF(a, b, z), edges_[e].f);
     }
 
     triangles<0>(bad), triangles<1>(bad), triangles<2>(bad), triangles<3>(bad);
@@ -177,23 +196,25 @@ class Kernel {
 
   // θ/(2 sin θ) for any θ in [0, π] from z = sin²(θ/2) = S²; K = cos(θ/2) comes from
   // |u_a + u_b| so that it stays accurate as θ → π.
-  static V wideAngleF(const VertexTerms<V>& a, const VertexTerms<V>& b, V z) {
+  V wideAngleF(const VertexTerms<V>& a, const VertexTerms<V>& b, V z) const {
+    const Constants<V>& c = constants_;
     const V sx = a.ux + b.ux, sy = a.uy + b.uy, sz = a.uz + b.uz;
     const V s = sqrt(z);
-    const V k = 0.5 * sqrt(sx * sx + sy * sy + sz * sz);
+    const V k = c.half * sqrt(sx * sx + sy * sy + sz * sz);
     const M acute = (M)(s <= k);
     const V x = min(s, k);
     const V x2 = x * x;
-    const V r = fastmath::asinCoreR(x2);
-    const V onePlusK = 1.0 + k;
-    const V sinTheta = 2.0 * s * k;
-    const V obtuseTheta = 3.14159265358979323846 - 2.0 * (x + x * x2 * r);
-    const V numerator = select(acute, x2 * (r * onePlusK + 1.0), obtuseTheta - sinTheta);
+    const V r = fastmath::asinCoreR(x2, c.r);
+    const V onePlusK = c.one + k;
+    const V sinTheta = c.two * s * k;
+    const V obtuseTheta = c.pi - c.two * (x + x * x2 * r);
+    const V numerator = select(acute, x2 * (r * onePlusK + c.one), obtuseTheta - sinTheta);
     const V denominator = select(acute, k * onePlusK, sinTheta);
-    return 0.5 * (numerator + denominator) / denominator;
+    return c.half * (numerator + denominator) / denominator;
   }
 
   const MvcCage& cage_;
+  const Constants<V> constants_;
   std::vector<VertexTerms<V>> vertices_;
   std::vector<EdgeTerms<V>> edges_;
   std::vector<EdgeRefs> edgeRefs_;

@@ -40,6 +40,15 @@ template <class V> inline V splat(double x) {
   return v;
 }
 
+// x splatted, as a value the compiler cannot fold back into a constant (it comes through a
+// volatile): a loop using it reads a local instead of a v128.const written in its body. The
+// volatile is the whole vector: clang 14 turns a splat of a volatile double into a plain
+// load64_splat and merges those of one stack slot, giving every constant the same value.
+template <class V> inline V opaqueSplat(double x) {
+  volatile V v = splat<V>(x);
+  return v;
+}
+
 // Loads/stores that do not assume alignment.
 template <class V> inline V load(const double* p) { V v; std::memcpy(&v, p, sizeof(V)); return v; }
 template <class V> inline void store(double* p, V v) { std::memcpy(p, &v, sizeof(V)); }

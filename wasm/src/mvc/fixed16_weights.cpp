@@ -1,4 +1,4 @@
-#include "green/fixed16_coordinates.h"
+#include "mvc/fixed16_weights.h"
 
 #include <algorithm>
 #include <array>
@@ -125,41 +125,32 @@ void quantizePair(const float* a, const float* b, double inverseA, double invers
 
 }  // namespace
 
-bool quantizeFixed16(const float* values, int rowStride, int firstRow, int rows, int firstPoint, int count,
-                     int pointCount, int rowCount, int16_t* codes, float* scales) {
-  if (firstPoint < 0 || count < 0 || firstPoint % kFixed16BlockPoints != 0 || firstPoint + count > pointCount ||
-      (count % kFixed16BlockPoints != 0 && firstPoint + count != pointCount) || firstRow < 0 || rows < 0 ||
-      firstRow + rows > rowCount)
-    return false;
-  const size_t rowLength = 2 * static_cast<size_t>(pointCount);
-  for (int start = 0; start < count; start += kFixed16BlockPoints) {
+void quantizeFixed16(const float* values, int64_t valueStride, int firstRow, int rows, int rowCount, int count,
+                     int16_t* codes, int64_t pairStride, float* scales, int64_t scaleStride, const int32_t* order) {
+  const auto source = [&](int k) { return values + (order ? order[firstRow + k] : k) * valueStride; };
+  for (int start = 0, block = 0; start < count; start += kFixed16BlockPoints, ++block) {
     const int n = std::min(kFixed16BlockPoints, count - start);
-    const size_t block = static_cast<size_t>(firstPoint + start) / kFixed16BlockPoints;
-    const size_t offset = 2 * static_cast<size_t>(firstPoint + start);
     for (int k = 0; k < rows;) {
       const int r = firstRow + k;
-      const float* row = values + static_cast<size_t>(k) * rowStride + start;
+      const float* row = source(k) + start;
       const float scale = blockScale(largestMagnitude(row, n));
-      scales[block * rowCount + r] = scale;
+      scales[block * scaleStride + r] = scale;
       const double inverse = scale > 0 ? 1.0 / scale : 0.0;
-      int16_t* out = codes + static_cast<size_t>(r / 2) * rowLength + offset + (r & 1);
+      int16_t* out = codes + (r / 2) * pairStride + 2 * static_cast<int64_t>(start) + (r & 1);
       if (r % 2 == 0 && k + 1 < rows) {  // both rows of the pair: interleaved in one pass
-        const float* next = row + rowStride;
+        const float* next = source(k + 1) + start;
         const float nextScale = blockScale(largestMagnitude(next, n));
-        scales[block * rowCount + r + 1] = nextScale;
+        scales[block * scaleStride + r + 1] = nextScale;
         quantizePair(row, next, inverse, nextScale > 0 ? 1.0 / nextScale : 0.0, n, out);
         k += 2;
         continue;
       }
       for (int i = 0; i < n; ++i) out[2 * i] = code(row[i], inverse);
+      if (r == rowCount - 1 && r % 2 == 0)  // the missing partner of an odd R's last row
+        for (int i = 0; i < n; ++i) out[2 * i + 1] = 0;
       ++k;
     }
   }
-  if (rowCount % 2 == 1 && firstRow + rows == rowCount) {  // the missing partner of the last row
-    int16_t* out = codes + static_cast<size_t>(rowCount / 2) * rowLength + 2 * static_cast<size_t>(firstPoint) + 1;
-    for (int i = 0; i < count; ++i) out[2 * i] = 0;
-  }
-  return true;
 }
 
 void dequantizeFixed16(const int16_t* codes, const float* scales, int pointCount, int rowCount, int firstRow, int rows,
