@@ -18,6 +18,7 @@
 import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { Worker, isMainThread, parentPort, workerData } from 'node:worker_threads';
+import { paddedRowStride } from '../web/core/cage_kernel';
 import { Interpolator } from '../web/core/interpolator';
 import { pairedRowOrder } from '../web/core/row_pairing';
 import { ALL_WEIGHT_STORES, WEIGHT_STORES, fixed16Bytes, weightBytes, type WeightStore } from '../web/core/weight_store';
@@ -48,11 +49,13 @@ function prepare(core: CoreModule, problem: Problem, reference = false, green = 
   const points = copy(problem.points);
   const cage = copy(problem.cage);
   const triangles = copy(problem.triangles);
-  const out = core._malloc(n * (green ? c + t : c) * (reference ? 8 : 4)) >>> 0;
+  // The fast kernels write rows as the page's workers do (padded, cage_kernel.ts); the reference packed.
+  const stride = reference ? n : paddedRowStride(n);
+  const out = core._malloc(stride * (green ? c + t : c) * (reference ? 8 : 4)) >>> 0;
   const kernel = green ? core._cd_green_coordinates : reference ? core._cd_mvc_weights_reference : core._cd_mvc_weights;
   return {
     run() {
-      const status = kernel(points, n, cage, c, triangles, t, out);
+      const status = kernel(points, n, cage, c, triangles, t, out, stride);
       if (status !== 0) throw new Error('mvc status ' + status);
     },
     free() {

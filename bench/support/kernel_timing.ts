@@ -4,6 +4,7 @@
 // build, the same heap copies outside the timing, the same calls. page_bind.bench.ts sets the
 // page's binding against both.
 import type { Page } from 'playwright';
+import { paddedRowStride } from '../../web/core/cage_kernel';
 import type { CoreModule } from '../../web/core/wasm_module';
 
 /** What one timing gives: median wall ns per point–triangle pair over the samples, and the counts to turn CPU seconds measured outside into ns per pair. */
@@ -17,8 +18,9 @@ export interface KernelTiming {
 }
 
 /**
- * Body of `(core, points, cage, triangles, samples, kernel) => KernelTiming` (kernel 'mvc' or
- * 'green': which of the two coordinate kernels, one C signature): copies the inputs into the
+ * Body of `(core, points, cage, triangles, samples, kernel, rowStride) => KernelTiming` (kernel
+ * 'mvc' or 'green': which of the two coordinate kernels, one C signature; rowStride as the
+ * page's workers lay their blocks out, cage_kernel.ts paddedRowStride): copies the inputs into the
  * heap, runs the kernel once to warm up (V8 tiers wasm up from its baseline compiler on the
  * next call), then `samples` runs of ≥ 250 ms each.
  */
@@ -31,10 +33,10 @@ const TIMING_BODY = `
   };
   const pp = copy(points), cp = copy(cage), tp = copy(triangles);
   const green = kernel === 'green';
-  const out = core._malloc(4 * n * (green ? c + t : c)) >>> 0;
+  const out = core._malloc(4 * rowStride * (green ? c + t : c)) >>> 0;
   const call = green ? core._cd_green_coordinates : core._cd_mvc_weights;
   const run = () => {
-    if (call(pp, n, cp, c, tp, t, out) !== 0) throw new Error('kernel failed');
+    if (call(pp, n, cp, c, tp, t, out, rowStride) !== 0) throw new Error('kernel failed');
   };
   run();
   let allCalls = 1, timedCalls = 0;
@@ -70,13 +72,13 @@ export function strided(positions: Float64Array, count: number): Float64Array {
 /** The kernel timed: the MVC weights (what page_bind.bench.ts compares with) or Green coordinates. */
 export type TimedKernel = 'mvc' | 'green';
 
-type TimingFunction = (core: CoreModule, points: Float64Array, cage: Float64Array, triangles: Int32Array, samples: number, kernel: TimedKernel) => KernelTiming;
+type TimingFunction = (core: CoreModule, points: Float64Array, cage: Float64Array, triangles: Int32Array, samples: number, kernel: TimedKernel, rowStride: number) => KernelTiming;
 
 /** The kernel in this process (Node), with its CPU ns per pair over the timed samples and the warm-up. */
 export function nodeKernelTiming(core: CoreModule, points: Float64Array, cage: Float64Array, triangles: Int32Array, samples: number, kernel: TimedKernel = 'mvc'): KernelTiming & { cpuNsPerPair: number } {
-  const time = new Function('core', 'points', 'cage', 'triangles', 'samples', 'kernel', TIMING_BODY) as TimingFunction;
+  const time = new Function('core', 'points', 'cage', 'triangles', 'samples', 'kernel', 'rowStride', TIMING_BODY) as TimingFunction;
   const cpu = process.cpuUsage();
-  const timing = time(core, points, cage, triangles, samples, kernel);
+  const timing = time(core, points, cage, triangles, samples, kernel, paddedRowStride(points.length / 3));
   const used = process.cpuUsage(cpu);
   return { ...timing, cpuNsPerPair: ((used.user + used.system) * 1e3) / (timing.allCalls * timing.pairsPerCall) };
 }
@@ -91,12 +93,12 @@ export function nodeKernelTiming(core: CoreModule, points: Float64Array, cage: F
  */
 export async function startPageKernelWorker(page: Page, moduleSource: string, wasm: Uint8Array): Promise<void> {
   const workerSource = `import createCoreModule from './core.mjs';
-    function time(core, points, cage, triangles, samples, kernel) {${TIMING_BODY}}
+    function time(core, points, cage, triangles, samples, kernel, rowStride) {${TIMING_BODY}}
     let core;
     onmessage = async (e) => {
       if (e.data.wasm) { core = await createCoreModule({ wasmBinary: e.data.wasm }); postMessage('ready'); return; }
-      const { points, cage, triangles, samples, kernel } = e.data;
-      postMessage(time(core, points, cage, triangles, samples, kernel));
+      const { points, cage, triangles, samples, kernel, rowStride } = e.data;
+      postMessage(time(core, points, cage, triangles, samples, kernel, rowStride));
     };`;
   // The page is cross-origin isolated (vite.config.ts): a worker script must say it embeds under the same policy.
   const headers = { 'Cross-Origin-Embedder-Policy': 'require-corp', 'Cross-Origin-Resource-Policy': 'same-origin' };
@@ -117,14 +119,14 @@ export async function startPageKernelWorker(page: Page, moduleSource: string, wa
 /** One timing in the page's kernel worker (startPageKernelWorker first). */
 export function pageKernelTiming(page: Page, points: Float64Array, cage: Float64Array, triangles: Int32Array, samples: number, kernel: TimedKernel = 'mvc'): Promise<KernelTiming> {
   return page.evaluate(
-    ({ points, cage, triangles, samples, kernel }) =>
+    ({ points, cage, triangles, samples, kernel, rowStride }) =>
       new Promise<KernelTiming>((resolve, reject) => {
         const worker = (window as unknown as { benchKernelWorker: Worker }).benchKernelWorker;
         worker.onmessage = (e) => resolve(e.data);
         worker.onerror = (e) => reject(new Error('bench kernel worker: ' + e.message));
-        worker.postMessage({ points: new Float64Array(points), cage: new Float64Array(cage), triangles: new Int32Array(triangles), samples, kernel });
+        worker.postMessage({ points: new Float64Array(points), cage: new Float64Array(cage), triangles: new Int32Array(triangles), samples, kernel, rowStride });
       }),
-    { points: [...points], cage: [...cage], triangles: [...triangles], samples, kernel },
+    { points: [...points], cage: [...cage], triangles: [...triangles], samples, kernel, rowStride: paddedRowStride(points.length / 3) },
   );
 }
 

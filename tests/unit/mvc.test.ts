@@ -6,6 +6,7 @@ import { Interpolator } from '../../web/core/interpolator';
 import { chooseWeightStore, encodeWeights16, weightBytes } from '../../web/core/weight_store';
 import { computeWeights, computeWeights16, computeWeightsFixed16, computeWeightsReference } from '../../web/core/mvc';
 import { pairedRowOrder } from '../../web/core/row_pairing';
+import { paddedRowStride } from '../../web/core/cage_kernel';
 import { fixturePath, loadCoreForTests } from './support/load_core';
 import { readMeshFile } from '../support/read_mesh';
 
@@ -156,6 +157,30 @@ describe('computeWeights (wasm) on spot + spot_cage200', () => {
     const codes = computeWeights16(core, mesh.positions, cage.positions, cage.triangles);
     expect(codes).toBeInstanceOf(Uint16Array);
     expect(codes).toEqual(encodeWeights16(core, computeWeights(core, mesh.positions, cage.positions, cage.triangles)));
+  });
+
+  it('computes blocks with a padded row stride (an odd number of cache lines) and hands back the packed rows, bit for bit', async () => {
+    for (const points of [1, 15, 16, 17, 1024, 2048, 2730, 8192]) {
+      const stride = paddedRowStride(points);
+      expect(stride).toBeGreaterThanOrEqual(points);
+      expect(stride).toBeLessThan(points + 32);
+      expect((stride / 16) % 2).toBe(1);
+    }
+    // 2,048 points: packed rows 8 KiB apart, so the padding is in use; the result must not show it.
+    const core = await loadCoreForTests();
+    const points = mesh.positions.subarray(0, 3 * 2048);
+    const packed = new Float32Array(c * 2048);
+    const heap = { p: core._malloc(points.byteLength), v: core._malloc(cage.positions.byteLength), t: core._malloc(cage.triangles.byteLength), out: core._malloc(packed.byteLength) };
+    try {
+      core.HEAPF64.set(points, heap.p >>> 3);
+      core.HEAPF64.set(cage.positions, heap.v >>> 3);
+      core.HEAP32.set(cage.triangles, heap.t >>> 2);
+      expect(core._cd_mvc_weights(heap.p, 2048, heap.v, c, heap.t, cage.triangles.length / 3, heap.out, 0)).toBe(0);
+      packed.set(core.HEAPF32.subarray(heap.out >>> 2, (heap.out >>> 2) + packed.length));
+    } finally {
+      for (const pointer of Object.values(heap)) core._free(pointer);
+    }
+    expect(computeWeights(core, points, cage.positions, cage.triangles)).toEqual(packed);
   });
 
   it('refuses bad input with a readable error', async () => {

@@ -12,12 +12,14 @@
 
 extern "C" {
 
-// coordinates: (#C + #T) by #P float32, φ rows then ψ rows (coordinates[row * pointCount + p]).
+// coordinates: (#C + #T) by #P float32, φ rows then ψ rows (coordinates[row * rowStride + p];
+// rowStride 0 means pointCount).
 EMSCRIPTEN_KEEPALIVE int cd_green_coordinates(const double* points, int pointCount, const double* cageVertices,
                                               int cageVertexCount, const int32_t* cageTriangles,
-                                              int cageTriangleCount, float* coordinates) {
+                                              int cageTriangleCount, float* coordinates, double rowStride) {
   return static_cast<int>(cagedeform::greenCoordinates(points, pointCount, cageVertices, cageVertexCount,
-                                                       cageTriangles, cageTriangleCount, coordinates));
+                                                       cageTriangles, cageTriangleCount, coordinates,
+                                                       static_cast<int64_t>(rowStride)));
 }
 
 // Same layout in double, from the paper's Algorithm 1 (test oracle; interior points only).

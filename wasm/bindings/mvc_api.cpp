@@ -12,12 +12,14 @@
 
 extern "C" {
 
-// weights: #C by #P float32, cage-vertex-major (weights[c * pointCount + p]).
+// weights: #C by #P float32, cage-vertex-major (weights[c * rowStride + p]; rowStride 0 means
+// pointCount; a double so that any int64 fits).
 EMSCRIPTEN_KEEPALIVE int cd_mvc_weights(const double* points, int pointCount, const double* cageVertices,
                                         int cageVertexCount, const int32_t* cageTriangles,
-                                        int cageTriangleCount, float* weights) {
+                                        int cageTriangleCount, float* weights, double rowStride) {
   return static_cast<int>(cagedeform::meanValueCoordinates(points, pointCount, cageVertices, cageVertexCount,
-                                                           cageTriangles, cageTriangleCount, weights));
+                                                           cageTriangles, cageTriangleCount, weights,
+                                                           static_cast<int64_t>(rowStride)));
 }
 
 // Same layout in double, computed by the plain loop of the paper (test oracle, baseline).

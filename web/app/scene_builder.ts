@@ -191,15 +191,22 @@ export async function bindScene(
 }
 
 /**
+ * The most points per bind request: a worker's kernel writes its chunk's rows in its heap
+ * before they are copied or quantized, and above ~8 MB of them (8,192 points × 200 cage
+ * vertices: 6.5 MB) the rows leave the caches while being written — in Node on 131k points ×
+ * 296 cage vertices, 32,768-point chunks cost 1.2× the kernel time of 8,192-point ones.
+ */
+export const MAX_BIND_CHUNK_POINTS = 8192;
+
+/**
  * Points per bind request: about eight chunks per worker for steady progress and an even
- * finish, at least 1,024 (each call has a fixed cost) and at most 32,768 (a chunk of 200 cage
- * vertices is then 26 MB of float32 in flight). For the fixed16 store (`wholeBlocks`) in whole
+ * finish, at least 1,024 (each call has a fixed cost) and at most MAX_BIND_CHUNK_POINTS. For the fixed16 store (`wholeBlocks`) in whole
  * FIXED16_BLOCK_POINTS blocks (1,024, rounded down), since it quantizes each block from its own
  * values; the other stores take equal chunks, 8 × workers of them (an odd count or a short tail
  * leaves one worker idle at the end: 7% of a 43k-vertex bind with 2 workers).
  */
 export function bindChunkPoints(pointCount: number, workers: number, wholeBlocks = false): number {
-  const points = Math.min(32768, Math.ceil(pointCount / (8 * workers)));
+  const points = Math.min(MAX_BIND_CHUNK_POINTS, Math.ceil(pointCount / (8 * workers)));
   if (!wholeBlocks) return Math.max(1024, points);
   return Math.max(1, Math.floor(points / FIXED16_BLOCK_POINTS)) * FIXED16_BLOCK_POINTS;
 }

@@ -70,14 +70,13 @@ class Kernel {
   }
 
   // Points [first, first + L) (clamped to the range), written to coordinates as documented.
-  void run(const double* points, int pointCount, int first, float* coordinates) {
+  void run(const double* points, int pointCount, int first, float* coordinates, size_t stride) {
     const int count = std::min(L, pointCount - first);
     V px, py, pz;
     loadNormalizedLanes(cage_, points, pointCount, first, px, py, pz);
     const V halfSolidAngle = evaluate(px, py, pz);
 
     const int n = static_cast<int>(vertices_.size());
-    const size_t stride = static_cast<size_t>(pointCount);
     const size_t psiBase = static_cast<size_t>(cage_.originalVertexCount) * stride;
     // Inside: total solid angle 4π (the sum of Ω/2 is 2π); outside 0. Comparisons are false for NaN.
     const M inside = (M)(halfSolidAngle > M_PI) & (M)(halfSolidAngle < 3.0 * M_PI);
@@ -236,24 +235,26 @@ using Batch = CD_GREEN_BATCH;
 }  // namespace
 
 Status greenCoordinates(const double* points, int pointCount, const double* cageVertices, int cageVertexCount,
-                        const int32_t* cageTriangles, int cageTriangleCount, float* coordinates) {
+                        const int32_t* cageTriangles, int cageTriangleCount, float* coordinates,
+                        int64_t rowStride) {
   Status status = validateMvcArguments(points, pointCount, cageVertices, cageVertexCount, cageTriangles,
                                        cageTriangleCount, coordinates);
   if (status != Status::Ok) return status;
+  if (rowStride != 0 && rowStride < pointCount) return Status::InvalidArgument;
   GreenCage cage;
   status = prepareGreenCage(cageVertices, cageVertexCount, cageTriangles, cageTriangleCount, cage);
   if (status != Status::Ok || pointCount == 0) return status;
 
   // Rows nothing writes (unused vertices, degenerate triangles) are 0.
-  const size_t stride = static_cast<size_t>(pointCount);
+  const size_t stride = static_cast<size_t>(rowStride != 0 ? rowStride : pointCount);
   std::vector<char> written(static_cast<size_t>(cageVertexCount) + cageTriangleCount, 0);
   for (int32_t id : cage.vertexIds) written[id] = 1;
   for (const GreenTriangle& t : cage.triangles) written[cageVertexCount + t.face] = 1;
   for (size_t row = 0; row < written.size(); ++row)
-    if (!written[row]) std::fill(coordinates + row * stride, coordinates + (row + 1) * stride, 0.0f);
+    if (!written[row]) std::fill(coordinates + row * stride, coordinates + row * stride + pointCount, 0.0f);
 
   Kernel<Batch> kernel(cage);
-  for (int first = 0; first < pointCount; first += Kernel<Batch>::L) kernel.run(points, pointCount, first, coordinates);
+  for (int first = 0; first < pointCount; first += Kernel<Batch>::L) kernel.run(points, pointCount, first, coordinates, stride);
   return Status::Ok;
 }
 

@@ -59,7 +59,11 @@ namespace cagedeform {
 //
 // Degenerate triangles (mvc_cage.h's rule) are skipped and get ψ = 0; vertices no usable
 // triangle references get φ = 0.
+//
+// rowStride: the distance in floats between one row (φ or ψ) and the next, as for
+// meanValueCoordinates (0 means pointCount; otherwise ≥ pointCount, gaps left as they were).
 Status greenCoordinates(const double* points, int pointCount, const double* cageVertices, int cageVertexCount,
-                        const int32_t* cageTriangles, int cageTriangleCount, float* coordinates);
+                        const int32_t* cageTriangles, int cageTriangleCount, float* coordinates,
+                        int64_t rowStride = 0);
 
 }  // namespace cagedeform

@@ -82,8 +82,8 @@ class Kernel {
     }
   }
 
-  // Points [first, first + L) (clamped to the range), written to weights[c * pointCount + p].
-  void run(const double* points, int pointCount, int first, float* weights) {
+  // Points [first, first + L) (clamped to the range), written to weights[c * stride + p].
+  void run(const double* points, int pointCount, int first, float* weights, size_t stride) {
     const int count = std::min(L, pointCount - first);
     V px, py, pz;
     loadNormalizedLanes(cage_, points, pointCount, first, px, py, pz);
@@ -99,19 +99,19 @@ class Kernel {
     for (int l = 0; l < L; ++l) all = all && ok[l];
     if (all) {
       for (int v = 0; v < n; ++v)
-        storeFloats(weights + static_cast<size_t>(cage_.vertexIds[v]) * pointCount + first, vertices_[v].w * inverse);
+        storeFloats(weights + static_cast<size_t>(cage_.vertexIds[v]) * stride + first, vertices_[v].w * inverse);
       return;
     }
     for (int l = 0; l < count; ++l) {
       const int p = first + l;
       if (ok[l]) {
         for (int v = 0; v < n; ++v)
-          weights[static_cast<size_t>(cage_.vertexIds[v]) * pointCount + p] =
+          weights[static_cast<size_t>(cage_.vertexIds[v]) * stride + p] =
               static_cast<float>(vertices_[v].w[l] * inverse[l]);
       } else {
         robustMeanValueWeights(cage_, points + 3 * p, robust_.data());
         for (int v = 0; v < n; ++v)
-          weights[static_cast<size_t>(cage_.vertexIds[v]) * pointCount + p] = static_cast<float>(robust_[v]);
+          weights[static_cast<size_t>(cage_.vertexIds[v]) * stride + p] = static_cast<float>(robust_[v]);
       }
     }
   }
@@ -238,10 +238,12 @@ using Batch = CD_MVC_BATCH;
 
 Status meanValueCoordinates(const double* points, int pointCount, const double* cageVertices,
                             int cageVertexCount, const int32_t* cageTriangles, int cageTriangleCount,
-                            float* weights) {
+                            float* weights, int64_t rowStride) {
   Status status = validateMvcArguments(points, pointCount, cageVertices, cageVertexCount, cageTriangles,
                                        cageTriangleCount, weights);
   if (status != Status::Ok) return status;
+  if (rowStride != 0 && rowStride < pointCount) return Status::InvalidArgument;
+  const size_t stride = static_cast<size_t>(rowStride != 0 ? rowStride : pointCount);
   MvcCage cage;
   status = prepareMvcCage(cageVertices, cageVertexCount, cageTriangles, cageTriangleCount, cage);
   if (status != Status::Ok || pointCount == 0) return status;
@@ -250,10 +252,10 @@ Status meanValueCoordinates(const double* points, int pointCount, const double* 
   std::vector<char> used(cageVertexCount, 0);
   for (int32_t id : cage.vertexIds) used[id] = 1;
   for (int c = 0; c < cageVertexCount; ++c)
-    if (!used[c]) std::fill(weights + static_cast<size_t>(c) * pointCount, weights + static_cast<size_t>(c + 1) * pointCount, 0.0f);
+    if (!used[c]) std::fill(weights + c * stride, weights + c * stride + pointCount, 0.0f);
 
   Kernel<Batch> kernel(cage);
-  for (int first = 0; first < pointCount; first += Kernel<Batch>::L) kernel.run(points, pointCount, first, weights);
+  for (int first = 0; first < pointCount; first += Kernel<Batch>::L) kernel.run(points, pointCount, first, weights, stride);
   return Status::Ok;
 }
 

@@ -33,8 +33,14 @@ namespace cagedeform {
 // nothing; zero-area (needle) triangles are skipped; points outside the cage get the MVC
 // extension; if a point's weights would not be finite, its nearest cage vertex gets 1.
 // The output never holds NaN or Inf.
+//
+// rowStride: the distance in floats between cage vertex c's row and the next one (row c starts
+// at weights + c * rowStride; 0 means pointCount, the packed layout above; otherwise it must be
+// ≥ pointCount, and the gaps are left as they were). The kernel writes each point tile to every
+// row, so rows a multiple of 4 KiB apart all fall in the same cache sets: a caller that keeps
+// the block in the heap pads it (web/core/cage_kernel.ts, paddedRowStride: 1.2–1.4× faster).
 Status meanValueCoordinates(const double* points, int pointCount, const double* cageVertices,
                             int cageVertexCount, const int32_t* cageTriangles, int cageTriangleCount,
-                            float* weights);
+                            float* weights, int64_t rowStride = 0);
 
 }  // namespace cagedeform
