@@ -417,7 +417,13 @@ test('overlapping key markers on a long clip: a click takes the key nearest to t
   const [first, second] = await page.evaluate(() => window.cageApp.keys().map((k) => k.time));
   expect(first).toBe(20);
   expect(second).toBeCloseTo(20.5, 1);
-  const markerY = (await page.locator('.timeline-key').first().boundingBox())!;
+  // The timeline redraws its markers (new elements) when the keys or the selection change, so a
+  // marker found by one call can be gone by the next: find and measure it in one step.
+  await expect(page.locator('.timeline-key')).toHaveCount(2);
+  const markerY = await page.evaluate(() => {
+    const r = document.querySelector('.timeline-key')!.getBoundingClientRect();
+    return { y: r.y, height: r.height };
+  });
   // The markers (12 px) are about 6 px apart here, so they overlap; each side selects its own key.
   expect(x(second) - x(first)).toBeLessThan(12);
   await page.mouse.click(x(first) - 3, markerY.y + markerY.height / 2);

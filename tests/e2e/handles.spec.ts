@@ -317,6 +317,9 @@ test.describe('on a touch screen', () => {
     expect(Math.hypot(p.x - target.x, p.y - target.y)).toBeLessThan(1);
 
     // The whole touch drag is one undo step: one undo puts back the exact cage, a second finds nothing.
+    // Two frames first, so the browser has finished with the drag's touch sequence (its acks)
+    // before the next one starts (one full-suite run under load lost this tap).
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
     await page.locator('#handle-toolbar button[aria-label^="Undo"]').tap();
     await expect(page.locator('#status')).toContainText('Undid group drag.');
     expect(await positions(page, 'cage')).toEqual(h.cage);
