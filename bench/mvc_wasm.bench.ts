@@ -169,6 +169,18 @@ async function main(): Promise<void> {
   // --part interpolation (or mvc) runs one half only; green-frame the Green frame alone.
   const part = args.get('part') ?? 'all';
   const results: Record<string, unknown>[] = [];
+  if (part !== 'interpolation' && part !== 'green-frame') {
+    // Both kernels run for a while on the first pair before anything is timed: V8 runs wasm in
+    // its baseline compiler until a function has been hot for a while, and the first pair's MVC
+    // figure otherwise read 13.1 ns per pair against 7.9 measured warm (Green/MVC 0.72).
+    const first = pairs[0];
+    const problem: Problem = { points: readObj(first.mesh).positions, cage: readObj(first.cage).positions, triangles: readObj(first.cage).triangles };
+    for (const green of [false, true, false, true]) {
+      const job = prepare(core, problem, false, green);
+      timePerCall(() => job.run(), 0.25, 1);
+      job.free();
+    }
+  }
   for (const pair of part === 'interpolation' || part === 'green-frame' ? [] : pairs) {
     const mesh = readObj(pair.mesh);
     const cage = readObj(pair.cage);
