@@ -206,7 +206,7 @@ export const MAX_BIND_CHUNK_POINTS = 8192;
  * leaves one worker idle at the end: 7% of a 43k-vertex bind with 2 workers).
  */
 export function bindChunkPoints(pointCount: number, workers: number, wholeBlocks = false): number {
-  const points = Math.min(MAX_BIND_CHUNK_POINTS, Math.ceil(pointCount / (4 * workers)));
+  const points = Math.min(MAX_BIND_CHUNK_POINTS, Math.ceil(pointCount / (8 * workers)));
   if (!wholeBlocks) return Math.max(1024, points);
   return Math.max(1, Math.floor(points / FIXED16_BLOCK_POINTS)) * FIXED16_BLOCK_POINTS;
 }
