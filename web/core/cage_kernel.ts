@@ -1,6 +1,6 @@
 // The one copy-in / call / copy-out path of the per-point cage kernels (mean value and Green
 // coordinates, fast and reference), which share one C signature:
-//   kernel(points, pointCount, cageVertices, cageVertexCount, cageTriangles, cageTriangleCount, out)
+//   kernel(points, pointCount, cageVertices, cageVertexCount, cageTriangles, cageTriangleCount, out[, rowStride])
 // writing `rowsPerPoint(C, T)` rows of #P values, element-major; the float32 kernels can hand
 // them back point-major instead (transposed in the wasm heap, cd_transpose_f32). The fast
 // kernels take a row stride too: results read out row by row are computed with a padded one
