@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <numeric>
 #include <utility>
@@ -114,8 +115,11 @@ TopologyReport analyzeTopology(const double* vertices, int vertexCount, const in
     if (uses == 1) ++report.boundaryEdges;
     if (uses >= 3) ++report.nonManifoldEdges;
     if (uses == 2 && edges[i].from == edges[i + 1].from) ++report.inconsistentEdges;
-    for (size_t k = i + 1; k < j; ++k) {
-      const int a = findRoot(parent, edges[k].triangle), b = findRoot(parent, edges[i].triangle);
+    // Every other use of the edge joins the first one's component. (Over iterators: with an
+    // index, g++ -O3 could not bound k and warned -Waggressive-loop-optimizations.)
+    const auto first = edges.begin() + static_cast<std::ptrdiff_t>(i);
+    for (auto other = first + 1; other != edges.begin() + static_cast<std::ptrdiff_t>(j); ++other) {
+      const int a = findRoot(parent, other->triangle), b = findRoot(parent, first->triangle);
       if (a != b) parent[a] = b;
     }
     i = j;
