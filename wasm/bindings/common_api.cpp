@@ -66,8 +66,8 @@ EMSCRIPTEN_KEEPALIVE int cd_analyze_topology(const double* vertices, int vertexC
 }
 
 // out (cols by rows) = in (rows by cols) transposed, float32 (common/transpose.h).
-EMSCRIPTEN_KEEPALIVE void cd_transpose_f32(const float* in, int rows, int cols, float* out) {
-  cagedeform::transposeFloats(in, rows, cols, out);
+EMSCRIPTEN_KEEPALIVE void cd_transpose_f32(const float* in, int rows, int cols, float* out, double inStride) {
+  cagedeform::transposeFloats(in, rows, cols, out, static_cast<int64_t>(inStride));
 }
 
 }  // extern "C"

@@ -3,8 +3,8 @@
 //   kernel(points, pointCount, cageVertices, cageVertexCount, cageTriangles, cageTriangleCount, out[, rowStride])
 // writing `rowsPerPoint(C, T)` rows of #P values, element-major; the float32 kernels can hand
 // them back point-major instead (transposed in the wasm heap, cd_transpose_f32). The fast
-// kernels take a row stride too: results read out row by row are computed with a padded one
-// (paddedRowStride).
+// kernels take a row stride too, and every result of theirs is computed with a padded one
+// (paddedRowStride) before it is copied out, converted, quantized or transposed.
 import type { CoreModule } from './wasm_module';
 import { check, readInto, withHeap, type HeapScope } from './wasm_heap';
 import { fixed16ChunkLayout } from './weight_store';
@@ -37,13 +37,13 @@ export function runCageKernel<T extends Float32Array | Float64Array>(
 ): T {
   if ((pointMajor || into) && bytesPerValue !== 4) throw new RangeError('point-major results and results into a given buffer are float32 only');
   const take = (pointer: number, values: number) => (into ? (readInto(core, Float32Array, pointer, values, into) as T) : read(core, pointer, values));
-  const padded = !pointMajor && isFastKernel(kernel);
-  return callKernel(core, kernel, rows, bytesPerValue, what, points, cageVertices, cageTriangles, padded, (heap, out, values, rowCount, pointCount, stride) => {
-    if (stride !== pointCount) return readRowsInto(core, out, rowCount, pointCount, stride, into) as T;
-    if (!pointMajor) return take(out, values);
-    const transposed = heap.alloc(4 * values);
-    core._cd_transpose_f32(out, rowCount, pointCount, transposed);
-    return take(transposed, values);
+  return callKernel(core, kernel, rows, bytesPerValue, what, points, cageVertices, cageTriangles, true, (heap, out, values, rowCount, pointCount, stride) => {
+    if (pointMajor) {
+      const transposed = heap.alloc(4 * values);
+      core._cd_transpose_f32(out, rowCount, pointCount, transposed, stride);
+      return take(transposed, values);
+    }
+    return stride === pointCount ? take(out, values) : (readRowsInto(core, out, rowCount, pointCount, stride, into) as T);
   });
 }
 

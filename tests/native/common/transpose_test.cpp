@@ -2,6 +2,7 @@
 // twice gives back the input.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <vector>
 
 #include "common/transpose.h"
@@ -23,6 +24,31 @@ TEST(TransposeFloats, MatchesTheDefinitionOnEveryShape) {
       EXPECT_EQ(back, in) << rows << "x" << cols;
     }
   }
+}
+
+TEST(TransposeFloats, ReadsRowsAStrideApartAndNothingBetweenThem) {
+  for (int rows : {1, 4, 33, 70}) {
+    for (int cols : {1, 5, 64, 97}) {
+      for (int pad : {1, 16, 19}) {
+        const int stride = cols + pad;
+        // The gaps hold NaN: read by mistake, they would fail the comparison.
+        std::vector<float> in(static_cast<size_t>(rows) * stride, std::numeric_limits<float>::quiet_NaN());
+        for (int r = 0; r < rows; ++r)
+          for (int c = 0; c < cols; ++c) in[static_cast<size_t>(r) * stride + c] = static_cast<float>(r * 1000 + c);
+        std::vector<float> out(static_cast<size_t>(rows) * cols, -1.0f);
+        transposeFloats(in.data(), rows, cols, out.data(), stride);
+        for (int r = 0; r < rows; ++r)
+          for (int c = 0; c < cols; ++c)
+            ASSERT_EQ(out[static_cast<size_t>(c) * rows + r], static_cast<float>(r * 1000 + c)) << rows << "x" << cols << " stride " << stride;
+      }
+    }
+  }
+}
+
+TEST(TransposeFloats, WritesNothingForAStrideBelowTheColumns) {
+  std::vector<float> in = {1, 2, 3, 4, 5, 6}, out = {7, 7, 7, 7, 7, 7};
+  transposeFloats(in.data(), 2, 3, out.data(), 2);
+  EXPECT_EQ(out, (std::vector<float>{7, 7, 7, 7, 7, 7}));
 }
 
 TEST(TransposeFloats, WritesNothingForEmptyOrNegativeCounts) {

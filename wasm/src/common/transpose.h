@@ -3,12 +3,15 @@
 // that fit L1 on both sides, so neither the reads nor the strided writes miss the cache.
 #pragma once
 
+#include <cstdint>
+
 namespace cagedeform {
 
-// out[c * rows + r] = in[r * cols + c] for r in [0, rows), c in [0, cols).
-// @param[in] in    rows by cols, row-major
-// @param[out] out  cols by rows, row-major; must not overlap in
-// Counts ≤ 0 write nothing.
-void transposeFloats(const float* in, int rows, int cols, float* out);
+// out[c * rows + r] = in[r * inStride + c] for r in [0, rows), c in [0, cols).
+// @param[in] in        rows by cols, row-major, rows inStride floats apart (0: cols, packed;
+//                      the binding kernels' padded stride, web/core/cage_kernel.ts, otherwise)
+// @param[out] out      cols by rows, row-major, packed; must not overlap in
+// Counts ≤ 0, and a stride below cols, write nothing.
+void transposeFloats(const float* in, int rows, int cols, float* out, int64_t inStride = 0);
 
 }  // namespace cagedeform
