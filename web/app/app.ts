@@ -261,12 +261,15 @@ export class App {
   /** Reopens a saved session: its mesh, its cage as saved, its pose and camera. */
   async restoreSession(saved: SavedSession, keepMessage = false): Promise<boolean> {
     return this.tasks.run('Restoring your last session', { keepMessage }, async (task) => {
-      // A saved file's bytes are kept, so it is parsed again rather than asked for.
+      // A saved file's bytes are kept, so it is parsed again rather than asked for. The document
+      // keeps the very bytes read from the store (no copy: 72 MB for a 1M-vertex OBJ), and the
+      // saver knows they are stored, so its next save does not write them again.
       const mesh: MeshDocument =
         saved.mesh.kind === 'file'
-          ? { ...(await this.loader.meshFile(saved.mesh.name, new Uint8Array(saved.mesh.bytes), task)), origin: { kind: 'file', bytes: saved.mesh.bytes } }
+          ? await this.loader.meshFile(saved.mesh.name, new Uint8Array(saved.mesh.bytes), task, { handedOver: true })
           : await this.loader.meshReference(saved.mesh, 'The saved session', task);
       task.check();
+      if (saved.mesh.kind === 'file') this.saver.alreadyStored(saved.mesh.bytes);
       const cage = cageOfSession(saved);
       const precision = this.precision;
       this.precision = saved.precision ?? 'auto';

@@ -31,12 +31,17 @@ export class DocumentLoader {
     return { mesh: { mesh, origin: { kind: 'sample', id: sample.id } }, cage: await this.prepareCage(cageMesh, 'sample', task) };
   }
 
-  /** A user's mesh file. */
-  async meshFile(name: string, bytes: Uint8Array, task: Task): Promise<MeshDocument> {
+  /**
+   * A user's mesh file. The document keeps a copy of `bytes` (the caller may reuse its array),
+   * or, with `handedOver`, `bytes` themselves: the caller gives them up, and they must be a
+   * whole ArrayBuffer (a saved session's, read from the store).
+   */
+  async meshFile(name: string, bytes: Uint8Array, task: Task, options: { handedOver?: boolean } = {}): Promise<MeshDocument> {
     const mesh = await this.parse(name, bytes, task);
-    const copy = bytes.slice();
-    this.rememberFile(copy); // the copy the document keeps: no more memory while it is shown
-    return { mesh, origin: { kind: 'file', bytes: copy.buffer } };
+    const whole = bytes.byteOffset === 0 && bytes.byteLength === bytes.buffer.byteLength && bytes.buffer instanceof ArrayBuffer;
+    const kept = options.handedOver && whole ? bytes : bytes.slice();
+    this.rememberFile(kept); // what the document keeps: no more memory while it is shown
+    return { mesh, origin: { kind: 'file', bytes: kept.buffer as ArrayBuffer } };
   }
 
   /** A user's cage file: checked (closed, manifold) and oriented outward. */

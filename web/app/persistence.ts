@@ -69,6 +69,11 @@ export class SessionSaver {
 
   constructor(private readonly delayMs = 400) {}
 
+  /** The mesh bytes the store already holds (a session was just restored from them): the next save does not write them again. */
+  alreadyStored(bytes: ArrayBuffer): void {
+    this.storedBytes = bytes;
+  }
+
   schedule(state: () => SavedSession | null): void {
     this.latest = state;
     if (this.timer === null) this.timer = setTimeout(() => void this.flush(), this.delayMs);
