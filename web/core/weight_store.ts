@@ -53,9 +53,9 @@ export function bytesPerWeight(store: FloatWeightStore): 2 | 4 {
 /** Points per fixed16 scale block (kFixed16BlockPoints): bind chunks come in multiples of it. */
 export const FIXED16_BLOCK_POINTS = 1024;
 
-/** Bytes of the fixed16 store of N points and R rows: the codes of ceil(R/2) row pairs and the scales. */
+/** Bytes of the fixed16 store of N points and R rows: the codes of ceil(R/2) row pairs and the scales (a chunk of all N points, fixed16ChunkLayout). */
 export function fixed16Bytes(pointCount: number, rowCount: number): number {
-  return 4 * Math.ceil(rowCount / 2) * pointCount + 4 * Math.ceil(pointCount / FIXED16_BLOCK_POINTS) * rowCount;
+  return fixed16ChunkLayout(pointCount, rowCount).bytes;
 }
 
 /** Bytes of the rows of N points in `store` (R rows: C cage vertices for MVC, C + T for Green). */
