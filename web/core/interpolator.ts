@@ -135,19 +135,17 @@ export class Interpolator {
     if (!Number.isInteger(firstPoint) || firstPoint < 0 || blockPointCount < 0 || firstPoint + blockPointCount > n) {
       throw new RangeError(`points ${firstPoint}..${firstPoint + blockPointCount} are outside 0..${n}`);
     }
+    // Every refusal comes before anything changes (the pending count, the frame).
     if (block instanceof Int16Array && !this.fixed16) throw new RangeError('a fixed16 chunk needs the fixed16 weight store');
+    if (block instanceof Uint16Array && this.store !== 'float16') throw new RangeError('a float16 block needs the float16 weight store');
     if (!(block instanceof Int16Array) && block.length !== blockPointCount * c) {
       throw new RangeError(`a block for ${blockPointCount} points and ${c} cage vertices needs ${blockPointCount * c} weights, got ${block.length}`);
     }
-    if (this.fixed16) {
-      if (block instanceof Uint16Array) throw new RangeError('a float16 block needs the float16 weight store');
-      this.fixed16.set(firstPoint, block, blockPointCount); // checks the block alignment first
-    }
+    if (this.fixed16) this.fixed16.set(firstPoint, block as Float32Array | Int16Array, blockPointCount); // checks the block alignment first
     this.frame.invalidate();
     this.pending.given(blockPointCount);
     if (this.fixed16) return;
     if (block instanceof Uint16Array) {
-      if (this.store !== 'float16') throw new RangeError('a float16 block needs the float16 weight store');
       const heap = new Uint16Array(this.core.HEAPU8.buffer, this.weights, n * c);
       for (let v = 0; v < c; v++) heap.set(block.subarray(v * blockPointCount, (v + 1) * blockPointCount), v * n + firstPoint);
       return;
