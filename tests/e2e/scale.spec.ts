@@ -4,7 +4,7 @@ import { torusObj } from '../support/torus';
 
 // A 250k-vertex mesh through the real page: read, cage generated (target 600 faces, set in the
 // panel as a user would), bound, shown. Prints the status line's step times as JSON for the
-// README. Software-rendered headless chromium on 2 cores: slow, hence the long timeout; the
+// docs/benchmarks.md. Software-rendered headless chromium on 2 cores: slow, hence the long timeout; the
 // times are printed, never asserted.
 
 test('a 250k-vertex mesh is read, caged, bound and shown; step times are printed', async ({ page }) => {

@@ -1,4 +1,4 @@
-// window.cageApp: the automation hook for tests and tools (documented in the README).
+// window.cageApp: the automation hook for tests and tools (documented in docs/automation-hook.md).
 // Read-only views of the state plus a few actions; keep it stable, later features extend it.
 import * as THREE from 'three';
 import type { App } from './app';

@@ -8,8 +8,8 @@
 // mesh = rest + W·(cage − cage_rest) that moves a point by at most
 // Σ_c |δw_c|·|cage_c − rest_c| ≤ (2^-11 · Σ_c |w_c| + C·2^-25) · max_c |cage_c − rest_c|:
 // for a cage moved by up to 20% of the diagonal, Σ|w| = 1 (all weights positive) and C = 200
-// that is ≤ 0.98e-4 + 1.2e-6 of the diagonal; the rest pose stays exact (README "Memory and
-// limits"; measured on the fixtures: ≤ 6.2e-5).
+// that is ≤ 0.98e-4 + 1.2e-6 of the diagonal; the rest pose stays exact (docs/memory-and-precision.md;
+// measured on the fixtures: ≤ 6.2e-5).
 
 import type { CoreModule } from './wasm_module';
 import { withHeap } from './wasm_heap';

@@ -8,7 +8,7 @@
 //     weight precision (zero columns are skipped, and with none left base is copied);
 //   - errors scale with how far the cage moved: a weight error δw adds δw · v_c, not
 //     δw · cage_c, so 16-bit weights are good enough (see float16_weights.h for δw and the
-//     README "Memory and limits" for the bound on the mesh).
+//     docs/memory-and-precision.md for the bound on the mesh).
 // The same pass serves any other block of per-point coefficients times per-column vectors
 // (e.g. a second block whose vectors are recomputed from the cage each frame): call it again
 // with base == out.
