@@ -43,7 +43,7 @@ let playback: object, glb: object;
     for (let c = 0; c < C; c++) sum += block[c * N + p] = random();
     for (let c = 0; c < C; c++) block[c * N + p] /= sum;
   }
-  interpolator.setWeightColumns(0, block, N);
+  interpolator.setCoordinateColumns(0, block, N);
   const times = Float64Array.from({ length: K }, (_, k) => k * 0.8);
   const keys = Array.from({ length: K }, () => Float64Array.from({ length: 3 * C }, () => random()));
   const cage = new Float64Array(3 * C);
@@ -78,7 +78,7 @@ let playback: object, glb: object;
   poses.forEach((pose, k) => track.add(k * 0.9, pose, [1, 1, 1], settings.duration));
   const n = mesh.positions.length / 3, c = rest.length / 3;
   const interpolator = new Interpolator(core, mesh.positions, rest);
-  interpolator.setWeightColumns(0, computeWeights(core, mesh.positions, rest, cage.triangles), n);
+  interpolator.setCoordinateColumns(0, computeWeights(core, mesh.positions, rest, cage.triangles), n);
   const meshTimes: number[] = [], writeTimes: number[] = [];
   let bytes = 0;
   for (let r = 0; r < Math.max(3, Math.floor(reps / 3)); r++) {

@@ -318,7 +318,7 @@ function benchInterpolation(
     sums.fill(0);
     for (let v = 0; v < c; v++) for (let p = 0; p < count; p++) sums[p] += w[v * count + p] = next();
     for (let v = 0; v < c; v++) for (let p = 0; p < count; p++) w[v * count + p] /= sums[p];
-    interpolator.setWeightColumns(first, w, count);
+    interpolator.setCoordinateColumns(first, w, count);
   }
   const cage = restCage.map((x) => x + next() - 0.5);
   const frames = Math.max(15, 3 * reps);

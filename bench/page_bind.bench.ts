@@ -30,7 +30,7 @@ import { buildPage, launchChromium, startPreview } from './support/page_server';
 import { loadCoreModule } from '../web/core/wasm_module';
 import { parseObj } from '../web/core/obj_parser';
 import { statusSteps } from '../tests/support/status_steps';
-import { BIND_MEASURE } from '../web/app/scene_builder';
+import { BIND_MEASURE } from '../web/core/bind';
 import { torusObj } from '../tests/support/torus';
 import { pageCpuSeconds } from './support/page_cpu';
 import { nodeKernelTiming, pageKernelTiming, startPageKernelWorker, stopPageKernelWorker, strided } from './support/kernel_timing';

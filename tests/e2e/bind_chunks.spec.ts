@@ -5,7 +5,7 @@ import { openApp } from './support/page';
 import { parseMeshFile } from '../../web/core/parse_mesh';
 import { computeWeights } from '../../web/core/mvc';
 import { loadCoreModule } from '../../web/core/wasm_module';
-import { bindChunkPoints } from '../../web/app/scene_builder';
+import { bindChunkPoints } from '../../web/core/bind';
 
 // The page binds in chunks spread over its workers and stores them in the order they finish;
 // the weights it ends up with must be the kernel's for the whole mesh in one call, bit for bit

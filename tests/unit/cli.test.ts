@@ -10,7 +10,6 @@ import { computeWeights } from '../../web/core/mvc';
 import { computeGreenCoordinates } from '../../web/core/green';
 import { prepareCage } from '../../web/core/cage_checks';
 import { fixturePath, loadCoreForTests } from './support/load_core';
-import { cliChunkPoints } from '../../web/cli/bind_command';
 
 const BIN = fileURLToPath(new URL('../../bin/cagedeform.mjs', import.meta.url));
 const work = mkdtempSync(join(tmpdir(), 'cagedeform-cli-'));
@@ -24,22 +23,6 @@ function run(...args: string[]): Promise<{ code: number; stdout: string; stderr:
 }
 
 const lastJson = (stdout: string) => JSON.parse(stdout.trim().split('\n').pop()!);
-
-describe('cliChunkPoints', () => {
-  it('cuts the points into equal chunks of at most 8,192, as many as a multiple of the workers', () => {
-    for (const points of [1, 10, 2930, 8192, 8193, 164_000, 1_000_000]) {
-      for (const workers of [1, 2, 3, 8]) {
-        const size = cliChunkPoints(points, workers);
-        const chunks = Math.ceil(points / size);
-        expect(size).toBeLessThanOrEqual(8192);
-        expect(size).toBeGreaterThanOrEqual(1);
-        // Equal but for the last (shorter by less than one point per chunk), and no chunk empty.
-        expect(points - (chunks - 1) * size).toBeGreaterThan(size - chunks);
-        if (points >= 8192 * workers) expect(chunks % workers).toBe(0);
-      }
-    }
-  });
-});
 
 describe('cagedeform CLI', () => {
   it('--help lists every subcommand', async () => {

@@ -46,7 +46,7 @@ async function appMeshes(interpolation: Interpolation, at: number[]): Promise<{ 
   const core = await loadCoreForTests();
   const n = mesh.positions.length / 3;
   const interpolator = new Interpolator(core, mesh.positions, cage.positions);
-  interpolator.setWeightColumns(0, computeWeights(core, mesh.positions, cage.positions, cage.triangles), n);
+  interpolator.setCoordinateColumns(0, computeWeights(core, mesh.positions, cage.positions, cage.triangles), n);
   const keys = posePaths.map((p) => parseObj('pose.obj', readFileSync(p)).positions);
   const display = new Float64Array(cage.positions.length);
   const curve = new CurveEvaluator();

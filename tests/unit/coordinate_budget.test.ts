@@ -7,7 +7,7 @@ import { coordinateBytes } from '../../web/core/coordinate_kind';
 import { COMPACT_ABOVE_BYTES, FIXED16_BLOCK_POINTS, fixed16Bytes } from '../../web/core/weight_store';
 import { GreenInterpolator } from '../../web/core/green_interpolator';
 import { Interpolator } from '../../web/core/interpolator';
-import { MAX_BIND_CHUNK_POINTS, WEIGHT_BUDGET_BYTES, bindChunkPoints, coordinateFootprint } from '../../web/app/scene_builder';
+import { WEIGHT_BUDGET_BYTES, coordinateFootprint } from '../../web/app/scene_builder';
 import { fixturePath, loadCoreForTests } from './support/load_core';
 import { readMeshFile } from '../support/read_mesh';
 
@@ -84,24 +84,5 @@ describe('coordinate budget', () => {
       green.dispose();
     }
     expect(coordinateFootprint('green', n - 1000, c, t).store).toBe('float32');
-  });
-
-  it('binds in equal chunks, eight per worker, of 1,024 to 8,192 points (the float stores)', () => {
-    for (const [n, workers] of [[500, 2], [17_495, 2], [43_264, 2], [250_000, 2], [1_000_000, 8], [100_000, 3]]) {
-      const chunk = bindChunkPoints(n, workers);
-      expect(chunk).toBeGreaterThanOrEqual(1024);
-      expect(chunk).toBeLessThanOrEqual(MAX_BIND_CHUNK_POINTS);
-      if (chunk > 1024 && chunk < MAX_BIND_CHUNK_POINTS) expect(Math.ceil(n / chunk)).toBe(8 * workers);
-    }
-  });
-
-  it('binds the fixed16 store in chunks of whole blocks, 1,024 to 8,192 points, about eight per worker', () => {
-    for (const [n, workers] of [[500, 2], [17_495, 2], [250_000, 2], [1_000_000, 8], [100_000, 3]]) {
-      const chunk = bindChunkPoints(n, workers, true);
-      expect(chunk % FIXED16_BLOCK_POINTS).toBe(0);
-      expect(chunk).toBeGreaterThanOrEqual(1024);
-      expect(chunk).toBeLessThanOrEqual(MAX_BIND_CHUNK_POINTS);
-      if (chunk > 1024 && chunk < MAX_BIND_CHUNK_POINTS) expect(Math.ceil(n / chunk)).toBeGreaterThanOrEqual(8 * workers);
-    }
   });
 });

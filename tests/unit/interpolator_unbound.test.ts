@@ -73,8 +73,8 @@ describe('Interpolator before its weights arrive', () => {
     expect(f16Sliced).toEqual(f16);
     const a = new Interpolator(core, points, cage.positions, { store: 'float16' });
     const b = new Interpolator(core, points, cage.positions, { store: 'float16' });
-    a.setWeightColumns(0, f32, n);
-    b.setWeightColumns(0, f16, n);
+    a.setCoordinateColumns(0, f32, n);
+    b.setCoordinateColumns(0, f16, n);
     const moved = cage.positions.map((x, i) => x * (1 + 0.1 * (i % 3)));
     expect(b.full(moved).slice()).toEqual(a.full(moved).slice());
     await expect(bindPoints(core, points, cage.positions, cage.triangles, () => {}, 'green', 'element-major', undefined, 'float16')).rejects.toThrow(/MVC/);
@@ -88,7 +88,7 @@ describe('Interpolator before its weights arrive', () => {
       const weights = (await bindPoints(core, points, cage.positions, cage.triangles, () => {}, 'mvc')) as Float32Array;
       const moved = cage.positions.map((x, i) => x + 0.05 * ((i % 5) - 2));
       const reference = new Interpolator(core, points, cage.positions, { store });
-      reference.setWeightColumns(0, weights, n);
+      reference.setCoordinateColumns(0, weights, n);
       const expected = reference.full(moved).slice();
       reference.dispose();
       // Memory a dirty block left: the next interpolator's weights land on it.
@@ -102,7 +102,7 @@ describe('Interpolator before its weights arrive', () => {
         const count = Math.min(chunk, n - first);
         const block = new Float32Array(8 * count);
         for (let v = 0; v < 8; v++) block.set(weights.subarray(v * n + first, v * n + first + count), v * count);
-        interpolator.setWeightColumns(first, block, count);
+        interpolator.setCoordinateColumns(first, block, count);
       }
       expect(interpolator.full(moved).slice()).toEqual(expected);
       interpolator.dispose();

@@ -205,7 +205,7 @@ describe.each(['float32', 'float16', 'fixed16'] as const)('Interpolator (wasm), 
       const split = store === 'fixed16' ? 2048 : 1234;
       for (const [first, count] of [[0, split], [split, n - split]]) {
         const block = computeWeights(core, mesh.positions.subarray(3 * first, 3 * (first + count)), cage.positions, cage.triangles);
-        interpolator.setWeightColumns(first, block, count);
+        interpolator.setCoordinateColumns(first, block, count);
       }
       const rest = interpolator.full(cage.positions);
       expect(rest.length).toBe(3 * n);
@@ -228,7 +228,7 @@ describe.each(['float32', 'float16', 'fixed16'] as const)('Interpolator (wasm), 
     // float32 weights agree with the kernel's own weights to float rounding; float16 and fixed16 to the bounds of weight_store.ts.
     const tolerance = store === 'float32' ? 2e-6 : 1e-4;
     try {
-      interpolator.setWeightColumns(0, weights, n);
+      interpolator.setCoordinateColumns(0, weights, n);
       const next = random(77);
       const indices = new Int32Array([3, 10, 11, 57, 99, 10]); // 10 twice: counts once
       interpolator.beginMoved(cage.positions);
@@ -277,7 +277,7 @@ describe('weight store choice', () => {
     const f32 = new Interpolator(core, mesh.positions, cage.positions, { store: 'float32' });
     try {
       const weights = computeWeights(core, mesh.positions, cage.positions, cage.triangles);
-      f16.setWeightColumns(0, weights, n);
+      f16.setCoordinateColumns(0, weights, n);
       const fromFloats = f16.full(cage.positions.map((x, i) => x + (i % 7) * 0.01)).slice();
       // 16-bit codes of the same weights, converted in wasm, as a worker would send them.
       const codes = new Uint16Array(n * c);
@@ -288,9 +288,9 @@ describe('weight store choice', () => {
       codes.set(new Uint16Array(core.HEAPU8.buffer, dst, n * c));
       core._free(src);
       core._free(dst);
-      f16.setWeightColumns(0, codes, n);
+      f16.setCoordinateColumns(0, codes, n);
       expect(f16.full(cage.positions.map((x, i) => x + (i % 7) * 0.01))).toEqual(fromFloats);
-      expect(() => f32.setWeightColumns(0, codes, n)).toThrow(/float16/);
+      expect(() => f32.setCoordinateColumns(0, codes, n)).toThrow(/float16/);
     } finally {
       f16.dispose();
       f32.dispose();
@@ -303,12 +303,12 @@ describe('weight store choice', () => {
     const fromChunks = new Interpolator(core, mesh.positions, cage.positions, { store: 'fixed16', filledByBlocks: true });
     const f16 = new Interpolator(core, mesh.positions, cage.positions, { store: 'float16' });
     try {
-      inPlace.setWeightColumns(0, computeWeights(core, mesh.positions, cage.positions, cage.triangles), n);
+      inPlace.setCoordinateColumns(0, computeWeights(core, mesh.positions, cage.positions, cage.triangles), n);
       // Three chunks as workers send them: two whole blocks, then the partial last one.
       for (const [first, count] of [[0, 1024], [1024, 1024], [2048, n - 2048]]) {
         const chunk = computeWeightsFixed16(core, mesh.positions.subarray(3 * first, 3 * (first + count)), cage.positions, cage.triangles);
         expect(chunk).toBeInstanceOf(Int16Array);
-        fromChunks.setWeightColumns(first, chunk, count);
+        fromChunks.setCoordinateColumns(first, chunk, count);
       }
       const posed = cage.positions.map((x, i) => x + (i % 7) * 0.01);
       expect(fromChunks.full(posed)).toEqual(inPlace.full(posed).slice());
@@ -319,9 +319,9 @@ describe('weight store choice', () => {
       const pairedInPlace = new Interpolator(core, mesh.positions, cage.positions, { store: 'fixed16', rowOrder });
       const paired = new Interpolator(core, mesh.positions, cage.positions, { store: 'fixed16', filledByBlocks: true, rowOrder });
       try {
-        pairedInPlace.setWeightColumns(0, computeWeights(core, mesh.positions, cage.positions, cage.triangles), n);
+        pairedInPlace.setCoordinateColumns(0, computeWeights(core, mesh.positions, cage.positions, cage.triangles), n);
         for (const [first, count] of [[0, 2048], [2048, n - 2048]]) {
-          paired.setWeightColumns(first, computeWeightsFixed16(core, mesh.positions.subarray(3 * first, 3 * (first + count)), cage.positions, cage.triangles, undefined, rowOrder), count);
+          paired.setCoordinateColumns(first, computeWeightsFixed16(core, mesh.positions.subarray(3 * first, 3 * (first + count)), cage.positions, cage.triangles, undefined, rowOrder), count);
         }
         expect(paired.full(posed)).toEqual(pairedInPlace.full(posed).slice());
         const columns = [0, 7, c - 1], a = new Float32Array(n), b = new Float32Array(n);
@@ -342,8 +342,8 @@ describe('weight store choice', () => {
       }
       // A chunk must start a block and be whole blocks unless it ends the mesh; the float16 store takes no chunks.
       const chunk = computeWeightsFixed16(core, mesh.positions.subarray(3 * 1000, 3 * 2024), cage.positions, cage.triangles);
-      expect(() => inPlace.setWeightColumns(1000, chunk, 1024)).toThrow(/whole blocks of 1024/);
-      expect(() => f16.setWeightColumns(0, computeWeightsFixed16(core, mesh.positions, cage.positions, cage.triangles), n)).toThrow(/fixed16/);
+      expect(() => inPlace.setCoordinateColumns(1000, chunk, 1024)).toThrow(/whole blocks of 1024/);
+      expect(() => f16.setCoordinateColumns(0, computeWeightsFixed16(core, mesh.positions, cage.positions, cage.triangles), n)).toThrow(/fixed16/);
     } finally {
       inPlace.dispose();
       fromChunks.dispose();

@@ -79,7 +79,7 @@ describe('CoreWorkerPool over Node worker_threads', () => {
     const posed = cage.positions.map((x, i) => x * (1 + 0.05 * (i % 3)) + 0.01 * (i % 7));
     // Spot's 2,930 points in chunks of 1,024 (whole scale blocks) and a short last one, buffers reused.
     const mvcInPlace = new Interpolator(core, mesh.positions, cage.positions, { store: 'fixed16' });
-    mvcInPlace.setWeightColumns(0, computeWeights(core, mesh.positions, cage.positions, cage.triangles), n);
+    mvcInPlace.setCoordinateColumns(0, computeWeights(core, mesh.positions, cage.positions, cage.triangles), n);
     const mvc = new Interpolator(core, mesh.positions, cage.positions, { store: 'fixed16', filledByBlocks: true });
     await pool.bindChunks<Int16Array>(mesh.positions, cage.positions, cage.triangles, {
       chunkPoints: 1024,
@@ -87,7 +87,7 @@ describe('CoreWorkerPool over Node worker_threads', () => {
       reuseBlocks: true,
       consume: (chunk) => {
         expect(chunk.weights).toBeInstanceOf(Int16Array);
-        mvc.setWeightColumns(chunk.firstPoint, chunk.weights, chunk.pointCount);
+        mvc.setCoordinateColumns(chunk.firstPoint, chunk.weights, chunk.pointCount);
         chunk.weights.fill(7); // what consume leaves in a buffer must not reach a later block
       },
     });

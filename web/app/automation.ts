@@ -2,7 +2,6 @@
 // Read-only views of the state plus a few actions; keep it stable, later features extend it.
 import * as THREE from 'three';
 import type { App } from './app';
-import { GreenInterpolator } from '../core/green_interpolator';
 import type { MemoryFootprint } from './memory_meter';
 
 export interface CageAppHook {
@@ -131,14 +130,8 @@ export function createAutomationHook(started: Promise<App>): CageAppHook {
     coordinateValues: () => {
       const scene = app.scene;
       if (!scene) return null;
-      const interpolator = scene.interpolator;
-      if (interpolator instanceof GreenInterpolator) {
-        return { kind: 'green', rows: interpolator.cageVertexCount + interpolator.cageTriangleCount, values: interpolator.copyCoordinates() };
-      }
-      const n = interpolator.pointCount, c = interpolator.cageVertexCount;
-      const values = new Float32Array(n * c);
-      for (let v = 0; v < c; v++) interpolator.sumColumns([v], values.subarray(v * n, (v + 1) * n));
-      return { kind: 'mvc', rows: c, values };
+      const values = scene.interpolator.copyCoordinates();
+      return { kind: scene.kind, rows: values.length / scene.interpolator.pointCount, values };
     },
     cageTriangles: () => (app.scene ? app.scene.cage.triangles.slice() : new Int32Array()),
     meshColors: () => app.scene?.meshView.colors?.slice() ?? null,

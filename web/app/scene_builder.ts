@@ -1,14 +1,13 @@
-// Binding: a mesh and a cage become a Scene (weights computed in the workers, copied into the
-// main thread's interpolator, views built). Nothing is shown until the scene is complete, so a
-// failure or a cancel leaves the current scene as it was. Every bind goes through bindScene.
+// Binding in the page: a mesh and a cage become a Scene (the coordinates bound by the core's
+// bindDeformation, web/core/bind.ts, the cage checked beside it, views built). Nothing is shown
+// until the scene is complete, so a failure or a cancel leaves the current scene as it was.
+// Every bind of the page goes through bindScene.
 import type { CoreModule } from '../core/wasm_module';
-import type { BlockValues, CoreWorkerPool } from '../core/worker_pool';
-import { Interpolator } from '../core/interpolator';
-import { FIXED16_BLOCK_POINTS, type WeightStore, type WeightStoreChoice } from '../core/weight_store';
-import { pairedRowOrder } from '../core/row_pairing';
-import { GreenInterpolator } from '../core/green_interpolator';
+import type { CoreWorkerPool } from '../core/worker_pool';
+import { AUTO_WEIGHT_STORE, type WeightStore, type WeightStoreChoice } from '../core/weight_store';
 import type { Deformation } from '../core/deformation';
-import { COORDINATE_LABELS, chooseCoordinateStore, chunkStore, coordinateBytes, type CoordinateKind } from '../core/coordinate_kind';
+import { bindDeformation } from '../core/bind';
+import { COORDINATE_LABELS, DEFAULT_COORDINATE_KIND, chooseCoordinateStore, coordinateBytes, type CoordinateKind } from '../core/coordinate_kind';
 import { CagePose } from './cage_pose';
 import { Deformer } from './deformer';
 import { MeshView } from './mesh_view';
@@ -24,7 +23,7 @@ export const WEIGHT_BUDGET_BYTES = 1024 * 1024 * 1024;
 
 /**
  * The store and bytes of the coordinates binding `pointCount` vertices would hold, in the
- * store asked for ('auto': the one weight_store.ts picks for the size).
+ * store asked for (AUTO_WEIGHT_STORE: the one weight_store.ts picks for the size).
  * @throws Error (a message for the user) when they exceed WEIGHT_BUDGET_BYTES
  */
 export function coordinateFootprint(
@@ -32,16 +31,16 @@ export function coordinateFootprint(
   pointCount: number,
   cageVertexCount: number,
   cageTriangleCount: number,
-  choice: WeightStoreChoice = 'auto',
+  weightStore: WeightStoreChoice = AUTO_WEIGHT_STORE,
 ): { store: WeightStore; bytes: number } {
-  const store = chooseCoordinateStore(kind, pointCount, cageVertexCount, cageTriangleCount, choice);
+  const store = chooseCoordinateStore(kind, pointCount, cageVertexCount, cageTriangleCount, weightStore);
   const bytes = coordinateBytes(kind, pointCount, cageVertexCount, cageTriangleCount, store);
   if (bytes > WEIGHT_BUDGET_BYTES) {
     const what = kind === 'green' ? `Green coordinates (${store})` : `${store} weights`;
     throw new Error(
       `Binding ${pointCount.toLocaleString('en')} vertices to ${cageVertexCount} cage vertices needs ` +
         `${(bytes / 2 ** 20).toFixed(0)} MiB of ${what}, over the ${WEIGHT_BUDGET_BYTES / 2 ** 20} MiB budget. ` +
-        `Use a coarser cage (fewer target faces)${kind === 'green' ? ' or mean value coordinates' : ''}${choice === 'float32' ? ', or a compact Precision' : ''}.`,
+        `Use a coarser cage (fewer target faces)${kind === 'green' ? ' or mean value coordinates' : ''}${weightStore === 'float32' ? ', or a compact Precision' : ''}.`,
     );
   }
   return { store, bytes };
@@ -52,9 +51,6 @@ export const CHECK_FIRST_ABOVE_BYTES = 256 * 2 ** 20;
 
 /** The bind's progress bar is redrawn at most this often. */
 const PROGRESS_REDRAW_MS = 100;
-
-/** Name of the performance.measure entry each bind leaves (from the request to the last block). */
-export const BIND_MEASURE = 'cagedeform bind';
 
 /** A bound mesh and cage with everything needed to draw and deform them. */
 export interface Scene {
@@ -81,14 +77,14 @@ export async function bindScene(
   meshDoc: MeshDocument,
   cage: CageDocument,
   task: Task,
-  kind: CoordinateKind = 'mvc',
-  storeChoice: WeightStoreChoice = 'auto',
+  kind: CoordinateKind = DEFAULT_COORDINATE_KIND,
+  weightStore: WeightStoreChoice = AUTO_WEIGHT_STORE,
 ): Promise<Scene> {
   const { core, pool, status, checks } = context;
   const mesh = meshDoc.mesh;
   const pointCount = mesh.positions.length / 3;
   const cageCount = cage.positions.length / 3;
-  const { store, bytes } = coordinateFootprint(kind, pointCount, cageCount, cage.triangles.length / 3, storeChoice);
+  const { store, bytes } = coordinateFootprint(kind, pointCount, cageCount, cage.triangles.length / 3, weightStore);
   // The cage check runs beside the binding, in one worker (bindChunks gives that worker no
   // chunks until it is done); binding the same mesh and cage again reuses its report.
   let known = checks.find(mesh, cage);
@@ -117,29 +113,12 @@ export async function bindScene(
     checks.remember(mesh, cage, known);
   }
   const start = performance.now();
-  // The chunks go out first, so the workers start while this thread sets up the
-  // interpolator. It takes each chunk as it arrives (in the weights' store): nothing waits for
-  // the whole matrix, no copy of it is ever held, and this thread's work comes in small pieces
-  // between the workers' results. (A chunk arrives in a later task, after the constructor.)
-  let interpolator: (Deformation & { dispose(): void }) | undefined;
-  let shownAt = -Infinity;
   const label = `Binding ${pointCount.toLocaleString('en')} vertices to ${cageCount} cage vertices (${COORDINATE_LABELS[kind]} coordinates)`;
-  // fixed16 keeps edge-adjacent rows side by side, so a drag of connected vertices reads fewer row pairs.
-  const rowOrder = store === 'fixed16' ? pairedRowOrder(cageCount, cage.triangles, kind === 'green') : undefined;
-  const binding = pool.bindChunks<BlockValues>(mesh.positions, cage.positions, cage.triangles, {
+  let shownAt = -Infinity;
+  const interpolator = await bindDeformation(core, pool, mesh.positions, cage, {
     kind,
-    rowOrder,
-    // Blocks come in the store's own format, converted or quantized in the workers (half the
-    // bytes in flight, and this thread only copies them into place).
-    store: chunkStore(kind, store),
-    chunkPoints: bindChunkPoints(pointCount, pool.size, store === 'fixed16'),
-    reuseBlocks: true, // consume copies each block into the interpolator's heap
-    consume: (block) => {
-      task.check();
-      if (interpolator instanceof GreenInterpolator) {
-        interpolator.setCoordinateColumns(block.firstPoint, block.weights, block.pointCount);
-      } else (interpolator as Interpolator).setWeightColumns(block.firstPoint, block.weights, block.pointCount);
-    },
+    weightStore: store,
+    signal: { throwIfAborted: () => task.check() },
     onProgress: (fraction) => {
       // Redrawn at most every PROGRESS_REDRAW_MS: each redraw is DOM work on this thread, whose
       // core the workers share (a bind has 16–31 chunks).
@@ -150,18 +129,8 @@ export async function bindScene(
       status.progress(label, fraction, fraction > 0.02 ? (elapsed * (1 - fraction)) / fraction : null);
     },
   });
-  binding.catch(() => undefined); // awaited below
   let meshView: MeshView | undefined, cageView: CageView | undefined;
   try {
-    interpolator =
-      kind === 'green'
-        ? new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { store, filledByBlocks: true, rowOrder })
-        : new Interpolator(core, mesh.positions, cage.positions, { store, filledByBlocks: true, rowOrder });
-    await binding;
-    task.check();
-    // The binding itself (workers computing, blocks arriving) as a User Timing entry, so tools
-    // and tests can tell what the main thread did meanwhile (e.g. 'longtask' entries).
-    performance.measure(BIND_MEASURE, { start, end: performance.now() });
     // The views are built in a task of their own, not after the last block in the same one
     // (for 1M vertices that is a few hundred ms: the first full frame, normals, bounds).
     await new Promise((resolve) => setTimeout(resolve, 0));
@@ -182,33 +151,11 @@ export async function bindScene(
     }
     return { mesh: meshDoc, cage, meshView, cageView, kind, interpolator, deformer: new Deformer(interpolator, pose, meshView, cageView) };
   } catch (error) {
-    if (!interpolator) pool.cancelAll('binding failed'); // its heap blocks could not be had: stop the workers
-    interpolator?.dispose(); // the weights are the largest block of the heap
+    interpolator.dispose(); // the coordinates are the largest block of the heap
     meshView?.dispose();
     cageView?.dispose();
     throw error;
   }
-}
-
-/**
- * The most points per bind request: a worker's kernel writes its chunk's rows in its heap
- * before they are copied or quantized, and above ~8 MB of them (8,192 points × 200 cage
- * vertices: 6.5 MB) the rows leave the caches while being written — in Node on 131k points ×
- * 296 cage vertices, 32,768-point chunks cost 1.2× the kernel time of 8,192-point ones.
- */
-export const MAX_BIND_CHUNK_POINTS = 8192;
-
-/**
- * Points per bind request: about eight chunks per worker for steady progress and an even
- * finish, at least 1,024 (each call has a fixed cost) and at most MAX_BIND_CHUNK_POINTS. For the fixed16 store (`wholeBlocks`) in whole
- * FIXED16_BLOCK_POINTS blocks (1,024, rounded down), since it quantizes each block from its own
- * values; the other stores take equal chunks, 8 × workers of them (an odd count or a short tail
- * leaves one worker idle at the end: 7% of a 43k-vertex bind with 2 workers).
- */
-export function bindChunkPoints(pointCount: number, workers: number, wholeBlocks = false): number {
-  const points = Math.min(MAX_BIND_CHUNK_POINTS, Math.ceil(pointCount / (8 * workers)));
-  if (!wholeBlocks) return Math.max(1024, points);
-  return Math.max(1, Math.floor(points / FIXED16_BLOCK_POINTS)) * FIXED16_BLOCK_POINTS;
 }
 
 export function disposeScene(scene: Scene): void {

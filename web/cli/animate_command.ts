@@ -5,7 +5,7 @@ import { writeFile } from 'node:fs/promises';
 import { numberOption, parseWithList } from './args';
 import { CliError, readMesh } from './node_core';
 import { prepareCage } from './prepare_cage';
-import { bindInterpolator } from './bind_interpolator';
+import { bindOnThreads } from './thread_bind';
 import {
   ANIMATION_LIMITS, AnimationError, DEFAULT_ANIMATION_SETTINGS, KeyTrack, checkAnimationSettings,
 } from '../core/animation/key_track';
@@ -59,7 +59,7 @@ export async function animateCommand(args: string[]): Promise<object> {
       throw error instanceof AnimationError ? new CliError(error.reason) : error;
     }
   }
-  const interpolator = await bindInterpolator(mesh.positions, cage);
+  const interpolator = await bindOnThreads(mesh.positions, cage, 'mvc');
   let result;
   try {
     const keyMeshes = track.displayed.map((display) => interpolator.full(display).slice());

@@ -11,30 +11,18 @@ import { parse, numberOption } from './args';
 import { CliError, readMesh } from './node_core';
 import { nodeCorePool } from './node_endpoint';
 import { prepareCage } from './prepare_cage';
+import { bindChunkPoints } from '../core/bind';
+import { defaultPoolSize } from '../core/worker_pool';
 import { coordinateColumns, DEFAULT_COORDINATE_KIND, parseCoordinateKind } from '../core/coordinate_kind';
 
 export const bindHelp =
   'bind MESH CAGE --out W.f32 [--workers N] [--coordinates mvc|green]   coordinates as a float32 matrix (Green: φ columns then ψ columns)';
 
-/** Points per chunk at most: big enough to keep the workers busy, small enough to bound memory. */
-const MAX_CHUNK_POINTS = 8192;
-
-/**
- * Points per chunk for `points` over `workers`: at most MAX_CHUNK_POINTS, in a number of
- * equal chunks that is a multiple of the workers, so they finish together (164,000 points in
- * 8,192-point chunks were 20 full ones and one of 16 points: with 2 workers one of them
- * computed alone at the end).
- */
-export function cliChunkPoints(points: number, workers: number): number {
-  const chunks = Math.ceil(Math.ceil(points / MAX_CHUNK_POINTS) / workers) * workers;
-  return Math.max(1, Math.ceil(points / chunks));
-}
-
 export async function bindCommand(args: string[]): Promise<object> {
   const { values, files } = parse(args, { out: { type: 'string' }, workers: { type: 'string' }, coordinates: { type: 'string' } }, ['MESH', 'CAGE']);
   if (typeof values.out !== 'string') throw new CliError('--out W.f32 is required');
   const kind = coordinatesOption(values.coordinates);
-  const workers = numberOption(values.workers, 'workers', 1, 64) ?? Math.min(availableParallelism(), 8);
+  const workers = numberOption(values.workers, 'workers', 1, 64) ?? defaultPoolSize(availableParallelism());
   const pool = nodeCorePool(Math.floor(workers));
   const warm = pool.warmUp(kind);
   warm.catch(() => undefined); // awaited below; a failure is reported there
@@ -56,7 +44,7 @@ export async function bindCommand(args: string[]): Promise<object> {
     await pool.bindChunks(mesh.positions, cage.positions, cage.triangles, {
       kind,
       order: 'point-major',
-      chunkPoints: cliChunkPoints(vertices, Math.floor(workers)),
+      chunkPoints: bindChunkPoints(vertices, Math.floor(workers)),
       output: (firstPoint) => ({ handle: fd, byteOffset: firstPoint * rowBytes }),
     });
   } catch (error) {

@@ -2,15 +2,10 @@
 // the mesh to the rest cage and writes the mesh deformed by the posed cage, with the same
 // vertex order and faces.
 import { writeFile } from 'node:fs/promises';
-import { availableParallelism } from 'node:os';
 import { parse } from './args';
-import { CliError, loadNodeCore, readMesh } from './node_core';
-import { nodeCorePool } from './node_endpoint';
+import { CliError, readMesh } from './node_core';
 import { prepareCage } from './prepare_cage';
-import { Interpolator } from '../core/interpolator';
-import { GreenInterpolator } from '../core/green_interpolator';
-import { chunkStore } from '../core/coordinate_kind';
-import type { BlockValues } from '../core/worker_pool';
+import { bindOnThreads } from './thread_bind';
 import { coordinatesOption } from './bind_command';
 import { writeObj } from '../core/obj_writer';
 
@@ -29,28 +24,9 @@ export async function deformCommand(args: string[]): Promise<object> {
       `${posed.name} has ${posed.positions.length / 3} vertices but the cage has ${cage.positions.length / 3}: not a pose of the same cage`,
     );
   const start = performance.now();
-  const core = await loadNodeCore();
   const pointCount = mesh.positions.length / 3;
-  const green = kind === 'green';
-  const interpolator = green
-    ? new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { filledByBlocks: true })
-    : new Interpolator(core, mesh.positions, cage.positions, { filledByBlocks: true });
+  const interpolator = await bindOnThreads(mesh.positions, cage, kind);
   try {
-    const pool = nodeCorePool(Math.min(availableParallelism(), 8));
-    try {
-      await pool.bindChunks<BlockValues>(mesh.positions, cage.positions, cage.triangles, {
-        kind,
-        chunkPoints: 8192, // whole fixed16 blocks
-        store: chunkStore(kind, interpolator.store), // compact chunks are converted in the workers
-        reuseBlocks: true, // copied into the interpolator's heap
-        consume: (chunk) =>
-          interpolator instanceof GreenInterpolator
-            ? interpolator.setCoordinateColumns(chunk.firstPoint, chunk.weights, chunk.pointCount)
-            : interpolator.setWeightColumns(chunk.firstPoint, chunk.weights, chunk.pointCount),
-      });
-    } finally {
-      pool.dispose();
-    }
     const deformed = interpolator.full(posed.positions).slice();
     await writeFile(values.out, writeObj(mesh, deformed, { normals: true }));
   } finally {

@@ -4,7 +4,8 @@
 // module (worker_bundle.ts): started at once when the kept bundle is current, else a moment
 // after the endpoint is made (messages posted before then are queued and sent in order).
 import { Worker } from 'node:worker_threads';
-import { CoreWorkerPool, type CoreEndpoint } from '../core/worker_pool';
+import { availableParallelism } from 'node:os';
+import { CoreWorkerPool, defaultPoolSize, type CoreEndpoint } from '../core/worker_pool';
 import type { CoreReply, CoreRequest } from '../core/worker_protocol';
 import { coreWorkerModule, currentCoreWorkerModule } from './worker_bundle';
 
@@ -46,7 +47,7 @@ export function nodeCoreEndpoint(): CoreEndpoint {
   return endpoint;
 }
 
-/** The core worker pool on `size` Node worker threads; dispose() it to let the process exit. */
-export function nodeCorePool(size: number): CoreWorkerPool {
+/** The core worker pool on `size` Node worker threads (one per core by default); dispose() it to let the process exit. */
+export function nodeCorePool(size = defaultPoolSize(availableParallelism())): CoreWorkerPool {
   return new CoreWorkerPool(nodeCoreEndpoint, size);
 }

@@ -4,7 +4,7 @@
 //          invariant: x' = Σ w_c v'_c
 //   green: Green coordinates (Lipman et al. 2008), one φ per cage vertex then one ψ per cage
 //          face — conformal-ish, detail keeps its shape: x' = Σ φ_c v'_c + Σ ψ_t s_t n'_t
-import { chooseWeightStore, weightBytes, type WeightStore, type WeightStoreChoice } from './weight_store';
+import { AUTO_WEIGHT_STORE, chooseWeightStore, weightBytes, type WeightStore, type WeightStoreChoice } from './weight_store';
 
 export type CoordinateKind = 'mvc' | 'green';
 
@@ -44,8 +44,8 @@ export function coordinateBytes(kind: CoordinateKind, pointCount: number, cageVe
  * The store for N points: 'auto' decides from all the kind's rows — float32 up to
  * COMPACT_ABOVE_BYTES, then fixed16 (weight_store.ts). A given store is taken as it is.
  */
-export function chooseCoordinateStore(kind: CoordinateKind, pointCount: number, cageVertexCount: number, cageTriangleCount: number, choice: WeightStoreChoice = 'auto'): WeightStore {
-  return chooseWeightStore(pointCount, coordinateColumns(kind, cageVertexCount, cageTriangleCount), choice);
+export function chooseCoordinateStore(kind: CoordinateKind, pointCount: number, cageVertexCount: number, cageTriangleCount: number, weightStore: WeightStoreChoice = AUTO_WEIGHT_STORE): WeightStore {
+  return chooseWeightStore(pointCount, coordinateColumns(kind, cageVertexCount, cageTriangleCount), weightStore);
 }
 
 /**

@@ -13,7 +13,7 @@ import type { WeightStore } from './weight_store';
 import { warmUpKernel } from './kernel_warm_up';
 
 /**
- * Points per wasm call when binding: at least the pool's largest chunk (scene_builder.ts), so a
+ * Points per wasm call when binding: at least the largest bind chunk (bind.ts MAX_BIND_CHUNK_POINTS), so a
  * chunk is one call whose element-major output is the block itself (no copy per cage row);
  * a larger request is sliced for progress.
  */

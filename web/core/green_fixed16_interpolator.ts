@@ -10,7 +10,7 @@
 // Interpolator.
 //
 // Binding: chunks arrive quantized by the workers (or as float32 rows, quantized here), in
-// whole FIXED16_BLOCK_POINTS blocks (or ending at N): bindChunkPoints (web/app/scene_builder.ts)
+// whole FIXED16_BLOCK_POINTS blocks (or ending at N): bindChunkPoints (bind.ts)
 // makes them so.
 //
 // Memory: fixed16Bytes(N, R) for the coordinates, 36·N for the rest, base and out positions,

@@ -124,7 +124,7 @@ export class GreenFloatInterpolator {
     if (block.length !== blockPointCount * (c + t)) {
       throw new RangeError(`a block for ${blockPointCount} points, ${c} cage vertices and ${t} faces needs ${blockPointCount * (c + t)} values, got ${block.length}`);
     }
-    this.phi.setWeightColumns(firstPoint, block.subarray(0, c * blockPointCount), blockPointCount);
+    this.phi.setCoordinateColumns(firstPoint, block.subarray(0, c * blockPointCount), blockPointCount);
     this.snapshotValid = false;
     if (!this.psi16) {
       const heap = new Float32Array(this.core.HEAPU8.buffer, this.psi, n * t);

@@ -30,7 +30,7 @@ export interface InterpolatorOptions {
   /** Weight precision; 'auto' (the default) picks fixed16 for large matrices (weight_store.ts). */
   store?: WeightStoreChoice;
   /**
-   * Every point's columns will be given by setWeightColumns before the first frame (a chunked
+   * Every point's columns will be given by setCoordinateColumns before the first frame (a chunked
    * bind, each point once): the weights are then not zeroed first (for 1M × 200 that is 381 MB
    * written on the caller's thread for nothing), and a frame asked for before all the points
    * were given throws instead of reading what the heap held.
@@ -62,7 +62,7 @@ export class Interpolator {
   /** The cage the out block holds and the one a drag began from. */
   private readonly frame: DragFrame;
   private disposed = false;
-  /** Points still to be given by setWeightColumns (filledByBlocks): frames wait until none is left. */
+  /** Points still to be given by setCoordinateColumns (filledByBlocks): frames wait until none is left. */
   private readonly pending: PendingPoints;
   /** Views of the heap blocks, rebuilt only when memory growth replaces the buffer. */
   private views?: { buffer: ArrayBufferLike; out: Float32Array; vectors: Float64Array; indices: Int32Array; weights: Float32Array | Uint16Array };
@@ -128,7 +128,7 @@ export class Interpolator {
    * quantized it (weight_store.ts fixed16ChunkLayout) and needs that store. In fixed16 the range
    * must be whole FIXED16_BLOCK_POINTS blocks (or end at N).
    */
-  setWeightColumns(firstPoint: number, block: Float32Array | Uint16Array | Int16Array, blockPointCount: number): void {
+  setCoordinateColumns(firstPoint: number, block: Float32Array | Uint16Array | Int16Array, blockPointCount: number): void {
     this.checkAlive();
     const n = this.pointCount;
     const c = this.cageVertexCount;
@@ -254,6 +254,14 @@ export class Interpolator {
       if (table) for (let p = 0; p < n; p++) target[p] += table[weights[column + p]];
       else for (let p = 0; p < n; p++) target[p] += weights[column + p];
     }
+  }
+
+  /** A copy of all weights as stored (decoded to float32), C rows of N: row v is cage vertex v's column. */
+  copyCoordinates(): Float32Array {
+    const n = this.pointCount;
+    const values = new Float32Array(n * this.cageVertexCount);
+    for (let v = 0; v < this.cageVertexCount; v++) this.sumColumns([v], values.subarray(v * n, (v + 1) * n));
+    return values;
   }
 
   /** The float value of each of the 65,536 codes of the float16 store, decoded by the wasm kernel. */

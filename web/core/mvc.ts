@@ -1,7 +1,7 @@
 // Mean value coordinates through the wasm core (wasm/src/mvc, wasm/bindings/mvc_api.cpp).
 // Weights are CAGE-VERTEX-MAJOR: weights[c * pointCount + p] is cage vertex c's weight at
 // point p; each point's weights sum to 1. Points are independent, so a worker can bind any
-// sub-range of the points and the caller assembles the blocks (Interpolator.setWeightColumns).
+// sub-range of the points and the caller assembles the blocks (Interpolator.setCoordinateColumns).
 import type { CoreModule } from './wasm_module';
 import { readF32, readF64 } from './wasm_heap';
 import { runCageKernel, runCageKernelEncoded } from './cage_kernel';

@@ -29,7 +29,9 @@ export type FloatWeightStore = keyof typeof WEIGHT_STORES;
  * 'auto' picks for large blocks.
  */
 export type WeightStore = FloatWeightStore | 'fixed16';
-export type WeightStoreChoice = WeightStore | 'auto';
+/** 'auto': the store chooseWeightStore picks for the size (the default of every choice). */
+export const AUTO_WEIGHT_STORE = 'auto';
+export type WeightStoreChoice = WeightStore | typeof AUTO_WEIGHT_STORE;
 /** Every store (benches and tests go through them all). */
 export const ALL_WEIGHT_STORES: readonly WeightStore[] = ['float32', 'float16', 'fixed16'];
 
@@ -63,8 +65,8 @@ export function weightBytes(pointCount: number, rowCount: number, store: WeightS
   return store === 'fixed16' ? fixed16Bytes(pointCount, rowCount) : bytesPerWeight(store) * pointCount * rowCount;
 }
 
-export function chooseWeightStore(pointCount: number, rowCount: number, choice: WeightStoreChoice = 'auto'): WeightStore {
-  if (choice !== 'auto') return choice;
+export function chooseWeightStore(pointCount: number, rowCount: number, choice: WeightStoreChoice = AUTO_WEIGHT_STORE): WeightStore {
+  if (choice !== AUTO_WEIGHT_STORE) return choice;
   return weightBytes(pointCount, rowCount, 'float32') > COMPACT_ABOVE_BYTES ? 'fixed16' : 'float32';
 }
 

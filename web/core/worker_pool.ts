@@ -329,8 +329,15 @@ export class CoreWorkerPool {
   }
 }
 
-/** Workers for this machine: one per core, at least 1, at most 8. */
-export function defaultPoolSize(): number {
-  const cores = (globalThis as { navigator?: { hardwareConcurrency?: number } }).navigator?.hardwareConcurrency || 2;
-  return Math.max(1, Math.min(8, cores));
+/** The most workers a pool is given by default (more cost memory and gain little: each holds a core heap). */
+export const MAX_DEFAULT_WORKERS = 8;
+
+/**
+ * Workers for this machine: one per core, at least 1, at most MAX_DEFAULT_WORKERS. `cores`
+ * defaults to the browser's navigator.hardwareConcurrency (2 where it is unknown); Node passes
+ * os.availableParallelism().
+ */
+export function defaultPoolSize(cores?: number): number {
+  cores ??= (globalThis as { navigator?: { hardwareConcurrency?: number } }).navigator?.hardwareConcurrency || 2;
+  return Math.max(1, Math.min(MAX_DEFAULT_WORKERS, Math.floor(cores)));
 }

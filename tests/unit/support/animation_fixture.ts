@@ -53,7 +53,7 @@ export async function spotAnimation(interpolation: 'spline' | 'linear' = 'spline
   track.add(2.5, rotateBeyond(cage.positions, 0.2, -35, 2), [1, 1, 1], settings.duration);
   const n = mesh.positions.length / 3, c = cage.positions.length / 3;
   const interpolator = new Interpolator(core, mesh.positions, cage.positions);
-  interpolator.setWeightColumns(0, computeWeights(core, mesh.positions, cage.positions, cage.triangles), n);
+  interpolator.setCoordinateColumns(0, computeWeights(core, mesh.positions, cage.positions, cage.triangles), n);
   const keyMeshes = track.displayed.map((d) => interpolator.full(d).slice());
   const project: ProjectData = {
     coordinates: 'mvc',
