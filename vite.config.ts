@@ -39,6 +39,8 @@ function contentSecurityPolicy(): Plugin {
 
 export default defineConfig({
   root: 'web',
+  // Relative asset, worker and wasm URLs: the built folder works from any path of any static host.
+  base: './',
   publicDir: '../public',
   plugins: [contentSecurityPolicy()],
   build: {

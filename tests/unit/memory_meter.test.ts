@@ -51,5 +51,7 @@ describe('MemoryMeter', () => {
   it('names every part in the status text, and says when the JS heap is not measured', () => {
     expect(describeFootprint(footprint(441, [180, 124], 160))).toBe('peak memory 905 MiB (page wasm 441 MiB, worker wasm 180 + 124 MiB, page JS 160 MiB)');
     expect(describeFootprint(footprint(441, [], null))).toBe('peak memory 441 MiB (page wasm 441 MiB, page JS heap not measured by this browser)');
+    const coarse = { ...footprint(441, [], 160), jsHeapCoarse: true };
+    expect(describeFootprint(coarse)).toBe('peak memory 601 MiB (page wasm 441 MiB, page JS 160 MiB (coarse: the page is not cross-origin isolated))');
   });
 });

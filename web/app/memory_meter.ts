@@ -16,6 +16,8 @@ export interface MemoryFootprint {
   workerWasmBytes: number[];
   /** null where the browser does not say. */
   jsHeapBytes: number | null;
+  /** The JS heap figure is rounded (Chrome makes it precise only in a cross-origin-isolated page; docs/deploy.md). */
+  jsHeapCoarse?: boolean;
   totalBytes: number;
 }
 
@@ -31,7 +33,8 @@ export function measureFootprint(core: CoreModule, pool: CoreWorkerPool): Memory
   const pageWasmBytes = core.HEAPU8.byteLength;
   const workerWasmBytes = pool.workerHeapBytes();
   const js = jsHeapBytes();
-  return { pageWasmBytes, workerWasmBytes, jsHeapBytes: js, totalBytes: pageWasmBytes + workerWasmBytes.reduce((a, b) => a + b, 0) + (js ?? 0) };
+  const jsHeapCoarse = js !== null && globalThis.crossOriginIsolated !== true;
+  return { pageWasmBytes, workerWasmBytes, jsHeapBytes: js, jsHeapCoarse, totalBytes: pageWasmBytes + workerWasmBytes.reduce((a, b) => a + b, 0) + (js ?? 0) };
 }
 
 export class MemoryMeter {
@@ -81,6 +84,7 @@ export function describeFootprint(footprint: MemoryFootprint, what = 'peak memor
   const workers = footprint.workerWasmBytes.filter((b) => b > 0);
   const parts = [`page wasm ${mib(footprint.pageWasmBytes)} MiB`];
   if (workers.length) parts.push(`worker wasm ${workers.map(mib).join(' + ')} MiB`);
-  parts.push(footprint.jsHeapBytes === null ? 'page JS heap not measured by this browser' : `page JS ${mib(footprint.jsHeapBytes)} MiB`);
+  const coarse = footprint.jsHeapCoarse ? ' (coarse: the page is not cross-origin isolated)' : '';
+  parts.push(footprint.jsHeapBytes === null ? 'page JS heap not measured by this browser' : `page JS ${mib(footprint.jsHeapBytes)} MiB${coarse}`);
   return `${what} ${mib(footprint.totalBytes)} MiB (${parts.join(', ')})`;
 }
