@@ -2,7 +2,7 @@
 // mouse input on the default sample (Spot, 102-vertex cage). The hook is only read from (and
 // used to project cage vertices to pixels); every edit is a gesture.
 import { expect, test, type Page } from '@playwright/test';
-import { openApp, positions } from './support/page';
+import { linkNamingFile, openApp, positions } from './support/page';
 import {
   at, clickableVertices, cross, diagonal, dot, maxAbsDiff, norm, perp, projectCage, readObjFaces, referenceGroup,
   safeOnScreen, scale, sub, add, view, type Screen, type V3,
@@ -260,6 +260,60 @@ test('a plain drag on empty space orbits the camera and edits nothing', async ({
   expect(await projectCage(page)).not.toEqual(h.screen);
   await page.keyboard.press('Control+z');
   expect(await positions(page, 'cage')).toEqual(h.cage);
+});
+
+test('Esc does one thing at a time: cancels the running action, else the drag, else closes the help, else clears the handles', async ({ page }) => {
+  const h = await chooseHandles(page);
+  await clickWithKey(page, 'j', h.screen[h.joint]);
+  await clickWithKey(page, 's', h.screen[h.click]);
+  const group = await selection(page);
+  expect(group.length).toBeGreaterThan(0);
+
+  // A drag of a selected vertex, Esc with the button still down: the cage goes back, the handles stay.
+  const c = h.screen[group[0]];
+  await page.mouse.move(c.x, c.y);
+  await page.mouse.down();
+  await page.mouse.move(c.x + 30, c.y - 25, { steps: 5 });
+  expect(await positions(page, 'cage')).not.toEqual(h.cage);
+  await page.keyboard.press('Escape');
+  expect(await positions(page, 'cage')).toEqual(h.cage);
+  await page.mouse.up();
+  expect(await positions(page, 'cage')).toEqual(h.cage);
+  await expect(page.locator('#status')).toContainText('Drag cancelled');
+  expect(await selection(page)).toEqual(group);
+  expect(await joint(page)).toBe(h.joint);
+
+  // The help open: Esc closes it and leaves the handles.
+  await page.keyboard.press('?');
+  await expect(page.locator('#help-overlay')).toBeVisible();
+  await page.keyboard.press('Escape');
+  await expect(page.locator('#help-overlay')).toBeHidden();
+  expect(await selection(page)).toEqual(group);
+
+  // An action running (a link waiting for its file): Esc cancels it, and only it.
+  await page.evaluate((f) => (location.hash = f), await linkNamingFile('mine.obj', 'a'.repeat(64), new Float64Array(h.cage)));
+  await expect(page.locator('#status')).toContainText('Waiting for mine.obj');
+  await page.keyboard.press('Escape');
+  await expect(page.locator('#status')).toContainText('cancelled');
+  expect(await page.evaluate(() => window.cageApp.state().busy)).toBe(false);
+  expect(await selection(page)).toEqual(group);
+  expect(await joint(page)).toBe(h.joint);
+
+  // Nothing else left: Esc clears the joint and the selection.
+  await page.keyboard.press('Escape');
+  expect(await joint(page)).toBeNull();
+  expect(await selection(page)).toEqual([]);
+});
+
+test('keys typed into a panel field are the field\'s: J, S, K and Esc there edit no handle and store no key', async ({ page }) => {
+  const h = await chooseHandles(page);
+  await clickWithKey(page, 'j', h.screen[h.joint]);
+  const field = page.locator('.lil-controller', { hasText: 'Stretch x' }).locator('input');
+  await field.focus();
+  await page.keyboard.type('jsk');
+  await page.keyboard.press('Escape');
+  expect(await joint(page)).toBe(h.joint);
+  expect(await page.evaluate(() => window.cageApp.keys())).toEqual([]);
 });
 
 test('the help overlay opens with ? or the ? button and closes with Esc', async ({ page }) => {

@@ -15,6 +15,9 @@ import { MessageBanner } from './message_banner';
 import { Panel } from './panel';
 import { FileInput, type FileRole } from './file_input';
 import { CageInteraction } from './interaction/cage_interaction';
+import { Keyboard } from './keys/keyboard';
+import { KEYMAP } from './keys/keymap';
+import { keyBindings } from './key_bindings';
 import { PoseEditor } from './pose_editor';
 import { TaskRunner, type Task } from './task_runner';
 import { MemoryMeter, measureFootprint } from './memory_meter';
@@ -58,6 +61,8 @@ export class App {
   readonly editor: PoseEditor;
   /** Handles, drags and selection of cage vertices (web/app/interaction). */
   readonly interaction: CageInteraction;
+  /** The one keyboard listener, dispatching from the keymap (keys/keymap.ts). */
+  readonly keyboard: Keyboard;
   /** Keys, playhead, playback, the timeline and the GLB exports of the shown cage. */
   readonly animation: AnimationController;
   /** The cage on or off, and the influence view. */
@@ -92,9 +97,6 @@ export class App {
       if (!busy && this.scene) for (const resolve of this.readyWaiters.splice(0)) resolve();
     };
     elements.cancel.onclick = () => this.cancel();
-    window.addEventListener('keydown', (e) => {
-      if (e.key === 'Escape' && this.busy && !e.defaultPrevented && !(e.target as Element | null)?.closest?.('dialog')) this.cancel();
-    });
     this.viewer.beforeRender = () => {
       const deformer = this.scene?.deformer;
       if (!deformer) return;
@@ -165,6 +167,10 @@ export class App {
       note: (text) => this.status.note(text),
       selectionChanged: (selection) => this.display.showInfluence(selection),
     });
+    this.keyboard = new Keyboard(
+      KEYMAP,
+      keyBindings({ tasks: this.tasks, editor: this.editor, interaction: this.interaction, animator: this.animator, hasScene: () => this.scene !== null }),
+    );
     keepViewClear(this.viewer, this.panel.gui.domElement, this.timeline.element, elements.status);
   }
 

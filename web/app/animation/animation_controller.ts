@@ -1,11 +1,10 @@
 // The page's animation: the Animator (keys, playhead, playback), the timeline strip drawn from
-// it, the timeline's keyboard shortcuts, restoring recorded keys and the GLB exports. The app
-// owns the scene and the panel; this reaches them only through AnimationHooks.
+// it, restoring recorded keys and the GLB exports (its keys, K / Space / Delete, are rows of
+// keys/keymap.ts). The app owns the scene and the panel; this reaches them only through
+// AnimationHooks.
 import { AnimationError, type AnimationSettings } from '../../core/animation/key_track';
 import { Animator, type AnimationState } from './animator';
 import { TimelineView, type TimelineState } from './timeline_view';
-import { timelineShortcutOf } from './timeline_keys';
-import { isTextEntry } from '../interaction/keyboard_modes';
 import type { PoseEditor } from '../pose_editor';
 import type { Scene } from '../scene_builder';
 import { exportAnimationGlb, exportMessage, exportPoseGlb, type AnimationExportReport, type GlbKind } from '../exporting';
@@ -67,15 +66,6 @@ export class AnimationController {
         if (key) animator.setTime(key.time);
       },
       snap: (t) => animator.snap(t),
-    });
-    window.addEventListener('keydown', (e) => {
-      if (e.defaultPrevented || isTextEntry(e.target) || (e.target as Element | null)?.closest?.('dialog')) return;
-      const shortcut = timelineShortcutOf(e);
-      if (!shortcut || !hooks.scene()) return;
-      e.preventDefault();
-      if (shortcut === 'togglePlay') animator.togglePlay();
-      else if (shortcut === 'addKey') animator.addKey();
-      else if (animator.selectedKey >= 0) animator.removeKey(animator.selectedKey);
     });
   }
 

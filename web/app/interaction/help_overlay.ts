@@ -1,21 +1,8 @@
-// The help overlay (key ?, or the ? button) listing the gestures, and the small toolbar that
-// also makes the modes reachable without a keyboard (touch, pen).
-
-export const GESTURES: readonly [string, string][] = [
-  ['Drag empty space', 'orbit the camera (right-drag: pan, wheel / pinch: zoom)'],
-  ['Drag a cage vertex', 'move it in the view plane; if it is selected, move the whole selection'],
-  ['Hold J + click', 'make the nearest cage vertex the joint (blue); J + click it again to clear'],
-  ['Hold S + click', 'select the group around the click (green): cage vertices connected to it and closer to it than the joint'],
-  ['Hold S + drag', 'select the group and turn it about the joint in the view plane, scaling it by the drag length'],
-  ['Shift + drag', 'add the cage vertices inside the rectangle to the selection'],
-  ['Shift + click', 'add or remove one cage vertex'],
-  ['Esc', 'clear the joint and the selection; cancel a drag'],
-  ['Ctrl+Z · Ctrl+Shift+Z / Ctrl+Y', 'undo · redo every cage edit (drags, stretches, reset) and key edit'],
-  ['K', 'store the pose as a key at the playhead (an edit while the playhead is on a key updates it)'],
-  ['Space', 'play / pause the animation'],
-  ['Timeline', 'drag to scrub; click a key marker to jump to it, drag it to move the key; Delete removes the selected key'],
-  ['?', 'show or hide this help'],
-];
+// The help overlay (key ?, or the ? button) listing the gestures from the keymap, and the small
+// toolbar that also makes the modes reachable without a keyboard (touch, pen).
+import { gestureGroups } from '../keys/gesture_table';
+import type { HeldMode } from '../keys/keymap';
+import type { Mode } from './keyboard_modes';
 
 export class HelpOverlay {
   readonly element: HTMLElement;
@@ -28,13 +15,19 @@ export class HelpOverlay {
     this.element.hidden = true;
     const title = document.createElement('h2');
     title.textContent = 'Gestures';
-    const list = document.createElement('dl');
-    for (const [gesture, effect] of GESTURES) {
-      const dt = document.createElement('dt');
-      dt.textContent = gesture;
-      const dd = document.createElement('dd');
-      dd.textContent = effect;
-      list.append(dt, dd);
+    const lists: HTMLElement[] = [];
+    for (const { group, entries } of gestureGroups()) {
+      const heading = document.createElement('h3');
+      heading.textContent = group;
+      const list = document.createElement('dl');
+      for (const { label, description } of entries) {
+        const dt = document.createElement('dt');
+        dt.textContent = label;
+        const dd = document.createElement('dd');
+        dd.textContent = description;
+        list.append(dt, dd);
+      }
+      lists.push(heading, list);
     }
     const note = document.createElement('p');
     note.textContent = 'On touch screens, use the J and S buttons to switch the mode on or off.';
@@ -44,7 +37,7 @@ export class HelpOverlay {
     close.ariaLabel = 'Close help';
     close.textContent = '×';
     close.onclick = () => this.hide();
-    this.element.append(close, title, list, note);
+    this.element.append(close, title, ...lists, note);
     parent.appendChild(this.element);
   }
 
@@ -66,7 +59,7 @@ export class HelpOverlay {
 }
 
 export interface ToolbarActions {
-  toggleMode(mode: 'joint' | 'group'): void;
+  toggleMode(mode: HeldMode): void;
   undo(): void;
   redo(): void;
   help(): void;
@@ -75,7 +68,7 @@ export interface ToolbarActions {
 /** Buttons: J and S mode toggles (for touch), undo, redo, help. */
 export class HandleToolbar {
   readonly element: HTMLElement;
-  private readonly modeButtons: Record<'joint' | 'group', HTMLButtonElement>;
+  private readonly modeButtons: Record<HeldMode, HTMLButtonElement>;
 
   constructor(parent: HTMLElement, actions: ToolbarActions) {
     this.element = document.createElement('div');
@@ -103,7 +96,7 @@ export class HandleToolbar {
   }
 
   /** Shows which mode is active (held key or latched button). */
-  showMode(mode: 'none' | 'joint' | 'group'): void {
+  showMode(mode: Mode): void {
     this.modeButtons.joint.setAttribute('aria-pressed', String(mode === 'joint'));
     this.modeButtons.group.setAttribute('aria-pressed', String(mode === 'group'));
   }

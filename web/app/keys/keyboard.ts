@@ -1,0 +1,97 @@
+// The page's one keyboard listener: every keydown and keyup of the window goes through here and
+// is dispatched from the keymap (keymap.ts, key_table.ts) to the handlers in key_bindings.ts.
+// One rule for keys that belong elsewhere: a key typed into a text field or pressed in a modal
+// dialog is left alone. Key-ups are always seen, so a held key is released even if its key-down
+// was typed in a field.
+import type { KeyAction, KeyCondition, HeldMode, KeyRow } from './keymap';
+import { KeyTable, heldKeyOf } from './key_table';
+import type { KeyInput } from './chord';
+
+/** Where held modes go: the handle interaction's mode (interaction/keyboard_modes.ts). */
+export interface HeldModes {
+  press(mode: HeldMode): void;
+  release(mode: HeldMode): void;
+  /** Every held key is released (the window lost focus: their key-ups will never come). */
+  releaseAll(): void;
+}
+
+/** One handler per action and one test per condition: the compiler checks none is missing. */
+export interface KeyBindings {
+  readonly actions: Readonly<Record<KeyAction, (e: KeyInput) => void>>;
+  readonly conditions: Readonly<Record<KeyCondition, () => boolean>>;
+  readonly holds: HeldModes;
+}
+
+export class Keyboard {
+  private readonly table: KeyTable;
+  /** The keys holding a mode now (canonical key → mode). */
+  private readonly held = new Map<string, HeldMode>();
+  private readonly holds: (condition: KeyCondition) => boolean;
+
+  constructor(
+    rows: readonly KeyRow[],
+    private readonly bindings: KeyBindings,
+    private readonly target: Window = window,
+  ) {
+    this.table = new KeyTable(rows);
+    this.holds = (condition) => bindings.conditions[condition]();
+    // Capture phase: lil-gui stops key events inside its controllers (after a click on a panel
+    // button, Ctrl+Z would otherwise never arrive); text fields are still left alone.
+    target.addEventListener('keydown', this.onKeyDown, { capture: true });
+    target.addEventListener('keyup', this.onKeyUp, { capture: true });
+    target.addEventListener('blur', this.onBlur);
+  }
+
+  private readonly onKeyDown = (e: KeyboardEvent) => {
+    if (belongsElsewhere(e.target)) return;
+    const row = this.table.match(e, this.holds);
+    if (!row) return;
+    e.preventDefault();
+    if (row.kind === 'hold') {
+      const key = heldKeyOf(e);
+      if (this.held.has(key)) return; // auto-repeat of a held key
+      this.held.set(key, row.mode);
+      this.bindings.holds.press(row.mode);
+    } else if (!e.repeat || row.repeat) {
+      this.bindings.actions[row.action](e);
+    }
+  };
+
+  private readonly onKeyUp = (e: KeyboardEvent) => {
+    const key = heldKeyOf(e);
+    const mode = this.held.get(key);
+    if (mode === undefined) return;
+    this.held.delete(key);
+    this.bindings.holds.release(mode);
+  };
+
+  private readonly onBlur = () => {
+    this.held.clear();
+    this.bindings.holds.releaseAll();
+  };
+
+  dispose(): void {
+    this.target.removeEventListener('keydown', this.onKeyDown, { capture: true });
+    this.target.removeEventListener('keyup', this.onKeyUp, { capture: true });
+    this.target.removeEventListener('blur', this.onBlur);
+  }
+}
+
+/** Keys typed into form fields (e.g. the panel's number boxes) or pressed in a modal dialog (the file-role question) are theirs. */
+export function belongsElsewhere(target: EventTarget | null): boolean {
+  return isTextEntry(target) || inDialog(target);
+}
+
+export function isTextEntry(target: EventTarget | null): boolean {
+  const element = target as HTMLElement | null;
+  if (!element || typeof element.tagName !== 'string') return false;
+  const tag = element.tagName.toLowerCase();
+  return tag === 'input' || tag === 'textarea' || tag === 'select' || element.isContentEditable === true;
+}
+
+function inDialog(target: EventTarget | null): boolean {
+  const element = target as Element | null;
+  if (typeof element?.closest === 'function' && element.closest('dialog') !== null) return true;
+  // A modal dialog whose focus went elsewhere (the body) still owns the keyboard.
+  return typeof document !== 'undefined' && document.querySelector('dialog[open]') !== null;
+}

@@ -1,0 +1,109 @@
+// THE keymap: every key the page answers to, and every pointer gesture, in one table. The one
+// keyboard listener (keyboard.ts) dispatches from it, the help overlay lists it and the README's
+// gesture table is generated from it (gesture_table.ts, `npm run gestures`), so the three cannot
+// drift. How to add a key: docs/keymap.md.
+//
+// Rows are tried in table order; the first row whose chord matches and whose condition holds
+// takes the key, the rest are not tried. So one key can mean different things in different
+// states, and the order says which comes first: Esc cancels the running task if there is one,
+// else the drag in progress, else closes the help, else clears the joint and the selection.
+// A key that no row takes keeps its browser default.
+//
+//   press   keydown runs `action` (a key held down repeats it only where `repeat` is set)
+//   hold    keydown/keyup hold `mode` while the key is down (J: joint mode, S: group mode);
+//           Shift does not matter; the window losing focus releases every held key
+//   pointer a mouse / touch gesture, dispatched by the pointer code (interaction/), listed here
+//           so the help and the README show it
+
+/** What a press row does; each has one handler (key_bindings.ts, checked by the compiler). */
+export type KeyAction =
+  | 'undo'
+  | 'redo'
+  | 'toggleHelp'
+  | 'closeHelp'
+  | 'cancelTask'
+  | 'cancelGesture'
+  | 'clearHandles'
+  | 'togglePlay'
+  | 'addKey'
+  | 'removeKey';
+
+/** When a row applies; each has one test (key_bindings.ts). A row without `when` always applies. */
+export type KeyCondition =
+  /** A mesh with its cage is shown. */
+  | 'scene'
+  /** An action (open, generate, bind, export) is running: Cancel would stop it. */
+  | 'taskRunning'
+  /** A pointer gesture (drag, box selection) is in progress. */
+  | 'gesture'
+  | 'helpShown'
+  /** A joint is set or cage vertices are selected. */
+  | 'handles'
+  /** An animation key is selected on the timeline. */
+  | 'keySelected';
+
+/** A mode held by a key (or latched by a toolbar button) that changes what a press does. */
+export type HeldMode = 'joint' | 'group';
+
+/** Groups of the help overlay and of the README table, in the order shown. */
+export const KEY_GROUPS = ['Camera', 'Cage handles', 'Selection', 'Undo', 'Animation', 'General'] as const;
+export type KeyGroup = (typeof KEY_GROUPS)[number];
+
+interface RowText {
+  /** What it does, for people (the help and the README). */
+  readonly description: string;
+  readonly group: KeyGroup;
+}
+
+export interface PressRow extends RowText {
+  readonly kind: 'press';
+  /** Chords as people write them ('Ctrl+Z', 'Esc', 'Space', '?'; chord.ts); the first is shown first. */
+  readonly keys: readonly string[];
+  readonly action: KeyAction;
+  readonly when?: KeyCondition;
+  /** Whether a key held down (auto-repeat) runs the action again (default: no). */
+  readonly repeat?: boolean;
+}
+
+export interface HoldRow extends RowText {
+  readonly kind: 'hold';
+  readonly keys: readonly string[];
+  readonly mode: HeldMode;
+  readonly when?: KeyCondition;
+  /** How it is shown, e.g. 'Hold J + click' (default: 'Hold ' + the key). */
+  readonly label?: string;
+}
+
+export interface PointerRow extends RowText {
+  readonly kind: 'pointer';
+  readonly label: string;
+}
+
+export type KeyRow = PressRow | HoldRow | PointerRow;
+
+export const KEYMAP: readonly KeyRow[] = [
+  { kind: 'pointer', group: 'Camera', label: 'Drag empty space', description: 'orbit the camera (right-drag: pan, wheel / pinch: zoom)' },
+  { kind: 'pointer', group: 'Cage handles', label: 'Drag a cage vertex', description: 'move it in the view plane; if it is selected, move the whole selection' },
+  {
+    kind: 'hold', group: 'Cage handles', keys: ['J'], mode: 'joint', label: 'Hold J + click',
+    description: 'make the nearest cage vertex the joint (blue); J + click it again to clear',
+  },
+  {
+    kind: 'hold', group: 'Cage handles', keys: ['S'], mode: 'group', label: 'Hold S + click / drag',
+    description: 'click: select the group (green), the cage vertices edge-connected to the one nearest the click and closer to the click than the joint is; drag: also turn the group about the joint in the view plane, scaling it by the ratio of drag lengths',
+  },
+  { kind: 'pointer', group: 'Selection', label: 'Shift + drag', description: 'add the cage vertices inside the rectangle to the selection' },
+  { kind: 'pointer', group: 'Selection', label: 'Shift + click', description: 'add or remove one cage vertex' },
+  { kind: 'press', group: 'Undo', keys: ['Ctrl+Z'], action: 'undo', repeat: true, description: 'undo the last cage edit (drag, stretch, reset) or key edit (Cmd+Z on macOS)' },
+  { kind: 'press', group: 'Undo', keys: ['Ctrl+Shift+Z', 'Ctrl+Y'], action: 'redo', repeat: true, description: 'redo what was undone' },
+  { kind: 'press', group: 'Animation', keys: ['K'], action: 'addKey', when: 'scene', description: 'store the pose as a key at the playhead (an edit while the playhead is on a key updates it)' },
+  { kind: 'press', group: 'Animation', keys: ['Space'], action: 'togglePlay', when: 'scene', description: 'play / pause the animation' },
+  { kind: 'pointer', group: 'Animation', label: 'Timeline', description: 'drag to scrub (snapped to the frame grid); click a key marker to jump to it and select it; drag a marker to move its key in time' },
+  { kind: 'press', group: 'Animation', keys: ['Delete', 'Backspace'], action: 'removeKey', when: 'keySelected', repeat: true, description: 'remove the selected key' },
+  // Esc does one thing at a time, the first of these that applies.
+  { kind: 'press', group: 'General', keys: ['Esc'], action: 'cancelTask', when: 'taskRunning', description: 'cancel the running action (opening, generating, binding, exporting; what was shown stays)' },
+  { kind: 'press', group: 'General', keys: ['Esc'], action: 'cancelGesture', when: 'gesture', description: 'cancel the drag in progress (the cage goes back)' },
+  { kind: 'press', group: 'General', keys: ['Esc'], action: 'closeHelp', when: 'helpShown', description: 'close the list of gestures' },
+  { kind: 'press', group: 'General', keys: ['Esc'], action: 'clearHandles', when: 'handles', description: 'clear the joint and the selection' },
+  { kind: 'press', group: 'General', keys: ['?'], action: 'toggleHelp', description: 'show or hide the list of gestures' },
+];
