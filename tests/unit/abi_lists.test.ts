@@ -2,7 +2,7 @@
 // TypeScript side must agree with what this build of the wasm says.
 import { describe, expect, it } from 'vitest';
 import { abiIndex, abiNames } from '../../web/core/abi_names';
-import { CoreError, STATUS_MESSAGES, statusMessage } from '../../web/core/status';
+import { CoreError, STATUS, STATUS_MESSAGES, statusMessage } from '../../web/core/status';
 import { CAGE_QUALITY_FIELDS, evaluateCage, generateCage } from '../../web/core/cage';
 import { fixturePath, loadCoreForTests } from './support/load_core';
 import { readMeshFile } from '../support/read_mesh';
@@ -15,6 +15,8 @@ describe('lists the wasm exports', () => {
     expect(Object.keys(STATUS_MESSAGES)).toEqual(names);
     expect(names.indexOf('ok')).toBe(0);
     expect(statusMessage(names.length)).toBe('unknown status ' + names.length);
+    // The named codes the TypeScript side throws with are the wasm's numbers for those names.
+    expect(Object.keys(STATUS).map((name) => [name, abiIndex(core, 'status', name)])).toEqual(Object.entries(STATUS));
   });
 
   it('status: a refusal by the wasm carries the message of the code it returned', async () => {

@@ -1,7 +1,7 @@
 // Automatic cage generation and cage quality through the wasm core (wasm/src/cage,
 // wasm/bindings/cage_api.cpp).
 import type { CoreModule } from './wasm_module';
-import { CoreError } from './status';
+import { CoreError, STATUS } from './status';
 import { check, readF64, readI32, withHeap } from './wasm_heap';
 import { abiIndex, abiNames } from './abi_names';
 
@@ -71,7 +71,7 @@ export function cageSettingsProblem(settings: unknown): string | null {
 /** `settings` itself when it is valid; otherwise throws a CoreError (invalid argument) saying why. */
 export function checkCageSettings(settings: CageSettings): CageSettings {
   const problem = cageSettingsProblem(settings);
-  if (problem) throw new CoreError(1, 'generating a cage (' + problem + ')');
+  if (problem) throw new CoreError(STATUS.invalidArgument, 'generating a cage (' + problem + ')');
   return settings;
 }
 
@@ -150,7 +150,7 @@ export function generateCage(
   const sparseness = settings.kind === 'sparseness' ? settings.value : CAGE_SETTINGS_LIMITS.sparseness.initial;
   const targetFaces = settings.kind === 'faces' ? settings.value : 0;
   if (positions.length % 3 !== 0 || triangles.length % 3 !== 0) {
-    throw new CoreError(1, 'generating a cage (array lengths must be multiples of 3)');
+    throw new CoreError(STATUS.invalidArgument, 'generating a cage (array lengths must be multiples of 3)');
   }
   const hooks = core as unknown as ProgressHook;
   const steps = abiNames(core, 'cage_step');

@@ -14,8 +14,7 @@
 // and the slot table, all from the owner's allocator (the owner frees `blocks`); filling and
 // frames allocate nothing (filling from float32 takes a scratch of ROWS_PER_CALL rows of the block).
 import type { CoreModule } from './wasm_module';
-import { CoreError } from './status';
-import { zeroNewBlock } from './wasm_heap';
+import { withHeap, zeroNewBlock } from './wasm_heap';
 import { FIXED16_BLOCK_POINTS, fixed16Bytes, fixed16ChunkLayout } from './weight_store';
 
 /** Rows quantized per wasm call when filling from float32 (the scratch holds that many rows of a block). */
@@ -120,9 +119,8 @@ export class Fixed16Rows {
     const n = this.pointCount, rows = this.rowCount;
     if (block.length !== count * rows) throw new RangeError(`a block for ${count} points and ${rows} rows needs ${count * rows} values, got ${block.length}`);
     const scratchFloats = Math.min(ROWS_PER_CALL, rows) * count;
-    const scratch = this.core._malloc(Math.max(4 * scratchFloats, 16)) >>> 0;
-    if (scratch === 0) throw new CoreError(6, 'allocating ' + 4 * scratchFloats + ' bytes to quantize coordinates');
-    try {
+    withHeap(this.core, (heap) => {
+      const scratch = heap.alloc(4 * scratchFloats, 'to quantize coordinates');
       const scales = this.scales + 4 * (firstPoint / FIXED16_BLOCK_POINTS) * rows;
       for (let first = 0; first < rows; first += ROWS_PER_CALL) {
         const k = Math.min(ROWS_PER_CALL, rows - first);
@@ -133,9 +131,7 @@ export class Fixed16Rows {
         }
         this.core._cd_fixed16_quantize(scratch, count, first, k, rows, count, this.codes + 4 * firstPoint, 2 * n, scales, rows, 0);
       }
-    } finally {
-      this.core._free(scratch);
-    }
+    });
   }
 
   /** Where a full frame puts row `row`'s vector in vectorView(). */
@@ -207,9 +203,8 @@ export class Fixed16Rows {
   copyRows(): Float32Array {
     const n = this.pointCount, rows = this.rowCount;
     const out = new Float32Array(n * rows);
-    const scratch = this.core._malloc(Math.max(4 * n * Math.min(ROWS_PER_CALL, rows), 16)) >>> 0;
-    if (scratch === 0) throw new CoreError(6, 'allocating ' + 4 * n * ROWS_PER_CALL + ' bytes to read coordinates');
-    try {
+    withHeap(this.core, (heap) => {
+      const scratch = heap.alloc(4 * n * Math.min(ROWS_PER_CALL, rows), 'to read coordinates');
       for (let first = 0; first < rows; first += ROWS_PER_CALL) {
         const k = Math.min(ROWS_PER_CALL, rows - first);
         this.core._cd_fixed16_dequantize(this.codes, this.scales, n, rows, first, k, scratch);
@@ -219,9 +214,7 @@ export class Fixed16Rows {
           out.set(stored.subarray(j * n, (j + 1) * n), row * n);
         }
       }
-    } finally {
-      this.core._free(scratch);
-    }
+    });
     return out;
   }
 

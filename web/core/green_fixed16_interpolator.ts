@@ -22,6 +22,7 @@ import { blockAllocator } from './wasm_heap';
 import { DragFrame } from './drag_frame';
 import { PendingPoints } from './pending_points';
 import { Fixed16Rows } from './fixed16_rows';
+import { CageFaces } from './cage_faces';
 
 export class GreenFixed16Interpolator {
   readonly store = 'fixed16' as const;
@@ -43,10 +44,8 @@ export class GreenFixed16Interpolator {
   private readonly restCage: Float64Array;
   /** The cage the out block holds and the one a drag began from. */
   private readonly frame: DragFrame;
-  /** Faces around each cage vertex (CSR), for the faces a drag changes. */
-  private readonly faceStart: Int32Array;
-  private readonly faceList: Int32Array;
-  private readonly faceSeen: Uint8Array;
+  /** The faces a drag changes (those around the moved vertices). */
+  private readonly cageFaces: CageFaces;
   private disposed = false;
   /** Points still to be given by setCoordinateColumns (filledByBlocks): frames wait until none is left. */
   private readonly pending: PendingPoints;
@@ -99,14 +98,7 @@ export class GreenFixed16Interpolator {
     this.orientation = core._cd_green_orientation(this.restCageBlock, this.triangles, t);
     this.restCage = restCage.slice();
     this.frame = new DragFrame(c);
-
-    this.faceStart = new Int32Array(c + 1);
-    for (const v of cageTriangles) this.faceStart[v + 1]++;
-    for (let v = 0; v < c; v++) this.faceStart[v + 1] += this.faceStart[v];
-    this.faceList = new Int32Array(3 * t);
-    const fill = this.faceStart.slice(0, c);
-    for (let f = 0; f < t; f++) for (let k = 0; k < 3; k++) this.faceList[fill[cageTriangles[3 * f + k]]++] = f;
-    this.faceSeen = new Uint8Array(t);
+    this.cageFaces = new CageFaces(c, cageTriangles);
   }
 
   /** Bytes held in the wasm heap: the fixed16 store, the positions (36·N) and the small blocks. */
@@ -178,16 +170,7 @@ export class GreenFixed16Interpolator {
     const views = this.heapViews();
     // The cage of this frame: the snapshot with the moved vertices where `cage` has them.
     const frame = this.frame, movedCount = frame.collect(indices, cage), snapshot = frame.snapshot;
-    let faceCount = 0;
-    for (let j = 0; j < movedCount; j++) {
-      const v = frame.moved[j];
-      for (let k = this.faceStart[v]; k < this.faceStart[v + 1]; k++) {
-        const f = this.faceList[k];
-        if (this.faceSeen[f]) continue;
-        this.faceSeen[f] = 1;
-        views.faces[faceCount++] = f;
-      }
-    }
+    const faceCount = this.cageFaces.around(frame.moved, movedCount, views.faces);
     views.cage.set(frame.outCage);
     // The faces' change of s n' since beginMoved.
     this.core._cd_green_face_vectors(this.restCageBlock, this.cageBlock, this.referenceBlock, this.triangles, this.orientation, this.faces, faceCount, this.faceVectors);
@@ -200,7 +183,6 @@ export class GreenFixed16Interpolator {
     for (let j = 0; j < faceCount; j++) {
       const f = views.faces[j], at = this.store_.listRow(c + f);
       for (let k = 0; k < 3; k++) vectors[at + k] = views.faceVectors[3 * j + k];
-      this.faceSeen[f] = 0;
     }
     this.store_.addListed(this.base, this.out);
     return views.out;

@@ -20,9 +20,10 @@
 // are the Interpolator's heap views (see interpolator.ts: overwritten by the next call,
 // detached when the wasm memory grows).
 import type { CoreModule } from './wasm_module';
-import { CoreError } from './status';
-import { blockAllocator } from './wasm_heap';
+import { blockAllocator, withHeap } from './wasm_heap';
 import { Interpolator } from './interpolator';
+import { DragFrame } from './drag_frame';
+import { CageFaces } from './cage_faces';
 import type { FloatWeightStore } from './weight_store';
 
 export class GreenFloatInterpolator {
@@ -38,13 +39,10 @@ export class GreenFloatInterpolator {
   private readonly faces: number;
   private readonly vectors: number;
   private readonly orientation: number;
-  /** Faces around each cage vertex (CSR), for the faces a drag changes. */
-  private readonly faceStart: Int32Array;
-  private readonly faceList: Int32Array;
-  private readonly faceSeen: Uint8Array;
-  private readonly touched: Int32Array;
-  private readonly snapshot: Float64Array;
-  private snapshotValid = false;
+  /** The faces a drag changes (those around the moved vertices). */
+  private readonly cageFaces: CageFaces;
+  /** The cage the out block holds and the one a drag began from (the φ Interpolator keeps the same for its pass). */
+  private readonly frame: DragFrame;
   private disposed = false;
   /** Views of the small heap blocks, rebuilt only when memory growth replaces the buffer. */
   private views?: { buffer: ArrayBufferLike; cage: Float64Array; reference: Float64Array; faces: Int32Array; vectors: Float64Array };
@@ -93,16 +91,8 @@ export class GreenFloatInterpolator {
     new Float64Array(core.HEAPU8.buffer, this.rest, 3 * c).set(restCage);
     new Int32Array(core.HEAPU8.buffer, this.triangles, 3 * t).set(cageTriangles);
     this.orientation = core._cd_green_orientation(this.rest, this.triangles, t);
-
-    this.faceStart = new Int32Array(c + 1);
-    for (const v of cageTriangles) this.faceStart[v + 1]++;
-    for (let v = 0; v < c; v++) this.faceStart[v + 1] += this.faceStart[v];
-    this.faceList = new Int32Array(3 * t);
-    const fill = this.faceStart.slice(0, c);
-    for (let f = 0; f < t; f++) for (let k = 0; k < 3; k++) this.faceList[fill[cageTriangles[3 * f + k]]++] = f;
-    this.faceSeen = new Uint8Array(t);
-    this.touched = new Int32Array(t);
-    this.snapshot = new Float64Array(3 * c);
+    this.cageFaces = new CageFaces(c, cageTriangles);
+    this.frame = new DragFrame(c);
   }
 
   get store(): FloatWeightStore {
@@ -125,7 +115,7 @@ export class GreenFloatInterpolator {
       throw new RangeError(`a block for ${blockPointCount} points, ${c} cage vertices and ${t} faces needs ${blockPointCount * (c + t)} values, got ${block.length}`);
     }
     this.phi.setCoordinateColumns(firstPoint, block.subarray(0, c * blockPointCount), blockPointCount);
-    this.snapshotValid = false;
+    this.frame.invalidate();
     if (!this.psi16) {
       const heap = new Float32Array(this.core.HEAPU8.buffer, this.psi, n * t);
       for (let f = 0; f < t; f++) {
@@ -134,9 +124,8 @@ export class GreenFloatInterpolator {
       return;
     }
     // ψ / psiScale → 16-bit codes one row at a time through a scratch block (bind time, not per frame).
-    const scratch = this.core._malloc(Math.max(4 * blockPointCount, 16)) >>> 0;
-    if (scratch === 0) throw new CoreError(6, 'allocating ' + 4 * blockPointCount + ' bytes to convert Green coordinates');
-    try {
+    withHeap(this.core, (heap) => {
+      const scratch = heap.alloc(4 * blockPointCount, 'to convert Green coordinates');
       const inverse = 1 / this.psiScale;
       for (let f = 0; f < t; f++) {
         const row = new Float32Array(this.core.HEAPU8.buffer, scratch, blockPointCount);
@@ -144,9 +133,7 @@ export class GreenFloatInterpolator {
         for (let p = 0; p < blockPointCount; p++) row[p] = block[from + p] * inverse;
         this.core._cd_floats_to_weights16(scratch, blockPointCount, this.psi + 2 * (f * n + firstPoint));
       }
-    } finally {
-      this.core._free(scratch);
-    }
+    });
   }
 
   /** Deformed positions for `cage` (C×3), reading every coordinate. N×3 float32 heap view. */
@@ -171,15 +158,22 @@ export class GreenFloatInterpolator {
       count++;
     }
     this.addFaceColumns(count, out);
+    this.frame.shown(cage);
     return out;
   }
 
-  /** Starts a drag from `cage`: positions are recomputed for it and become the base. */
+  /**
+   * Starts a drag from `cage`: the positions for it (recomputed unless the out block already
+   * holds exactly them) become the base.
+   */
   beginMoved(cage: Float64Array): void {
-    this.full(cage);
-    this.phi.beginMoved(cage); // the output just computed is for this cage: it becomes the base
-    this.snapshot.set(cage);
-    this.snapshotValid = true;
+    this.checkAlive();
+    if (!this.frame.shows(cage)) this.full(cage);
+    // The φ Interpolator's frame went with this one (each of its frames here is followed by the
+    // ψ pass on the same block), so it takes the block as it is for the base.
+    this.phi.beginMoved(cage);
+    this.heapViews().reference.set(cage);
+    this.frame.began(cage);
   }
 
   /**
@@ -188,28 +182,16 @@ export class GreenFloatInterpolator {
    */
   moved(indices: Int32Array, cage: Float64Array): Float32Array {
     this.checkAlive();
-    if (!this.snapshotValid) this.beginMoved(cage);
+    if (!this.frame.dragging) this.beginMoved(cage);
+    // The cage of this frame: the snapshot with the moved vertices where `cage` has them.
+    const frame = this.frame, movedCount = frame.collect(indices, cage);
     const out = this.phi.moved(indices, cage);
-    let count = 0;
-    for (let j = 0; j < indices.length; j++) {
-      const v = indices[j];
-      for (let k = this.faceStart[v]; k < this.faceStart[v + 1]; k++) {
-        const f = this.faceList[k];
-        if (this.faceSeen[f]) continue;
-        this.faceSeen[f] = 1;
-        this.touched[count++] = f;
-      }
-    }
     const views = this.heapViews();
-    const heapFaces = views.faces;
-    for (let j = 0; j < count; j++) {
-      heapFaces[j] = this.touched[j];
-      this.faceSeen[this.touched[j]] = 0;
-    }
-    views.cage.set(cage);
-    views.reference.set(this.snapshot);
-    this.core._cd_green_face_vectors(this.rest, this.cageBlock, this.referenceBlock, this.triangles, this.orientation, this.faces, count, this.vectors);
-    this.addFaceColumns(count, out);
+    const faceCount = this.cageFaces.around(frame.moved, movedCount, views.faces);
+    views.cage.set(frame.outCage);
+    // The faces' change of s n' since beginMoved.
+    this.core._cd_green_face_vectors(this.rest, this.cageBlock, this.referenceBlock, this.triangles, this.orientation, this.faces, faceCount, this.vectors);
+    this.addFaceColumns(faceCount, out);
     return out;
   }
 
@@ -238,18 +220,15 @@ export class GreenFloatInterpolator {
       out.set(new Float32Array(this.core.HEAPU8.buffer, this.psi, n * t), c * n);
       return out;
     }
-    const scratch = this.core._malloc(Math.max(4 * n, 16)) >>> 0;
-    if (scratch === 0) throw new CoreError(6, 'allocating ' + 4 * n + ' bytes to read Green coordinates');
-    try {
+    withHeap(this.core, (heap) => {
+      const scratch = heap.alloc(4 * n, 'to read Green coordinates');
       for (let f = 0; f < t; f++) {
         this.core._cd_weights16_to_floats(this.psi + 2 * f * n, n, scratch);
         const row = out.subarray((c + f) * n, (c + f + 1) * n);
         row.set(new Float32Array(this.core.HEAPU8.buffer, scratch, n));
         for (let p = 0; p < n; p++) row[p] *= this.psiScale;
       }
-    } finally {
-      this.core._free(scratch);
-    }
+    });
     return out;
   }
 

@@ -19,8 +19,7 @@
 // and detached when the wasm memory grows (any allocation in the core may grow it). Copy
 // them (.slice()) to keep them, and re-read them after any call.
 import type { CoreModule } from './wasm_module';
-import { CoreError } from './status';
-import { blockAllocator, zeroNewBlock } from './wasm_heap';
+import { blockAllocator, withHeap, zeroNewBlock } from './wasm_heap';
 import { WEIGHT_STORES, chooseWeightStore, weightBytes, type WeightStore, type WeightStoreChoice } from './weight_store';
 import { Fixed16Rows } from './fixed16_rows';
 import { DragFrame } from './drag_frame';
@@ -156,16 +155,13 @@ export class Interpolator {
       return;
     }
     // float32 → float16 one column at a time through a scratch block (bind time, not per frame).
-    const scratch = this.core._malloc(Math.max(4 * blockPointCount, 16)) >>> 0;
-    if (scratch === 0) throw new CoreError(6, 'allocating ' + 4 * blockPointCount + ' bytes to convert weights');
-    try {
+    withHeap(this.core, (heap) => {
+      const scratch = heap.alloc(4 * blockPointCount, 'to convert weights');
       for (let v = 0; v < c; v++) {
         new Float32Array(this.core.HEAPU8.buffer, scratch, blockPointCount).set(block.subarray(v * blockPointCount, (v + 1) * blockPointCount));
         this.core._cd_floats_to_weights16(scratch, blockPointCount, this.weights + 2 * (v * n + firstPoint));
       }
-    } finally {
-      this.core._free(scratch);
-    }
+    });
   }
 
   /**
@@ -268,19 +264,14 @@ export class Interpolator {
   private weight16Values(): Float32Array {
     if (this.decodeTable) return this.decodeTable;
     const table = new Float32Array(65536);
-    const codes = this.core._malloc(2 * 65536) >>> 0;
-    const values = this.core._malloc(4 * 65536) >>> 0;
-    if (codes === 0 || values === 0) {
-      this.core._free(codes);
-      this.core._free(values);
-      throw new CoreError(6, 'allocating the weight decoding table');
-    }
-    const heapCodes = new Uint16Array(this.core.HEAPU8.buffer, codes, 65536);
-    for (let i = 0; i < 65536; i++) heapCodes[i] = i;
-    this.core._cd_weights16_to_floats(codes, 65536, values);
-    table.set(new Float32Array(this.core.HEAPU8.buffer, values, 65536));
-    this.core._free(codes);
-    this.core._free(values);
+    withHeap(this.core, (heap) => {
+      const codes = heap.alloc(2 * 65536, 'for the weight decoding table');
+      const values = heap.alloc(4 * 65536, 'for the weight decoding table');
+      const heapCodes = new Uint16Array(this.core.HEAPU8.buffer, codes, 65536);
+      for (let i = 0; i < 65536; i++) heapCodes[i] = i;
+      this.core._cd_weights16_to_floats(codes, 65536, values);
+      table.set(new Float32Array(this.core.HEAPU8.buffer, values, 65536));
+    });
     return (this.decodeTable = table);
   }
 

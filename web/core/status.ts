@@ -15,6 +15,9 @@ export const STATUS_MESSAGES = {
 
 export type StatusName = keyof typeof STATUS_MESSAGES;
 
+/** The codes by name (STATUS.outOfMemory is 6), in STATUS_MESSAGES's order: the C ABI's numbering. */
+export const STATUS = Object.fromEntries(Object.keys(STATUS_MESSAGES).map((name, code) => [name, code])) as Readonly<Record<StatusName, number>>;
+
 const messages: readonly string[] = Object.values(STATUS_MESSAGES);
 
 export function statusMessage(status: number): string {

@@ -2,7 +2,7 @@
 // in the same call, so JavaScript owns every result and nothing leaks across calls.
 // Heap views are re-read after each call because memory growth replaces the buffer.
 import type { CoreModule } from './wasm_module';
-import { CoreError, statusMessage } from './status';
+import { CoreError, STATUS, statusMessage } from './status';
 
 type Typed = Float64Array | Float32Array | Int32Array | Uint8Array;
 
@@ -10,11 +10,11 @@ export class HeapScope {
   private readonly pointers: number[] = [];
   constructor(private readonly core: CoreModule) {}
 
-  /** Allocates `bytes` (at least 1) and remembers it for release(). */
-  alloc(bytes: number): number {
+  /** Allocates `bytes` (at least 16) and remembers it for release(); `what` (e.g. 'to convert weights') goes in the out-of-memory message. */
+  alloc(bytes: number, what = ''): number {
     // malloc's result is a signed i32 on the JS side; `>>> 0` keeps heaps above 2 GiB addressable.
-    const pointer = this.core._malloc(Math.max(bytes, 1)) >>> 0;
-    if (pointer === 0) throw new CoreError(6, 'allocating ' + bytes + ' bytes');
+    const pointer = this.core._malloc(Math.max(bytes, 16)) >>> 0;
+    if (pointer === 0) throw new CoreError(STATUS.outOfMemory, `allocating ${bytes} bytes${what ? ' ' + what : ''}`);
     this.pointers.push(pointer);
     return pointer;
   }
@@ -102,7 +102,7 @@ export function blockAllocator(core: CoreModule, what: string, onFailure: () => 
     if (pointer === 0) {
       for (const p of blocks) core._free(p);
       onFailure();
-      throw new CoreError(6, 'allocating ' + bytes + ' bytes for ' + what);
+      throw new CoreError(STATUS.outOfMemory, 'allocating ' + bytes + ' bytes for ' + what);
     }
     blocks.push(pointer);
     return pointer;
