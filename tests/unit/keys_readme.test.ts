@@ -7,11 +7,11 @@ import { chordLabel, parseChord } from '../../web/app/keys/chord';
 import { KEYMAP, KEY_GROUPS } from '../../web/app/keys/keymap';
 
 const readme = readFileSync(new URL('../../README.md', import.meta.url), 'utf8');
-const hasMarkers = readme.includes(GESTURES_BEGIN) && readme.includes(GESTURES_END);
 
 describe('the README gesture table', () => {
-  // Until the README has the markers, there is no block to compare (the lead adds them).
-  it.skipIf(!hasMarkers)('is the one generated from the keymap (run `npm run gestures` after changing the keymap)', () => {
+  it('is the one generated from the keymap (run `npm run gestures` after changing the keymap)', () => {
+    expect(readme).toContain(GESTURES_BEGIN);
+    expect(readme).toContain(GESTURES_END);
     expect(withGestureTable(readme)).toBe(readme);
   });
 
