@@ -144,10 +144,24 @@ describe('the keyboard listener', () => {
     expect(h.calls).toEqual(['cancelTask']);
   });
 
-  it('leaves keys typed into text fields alone', () => {
-    expect(belongsElsewhere({ tagName: 'INPUT' } as unknown as EventTarget)).toBe(true);
-    expect(belongsElsewhere({ tagName: 'div', isContentEditable: true } as unknown as EventTarget)).toBe(true);
-    expect(belongsElsewhere({ tagName: 'CANVAS', isContentEditable: false } as unknown as EventTarget)).toBe(false);
-    expect(belongsElsewhere(null)).toBe(false);
+  it('leaves keys typed into form fields alone, and Space / Enter on a focused button', () => {
+    const on = (tagName: string, key: string, isContentEditable = false) => belongsElsewhere({ target: { tagName, isContentEditable } as unknown as EventTarget, key });
+    expect(on('INPUT', 'k')).toBe(true);
+    expect(on('SELECT', ' ')).toBe(true);
+    expect(on('DIV', 'j', true)).toBe(true);
+    expect(on('CANVAS', 'k')).toBe(false);
+    expect(on('BUTTON', ' ')).toBe(true);
+    expect(on('BUTTON', 'Enter')).toBe(true);
+    expect(on('BUTTON', 'k')).toBe(false);
+    expect(on('BUTTON', 'z')).toBe(false);
+    expect(belongsElsewhere({ target: null, key: ' ' })).toBe(false);
+  });
+
+  it('a key pressed on a focused button reaches the keymap unless it is Space or Enter', () => {
+    const h = harness({ scene: true });
+    Object.assign(h.target, { tagName: 'BUTTON' }); // the events' target is now a button
+    expect(h.send('keydown', { key: ' ' })).toBe(false);
+    expect(h.send('keydown', { key: 'k' })).toBe(true);
+    expect(h.calls).toEqual(['addKey']);
   });
 });

@@ -101,9 +101,9 @@ export function createAutomationHook(started: Promise<App>): CageAppHook {
       app.scene?.deformer.flush();
       return app.scene ? Float32Array.from(app.scene.deformer.pose.display) : new Float32Array();
     },
-    shareLink: async () => (await started).shareLink(),
-    loadFile: async (name, bytes, role) => (await started).loadFile(name, bytes instanceof Uint8Array ? bytes : new Uint8Array(bytes), role),
-    exportObj: (kind) => app.exportObj(kind),
+    shareLink: async () => (await started).recording.shareLink(),
+    loadFile: async (name, bytes, role) => (await started).opening.loadFile(name, bytes instanceof Uint8Array ? bytes : new Uint8Array(bytes), role),
+    exportObj: (kind) => app.recording.exportObj(kind),
     joint: () => app.interaction.joint,
     selection: () => app.interaction.selection,
     undo: () => app.editor.undo(),
@@ -116,7 +116,7 @@ export function createAutomationHook(started: Promise<App>): CageAppHook {
     play: () => app.animator.play(),
     pause: () => app.animator.pause(),
     time: () => app.animator.time,
-    exportGlb: async (kind) => (await started).exportGlb(kind),
+    exportGlb: async (kind) => (await started).recording.exportGlb(kind),
     memory: () => ({ current: app.memory.current(), peak: app.memory.peak }),
     view: () => {
       const camera = app.viewer.camera;

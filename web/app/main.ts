@@ -41,12 +41,12 @@ async function start(): Promise<App> {
   // A link made from a dropped file, reloaded: the saved session has that file.
   if (saved?.mesh.kind === 'file') app.loader.rememberFile(new Uint8Array(saved.mesh.bytes));
   if (saved) app.loader.rememberCage(cageOfSession(saved));
-  void openFirst(app, fragment, saved, requested ?? DEFAULT_SAMPLE.id);
+  void openFirst(app.opening, fragment, saved, requested ?? DEFAULT_SAMPLE.id);
   // A link pasted into the address bar of an open page (our own links use replaceState,
   // which fires no hashchange).
   window.addEventListener('hashchange', () => {
     const next = location.hash.slice(1);
-    if (next) void app.openShareLink(next);
+    if (next) void app.opening.openShareLink(next);
   });
   return app;
 }

@@ -5,7 +5,7 @@ import type { SavedSession } from './session_format';
 import type { MessageBanner } from './message_banner';
 import { sampleById } from './samples';
 
-/** The openers startup tries, each resolving true when it showed something (App has them). */
+/** The openers startup tries, each resolving true when it showed something (SceneOpening has them). */
 export interface Openers {
   readonly banner: MessageBanner;
   openShareLink(fragment: string): Promise<boolean>;

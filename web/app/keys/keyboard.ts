@@ -1,7 +1,7 @@
 // The page's one keyboard listener: every keydown and keyup of the window goes through here and
 // is dispatched from the keymap (keymap.ts, key_table.ts) to the handlers in key_bindings.ts.
-// One rule for keys that belong elsewhere: a key typed into a text field or pressed in a modal
-// dialog is left alone. Key-ups are always seen, so a held key is released even if its key-down
+// One rule for keys that belong elsewhere: a key typed into a form field or pressed in a modal
+// dialog is left alone, and so are Space and Enter on a focused button (they press it). Key-ups are always seen, so a held key is released even if its key-down
 // was typed in a field.
 import type { KeyAction, KeyCondition, HeldMode, KeyRow } from './keymap';
 import { KeyTable, heldKeyOf } from './key_table';
@@ -43,7 +43,7 @@ export class Keyboard {
   }
 
   private readonly onKeyDown = (e: KeyboardEvent) => {
-    if (belongsElsewhere(e.target)) return;
+    if (belongsElsewhere(e)) return;
     const row = this.table.match(e, this.holds);
     if (!row) return;
     e.preventDefault();
@@ -77,9 +77,17 @@ export class Keyboard {
   }
 }
 
-/** Keys typed into form fields (e.g. the panel's number boxes) or pressed in a modal dialog (the file-role question) are theirs. */
-export function belongsElsewhere(target: EventTarget | null): boolean {
-  return isTextEntry(target) || inDialog(target);
+/**
+ * Keys typed into form fields (the panel's number boxes, selects, checkboxes) or pressed in a
+ * modal dialog (the file-role question) are theirs; Space and Enter are a focused button's.
+ */
+export function belongsElsewhere(e: { readonly target: EventTarget | null; readonly key: string }): boolean {
+  return isTextEntry(e.target) || inDialog(e.target) || ((e.key === ' ' || e.key === 'Enter') && isButton(e.target));
+}
+
+function isButton(target: EventTarget | null): boolean {
+  const element = target as HTMLElement | null;
+  return typeof element?.tagName === 'string' && (element.tagName.toLowerCase() === 'button' || element.tagName.toLowerCase() === 'a');
 }
 
 export function isTextEntry(target: EventTarget | null): boolean {
