@@ -59,9 +59,9 @@ describe('coordinate budget', () => {
       expect(mvc.heapBytes - 36 * n - (store === 'fixed16' ? 52 * Math.ceil(c / 2) : 28 * c)).toBe(coordinateBytes('mvc', n, c, t, store));
       mvc.dispose();
       const green = new GreenInterpolator(core, mesh.positions, cage.positions, cage.triangles, { store });
-      // Green's cage, face and vector blocks: 48·C + 40·T besides the φ interpolator's
-      // (green_float_interpolator.ts), 72·C + 40·T + 52·ceil((C + T)/2) in fixed16 (green_fixed16_interpolator.ts).
-      const small = store === 'fixed16' ? 72 * c + 40 * t + 52 * Math.ceil((c + t) / 2) : 28 * c + 48 * c + 40 * t;
+      // Green's cage, face and vector blocks (green_face_terms.ts): 72·C + 40·T besides the φ
+      // interpolator's 28·C, or the fixed16 store's 52·ceil((C + T)/2) (green_fixed16_interpolator.ts).
+      const small = store === 'fixed16' ? 72 * c + 40 * t + 52 * Math.ceil((c + t) / 2) : 28 * c + 72 * c + 40 * t;
       expect(green.heapBytes - 36 * n - small).toBe(coordinateBytes('green', n, c, t, store));
       green.dispose();
     }

@@ -19,10 +19,11 @@
 // detached when the wasm memory grows).
 import type { CoreModule } from './wasm_module';
 import { blockAllocator } from './wasm_heap';
-import { DragFrame } from './drag_frame';
+import type { DragFrame } from './drag_frame';
+import { FramePositions } from './frame_positions';
 import { PendingPoints } from './pending_points';
 import { Fixed16Rows } from './fixed16_rows';
-import { CageFaces } from './cage_faces';
+import { GreenFaceTerms } from './green_face_terms';
 
 export class GreenFixed16Interpolator {
   readonly store = 'fixed16' as const;
@@ -31,31 +32,16 @@ export class GreenFixed16Interpolator {
   readonly cageTriangleCount: number;
   private readonly rowCount: number;
   private readonly store_: Fixed16Rows;
-  private readonly restPositions: number;
-  private readonly base: number;
-  private readonly out: number;
-  private readonly restCageBlock: number;
-  private readonly triangles: number;
-  private readonly cageBlock: number;
-  private readonly referenceBlock: number;
-  private readonly faces: number;
-  private readonly faceVectors: number;
-  private readonly orientation: number;
+  /** The rest, base and out positions (frame_positions.ts). */
+  private readonly positions: FramePositions;
+  /** The per-face vectors of each frame (green_face_terms.ts). */
+  private readonly faceTerms: GreenFaceTerms;
   private readonly restCage: Float64Array;
   /** The cage the out block holds and the one a drag began from. */
   private readonly frame: DragFrame;
-  /** The faces a drag changes (those around the moved vertices). */
-  private readonly cageFaces: CageFaces;
   private disposed = false;
   /** Points still to be given by setCoordinateColumns (filledByBlocks): frames wait until none is left. */
   private readonly pending: PendingPoints;
-  private views?: {
-    buffer: ArrayBufferLike;
-    out: Float32Array;
-    cage: Float64Array;
-    faces: Int32Array;
-    faceVectors: Float64Array;
-  };
 
   /**
    * @param rest           N×3 rest positions of the deformed points (kept as float32)
@@ -82,29 +68,17 @@ export class GreenFixed16Interpolator {
     // Zero coordinates until the blocks arrive: unbound points stay at rest (unless every
     // point's block is to come before any frame).
     this.store_ = new Fixed16Rows(core, n, rows, alloc, !filledByBlocks, rowOrder);
-    this.restPositions = alloc(12 * n);
-    this.base = alloc(12 * n);
-    this.out = alloc(12 * n);
-    this.restCageBlock = alloc(24 * c);
-    this.triangles = alloc(12 * t);
-    this.cageBlock = alloc(24 * c);
-    this.referenceBlock = alloc(24 * c);
-    this.faces = alloc(4 * t);
-    this.faceVectors = alloc(24 * t);
+    this.positions = new FramePositions(core, rest, c, alloc);
+    this.frame = this.positions.frame;
+    this.faceTerms = new GreenFaceTerms(core, restCage, cageTriangles, alloc);
     this.pending = new PendingPoints(n, filledByBlocks);
-    new Float32Array(core.HEAPU8.buffer, this.restPositions, 3 * n).set(rest);
-    new Float64Array(core.HEAPU8.buffer, this.restCageBlock, 3 * c).set(restCage);
-    new Int32Array(core.HEAPU8.buffer, this.triangles, 3 * t).set(cageTriangles);
-    this.orientation = core._cd_green_orientation(this.restCageBlock, this.triangles, t);
     this.restCage = restCage.slice();
-    this.frame = new DragFrame(c);
-    this.cageFaces = new CageFaces(c, cageTriangles);
   }
 
   /** Bytes held in the wasm heap: the fixed16 store, the positions (36·N) and the small blocks. */
   get heapBytes(): number {
     const c = this.cageVertexCount, t = this.cageTriangleCount;
-    return this.store_.heapBytes + 36 * this.pointCount + 72 * c + 40 * t;
+    return this.store_.heapBytes + FramePositions.heapBytes(this.pointCount) + GreenFaceTerms.heapBytes(c, t);
   }
 
   /**
@@ -127,34 +101,29 @@ export class GreenFixed16Interpolator {
   full(cage: Float64Array): Float32Array {
     this.checkReady();
     this.checkCage(cage);
-    const views = this.heapViews();
     const c = this.cageVertexCount;
     const store = this.store_, vectors = store.fullFrameVectors();
     for (let v = 0; v < c; v++) {
       const at = store.fullIndex(v);
       for (let k = 0; k < 3; k++) vectors[at + k] = cage[3 * v + k] - this.restCage[3 * v + k];
     }
-    views.cage.set(cage);
     // ψ rows' vectors s n' − n, each where the store keeps its row.
-    this.core._cd_green_face_vectors(this.restCageBlock, this.cageBlock, this.restCageBlock, this.triangles, this.orientation, 0, this.cageTriangleCount, this.faceVectors);
+    const faceVectors = this.faceTerms.full(cage);
     for (let f = 0; f < this.cageTriangleCount; f++) {
       const at = store.fullIndex(c + f);
-      for (let k = 0; k < 3; k++) vectors[at + k] = views.faceVectors[3 * f + k];
+      for (let k = 0; k < 3; k++) vectors[at + k] = faceVectors[3 * f + k];
     }
     // All rows: those whose vectors are 0 (nothing of them moved) are skipped in wasm.
-    this.store_.addAll(this.restPositions, this.out);
-    this.frame.shown(cage);
-    return views.out;
+    this.store_.addAll(this.positions.rest, this.positions.out);
+    return this.positions.shown(cage);
   }
 
   /** Starts a drag from `cage`: the positions for it become the base of moved(). */
   beginMoved(cage: Float64Array): void {
     this.checkReady();
     this.checkCage(cage);
-    if (!this.frame.shows(cage)) this.full(cage);
-    this.core.HEAPU8.copyWithin(this.base, this.out, this.out + 12 * this.pointCount);
-    new Float64Array(this.core.HEAPU8.buffer, this.referenceBlock, 3 * this.cageVertexCount).set(cage);
-    this.frame.began(cage);
+    this.positions.begin(cage, this);
+    this.faceTerms.began(cage);
   }
 
   /**
@@ -167,13 +136,11 @@ export class GreenFixed16Interpolator {
     this.checkCage(cage);
     if (!this.frame.dragging) this.beginMoved(cage);
     const c = this.cageVertexCount;
-    const views = this.heapViews();
     // The cage of this frame: the snapshot with the moved vertices where `cage` has them.
     const frame = this.frame, movedCount = frame.collect(indices, cage), snapshot = frame.snapshot;
-    const faceCount = this.cageFaces.around(frame.moved, movedCount, views.faces);
-    views.cage.set(frame.outCage);
-    // The faces' change of s n' since beginMoved.
-    this.core._cd_green_face_vectors(this.restCageBlock, this.cageBlock, this.referenceBlock, this.triangles, this.orientation, this.faces, faceCount, this.faceVectors);
+    // The faces around the moved vertices and their change of s n' since beginMoved.
+    const faceCount = this.faceTerms.moved(frame, movedCount);
+    const { faces, vectors: faceVectors } = this.faceTerms.views();
     // The rows of this frame: the moved vertices' φ rows, then the changed faces' ψ rows.
     const vectors = this.store_.vectorView();
     for (let j = 0; j < movedCount; j++) {
@@ -181,11 +148,11 @@ export class GreenFixed16Interpolator {
       for (let k = 0; k < 3; k++) vectors[at + k] = cage[3 * v + k] - snapshot[3 * v + k];
     }
     for (let j = 0; j < faceCount; j++) {
-      const f = views.faces[j], at = this.store_.listRow(c + f);
-      for (let k = 0; k < 3; k++) vectors[at + k] = views.faceVectors[3 * j + k];
+      const at = this.store_.listRow(c + faces[j]);
+      for (let k = 0; k < 3; k++) vectors[at + k] = faceVectors[3 * j + k];
     }
-    this.store_.addListed(this.base, this.out);
-    return views.out;
+    this.store_.addListed(this.positions.base, this.positions.out);
+    return this.positions.current;
   }
 
   /** target[p] = Σ_k φ_{indices[k]}(p) as stored (the influence view), reading only those rows. */
@@ -209,24 +176,9 @@ export class GreenFixed16Interpolator {
   dispose(): void {
     if (this.disposed) return;
     this.disposed = true;
-    for (const p of [...this.store_.blocks, this.restPositions, this.base, this.out, this.restCageBlock, this.triangles, this.cageBlock, this.referenceBlock, this.faces, this.faceVectors]) {
+    for (const p of [...this.store_.blocks, ...this.positions.blocks, ...this.faceTerms.blocks]) {
       this.core._free(p);
     }
-  }
-
-  private heapViews() {
-    const buffer = this.core.HEAPU8.buffer;
-    if (this.views?.buffer !== buffer) {
-      const n = this.pointCount, c = this.cageVertexCount, t = this.cageTriangleCount;
-      this.views = {
-        buffer,
-        out: new Float32Array(buffer, this.out, 3 * n),
-        cage: new Float64Array(buffer, this.cageBlock, 3 * c),
-        faces: new Int32Array(buffer, this.faces, t),
-        faceVectors: new Float64Array(buffer, this.faceVectors, 3 * t),
-      };
-    }
-    return this.views;
   }
 
   private checkCage(cage: Float64Array): void {

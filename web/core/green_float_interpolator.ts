@@ -23,7 +23,7 @@ import type { CoreModule } from './wasm_module';
 import { blockAllocator, withHeap } from './wasm_heap';
 import { Interpolator } from './interpolator';
 import { DragFrame } from './drag_frame';
-import { CageFaces } from './cage_faces';
+import { GreenFaceTerms } from './green_face_terms';
 import type { FloatWeightStore } from './weight_store';
 
 export class GreenFloatInterpolator {
@@ -32,20 +32,12 @@ export class GreenFloatInterpolator {
   /** Whether ψ is stored as 16-bit codes of ψ / psiScale (with a float16 φ store). */
   private readonly psi16: boolean;
   private readonly psiScale: number;
-  private readonly rest: number;
-  private readonly triangles: number;
-  private readonly cageBlock: number;
-  private readonly referenceBlock: number;
-  private readonly faces: number;
-  private readonly vectors: number;
-  private readonly orientation: number;
-  /** The faces a drag changes (those around the moved vertices). */
-  private readonly cageFaces: CageFaces;
+  /** The per-face vectors of each frame (green_face_terms.ts). */
+  private readonly faceTerms: GreenFaceTerms;
   /** The cage the out block holds and the one a drag began from (the φ Interpolator keeps the same for its pass). */
   private readonly frame: DragFrame;
   private disposed = false;
-  /** Views of the small heap blocks, rebuilt only when memory growth replaces the buffer. */
-  private views?: { buffer: ArrayBufferLike; cage: Float64Array; reference: Float64Array; faces: Int32Array; vectors: Float64Array };
+  private readonly blocks: number[];
   readonly cageVertexCount: number;
   readonly cageTriangleCount: number;
 
@@ -79,19 +71,11 @@ export class GreenFloatInterpolator {
     const diagonal = Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
     this.psiScale = 2 ** Math.ceil(Math.log2(diagonal > 0 && Number.isFinite(diagonal) ? diagonal : 1));
     this.psi = alloc((this.psi16 ? 2 : 4) * pointCount * t);
-    this.rest = alloc(24 * c);
-    this.triangles = alloc(12 * t);
-    this.cageBlock = alloc(24 * c);
-    this.referenceBlock = alloc(24 * c);
-    this.faces = alloc(4 * t);
-    this.vectors = alloc(24 * t);
+    this.faceTerms = new GreenFaceTerms(core, restCage, cageTriangles, alloc);
+    this.blocks = [this.psi, ...this.faceTerms.blocks];
     // Zero until the blocks arrive, unless every point's block comes before any frame (the φ
     // interpolator then refuses frames until it has them all).
     if (!filledByBlocks) new Uint8Array(core.HEAPU8.buffer, this.psi, (this.psi16 ? 2 : 4) * pointCount * t).fill(0);
-    new Float64Array(core.HEAPU8.buffer, this.rest, 3 * c).set(restCage);
-    new Int32Array(core.HEAPU8.buffer, this.triangles, 3 * t).set(cageTriangles);
-    this.orientation = core._cd_green_orientation(this.rest, this.triangles, t);
-    this.cageFaces = new CageFaces(c, cageTriangles);
     this.frame = new DragFrame(c);
   }
 
@@ -101,7 +85,7 @@ export class GreenFloatInterpolator {
 
   /** Bytes held in the wasm heap: the φ block, (4 or 2)·N·T for ψ, and the small blocks. */
   get heapBytes(): number {
-    return this.phi.heapBytes + (this.psi16 ? 2 : 4) * this.pointCount * this.cageTriangleCount + 48 * this.cageVertexCount + 40 * this.cageTriangleCount;
+    return this.phi.heapBytes + (this.psi16 ? 2 : 4) * this.pointCount * this.cageTriangleCount + GreenFaceTerms.heapBytes(this.cageVertexCount, this.cageTriangleCount);
   }
 
   /**
@@ -140,17 +124,13 @@ export class GreenFloatInterpolator {
   full(cage: Float64Array): Float32Array {
     this.checkAlive();
     const out = this.phi.full(cage);
-    this.heapViews().cage.set(cage);
-    const t = this.cageTriangleCount;
     // Displacement form: the φ pass gave rest + Σ φ_c (v'_c − v_c), so the ψ pass adds s n' − n.
-    this.core._cd_green_face_vectors(this.rest, this.cageBlock, this.rest, this.triangles, this.orientation, 0, t, this.vectors);
+    const vectors = this.faceTerms.full(cage), faces = this.faceTerms.views().faces;
     // A face none of whose corners moved has s n' − n = 0 exactly (the same arithmetic on the
     // same numbers): its ψ row is skipped, so a pose that moves part of the cage reads only the
     // rows of the faces it changed.
-    const views = this.heapViews();
-    const vectors = views.vectors, faces = views.faces;
     let count = 0;
-    for (let f = 0; f < t; f++) {
+    for (let f = 0; f < this.cageTriangleCount; f++) {
       const x = vectors[3 * f], y = vectors[3 * f + 1], z = vectors[3 * f + 2];
       if (x === 0 && y === 0 && z === 0) continue;
       faces[count] = f;
@@ -172,7 +152,7 @@ export class GreenFloatInterpolator {
     // The φ Interpolator's frame went with this one (each of its frames here is followed by the
     // ψ pass on the same block), so it takes the block as it is for the base.
     this.phi.beginMoved(cage);
-    this.heapViews().reference.set(cage);
+    this.faceTerms.began(cage);
     this.frame.began(cage);
   }
 
@@ -186,12 +166,7 @@ export class GreenFloatInterpolator {
     // The cage of this frame: the snapshot with the moved vertices where `cage` has them.
     const frame = this.frame, movedCount = frame.collect(indices, cage);
     const out = this.phi.moved(indices, cage);
-    const views = this.heapViews();
-    const faceCount = this.cageFaces.around(frame.moved, movedCount, views.faces);
-    views.cage.set(frame.outCage);
-    // The faces' change of s n' since beginMoved.
-    this.core._cd_green_face_vectors(this.rest, this.cageBlock, this.referenceBlock, this.triangles, this.orientation, this.faces, faceCount, this.vectors);
-    this.addFaceColumns(faceCount, out);
+    this.addFaceColumns(this.faceTerms.moved(frame, movedCount), out);
     return out;
   }
 
@@ -202,8 +177,9 @@ export class GreenFloatInterpolator {
 
   /** out += Σ_k ψ_{faces[k]} vectors[k] over the first `count` heap faces and vectors. */
   private addFaceColumns(count: number, out: Float32Array): void {
-    if (this.psi16) this.core._cd_green_add_face_columns16(this.psi, this.psiScale, this.pointCount, this.faces, count, this.vectors, out.byteOffset);
-    else this.core._cd_green_add_face_columns(this.psi, this.pointCount, this.faces, count, this.vectors, out.byteOffset);
+    const { faces, vectors } = this.faceTerms;
+    if (this.psi16) this.core._cd_green_add_face_columns16(this.psi, this.psiScale, this.pointCount, faces, count, vectors, out.byteOffset);
+    else this.core._cd_green_add_face_columns(this.psi, this.pointCount, faces, count, vectors, out.byteOffset);
   }
 
   /** A copy of all coordinates, (C + T) rows of N: φ rows then ψ rows (tests, export). */
@@ -236,22 +212,7 @@ export class GreenFloatInterpolator {
     if (this.disposed) return;
     this.disposed = true;
     this.phi.dispose();
-    for (const p of [this.psi, this.rest, this.triangles, this.cageBlock, this.referenceBlock, this.faces, this.vectors]) this.core._free(p);
-  }
-
-  private heapViews() {
-    const buffer = this.core.HEAPU8.buffer;
-    if (this.views?.buffer !== buffer) {
-      const c = this.cageVertexCount;
-      this.views = {
-        buffer,
-        cage: new Float64Array(buffer, this.cageBlock, 3 * c),
-        reference: new Float64Array(buffer, this.referenceBlock, 3 * c),
-        faces: new Int32Array(buffer, this.faces, this.cageTriangleCount),
-        vectors: new Float64Array(buffer, this.vectors, 3 * this.cageTriangleCount),
-      };
-    }
-    return this.views;
+    for (const p of this.blocks) this.core._free(p);
   }
 
   private checkAlive(): void {

@@ -19,10 +19,11 @@
 // and detached when the wasm memory grows (any allocation in the core may grow it). Copy
 // them (.slice()) to keep them, and re-read them after any call.
 import type { CoreModule } from './wasm_module';
-import { blockAllocator, withHeap, zeroNewBlock } from './wasm_heap';
+import { blockAllocator, heapViews, withHeap, zeroNewBlock } from './wasm_heap';
 import { WEIGHT_STORES, chooseWeightStore, weightBytes, type WeightStore, type WeightStoreChoice } from './weight_store';
 import { Fixed16Rows } from './fixed16_rows';
-import { DragFrame } from './drag_frame';
+import type { DragFrame } from './drag_frame';
+import { FramePositions } from './frame_positions';
 import { PendingPoints } from './pending_points';
 
 export interface InterpolatorOptions {
@@ -52,9 +53,8 @@ export class Interpolator {
   /** The float stores' weights block (0 for fixed16). */
   private readonly weights: number;
   private readonly fixed16: Fixed16Rows | null;
-  private readonly rest: number;
-  private readonly base: number;
-  private readonly out: number;
+  /** The rest, base and out positions (frame_positions.ts). */
+  private readonly positions: FramePositions;
   private readonly vectors: number;
   private readonly indices: number;
   private readonly restCage: Float64Array;
@@ -64,7 +64,7 @@ export class Interpolator {
   /** Points still to be given by setCoordinateColumns (filledByBlocks): frames wait until none is left. */
   private readonly pending: PendingPoints;
   /** Views of the heap blocks, rebuilt only when memory growth replaces the buffer. */
-  private views?: { buffer: ArrayBufferLike; out: Float32Array; vectors: Float64Array; indices: Int32Array; weights: Float32Array | Uint16Array };
+  private readonly heapViews: () => { vectors: Float64Array; indices: Int32Array; weights: Float32Array | Uint16Array };
   /** Value of every 16-bit weight code, built on first use by sumColumns (256 KB). */
   private decodeTable?: Float32Array;
 
@@ -101,22 +101,25 @@ export class Interpolator {
       this.fixed16 = null;
       if (zero) zeroNewBlock(core, this.weights, bytes, heapBefore);
     }
-    this.rest = alloc(12 * n);
-    this.base = alloc(12 * n);
-    this.out = alloc(12 * n);
+    this.positions = new FramePositions(core, rest, c, alloc);
+    this.frame = this.positions.frame;
     // The float kernels' per-frame vectors and indices (fixed16 keeps its own, by row pair).
     this.vectors = alloc(this.fixed16 ? 0 : 24 * c);
     this.indices = alloc(this.fixed16 ? 0 : 4 * c);
     this.pending = new PendingPoints(n, options.filledByBlocks ?? false);
-    new Float32Array(core.HEAPU8.buffer, this.rest, 3 * n).set(rest);
     this.restCage = restCage.slice();
-    this.frame = new DragFrame(c);
+    this.heapViews = heapViews(core, (buffer) => ({
+      vectors: new Float64Array(buffer, this.vectors, this.fixed16 ? 0 : 3 * c),
+      indices: new Int32Array(buffer, this.indices, this.fixed16 ? 0 : c),
+      // The float stores' block (fixed16 reads through Fixed16Rows).
+      weights: store === 'float16' ? new Uint16Array(buffer, this.weights, n * c) : new Float32Array(buffer, this.weights, store === 'float32' ? n * c : 0),
+    }));
   }
 
   /** Bytes held in the wasm heap: the weights in their store plus the position and per-frame blocks (28·C; fixed16: 52·ceil(C/2)). */
   get heapBytes(): number {
     const weights = this.fixed16 ? this.fixed16.heapBytes : weightBytes(this.pointCount, this.cageVertexCount, this.store) + 28 * this.cageVertexCount;
-    return weights + 36 * this.pointCount;
+    return weights + FramePositions.heapBytes(this.pointCount);
   }
 
   /**
@@ -178,14 +181,13 @@ export class Interpolator {
         const at = fixed16.fullIndex(v);
         for (let k = 0; k < 3; k++) vectors[at + k] = cage[3 * v + k] - this.restCage[3 * v + k];
       }
-      fixed16.addAll(this.rest, this.out);
+      fixed16.addAll(this.positions.rest, this.positions.out);
     } else {
       const vectors = this.heapViews().vectors;
       for (let i = 0; i < vectors.length; i++) vectors[i] = cage[i] - this.restCage[i];
-      this.core._cd_interpolate_full(this.weights, this.storeCode, this.pointCount, this.cageVertexCount, this.vectors, this.rest, this.out);
+      this.core._cd_interpolate_full(this.weights, this.storeCode, this.pointCount, this.cageVertexCount, this.vectors, this.positions.rest, this.positions.out);
     }
-    this.frame.shown(cage);
-    return this.outView();
+    return this.positions.shown(cage);
   }
 
   /**
@@ -196,9 +198,7 @@ export class Interpolator {
   beginMoved(cage: Float64Array): void {
     this.checkReady();
     this.checkCage(cage);
-    if (!this.frame.shows(cage)) this.full(cage);
-    this.core.HEAPU8.copyWithin(this.base, this.out, this.out + 12 * this.pointCount);
-    this.frame.began(cage);
+    this.positions.begin(cage, this);
   }
 
   /**
@@ -222,9 +222,10 @@ export class Interpolator {
       if (!fixed16) heapIndices[j] = v;
       for (let k = 0; k < 3; k++) heapDelta[at + k] = cage[3 * v + k] - snapshot[3 * v + k];
     }
-    if (fixed16) fixed16.addListed(this.base, this.out);
-    else this.core._cd_interpolate_moved(this.weights, this.storeCode, this.pointCount, this.indices, count, this.vectors, this.base, this.out);
-    return this.outView();
+    const { base, out } = this.positions;
+    if (fixed16) fixed16.addListed(base, out);
+    else this.core._cd_interpolate_moved(this.weights, this.storeCode, this.pointCount, this.indices, count, this.vectors, base, out);
+    return this.positions.current;
   }
 
   /**
@@ -279,33 +280,10 @@ export class Interpolator {
   dispose(): void {
     if (this.disposed) return;
     this.disposed = true;
-    const blocks = [this.rest, this.base, this.out, this.vectors, this.indices];
+    const blocks = [...this.positions.blocks, this.vectors, this.indices];
     if (this.fixed16) blocks.push(...this.fixed16.blocks);
     else blocks.push(this.weights);
     for (const p of blocks) this.core._free(p);
-  }
-
-  private outView(): Float32Array {
-    return this.heapViews().out;
-  }
-
-  private heapViews() {
-    const buffer = this.core.HEAPU8.buffer;
-    if (this.views?.buffer !== buffer) {
-      const c = this.cageVertexCount;
-      this.views = {
-        buffer,
-        out: new Float32Array(buffer, this.out, 3 * this.pointCount),
-        vectors: new Float64Array(buffer, this.vectors, this.fixed16 ? 0 : 3 * c),
-        indices: new Int32Array(buffer, this.indices, this.fixed16 ? 0 : c),
-        // The float stores' block (fixed16 reads through Fixed16Rows).
-        weights:
-          this.store === 'float16'
-            ? new Uint16Array(buffer, this.weights, this.pointCount * c)
-            : new Float32Array(buffer, this.weights, this.store === 'float32' ? this.pointCount * c : 0),
-      };
-    }
-    return this.views;
   }
 
   private checkCage(cage: Float64Array): void {

@@ -108,3 +108,19 @@ export function blockAllocator(core: CoreModule, what: string, onFailure: () => 
     return pointer;
   };
 }
+
+/**
+ * Views of heap blocks that a long-lived object reads every frame: made by `make` on first use
+ * and made again only when memory growth replaced the heap's buffer, so a frame allocates nothing.
+ */
+export function heapViews<V>(core: CoreModule, make: (buffer: ArrayBufferLike) => V): () => V {
+  let buffer: ArrayBufferLike | undefined;
+  let views: V;
+  return () => {
+    if (core.HEAPU8.buffer !== buffer) {
+      buffer = core.HEAPU8.buffer;
+      views = make(buffer);
+    }
+    return views;
+  };
+}
