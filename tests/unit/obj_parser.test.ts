@@ -3,7 +3,8 @@ import { fileURLToPath } from 'node:url';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { MeshFormatError } from '../../web/core/mesh_types';
-import { TextScanner, parseObj } from '../../web/core/obj_parser';
+import { parseObj } from '../../web/core/obj_parser';
+import { TextScanner } from '../../web/core/text_scanner';
 import { triangulatePolygon } from '../../web/core/polygon_triangulation';
 
 const sharedMalformed = fileURLToPath(new URL('../../../shared/data/malformed/', import.meta.url));

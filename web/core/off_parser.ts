@@ -4,7 +4,7 @@
 // headers (4OFF, nOFF, binary OFF), counts that do not match the data, indices out of range,
 // non-finite or unreadable numbers, faces with fewer than 3 vertices, no faces.
 import { MAX_FACES, MAX_VERTICES, MeshFormatError, type MeshReadLimits, type ParsedMesh } from './mesh_types';
-import { TextScanner, checkTextBytes, toBytes } from './obj_parser';
+import { TextScanner, checkTextBytes, toBytes } from './text_scanner';
 import { overusedVertex, triangulatePolygon } from './polygon_triangulation';
 
 /** Moves to the next token, across line ends; false at the end of the file. */

@@ -7,7 +7,7 @@
 // header, data that ends early, an index out of range, a non-finite coordinate, a face with fewer
 // than 3 vertices, no faces.
 import { MAX_FACES, MAX_VERTICES, MAX_MESH_FILE_BYTES, MeshFormatError, type MeshReadLimits, type ParsedMesh } from './mesh_types';
-import { TextScanner, decodeText } from './obj_parser';
+import { TextScanner, decodeText } from './text_scanner';
 import { overusedVertex, triangulatePolygon } from './polygon_triangulation';
 
 type Format = 'ascii' | 'binary_little_endian' | 'binary_big_endian';
