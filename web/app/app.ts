@@ -18,6 +18,7 @@ import { CageInteraction } from './interaction/cage_interaction';
 import { Keyboard } from './keys/keyboard';
 import { KEYMAP } from './keys/keymap';
 import { keyBindings } from './key_bindings';
+import { addPoseToolsFolder } from './pose_tools_panel';
 import { PoseEditor } from './pose_editor';
 import { TaskRunner, type Task } from './task_runner';
 import { MemoryMeter, measureFootprint } from './memory_meter';
@@ -166,11 +167,13 @@ export class App {
       scene: () => this.scene,
       note: (text) => this.status.note(text),
       selectionChanged: (selection) => this.display.showInfluence(selection),
+      toolSettingsShown: () => poseTools.controllersRecursive().forEach((c) => c.updateDisplay()),
     });
     this.keyboard = new Keyboard(
       KEYMAP,
       keyBindings({ tasks: this.tasks, editor: this.editor, interaction: this.interaction, animator: this.animator, hasScene: () => this.scene !== null }),
     );
+    const poseTools = addPoseToolsFolder(this.panel.gui, this.interaction.tools.settings, () => this.interaction.toolsChanged());
     keepViewClear(this.viewer, this.panel.gui.domElement, this.timeline.element, elements.status);
   }
 

@@ -38,6 +38,8 @@ export function falloffWeight(falloff: Falloff, x: number): number {
 export interface SoftWeights {
   indices: Int32Array;
   weights: Float64Array;
+  /** How many of `indices` are the selection (its distinct vertices, listed first). */
+  selected: number;
 }
 
 /**
@@ -78,7 +80,7 @@ export function softWeights(positions: ArrayLike<number>, selection: ArrayLike<n
       }
     }
   }
-  return { indices: Int32Array.from(indices), weights: Float64Array.from(weights) };
+  return { indices: Int32Array.from(indices), weights: Float64Array.from(weights), selected };
 }
 
 /**
