@@ -3,6 +3,7 @@
 import * as THREE from 'three';
 import type { App } from './app';
 import type { MemoryFootprint } from './memory_meter';
+import type { PoseToolSettings } from './interaction/pose_tools';
 
 export interface CageAppHook {
   ready(): Promise<void>;
@@ -30,6 +31,16 @@ export interface CageAppHook {
   redo(): boolean;
   /** Reset pose, as an undoable edit (like the Reset pose button). */
   reset(): void;
+  /** The displayed cage in full (float64) precision, for bit-for-bit comparisons. */
+  cagePositionsExact(): Float64Array;
+  /** The posing tools' settings (a copy): mirror, soft radius and falloff, pivot, gizmo. */
+  poseTools(): PoseToolSettings;
+  /** Mirror partner of each cage vertex (−1: unpaired; itself: on the plane), or null with mirror off. */
+  mirrorPartners(): Int32Array | null;
+  /** Where a world point is drawn, in client pixels (like project, for any point). */
+  projectPoint(p: [number, number, number]): { x: number; y: number };
+  /** The gizmo handle under the pointer ('X', 'Y', 'XY', 'E'... as three.js names them), or null. */
+  gizmoAxis(): string | null;
   /** Camera position and unit view direction, world coordinates. */
   view(): { eye: [number, number, number]; direction: [number, number, number] };
   /** The coordinates the shown mesh is bound with ('mvc' or 'green'), or null. */
@@ -133,6 +144,14 @@ export function createAutomationHook(started: Promise<App>): CageAppHook {
       const values = scene.interpolator.copyCoordinates();
       return { kind: scene.kind, rows: values.length / scene.interpolator.pointCount, values };
     },
+    cagePositionsExact: () => {
+      app.scene?.deformer.flush();
+      return app.scene ? app.scene.deformer.pose.display.slice() : new Float64Array();
+    },
+    projectPoint: (p) => app.viewer.project(new THREE.Vector3(p[0], p[1], p[2])),
+    gizmoAxis: () => app.interaction.gizmoAxis,
+    poseTools: () => ({ ...app.interaction.tools.settings }),
+    mirrorPartners: () => app.interaction.mirrorPartners(),
     cageTriangles: () => (app.scene ? app.scene.cage.triangles.slice() : new Int32Array()),
     meshColors: () => app.scene?.meshView.colors?.slice() ?? null,
     project: (kind, index) => {
