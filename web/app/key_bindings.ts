@@ -31,6 +31,12 @@ export function keyBindings(t: KeyTargets): KeyBindings {
       togglePlay: () => animator.togglePlay(),
       addKey: () => void animator.addKey(),
       removeKey: () => animator.removeKey(animator.selectedKey),
+      beginMove: () => void interaction.beginTransform('move'),
+      beginTurn: () => void interaction.beginTransform('rotate'),
+      transformKey: (e) => interaction.transformKey(e),
+      applyTransform: () => interaction.endTransform(true),
+      cancelTransform: () => interaction.endTransform(false),
+      ignoreWhileTransforming: () => {},
     },
     conditions: {
       scene: () => t.hasScene(),
@@ -39,6 +45,8 @@ export function keyBindings(t: KeyTargets): KeyBindings {
       helpShown: () => help.shown,
       handles: () => interaction.hasHandles,
       keySelected: () => t.hasScene() && animator.selectedKey >= 0,
+      modalTransform: () => interaction.modalTransform,
+      canTransform: () => interaction.canTransform,
     },
     holds: interaction.holds,
   };

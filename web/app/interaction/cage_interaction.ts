@@ -12,6 +12,10 @@ import { ModeKeys } from './keyboard_modes';
 import { HandleWidgets } from './handle_widgets';
 import { PointerGestures } from './pointer_gestures';
 import { SceneHandles, type EditableScene } from './scene_handles';
+import { PoseToolInput } from './pose_tool_input';
+import type { PoseTools } from './pose_tools';
+import type { ModalKind } from './modal_transform';
+import type { KeyInput } from '../keys/chord';
 
 export type { EditableScene } from './scene_handles';
 
@@ -25,6 +29,8 @@ export interface InteractionHost {
   note(text: string): void;
   /** The joint or the selection changed (the array is the interaction's own: read, do not keep). */
   selectionChanged?(selection: readonly number[]): void;
+  /** The posing tools' settings changed from the view (the wheel set the soft radius): show them. */
+  toolSettingsShown?(): void;
 }
 
 export class CageInteraction {
@@ -32,6 +38,8 @@ export class CageInteraction {
   readonly widgets: HandleWidgets;
   private readonly handles: SceneHandles;
   private readonly gestures: PointerGestures;
+  /** Posing tools: modal G/R/S, gizmo, mirror, soft selection (their listeners come first). */
+  private readonly posing: PoseToolInput;
   /** Where the keyboard's hold rows (J, S) go. */
   readonly holds: HeldModes;
 
@@ -41,8 +49,15 @@ export class CageInteraction {
       viewer,
       scene: () => host.scene(),
       sceneLeft: () => this.gestures.abandon(),
-      gestureActive: () => this.gestures.active,
-      selectionChanged: (selection) => host.selectionChanged?.(selection),
+      gestureActive: () => this.gestures.active || this.posing.transforming,
+      selectionChanged: (selection) => {
+        host.selectionChanged?.(selection);
+        this.posing.refresh();
+      },
+      sceneEntered: (state) => {
+        this.posing.refresh();
+        if (this.tools.settings.mirror !== 'off') host.note(this.tools.mirrorSummary(state.toolScene));
+      },
     });
     this.widgets = new HandleWidgets(viewer.renderer.domElement, {
       toggleMode: (mode) => {
@@ -52,16 +67,29 @@ export class CageInteraction {
       undo: () => host.editor.undo(),
       redo: () => host.editor.redo(),
     });
-    this.gestures = new PointerGestures({ viewer, editor: host.editor, handles: this.handles, widgets: this.widgets, modes: this.modes, note: (text) => host.note(text) });
+    // Before the handle gestures: the posing tools' capture listeners must see a press first.
+    this.posing = new PoseToolInput({
+      viewer, editor: host.editor, handles: this.handles, modes: this.modes,
+      note: (text) => host.note(text),
+      gestureActive: () => this.gestures.active,
+      settingsShown: () => host.toolSettingsShown?.(),
+    });
+    this.gestures = new PointerGestures({
+      viewer, editor: host.editor, handles: this.handles, widgets: this.widgets, modes: this.modes, tools: this.posing.tools,
+      claims: (e) => this.posing.claims(e),
+      note: (text) => host.note(text),
+    });
     const modes = this.modes;
     this.holds = {
       press: (mode: HeldMode) => {
         modes.press(mode);
+        if (mode === 'group') this.posing.groupKeyDown();
         this.modeChanged();
       },
       release: (mode: HeldMode) => {
         modes.release(mode);
         this.modeChanged();
+        if (mode === 'group') this.posing.groupKeyUp();
       },
       releaseAll: () => {
         modes.releaseAll();
@@ -89,9 +117,63 @@ export class CageInteraction {
     return this.gestures.dragging;
   }
 
-  /** Whether a pointer gesture is in progress (Esc cancels it). */
+  /** Whether a pointer gesture or a gizmo drag is in progress (Esc cancels it). */
   get gestureActive(): boolean {
-    return this.gestures.active;
+    return this.gestures.active || this.posing.gizmo.dragging;
+  }
+
+  // ---- posing tools ----------------------------------------------------------------------
+
+  /** Mirror, soft selection, pivot and gizmo settings (the panel edits them in place). */
+  get tools(): PoseTools {
+    return this.posing.tools;
+  }
+
+  /** Whether a modal G / R / S is running (the keymap's modalTransform condition). */
+  get modalTransform(): boolean {
+    return this.posing.modal.active;
+  }
+
+  /** Whether G / R can start: vertices are selected, the pointer is over the view, nothing else runs. */
+  get canTransform(): boolean {
+    return this.posing.canBegin;
+  }
+
+  /** G / R (and a tapped S): a modal transform of the selection from the pointer. */
+  beginTransform(kind: ModalKind): boolean {
+    return this.posing.begin(kind);
+  }
+
+  /** A key of a running modal transform: an axis (X / Y / Z, Shift: exclude) or a typed character. */
+  transformKey(e: KeyInput): void {
+    this.posing.modal.keyDown(e as KeyboardEvent);
+  }
+
+  /** Enter (apply) or Esc (cancel) during a modal transform. */
+  endTransform(apply: boolean): void {
+    this.posing.modal.finish(apply);
+    this.handles.queueIdleUpdate();
+    this.posing.refresh();
+  }
+
+  /** The settings changed in the panel: the gizmo follows; the mirror pairing is reported. */
+  toolsChanged(): void {
+    const state = this.handles.state();
+    this.posing.refresh();
+    if (!state) return;
+    const s = this.tools.settings;
+    this.host.note(this.tools.mirrorSummary(state.toolScene) + (s.softRadius > 0 ? ` Soft radius ${s.softRadius}, ${s.falloff}.` : ''));
+  }
+
+  /** The mirror partner of each cage vertex (a copy), or null with mirror off. */
+  mirrorPartners(): Int32Array | null {
+    const state = this.handles.state();
+    return state ? (this.tools.mirrorPairs(state.toolScene)?.partner.slice() ?? null) : null;
+  }
+
+  /** The gizmo handle under the pointer (three.js's name for it), or null. */
+  get gizmoAxis(): string | null {
+    return this.posing.gizmo.controls.axis;
   }
 
   /** Whether a joint is set or cage vertices are selected (Esc clears them). */
@@ -107,13 +189,14 @@ export class CageInteraction {
   /** The pose changed outside a gesture (undo, reset, a link): refit picking when idle. */
   poseChanged(): void {
     this.handles.queueIdleUpdate();
+    this.posing.refresh();
   }
 
   // ---- actions of the keymap -------------------------------------------------------------
 
   /** Esc during a gesture: the cage goes back to where it was at the press. */
   cancelGesture(): void {
-    this.gestures.cancel();
+    if (!this.posing.cancelGizmo()) this.gestures.cancel();
   }
 
   /** Esc with handles set: clears the joint and the selection. */
@@ -127,6 +210,7 @@ export class CageInteraction {
   }
 
   dispose(): void {
+    this.posing.dispose();
     this.gestures.dispose();
     this.handles.dispose();
     this.widgets.dispose();

@@ -19,6 +19,8 @@ import type { CursorState } from './cursor';
 import type { HandleWidgets } from './handle_widgets';
 import type { ModeKeys } from './keyboard_modes';
 import type { HandleState, SceneHandles } from './scene_handles';
+import type { EditSpread } from './edit_spread';
+import type { PoseTools } from './pose_tools';
 
 export interface GestureHost {
   readonly viewer: Viewer;
@@ -27,6 +29,10 @@ export interface GestureHost {
   readonly handles: SceneHandles;
   readonly widgets: HandleWidgets;
   readonly modes: ModeKeys;
+  /** Soft selection and mirror editing spread every drag (edit_spread.ts). */
+  readonly tools: PoseTools;
+  /** Whether a press belongs to the posing tools (a gizmo handle): then no gesture starts. */
+  claims(e: PointerEvent): boolean;
   note(text: string): void;
 }
 
@@ -43,9 +49,9 @@ interface MoveGesture {
   start: Vec3;
   /** Group: the joint C_J. */
   joint: Vec3;
-  indices: Int32Array;
+  /** The dragged vertices with their soft neighbours and mirror partners; its `out` is written. */
+  spread: EditSpread;
   source: Float64Array;
-  out: Float64Array;
   before: PoseSnapshot;
 }
 
@@ -116,7 +122,7 @@ export class PointerGestures {
       if (e.pointerId !== this.gesture.pointerId) e.stopPropagation();
       return;
     }
-    if (e.target !== this.canvas || e.button !== 0 || !e.isPrimary) return;
+    if (e.target !== this.canvas || e.button !== 0 || !e.isPrimary || this.host.claims(e)) return;
     const state = this.host.handles.state();
     if (!state) return;
     state.scene.deformer.flush(); // pick against what is drawn
@@ -192,16 +198,17 @@ export class PointerGestures {
     const indices = state.selection.includes(v) ? state.selection : [v];
     const grab: Vec3 = [display[3 * v], display[3 * v + 1], display[3 * v + 2]];
     this.host.handles.lastPick = { point: grab, vertex: v, on: 'marker' };
+    state.active = v;
     return this.moveGesture('translate', e, state, indices, grab, grab, this.host.handles.viewDirection());
   }
 
   private moveGesture(kind: 'group' | 'translate', e: PointerEvent, state: HandleState, indices: number[], start: Vec3, joint: Vec3, n: Vec3): MoveGesture {
     const deformer = state.scene.deformer;
+    const source = deformer.pose.display.slice();
     return {
       kind, pointerId: e.pointerId, x: e.clientX, y: e.clientY, moved: false, n, start, joint,
-      indices: Int32Array.from(indices),
-      source: deformer.pose.display.slice(),
-      out: new Float64Array(3 * indices.length),
+      spread: this.host.tools.spread(state.toolScene, source, indices),
+      source,
       before: deformer.pose.snapshot(),
     };
   }
@@ -231,17 +238,18 @@ export class PointerGestures {
       const pointer = intersectRayPlane(origin, direction, g.start, g.n, this.pointer);
       if (!pointer) return;
       const t = dragRotationScale(g.joint, g.start, pointer, g.n, this.turn);
-      rotateScaleAboutJoint(g.source, g.indices, g.joint, g.n, t, g.out);
+      rotateScaleAboutJoint(g.source, g.spread.transformed, g.joint, g.n, t, g.spread.out);
     } else {
-      translateVertices(g.source, g.indices, viewPlaneOffset(g.start, g.n, origin, direction, this.offset), g.out);
+      translateVertices(g.source, g.spread.transformed, viewPlaneOffset(g.start, g.n, origin, direction, this.offset), g.spread.out);
     }
+    g.spread.finish(g.source); // soft weights, mirror partners
     const deformer = state.scene.deformer;
     if (!g.moved) {
       g.moved = true;
-      deformer.beginDrag(g.indices);
+      deformer.beginDrag(g.spread.indices);
       this.showCursor();
     }
-    deformer.pose.setDisplayedMany(g.indices, g.out);
+    deformer.pose.setDisplayedMany(g.spread.indices, g.spread.out);
     deformer.dragged();
     this.host.viewer.requestFrame();
     this.noteSoon();
@@ -260,8 +268,8 @@ export class PointerGestures {
     if (!g || (g.kind !== 'group' && g.kind !== 'translate') || !g.moved) return;
     this.host.note(
       g.kind === 'group'
-        ? `Turning ${g.indices.length} vertices about the joint: ${THREE.MathUtils.radToDeg(this.turn.angle).toFixed(1)}°, scale ${this.turn.scale.toFixed(3)}`
-        : `Moving ${plural(g.indices.length)}`,
+        ? `Turning ${g.spread.selectedCount} vertices about the joint: ${THREE.MathUtils.radToDeg(this.turn.angle).toFixed(1)}°, scale ${this.turn.scale.toFixed(3)}`
+        : `Moving ${plural(g.spread.selectedCount)}`,
     );
   };
 
@@ -298,7 +306,7 @@ export class PointerGestures {
       this.host.viewer.requestFrame();
       if (!commit) this.host.note('Drag cancelled.');
       else if (this.host.editor.recordPose(g.kind === 'group' ? 'group drag' : 'vertex drag', g.before))
-        this.host.note(`Moved ${plural(g.indices.length)} (Ctrl+Z to undo).`);
+        this.host.note(`Moved ${plural(g.spread.indices.length)} (Ctrl+Z to undo).`);
       this.host.handles.queueIdleUpdate();
     } else if (state && g.kind === 'box' && commit && e) {
       this.selectBox(state, g, e);
@@ -329,6 +337,7 @@ export class PointerGestures {
       const v = state.picker.markerAt(e.clientX, e.clientY);
       if (v < 0) return;
       state.selection = toggled(state.selection, v);
+      if (state.selection.includes(v)) state.active = v;
     } else {
       if (!state.scene.cageView.object.visible) return;
       const inside = verticesInRect(state.picker.projectCage(), { x0: g.x, y0: g.y, x1: e.clientX, y1: e.clientY });

@@ -9,6 +9,7 @@ import type { CageView } from '../cage_view';
 import type { Viewer } from '../viewer';
 import { vertexAdjacency, type Vec3, type VertexAdjacency } from './joint_group_selection';
 import { Picker, type Pick } from './picking';
+import type { ToolScene } from './pose_tools';
 
 /** The parts of a shown scene the interaction reads and edits. */
 export interface EditableScene {
@@ -16,6 +17,8 @@ export interface EditableScene {
   readonly meshView: MeshView;
   readonly cageView: CageView;
   readonly cage: { readonly triangles: Int32Array };
+  /** The mesh as read (its bounding box centres the mirror plane). */
+  readonly mesh: { readonly mesh: { readonly positions: ArrayLike<number> } };
 }
 
 export interface HandleState {
@@ -24,6 +27,10 @@ export interface HandleState {
   readonly adjacency: VertexAdjacency;
   joint: number | null;
   selection: number[];
+  /** The last vertex pressed or toggled into the selection (the "active vertex" pivot). */
+  active: number | null;
+  /** What the posing tools read of the scene: rest cage, triangles, the mesh's box centre. */
+  readonly toolScene: ToolScene;
 }
 
 export interface SceneHandlesHost {
@@ -35,6 +42,8 @@ export interface SceneHandlesHost {
   gestureActive(): boolean;
   /** The joint or the selection changed (the array is ours: read, do not keep). */
   selectionChanged?(selection: readonly number[]): void;
+  /** A new scene is tracked. */
+  sceneEntered?(state: HandleState): void;
 }
 
 const IDLE_OPTIONS: IdleRequestOptions = { timeout: 500 };
@@ -84,7 +93,11 @@ export class SceneHandles {
       cageVisible: () => scene.cageView.object.visible,
     });
     const positions = scene.deformer.pose.display;
-    this.current = { scene, picker, adjacency: vertexAdjacency(scene.cage.triangles, positions.length / 3), joint: null, selection: [] };
+    const toolScene: ToolScene = { rest: scene.deformer.pose.rest, triangles: scene.cage.triangles, meshCentre: boxCentre(scene.mesh.mesh.positions) };
+    this.current = {
+      scene, picker, adjacency: vertexAdjacency(scene.cage.triangles, positions.length / 3), joint: null, selection: [], active: null, toolScene,
+    };
+    this.host.sceneEntered?.(this.current);
     this.queueIdleUpdate();
     return this.current;
   }
@@ -137,4 +150,15 @@ export class SceneHandles {
   dispose(): void {
     this.current?.picker.dispose();
   }
+}
+
+/** The centre of the bounding box of #V×3 positions. */
+function boxCentre(p: ArrayLike<number>): Vec3 {
+  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < p.length; i++) {
+    const k = i % 3;
+    if (p[i] < lo[k]) lo[k] = p[i];
+    if (p[i] > hi[k]) hi[k] = p[i];
+  }
+  return [(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2];
 }

@@ -26,7 +26,13 @@ export type KeyAction =
   | 'clearHandles'
   | 'togglePlay'
   | 'addKey'
-  | 'removeKey';
+  | 'removeKey'
+  | 'beginMove'
+  | 'beginTurn'
+  | 'transformKey'
+  | 'applyTransform'
+  | 'cancelTransform'
+  | 'ignoreWhileTransforming';
 
 /** When a row applies; each has one test (key_bindings.ts). A row without `when` always applies. */
 export type KeyCondition =
@@ -40,13 +46,17 @@ export type KeyCondition =
   /** A joint is set or cage vertices are selected. */
   | 'handles'
   /** An animation key is selected on the timeline. */
-  | 'keySelected';
+  | 'keySelected'
+  /** A modal G / R / S transform is running. */
+  | 'modalTransform'
+  /** Cage vertices are selected, the pointer is over the view and no gesture runs: G / R can start. */
+  | 'canTransform';
 
 /** A mode held by a key (or latched by a toolbar button) that changes what a press does. */
 export type HeldMode = 'joint' | 'group';
 
 /** Groups of the help overlay and of the README table, in the order shown. */
-export const KEY_GROUPS = ['Camera', 'Cage handles', 'Selection', 'Undo', 'Animation', 'General'] as const;
+export const KEY_GROUPS = ['Camera', 'Cage handles', 'Selection', 'Transform', 'Pose tools', 'Undo', 'Animation', 'General'] as const;
 export type KeyGroup = (typeof KEY_GROUPS)[number];
 
 interface RowText {
@@ -81,7 +91,28 @@ export interface PointerRow extends RowText {
 
 export type KeyRow = PressRow | HoldRow | PointerRow;
 
+const DIGITS = ['0', '1', '2', '3', '4', '5', '6', '7', '8', '9'];
+
 export const KEYMAP: readonly KeyRow[] = [
+  // While a modal G / R / S runs, its keys come first (interaction/modal_gesture.ts).
+  {
+    kind: 'press', group: 'Transform', keys: ['X', 'Y', 'Z'], action: 'transformKey', when: 'modalTransform',
+    description: 'during G / R / S: lock to that world axis; again: the view-aligned axis; a third time: free',
+  },
+  { kind: 'press', group: 'Transform', keys: ['Shift+X', 'Shift+Y', 'Shift+Z'], action: 'transformKey', when: 'modalTransform', description: 'during G / R / S: exclude that axis (move or scale in the other two)' },
+  {
+    kind: 'press', group: 'Transform', keys: [...DIGITS, '.', '-', 'Backspace'], action: 'transformKey', when: 'modalTransform', repeat: true,
+    description: 'during G / R / S: type an exact amount (units, degrees, factor; - flips the sign, Backspace deletes), shown in the status line as typed; with no axis a move goes along x',
+  },
+  { kind: 'press', group: 'Transform', keys: ['Enter'], action: 'applyTransform', when: 'modalTransform', description: 'apply the transform (one undo step); a left click does too' },
+  { kind: 'press', group: 'Transform', keys: ['G', 'R', 'K', 'Space', 'Delete'], action: 'ignoreWhileTransforming', when: 'modalTransform', description: 'during G / R / S: ignored (apply or cancel first)' },
+  { kind: 'press', group: 'Transform', keys: ['G'], action: 'beginMove', when: 'canTransform', description: 'move the selection, following the pointer (pointer over the view)' },
+  { kind: 'press', group: 'Transform', keys: ['R'], action: 'beginTurn', when: 'canTransform', description: 'turn the selection about the pivot, following the pointer (about the view axis until X / Y / Z)' },
+  { kind: 'pointer', group: 'Transform', label: 'Tap S', description: 'scale the selection about the pivot, following the pointer (S held with a click or drag is the group gesture)' },
+  { kind: 'pointer', group: 'Transform', label: 'Wheel during G / R / S', description: 'grow or shrink the soft-selection radius (drawn as a yellow circle)' },
+  { kind: 'pointer', group: 'Pose tools', label: 'Gizmo (panel: Pose tools)', description: 'drag an arrow, ring or box on the selection to move, turn or scale it along one axis (world or view axes, about the chosen pivot); hold Ctrl while dragging to snap' },
+  { kind: 'pointer', group: 'Pose tools', label: 'Mirror X / Y / Z (panel)', description: 'every edit also moves each moved vertex\'s mirror partner by the mirrored displacement; vertices on the plane stay on it; the status line counts the unpaired ones' },
+  { kind: 'pointer', group: 'Pose tools', label: 'Soft radius, Falloff (panel)', description: 'cage vertices within the radius of the selection move with it, weighted by the falloff (smooth, linear, sharp, constant) of their distance' },
   { kind: 'pointer', group: 'Camera', label: 'Drag empty space', description: 'orbit the camera (right-drag: pan, wheel / pinch: zoom)' },
   { kind: 'pointer', group: 'Cage handles', label: 'Drag a cage vertex', description: 'move it in the view plane; if it is selected, move the whole selection' },
   {
@@ -90,7 +121,7 @@ export const KEYMAP: readonly KeyRow[] = [
   },
   {
     kind: 'hold', group: 'Cage handles', keys: ['S'], mode: 'group', label: 'Hold S + click / drag',
-    description: 'click: select the group (green), the cage vertices edge-connected to the one nearest the click and closer to the click than the joint is; drag: also turn the group about the joint in the view plane, scaling it by the ratio of drag lengths',
+    description: 'a tap of S alone scales the selection instead (Transform); click: select the group (green), the cage vertices edge-connected to the one nearest the click and closer to the click than the joint is; drag: also turn the group about the joint in the view plane, scaling it by the ratio of drag lengths',
   },
   { kind: 'pointer', group: 'Selection', label: 'Shift + drag', description: 'add the cage vertices inside the rectangle to the selection' },
   { kind: 'pointer', group: 'Selection', label: 'Shift + click', description: 'add or remove one cage vertex' },
@@ -101,6 +132,7 @@ export const KEYMAP: readonly KeyRow[] = [
   { kind: 'pointer', group: 'Animation', label: 'Timeline', description: 'drag to scrub (snapped to the frame grid); click a key marker to jump to it and select it; drag a marker to move its key in time' },
   { kind: 'press', group: 'Animation', keys: ['Delete', 'Backspace'], action: 'removeKey', when: 'keySelected', repeat: true, description: 'remove the selected key' },
   // Esc does one thing at a time, the first of these that applies.
+  { kind: 'press', group: 'General', keys: ['Esc'], action: 'cancelTransform', when: 'modalTransform', description: 'cancel the G / R / S transform: the cage is exactly as before; a right click does too' },
   { kind: 'press', group: 'General', keys: ['Esc'], action: 'cancelTask', when: 'taskRunning', description: 'cancel the running action (opening, generating, binding, exporting; what was shown stays)' },
   { kind: 'press', group: 'General', keys: ['Esc'], action: 'cancelGesture', when: 'gesture', description: 'cancel the drag in progress (the cage goes back)' },
   { kind: 'press', group: 'General', keys: ['Esc'], action: 'closeHelp', when: 'helpShown', description: 'close the list of gestures' },
