@@ -170,13 +170,13 @@ test('a reload after a drag restores the mesh, cage and pose', async ({ page }) 
 });
 
 test('a session restored from a dropped file keeps its bytes without writing them again, and a later reload still opens it', async ({ page }) => {
-  // Every put into the page's IndexedDB, by key, counted in each page load.
+  // Every put into the page's IndexedDB, by object store, counted in each page load.
   await page.addInitScript(() => {
     const counts: Record<string, number> = {};
     (window as unknown as { storePuts: Record<string, number> }).storePuts = counts;
     const put = IDBObjectStore.prototype.put;
     IDBObjectStore.prototype.put = function (this: IDBObjectStore, value: unknown, key?: IDBValidKey) {
-      counts[String(key)] = (counts[String(key)] ?? 0) + 1;
+      counts[this.name] = (counts[this.name] ?? 0) + 1;
       return put.call(this, value, key);
     };
   });
@@ -192,12 +192,12 @@ test('a session restored from a dropped file keeps its bytes without writing the
   expect((await appState(page)).mesh?.name).toBe('bunny-small.obj');
   // An edit after the restore saves the session, but not the file's bytes again.
   const rest = await positions(page, 'cage');
-  const before = (await puts())['current'] ?? 0;
+  const before = (await puts())['sessions'] ?? 0;
   await dragOneCageVertex(page, 40, -30);
   await expect.poll(async () => (await positions(page, 'cage')).some((x, i) => x !== rest[i])).toBe(true);
   const posed = await positions(page, 'cage');
   await page.waitForTimeout(1000); // the session is saved 400 ms after the last change
-  expect((await puts())['current'] ?? 0).toBeGreaterThan(before);
+  expect((await puts())['sessions'] ?? 0).toBeGreaterThan(before);
   expect((await puts())['mesh-bytes'] ?? 0).toBe(0);
   // The bytes are still in the store: the next reload opens the file with the pose.
   await page.reload();

@@ -2,7 +2,7 @@
 // sample — and nothing over an action the user started meanwhile.
 import { describe, expect, it } from 'vitest';
 import { openFirst, type Openers } from '../../web/app/startup';
-import type { SavedSession } from '../../web/app/session_format';
+import type { StoredSession } from '../../web/app/session_keeper';
 
 /** Openers whose link attempt ends unopened, optionally after the user started another action. */
 function fakeApp(options: { userActsDuringLink: boolean }) {
@@ -28,7 +28,7 @@ function fakeApp(options: { userActsDuringLink: boolean }) {
   return { app, calls, errors };
 }
 
-const saved = {} as SavedSession;
+const saved = {} as StoredSession;
 
 describe('openFirst', () => {
   it('opens nothing over an action the user started while the link was waiting, and reports no failure', async () => {

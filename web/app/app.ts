@@ -24,7 +24,9 @@ import { CageCheckCache } from './cage_check_cache';
 import { meshKey, type CageDocument, type CameraState, type MeshDocument, type ShownState } from './documents';
 import { copyToClipboard, shareFragment } from './sharing';
 import { cageOfSession, sessionOf, type SavedSession } from './session_format';
-import { SessionSaver } from './persistence';
+import { SessionKeeper, type StoredSession } from './session_keeper';
+import { RecentSessions } from './recent_sessions';
+import { consumeAddress } from './address';
 import { downloadObj, exportObj, type AnimationExportReport, type ExportKind, type GlbKind } from './exporting';
 import { cageWarnings, describeCage } from './cage_report';
 import { sampleById } from './samples';
@@ -39,6 +41,8 @@ export interface AppElements {
   viewport: HTMLElement;
   status: HTMLElement;
   message: HTMLElement;
+  /** The banner that says the work is not being saved. */
+  storage: HTMLElement;
   dropHint: HTMLElement;
   cancel: HTMLButtonElement;
 }
@@ -49,7 +53,9 @@ export class App {
   readonly banner: MessageBanner;
   readonly panel: Panel;
   readonly fileInput: FileInput;
-  readonly saver = new SessionSaver();
+  /** The tab's saved session: which one, the saving, what a refused write shows. */
+  readonly sessions: SessionKeeper;
+  readonly recent: RecentSessions;
   readonly tasks: TaskRunner;
   /** The page's memory footprint, sampled during each action (status line, automation hook). */
   readonly memory: MemoryMeter;
@@ -105,9 +111,25 @@ export class App {
       // Not while playing: each frame changes the pose; pausing saves.
       if (deformer.takeUnsaved() && !this.animator.playing) this.saveSoon();
     };
+    this.sessions = new SessionKeeper({
+      banner: new MessageBanner(elements.storage),
+      canvas: () => this.viewer.renderer.domElement,
+      exportWork: () => (this.animator.keys.length > 0 ? void this.animation.downloadGlb('animation') : this.download('mesh')),
+      copyLink: () => void this.copyLink(),
+      note: (text) => this.status.note(text),
+      warning: (text) => this.banner.warning(text),
+    });
+    this.recent = new RecentSessions({
+      list: () => this.sessions.list(),
+      openElsewhere: () => this.sessions.openElsewhere(),
+      current: () => this.sessions.tab.id,
+      open: (id) => void this.openStoredSession(id),
+      remove: (id) => this.sessions.remove(id),
+      error: (text) => this.banner.error(text),
+    });
+    this.sessions.onOtherTab = () => this.recent.refresh();
     window.addEventListener('pagehide', () => void this.saver.flush());
     this.viewer.controls.addEventListener('end', () => this.saveSoon());
-    this.saver.onError = (message) => this.banner.warning(message);
     this.fileInput = new FileInput(
       {
         hasMesh: () => this.scene !== null,
@@ -149,6 +171,7 @@ export class App {
       addKey: () => void this.animator.addKey(),
       togglePlay: () => this.animator.togglePlay(),
       copyLink: () => void this.copyLink(),
+      recentSessions: () => void this.recent.show(),
       generateCage: () => void this.generateCage(),
       stretchChanged: (axis, value, final) => this.editor.stretchChanged(axis, value, final),
       reset: () => this.editor.reset(),
@@ -166,6 +189,10 @@ export class App {
       selectionChanged: (selection) => this.display.showInfluence(selection),
     });
     keepViewClear(this.viewer, this.panel.gui.domElement, this.timeline.element, elements.status);
+  }
+
+  get saver() {
+    return this.sessions.saver;
   }
 
   get animator(): Animator {
@@ -203,6 +230,7 @@ export class App {
     const loaded = await this.tasks.run('Loading sample ' + sample.label, { keepMessage }, async (task) => {
       const { mesh, cage } = await this.loader.sample(sample, task);
       await this.install(mesh, cage, task);
+      this.sessions.startNew();
     });
     // The menu shows what is loaded, also after a failed or cancelled choice.
     this.showMeshInMenu();
@@ -222,6 +250,7 @@ export class App {
         const project = mesh.mesh.project;
         const cage = project ? await this.loader.projectCage(mesh, task) : await this.loader.generate(mesh.mesh, this.checkedPanelSettings(), task);
         await this.install(mesh, cage, task, project && isCoordinateKind(project.coordinates) ? project.coordinates : this.coordinates);
+        this.sessions.startNew();
         if (project) {
           this.animation.restore({ settings: project.settings, playhead: 0, keys: project.keys }, name);
           this.status.done(`${name}: project restored (${project.keys.length} key${project.keys.length === 1 ? '' : 's'}).`);
@@ -242,6 +271,7 @@ export class App {
       const posed = applyDisplacement(cage.positions, link.displacement);
       const animation = link.animation && { ...link.animation, keys: applyKeys(cage.positions, link.animation) };
       await this.install(mesh, cage, task, link.coordinates ?? DEFAULT_COORDINATE_KIND);
+      this.sessions.startNew();
       this.editor.show({ pose: posed, stretch: link.stretch ?? [1, 1, 1] });
       if (animation) this.animation.restore(animation, 'The link');
       this.setCamera(link.camera);
@@ -258,8 +288,22 @@ export class App {
     return this.tasks.startedCount;
   }
 
-  /** Reopens a saved session: its mesh, its cage as saved, its pose and camera. */
-  async restoreSession(saved: SavedSession, keepMessage = false): Promise<boolean> {
+  /** Opens a session of File → Recent sessions. */
+  async openStoredSession(id: string): Promise<boolean> {
+    const session = await this.sessions.read(id).catch(() => null);
+    if (!session) {
+      this.banner.error('That session could not be read; it may have been deleted in another tab.');
+      return false;
+    }
+    return this.restoreSession({ id, own: false, session });
+  }
+
+  /**
+   * Reopens a saved session: its mesh, its cage as saved, its pose and camera; then it is this
+   * tab's session (or a copy of it, when another tab has it open: SessionKeeper.adopt).
+   */
+  async restoreSession(stored: StoredSession, keepMessage = false): Promise<boolean> {
+    const saved = stored.session;
     return this.tasks.run('Restoring your last session', { keepMessage }, async (task) => {
       // A saved file's bytes are kept, so it is parsed again rather than asked for. The document
       // keeps the very bytes read from the store (no copy: 72 MB for a 1M-vertex OBJ), and the
@@ -269,7 +313,6 @@ export class App {
           ? await this.loader.meshFile(saved.mesh.name, new Uint8Array(saved.mesh.bytes), task, { handedOver: true })
           : await this.loader.meshReference(saved.mesh, 'The saved session', task);
       task.check();
-      if (saved.mesh.kind === 'file') this.saver.alreadyStored(saved.mesh.bytes);
       const cage = cageOfSession(saved);
       const precision = this.precision;
       this.precision = saved.precision ?? 'auto';
@@ -284,6 +327,7 @@ export class App {
       if (saved.pose.pose.length === cage.positions.length) this.editor.show(saved.pose);
       if (saved.animation) this.animation.restore(saved.animation, 'The saved session');
       if (saved.camera) this.setCamera(saved.camera);
+      await this.sessions.adopt(stored);
     });
   }
 
@@ -359,6 +403,7 @@ export class App {
   private show(scene: Scene): void {
     const previous = this.scene;
     if (previous) {
+      void this.saver.flush(); // the edits of what is replaced go to its session
       this.viewer.scene.remove(previous.meshView.object, previous.cageView.object);
       disposeScene(previous);
     }
@@ -434,6 +479,7 @@ export class App {
     if (!state) throw new Error('Nothing to share yet.');
     const url = location.href.split('#')[0] + '#' + (await shareFragment(state));
     history.replaceState(null, '', url);
+    consumeAddress(); // this tab's own link: a reload restores the session, as before it
     return url;
   }
 

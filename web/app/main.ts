@@ -6,8 +6,8 @@ import { App } from './app';
 import { createAutomationHook, type CageAppHook } from './automation';
 import { DEFAULT_SAMPLE } from './samples';
 import { openFirst } from './startup';
-import { loadSession } from './persistence';
 import { cageOfSession } from './session_format';
+import { consumeAddress, pendingAddress } from './address';
 
 declare global {
   interface Window {
@@ -31,22 +31,26 @@ async function start(): Promise<App> {
     viewport: element('viewport'),
     status: element('status'),
     message: element('message'),
+    storage: element('storage-message'),
     dropHint: element('drop-hint'),
     cancel: element('cancel') as HTMLButtonElement,
   });
-  const requested = new URLSearchParams(location.search).get('sample');
-  const fragment = location.hash.slice(1);
+  // The address is carried out once per tab (address.ts): a reload after it restores the tab's session.
+  const address = pendingAddress(await app.sessions.hasOwnSession());
+  const requested = address.sample;
   // Read even when a link is given: if the link fails, the saved work is reopened, not overwritten.
-  const saved = requested ? null : await loadSession();
+  // The tab's own session after a reload, else the most recent one (SessionKeeper).
+  const stored = requested ? null : await app.sessions.startingSession();
+  const saved = stored?.session;
   // A link made from a dropped file, reloaded: the saved session has that file.
   if (saved?.mesh.kind === 'file') app.loader.rememberFile(new Uint8Array(saved.mesh.bytes));
   if (saved) app.loader.rememberCage(cageOfSession(saved));
-  void openFirst(app, fragment, saved, requested ?? DEFAULT_SAMPLE.id);
+  void openFirst(app, address.fragment, stored, requested ?? DEFAULT_SAMPLE.id).then(consumeAddress);
   // A link pasted into the address bar of an open page (our own links use replaceState,
   // which fires no hashchange).
   window.addEventListener('hashchange', () => {
     const next = location.hash.slice(1);
-    if (next) void app.openShareLink(next);
+    if (next) void app.openShareLink(next).then(consumeAddress);
   });
   return app;
 }

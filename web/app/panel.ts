@@ -18,6 +18,7 @@ export interface PanelActions {
   exportObj(kind: 'mesh' | 'cage'): void;
   exportGlb(kind: 'animation' | 'pose'): void;
   copyLink(): void;
+  recentSessions(): void;
   generateCage(): void;
   stretchChanged(axis: 0 | 1 | 2, value: number, final: boolean): void;
   reset(): void;
@@ -55,6 +56,7 @@ export class Panel {
     addKey: () => this.actions.addKey(),
     togglePlay: () => this.actions.togglePlay(),
     copyLink: () => this.actions.copyLink(),
+    recentSessions: () => this.actions.recentSessions(),
     cageKind: DEFAULT_CAGE_SETTINGS.kind as CageSettingsKind,
     sparseness: CAGE_SETTINGS_LIMITS.sparseness.initial as number,
     targetFaces: CAGE_SETTINGS_LIMITS.faces.initial as number,
@@ -98,6 +100,7 @@ export class Panel {
     file.add(this.values, 'exportAnimation').name('Export animation (GLB)');
     file.add(this.values, 'exportPose').name('Export pose (GLB)');
     file.add(this.values, 'copyLink').name('Copy link');
+    file.add(this.values, 'recentSessions').name('Recent sessions…');
 
     const cage = this.gui.addFolder('Cage');
     // One size field at a time: the chooser says which one the generator uses and only that one

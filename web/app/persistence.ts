@@ -1,60 +1,25 @@
-// Keeps the user's work across reloads in IndexedDB: the record of session_format.ts (the mesh
-// as a sample id or the file's bytes, the cage with its positions, the pose, the camera). Saved as they
-// change (debounced); read once at start-up.
-import { upgradeSession, type SavedSession } from './session_format';
+// Keeps the user's work across reloads: the tab's session (tab_session.ts says which) is written
+// to the store (session_store.ts) as it changes, debounced. A write the browser refuses (quota,
+// private mode, storage blocked) is reported once per failure spell and retried every
+// RETRY_MS with the latest state, so saving resumes by itself when storage comes back.
+import type { SavedSession } from './session_format';
+import { writeSession } from './session_store';
 
 export type { SavedSession };
 
-const DATABASE = 'cagedeform';
-const STORE = 'session';
-const KEY = 'current';
-/** A user's mesh file (up to 256 MiB) is stored apart, and written only when it changes. */
-const MESH_BYTES_KEY = 'mesh-bytes';
+const RETRY_MS = 2000;
 
-function openDatabase(): Promise<IDBDatabase> {
-  return new Promise((resolve, reject) => {
-    const request = indexedDB.open(DATABASE, 1);
-    request.onupgradeneeded = () => request.result.createObjectStore(STORE);
-    request.onsuccess = () => resolve(request.result);
-    request.onerror = () => reject(request.error ?? new Error('IndexedDB is not available'));
-    request.onblocked = () => reject(new Error('IndexedDB is blocked by another tab'));
-  });
-}
-
-async function transact<T>(mode: IDBTransactionMode, body: (store: IDBObjectStore) => IDBRequest<T>): Promise<T> {
-  const db = await openDatabase();
-  try {
-    return await new Promise<T>((resolve, reject) => {
-      const transaction = db.transaction(STORE, mode);
-      const request = body(transaction.objectStore(STORE));
-      transaction.oncomplete = () => resolve(request.result);
-      transaction.onerror = () => reject(transaction.error ?? new Error('IndexedDB transaction failed'));
-      transaction.onabort = () => reject(transaction.error ?? new Error('IndexedDB transaction aborted'));
-    });
-  } finally {
-    db.close();
-  }
-}
-
-/** The saved session, or null when there is none or it cannot be read. */
-export async function loadSession(): Promise<SavedSession | null> {
-  try {
-    const saved = upgradeSession(await transact<unknown>('readonly', (store) => store.get(KEY)));
-    if (!saved) return null;
-    if (saved.mesh.kind === 'file') {
-      const bytes = await transact<ArrayBuffer | undefined>('readonly', (store) => store.get(MESH_BYTES_KEY));
-      if (!(bytes instanceof ArrayBuffer)) return null;
-      saved.mesh = { ...saved.mesh, bytes };
-    }
-    return saved;
-  } catch (error) {
-    console.warn('could not read the saved session:', error);
-    return null;
-  }
-}
-
-export async function clearSession(): Promise<void> {
-  await transact('readwrite', (store) => store.delete(KEY));
+export interface SaverHooks {
+  /** The session id writes go to (changes when the tab starts or opens another session). */
+  sessionId(): string | Promise<string>;
+  /** A small image of the view for the Recent sessions list, if one can be taken. */
+  thumbnail(): string | undefined;
+  /** A write failed; `tooLarge` names the mesh file when its size is the likely reason. */
+  failed(reason: string, tooLarge: { name: string; bytes: number } | null): void;
+  /** A write succeeded after failures. */
+  recovered(): void;
+  /** A write succeeded (other tabs are told). */
+  saved(id: string): void;
 }
 
 /** Saves at most every `delayMs`, always the latest state; `flush()` writes now. */
@@ -62,16 +27,23 @@ export class SessionSaver {
   private timer: ReturnType<typeof setTimeout> | null = null;
   private latest: (() => SavedSession | null) | null = null;
   private writing: Promise<void> = Promise.resolve();
-  /** The mesh bytes last written, so an unchanged file is not written again. */
+  /** The mesh bytes the store holds for the session `storedFor`, so an unchanged file is not written again. */
   private storedBytes: ArrayBuffer | null = null;
-  /** Called when saving fails (quota, private mode), with a readable reason. */
-  onError: ((message: string) => void) | null = null;
+  private storedFor: string | null = null;
+  private failing = false;
+  hooks: SaverHooks | null = null;
 
   constructor(private readonly delayMs = 400) {}
 
-  /** The mesh bytes the store already holds (a session was just restored from them): the next save does not write them again. */
-  alreadyStored(bytes: ArrayBuffer): void {
+  /** True from a refused write until the next write that succeeds. */
+  get savingFails(): boolean {
+    return this.failing;
+  }
+
+  /** The store already holds these mesh bytes for session `id` (it was just restored from them). */
+  alreadyStored(bytes: ArrayBuffer, id: string): void {
     this.storedBytes = bytes;
+    this.storedFor = id;
   }
 
   schedule(state: () => SavedSession | null): void {
@@ -85,20 +57,32 @@ export class SessionSaver {
     const make = this.latest;
     this.latest = null;
     const session = make?.();
-    if (!session) return this.writing;
+    const hooks = this.hooks;
+    if (!session || !hooks) return this.writing;
+    const target = hooks.sessionId(); // asked now: the session this state belongs to
     const bytes = session.mesh.kind === 'file' ? session.mesh.bytes : null;
-    const record = session.mesh.kind === 'file' ? { ...session, mesh: { ...session.mesh, bytes: new ArrayBuffer(0) } } : session;
-    this.writing = this.writing.then(() =>
-      transact('readwrite', (store) => {
-        if (bytes && bytes !== this.storedBytes) store.put(bytes, MESH_BYTES_KEY);
-        return store.put(record, KEY);
-      }).then(
+    const thumbnail = hooks.thumbnail();
+    this.writing = this.writing.then(async () => {
+      const id = await target;
+      const fresh = bytes && !(bytes === this.storedBytes && id === this.storedFor) ? bytes : null;
+      return writeSession(id, session, fresh, thumbnail).then(
         () => {
-          this.storedBytes = bytes;
+          if (bytes) [this.storedBytes, this.storedFor] = [bytes, id];
+          if (this.failing) hooks.recovered();
+          this.failing = false;
+          hooks.saved(id);
         },
-        (error) => this.onError?.('Your work could not be saved in this browser: ' + String(error?.message ?? error)),
-      ),
-    );
+        (error) => {
+          this.failing = true;
+          const quota = (error as { name?: string } | null)?.name === 'QuotaExceededError';
+          const tooLarge = quota && fresh && session.mesh.kind === 'file' ? { name: session.mesh.name, bytes: fresh.byteLength } : null;
+          hooks.failed(String((error as Error | null)?.message ?? error), tooLarge);
+          // Tried again with whatever is latest then (a newer edit replaces this state).
+          if (!this.latest) this.latest = make;
+          if (this.timer === null) this.timer = setTimeout(() => void this.flush(), RETRY_MS);
+        },
+      );
+    });
     return this.writing;
   }
 }

@@ -1,7 +1,7 @@
 // What the page opens first: the link, else the saved session, else the sample. What could
 // not be opened stays in the banner (until dismissed or the next successful action), saying
 // what was opened instead.
-import type { SavedSession } from './session_format';
+import type { StoredSession } from './session_keeper';
 import type { MessageBanner } from './message_banner';
 import { sampleById } from './samples';
 
@@ -9,7 +9,7 @@ import { sampleById } from './samples';
 export interface Openers {
   readonly banner: MessageBanner;
   openShareLink(fragment: string): Promise<boolean>;
-  restoreSession(saved: SavedSession, keepMessage: boolean): Promise<boolean>;
+  restoreSession(saved: StoredSession, keepMessage: boolean): Promise<boolean>;
   loadSample(id: string, keepMessage: boolean): Promise<boolean>;
   /** The name of the mesh shown, if any. */
   shownMeshName(): string | undefined;
@@ -17,7 +17,7 @@ export interface Openers {
   actionCount(): number;
 }
 
-export async function openFirst(app: Openers, fragment: string, saved: SavedSession | null, sampleId: string): Promise<void> {
+export async function openFirst(app: Openers, fragment: string, saved: StoredSession | null, sampleId: string): Promise<void> {
   const failed: string[] = [];
   const reason = (fallback: string) => failed.push(app.banner.lastErrorText ?? fallback);
   const openedInstead = (what: string) => {
