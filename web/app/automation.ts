@@ -65,6 +65,8 @@ export interface CageAppHook {
   memory(): { current: MemoryFootprint; peak: MemoryFootprint | null };
   /** The bytes Export animation (GLB) / Export pose (GLB) save. */
   exportGlb(kind: 'animation' | 'pose'): Promise<Uint8Array>;
+  /** Writes the tab's session now; resolves once the write succeeded or failed (persistence.ts). */
+  saved(): Promise<{ failing: boolean; sessionId: string | null }>;
 }
 
 /**
@@ -118,6 +120,12 @@ export function createAutomationHook(started: Promise<App>): CageAppHook {
     pause: () => app.animator.pause(),
     time: () => app.animator.time,
     exportGlb: async (kind) => (await started).exportGlb(kind),
+    saved: async () => {
+      const a = await started;
+      a.saveSoon();
+      await a.saver.flush();
+      return { failing: a.saver.savingFails, sessionId: a.sessions.tab.id };
+    },
     memory: () => ({ current: app.memory.current(), peak: app.memory.peak }),
     view: () => {
       const camera = app.viewer.camera;

@@ -1,0 +1,162 @@
+// Work is never lost across tabs and reloads: each tab keeps its own session (two pages of one
+// browser context are two tabs), an opened sample address or link gives way to the tab's edits
+// on reload, a new tab reopens the most recent session and says when another tab has it open,
+// and File → Recent sessions lists, opens and deletes them. Real clicks, menus and typing.
+import { expect, test, type Page } from '@playwright/test';
+import { appState, openApp, positions } from './support/page';
+
+async function started(page: Page): Promise<void> {
+  await page.waitForFunction(() => 'cageApp' in window);
+  await page.evaluate(() => window.cageApp.ready());
+  await expect.poll(async () => (await appState(page)).busy).toBe(false);
+}
+
+function stretchInput(page: Page) {
+  return page.locator('.lil-controller', { hasText: 'Stretch x' }).locator('input');
+}
+
+async function stretchX(page: Page, value: string): Promise<void> {
+  await stretchInput(page).fill(value);
+  await stretchInput(page).press('Enter');
+  await expect.poll(async () => (await appState(page)).busy).toBe(false);
+}
+
+async function pickSample(page: Page, label: string, file: string): Promise<void> {
+  await page.locator('.lil-controller', { hasText: 'Sample' }).locator('select').selectOption({ label });
+  await page.waitForFunction((name) => window.cageApp.state().mesh?.name === name, file);
+  await started(page);
+}
+
+/** Writes the tab's session now (instead of waiting out the 400 ms debounce). */
+async function saved(page: Page): Promise<void> {
+  const result = await page.evaluate(() => window.cageApp.saved());
+  expect(result.failing).toBe(false);
+}
+
+async function reload(page: Page): Promise<void> {
+  await page.reload();
+  await started(page);
+}
+
+const MAN = 'Man (17,495 vertices)';
+const CAMEL = 'Camel (9,770 vertices)';
+
+test('two tabs keep their own work: reloading tab A shows its posed man, not the camel tab B posed after', async ({ context }) => {
+  const a = await context.newPage();
+  await openApp(a);
+  await pickSample(a, MAN, 'man.obj');
+  await stretchX(a, '2');
+  const man = await positions(a, 'cage');
+  await saved(a);
+
+  // Tab B reopens the most recent session, A's man, which A has open: it says so.
+  const b = await context.newPage();
+  await b.goto('/');
+  await started(b);
+  expect((await appState(b)).mesh?.name).toBe('man.obj');
+  await expect(b.locator('#message')).toContainText('is also open in another tab');
+  await pickSample(b, CAMEL, 'camel.obj');
+  await stretchX(b, '1.5');
+  const camel = await positions(b, 'cage');
+  await saved(b);
+
+  await reload(a);
+  expect((await appState(a)).mesh?.name).toBe('man.obj');
+  expect(await positions(a, 'cage')).toEqual(man);
+  await expect(stretchInput(a)).toHaveValue('2');
+
+  await reload(b);
+  expect((await appState(b)).mesh?.name).toBe('camel.obj');
+  expect(await positions(b, 'cage')).toEqual(camel);
+  await expect(stretchInput(b)).toHaveValue('1.5');
+});
+
+test('a ?sample= address opens the sample once: after edits, a reload restores them', async ({ page }) => {
+  await openApp(page, '?sample=man');
+  expect((await appState(page)).mesh?.name).toBe('man.obj');
+  const rest = await positions(page, 'cage');
+  await stretchX(page, '2');
+  const posed = await positions(page, 'cage');
+  expect(posed).not.toEqual(rest);
+  await saved(page);
+  await reload(page);
+  expect((await appState(page)).mesh?.name).toBe('man.obj');
+  expect(await positions(page, 'cage')).toEqual(posed);
+  await expect(stretchInput(page)).toHaveValue('2');
+  expect(new URL(page.url()).search).toBe('');
+});
+
+test('a link opens in a new tab over the most recent session; that tab\'s later edits survive its reload', async ({ context }) => {
+  const a = await context.newPage();
+  await openApp(a);
+  await stretchX(a, '1.5');
+  await a.locator('.lil-controller', { hasText: 'Copy link' }).locator('button').click();
+  await expect(a.locator('#status')).toContainText(/Link copied|the link is in the address bar/);
+  const link = a.url();
+  expect(link).toMatch(/#v\d\./);
+  await stretchX(a, '3'); // the most recent session is now A's, stretched to 3
+  await saved(a);
+
+  const b = await context.newPage();
+  await b.goto(link);
+  await started(b);
+  await expect(stretchInput(b)).toHaveValue('1.5'); // the link, not the most recent session
+  await stretchX(b, '2.5');
+  const posed = await positions(b, 'cage');
+  await saved(b);
+  await reload(b); // the address still holds the link; this tab has opened it already
+  await expect(stretchInput(b)).toHaveValue('2.5');
+  expect(await positions(b, 'cage')).toEqual(posed);
+  expect(b.url()).toBe(link);
+
+  // The same link in yet another tab opens the link again.
+  const c = await context.newPage();
+  await c.goto(link);
+  await started(c);
+  await expect(stretchInput(c)).toHaveValue('1.5');
+});
+
+test('File → Recent sessions lists each session with its mesh, thumbnail and time, marks the open ones, opens and deletes', async ({ context }) => {
+  const a = await context.newPage();
+  await openApp(a);
+  await pickSample(a, MAN, 'man.obj');
+  await stretchX(a, '2');
+  await saved(a);
+  await pickSample(a, CAMEL, 'camel.obj'); // a new mesh: a new session; the man's stays
+  await stretchX(a, '1.5');
+  await saved(a);
+  const b = await context.newPage();
+  await openApp(b, '?sample=spot');
+  await saved(b);
+
+  await b.locator('.lil-controller', { hasText: 'Recent sessions' }).locator('button').click();
+  const rows = b.locator('dialog.recent-sessions li');
+  // The first spot session (A's start), the man, the camel, and B's spot.
+  await expect(rows).toHaveCount(4);
+  await expect(rows.nth(0)).toContainText('spot.obj');
+  await expect(rows.nth(0)).toContainText('open in this tab');
+  await expect(rows.nth(1)).toContainText('camel.obj');
+  await expect(rows.nth(1)).toContainText('open in another tab');
+  await expect(rows.nth(2)).toContainText('man.obj');
+  await expect(rows.nth(2)).not.toContainText('open in');
+  for (let i = 0; i < 4; i++) expect(await rows.nth(i).locator('img').getAttribute('src')).toMatch(/^data:image\/(jpeg|png);base64,/);
+  // A time that reads as a date of today.
+  await expect(rows.nth(2)).toContainText(String(new Date().getFullYear()));
+
+  // A's list is open while B works; it follows B's saves (BroadcastChannel, no polling).
+  await a.locator('.lil-controller', { hasText: 'Recent sessions' }).locator('button').click();
+  const aRows = a.locator('dialog.recent-sessions li');
+  await expect(aRows).toHaveCount(4);
+  await expect(aRows.filter({ hasText: 'man.obj' })).not.toContainText('open in');
+
+  // Delete the oldest (A's first spot), then open the man: B shows it as saved.
+  await rows.nth(3).getByRole('button', { name: 'Delete' }).click();
+  await expect(rows).toHaveCount(3);
+  await rows.nth(2).getByRole('button', { name: 'Open' }).click();
+  await b.waitForFunction(() => window.cageApp.state().mesh?.name === 'man.obj');
+  await started(b);
+  await expect(stretchInput(b)).toHaveValue('2');
+  await saved(b);
+  await expect(aRows).toHaveCount(3);
+  await expect(aRows.filter({ hasText: 'man.obj' })).toContainText('open in another tab');
+});
