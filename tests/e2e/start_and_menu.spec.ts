@@ -19,7 +19,7 @@ function sampleMenu(page: Page) {
 
 test('a damaged link over a saved session: the message stays and says the session was opened instead', async ({ page }) => {
   await openApp(page, '?sample=man');
-  await page.waitForTimeout(1000); // the session is saved 400 ms after a change
+  await page.evaluate(() => window.cageApp.saved()); // (else saved 400 ms after a change)
   await page.goto('about:blank');
   await page.goto('/#' + DAMAGED);
   await started(page);

@@ -162,7 +162,7 @@ export class SessionKeeper {
     this.failing = true;
     if (!first && !large) return;
     const why = large
-      ? `${large.name} (${(large.bytes / MIB).toFixed(0)} MiB) is too large for this browser's storage`
+      ? `${large.name} (${(large.bytes / MIB).toFixed(1)} MiB) is too large for this browser's storage`
       : `the browser refused to store it: ${reason}`;
     banner.warning(
       `Your work is not being saved in this browser (${why}). Export it or copy a link to keep it; saving resumes by itself when storage works again.`,
