@@ -23,7 +23,8 @@ import { DocumentLoader } from './document_loader';
 import { disposeScene, type Scene } from './scene_builder';
 import { CageCheckCache } from './cage_check_cache';
 import { meshKey, type CameraState } from './documents';
-import { SessionSaver } from './persistence';
+import { SessionKeeper } from './session_keeper';
+import { RecentSessions } from './recent_sessions';
 import { cageWarnings, describeCage } from './cage_report';
 import { UpAxisMemory, axisVector, guessUpAxis, nearestAxis, type UpAxis } from './up_axis';
 import { AnimationController } from './animation/animation_controller';
@@ -38,6 +39,8 @@ export interface AppElements {
   viewport: HTMLElement;
   status: HTMLElement;
   message: HTMLElement;
+  /** The banner that says the work is not being saved. */
+  storage: HTMLElement;
   dropHint: HTMLElement;
   cancel: HTMLButtonElement;
 }
@@ -48,7 +51,9 @@ export class App {
   readonly banner: MessageBanner;
   readonly panel: Panel;
   readonly fileInput: FileInput;
-  readonly saver = new SessionSaver();
+  /** The tab's saved session: which one, the saving, what a refused write shows. */
+  readonly sessions: SessionKeeper;
+  readonly recent: RecentSessions;
   readonly tasks: TaskRunner;
   /** The page's memory footprint, sampled during each action (status line, automation hook). */
   readonly memory: MemoryMeter;
@@ -104,6 +109,23 @@ export class App {
       this.banner.error('A computation worker failed (' + reason + '). A fresh one was started; your mesh, cage and pose are kept.');
     this.editor = this.makeEditor();
     this.animation = this.makeAnimation();
+    this.sessions = new SessionKeeper({
+      banner: new MessageBanner(elements.storage),
+      canvas: () => this.viewer.renderer.domElement,
+      exportWork: () => (this.animator.keys.length > 0 ? void this.animation.downloadGlb('animation') : this.recording.download('mesh')),
+      copyLink: () => void this.recording.copyLink(),
+      note: (text) => this.status.note(text),
+      warning: (text) => this.banner.warning(text),
+    });
+    this.recent = new RecentSessions({
+      list: () => this.sessions.list(),
+      openElsewhere: () => this.sessions.openElsewhere(),
+      current: () => this.sessions.tab.id,
+      open: (id) => void this.opening.openStoredSession(id),
+      remove: (id) => this.sessions.remove(id),
+      error: (text) => this.banner.error(text),
+    });
+    this.sessions.onOtherTab = () => this.recent.refresh();
     this.recording = new SceneRecording({
       status: this.status, banner: this.banner, saver: this.saver, animation: this.animation,
       scene: () => this.scene, precision: () => this.opening.precision, camera: () => this.camera(),
@@ -111,7 +133,7 @@ export class App {
     this.panel = this.makePanel();
     this.opening = new SceneOpening({
       core, pool, status: this.status, banner: this.banner, tasks: this.tasks, loader: this.loader, panel: this.panel, editor: this.editor,
-      animation: this.animation, saver: this.saver, checks: new CageCheckCache(),
+      animation: this.animation, saver: this.saver, sessions: this.sessions, checks: new CageCheckCache(),
       scene: () => this.scene, show: (scene) => this.show(scene), setCamera: (camera) => this.setCamera(camera), showMeshInMenu: () => this.showMeshInMenu(),
     });
     this.interaction = new CageInteraction({
@@ -168,6 +190,7 @@ export class App {
       addKey: () => void this.animator.addKey(),
       togglePlay: () => this.animator.togglePlay(),
       copyLink: () => void this.recording.copyLink(),
+      recentSessions: () => void this.recent.show(),
       generateCage: () => void this.opening.generateCage(),
       stretchChanged: (axis, value, final) => this.editor.stretchChanged(axis, value, final),
       reset: () => this.editor.reset(),
@@ -193,7 +216,10 @@ export class App {
     };
     window.addEventListener('pagehide', () => void this.saver.flush());
     this.viewer.controls.addEventListener('end', () => this.recording.saveSoon());
-    this.saver.onError = (message) => this.banner.warning(message);
+  }
+
+  get saver() {
+    return this.sessions.saver;
   }
 
   get animator(): Animator {
@@ -223,6 +249,7 @@ export class App {
   private show(scene: Scene): void {
     const previous = this.scene;
     if (previous) {
+      void this.saver.flush(); // the edits of what is replaced go to its session
       this.viewer.scene.remove(previous.meshView.object, previous.cageView.object);
       disposeScene(previous);
     }

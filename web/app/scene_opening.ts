@@ -19,8 +19,9 @@ import type { DocumentLoader } from './document_loader';
 import { bindScene, type Scene } from './scene_builder';
 import type { CageCheckCache } from './cage_check_cache';
 import type { CageDocument, CameraState, MeshDocument } from './documents';
-import { cageOfSession, type SavedSession } from './session_format';
+import { cageOfSession } from './session_format';
 import type { SessionSaver } from './persistence';
+import type { SessionKeeper, StoredSession } from './session_keeper';
 import { sampleById } from './samples';
 import type { AnimationController } from './animation/animation_controller';
 import type { Openers } from './startup';
@@ -37,6 +38,8 @@ export interface OpeningHost {
   readonly editor: PoseEditor;
   readonly animation: AnimationController;
   readonly saver: SessionSaver;
+  /** Which stored session this tab writes (a new one for each opening, the read one for a restore). */
+  readonly sessions: SessionKeeper;
   /** The last cage check's report, so binding the same mesh and cage again reuses it. */
   readonly checks: CageCheckCache;
   scene(): Scene | null;
@@ -68,6 +71,7 @@ export class SceneOpening implements Openers {
     const loaded = await this.host.tasks.run('Loading sample ' + sample.label, { keepMessage }, async (task) => {
       const { mesh, cage } = await this.host.loader.sample(sample, task);
       await this.install(mesh, cage, task);
+      this.host.sessions.startNew();
     });
     // The menu shows what is loaded, also after a failed or cancelled choice.
     this.host.showMeshInMenu();
@@ -88,6 +92,7 @@ export class SceneOpening implements Openers {
         const project = mesh.mesh.project;
         const cage = project ? await loader.projectCage(mesh, task) : await loader.generate(mesh.mesh, this.checkedPanelSettings(), task);
         await this.install(mesh, cage, task, project && isCoordinateKind(project.coordinates) ? project.coordinates : this.coordinates);
+        this.host.sessions.startNew();
         if (project) {
           this.host.animation.restore({ settings: project.settings, playhead: 0, keys: project.keys }, name);
           this.host.status.done(`${name}: project restored (${project.keys.length} key${project.keys.length === 1 ? '' : 's'}).`);
@@ -109,6 +114,7 @@ export class SceneOpening implements Openers {
       const posed = applyDisplacement(cage.positions, link.displacement);
       const animation = link.animation && { ...link.animation, keys: applyKeys(cage.positions, link.animation) };
       await this.install(mesh, cage, task, link.coordinates ?? DEFAULT_COORDINATE_KIND);
+      this.host.sessions.startNew();
       this.host.editor.show({ pose: posed, stretch: link.stretch ?? [1, 1, 1] });
       if (animation) this.host.animation.restore(animation, 'The link');
       this.host.setCamera(link.camera);
@@ -125,8 +131,22 @@ export class SceneOpening implements Openers {
     return this.host.tasks.startedCount;
   }
 
-  /** Reopens a saved session: its mesh, its cage as saved, its pose and camera. */
-  async restoreSession(saved: SavedSession, keepMessage = false): Promise<boolean> {
+  /** Opens a session of File → Recent sessions. */
+  async openStoredSession(id: string): Promise<boolean> {
+    const session = await this.host.sessions.read(id).catch(() => null);
+    if (!session) {
+      this.banner.error('That session could not be read; it may have been deleted in another tab.');
+      return false;
+    }
+    return this.restoreSession({ id, own: false, session });
+  }
+
+  /**
+   * Reopens a saved session: its mesh, its cage as saved, its pose and camera; then it is this
+   * tab's session (or a copy of it, when another tab has it open: SessionKeeper.adopt).
+   */
+  async restoreSession(stored: StoredSession, keepMessage = false): Promise<boolean> {
+    const saved = stored.session;
     const { loader, panel } = this.host;
     return this.host.tasks.run('Restoring your last session', { keepMessage }, async (task) => {
       // A saved file's bytes are kept, so it is parsed again rather than asked for. The document
@@ -137,7 +157,6 @@ export class SceneOpening implements Openers {
           ? await loader.meshFile(saved.mesh.name, new Uint8Array(saved.mesh.bytes), task, { handedOver: true })
           : await loader.meshReference(saved.mesh, 'The saved session', task);
       task.check();
-      if (saved.mesh.kind === 'file') this.host.saver.alreadyStored(saved.mesh.bytes);
       const cage = cageOfSession(saved);
       const precision = this.precision;
       this.precision = saved.precision ?? 'auto';
@@ -152,6 +171,7 @@ export class SceneOpening implements Openers {
       if (saved.pose.pose.length === cage.positions.length) this.host.editor.show(saved.pose);
       if (saved.animation) this.host.animation.restore(saved.animation, 'The saved session');
       if (saved.camera) this.host.setCamera(saved.camera);
+      await this.host.sessions.adopt(stored);
     });
   }
 

@@ -7,6 +7,7 @@ import type { Scene } from './scene_builder';
 import type { CameraState, ShownState } from './documents';
 import type { WeightStoreChoice } from '../core/weight_store';
 import { copyToClipboard, shareFragment } from './sharing';
+import { consumeAddress } from './address';
 import { sessionOf, type SavedSession } from './session_format';
 import type { SessionSaver } from './persistence';
 import { downloadObj, exportObj, type AnimationExportReport, type ExportKind, type GlbKind } from './exporting';
@@ -44,6 +45,7 @@ export class SceneRecording {
     if (!state) throw new Error('Nothing to share yet.');
     const url = location.href.split('#')[0] + '#' + (await shareFragment(state));
     history.replaceState(null, '', url);
+    consumeAddress(); // this tab's own link: a reload restores the session, as before it
     return url;
   }
 
