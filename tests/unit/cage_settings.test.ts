@@ -211,7 +211,7 @@ describe('links and sessions made before CageSettings', () => {
     const shown = {
       mesh: { origin: { kind: 'sample', id: 'spot' }, mesh: { name: 'spot.obj' } },
       cage: { name: 'spot_cage', source: 'sample', positions: new Float64Array(12), triangles: new Int32Array(12) },
-      pose: { positions: new Float64Array(12) }, camera: { position: [0, 0, 3], target: [0, 0, 0] }, coordinates: 'mvc', precision: 'float16',
+      pose: { positions: new Float64Array(12) }, camera: { position: [0, 0, 3], target: [0, 0, 0] }, coordinates: 'mvc', weightStore: 'float16',
     } as unknown as ShownState;
     const saved = sessionOf(shown);
     expect(saved.precision).toBe('float16');

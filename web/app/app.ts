@@ -105,7 +105,7 @@ export class App {
     this.animation = this.makeAnimation();
     this.recording = new SceneRecording({
       status: this.status, banner: this.banner, saver: this.saver, animation: this.animation,
-      scene: () => this.scene, precision: () => this.opening.precision, camera: () => this.camera(),
+      scene: () => this.scene, weightStore: () => this.opening.weightStore, camera: () => this.camera(),
     });
     this.panel = this.makePanel();
     this.opening = new SceneOpening({
@@ -171,7 +171,7 @@ export class App {
       upAxisChanged: (axis) => this.upAxisChanged(axis),
       cageVisibility: (on) => this.display.setCageVisible(on),
       coordinatesChanged: (kind) => void this.opening.setCoordinates(kind),
-      precisionChanged: (choice) => void this.opening.setPrecision(choice),
+      weightStoreChanged: (weightStore) => void this.opening.setWeightStore(weightStore),
       influenceVisibility: (on) => this.display.setInfluenceVisible(on),
     });
   }

@@ -57,8 +57,8 @@ export interface ShownState {
   camera: CameraState;
   /** The coordinates the mesh is bound with. */
   coordinates: CoordinateKind;
-  /** The Precision asked for (the weight store; 'auto' by size). Sessions record it; links do not (it is this machine's choice). */
-  precision: WeightStoreChoice;
+  /** The weight store asked for (the panel's Precision; AUTO_WEIGHT_STORE by size). Sessions record it; links do not (it is this machine's choice). */
+  weightStore: WeightStoreChoice;
   /** Keys, settings and playhead, when there are keys. */
   animation?: AnimationState;
 }

@@ -5,7 +5,7 @@ import { SAMPLES } from './samples';
 import type { UpAxis } from './up_axis';
 import { CAGE_SETTINGS_LIMITS, DEFAULT_CAGE_SETTINGS, type CageSettings, type CageSettingsKind } from '../core/cage';
 import { COORDINATE_KINDS, COORDINATE_LABELS, DEFAULT_COORDINATE_KIND, type CoordinateKind } from '../core/coordinate_kind';
-import { WEIGHT_STORE_CHOICE_LABELS, type WeightStoreChoice } from '../core/weight_store';
+import { AUTO_WEIGHT_STORE, WEIGHT_STORE_CHOICE_LABELS, type WeightStoreChoice } from '../core/weight_store';
 
 /** The Precision menu: label → choice. */
 const PRECISION_LABELS = Object.fromEntries(Object.entries(WEIGHT_STORE_CHOICE_LABELS).map(([choice, label]) => [label, choice]));
@@ -24,7 +24,7 @@ export interface PanelActions {
   cageVisibility(visible: boolean): void;
   upAxisChanged(axis: UpAxis): void;
   coordinatesChanged(kind: CoordinateKind): void;
-  precisionChanged(choice: WeightStoreChoice): void;
+  weightStoreChanged(weightStore: WeightStoreChoice): void;
   influenceVisibility(visible: boolean): void;
   animationSettings(change: Partial<AnimationSettings>): void;
   addKey(): void;
@@ -65,7 +65,7 @@ export class Panel {
     stretchZ: 1,
     reset: () => this.actions.reset(),
     coordinates: DEFAULT_COORDINATE_KIND as CoordinateKind,
-    precision: 'auto' as WeightStoreChoice,
+    weightStore: AUTO_WEIGHT_STORE as WeightStoreChoice,
     showInfluence: false,
   };
   private readonly stretchControllers: Controller[] = [];
@@ -74,7 +74,7 @@ export class Panel {
   private upAxisController: Controller;
   private cageKindController: Controller;
   private coordinatesController: Controller;
-  private precisionController: Controller;
+  private weightStoreController: Controller;
   private readonly legend: HTMLElement;
   private legendParts?: LegendParts;
   private readonly animationControllers: Controller[] = [];
@@ -139,10 +139,10 @@ export class Panel {
       .name('Coordinates')
       .onChange((kind: CoordinateKind) => actions.coordinatesChanged(kind));
     // The weight store (weight_store.ts): 'auto' keeps float32 up to 128 MiB and takes fixed16 above.
-    this.precisionController = deform
-      .add(this.values, 'precision', PRECISION_LABELS)
+    this.weightStoreController = deform
+      .add(this.values, 'weightStore', PRECISION_LABELS)
       .name('Precision')
-      .onChange((choice: WeightStoreChoice) => actions.precisionChanged(choice));
+      .onChange((weightStore: WeightStoreChoice) => actions.weightStoreChanged(weightStore));
     deform.add(this.values, 'showInfluence').name('Show influence').onChange((on: boolean) => actions.influenceVisibility(on));
     this.legend = document.createElement('div');
     this.legend.className = 'influence-legend';
@@ -164,9 +164,9 @@ export class Panel {
   }
 
   /** Shows the weight store asked for (after a failed or cancelled switch). */
-  showPrecision(choice: WeightStoreChoice): void {
-    this.values.precision = choice;
-    this.precisionController.updateDisplay();
+  showWeightStore(weightStore: WeightStoreChoice): void {
+    this.values.weightStore = weightStore;
+    this.weightStoreController.updateDisplay();
   }
 
   /** Shows the coordinates in use (after a rebind, a link or a failed switch). */

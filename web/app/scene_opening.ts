@@ -1,14 +1,14 @@
 // Opening what the user asks for: a sample, a file, a share link, the saved session, a generated
-// cage, and binding again with other coordinates or precision. Each is one action of the
+// cage, and binding again with other coordinates or weight store. Each is one action of the
 // TaskRunner; a new mesh or cage replaces the shown one only once it is fully bound (install);
 // until then, and on any failure or cancel, the user keeps what they had. The coordinates and
-// the precision the next bind uses are kept here.
+// the weight store the next bind uses are kept here.
 import type { CoreModule } from '../core/wasm_module';
 import type { CoreWorkerPool } from '../core/worker_pool';
 import { decodeShareLink, applyDisplacement, applyKeys } from '../core/share_link';
 import { cageSettingsProblem, type CageSettings } from '../core/cage';
 import { COORDINATE_LABELS, DEFAULT_COORDINATE_KIND, isCoordinateKind, type CoordinateKind } from '../core/coordinate_kind';
-import type { WeightStoreChoice } from '../core/weight_store';
+import { AUTO_WEIGHT_STORE, type WeightStoreChoice } from '../core/weight_store';
 import type { StatusLine } from './status_line';
 import type { MessageBanner } from './message_banner';
 import type { Panel } from './panel';
@@ -50,8 +50,8 @@ export interface OpeningHost {
 export class SceneOpening implements Openers {
   /** The coordinates the next bind uses (the shown scene's, once one is shown). */
   coordinates: CoordinateKind = DEFAULT_COORDINATE_KIND;
-  /** The weight store the next bind asks for (the panel's Precision; 'auto' picks by size, weight_store.ts). */
-  precision: WeightStoreChoice = 'auto';
+  /** The weight store the next bind asks for (the panel's Precision; AUTO_WEIGHT_STORE picks by size, weight_store.ts). */
+  weightStore: WeightStoreChoice = AUTO_WEIGHT_STORE;
   readonly banner: MessageBanner;
 
   constructor(private readonly host: OpeningHost) {
@@ -139,14 +139,14 @@ export class SceneOpening implements Openers {
       task.check();
       if (saved.mesh.kind === 'file') this.host.saver.alreadyStored(saved.mesh.bytes);
       const cage = cageOfSession(saved);
-      const precision = this.precision;
-      this.precision = saved.precision ?? 'auto';
-      panel.showPrecision(this.precision);
+      const weightStore = this.weightStore;
+      this.weightStore = saved.precision ?? AUTO_WEIGHT_STORE;
+      panel.showWeightStore(this.weightStore);
       try {
         await this.install(mesh, cage, task, saved.coordinates);
       } catch (error) {
-        this.precision = precision; // what was shown stays, with its precision
-        panel.showPrecision(precision);
+        this.weightStore = weightStore; // what was shown stays, with its weight store
+        panel.showWeightStore(weightStore);
         throw error;
       }
       if (saved.pose.pose.length === cage.positions.length) this.host.editor.show(saved.pose);
@@ -199,14 +199,14 @@ export class SceneOpening implements Openers {
    * Sets the weight store (the panel's Precision) and binds again, keeping the pose, as a
    * switch of coordinates does; on failure or cancel the previous choice stays.
    */
-  async setPrecision(choice: WeightStoreChoice): Promise<boolean> {
-    if (choice === this.precision) return true;
-    const previous = this.precision;
-    this.precision = choice;
+  async setWeightStore(weightStore: WeightStoreChoice): Promise<boolean> {
+    if (weightStore === this.weightStore) return true;
+    const previous = this.weightStore;
+    this.weightStore = weightStore;
     if (!this.host.scene()) return true;
-    const done = await this.rebind(choice === 'auto' ? 'Binding with the automatic precision' : `Binding with ${choice} weights`);
-    if (!done) this.precision = previous;
-    this.host.panel.showPrecision(this.precision);
+    const done = await this.rebind(weightStore === AUTO_WEIGHT_STORE ? 'Binding with the automatic precision' : `Binding with ${weightStore} weights`);
+    if (!done) this.weightStore = previous;
+    this.host.panel.showWeightStore(this.weightStore);
     return done;
   }
 
@@ -220,7 +220,7 @@ export class SceneOpening implements Openers {
   /** Binds the mesh to the cage (the one path every bind takes) and, once ready, shows it. */
   private async install(mesh: MeshDocument, cage: CageDocument, task: Task, kind = this.coordinates): Promise<void> {
     const { core, pool, status, checks } = this.host;
-    const scene = await bindScene({ core, pool, status, checks }, mesh, cage, task, kind, this.precision);
+    const scene = await bindScene({ core, pool, status, checks }, mesh, cage, task, kind, this.weightStore);
     this.coordinates = scene.kind;
     this.host.show(scene);
   }

@@ -18,8 +18,8 @@ export interface RecordingHost {
   readonly saver: SessionSaver;
   readonly animation: AnimationController;
   scene(): Scene | null;
-  /** The precision the shown scene was bound with (the panel's choice). */
-  precision(): WeightStoreChoice;
+  /** The weight store the shown scene was bound with (the panel's Precision). */
+  weightStore(): WeightStoreChoice;
   camera(): CameraState;
 }
 
@@ -33,7 +33,7 @@ export class SceneRecording {
     scene.deformer.flush();
     const animation = this.host.animation.animator.state();
     return {
-      mesh: scene.mesh, cage: scene.cage, pose: scene.deformer.pose.snapshot(), camera: this.host.camera(), coordinates: scene.kind, precision: this.host.precision(),
+      mesh: scene.mesh, cage: scene.cage, pose: scene.deformer.pose.snapshot(), camera: this.host.camera(), coordinates: scene.kind, weightStore: this.host.weightStore(),
       animation: animation.keys.length > 0 ? animation : undefined,
     };
   }

@@ -11,7 +11,7 @@
 // generator 2 (records are written with it since generator 3). The cage itself is stored, so this matters for links made from a restored session.
 import { CAGE_GENERATOR_VERSION, cageSettingsFromLegacy, cageSettingsProblem, withCageGenerator, type CageSettings } from '../core/cage';
 import { DEFAULT_COORDINATE_KIND, isCoordinateKind, type CoordinateKind } from '../core/coordinate_kind';
-import { WEIGHT_STORE_CHOICE_LABELS, type WeightStoreChoice } from '../core/weight_store';
+import { isWeightStoreChoice, type WeightStoreChoice } from '../core/weight_store';
 import type { PoseSnapshot } from './cage_pose';
 import type { CageDocument, CageSource, ShownState } from './documents';
 import type { AnimationState } from './animation/animator';
@@ -38,7 +38,7 @@ export interface SavedSession {
   pose: PoseSnapshot;
   camera?: SavedCamera;
   coordinates: CoordinateKind;
-  /** The panel's Precision; absent means 'auto'. */
+  /** ShownState.weightStore (the panel's Precision), stored under its version-4 name; absent means AUTO_WEIGHT_STORE. */
   precision?: WeightStoreChoice;
   /** Keys are validated when restored (Animator.restore), like a link's. */
   animation?: AnimationState;
@@ -60,7 +60,7 @@ export function sessionOf(state: ShownState): SavedSession {
     pose: state.pose,
     camera: { position: camera.position, target: camera.target, up: camera.up ?? [0, 1, 0] },
     coordinates: state.coordinates,
-    precision: state.precision,
+    precision: state.weightStore,
     animation: state.animation,
     savedAt: Date.now(),
   };
@@ -91,8 +91,7 @@ export function upgradeSession(stored: unknown): SavedSession | null {
   const cage = withGenerator(record.cage, 2);
   if (cage.settings !== undefined && cageSettingsProblem(cage.settings)) return null;
   const { precision, ...rest } = record as { precision?: unknown };
-  const known = typeof precision === 'string' && Object.hasOwn(WEIGHT_STORE_CHOICE_LABELS, precision);
-  return { ...rest, cage, ...(known ? { precision } : {}) } as unknown as SavedSession;
+  return { ...rest, cage, ...(isWeightStoreChoice(precision) ? { precision } : {}) } as unknown as SavedSession;
 }
 
 /** The stored cage with its settings' generator version filled in when absent. */

@@ -15,29 +15,37 @@ export type CageKernel =
   | '_cd_green_coordinates'
   | '_cd_green_coordinates_reference';
 
+/** A call of a cage kernel: which, on what, and where its result may go. */
+export interface CageKernelRun {
+  kernel: CageKernel;
+  /** Output rows for C cage vertices and T cage triangles (MVC: C; Green: C + T). */
+  rows: (cageVertexCount: number, cageTriangleCount: number) => number;
+  /** What the call does, for messages ('computing Green coordinates'). */
+  what: string;
+  points: Float64Array;
+  cageVertices: Float64Array;
+  cageTriangles: Int32Array;
+  /** A buffer to lay the result in when it is large enough (wasm_heap.ts readInto; float32 results only). */
+  into?: ArrayBuffer;
+}
+
+/** How a float result is read out: 4-byte values for the float32 kernels, 8 for the float64 references. */
+export interface FloatResult<T extends Float32Array | Float64Array> {
+  bytesPerValue: 4 | 8;
+  read: (core: CoreModule, pointer: number, count: number) => T;
+  /** Return result[p * rows + row] instead of result[row * #P + p] (float32 only). */
+  pointMajor?: boolean;
+}
+
 /**
- * @param rows          output rows for C cage vertices and T cage triangles (MVC: C; Green: C + T)
- * @param bytesPerValue 4 for the float32 kernels, 8 for the float64 references
- * @param pointMajor    return result[p * rows + row] instead of result[row * #P + p] (float32 only)
- * @param into          float32 only: a buffer to lay the result in when it is large enough (wasm_heap.ts readInto)
+ * Runs the kernel and reads its result as floats.
  * @throws RangeError when an array does not hold whole triples; CoreError from the kernel
  */
-export function runCageKernel<T extends Float32Array | Float64Array>(
-  core: CoreModule,
-  kernel: CageKernel,
-  rows: (cageVertexCount: number, cageTriangleCount: number) => number,
-  bytesPerValue: 4 | 8,
-  read: (core: CoreModule, pointer: number, count: number) => T,
-  what: string,
-  points: Float64Array,
-  cageVertices: Float64Array,
-  cageTriangles: Int32Array,
-  pointMajor = false,
-  into?: ArrayBuffer,
-): T {
+export function runCageKernel<T extends Float32Array | Float64Array>(core: CoreModule, run: CageKernelRun & FloatResult<T>): T {
+  const { bytesPerValue, read, pointMajor = false, into } = run;
   if ((pointMajor || into) && bytesPerValue !== 4) throw new RangeError('point-major results and results into a given buffer are float32 only');
   const take = (pointer: number, values: number) => (into ? (readInto(core, Float32Array, pointer, values, into) as T) : read(core, pointer, values));
-  return callKernel(core, kernel, rows, bytesPerValue, what, points, cageVertices, cageTriangles, true, (heap, out, values, rowCount, pointCount, stride) => {
+  return callKernel(core, run, bytesPerValue, (heap, out, values, rowCount, pointCount, stride) => {
     if (pointMajor) {
       const transposed = heap.alloc(4 * values);
       core._cd_transpose_f32(out, rowCount, pointCount, transposed, stride);
@@ -85,18 +93,11 @@ function readRowsInto(core: CoreModule, pointer: number, rowCount: number, point
  */
 export function runCageKernelEncoded<S extends 'float16' | 'fixed16'>(
   core: CoreModule,
-  kernel: '_cd_mvc_weights' | '_cd_green_coordinates',
-  rows: (cageVertexCount: number, cageTriangleCount: number) => number,
-  what: string,
-  store: S,
-  points: Float64Array,
-  cageVertices: Float64Array,
-  cageTriangles: Int32Array,
-  into?: ArrayBuffer,
-  rowOrder?: Int32Array,
+  run: CageKernelRun & { kernel: '_cd_mvc_weights' | '_cd_green_coordinates'; store: S; rowOrder?: Int32Array },
 ): S extends 'float16' ? Uint16Array : Int16Array {
   type Result = S extends 'float16' ? Uint16Array : Int16Array;
-  return callKernel(core, kernel, rows, 4, what, points, cageVertices, cageTriangles, true, (heap, out, values, rowCount, pointCount, stride) => {
+  const { store, into, rowOrder } = run;
+  return callKernel(core, run, 4, (heap, out, values, rowCount, pointCount, stride) => {
     if (store === 'fixed16') return quantizeInHeap(core, heap, out, stride, rowCount, pointCount, into, rowOrder) as Result;
     const codes = heap.alloc(2 * values);
     for (let r = 0; r < rowCount; r++) core._cd_floats_to_weights16(out + 4 * r * stride, pointCount, codes + 2 * r * pointCount);
@@ -124,26 +125,21 @@ function quantizeInHeap(core: CoreModule, heap: HeapScope, values: number, strid
 /** Copies the inputs in, runs the kernel into a heap block and lets `take` read it, all in one heap scope. */
 function callKernel<R>(
   core: CoreModule,
-  kernel: CageKernel,
-  rows: (cageVertexCount: number, cageTriangleCount: number) => number,
+  run: CageKernelRun,
   bytesPerValue: 4 | 8,
-  what: string,
-  points: Float64Array,
-  cageVertices: Float64Array,
-  cageTriangles: Int32Array,
-  padded: boolean,
   take: (heap: HeapScope, out: number, values: number, rowCount: number, pointCount: number, stride: number) => R,
 ): R {
+  const { kernel, points, cageVertices, cageTriangles } = run;
   if (points.length % 3 !== 0 || cageVertices.length % 3 !== 0 || cageTriangles.length % 3 !== 0) {
     throw new RangeError('points, cage vertices and cage triangles must hold whole triples');
   }
   const pointCount = points.length / 3;
   const cageVertexCount = cageVertices.length / 3;
   const cageTriangleCount = cageTriangles.length / 3;
-  const rowCount = rows(cageVertexCount, cageTriangleCount);
+  const rowCount = run.rows(cageVertexCount, cageTriangleCount);
   const values = pointCount * rowCount;
   // Only the fast kernels take a stride (their 8th argument); the references write packed rows.
-  const stride = padded && isFastKernel(kernel) ? paddedRowStride(pointCount) : pointCount;
+  const stride = isFastKernel(kernel) ? paddedRowStride(pointCount) : pointCount;
   return withHeap(core, (heap) => {
     const out = heap.alloc(bytesPerValue * rowCount * stride);
     check(
@@ -151,7 +147,7 @@ function callKernel<R>(
         heap.copyIn(points), pointCount, heap.copyIn(cageVertices), cageVertexCount,
         heap.copyIn(cageTriangles), cageTriangleCount, out, stride,
       ),
-      what,
+      run.what,
     );
     return take(heap, out, values, rowCount, pointCount, stride);
   });

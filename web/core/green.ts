@@ -11,6 +11,8 @@ import type { BlockOrder } from './worker_protocol';
 
 /** One φ row per cage vertex, then one ψ row per cage triangle. */
 const elementRows = (cageVertexCount: number, cageTriangleCount: number) => cageVertexCount + cageTriangleCount;
+/** The fast Green kernel's part of every call. */
+const GREEN = { kernel: '_cd_green_coordinates', rows: elementRows, what: 'computing Green coordinates' } as const;
 
 /**
  * Optimized Green coordinates (float32) of every point with respect to a closed,
@@ -27,12 +29,12 @@ export function computeGreenCoordinates(
   order: BlockOrder = 'element-major',
   into?: ArrayBuffer,
 ): Float32Array {
-  return runCageKernel(core, '_cd_green_coordinates', elementRows, 4, readF32, 'computing Green coordinates', points, cageVertices, cageTriangles, order === 'point-major', into);
+  return runCageKernel(core, { ...GREEN, bytesPerValue: 4, read: readF32, points, cageVertices, cageTriangles, pointMajor: order === 'point-major', into });
 }
 
 /** The same as a chunk of the fixed16 store (φ rows then ψ rows; mvc.ts computeWeightsFixed16). */
 export function computeGreenCoordinatesFixed16(core: CoreModule, points: Float64Array, cageVertices: Float64Array, cageTriangles: Int32Array, into?: ArrayBuffer, rowOrder?: Int32Array): Int16Array {
-  return runCageKernelEncoded(core, '_cd_green_coordinates', elementRows, 'computing Green coordinates', 'fixed16', points, cageVertices, cageTriangles, into, rowOrder);
+  return runCageKernelEncoded(core, { ...GREEN, store: 'fixed16', points, cageVertices, cageTriangles, into, rowOrder });
 }
 
 /** The same in double from the paper's Algorithm 1 (interior points only): the test oracle. */
@@ -42,7 +44,7 @@ export function computeGreenCoordinatesReference(
   cageVertices: Float64Array,
   cageTriangles: Int32Array,
 ): Float64Array {
-  return runCageKernel(core, '_cd_green_coordinates_reference', elementRows, 8, readF64, 'computing reference Green coordinates', points, cageVertices, cageTriangles);
+  return runCageKernel(core, { kernel: '_cd_green_coordinates_reference', rows: elementRows, what: 'computing reference Green coordinates', bytesPerValue: 8, read: readF64, points, cageVertices, cageTriangles });
 }
 
 /**

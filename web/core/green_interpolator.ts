@@ -12,7 +12,7 @@ import { GreenFloatInterpolator } from './green_float_interpolator';
 import { GreenFixed16Interpolator } from './green_fixed16_interpolator';
 
 export interface GreenInterpolatorOptions {
-  /** 'auto' (the default): float32, or fixed16 for large coordinate blocks (weight_store.ts). */
+  /** AUTO_WEIGHT_STORE (the default): float32, or fixed16 for large coordinate blocks (weight_store.ts). */
   store?: WeightStoreChoice;
   /** Every point's block comes before the first frame: nothing is zeroed first, and a frame asked for earlier throws (as InterpolatorOptions.filledByBlocks). */
   filledByBlocks?: boolean;

@@ -27,7 +27,7 @@ import { FramePositions } from './frame_positions';
 import { PendingPoints } from './pending_points';
 
 export interface InterpolatorOptions {
-  /** Weight precision; 'auto' (the default) picks fixed16 for large matrices (weight_store.ts). */
+  /** The weight store; AUTO_WEIGHT_STORE (the default) picks fixed16 for large matrices (weight_store.ts). */
   store?: WeightStoreChoice;
   /**
    * Every point's columns will be given by setCoordinateColumns before the first frame (a chunked

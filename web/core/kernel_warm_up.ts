@@ -1,7 +1,7 @@
 // V8 compiles wasm with its baseline compiler first and swaps in optimized code for a function
 // only once it has run a while, and only for the next call: a call already running stays in
 // the slower code. A bind chunk is one long kernel call, so a fresh worker's first chunk (up to
-// 32,768 points) would run entirely in baseline code, about 2.4× slower (Node 20, 2,704 points
+// MAX_BIND_CHUNK_POINTS, 8,192 points: bind.ts) would run entirely in baseline code, about 2.4× slower (Node 20, 2,704 points
 // × 200 cage faces: 22 ms for the first two calls, 9 ms after). Running the kernel on a tiny
 // problem for a few milliseconds before the first real call gets the optimized code in place
 // (the same first call then took 6.5 ms).

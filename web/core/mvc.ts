@@ -9,6 +9,8 @@ import type { BlockOrder } from './worker_protocol';
 
 /** One row per cage vertex. */
 const vertexRows = (cageVertexCount: number) => cageVertexCount;
+/** The fast MVC kernel's part of every call. */
+const MVC = { kernel: '_cd_mvc_weights', rows: vertexRows, what: 'computing mean value coordinates' } as const;
 
 /**
  * Optimized MVC weights (float32) of every point with respect to a closed triangle cage.
@@ -28,7 +30,7 @@ export function computeWeights(
   order: BlockOrder = 'element-major',
   into?: ArrayBuffer,
 ): Float32Array {
-  return runCageKernel(core, '_cd_mvc_weights', vertexRows, 4, readF32, 'computing mean value coordinates', points, cageVertices, cageTriangles, order === 'point-major', into);
+  return runCageKernel(core, { ...MVC, bytesPerValue: 4, read: readF32, points, cageVertices, cageTriangles, pointMajor: order === 'point-major', into });
 }
 
 /**
@@ -36,7 +38,7 @@ export function computeWeights(
  * (weight_store.ts), converted in the wasm heap: what a worker sends for a float16 store.
  */
 export function computeWeights16(core: CoreModule, points: Float64Array, cageVertices: Float64Array, cageTriangles: Int32Array, into?: ArrayBuffer): Uint16Array {
-  return runCageKernelEncoded(core, '_cd_mvc_weights', vertexRows, 'computing mean value coordinates', 'float16', points, cageVertices, cageTriangles, into);
+  return runCageKernelEncoded(core, { ...MVC, store: 'float16', points, cageVertices, cageTriangles, into });
 }
 
 /**
@@ -45,7 +47,7 @@ export function computeWeights16(core: CoreModule, points: Float64Array, cageVer
  * scale block of the store they go to; `rowOrder` is that store's (fixed16_rows.ts).
  */
 export function computeWeightsFixed16(core: CoreModule, points: Float64Array, cageVertices: Float64Array, cageTriangles: Int32Array, into?: ArrayBuffer, rowOrder?: Int32Array): Int16Array {
-  return runCageKernelEncoded(core, '_cd_mvc_weights', vertexRows, 'computing mean value coordinates', 'fixed16', points, cageVertices, cageTriangles, into, rowOrder);
+  return runCageKernelEncoded(core, { ...MVC, store: 'fixed16', points, cageVertices, cageTriangles, into, rowOrder });
 }
 
 /**
@@ -58,5 +60,5 @@ export function computeWeightsReference(
   cageVertices: Float64Array,
   cageTriangles: Int32Array,
 ): Float64Array {
-  return runCageKernel(core, '_cd_mvc_weights_reference', vertexRows, 8, readF64, 'computing reference mean value coordinates', points, cageVertices, cageTriangles);
+  return runCageKernel(core, { kernel: '_cd_mvc_weights_reference', rows: vertexRows, what: 'computing reference mean value coordinates', bytesPerValue: 8, read: readF64, points, cageVertices, cageTriangles });
 }

@@ -32,6 +32,11 @@ export type WeightStore = FloatWeightStore | 'fixed16';
 /** 'auto': the store chooseWeightStore picks for the size (the default of every choice). */
 export const AUTO_WEIGHT_STORE = 'auto';
 export type WeightStoreChoice = WeightStore | typeof AUTO_WEIGHT_STORE;
+/** Whether `value` names a choice (a stored session's field, a hook's argument): the one check of it. */
+export function isWeightStoreChoice(value: unknown): value is WeightStoreChoice {
+  return typeof value === 'string' && Object.hasOwn(WEIGHT_STORE_CHOICE_LABELS, value);
+}
+
 /** Every store (benches and tests go through them all). */
 export const ALL_WEIGHT_STORES: readonly WeightStore[] = ['float32', 'float16', 'fixed16'];
 
