@@ -12,7 +12,7 @@ const WEB = fileURLToPath(new URL('../../web', import.meta.url));
 
 /** Over a limit today, by path (files) or `path name` (functions, without the line). */
 const KNOWN_OFFENDERS: Readonly<Record<'files' | 'functions', readonly string[]>> = {
-  files: ['web/app/app.ts', 'web/core/obj_parser.ts'],
+  files: ['web/core/obj_parser.ts'],
   functions: ['web/core/gltf/gltf_checks.ts checkGltfStructure', 'web/core/obj_parser.ts parseObj'],
 };
 
