@@ -167,8 +167,8 @@ describe('share link refusals', () => {
     const table: Array<[string, string]> = [
       ['', 'the part after # is empty'],
       ['#', 'the part after # is empty'],
-      ['camera=1,2,3', "not a pose link (it should start with 'v2.')"],
-      ['v3.' + body, 'made by a newer version of the app (link format 3; this app reads format 2)'],
+      ['camera=1,2,3', "not a pose link (it should start with 'v3.')"],
+      ['v4.' + body, 'made by a newer version of the app (link format 4; this app reads format 3)'],
       ['v0.' + body, 'not a pose link (unknown format 0)'],
       ['v1.' + body.slice(0, 20) + '*' + body.slice(20), "'*' at position 21 is not a base64url character"],
       ['v1.' + body.slice(0, body.length - (body.length % 4) - 3), 'characters are missing'],

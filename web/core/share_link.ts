@@ -20,6 +20,10 @@
 //   displacement quantised as above, written as runs of the difference from the previous key's
 //   steps or from the current pose's, whichever differs in fewer vertices — keys differ only
 //   where the pose changed, and the current pose is often a key). Format 1 links (no 'A') open.
+//   Since format 3, 'E' an edited rest cage (share_link_format/cage_edit_section.ts): the edits
+//   on top of the cage the link names, or the cage itself, whichever is shorter, with the
+//   edited cage's SHA-256; the displacement and keys are then relative to the edited cage.
+//   A link without an edited cage is still written in format 1 or 2.
 // - Decoding stops reading the DecompressionStream past MAX_SHARE_PAYLOAD_BYTES ("too large").
 // The rest cage is not in the link: the receiver rebuilds it (sample, generated or file) and
 // applyDisplacement() checks that it matches (vertex count and size). A generated cage is named
@@ -34,12 +38,13 @@ import { COORDINATE_KINDS } from './coordinate_kind';
 import { damaged, fail } from './share_link_format/errors';
 import { ByteReader, ByteWriter } from './share_link_format/bytes';
 import {
-  ANIMATION_TAG, COORDINATES_TAG, MAX_SHARE_CAGE_VERTICES, SECTION_ORDER, SHARE_LINK_VERSION, STRETCH_TAG, sectionAllowed,
+  ANIMATION_TAG, CAGE_EDIT_TAG, COORDINATES_TAG, MAX_SHARE_CAGE_VERTICES, SECTION_ORDER, SHARE_LINK_VERSION, STRETCH_TAG, sectionAllowed,
 } from './share_link_format/formats';
 import { openVersionedPayload, sealPayload } from './share_link_format/envelope';
 import { readCage, readCamera, readMesh, writeCage, writeCamera, writeMesh } from './share_link_format/pose_fields';
 import { quantizationStep, quantize, readDisplacement, writeDisplacement } from './share_link_format/displacement';
 import { readAnimation, writeAnimation } from './share_link_format/animation_section';
+import { readCageEdit, writeCageEdit } from './share_link_format/cage_edit_section';
 import { checkAnimation, checkCage, checkCamera, checkMesh, checkStretch } from './share_link_format/validation';
 import type { DecodedSharePose, SharePose } from './share_link_format/types';
 
@@ -50,16 +55,18 @@ export { ShareLinkError } from './share_link_format/errors';
 export { crc32, fromBase64Url, openPayload, sealPayload, toBase64Url } from './share_link_format/envelope';
 export { applyDisplacement, quantizationStep } from './share_link_format/displacement';
 export { applyKeys } from './share_link_format/animation_section';
+export { applyCageEdit, cageFingerprint } from './share_link_format/cage_edit_section';
 export type * from './share_link_format/types';
 
 /**
  * Encodes a pose into a URL fragment (the text after `#`).
  * @param[in] pose  mesh and cage references, rest and current cage positions, camera
- * @returns `v1.` or `v2.` (pose.version) followed by base64url characters
+ * @returns `v1.`, `v2.` or `v3.` (pose.version) followed by base64url characters
  * @throws ShareLinkError when a field is invalid (the same checks as decoding)
  */
 export async function encodeShareLink(pose: SharePose): Promise<string> {
-  if (pose.version !== 1 && pose.version !== SHARE_LINK_VERSION) fail(`cannot write link format ${String(pose.version)}`);
+  if (pose.version !== 1 && pose.version !== 2 && pose.version !== SHARE_LINK_VERSION) fail(`cannot write link format ${String(pose.version)}`);
+  if (pose.cageEdit && pose.version < 3) fail('an edited cage needs link format 3');
   if (pose.version === 1 && pose.animation && pose.animation.keys.length > 0) fail('link format 1 cannot carry keys');
   checkMesh(pose.mesh);
   checkCage(pose.cage);
@@ -88,6 +95,12 @@ export async function encodeShareLink(pose: SharePose): Promise<string> {
     if (index < 0) fail(`unknown coordinates '${String(pose.coordinates)}'`);
     w.u8(COORDINATES_TAG);
     w.u8(index);
+  }
+  if (pose.cageEdit) {
+    if (pose.cageEdit.cage.positions !== rest && !pose.cageEdit.cage.positions.every((x, i) => Object.is(x, rest[i])))
+      fail('the rest cage is not the edited cage');
+    w.u8(CAGE_EDIT_TAG);
+    await writeCageEdit(w, pose.cageEdit);
   }
   return sealPayload(w.result(), pose.version);
 }
@@ -119,6 +132,8 @@ export async function decodeShareLink(fragment: string): Promise<DecodedSharePos
       checkStretch(decoded.stretch);
     } else if (tag === ANIMATION_TAG) {
       decoded.animation = readAnimation(r, displacement);
+    } else if (tag === CAGE_EDIT_TAG) {
+      decoded.cageEdit = readCageEdit(r);
     } else {
       const index = r.u8();
       decoded.coordinates = COORDINATE_KINDS[index] ?? damaged(`unknown coordinates ${index}`);

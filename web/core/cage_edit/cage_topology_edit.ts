@@ -396,3 +396,14 @@ export function carryField(parents: VertexParents, field: Float64Array): Float64
   }
   return out;
 }
+
+/**
+ * The kept vertices of two edits in a row, relative to the cage before the first: `first`'s
+ * kept map, then `second`'s (old indices into first's result). A vertex the first edit added is
+ * not kept from the original, and neither is any after it (they are in order).
+ */
+export function composeKept(first: Int32Array, second: Int32Array): Int32Array {
+  let n = 0;
+  while (n < second.length && second[n] < first.length) n++;
+  return second.subarray(0, n).map((v) => first[v]);
+}

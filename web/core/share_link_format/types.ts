@@ -3,6 +3,7 @@ import type { CageSettings } from '../cage';
 import type { AnimationSettings, KeyData } from '../animation/key_track';
 import type { Stretch } from '../animation/cage_stretch';
 import type { CoordinateKind } from '../coordinate_kind';
+import type { EditedCage, EncodedCageEdit } from './cage_edit_section';
 
 export type ShareMeshRef =
   | { kind: 'sample'; id: string }
@@ -41,8 +42,8 @@ export interface EncodedAnimation {
 
 /** What encodeShareLink() needs. */
 export interface SharePose {
-  /** The format to write: 2 (SHARE_LINK_VERSION), or 1 for a link without keys that older apps open. */
-  version: 1 | 2;
+  /** The format to write: 3 (SHARE_LINK_VERSION) for an edited cage, 2, or 1 for a link without keys that older apps open. */
+  version: 1 | 2 | 3;
   mesh: ShareMeshRef;
   cage: ShareCageRef;
   /** #V by 3 rest cage positions (not encoded; the receiver rebuilds them). */
@@ -60,6 +61,8 @@ export interface SharePose {
   animation?: ShareAnimation;
   /** The coordinates the mesh is bound with; omitted (or 'mvc'): mean value coordinates. */
   coordinates?: CoordinateKind;
+  /** The rest cage as edited from the one `cage` names (format 3); `restCage` is then its positions. */
+  cageEdit?: EditedCage;
 }
 
 /** A quantised cage displacement, to be applied with applyDisplacement(). */
@@ -74,7 +77,7 @@ export interface CageDisplacement {
 /** What decodeShareLink() returns: the pose without the rest cage. */
 export interface DecodedSharePose {
   /** The format the link was written in. */
-  version: 1 | 2;
+  version: 1 | 2 | 3;
   mesh: ShareMeshRef;
   cage: ShareCageRef;
   displacement: CageDisplacement;
@@ -83,4 +86,6 @@ export interface DecodedSharePose {
   animation?: EncodedAnimation;
   /** Absent in links made before Green coordinates (and in MVC links): mean value coordinates. */
   coordinates?: CoordinateKind;
+  /** The rest cage edited from the one `cage` names: apply with applyCageEdit(), then the displacement. */
+  cageEdit?: EncodedCageEdit;
 }
