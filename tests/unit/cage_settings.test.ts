@@ -9,7 +9,7 @@ import {
 import { CoreError } from '../../web/core/status';
 import { decodeShareLink, encodeShareLink } from '../../web/core/share_link';
 import { parseObj } from '../../web/core/obj_parser';
-import { sessionOf, upgradeSession } from '../../web/app/session_format';
+import { cageOfSession, sessionOf, upgradeSession } from '../../web/app/session_format';
 import type { ShownState } from '../../web/app/documents';
 import { fixturePath, loadCoreForTests } from './support/load_core';
 
@@ -164,7 +164,7 @@ describe('links and sessions made before CageSettings', () => {
     expect(upgradeSession(v1({ sparseness: 0.5, targetFaces: 400 }))?.cage.settings).toEqual({ kind: 'faces', value: 400, generator: 1 });
     expect(upgradeSession(v1({ sparseness: 0.3 }))?.cage.settings).toEqual({ kind: 'sparseness', value: 0.3, generator: 1 });
     const upgraded = upgradeSession(v1({ targetFaces: 200 }))!;
-    expect(upgraded.version).toBe(4);
+    expect(upgraded.version).toBe(5);
     expect(upgraded.coordinates).toBe('mvc'); // sessions before Green coordinates open as MVC
     expect(upgraded.cage).not.toHaveProperty('params');
     expect(upgraded.mesh).toEqual({ kind: 'sample', id: 'spot' });
@@ -228,9 +228,29 @@ describe('links and sessions made before CageSettings', () => {
   it('opens a version 3 session (before keys) without an animation, and keeps a version 4 one', () => {
     const v3 = { ...v1(undefined, 'sample'), version: 3, coordinates: 'mvc' };
     const opened = upgradeSession(v3)!;
-    expect(opened.version).toBe(4);
+    expect(opened.version).toBe(5);
     expect(opened.animation).toBeUndefined();
     const animation = { settings: { duration: 2, fps: 24, loop: false, interpolation: 'linear' }, playhead: 0.5, keys: [{ time: 0.5, pose: new Float64Array(12), stretch: [1, 1, 1] }] };
     expect(upgradeSession({ ...v3, version: 4, animation })?.animation).toEqual(animation);
+  });
+
+  it('keeps an edited cage and the cage it was edited from (version 5), and refuses a damaged one', () => {
+    const base = { name: 'generated cage', source: 'generated', positions: new Float64Array(12), triangles: new Int32Array(12), settings: { kind: 'faces', value: 300 } };
+    const shown = {
+      mesh: { origin: { kind: 'sample', id: 'spot' }, mesh: { name: 'spot.obj' } },
+      cage: { name: 'generated cage (edited)', source: 'edited', positions: new Float64Array(15).fill(1), triangles: new Int32Array(18), edit: { base, keptVertices: Int32Array.of(0, 1, 3) } },
+      pose: { positions: new Float64Array(15) }, camera: { position: [0, 0, 3], target: [0, 0, 0] }, coordinates: 'mvc',
+    } as unknown as ShownState;
+    const saved = upgradeSession(structuredClone(sessionOf(shown)))!;
+    expect(saved.version).toBe(5);
+    const cage = cageOfSession(saved);
+    expect(cage.source).toBe('edited');
+    expect([...cage.positions]).toEqual([...shown.cage.positions]);
+    expect([...cage.edit!.keptVertices]).toEqual([0, 1, 3]);
+    expect(cage.edit!.base.settings).toEqual({ kind: 'faces', value: 300, generator: CAGE_GENERATOR_VERSION });
+    expect(cage.edit!.base.positions.length).toBe(12);
+    const damaged = structuredClone(sessionOf(shown)) as unknown as { cage: { edit: { keptVertices: unknown } } };
+    damaged.cage.edit.keptVertices = [0, 1, 3];
+    expect(upgradeSession(damaged)).toBeNull();
   });
 });

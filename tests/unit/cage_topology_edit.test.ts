@@ -6,8 +6,9 @@
 import fc from 'fast-check';
 import { beforeAll, describe, expect, it } from 'vitest';
 import {
-  carryField, collapseEdge, dissolveVertex, facesOfVertices, splitEdge, subdivideFaces, type CageGeometry, type TopologyEditResult,
+  collapseEdge, dissolveVertex, facesOfVertices, splitEdge, subdivideFaces, type CageGeometry, type TopologyEditResult,
 } from '../../web/core/cage_edit/cage_topology_edit';
+import { carryField, carryPose, composeParents, identityParents } from '../../web/core/cage_edit/vertex_parents';
 import { analyzeTopology } from '../../web/core/topology';
 import type { CoreModule } from '../../web/core/wasm_module';
 import { loadCoreForTests } from './support/load_core';
@@ -187,5 +188,33 @@ describe('facesOfVertices and carryField', () => {
     const field = new Float64Array(cage.positions.length).map((_, i) => i);
     const carried = carryField(edit.result.parents, field);
     expect([...carried.subarray(36, 39)]).toEqual([0, 1, 2].map((k) => (field[k] + field[33 + k]) / 2));
+  });
+});
+
+describe('carryPose and composeParents', () => {
+  it('keeps every displacement through two edits, and a pose at rest stays at rest', () => {
+    fc.assert(
+      fc.property(cageArb, fc.nat(), fc.nat(), (cage, f, e) => {
+        const first = subdivideFaces(cage, [f % (cage.triangles.length / 3)]);
+        if (!first.ok) throw new Error(first.reason);
+        const mid = first.result.cage;
+        const edges = edgesOf(mid.triangles);
+        const [a, b] = edges[e % edges.length];
+        const second = splitEdge(mid, a, b);
+        if (!second.ok) throw new Error(second.reason);
+        const parents = composeParents(first.result.parents, second.result.parents);
+        const newRest = second.result.cage.positions;
+        // A rigid translation of the old pose carries over as the same translation.
+        const pose = cage.positions.map((x, i) => x + [0.1, -0.2, 0.3][i % 3]);
+        const carried = carryPose(cage.positions, pose, newRest, parents);
+        for (let i = 0; i < carried.length; i++) expect(carried[i] - newRest[i]).toBeCloseTo([0.1, -0.2, 0.3][i % 3], 12);
+        expect([...carryPose(cage.positions, cage.positions, newRest, parents)]).toEqual([...newRest]);
+        // The composed parents still reproduce the positions.
+        const again = carryField(parents, cage.positions);
+        for (let i = 0; i < again.length; i++) expect(again[i]).toBeCloseTo(newRest[i], 12);
+        expect([...carryField(identityParents(cage.positions.length / 3), cage.positions)]).toEqual([...cage.positions]);
+      }),
+      { seed: SEED, numRuns: 30 },
+    );
   });
 });

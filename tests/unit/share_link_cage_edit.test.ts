@@ -5,7 +5,8 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { parseObj } from '../../web/core/obj_parser';
 import { ShareLinkError, applyCageEdit, applyDisplacement, decodeShareLink, encodeShareLink, type SharePose } from '../../web/core/share_link';
-import { collapseEdge, composeKept, subdivideFaces, type TopologyEditResult } from '../../web/core/cage_edit/cage_topology_edit';
+import { collapseEdge, subdivideFaces, type TopologyEditResult } from '../../web/core/cage_edit/cage_topology_edit';
+import { composeKept } from '../../web/core/cage_edit/vertex_parents';
 import { fixturePath } from './support/load_core';
 
 const base = parseObj('man_cage320.obj', readFileSync(fixturePath('man_cage320.obj')));

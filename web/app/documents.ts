@@ -19,7 +19,16 @@ export interface MeshDocument {
   origin: MeshOrigin;
 }
 
-export type CageSource = 'sample' | 'file' | 'generated';
+/** 'edited': made in edit cage mode from another cage (CageDocument.edit says which). */
+export type CageSource = 'sample' | 'file' | 'generated' | 'edited';
+
+/** Where an edited cage came from: links carry it as edits on top of `base` (cage_edit_section.ts). */
+export interface CageEditOrigin {
+  /** The cage a link can name (sample, generated or file; never itself edited). */
+  base: CageDocument;
+  /** Base index of each of the first keptVertices.length vertices of the edited cage, ascending. */
+  keptVertices: Int32Array;
+}
 
 export interface CageDocument {
   name: string;
@@ -34,6 +43,8 @@ export interface CageDocument {
   /** Vertices of a user's cage that no face uses (they can be dragged but move nothing). */
   unusedVertices?: number;
   timings?: Record<string, number>;
+  /** Set for an edited cage (source 'edited'). */
+  edit?: CageEditOrigin;
 }
 
 /** Camera placement as links and sessions record it. */

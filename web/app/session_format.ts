@@ -6,6 +6,8 @@
 //   4: animation = { settings, playhead, keys } (optional); precision = WeightStoreChoice
 //      (optional, added later: records without it, or with a value this version does not
 //      know, open with 'auto')
+//   5: cage.edit = { base, keptVertices } (optional) for a cage edited in edit cage mode: the
+//      cage it was edited from (stored as cage is), so links made after a restore still name it
 // Generated cages' settings name their generator version (CageSettings.generator); records of
 // versions 1-3 predate the tighter cages (generator 1), version 4 records without it are
 // generator 2 (records are written with it since generator 3). The cage itself is stored, so this matters for links made from a restored session.
@@ -16,7 +18,7 @@ import type { PoseSnapshot } from './cage_pose';
 import type { CageDocument, CageSource, ShownState } from './documents';
 import type { AnimationState } from './animation/animator';
 
-export const SESSION_VERSION = 4;
+export const SESSION_VERSION = 5;
 
 export interface SavedCamera {
   position: [number, number, number];
@@ -24,17 +26,20 @@ export interface SavedCamera {
   up: [number, number, number];
 }
 
+/** A cage as a session stores it. */
+export interface SavedCage {
+  name: string;
+  source: CageSource;
+  positions: Float64Array;
+  triangles: Int32Array;
+  settings?: CageSettings;
+  sha256?: string;
+}
+
 export interface SavedSession {
   version: typeof SESSION_VERSION;
   mesh: { kind: 'sample'; id: string } | { kind: 'url'; url: string } | { kind: 'file'; name: string; bytes: ArrayBuffer };
-  cage: {
-    name: string;
-    source: CageSource;
-    positions: Float64Array;
-    triangles: Int32Array;
-    settings?: CageSettings;
-    sha256?: string;
-  };
+  cage: SavedCage & { edit?: { base: SavedCage; keptVertices: Int32Array } };
   pose: PoseSnapshot;
   camera?: SavedCamera;
   coordinates: CoordinateKind;
@@ -54,8 +59,8 @@ export function sessionOf(state: ShownState): SavedSession {
     mesh: origin.kind === 'file' ? { kind: 'file', name: mesh.mesh.name, bytes: origin.bytes } : origin,
     // The generator version is written out: a record without it reads as generator 2.
     cage: {
-      name: cage.name, source: cage.source, positions: cage.positions, triangles: cage.triangles,
-      settings: cage.settings && withCageGenerator(cage.settings, CAGE_GENERATOR_VERSION), sha256: cage.sha256,
+      ...savedCage(cage),
+      ...(cage.edit ? { edit: { base: savedCage(cage.edit.base), keptVertices: cage.edit.keptVertices } } : {}),
     },
     pose: state.pose,
     camera: { position: camera.position, target: camera.target, up: camera.up ?? [0, 1, 0] },
@@ -66,10 +71,24 @@ export function sessionOf(state: ShownState): SavedSession {
   };
 }
 
+function savedCage(cage: CageDocument): SavedCage {
+  return {
+    name: cage.name, source: cage.source, positions: cage.positions, triangles: cage.triangles,
+    settings: cage.settings && withCageGenerator(cage.settings, CAGE_GENERATOR_VERSION), sha256: cage.sha256,
+  };
+}
+
+function cageDocument(saved: SavedCage): CageDocument {
+  const { name, positions, triangles, source, settings, sha256 } = saved;
+  return { name, positions, triangles, source, settings, sha256 };
+}
+
 /** The cage document a saved session names (its positions as saved; no generation needed). */
 export function cageOfSession(saved: SavedSession): CageDocument {
-  const { name, positions, triangles, source, settings, sha256 } = saved.cage;
-  return { name, positions, triangles, source, settings, sha256 };
+  const cage = cageDocument(saved.cage);
+  const edit = saved.cage.edit;
+  if (edit) cage.edit = { base: cageDocument(edit.base), keptVertices: edit.keptVertices };
+  return cage;
 }
 
 /** A stored record of any version as the current version, or null when it cannot be used. */
@@ -86,10 +105,18 @@ export function upgradeSession(stored: unknown): SavedSession | null {
     if (record.version === 2) return upgradeSession({ ...upgraded, version: 3, coordinates: DEFAULT_COORDINATE_KIND });
     return upgradeSession({ ...upgraded, version: 4 }); // no keys then
   }
+  if (record.version === 4) return upgradeSession({ ...record, version: 5 }); // no edited cages then
   if (record.version !== SESSION_VERSION) return null;
   if (!isCoordinateKind((record as { coordinates?: unknown }).coordinates)) return null;
-  const cage = withGenerator(record.cage, 2);
-  if (cage.settings !== undefined && cageSettingsProblem(cage.settings)) return null;
+  const cage = { ...withGenerator(record.cage, 2) };
+  if (cage.settings !== undefined && cageSettingsProblem(cage.settings as CageSettings)) return null;
+  const edit = cage.edit as { base?: Record<string, unknown>; keptVertices?: unknown } | undefined;
+  if (edit !== undefined) {
+    if (typeof edit !== 'object' || edit === null || typeof edit.base !== 'object' || edit.base === null || !(edit.keptVertices instanceof Int32Array)) return null;
+    const base = withGenerator(edit.base, 2);
+    if (base.settings !== undefined && cageSettingsProblem(base.settings as CageSettings)) return null;
+    cage.edit = { ...edit, base };
+  }
   const { precision, ...rest } = record as { precision?: unknown };
   const known = typeof precision === 'string' && Object.hasOwn(WEIGHT_STORE_CHOICE_LABELS, precision);
   return { ...rest, cage, ...(known ? { precision } : {}) } as unknown as SavedSession;

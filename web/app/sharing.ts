@@ -1,7 +1,7 @@
 // Share links: what is shown, mapped to and from the link format (web/core/share_link.ts): the
 // mesh (sample, URL or fingerprinted file), the cage (sample, generated with its settings, or
 // fingerprinted file), the cage displacement, the stretch, the camera, the coordinates kind and
-// the animation keys.
+// the animation keys; an edited cage as its edits on top of the cage it came from.
 import { encodeShareLink, SHARE_LINK_VERSION, type ShareCageRef, type ShareMeshRef } from '../core/share_link';
 import { sha256Hex } from '../core/sha256';
 import type { CageDocument, MeshDocument, ShownState } from './documents';
@@ -14,6 +14,7 @@ export async function meshReference(mesh: MeshDocument): Promise<ShareMeshRef> {
 }
 
 export function cageReference(cage: CageDocument, mesh: MeshDocument): ShareCageRef {
+  if (cage.edit) return cageReference(cage.edit.base, mesh);
   if (cage.source === 'sample' && mesh.origin.kind === 'sample') return { kind: 'sample', id: mesh.origin.id };
   if (cage.source === 'generated' && cage.settings) return { kind: 'generated', settings: cage.settings };
   if (!cage.sha256) throw new Error('this cage cannot be named in a link (its file fingerprint is missing)');
@@ -23,9 +24,9 @@ export function cageReference(cage: CageDocument, mesh: MeshDocument): ShareCage
 /** The fragment (without '#') describing what is shown: the pose and its stretch apart. */
 export async function shareFragment(state: ShownState): Promise<string> {
   return encodeShareLink({
-    // Format 2 carries the coordinates and animation sections; without them the link stays in
-    // format 1, which older versions of the app open too.
-    version: state.coordinates === 'green' || state.animation ? SHARE_LINK_VERSION : 1,
+    // Format 3 carries an edited cage, format 2 the coordinates and animation sections; without
+    // them the link stays in format 1, which older versions of the app open too.
+    version: state.cage.edit ? SHARE_LINK_VERSION : state.coordinates === 'green' || state.animation ? 2 : 1,
     mesh: await meshReference(state.mesh),
     cage: cageReference(state.cage, state.mesh),
     restCage: state.cage.positions,
@@ -34,6 +35,11 @@ export async function shareFragment(state: ShownState): Promise<string> {
     camera: state.camera,
     coordinates: state.coordinates,
     animation: state.animation,
+    cageEdit: state.cage.edit && {
+      base: { positions: state.cage.edit.base.positions, triangles: state.cage.edit.base.triangles },
+      cage: { positions: state.cage.positions, triangles: state.cage.triangles },
+      keptVertices: state.cage.edit.keptVertices,
+    },
   });
 }
 

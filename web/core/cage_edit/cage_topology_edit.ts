@@ -22,16 +22,13 @@
 // A collapse or dissolve moves the surface; whether it then meets the mesh is the live check's
 // job (cage_live_check.ts), as for a vertex drag.
 
+import type { VertexParents } from './vertex_parents';
+
+export type { VertexParents };
+
 export interface CageGeometry {
   positions: Float64Array;
   triangles: Int32Array;
-}
-
-/** Parents of every new-cage vertex as compressed rows: vertex v's are offsets[v]..offsets[v+1]. */
-export interface VertexParents {
-  offsets: Int32Array;
-  indices: Int32Array;
-  weights: Float64Array;
 }
 
 export interface TopologyEditResult {
@@ -379,31 +376,4 @@ export function facesOfVertices(triangles: Int32Array, vertices: Iterable<number
   const out: number[] = [];
   for (let t = 0; t < triangles.length / 3; t++) if (set.has(triangles[3 * t]) && set.has(triangles[3 * t + 1]) && set.has(triangles[3 * t + 2])) out.push(t);
   return out;
-}
-
-/** Carries a per-vertex field (3 numbers each) of the old cage to the new one through the parents. */
-export function carryField(parents: VertexParents, field: Float64Array): Float64Array {
-  const n = parents.offsets.length - 1;
-  const out = new Float64Array(3 * n);
-  for (let v = 0; v < n; v++) {
-    const s = parents.offsets[v], e = parents.offsets[v + 1];
-    if (e - s === 1 && parents.weights[s] === 1) {
-      const p = parents.indices[s];
-      out[3 * v] = field[3 * p]; out[3 * v + 1] = field[3 * p + 1]; out[3 * v + 2] = field[3 * p + 2];
-      continue;
-    }
-    for (let i = s; i < e; i++) for (let k = 0; k < 3; k++) out[3 * v + k] += parents.weights[i] * field[3 * parents.indices[i] + k];
-  }
-  return out;
-}
-
-/**
- * The kept vertices of two edits in a row, relative to the cage before the first: `first`'s
- * kept map, then `second`'s (old indices into first's result). A vertex the first edit added is
- * not kept from the original, and neither is any after it (they are in order).
- */
-export function composeKept(first: Int32Array, second: Int32Array): Int32Array {
-  let n = 0;
-  while (n < second.length && second[n] < first.length) n++;
-  return second.subarray(0, n).map((v) => first[v]);
 }
