@@ -32,6 +32,8 @@ import { SceneDisplay } from './scene_display';
 import { SceneOpening } from './scene_opening';
 import { SceneRecording } from './scene_recording';
 import { applyCamera, cameraOf, frameGeometry, keepViewClear } from './view_state';
+import { CageEditMode } from './cage_edit/cage_edit_mode';
+import { CageEditIndicator, describeEditedCage } from './cage_edit/cage_edit_indicator';
 
 export interface AppElements {
   viewport: HTMLElement;
@@ -64,6 +66,8 @@ export class App {
   readonly keyboard: Keyboard;
   /** Keys, playhead, playback, the timeline and the GLB exports of the shown cage. */
   readonly animation: AnimationController;
+  /** Edit cage mode: the rest cage edited by hand, bound again on leaving. */
+  readonly cageEdit: CageEditMode;
   /** The cage on or off, and the influence view. */
   private readonly display = new SceneDisplay({
     scene: () => this.scene,
@@ -106,6 +110,7 @@ export class App {
     this.recording = new SceneRecording({
       status: this.status, banner: this.banner, saver: this.saver, animation: this.animation,
       scene: () => this.scene, precision: () => this.opening.precision, camera: () => this.camera(),
+      editedCage: () => this.cageEdit.editedCage(),
     });
     this.panel = this.makePanel();
     this.opening = new SceneOpening({
@@ -116,16 +121,51 @@ export class App {
     this.interaction = new CageInteraction({
       viewer: this.viewer,
       editor: this.editor,
-      scene: () => this.scene,
+      scene: () => this.cageEdit.view ?? this.scene,
       note: (text) => this.status.note(text),
-      selectionChanged: (selection) => this.display.showInfluence(selection),
+      selectionChanged: (selection) => {
+        if (!this.cageEdit.active) this.display.showInfluence(selection);
+      },
     });
+    this.cageEdit = this.makeCageEdit(new CageEditIndicator(elements.viewport, elements.status));
     this.keyboard = new Keyboard(
       KEYMAP,
-      keyBindings({ tasks: this.tasks, editor: this.editor, interaction: this.interaction, animator: this.animator, hasScene: () => this.scene !== null }),
+      keyBindings({
+        tasks: this.tasks, editor: this.editor, interaction: this.interaction, animator: this.animator, cageEdit: this.cageEdit,
+        hasScene: () => this.scene !== null,
+      }),
     );
     this.saveWhenChanged();
     keepViewClear(this.viewer, this.panel.gui.domElement, this.timeline.element, elements.status);
+  }
+
+  private makeCageEdit(indicator: CageEditIndicator): CageEditMode {
+    const mode: CageEditMode = new CageEditMode({
+      viewer: this.viewer,
+      pool: this.pool,
+      editor: this.editor,
+      scene: () => this.scene,
+      busy: () => this.busy,
+      animation: () => this.animator.state(),
+      pauseAnimation: () => this.animator.pause(),
+      selection: () => this.interaction.selection,
+      bind: (cage, pose, animation, beforeShow) => this.opening.bindEdited(cage, pose, animation, beforeShow),
+      note: (text) => this.status.note(text),
+      refused: (text) => this.banner.warning(text),
+      changed: () => {
+        this.panel.showEditing(mode.active);
+        indicator.show(mode.active, describeEditedCage(mode));
+        this.interaction.sceneChanged();
+      },
+    });
+    return mode;
+  }
+
+  /** The stretch sliders and Reset pose act on the pose, not on the rest cage being edited. */
+  private poseOnly(action: () => void): void {
+    if (!this.cageEdit.active) return action();
+    this.status.note('Stretch and Reset pose apply to the pose: leave edit cage mode (Tab) first.');
+    this.panel.showStretch([1, 1, 1]);
   }
 
   private makeEditor(): PoseEditor {
@@ -136,7 +176,8 @@ export class App {
         this.interaction.poseChanged();
       },
       note: (text) => this.status.note(text),
-      poseEdited: (before, after) => this.animator.poseEdited(before, after),
+      // In edit cage mode the rest cage is edited: no key follows it until it is bound.
+      poseEdited: (before, after) => (this.cageEdit.active ? null : this.animator.poseEdited(before, after)),
     });
   }
 
@@ -166,19 +207,29 @@ export class App {
       togglePlay: () => this.animator.togglePlay(),
       copyLink: () => void this.recording.copyLink(),
       generateCage: () => void this.opening.generateCage(),
-      stretchChanged: (axis, value, final) => this.editor.stretchChanged(axis, value, final),
-      reset: () => this.editor.reset(),
+      stretchChanged: (axis, value, final) => this.poseOnly(() => this.editor.stretchChanged(axis, value, final)),
+      reset: () => this.poseOnly(() => this.editor.reset()),
       upAxisChanged: (axis) => this.upAxisChanged(axis),
       cageVisibility: (on) => this.display.setCageVisible(on),
       coordinatesChanged: (kind) => void this.opening.setCoordinates(kind),
       precisionChanged: (choice) => void this.opening.setPrecision(choice),
       influenceVisibility: (on) => this.display.setInfluenceVisible(on),
+      editCage: (on) => {
+        if (!on) void this.cageEdit.leave();
+        else if (!this.cageEdit.enter()) this.panel.showEditing(false);
+      },
+      topologyEdit: (kind) => this.cageEdit.topologyEdit(kind),
     });
   }
 
   /** Each frame applies the pose; a changed pose, camera or page exit saves the session. */
   private saveWhenChanged(): void {
     this.viewer.beforeRender = () => {
+      const editing = this.cageEdit.view;
+      if (editing) {
+        if (editing.deformer.flush()) this.cageEdit.cageMoved();
+        return;
+      }
       const deformer = this.scene?.deformer;
       if (!deformer) return;
       this.animator.tick(performance.now());

@@ -64,6 +64,14 @@ export interface CageAppHook {
   memory(): { current: MemoryFootprint; peak: MemoryFootprint | null };
   /** The bytes Export animation (GLB) / Export pose (GLB) save. */
   exportGlb(kind: 'animation' | 'pose'): Promise<Uint8Array>;
+  /** Edit cage mode on or off, like Tab; leaving binds the edited cage (resolves false when cancelled or failed). */
+  editCage(on: boolean): Promise<boolean>;
+  /** Whether edit cage mode is on. */
+  cageEditing(): boolean;
+  /** A topology edit of edit cage mode on the selection, like its key; false when refused. */
+  topologyEdit(kind: 'subdivide' | 'splitEdge' | 'collapseEdge' | 'dissolveVertex'): boolean;
+  /** Selects these cage vertices (of the cage being edited, in edit cage mode). */
+  select(vertices: number[]): void;
 }
 
 /**
@@ -98,8 +106,9 @@ export function createAutomationHook(started: Promise<App>): CageAppHook {
       return app.scene ? app.scene.meshView.current.slice() : new Float32Array();
     },
     cagePositions: () => {
-      app.scene?.deformer.flush();
-      return app.scene ? Float32Array.from(app.scene.deformer.pose.display) : new Float32Array();
+      const deformer = (app.cageEdit.view ?? app.scene)?.deformer;
+      deformer?.flush();
+      return deformer ? Float32Array.from(deformer.pose.display) : new Float32Array();
     },
     shareLink: async () => (await started).recording.shareLink(),
     loadFile: async (name, bytes, role) => (await started).opening.loadFile(name, bytes instanceof Uint8Array ? bytes : new Uint8Array(bytes), role),
@@ -133,10 +142,17 @@ export function createAutomationHook(started: Promise<App>): CageAppHook {
       const values = scene.interpolator.copyCoordinates();
       return { kind: scene.kind, rows: values.length / scene.interpolator.pointCount, values };
     },
-    cageTriangles: () => (app.scene ? app.scene.cage.triangles.slice() : new Int32Array()),
+    cageTriangles: () => ((app.cageEdit.view ?? app.scene)?.cage.triangles.slice() ?? new Int32Array()),
+    editCage: async (on) => {
+      const a = await started;
+      return on ? a.cageEdit.enter() : a.cageEdit.leave();
+    },
+    cageEditing: () => app.cageEdit.active,
+    topologyEdit: (kind) => app.cageEdit.topologyEdit(kind),
+    select: (vertices) => app.interaction.select(vertices),
     meshColors: () => app.scene?.meshView.colors?.slice() ?? null,
     project: (kind, index) => {
-      const scene = app.scene;
+      const scene = app.cageEdit.view ?? app.scene;
       if (!scene) throw new Error('nothing is loaded');
       scene.deformer.flush();
       const source = kind === 'mesh' ? scene.meshView.current : scene.deformer.pose.display;

@@ -16,9 +16,11 @@ export class Deformer {
   private unsaved = false;
 
   constructor(
-    private readonly interpolator: Deformation,
+    /** What moves the mesh (edit cage mode passes one that keeps it at rest). */
+    private readonly interpolator: Pick<Deformation, 'full' | 'beginMoved' | 'moved'>,
     readonly pose: CagePose,
-    private readonly meshView: MeshView,
+    /** Where the deformed mesh goes (a MeshView; edit cage mode passes one that keeps the mesh at rest). */
+    private readonly meshView: Pick<MeshView, 'update'>,
     private readonly cageView: CageView,
   ) {}
 

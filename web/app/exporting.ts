@@ -85,14 +85,21 @@ async function bakeScene(
   }
 }
 
-export function exportObj(scene: Scene, kind: ExportKind): string {
+/** The rest cage being edited in edit cage mode: Export cage writes it instead of the posed cage. */
+export interface EditedRestCage {
+  positions: Float64Array;
+  triangles: Int32Array;
+}
+
+export function exportObj(scene: Scene, kind: ExportKind, edited: EditedRestCage | null = null): string {
   scene.deformer.flush();
   if (kind === 'mesh') return writeObj(scene.mesh.mesh, scene.meshView.current, { normals: true });
+  if (edited) return writeCageObj(edited.positions, edited.triangles, `edited rest cage of ${scene.mesh.mesh.name} (${scene.cage.name})`);
   return writeCageObj(scene.deformer.pose.display, scene.cage.triangles, `cage of ${scene.mesh.mesh.name} (${scene.cage.name})`);
 }
 
-export function downloadObj(scene: Scene, kind: ExportKind): void {
+export function downloadObj(scene: Scene, kind: ExportKind, edited: EditedRestCage | null = null): void {
   const name = scene.mesh.mesh.name;
   const base = kind === 'mesh' ? name : name.replace(/\.[^.]*$/, '') + '-cage.obj';
-  downloadText(derivedName(base, 'deformed'), exportObj(scene, kind));
+  downloadText(derivedName(base, edited && kind === 'cage' ? 'edited' : 'deformed'), exportObj(scene, kind, edited));
 }

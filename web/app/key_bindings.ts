@@ -6,18 +6,20 @@ import type { PoseEditor } from './pose_editor';
 import type { TaskRunner } from './task_runner';
 import type { CageInteraction } from './interaction/cage_interaction';
 import type { Animator } from './animation/animator';
+import type { CageEditMode } from './cage_edit/cage_edit_mode';
 
 export interface KeyTargets {
   readonly tasks: TaskRunner;
   readonly editor: PoseEditor;
   readonly interaction: CageInteraction;
   readonly animator: Animator;
+  readonly cageEdit: CageEditMode;
   /** Whether a mesh with its cage is shown. */
   hasScene(): boolean;
 }
 
 export function keyBindings(t: KeyTargets): KeyBindings {
-  const { tasks, editor, interaction, animator } = t;
+  const { tasks, editor, interaction, animator, cageEdit } = t;
   const help = interaction.widgets.help;
   return {
     actions: {
@@ -31,6 +33,11 @@ export function keyBindings(t: KeyTargets): KeyBindings {
       togglePlay: () => animator.togglePlay(),
       addKey: () => void animator.addKey(),
       removeKey: () => animator.removeKey(animator.selectedKey),
+      toggleEditCage: () => void cageEdit.toggle(),
+      subdivideFaces: () => cageEdit.topologyEdit('subdivide'),
+      splitEdge: () => cageEdit.topologyEdit('splitEdge'),
+      collapseEdge: () => cageEdit.topologyEdit('collapseEdge'),
+      dissolveVertex: () => cageEdit.topologyEdit('dissolveVertex'),
     },
     conditions: {
       scene: () => t.hasScene(),
@@ -39,6 +46,7 @@ export function keyBindings(t: KeyTargets): KeyBindings {
       helpShown: () => help.shown,
       handles: () => interaction.hasHandles,
       keySelected: () => t.hasScene() && animator.selectedKey >= 0,
+      editingCage: () => cageEdit.active,
     },
     holds: interaction.holds,
   };

@@ -29,7 +29,13 @@ export interface PanelActions {
   animationSettings(change: Partial<AnimationSettings>): void;
   addKey(): void;
   togglePlay(): void;
+  /** Edit cage mode on or off (Tab). */
+  editCage(on: boolean): void;
+  topologyEdit(kind: TopologyEditKind): void;
 }
+
+/** The topology edits of edit cage mode, as the panel names them. */
+export type TopologyEditKind = 'subdivide' | 'splitEdge' | 'collapseEdge' | 'dissolveVertex';
 
 const SAMPLE_CHOICES: Record<string, string> = Object.fromEntries(SAMPLES.map((s) => [s.label, s.id]));
 /** The Sample menu's value while a file (or URL) is open, or nothing yet; no sample has an empty id. */
@@ -67,7 +73,14 @@ export class Panel {
     coordinates: DEFAULT_COORDINATE_KIND as CoordinateKind,
     precision: 'auto' as WeightStoreChoice,
     showInfluence: false,
+    editCage: false,
+    subdivide: () => this.actions.topologyEdit('subdivide'),
+    splitEdge: () => this.actions.topologyEdit('splitEdge'),
+    collapseEdge: () => this.actions.topologyEdit('collapseEdge'),
+    dissolveVertex: () => this.actions.topologyEdit('dissolveVertex'),
   };
+  private editCageController!: Controller;
+  private readonly topologyControllers: Controller[] = [];
   private readonly stretchControllers: Controller[] = [];
   private readonly report: HTMLElement;
   private sampleController: Controller;
@@ -118,6 +131,14 @@ export class Panel {
     showKind(this.values.cageKind);
     cage.add(this.values, 'generate').name('Generate cage');
     cage.add(this.values, 'showCage').name('Show cage').onChange((on: boolean) => actions.cageVisibility(on));
+    this.editCageController = cage.add(this.values, 'editCage').name('Edit cage (Tab)').onChange((on: boolean) => actions.editCage(on));
+    this.topologyControllers.push(
+      cage.add(this.values, 'subdivide').name('Subdivide selected faces (D)'),
+      cage.add(this.values, 'splitEdge').name('Split edge (E)'),
+      cage.add(this.values, 'collapseEdge').name('Collapse edge (C)'),
+      cage.add(this.values, 'dissolveVertex').name('Dissolve vertex (X)'),
+    );
+    this.showEditing(false);
     this.report = document.createElement('pre');
     this.report.className = 'cage-report';
     this.report.style.cssText = 'margin:4px 8px;white-space:pre-wrap;font-size:11px;color:#bbb';
@@ -161,6 +182,13 @@ export class Panel {
     );
     animate.add(this.values, 'addKey').name('Add key (K)');
     animate.add(this.values, 'togglePlay').name('Play / pause (Space)');
+  }
+
+  /** Shows whether edit cage mode is on; its topology edits are shown only then. */
+  showEditing(on: boolean): void {
+    this.values.editCage = on;
+    this.editCageController.updateDisplay();
+    for (const c of this.topologyControllers) c.show(on);
   }
 
   /** Shows the weight store asked for (after a failed or cancelled switch). */

@@ -43,6 +43,15 @@ export class PoseEditor {
     this.gestureActive = false;
   }
 
+  /**
+   * Edits another target but keeps the history: edit cage mode swaps the cage it edits on a
+   * topology edit, and that edit's undo swaps it back before older edits are undone.
+   */
+  retarget(target: PoseTarget): void {
+    this.commitStretch();
+    this.target = target;
+  }
+
   /** Shows a whole pose: cage, mesh and sliders. */
   show(snapshot: PoseSnapshot): void {
     const target = this.target;

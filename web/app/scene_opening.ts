@@ -24,6 +24,9 @@ import type { SessionSaver } from './persistence';
 import { sampleById } from './samples';
 import type { AnimationController } from './animation/animation_controller';
 import type { Openers } from './startup';
+import type { PoseSnapshot } from './cage_pose';
+import type { AnimationState } from './animation/animator';
+import { editedCageOf } from './cage_edit/edited_cage';
 
 /** The parts of the page an opening uses. */
 export interface OpeningHost {
@@ -103,8 +106,9 @@ export class SceneOpening implements Openers {
       const link = await decodeShareLink(fragment);
       const mesh = await loader.meshReference(link.mesh, 'The link', task);
       task.check();
-      const cage = await loader.cageReference(link.cage, mesh, task);
+      const named = await loader.cageReference(link.cage, mesh, task);
       task.check();
+      const cage = link.cageEdit ? await editedCageOf(named, link.cageEdit) : named;
       // Checked before anything is replaced, so a link that does not fit leaves the scene alone.
       const posed = applyDisplacement(cage.positions, link.displacement);
       const animation = link.animation && { ...link.animation, keys: applyKeys(cage.positions, link.animation) };
@@ -217,11 +221,27 @@ export class SceneOpening implements Openers {
     return settings;
   }
 
+  /**
+   * Binds the cage edited in edit cage mode (progress, Cancel) and shows it with the pose and
+   * keys carried to it; `beforeShow` runs just before it replaces the shown scene.
+   */
+  async bindEdited(cage: CageDocument, pose: PoseSnapshot, animation: AnimationState, beforeShow: () => void): Promise<boolean> {
+    const current = this.host.scene();
+    if (!current) return false;
+    return this.host.tasks.run('Binding the edited cage', {}, async (task) => {
+      await this.install(current.mesh, cage, task, current.kind, beforeShow);
+      this.host.editor.show(pose);
+      this.host.animation.restore(animation, 'The animation');
+      this.host.status.note(`Bound the edited cage (${cage.positions.length / 3} vertices, ${cage.triangles.length / 3} triangles); the pose and keys followed it.`);
+    });
+  }
+
   /** Binds the mesh to the cage (the one path every bind takes) and, once ready, shows it. */
-  private async install(mesh: MeshDocument, cage: CageDocument, task: Task, kind = this.coordinates): Promise<void> {
+  private async install(mesh: MeshDocument, cage: CageDocument, task: Task, kind = this.coordinates, beforeShow?: () => void): Promise<void> {
     const { core, pool, status, checks } = this.host;
     const scene = await bindScene({ core, pool, status, checks }, mesh, cage, task, kind, this.precision);
     this.coordinates = scene.kind;
+    beforeShow?.();
     this.host.show(scene);
   }
 }

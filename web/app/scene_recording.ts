@@ -9,7 +9,7 @@ import type { WeightStoreChoice } from '../core/weight_store';
 import { copyToClipboard, shareFragment } from './sharing';
 import { sessionOf, type SavedSession } from './session_format';
 import type { SessionSaver } from './persistence';
-import { downloadObj, exportObj, type AnimationExportReport, type ExportKind, type GlbKind } from './exporting';
+import { downloadObj, exportObj, type AnimationExportReport, type EditedRestCage, type ExportKind, type GlbKind } from './exporting';
 import type { AnimationController } from './animation/animation_controller';
 
 export interface RecordingHost {
@@ -21,6 +21,8 @@ export interface RecordingHost {
   /** The precision the shown scene was bound with (the panel's choice). */
   precision(): WeightStoreChoice;
   camera(): CameraState;
+  /** The rest cage being edited in edit cage mode (Export cage writes it), or null. */
+  editedCage(): EditedRestCage | null;
 }
 
 export class SceneRecording {
@@ -74,7 +76,7 @@ export class SceneRecording {
   exportObj(kind: ExportKind): string {
     const scene = this.host.scene();
     if (!scene) throw new Error('Nothing to export yet.');
-    return exportObj(scene, kind);
+    return exportObj(scene, kind, this.host.editedCage());
   }
 
   /** The panel's Export (OBJ): hands the file to the browser, or says why not. */
@@ -82,7 +84,7 @@ export class SceneRecording {
     try {
       const scene = this.host.scene();
       if (!scene) throw new Error('Nothing to export yet.');
-      downloadObj(scene, kind);
+      downloadObj(scene, kind, this.host.editedCage());
     } catch (error) {
       this.host.banner.error('Could not export: ' + (error instanceof Error ? error.message : String(error)));
     }

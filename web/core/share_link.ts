@@ -56,6 +56,7 @@ export { crc32, fromBase64Url, openPayload, sealPayload, toBase64Url } from './s
 export { applyDisplacement, quantizationStep } from './share_link_format/displacement';
 export { applyKeys } from './share_link_format/animation_section';
 export { applyCageEdit, cageFingerprint } from './share_link_format/cage_edit_section';
+export type { EditedCage, EncodedCageEdit } from './share_link_format/cage_edit_section';
 export type * from './share_link_format/types';
 
 /**

@@ -99,6 +99,11 @@ export class CageInteraction {
     return this.handles.any;
   }
 
+  /** Selects these cage vertices (edit cage mode's topology edits on a selection; the automation hook). */
+  select(vertices: readonly number[]): void {
+    this.handles.select(vertices);
+  }
+
   /** A new mesh or cage is shown: handles and picking belong to the old one. */
   sceneChanged(): void {
     this.handles.state();

@@ -118,6 +118,15 @@ export class SceneHandles {
     return !!state && (state.joint !== null || state.selection.length > 0);
   }
 
+  /** Selects these cage vertices (ascending, distinct, existing, not the joint), as a box selection would. */
+  select(vertices: readonly number[]): void {
+    const state = this.state();
+    if (!state) return;
+    const n = state.scene.deformer.pose.vertexCount;
+    state.selection = [...new Set(vertices)].filter((v) => Number.isInteger(v) && v >= 0 && v < n && v !== state.joint).sort((a, b) => a - b);
+    this.highlight(state);
+  }
+
   /** Clears the joint and the selection; false when there was none. */
   clear(): boolean {
     const state = this.state();

@@ -79,10 +79,11 @@ export class Keyboard {
 
 /**
  * Keys typed into form fields (the panel's number boxes, selects, checkboxes) or pressed in a
- * modal dialog (the file-role question) are theirs; Space and Enter are a focused button's.
+ * modal dialog (the file-role question) are theirs; Space and Enter are a focused button's, and
+ * so is Tab (it moves the focus on from a button, as keyboard users expect).
  */
 export function belongsElsewhere(e: { readonly target: EventTarget | null; readonly key: string }): boolean {
-  return isTextEntry(e.target) || inDialog(e.target) || ((e.key === ' ' || e.key === 'Enter') && isButton(e.target));
+  return isTextEntry(e.target) || inDialog(e.target) || ((e.key === ' ' || e.key === 'Enter' || e.key === 'Tab') && isButton(e.target));
 }
 
 function isButton(target: EventTarget | null): boolean {

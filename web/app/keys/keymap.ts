@@ -26,7 +26,12 @@ export type KeyAction =
   | 'clearHandles'
   | 'togglePlay'
   | 'addKey'
-  | 'removeKey';
+  | 'removeKey'
+  | 'toggleEditCage'
+  | 'subdivideFaces'
+  | 'splitEdge'
+  | 'collapseEdge'
+  | 'dissolveVertex';
 
 /** When a row applies; each has one test (key_bindings.ts). A row without `when` always applies. */
 export type KeyCondition =
@@ -40,13 +45,15 @@ export type KeyCondition =
   /** A joint is set or cage vertices are selected. */
   | 'handles'
   /** An animation key is selected on the timeline. */
-  | 'keySelected';
+  | 'keySelected'
+  /** Edit cage mode is on (the rest cage is edited). */
+  | 'editingCage';
 
 /** A mode held by a key (or latched by a toolbar button) that changes what a press does. */
 export type HeldMode = 'joint' | 'group';
 
 /** Groups of the help overlay and of the README table, in the order shown. */
-export const KEY_GROUPS = ['Camera', 'Cage handles', 'Selection', 'Undo', 'Animation', 'General'] as const;
+export const KEY_GROUPS = ['Camera', 'Cage handles', 'Selection', 'Edit cage', 'Undo', 'Animation', 'General'] as const;
 export type KeyGroup = (typeof KEY_GROUPS)[number];
 
 interface RowText {
@@ -94,6 +101,14 @@ export const KEYMAP: readonly KeyRow[] = [
   },
   { kind: 'pointer', group: 'Selection', label: 'Shift + drag', description: 'add the cage vertices inside the rectangle to the selection' },
   { kind: 'pointer', group: 'Selection', label: 'Shift + click', description: 'add or remove one cage vertex' },
+  {
+    kind: 'press', group: 'Edit cage', keys: ['Tab'], action: 'toggleEditCage', when: 'scene',
+    description: 'edit the rest cage (drags and the posing tools move it, the mesh stays) / bind the edited cage and pose again; the pose and keys follow as displacements from the rest cage',
+  },
+  { kind: 'press', group: 'Edit cage', keys: ['D'], action: 'subdivideFaces', when: 'editingCage', description: 'subdivide the selected faces (those with all three corners selected); neighbours are split to stay conforming' },
+  { kind: 'press', group: 'Edit cage', keys: ['E'], action: 'splitEdge', when: 'editingCage', description: 'split the edge between the two selected cage vertices at its midpoint' },
+  { kind: 'press', group: 'Edit cage', keys: ['C'], action: 'collapseEdge', when: 'editingCage', description: 'collapse the edge between the two selected cage vertices (refused, with the reason, where the cage would pinch or fold)' },
+  { kind: 'press', group: 'Edit cage', keys: ['X'], action: 'dissolveVertex', when: 'editingCage', description: 'dissolve the selected cage vertex of valence 3 (its three faces become one)' },
   { kind: 'press', group: 'Undo', keys: ['Ctrl+Z'], action: 'undo', repeat: true, description: 'undo the last cage edit (drag, stretch, reset) or key edit (Cmd+Z on macOS)' },
   { kind: 'press', group: 'Undo', keys: ['Ctrl+Shift+Z', 'Ctrl+Y'], action: 'redo', repeat: true, description: 'redo what was undone' },
   { kind: 'press', group: 'Animation', keys: ['K'], action: 'addKey', when: 'scene', description: 'store the pose as a key at the playhead (an edit while the playhead is on a key updates it)' },
