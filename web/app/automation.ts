@@ -72,6 +72,11 @@ export interface CageAppHook {
   topologyEdit(kind: 'subdivide' | 'splitEdge' | 'collapseEdge' | 'dissolveVertex'): boolean;
   /** Selects these cage vertices (of the cage being edited, in edit cage mode). */
   select(vertices: number[]): void;
+  /**
+   * Edit cage mode's last live check drawn: mesh vertices outside, crossing cage triangles, when it
+   * was drawn (performance.now()), and the tightness figures once measured; null outside the mode.
+   */
+  liveCheck(): { outside: number; crossing: number[]; shownAt: number; tightness: { meanDistance: number; hausdorff: number; volumeRatio: number } | null } | null;
 }
 
 /**
@@ -150,6 +155,12 @@ export function createAutomationHook(started: Promise<App>): CageAppHook {
     cageEditing: () => app.cageEdit.active,
     topologyEdit: (kind) => app.cageEdit.topologyEdit(kind),
     select: (vertices) => app.interaction.select(vertices),
+    liveCheck: () => {
+      const live = app.cageEdit.liveCheck;
+      if (!live) return null;
+      const c = live.contacts;
+      return { outside: c?.contacts.outside.length ?? 0, crossing: c ? Array.from(c.contacts.crossing) : [], shownAt: c?.shownAt ?? -1, tightness: live.tightness };
+    },
     meshColors: () => app.scene?.meshView.colors?.slice() ?? null,
     project: (kind, index) => {
       const scene = app.cageEdit.view ?? app.scene;

@@ -1,10 +1,12 @@
 // The cage as drawn: translucent faces, a wireframe of its edges, and vertex markers whose
-// colour shows their role (plain, joint = blue, selected group = green).
+// colour shows their role (plain, joint = blue, selected group = green); in edit cage mode the
+// triangles that cross the mesh drawn red over it.
 import * as THREE from 'three';
 
 const PLAIN = new THREE.Color(0xffb347);
 const JOINT = new THREE.Color(0x2f7bff);
 const SELECTED = new THREE.Color(0x33dd66);
+const CROSSING = 0xff2020;
 
 export class CageView {
   readonly object = new THREE.Group();
@@ -14,6 +16,8 @@ export class CageView {
   private readonly geometry = new THREE.BufferGeometry();
   private readonly edgeGeometry = new THREE.BufferGeometry();
   private readonly pointGeometry = new THREE.BufferGeometry();
+  private readonly crossingGeometry = new THREE.BufferGeometry();
+  private crossing: THREE.Mesh | null = null;
 
   constructor(
     positions: Float64Array,
@@ -60,6 +64,26 @@ export class CageView {
     for (const v of selected) SELECTED.toArray(this.colors, 3 * v);
     if (joint !== null) JOINT.toArray(this.colors, 3 * joint);
     this.pointGeometry.attributes.color.needsUpdate = true;
+  }
+
+  /**
+   * Draws these triangles red over the cage (the live check's crossing triangles), on the same
+   * positions as the cage, so they follow a drag; empty: none.
+   */
+  showCrossing(triangles: Int32Array): void {
+    if (!this.crossing) {
+      this.crossingGeometry.setAttribute('position', this.geometry.attributes.position);
+      this.crossing = new THREE.Mesh(
+        this.crossingGeometry,
+        new THREE.MeshBasicMaterial({ color: CROSSING, transparent: true, opacity: 0.6, depthTest: false, side: THREE.DoubleSide }),
+      );
+      this.crossing.renderOrder = 5;
+      this.object.add(this.crossing);
+    }
+    const index = new Uint32Array(3 * triangles.length);
+    for (let i = 0; i < triangles.length; i++) for (let k = 0; k < 3; k++) index[3 * i + k] = this.triangles[3 * triangles[i] + k];
+    this.crossingGeometry.setIndex(new THREE.BufferAttribute(index, 1));
+    this.crossing.visible = triangles.length > 0;
   }
 
   set visible(on: boolean) {

@@ -8,6 +8,7 @@ import { computeGreenCoordinates, computeGreenCoordinatesFixed16 } from './green
 import { coordinateColumns, type CoordinateKind } from './coordinate_kind';
 import { evaluateCage, generateCage } from './cage';
 import { prepareCage } from './cage_checks';
+import { checkCageContacts } from './cage_edit/cage_contacts';
 import { quantizeChunk } from './cage_kernel';
 import type { WeightStore } from './weight_store';
 import { warmUpKernel } from './kernel_warm_up';
@@ -49,6 +50,8 @@ export async function handleRequest(
       return evaluateCage(core, request.meshPositions, request.meshTriangles, request.cagePositions, request.cageTriangles);
     case 'prepareCage':
       return prepareCage(core, request.name, request.positions, request.triangles);
+    case 'cageContacts':
+      return checkCageContacts(core, request);
   }
 }
 

@@ -5,6 +5,7 @@ import type { ParsedMesh } from './mesh_types';
 import type { CageQuality, CageSettings, GeneratedCageResult } from './cage';
 import type { PreparedCage } from './cage_checks';
 import type { WeightStore } from './weight_store';
+import type { CageContactReport } from './cage_edit/cage_contacts';
 
 /** What a cage check reports and a generated cage carries (one definition, in cage.ts). */
 export type CageQualityReport = CageQuality;
@@ -48,6 +49,11 @@ export type CoreRequest =
       cagePositions: Float64Array;
       cageTriangles: Int32Array;
     }
+  /**
+   * The live check of a cage being edited (cage_edit/cage_contacts.ts): the worker keeps the mesh
+   * named `meshId`; send the mesh arrays when it answers MESH_NEEDED.
+   */
+  | { type: 'cageContacts'; id: number; meshId: number; meshPositions?: Float64Array; meshTriangles?: Int32Array; cagePositions: Float64Array; cageTriangles: Int32Array }
   /** A user's cage: checked (refused with the reason) and oriented outward. */
   | { type: 'prepareCage'; id: number; name: string; positions: Float64Array; triangles: Int32Array };
 
@@ -63,6 +69,7 @@ export interface ResultOf {
   generateCage: GeneratedCage;
   evaluateCage: CageQualityReport;
   prepareCage: PreparedCage;
+  cageContacts: CageContactReport;
 }
 
 export interface ProgressInfo {

@@ -18,6 +18,10 @@ import type { Scene } from '../scene_builder';
 import type { Viewer } from '../viewer';
 import type { AnimationState } from '../animation/animator';
 import { EditView } from './edit_view';
+import { LiveCheck, type LiveCheckResult } from './live_check';
+import { OutsidePoints } from './outside_points';
+import type { CoreWorkerPool } from '../../core/worker_pool';
+import type { CageQualityReport } from '../../core/worker_protocol';
 import { editedCageDocument } from './edited_cage';
 
 /** The edited cage relative to the bound one: faces, which bound vertex each leading one is, and every vertex's parents. */
@@ -30,6 +34,7 @@ interface EditedTopology {
 
 export interface CageEditHost {
   readonly viewer: Viewer;
+  readonly pool: CoreWorkerPool;
   readonly editor: PoseEditor;
   /** The bound scene (edited in the mode; replaced once the edited cage is bound). */
   scene(): Scene | null;
@@ -58,6 +63,12 @@ interface Session {
   meshRest: Float32Array;
   topology: EditedTopology;
   view: EditView;
+  live: LiveCheck;
+  outside: OutsidePoints;
+  /** LiveCheck.version when the faces last changed: older contact results name other triangles. */
+  facesSince: number;
+  contacts: LiveCheckResult | null;
+  tightness: CageQualityReport | null;
 }
 
 export class CageEditMode {
@@ -73,6 +84,17 @@ export class CageEditMode {
   /** What the interaction edits while the mode is on, else null. */
   get view(): EditView | null {
     return this.session?.view ?? null;
+  }
+
+  /** The last live check drawn and the last tightness figures, or null. */
+  get liveCheck(): { contacts: LiveCheckResult | null; tightness: CageQualityReport | null } | null {
+    const s = this.session;
+    return s && { contacts: s.contacts, tightness: s.tightness };
+  }
+
+  /** The edited cage was drawn moved (the app's frame, during and after a drag, undo of a move). */
+  cageMoved(): void {
+    this.session?.live.changed();
   }
 
   /** The edited rest cage (positions as edited now), or null outside the mode. */
@@ -100,11 +122,24 @@ export class CageEditMode {
       positions: scene.cage.positions.slice(), triangles: scene.cage.triangles,
       kept: Int32Array.from({ length: n }, (_, i) => i), parents: identityParents(n),
     };
-    const session: Session = { scene, pose: scene.deformer.pose.snapshot(), animation: this.host.animation(), meshRest, topology, view: this.makeView(scene, meshRest, topology) };
+    const live = new LiveCheck(this.host.pool, scene.mesh.mesh, {
+      cage: () => this.editedCage(),
+      contacts: (result) => this.showContacts(result),
+      tightness: (report) => {
+        if (this.session) this.session.tightness = report;
+        this.host.changed();
+      },
+      failed: (message) => this.host.refused('The live cage check failed: ' + message),
+    });
+    const session: Session = {
+      scene, pose: scene.deformer.pose.snapshot(), animation: this.host.animation(), meshRest, topology, view: this.makeView(scene, meshRest, topology),
+      live, outside: new OutsidePoints(meshRest), facesSince: 0, contacts: null, tightness: null,
+    };
     this.session = session;
     scene.meshView.update(meshRest);
     this.host.viewer.scene.remove(scene.cageView.object);
-    this.host.viewer.scene.add(session.view.cageView.object);
+    this.host.viewer.scene.add(session.view.cageView.object, session.outside.object);
+    live.changed();
     this.host.editor.attach(session.view.deformer);
     this.host.changed();
     this.host.note('Editing the rest cage: drags and the posing tools move it, the mesh stays. Tab binds the edited cage and returns to posing.');
@@ -226,6 +261,21 @@ export class CageEditMode {
     old.dispose();
     this.host.viewer.scene.add(s.view.cageView.object);
     this.host.editor.retarget(s.view.deformer);
+    s.live.changed();
+    s.facesSince = s.live.version;
+    s.contacts = null;
+    s.tightness = null;
+    this.host.changed();
+    this.host.viewer.requestFrame();
+  }
+
+  private showContacts(result: LiveCheckResult): void {
+    const s = this.session;
+    if (!s || result.version < s.facesSince) return;
+    s.contacts = result;
+    s.view.cageView.showCrossing(result.contacts.crossing);
+    s.outside.show(result.contacts.outside);
+    result.shownAt = performance.now();
     this.host.changed();
     this.host.viewer.requestFrame();
   }
@@ -247,8 +297,10 @@ export class CageEditMode {
     const s = this.session;
     if (!s) return;
     this.session = null;
-    this.host.viewer.scene.remove(s.view.cageView.object);
+    s.live.stop();
+    this.host.viewer.scene.remove(s.view.cageView.object, s.outside.object);
     s.view.dispose();
+    s.outside.dispose();
     this.host.changed();
     this.host.viewer.requestFrame();
   }
