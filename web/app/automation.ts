@@ -77,6 +77,19 @@ export interface CageAppHook {
   exportGlb(kind: 'animation' | 'pose'): Promise<Uint8Array>;
   /** Writes the tab's session now; resolves once the write succeeded or failed (persistence.ts). */
   saved(): Promise<{ failing: boolean; sessionId: string | null }>;
+  /** Edit cage mode on or off, like Tab; leaving binds the edited cage (resolves false when cancelled or failed). */
+  editCage(on: boolean): Promise<boolean>;
+  /** Whether edit cage mode is on. */
+  cageEditing(): boolean;
+  /** A topology edit of edit cage mode on the selection, like its key; false when refused. */
+  topologyEdit(kind: 'subdivide' | 'splitEdge' | 'collapseEdge' | 'dissolveVertex'): boolean;
+  /** Selects these cage vertices (of the cage being edited, in edit cage mode). */
+  select(vertices: number[]): void;
+  /**
+   * Edit cage mode's last live check drawn: mesh vertices outside, crossing cage triangles, when it
+   * was drawn (performance.now()), and the tightness figures once measured; null outside the mode.
+   */
+  liveCheck(): { outside: number; crossing: number[]; shownAt: number; tightness: { meanDistance: number; hausdorff: number; volumeRatio: number } | null } | null;
 }
 
 /**
@@ -111,8 +124,9 @@ export function createAutomationHook(started: Promise<App>): CageAppHook {
       return app.scene ? app.scene.meshView.current.slice() : new Float32Array();
     },
     cagePositions: () => {
-      app.scene?.deformer.flush();
-      return app.scene ? Float32Array.from(app.scene.deformer.pose.display) : new Float32Array();
+      const deformer = (app.cageEdit.view ?? app.scene)?.deformer;
+      deformer?.flush();
+      return deformer ? Float32Array.from(deformer.pose.display) : new Float32Array();
     },
     shareLink: async () => (await started).recording.shareLink(),
     loadFile: async (name, bytes, role) => (await started).opening.loadFile(name, bytes instanceof Uint8Array ? bytes : new Uint8Array(bytes), role),
@@ -152,23 +166,46 @@ export function createAutomationHook(started: Promise<App>): CageAppHook {
       const values = scene.interpolator.copyCoordinates();
       return { kind: scene.kind, rows: values.length / scene.interpolator.pointCount, values };
     },
-    cagePositionsExact: () => {
-      app.scene?.deformer.flush();
-      return app.scene ? app.scene.deformer.pose.display.slice() : new Float64Array();
-    },
-    projectPoint: (p) => app.viewer.project(new THREE.Vector3(p[0], p[1], p[2])),
-    gizmoAxis: () => app.interaction.gizmoAxis,
-    poseTools: () => ({ ...app.interaction.tools.settings }),
-    mirrorPartners: () => app.interaction.mirrorPartners(),
-    cageTriangles: () => (app.scene ? app.scene.cage.triangles.slice() : new Int32Array()),
+    cageTriangles: () => ((app.cageEdit.view ?? app.scene)?.cage.triangles.slice() ?? new Int32Array()),
+    ...toolHooks(() => app, started),
     meshColors: () => app.scene?.meshView.colors?.slice() ?? null,
     project: (kind, index) => {
-      const scene = app.scene;
+      const scene = app.cageEdit.view ?? app.scene;
       if (!scene) throw new Error('nothing is loaded');
       scene.deformer.flush();
       const source = kind === 'mesh' ? scene.meshView.current : scene.deformer.pose.display;
       if (!Number.isInteger(index) || index < 0 || 3 * index >= source.length) throw new Error(`no ${kind} vertex ${index}`);
       return app.viewer.project(new THREE.Vector3(source[3 * index], source[3 * index + 1], source[3 * index + 2]));
+    },
+  };
+}
+
+type ToolHooks = Pick<CageAppHook, 'cagePositionsExact' | 'projectPoint' | 'gizmoAxis' | 'poseTools' | 'mirrorPartners' | 'editCage' | 'cageEditing' | 'topologyEdit' | 'select' | 'liveCheck'>;
+
+/** The members for the posing tools and edit cage mode (`current()`: the started app). */
+function toolHooks(current: () => App, started: Promise<App>): ToolHooks {
+  return {
+    cagePositionsExact: () => {
+      const scene = current().scene;
+      scene?.deformer.flush();
+      return scene ? scene.deformer.pose.display.slice() : new Float64Array();
+    },
+    projectPoint: (p) => current().viewer.project(new THREE.Vector3(p[0], p[1], p[2])),
+    gizmoAxis: () => current().interaction.gizmoAxis,
+    poseTools: () => ({ ...current().interaction.tools.settings }),
+    mirrorPartners: () => current().interaction.mirrorPartners(),
+    editCage: async (on) => {
+      const a = await started;
+      return on ? a.cageEdit.enter() : a.cageEdit.leave();
+    },
+    cageEditing: () => current().cageEdit.active,
+    topologyEdit: (kind) => current().cageEdit.topologyEdit(kind),
+    select: (vertices) => current().interaction.select(vertices),
+    liveCheck: () => {
+      const live = current().cageEdit.liveCheck;
+      if (!live) return null;
+      const c = live.contacts;
+      return { outside: c?.contacts.outside.length ?? 0, crossing: c ? Array.from(c.contacts.crossing) : [], shownAt: c?.shownAt ?? -1, tightness: live.tightness };
     },
   };
 }

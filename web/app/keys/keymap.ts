@@ -32,7 +32,12 @@ export type KeyAction =
   | 'transformKey'
   | 'applyTransform'
   | 'cancelTransform'
-  | 'ignoreWhileTransforming';
+  | 'ignoreWhileTransforming'
+  | 'toggleEditCage'
+  | 'subdivideFaces'
+  | 'splitEdge'
+  | 'collapseEdge'
+  | 'dissolveVertex';
 
 /** When a row applies; each has one test (key_bindings.ts). A row without `when` always applies. */
 export type KeyCondition =
@@ -50,13 +55,15 @@ export type KeyCondition =
   /** A modal G / R / S transform is running. */
   | 'modalTransform'
   /** Cage vertices are selected, the pointer is over the view and no gesture runs: G / R can start. */
-  | 'canTransform';
+  | 'canTransform'
+  /** Edit cage mode is on (the rest cage is edited). */
+  | 'editingCage';
 
 /** A mode held by a key (or latched by a toolbar button) that changes what a press does. */
 export type HeldMode = 'joint' | 'group';
 
 /** Groups of the help overlay and of the README table, in the order shown. */
-export const KEY_GROUPS = ['Camera', 'Cage handles', 'Selection', 'Transform', 'Pose tools', 'Undo', 'Animation', 'General'] as const;
+export const KEY_GROUPS = ['Camera', 'Cage handles', 'Selection', 'Transform', 'Pose tools', 'Edit cage', 'Undo', 'Animation', 'General'] as const;
 export type KeyGroup = (typeof KEY_GROUPS)[number];
 
 interface RowText {
@@ -105,7 +112,7 @@ export const KEYMAP: readonly KeyRow[] = [
     description: 'during G / R / S: type an exact amount (units, degrees, factor; - flips the sign, Backspace deletes), shown in the status line as typed; with no axis a move goes along x',
   },
   { kind: 'press', group: 'Transform', keys: ['Enter'], action: 'applyTransform', when: 'modalTransform', description: 'apply the transform (one undo step); a left click does too' },
-  { kind: 'press', group: 'Transform', keys: ['G', 'R', 'K', 'Space', 'Delete'], action: 'ignoreWhileTransforming', when: 'modalTransform', description: 'during G / R / S: ignored (apply or cancel first)' },
+  { kind: 'press', group: 'Transform', keys: ['G', 'R', 'K', 'Space', 'Delete', 'Tab', 'D', 'E', 'C'], action: 'ignoreWhileTransforming', when: 'modalTransform', description: 'during G / R / S: ignored (apply or cancel first)' },
   { kind: 'press', group: 'Transform', keys: ['G'], action: 'beginMove', when: 'canTransform', description: 'move the selection, following the pointer (pointer over the view)' },
   { kind: 'press', group: 'Transform', keys: ['R'], action: 'beginTurn', when: 'canTransform', description: 'turn the selection about the pivot, following the pointer (about the view axis until X / Y / Z)' },
   { kind: 'pointer', group: 'Transform', label: 'Tap S', description: 'scale the selection about the pivot, following the pointer (S held with a click or drag is the group gesture)' },
@@ -125,6 +132,14 @@ export const KEYMAP: readonly KeyRow[] = [
   },
   { kind: 'pointer', group: 'Selection', label: 'Shift + drag', description: 'add the cage vertices inside the rectangle to the selection' },
   { kind: 'pointer', group: 'Selection', label: 'Shift + click', description: 'add or remove one cage vertex' },
+  {
+    kind: 'press', group: 'Edit cage', keys: ['Tab'], action: 'toggleEditCage', when: 'scene',
+    description: 'edit the rest cage (drags and the posing tools move it, the mesh stays) / bind the edited cage and pose again; the pose and keys follow as displacements from the rest cage',
+  },
+  { kind: 'press', group: 'Edit cage', keys: ['D'], action: 'subdivideFaces', when: 'editingCage', description: 'subdivide the selected faces (those with all three corners selected); neighbours are split to stay conforming' },
+  { kind: 'press', group: 'Edit cage', keys: ['E'], action: 'splitEdge', when: 'editingCage', description: 'split the edge between the two selected cage vertices at its midpoint' },
+  { kind: 'press', group: 'Edit cage', keys: ['C'], action: 'collapseEdge', when: 'editingCage', description: 'collapse the edge between the two selected cage vertices (refused, with the reason, where the cage would pinch or fold)' },
+  { kind: 'press', group: 'Edit cage', keys: ['X'], action: 'dissolveVertex', when: 'editingCage', description: 'dissolve the selected cage vertex of valence 3 (its three faces become one)' },
   { kind: 'press', group: 'Undo', keys: ['Ctrl+Z'], action: 'undo', repeat: true, description: 'undo the last cage edit (drag, stretch, reset) or key edit (Cmd+Z on macOS)' },
   { kind: 'press', group: 'Undo', keys: ['Ctrl+Shift+Z', 'Ctrl+Y'], action: 'redo', repeat: true, description: 'redo what was undone' },
   { kind: 'press', group: 'Animation', keys: ['K'], action: 'addKey', when: 'scene', description: 'store the pose as a key at the playhead (an edit while the playhead is on a key updates it)' },
