@@ -50,6 +50,40 @@ export interface ObjRecords {
   statements: ObjStatement[];
 }
 
+/** Where one glTF primitive (of one node) lies in the merged mesh the glTF reader makes. */
+export interface GltfPart {
+  /** Indices in the file's nodes, meshes and the mesh's primitives. */
+  node: number;
+  mesh: number;
+  primitive: number;
+  /** The node's name, else the mesh's ('' when neither has one). */
+  name: string;
+  /** The primitive's vertex j is file vertex firstVertex + j (see GltfLayout.seam). */
+  firstVertex: number;
+  vertexCount: number;
+  /** Its triangles, in its own order, are merged triangles firstTriangle … + triangleCount. */
+  firstTriangle: number;
+  triangleCount: number;
+}
+
+/** How a glTF file's primitives map to the merged mesh. */
+export interface GltfLayout {
+  parts: GltfPart[];
+  /** Vertices of all parts together. */
+  fileVertexCount: number;
+  /**
+   * Only for files exported by an earlier version with UV seam copies: file vertex g is merged
+   * vertex g below vertexCount, else seamSource[g − vertexCount]. Otherwise file = merged.
+   */
+  seam?: { vertexCount: number; seamSource: Int32Array };
+}
+
+/** Merged vertex of file vertex g. */
+export function mergedVertex(layout: GltfLayout, g: number): number {
+  const seam = layout.seam;
+  return seam && g >= seam.vertexCount ? seam.seamSource[g - seam.vertexCount] : g;
+}
+
 /** A mesh as read from a file. */
 export interface ParsedMesh {
   /** File name (as given to the reader; used in messages). */
@@ -62,6 +96,8 @@ export interface ParsedMesh {
   polygonCount: number;
   /** For OBJ files: what is needed to write the rest pose back faithfully (glTF: its UVs). */
   obj?: ObjRecords;
+  /** For glTF files: where each primitive is in the merged mesh. */
+  gltf?: GltfLayout;
   /** For a glTF file exported by this app: the cage, keys and settings stored in it. */
   project?: ProjectData;
 }

@@ -123,8 +123,24 @@ export function malformedGltfCases(): MalformedGltfCase[] {
     { file: 'no_position.glb', about: 'a primitive without POSITION', message: 'primitive 0 of mesh 0 has no POSITION attribute', bytes: glb(tetraJson((j) => (primitive(j).attributes = {}))) },
     { file: 'no_scene.glb', about: 'nodes and meshes but no scene', message: 'the file has no scene', bytes: glb(tetraJson((j) => { delete j.scenes; delete j.scene; })) },
     {
-      file: 'draco.glb', about: 'requires KHR_draco_mesh_compression', message: 'needs the extension KHR_draco_mesh_compression, which this app cannot read',
-      bytes: glb(tetraJson((j) => { j.extensionsUsed = ['KHR_draco_mesh_compression']; j.extensionsRequired = ['KHR_draco_mesh_compression']; })),
+      file: 'unknown_required.glb', about: 'requires an extension the app does not know', message: 'needs the extension EXT_future_geometry, which this app cannot read',
+      bytes: glb(tetraJson((j) => { j.extensionsUsed = ['EXT_future_geometry']; j.extensionsRequired = ['EXT_future_geometry']; })),
+    },
+    {
+      file: 'meshopt_huge.glb', about: 'a meshopt buffer view claiming 4 GB decoded', message: 'the compressed data decodes to more than 1024 MiB',
+      bytes: glb(tetraJson((j) => {
+        j.extensionsUsed = ['EXT_meshopt_compression'];
+        j.extensionsRequired = ['EXT_meshopt_compression'];
+        (j.bufferViews as Json[])[0].extensions = { EXT_meshopt_compression: { buffer: 0, byteLength: 48, byteStride: 4, count: 1_000_000_000, mode: 'ATTRIBUTES' } };
+      })),
+    },
+    {
+      file: 'draco_garbage.glb', about: 'a Draco primitive whose data is not Draco', message: 'the glTF data cannot be read',
+      bytes: glb(tetraJson((j) => {
+        j.extensionsUsed = ['KHR_draco_mesh_compression'];
+        j.extensionsRequired = ['KHR_draco_mesh_compression'];
+        primitive(j).extensions = { KHR_draco_mesh_compression: { bufferView: 0, attributes: { POSITION: 0 } } };
+      })),
     },
     {
       file: 'node_cycle.glb', about: 'node 0 and node 1 are each other\'s child', message: 'node 0 is its own ancestor (the node tree has a cycle)',

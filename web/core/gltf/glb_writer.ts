@@ -23,7 +23,10 @@ type Library = typeof import('@gltf-transform/core');
 const library = (): Promise<Library> => import('@gltf-transform/core');
 import type { ParsedMesh } from '../mesh_types';
 import { computeVertexNormals } from '../vertex_normals';
-import { basisSlopesAtKey } from '../animation/cage_curve';
+import { addWeightsAnimation } from './weights_animation';
+import { addAnimationToDocument, setPoseInDocument } from './document_export';
+import { compressDocument } from './gltf_compress';
+import { gltfIO } from './gltf_io';
 import { PROJECT_EXTRAS_KEY, projectToJson, type ProjectData } from './project_data';
 import { layoutForGltf, sourceOf, type GltfVertexLayout } from './vertex_layout';
 import type { BakedSamples } from './bake';
@@ -37,6 +40,13 @@ export interface AnimationGlbInput {
   project: ProjectData;
   /** When given, these samples are the morph targets (always spline), not the keys (bake.ts). */
   baked?: BakedSamples;
+  /**
+   * The document of the glTF file the mesh was read from (readGltfDocument): the export is
+   * that file plus the animation (document_export.ts). Without it, a new document.
+   */
+  source?: Document;
+  /** Quantized and meshopt-compressed (gltf_compress.ts). */
+  compressed?: boolean;
 }
 
 /** What an export produced. */
@@ -102,8 +112,9 @@ function buildMesh(gltf: Library, mesh: ParsedMesh, positions: ArrayLike<number>
   return { document, node, buffer, layout, vertices: n + layout.seamSource.length };
 }
 
-function write(gltf: Library, document: Document): Promise<Uint8Array> {
-  return new gltf.WebIO().writeBinary(document);
+async function write(_gltf: Library, document: Document, compressed = false): Promise<Uint8Array> {
+  if (compressed) await compressDocument(document);
+  return (await gltfIO({ meshoptEncoder: compressed })).writeBinary(document);
 }
 
 /**
@@ -111,10 +122,14 @@ function write(gltf: Library, document: Document): Promise<Uint8Array> {
  * @param mesh       the mesh as read (faces, UVs)
  * @param positions  3N deformed positions, source vertex order
  */
-export async function writePoseGlb(mesh: ParsedMesh, positions: ArrayLike<number>): Promise<GlbResult> {
+export async function writePoseGlb(mesh: ParsedMesh, positions: ArrayLike<number>, source?: Document, compressed = false): Promise<GlbResult> {
   const gltf = await library();
+  if (source && mesh.gltf) {
+    setPoseInDocument(source, mesh, positions);
+    return { bytes: await write(gltf, source, compressed), morphTargets: 0, vertices: mesh.gltf.fileVertexCount };
+  }
   const built = buildMesh(gltf, mesh, positions);
-  return { bytes: await write(gltf, built.document), morphTargets: 0, vertices: built.vertices };
+  return { bytes: await write(gltf, built.document, compressed), morphTargets: 0, vertices: built.vertices };
 }
 
 /**
@@ -132,6 +147,11 @@ export async function writeAnimationGlb(input: AnimationGlbInput): Promise<GlbRe
   const K = targetMeshes.length;
   const n = mesh.positions.length / 3;
   const gltf = await library();
+  if (input.source && mesh.gltf) {
+    const targetKind = baked ? 'sample' : 'key';
+    addAnimationToDocument({ document: input.source, mesh, targetMeshes, targetTimes, targetKind, settings, project, baked });
+    return { bytes: await write(gltf, input.source, input.compressed), morphTargets: K, vertices: mesh.gltf.fileVertexCount };
+  }
   const built = buildMesh(gltf, mesh, mesh.positions);
   const { document, node, buffer, layout } = built;
   const gltfMesh = node.getMesh()!;
@@ -152,38 +172,8 @@ export async function writeAnimationGlb(input: AnimationGlbInput): Promise<GlbRe
   gltfMesh.setWeights(new Array<number>(K).fill(0));
   gltfMesh.setExtras({ targetNames: targetTimes.map((t, k) => `${baked ? 'sample' : 'key'} ${k + 1} (${t.toFixed(3)} s)`) });
 
-  // Keyframes: the keys, plus holding frames at 0 and at the duration when the clip is longer.
-  const frames: { time: number; key: number; slopes: boolean }[] = [];
-  const f32 = Math.fround;
-  if (f32(targetTimes[0]) > 0) frames.push({ time: 0, key: 0, slopes: false });
-  targetTimes.forEach((time, k) => frames.push({ time, key: k, slopes: true }));
-  if (f32(settings.duration) > f32(targetTimes[K - 1])) frames.push({ time: settings.duration, key: K - 1, slopes: false });
-
-  const times = targetTimes;
-  const spline = settings.interpolation === 'spline' || baked !== undefined;
-  const perFrame = spline ? 3 * K : K;
-  const output = new Float32Array(frames.length * perFrame);
-  const slopes = new Float64Array(K);
-  frames.forEach((frame, f) => {
-    const o = f * perFrame;
-    if (!spline) { output[o + frame.key] = 1; return; }
-    // CUBICSPLINE element layout per keyframe: in-tangents, values, out-tangents.
-    if (baked && frame.slopes) {
-      const inS = baked.inSlopes[frame.key], outS = baked.outSlopes[frame.key];
-      for (let j = 0; j < K; j++) { output[o + j] = inS[j]; output[o + 2 * K + j] = outS[j]; }
-    } else {
-      if (frame.slopes) basisSlopesAtKey(times, K, frame.key, 'spline', slopes); else slopes.fill(0);
-      for (let j = 0; j < K; j++) { output[o + j] = slopes[j]; output[o + 2 * K + j] = slopes[j]; }
-    }
-    output[o + K + frame.key] = 1;
-  });
-  const sampler = document.createAnimationSampler()
-    .setInput(document.createAccessor().setType('SCALAR').setArray(Float32Array.from(frames, (f) => f.time)).setBuffer(buffer))
-    .setOutput(document.createAccessor().setType('SCALAR').setArray(output).setBuffer(buffer))
-    .setInterpolation(spline ? 'CUBICSPLINE' : 'LINEAR');
-  const channel = document.createAnimationChannel().setTargetNode(node).setTargetPath('weights').setSampler(sampler);
-  document.createAnimation('cage animation').addSampler(sampler).addChannel(channel);
+  addWeightsAnimation(document, buffer, [node], targetTimes, settings, baked);
 
   document.getRoot().setExtras({ [PROJECT_EXTRAS_KEY]: projectToJson(project, { vertexCount: n, seamSource: layout.seamSource }) });
-  return { bytes: await write(gltf, document), morphTargets: K, vertices: built.vertices };
+  return { bytes: await write(gltf, document, input.compressed), morphTargets: K, vertices: built.vertices };
 }

@@ -15,6 +15,7 @@ export type GltfJson = Record<string, unknown> & {
   scene?: unknown;
   animations?: Array<{ samplers?: Array<Record<string, unknown>>; channels?: Array<Record<string, unknown>> }>;
   extensionsRequired?: unknown;
+  extensionsUsed?: unknown;
   extras?: unknown;
 };
 
@@ -34,6 +35,20 @@ const CHUNK_BIN = 0x004e4942;
 const MODE_NAMES: Record<number, string> = { 0: 'points', 1: 'lines', 2: 'line loops', 3: 'line strips', 5: 'triangle strips', 6: 'triangle fans' };
 const COMPONENT_BYTES: Record<number, number> = { 5120: 1, 5121: 1, 5122: 2, 5123: 2, 5125: 4, 5126: 4 };
 const TYPE_SIZE: Record<string, number> = { SCALAR: 1, VEC2: 2, VEC3: 3, VEC4: 4, MAT2: 4, MAT3: 9, MAT4: 16 };
+
+/**
+ * Extensions a file may require and still open: the geometry ones the reader decodes
+ * (gltf_io.ts) and the material and texture ones that only change the look (the view shows
+ * what three.js shows of them; the export keeps them as read).
+ */
+const READABLE_REQUIRED = new Set<string>([
+  'EXT_meshopt_compression', 'KHR_draco_mesh_compression', 'KHR_mesh_quantization',
+  'KHR_texture_transform', 'KHR_texture_basisu', 'EXT_texture_webp', 'EXT_texture_avif',
+  'KHR_materials_unlit', 'KHR_materials_pbrSpecularGlossiness', 'KHR_materials_emissive_strength',
+  'KHR_materials_ior', 'KHR_materials_specular', 'KHR_materials_clearcoat', 'KHR_materials_sheen',
+  'KHR_materials_transmission', 'KHR_materials_volume', 'KHR_materials_iridescence', 'KHR_materials_anisotropy',
+  'KHR_materials_dispersion', 'KHR_materials_variants', 'KHR_lights_punctual',
+]);
 
 const isInt = (x: unknown): x is number => typeof x === 'number' && Number.isInteger(x) && x >= 0;
 
@@ -127,10 +142,11 @@ export function checkGltfStructure(name: string, { json, bin, binary }: GltfCont
     if (!Array.isArray(v)) refuse(`'${String(key)}' is not a list`);
     return v as T[];
   };
-  const required = json.extensionsRequired;
-  if (Array.isArray(required) && required.length > 0) {
-    refuse(`the file needs the extension${required.length > 1 ? 's' : ''} ${required.slice(0, 4).join(', ')}, which this app cannot read (compressed or extended meshes: export plain glTF)`);
+  const required = Array.isArray(json.extensionsRequired) ? (json.extensionsRequired as unknown[]).filter((e) => !READABLE_REQUIRED.has(e as string)) : [];
+  if (required.length > 0) {
+    refuse(`the file needs the extension${required.length > 1 ? 's' : ''} ${required.slice(0, 4).join(', ')}, which this app cannot read (export plain glTF, or one compressed with meshopt or Draco)`);
   }
+  const quantized = Array.isArray(json.extensionsUsed) && json.extensionsUsed.includes('KHR_mesh_quantization');
 
   const buffers = list<{ byteLength?: unknown; uri?: unknown }>('buffers');
   const bufferBytes = buffers.map((b, i) => {
@@ -206,7 +222,8 @@ export function checkGltfStructure(name: string, { json, bin, binary }: GltfCont
       const attributes = p.attributes as Record<string, unknown> | undefined;
       if (!attributes || attributes.POSITION === undefined) refuse(`${where} has no POSITION attribute`);
       const vertices = accessor(attributes!.POSITION, `${where} POSITION`, ['VEC3'], MAX_VERTICES);
-      if (accessors[attributes!.POSITION as number].componentType !== 5126) refuse(`${where} POSITION is not float`);
+      const positionType = accessors[attributes!.POSITION as number].componentType as number;
+      if (positionType !== 5126 && !(quantized && [5120, 5121, 5122, 5123].includes(positionType))) refuse(`${where} POSITION is not float (nor quantized with KHR_mesh_quantization)`);
       if (attributes!.TEXCOORD_0 !== undefined && accessor(attributes!.TEXCOORD_0, `${where} TEXCOORD_0`, ['VEC2'], MAX_VERTICES) !== vertices) {
         refuse(`${where} has ${vertices} positions but a different number of texture coordinates`);
       }
@@ -281,4 +298,28 @@ export function checkGltfStructure(name: string, { json, bin, binary }: GltfCont
       if (target?.node !== undefined && (!isInt(target.node) || target.node >= nodes.length)) refuse(`animation ${i} channel ${j} targets a node that does not exist`);
     });
   });
+}
+
+/** Largest decoded size of a compressed file's data the reader accepts (1 GiB). */
+const MAX_DECODED_BYTES = 1024 * 1024 * 1024;
+
+/**
+ * Bounds a compressed file before its data is decoded (the full checks then run on the decoded
+ * file, gltf_reader.ts): accessor counts within the app's limits, and meshopt views' decoded
+ * sizes within MAX_DECODED_BYTES, so a small file cannot make the decoders allocate without end.
+ */
+export function checkCompressedBounds(name: string, { json }: GltfContainer): void {
+  const refuse = (why: string): never => { throw new MeshFormatError(name, why); };
+  const accessors = Array.isArray(json.accessors) ? json.accessors : [];
+  accessors.forEach((a, i) => {
+    if (!isInt(a?.count) || (a.count as number) > 3 * MAX_FACES) refuse(`accessor ${i} has no valid count (or more than ${(3 * MAX_FACES).toLocaleString('en-US')} elements)`);
+  });
+  let decoded = 0;
+  for (const [i, v] of (Array.isArray(json.bufferViews) ? json.bufferViews : []).entries()) {
+    const meshopt = (v as { extensions?: Record<string, { byteLength?: unknown; count?: unknown; byteStride?: unknown }> }).extensions?.EXT_meshopt_compression;
+    if (!meshopt) continue;
+    if (!isInt(meshopt.byteLength) || !isInt(meshopt.count) || !isInt(meshopt.byteStride)) refuse(`buffer view ${i}'s meshopt data has no valid size`);
+    decoded += Math.max(meshopt.byteLength as number, (meshopt.count as number) * (meshopt.byteStride as number));
+    if (decoded > MAX_DECODED_BYTES) refuse(`the compressed data decodes to more than ${MAX_DECODED_BYTES / 2 ** 20} MiB`);
+  }
 }

@@ -1,14 +1,16 @@
 // Reads a glTF 2.0 file (.glb, or .gltf with embedded buffers) as one triangle mesh: every mesh
 // primitive of the default scene (the first scene when none is marked), with its node's world
-// transform applied, merged in traversal order. Triangle lists only; UVs (TEXCOORD_0) are kept
+// transform applied, merged in traversal order; `mesh.gltf.parts` says where each primitive's
+// vertices and triangles are in the merged mesh (the view's draw groups and the export use it). Triangle lists only; UVs (TEXCOORD_0) are kept
 // for export. A file exported by this app carries its project (project_data.ts): the cage, keys
 // and settings come back, and UV seam copies are merged back into the source vertices, so the
 // mesh is the one that was exported (positions as stored, float32).
 //
 // The file is checked first (gltf_checks.ts); only then does @gltf-transform/core read it.
 import type { Document, Node } from '@gltf-transform/core';
-import { MeshFormatError, type MeshReadLimits, type ObjRecords, type ParsedMesh } from '../mesh_types';
-import { checkGltfStructure, openGltfContainer } from './gltf_checks';
+import { MeshFormatError, type GltfPart, type MeshReadLimits, type ObjRecords, type ParsedMesh } from '../mesh_types';
+import { checkCompressedBounds, checkGltfStructure, openGltfContainer } from './gltf_checks';
+import { disposeCompression, gltfIO, needsOf } from './gltf_io';
 import { PROJECT_EXTRAS_KEY, ProjectFormatError, projectFromJson, type ProjectData } from './project_data';
 
 export interface GltfReadOptions extends MeshReadLimits {
@@ -27,18 +29,30 @@ export interface GltfRead {
   document: Document;
 }
 
-/** Parses, checks and loads the document (shared by the mesh reader and the CLI's player). */
+/**
+ * Parses, checks and loads the document (shared by the mesh reader, the page's export and the
+ * CLI's player). A compressed file (meshopt, Draco) is bounded, decoded, and checked as the
+ * plain file it decodes to; the document returned holds plain data (compression disposed).
+ */
 export async function readGltfDocument(name: string, bytes: Uint8Array): Promise<Document> {
   const container = openGltfContainer(name, bytes);
-  checkGltfStructure(name, container);
+  const needs = needsOf(container.json.extensionsUsed);
+  const compressed = needs.meshoptDecoder || needs.dracoDecoder;
+  if (compressed) checkCompressedBounds(name, container);
+  else checkGltfStructure(name, container);
   // Loaded on first use (its module takes ~50–90 ms to load): reading OBJ, PLY or OFF never needs it.
-  const { Logger, WebIO } = await import('@gltf-transform/core');
-  const io = new WebIO().setLogger(new Logger(Logger.Verbosity.SILENT));
+  const io = await gltfIO(needs);
+  let document: Document;
   try {
-    return container.binary ? await io.readBinary(container.bytes) : await io.readJSON({ json: container.json as never, resources: {} });
+    document = container.binary ? await io.readBinary(container.bytes) : await io.readJSON({ json: container.json as never, resources: {} });
   } catch (e) {
     throw new MeshFormatError(name, `the glTF data cannot be read (${e instanceof Error ? e.message.slice(0, 160) : String(e)})`);
   }
+  if (compressed) {
+    disposeCompression(document);
+    checkGltfStructure(name, openGltfContainer(name, await io.writeBinary(document)));
+  }
+  return document;
 }
 
 /**
@@ -62,6 +76,8 @@ export function meshFromDocument(name: string, document: Document, options: Gltf
   const indices: number[] = [];
   let withUv = true;
   let primitives = 0;
+  const parts: GltfPart[] = [];
+  const nodeList = root.listNodes(), meshList = root.listMeshes();
   const p = [0, 0, 0], uv = [0, 0], d = [0, 0, 0];
   scene!.traverse((node) => {
     const mesh = node.getMesh();
@@ -70,8 +86,12 @@ export function meshFromDocument(name: string, document: Document, options: Gltf
     // A mirroring transform flips the winding; swap two corners to keep the faces' orientation.
     const det = m[0] * (m[5] * m[10] - m[6] * m[9]) - m[4] * (m[1] * m[10] - m[2] * m[9]) + m[8] * (m[1] * m[6] - m[2] * m[5]);
     const weights = options.weights?.(node) ?? (node.getWeights().length ? node.getWeights() : mesh.getWeights());
-    for (const primitive of mesh.listPrimitives()) {
+    for (const [k, primitive] of mesh.listPrimitives().entries()) {
       primitives++;
+      parts.push({
+        node: nodeList.indexOf(node), mesh: meshList.indexOf(mesh), primitive: k, name: node.getName() || mesh.getName(),
+        firstVertex: positions.length / 3, vertexCount: primitive.getAttribute('POSITION')!.getCount(), firstTriangle: indices.length / 3, triangleCount: 0,
+      });
       const position = primitive.getAttribute('POSITION')!;
       const count = position.getCount();
       const first = positions.length / 3;
@@ -103,6 +123,7 @@ export function meshFromDocument(name: string, document: Document, options: Gltf
         if (det < 0) indices.push(first + a, first + e, first + b);
         else indices.push(first + a, first + b, first + e);
       }
+      parts[parts.length - 1].triangleCount = indices.length / 3 - parts[parts.length - 1].firstTriangle;
     }
   });
   if (primitives === 0) refuse('the default scene has no mesh');
@@ -138,6 +159,7 @@ export function meshFromDocument(name: string, document: Document, options: Gltf
     positions: Float64Array.from(positions.slice(0, 3 * vertexCount)),
     triangles,
     polygonCount: triangles.length / 3,
+    gltf: { parts, fileVertexCount: positions.length / 3, seam: seamSource.length ? { vertexCount, seamSource } : undefined },
   };
   if (withUv && uvs.length > 0) mesh.obj = uvRecords(uvs, indices, triangles);
   return { mesh, project, document };

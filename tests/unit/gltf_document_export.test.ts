@@ -1,0 +1,237 @@
+// Export into the user's own glTF (document_export.ts) and the compressed export, checked against
+// independent parties: gltf-transform reading the file back (materials, images byte for byte,
+// nodes, camera, COLOR_0), the Khronos validator, and three.js's GLTFLoader + AnimationMixer
+// playing it against the app's curve (W · curve(t), from the wasm MVC weights).
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import validator from 'gltf-validator';
+import { AnimationMixer, LoopOnce, Vector3, type BufferAttribute, type Mesh } from 'three';
+import { GLTFLoader, type GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { NodeIO, type Document } from '@gltf-transform/core';
+import { ALL_EXTENSIONS, EXTMeshoptCompression, KHRDracoMeshCompression } from '@gltf-transform/extensions';
+import { draco, meshopt, quantize } from '@gltf-transform/functions';
+import { MeshoptDecoder, MeshoptEncoder } from 'meshoptimizer';
+import draco3d from 'draco3dgltf';
+import { writeAnimationGlb, writePoseGlb } from '../../web/core/gltf/glb_writer';
+import { readGltf, readGltfDocument } from '../../web/core/gltf/gltf_reader';
+import { parseObj } from '../../web/core/obj_parser';
+import { computeWeights } from '../../web/core/mvc';
+import { Interpolator } from '../../web/core/interpolator';
+import { KeyTrack, type AnimationSettings } from '../../web/core/animation/key_track';
+import { CurveEvaluator } from '../../web/core/animation/cage_curve';
+import type { ParsedMesh } from '../../web/core/mesh_types';
+import type { ProjectData } from '../../web/core/gltf/project_data';
+import { fixturePath, loadCoreForTests } from './support/load_core';
+import { rotateBeyond } from './support/animation_fixture';
+import { TEXTURE_PNG, texturedGlb } from '../support/textured_asset';
+
+async function io(): Promise<NodeIO> {
+  await MeshoptDecoder.ready;
+  await MeshoptEncoder.ready;
+  return new NodeIO().registerExtensions(ALL_EXTENSIONS).registerDependencies({
+    'meshopt.decoder': MeshoptDecoder, 'meshopt.encoder': MeshoptEncoder,
+    'draco3d.decoder': await draco3d.createDecoderModule(), 'draco3d.encoder': await draco3d.createEncoderModule(),
+  });
+}
+
+/** An axis-aligned box cage 1.3× the mesh's box (8 vertices, 12 outward triangles). */
+function boxCage(positions: Float64Array): { positions: Float64Array; triangles: Int32Array } {
+  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < positions.length; i++) { lo[i % 3] = Math.min(lo[i % 3], positions[i]); hi[i % 3] = Math.max(hi[i % 3], positions[i]); }
+  const c = lo.map((l, i) => (l + hi[i]) / 2), h = lo.map((l, i) => 0.65 * (hi[i] - l));
+  const p: number[] = [];
+  for (let i = 0; i < 8; i++) p.push(c[0] + (i & 1 ? h[0] : -h[0]), c[1] + (i & 2 ? h[1] : -h[1]), c[2] + (i & 4 ? h[2] : -h[2]));
+  const t = [0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4, 2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5];
+  return { positions: new Float64Array(p), triangles: new Int32Array(t) };
+}
+
+/** Keys on a box cage and the app's mesh at any time (W · curve(t)). */
+async function animate(mesh: ParsedMesh, keys: number) {
+  const core = await loadCoreForTests();
+  const cage = boxCage(mesh.positions);
+  const settings: AnimationSettings = { duration: 4, fps: 30, loop: true, interpolation: 'spline' };
+  const track = new KeyTrack(cage.positions);
+  for (let k = 0; k < keys; k++) track.add(0.3 + (3.4 * k) / Math.max(1, keys - 1), rotateBeyond(cage.positions, 0.5, 25 - 12 * k, k % 3), [1, 1 + 0.1 * k, 1], settings.duration);
+  const interpolator = new Interpolator(core, mesh.positions, cage.positions);
+  interpolator.setWeightColumns(0, computeWeights(core, mesh.positions, cage.positions, cage.triangles), mesh.positions.length / 3);
+  const keyMeshes = track.displayed.map((d) => interpolator.full(d).slice());
+  const project: ProjectData = { coordinates: 'mvc', cage, settings, keys: track.snapshot() };
+  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < mesh.positions.length; i++) { lo[i % 3] = Math.min(lo[i % 3], mesh.positions[i]); hi[i % 3] = Math.max(hi[i % 3], mesh.positions[i]); }
+  const curve = new CurveEvaluator();
+  const display = new Float64Array(cage.positions.length);
+  return {
+    keyMeshes, project, settings,
+    diagonal: Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]),
+    appMesh(t: number): Float32Array {
+      curve.evaluate(track.times, track.displayed, settings.interpolation, t, display);
+      return interpolator.full(display).slice();
+    },
+  };
+}
+
+// GLTFLoader reads images through `self.URL` (a page or worker global); in Node the texture
+// then fails to decode (no image decoder) and the loader goes on without it, as it does in a
+// browser for a broken image: the geometry and animation are what these tests play.
+(globalThis as { self?: unknown }).self ??= globalThis;
+
+function parseWithThree(bytes: Uint8Array): Promise<GLTF> {
+  const buffer = bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer;
+  const loader = new GLTFLoader().setMeshoptDecoder(MeshoptDecoder);
+  return new Promise((resolve, reject) => loader.parse(buffer, '', resolve, reject));
+}
+
+/**
+ * three.js's player: at time t, every mesh's morphed positions in world space, placed in the
+ * merged order by its (mesh, primitive) association and the reader's parts.
+ */
+async function threePlayer(bytes: Uint8Array, mesh: ParsedMesh) {
+  const gltf = await parseWithThree(bytes);
+  const mixer = new AnimationMixer(gltf.scene);
+  const action = mixer.clipAction(gltf.animations.find((a) => a.name === 'cage animation')!);
+  action.setLoop(LoopOnce, 1);
+  action.clampWhenFinished = true;
+  action.play();
+  const meshes: Array<{ object: Mesh; first: number }> = [];
+  gltf.scene.traverse((o) => {
+    if (!(o as Mesh).isMesh) return;
+    const a = gltf.parser.associations.get(o) as { meshes?: number; primitives?: number } | undefined;
+    const part = mesh.gltf!.parts.find((p) => p.mesh === a?.meshes && p.primitive === a?.primitives);
+    if (part) meshes.push({ object: o as Mesh, first: part.firstVertex });
+  });
+  expect(meshes).toHaveLength(mesh.gltf!.parts.length);
+  return (t: number): Float64Array => {
+    mixer.setTime(t);
+    gltf.scene.updateMatrixWorld(true);
+    const out = new Float64Array(mesh.positions.length);
+    const v = new Vector3();
+    for (const { object, first } of meshes) {
+      const position = object.geometry.getAttribute('position') as BufferAttribute;
+      const targets = (object.geometry.morphAttributes.position ?? []) as BufferAttribute[];
+      const influences = object.morphTargetInfluences ?? [];
+      for (let i = 0; i < position.count; i++) {
+        v.fromBufferAttribute(position, i);
+        for (let j = 0; j < targets.length; j++) {
+          v.x += influences[j] * targets[j].getX(i); v.y += influences[j] * targets[j].getY(i); v.z += influences[j] * targets[j].getZ(i);
+        }
+        v.applyMatrix4(object.matrixWorld);
+        out.set([v.x, v.y, v.z], 3 * (first + i));
+      }
+    }
+    return out;
+  };
+}
+
+function maxDiff(a: ArrayLike<number>, b: ArrayLike<number>): number {
+  expect(a.length).toBe(b.length);
+  let worst = 0;
+  for (let i = 0; i < a.length; i++) worst = Math.max(worst, Math.abs(a[i] - b[i]));
+  return worst;
+}
+
+async function validate(bytes: Uint8Array) {
+  const report = await validator.validateBytes(bytes, { maxIssues: 50 });
+  return report.issues as { numErrors: number; messages: Array<{ code: string; message: string; severity: number; pointer?: string }> };
+}
+
+/** Plays `bytes` at five times against the app's curve; returns the worst error over the diagonal. */
+async function playError(bytes: Uint8Array, mesh: ParsedMesh, anim: Awaited<ReturnType<typeof animate>>): Promise<number> {
+  const play = await threePlayer(bytes, mesh);
+  let worst = 0;
+  for (const t of [0, 0.7, 1.9, 2.6, 4]) worst = Math.max(worst, maxDiff(play(t), anim.appMesh(t)) / anim.diagonal);
+  return worst;
+}
+
+describe('export into the opened glTF', () => {
+  it('keeps materials, the image byte for byte, nodes, camera and COLOR_0; both primitives get the targets; valid; three.js plays it within 1e-4', async () => {
+    const input = await texturedGlb();
+    const { mesh } = await readGltf('asset.glb', input);
+    expect(mesh.gltf!.parts.map((p) => [p.mesh, p.primitive, p.firstVertex, p.vertexCount])).toEqual([[0, 0, 0, 150], [0, 1, 150, 150]]);
+    const anim = await animate(mesh, 3);
+    const result = await writeAnimationGlb({ mesh, keyMeshes: anim.keyMeshes, project: anim.project, source: await readGltfDocument('asset.glb', input) });
+    const issues = await validate(result.bytes);
+    expect(issues.messages.filter((m) => m.severity === 0)).toEqual([]);
+    expect(issues.numErrors).toBe(0);
+
+    const doc: Document = await (await io()).readBinary(result.bytes);
+    const root = doc.getRoot();
+    expect(root.listMaterials().map((m) => m.getName())).toEqual(['textured', 'magenta']);
+    expect(root.listMaterials()[1].getBaseColorFactor()).toEqual([1, 0, 1, 1]);
+    expect(root.listTextures()).toHaveLength(1);
+    expect(Buffer.from(root.listTextures()[0].getImage()!).equals(Buffer.from(TEXTURE_PNG))).toBe(true);
+    expect(root.listNodes().map((n) => [n.getName(), n.listChildren().map((c) => c.getName())])).toEqual([['child', []], ['camera node', []], ['root', ['child']]]);
+    expect(root.listNodes()[2].getRotation()[1]).toBeCloseTo(Math.sin(Math.PI / 12), 7);
+    expect(root.listCameras().map((c) => [c.getName(), c.getYFov()])).toEqual([['camera', Math.fround(0.8)].map((x) => (typeof x === 'number' ? expect.closeTo(x, 6) : x))]);
+    const primitives = root.listMeshes()[0].listPrimitives();
+    expect(primitives[0].getAttribute('COLOR_0')!.getCount()).toBe(150);
+    expect(primitives[0].getMaterial()!.getName()).toBe('textured');
+    expect(primitives.map((p) => p.listTargets().length)).toEqual([3, 3]);
+    expect(root.listMeshes()[0].getExtras()).toEqual({ targetNames: ['key 1 (0.300 s)', 'key 2 (2.000 s)', 'key 3 (3.700 s)'] });
+    expect(Object.keys(root.getExtras())).toContain('cagedeform');
+
+    const error = await playError(result.bytes, mesh, anim);
+    console.log(`textured two-part GLB in three.js vs W·curve(t) at 5 times: ${error.toExponential(2)} of the diagonal`);
+    expect(error).toBeLessThan(1e-4);
+
+    // The file opens again as the same mesh with its project, and a second export replaces the targets.
+    const again = await readGltf('again.glb', result.bytes);
+    expect(Array.from(again.mesh.positions)).toEqual(Array.from(mesh.positions));
+    expect(again.project!.keys).toHaveLength(3);
+    const second = await writeAnimationGlb({ mesh: again.mesh, keyMeshes: anim.keyMeshes.slice(0, 2), project: { ...anim.project, keys: anim.project.keys.slice(0, 2) }, source: await readGltfDocument('again.glb', result.bytes) });
+    const secondDoc = await (await io()).readBinary(second.bytes);
+    expect(secondDoc.getRoot().listMeshes()[0].listPrimitives().map((p) => p.listTargets().length)).toEqual([2, 2]);
+    expect(secondDoc.getRoot().listAnimations()).toHaveLength(1);
+    expect((await validate(second.bytes)).numErrors).toBe(0);
+  });
+
+  it('the pose export writes the deformed positions into the same primitives', async () => {
+    const input = await texturedGlb();
+    const { mesh } = await readGltf('asset.glb', input);
+    const anim = await animate(mesh, 2);
+    const pose = anim.appMesh(1.3);
+    const { bytes } = await writePoseGlb(mesh, pose, await readGltfDocument('asset.glb', input));
+    expect((await validate(bytes)).numErrors).toBe(0);
+    const back = await readGltf('pose.glb', bytes);
+    expect(maxDiff(back.mesh.positions, pose) / anim.diagonal).toBeLessThan(1e-6);
+    expect(back.mesh.gltf!.parts).toEqual(mesh.gltf!.parts);
+  });
+});
+
+describe('compressed glTF in and out', () => {
+  it('meshopt- and Draco-compressed inputs open as the same mesh', async () => {
+    const plain = await texturedGlb();
+    const { mesh } = await readGltf('asset.glb', plain);
+    const codecs = await io();
+    for (const [label, transform] of [['meshopt', meshopt({ encoder: MeshoptEncoder })], ['draco', draco()]] as const) {
+      const doc = await codecs.readBinary(plain);
+      await doc.transform(...(label === 'meshopt' ? [quantize(), transform] : [transform]));
+      const bytes = await codecs.writeBinary(doc);
+      const used = doc.getRoot().listExtensionsUsed().map((e) => e.extensionName);
+      expect(used).toContain(label === 'meshopt' ? EXTMeshoptCompression.EXTENSION_NAME : KHRDracoMeshCompression.EXTENSION_NAME);
+      const read = await readGltf(`${label}.glb`, bytes);
+      // The encoders may reorder vertices and triangles: compare the sorted triangle corners.
+      const corners = (m: ParsedMesh) => Array.from(m.triangles, (v) => [m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2]])
+        .sort((a, b) => a[0] - b[0] || a[1] - b[1] || a[2] - b[2]).flat();
+      const error = maxDiff(corners(read.mesh), corners(mesh));
+      console.log(`${label} input (${bytes.length} bytes, plain ${plain.length}): ${read.mesh.triangles.length / 3} triangles, position error ${error.toExponential(2)}`);
+      expect(read.mesh.triangles.length).toBe(mesh.triangles.length);
+      expect(error).toBeLessThan(1e-3); // 14-bit quantization (meshopt) or Draco's 14 bits, over a box 2.5 wide
+    }
+  });
+
+  it('on man with 5 keys the compressed export is at least 3× smaller and plays within 1e-4 of the diagonal', async () => {
+    // man.obj through a plain GLB, so the mesh has the glTF layout the player maps by.
+    const obj = parseObj('man.obj', readFileSync(fixturePath('man.obj')));
+    const plainMan = await writePoseGlb(obj, obj.positions);
+    const { mesh } = await readGltf('man.glb', plainMan.bytes);
+    const anim = await animate(mesh, 5);
+    const make = async (compressed: boolean) => (await writeAnimationGlb({ mesh, keyMeshes: anim.keyMeshes, project: anim.project, source: await readGltfDocument('man.glb', plainMan.bytes), compressed })).bytes;
+    const plain = await make(false), small = await make(true);
+    expect((await validate(small)).numErrors).toBe(0);
+    const ratio = plain.length / small.length;
+    const plainError = await playError(plain, mesh, anim), error = await playError(small, mesh, anim);
+    console.log(`man, 5 keys: plain ${plain.length} bytes, compressed ${small.length} bytes (${ratio.toFixed(2)}× smaller); plays within ${plainError.toExponential(2)} / ${error.toExponential(2)} of the diagonal`);
+    expect(ratio).toBeGreaterThanOrEqual(3);
+    expect(error).toBeLessThan(1e-4);
+  }, 120_000);
+});
