@@ -11,7 +11,8 @@ const isolation = {
  * The built page's Content-Security-Policy: only its own scripts and workers run (no inline
  * script, no eval; 'wasm-unsafe-eval' only lets the core's WebAssembly compile), nothing is
  * framed, posted or rebased. lil-gui injects a <style> element with a data: font; share links
- * may name a mesh URL fetched over http(s); exports are blob: downloads.
+ * may name a mesh URL fetched over http(s); exports are blob: downloads; three.js's GLTFLoader
+ * fetches a file's embedded images through blob: URLs it makes.
  */
 export const CONTENT_SECURITY_POLICY = [
   "default-src 'self'",
@@ -20,7 +21,7 @@ export const CONTENT_SECURITY_POLICY = [
   "style-src 'self' 'unsafe-inline'",
   "font-src 'self' data:",
   "img-src 'self' data: blob:",
-  "connect-src 'self' https: http:",
+  "connect-src 'self' blob: https: http:",
   "object-src 'none'",
   "base-uri 'none'",
   "form-action 'none'",

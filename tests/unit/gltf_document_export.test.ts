@@ -5,8 +5,6 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import validator from 'gltf-validator';
-import { AnimationMixer, LoopOnce, Vector3, type BufferAttribute, type Mesh } from 'three';
-import { GLTFLoader, type GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { NodeIO, type Document } from '@gltf-transform/core';
 import { ALL_EXTENSIONS, EXTMeshoptCompression, KHRDracoMeshCompression } from '@gltf-transform/extensions';
 import { draco, meshopt, quantize } from '@gltf-transform/functions';
@@ -24,6 +22,7 @@ import type { ProjectData } from '../../web/core/gltf/project_data';
 import { fixturePath, loadCoreForTests } from './support/load_core';
 import { rotateBeyond } from './support/animation_fixture';
 import { TEXTURE_PNG, texturedGlb } from '../support/textured_asset';
+import { threePlayer } from '../support/gltf_playback';
 
 async function io(): Promise<NodeIO> {
   await MeshoptDecoder.ready;
@@ -53,7 +52,7 @@ async function animate(mesh: ParsedMesh, keys: number) {
   const track = new KeyTrack(cage.positions);
   for (let k = 0; k < keys; k++) track.add(0.3 + (3.4 * k) / Math.max(1, keys - 1), rotateBeyond(cage.positions, 0.5, 25 - 12 * k, k % 3), [1, 1 + 0.1 * k, 1], settings.duration);
   const interpolator = new Interpolator(core, mesh.positions, cage.positions);
-  interpolator.setWeightColumns(0, computeWeights(core, mesh.positions, cage.positions, cage.triangles), mesh.positions.length / 3);
+  interpolator.setCoordinateColumns(0, computeWeights(core, mesh.positions, cage.positions, cage.triangles), mesh.positions.length / 3);
   const keyMeshes = track.displayed.map((d) => interpolator.full(d).slice());
   const project: ProjectData = { coordinates: 'mvc', cage, settings, keys: track.snapshot() };
   const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
@@ -67,58 +66,6 @@ async function animate(mesh: ParsedMesh, keys: number) {
       curve.evaluate(track.times, track.displayed, settings.interpolation, t, display);
       return interpolator.full(display).slice();
     },
-  };
-}
-
-// GLTFLoader reads images through `self.URL` (a page or worker global); in Node the texture
-// then fails to decode (no image decoder) and the loader goes on without it, as it does in a
-// browser for a broken image: the geometry and animation are what these tests play.
-(globalThis as { self?: unknown }).self ??= globalThis;
-
-function parseWithThree(bytes: Uint8Array): Promise<GLTF> {
-  const buffer = bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer;
-  const loader = new GLTFLoader().setMeshoptDecoder(MeshoptDecoder);
-  return new Promise((resolve, reject) => loader.parse(buffer, '', resolve, reject));
-}
-
-/**
- * three.js's player: at time t, every mesh's morphed positions in world space, placed in the
- * merged order by its (mesh, primitive) association and the reader's parts.
- */
-async function threePlayer(bytes: Uint8Array, mesh: ParsedMesh) {
-  const gltf = await parseWithThree(bytes);
-  const mixer = new AnimationMixer(gltf.scene);
-  const action = mixer.clipAction(gltf.animations.find((a) => a.name === 'cage animation')!);
-  action.setLoop(LoopOnce, 1);
-  action.clampWhenFinished = true;
-  action.play();
-  const meshes: Array<{ object: Mesh; first: number }> = [];
-  gltf.scene.traverse((o) => {
-    if (!(o as Mesh).isMesh) return;
-    const a = gltf.parser.associations.get(o) as { meshes?: number; primitives?: number } | undefined;
-    const part = mesh.gltf!.parts.find((p) => p.mesh === a?.meshes && p.primitive === a?.primitives);
-    if (part) meshes.push({ object: o as Mesh, first: part.firstVertex });
-  });
-  expect(meshes).toHaveLength(mesh.gltf!.parts.length);
-  return (t: number): Float64Array => {
-    mixer.setTime(t);
-    gltf.scene.updateMatrixWorld(true);
-    const out = new Float64Array(mesh.positions.length);
-    const v = new Vector3();
-    for (const { object, first } of meshes) {
-      const position = object.geometry.getAttribute('position') as BufferAttribute;
-      const targets = (object.geometry.morphAttributes.position ?? []) as BufferAttribute[];
-      const influences = object.morphTargetInfluences ?? [];
-      for (let i = 0; i < position.count; i++) {
-        v.fromBufferAttribute(position, i);
-        for (let j = 0; j < targets.length; j++) {
-          v.x += influences[j] * targets[j].getX(i); v.y += influences[j] * targets[j].getY(i); v.z += influences[j] * targets[j].getZ(i);
-        }
-        v.applyMatrix4(object.matrixWorld);
-        out.set([v.x, v.y, v.z], 3 * (first + i));
-      }
-    }
-    return out;
   };
 }
 
@@ -136,9 +83,9 @@ async function validate(bytes: Uint8Array) {
 
 /** Plays `bytes` at five times against the app's curve; returns the worst error over the diagonal. */
 async function playError(bytes: Uint8Array, mesh: ParsedMesh, anim: Awaited<ReturnType<typeof animate>>): Promise<number> {
-  const play = await threePlayer(bytes, mesh);
+  const player = await threePlayer(bytes, mesh.gltf!, mesh.positions.length / 3);
   let worst = 0;
-  for (const t of [0, 0.7, 1.9, 2.6, 4]) worst = Math.max(worst, maxDiff(play(t), anim.appMesh(t)) / anim.diagonal);
+  for (const t of [0, 0.7, 1.9, 2.6, 4]) worst = Math.max(worst, maxDiff(player.at(t), anim.appMesh(t)) / anim.diagonal);
   return worst;
 }
 

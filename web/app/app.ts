@@ -199,6 +199,7 @@ export class App {
       coordinatesChanged: (kind) => void this.opening.setCoordinates(kind),
       weightStoreChanged: (weightStore) => void this.opening.setWeightStore(weightStore),
       influenceVisibility: (on) => this.display.setInfluenceVisible(on),
+      uvCheckerVisibility: (on) => this.display.setUvCheckerVisible(on),
     });
   }
 
@@ -252,6 +253,7 @@ export class App {
       void this.saver.flush(); // the edits of what is replaced go to its session
       this.viewer.scene.remove(previous.meshView.object, previous.cageView.object);
       disposeScene(previous);
+      if (previous.mesh !== scene.mesh) previous.mesh.look?.dispose(); // its textures (three.js uploads them again if shown again)
     }
     this.scene = scene;
     this.panel.showCoordinates(scene.kind);

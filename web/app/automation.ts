@@ -74,7 +74,7 @@ export interface CageAppHook {
    */
   memory(): { current: MemoryFootprint; peak: MemoryFootprint | null };
   /** The bytes Export animation (GLB) / Export pose (GLB) save. */
-  exportGlb(kind: 'animation' | 'pose'): Promise<Uint8Array>;
+  exportGlb(kind: 'animation' | 'pose' | 'compressed'): Promise<Uint8Array>;
   /** Writes the tab's session now; resolves once the write succeeded or failed (persistence.ts). */
   saved(): Promise<{ failing: boolean; sessionId: string | null }>;
 }

@@ -14,6 +14,7 @@ import type { MessageBanner } from './message_banner';
 import type { StatusLine } from './status_line';
 import type { Task } from './task_runner';
 import { sampleById, type Sample } from './samples';
+import { lookFor, type MeshLook } from './mesh_look';
 
 export class DocumentLoader {
   constructor(
@@ -28,7 +29,8 @@ export class DocumentLoader {
     const [meshBytes, cageBytes] = await Promise.all([fetchBytes(sample.mesh), fetchBytes(sample.cage)]);
     const mesh = await this.parse(fileName(sample.mesh), meshBytes, task);
     const cageMesh = await this.parse(fileName(sample.cage), cageBytes, task);
-    return { mesh: { mesh, origin: { kind: 'sample', id: sample.id } }, cage: await this.prepareCage(cageMesh, 'sample', task) };
+    const look = await this.look(fileName(sample.mesh), meshBytes, mesh);
+    return { mesh: { mesh, origin: { kind: 'sample', id: sample.id }, look }, cage: await this.prepareCage(cageMesh, 'sample', task) };
   }
 
   /**
@@ -41,7 +43,7 @@ export class DocumentLoader {
     const whole = bytes.byteOffset === 0 && bytes.byteLength === bytes.buffer.byteLength && bytes.buffer instanceof ArrayBuffer;
     const kept = options.handedOver && whole ? bytes : bytes.slice();
     this.rememberFile(kept); // what the document keeps: no more memory while it is shown
-    return { mesh, origin: { kind: 'file', bytes: kept.buffer as ArrayBuffer } };
+    return { mesh, origin: { kind: 'file', bytes: kept.buffer as ArrayBuffer }, look: await this.look(name, kept, mesh) };
   }
 
   /** A user's cage file: checked (closed, manifold) and oriented outward. */
@@ -73,13 +75,17 @@ export class DocumentLoader {
     if (ref.kind === 'sample') {
       const sample = sampleById(ref.id);
       if (!sample) throw new Error(`${namedBy} names a sample "${ref.id}" that this version does not have.`);
-      return { mesh: await this.parse(fileName(sample.mesh), await fetchBytes(sample.mesh), task), origin: { kind: 'sample', id: sample.id } };
+      const bytes = await fetchBytes(sample.mesh);
+      const mesh = await this.parse(fileName(sample.mesh), bytes, task);
+      return { mesh, origin: { kind: 'sample', id: sample.id }, look: await this.look(fileName(sample.mesh), bytes, mesh) };
     }
     if (ref.kind === 'url') {
       this.status.progress('Fetching ' + ref.url);
       const bytes = await fetchLimited(ref.url, MAX_MESH_FILE_BYTES);
       const name = decodeURIComponent(new URL(ref.url).pathname.split('/').pop() || 'mesh.obj');
-      return { mesh: await this.parse(name, bytes, task), origin: { kind: 'url', url: ref.url } };
+      const mesh = await this.parse(name, bytes, task);
+      const urlBytes = mesh.gltf ? (bytes.slice().buffer as ArrayBuffer) : undefined;
+      return { mesh, origin: { kind: 'url', url: ref.url }, look: await this.look(name, bytes, mesh), urlBytes };
     }
     return this.meshFile(ref.name, await this.askForFile(ref.name, ref.sha256, 'mesh', task), task);
   }
@@ -110,6 +116,13 @@ export class DocumentLoader {
     task.check();
     this.status.done(`cage generated: ${result.triangles.length / 3} faces`, performance.now() - start);
     return { name: 'generated cage', positions: result.positions, triangles: result.triangles, source: 'generated', settings, timings: result.timings };
+  }
+
+  /** The mesh's look (mesh_look.ts); what it cannot show is named in one warning. */
+  private async look(name: string, bytes: Uint8Array, mesh: ParsedMesh): Promise<MeshLook | undefined> {
+    const look = await lookFor(name, bytes, mesh);
+    if (look?.notes.length) this.banner.warning(`${name} opened, but not all of it can be shown: ${look.notes.join('; ')}.`);
+    return look ?? undefined;
   }
 
   private async parse(name: string, bytes: Uint8Array, task: Task): Promise<ParsedMesh> {

@@ -7,6 +7,7 @@ import type { PoseSnapshot } from './cage_pose';
 import type { CoordinateKind } from '../core/coordinate_kind';
 import type { WeightStoreChoice } from '../core/weight_store';
 import type { AnimationState } from './animation/animator';
+import type { MeshLook } from './mesh_look';
 
 export type MeshOrigin =
   | { kind: 'sample'; id: string }
@@ -17,6 +18,17 @@ export type MeshOrigin =
 export interface MeshDocument {
   mesh: ParsedMesh;
   origin: MeshOrigin;
+  /** How it looks (materials, textures, colours; mesh_look.ts); none: plain. */
+  look?: MeshLook;
+  /** A URL's glTF bytes (a file's are its origin's): the export starts from them. */
+  urlBytes?: ArrayBuffer;
+}
+
+/** The bytes of the glTF file the mesh was read from, when it was one. */
+export function gltfSourceBytes(doc: MeshDocument): Uint8Array | null {
+  if (!doc.mesh.gltf) return null;
+  const bytes = doc.origin.kind === 'file' ? doc.origin.bytes : doc.urlBytes;
+  return bytes ? new Uint8Array(bytes) : null;
 }
 
 export type CageSource = 'sample' | 'file' | 'generated';

@@ -7,14 +7,24 @@ import type { Animator } from './animation/animator';
 import { bakeSamplesAsync, type BakedSamples, type BakePacing } from '../core/gltf/bake';
 import type { AnimationSettings } from '../core/animation/key_track';
 import { derivedName, downloadText } from './download';
+import { readGltfDocument } from '../core/gltf/gltf_reader';
+import type { Document } from '@gltf-transform/core';
+import { gltfSourceBytes } from './documents';
 
 export type ExportKind = 'mesh' | 'cage';
-export type GlbKind = 'animation' | 'pose';
+export type GlbKind = 'animation' | 'pose' | 'compressed';
 
-/** The deformed mesh shown, alone, as GLB. */
+/** The opened glTF file's document, read again (the export starts from it), or undefined for other formats. */
+async function sourceDocument(scene: Scene): Promise<Document | undefined> {
+  const bytes = gltfSourceBytes(scene.mesh);
+  return bytes ? readGltfDocument(scene.mesh.mesh.name, bytes) : undefined;
+}
+
+/** The deformed mesh shown as GLB: the opened glTF with the deformed positions, or the mesh alone. */
 export async function exportPoseGlb(scene: Scene): Promise<Uint8Array> {
   scene.deformer.flush();
-  return (await writePoseGlb(scene.mesh.mesh, scene.meshView.current)).bytes;
+  const positions = scene.meshView.current.slice();
+  return (await writePoseGlb(scene.mesh.mesh, positions, await sourceDocument(scene))).bytes;
 }
 
 /**
@@ -23,7 +33,7 @@ export async function exportPoseGlb(scene: Scene): Promise<Uint8Array> {
  * all as they were when the export started. A Green bake runs in slices (`pacing`: progress,
  * cancel), leaving the page responsive.
  */
-export async function exportAnimationGlb(scene: Scene, animator: Animator, report?: AnimationExportReport, pacing: BakePacing = {}): Promise<Uint8Array> {
+export async function exportAnimationGlb(scene: Scene, animator: Animator, report?: AnimationExportReport, pacing: BakePacing = {}, compressed = false): Promise<Uint8Array> {
   const state = animator.state();
   if (state.keys.length === 0) throw new Error('the animation has no keys yet: press K (or + Key) to store poses first');
   scene.deformer.flush();
@@ -31,25 +41,38 @@ export async function exportAnimationGlb(scene: Scene, animator: Animator, repor
   scene.deformer.invalidate(); // the interpolator's output is the shown pose's again on the next frame
   // MVC is linear in the cage, so the keys are exact morph targets; Green is not: baked samples.
   const baked = LINEAR_IN_CAGE[scene.kind] ? undefined : await bakeScene(scene, animator.frozenCurve(), state.settings, pacing, state.keys.map((k) => k.time));
-  const result = await writeAnimationGlb({
+  const write = async (compress: boolean) => writeAnimationGlb({
     mesh: scene.mesh.mesh,
     keyMeshes,
     project: { coordinates: scene.kind, cage: { positions: scene.cage.positions, triangles: scene.cage.triangles }, settings: state.settings, keys: state.keys },
     baked,
+    source: await sourceDocument(scene),
+    compressed: compress,
   });
-  if (report) { report.morphTargets = result.morphTargets; report.baked = baked !== undefined; report.keys = state.keys.length; }
+  const result = await write(compressed);
+  // The compressed file's note gives the uncompressed size beside it.
+  const plain = compressed ? await write(false) : result;
+  if (report) {
+    report.morphTargets = result.morphTargets; report.baked = baked !== undefined; report.keys = state.keys.length;
+    if (compressed) report.uncompressedBytes = plain.bytes.length;
+  }
   return result.bytes;
 }
 
 /** What an animation export held, for the message the page shows. */
-export interface AnimationExportReport { morphTargets?: number; baked?: boolean; keys?: number }
+export interface AnimationExportReport { morphTargets?: number; baked?: boolean; keys?: number; uncompressedBytes?: number }
 
 /** Files above this size get a warning that says why they are large. */
 export const LARGE_EXPORT_BYTES = 16 * 1024 * 1024;
 
 /** The note after an export: its size and, for a large baked file, why and what would be smaller. */
 export function exportMessage(name: string, bytes: number, report: AnimationExportReport): { text: string; warn: boolean } {
-  const size = bytes >= 1024 * 1024 ? `${(bytes / (1024 * 1024)).toFixed(1)} MiB` : `${(bytes / 1024).toFixed(0)} KiB`;
+  const sized = (b: number) => (b >= 1024 * 1024 ? `${(b / (1024 * 1024)).toFixed(1)} MiB` : `${(b / 1024).toFixed(0)} KiB`);
+  const size = sized(bytes);
+  if (report.uncompressedBytes) {
+    const ratio = report.uncompressedBytes / bytes;
+    return { text: `${name}: ${size} compressed (quantized + meshopt), ${sized(report.uncompressedBytes)} uncompressed (${ratio.toFixed(1)}× smaller); positions and morph targets within 1e-4 of the model's diagonal.`, warn: false };
+  }
   if (!report.baked) return { text: `${name}: ${size}.`, warn: false };
   const why = `${name}: ${size}. With Green coordinates the mesh is not linear in the cage, so the animation is baked as ${report.morphTargets} samples (one morph target each) to stay within 1e-4 of what the page shows; with mean value coordinates the file holds one target per key (${report.keys}).`;
   return { text: why, warn: bytes >= LARGE_EXPORT_BYTES };

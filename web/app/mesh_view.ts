@@ -1,33 +1,66 @@
 // The dense mesh as drawn: one BufferGeometry whose positions and normals are rewritten in
-// place each frame the cage moves (no per-frame allocation), and optionally per-vertex
-// colours for the influence view (influence.ts).
+// place each frame the cage moves (no per-frame allocation). Its look (mesh_look.ts): the
+// asset's materials, one draw group per part, with its texture coordinates and vertex colours;
+// or the UV checker; or the influence view's per-vertex colours (influence.ts). Materials come
+// from materials.ts. When the look splits vertices for the view (UV seams), the view's extra
+// vertices copy their source vertex's position and normal each update.
 import * as THREE from 'three';
 import { computeVertexNormals } from '../core/vertex_normals';
 import { influenceColors, type InfluenceRange } from './influence';
-
-const PLAIN_COLOR = 0xd9c9b0;
+import type { MeshLook } from './mesh_look';
+import { assetMaterial, checkerMaterial, disposeMaterial, influenceMaterial, plainMaterial, type MeshLookMode } from './materials';
 
 export class MeshView {
   readonly object: THREE.Mesh;
   readonly geometry = new THREE.BufferGeometry();
+  /** The mesh's N vertices (the first N of the view's when it splits). */
   private readonly positions: Float32Array;
   private readonly normals: Float32Array;
+  private readonly viewPositions: Float32Array;
+  private readonly viewNormals: Float32Array;
+  private readonly split: Int32Array | null;
   /** Influence values and colours, allocated on first use and reused. */
-  private influence: { values: Float32Array; colors: Float32Array } | null = null;
+  private influence: { values: Float32Array; colors: Float32Array; attribute: THREE.BufferAttribute } | null = null;
+  private readonly assetMaterials: THREE.Material | THREE.Material[];
+  private readonly assetColor: THREE.BufferAttribute | null;
+  private checker: THREE.Material | null = null;
+  private influenceLook: THREE.Material | null = null;
+  private checkerOn = false;
+  private influenceOn = false;
 
   constructor(
     positions: Float32Array,
     private readonly triangles: Uint32Array,
+    private readonly look: MeshLook | null = null,
   ) {
-    this.positions = positions.slice();
-    this.normals = new Float32Array(positions.length);
-    this.geometry.setAttribute('position', new THREE.BufferAttribute(this.positions, 3).setUsage(THREE.DynamicDrawUsage));
-    this.geometry.setAttribute('normal', new THREE.BufferAttribute(this.normals, 3).setUsage(THREE.DynamicDrawUsage));
-    this.geometry.setIndex(new THREE.BufferAttribute(triangles, 1));
-    computeVertexNormals(this.positions, this.triangles, this.normals);
+    const n = positions.length / 3;
+    this.split = look?.split?.source ?? null;
+    const viewCount = n + (this.split?.length ?? 0);
+    this.viewPositions = new Float32Array(3 * viewCount);
+    this.viewNormals = new Float32Array(3 * viewCount);
+    this.positions = this.viewPositions.subarray(0, 3 * n);
+    this.normals = this.viewNormals.subarray(0, 3 * n);
+    this.positions.set(positions);
+    this.geometry.setAttribute('position', new THREE.BufferAttribute(this.viewPositions, 3).setUsage(THREE.DynamicDrawUsage));
+    this.geometry.setAttribute('normal', new THREE.BufferAttribute(this.viewNormals, 3).setUsage(THREE.DynamicDrawUsage));
+    this.geometry.setIndex(new THREE.BufferAttribute(look?.split?.triangles ?? triangles, 1));
+    if (look?.uv) this.geometry.setAttribute('uv', new THREE.BufferAttribute(look.uv, 2));
+    this.assetColor = look?.color ? new THREE.BufferAttribute(look.color, 4) : null;
+    if (this.assetColor) this.geometry.setAttribute('color', this.assetColor);
+    this.assetMaterials = this.makeAssetMaterials();
+    this.refreshNormals();
     this.geometry.computeBoundingSphere();
-    const material = new THREE.MeshStandardMaterial({ color: PLAIN_COLOR, roughness: 0.65, metalness: 0.0, side: THREE.DoubleSide });
-    this.object = new THREE.Mesh(this.geometry, material);
+    this.object = new THREE.Mesh(this.geometry, this.assetMaterials);
+  }
+
+  /** One material per part (draw groups), or the plain material. */
+  private makeAssetMaterials(): THREE.Material | THREE.Material[] {
+    const parts = this.look?.parts ?? [];
+    if (parts.length === 0 || parts.every((p) => !p.material)) return plainMaterial();
+    return parts.map((part, i) => {
+      this.geometry.addGroup(3 * part.firstTriangle, 3 * part.triangleCount, i);
+      return part.material ? assetMaterial(part.material, part.vertexColors) : plainMaterial();
+    });
   }
 
   /** Current positions (#V×3, file order). Do not modify. */
@@ -35,20 +68,37 @@ export class MeshView {
     return this.positions;
   }
 
+  /** Whether the mesh has texture coordinates (the UV checker shows them). */
+  get hasUv(): boolean {
+    return this.geometry.getAttribute('uv') !== undefined;
+  }
+
   update(positions: Float32Array): void {
     this.positions.set(positions);
-    computeVertexNormals(this.positions, this.triangles, this.normals);
+    this.refreshNormals();
     this.geometry.attributes.position.needsUpdate = true;
     this.geometry.attributes.normal.needsUpdate = true;
     this.geometry.computeBoundingSphere();
+  }
+
+  private refreshNormals(): void {
+    computeVertexNormals(this.positions, this.triangles, this.normals);
+    const split = this.split;
+    if (!split) return;
+    const n = this.positions.length / 3, p = this.viewPositions, q = this.viewNormals;
+    for (let i = 0; i < split.length; i++) {
+      const s = 3 * split[i], d = 3 * (n + i);
+      p[d] = p[s]; p[d + 1] = p[s + 1]; p[d + 2] = p[s + 2];
+      q[d] = q[s]; q[d + 1] = q[s + 1]; q[d + 2] = q[s + 2];
+    }
   }
 
   /** The per-vertex values the influence view shows (N), to be filled and then shown. */
   influenceValues(): Float32Array {
     if (!this.influence) {
       const n = this.positions.length / 3;
-      this.influence = { values: new Float32Array(n), colors: new Float32Array(3 * n) };
-      this.geometry.setAttribute('color', new THREE.BufferAttribute(this.influence.colors, 3).setUsage(THREE.DynamicDrawUsage));
+      const colors = new Float32Array(this.viewPositions.length);
+      this.influence = { values: new Float32Array(n), colors, attribute: new THREE.BufferAttribute(colors, 3).setUsage(THREE.DynamicDrawUsage) };
     }
     return this.influence.values;
   }
@@ -56,31 +106,52 @@ export class MeshView {
   /** Colours the mesh by influenceValues(); returns their range. */
   showInfluence(): InfluenceRange {
     const values = this.influenceValues();
-    const range = influenceColors(values, this.influence!.colors);
-    this.geometry.attributes.color.needsUpdate = true;
-    this.setVertexColors(true);
+    const { colors, attribute } = this.influence!;
+    const n = values.length;
+    const range = influenceColors(values, colors.subarray(0, 3 * n));
+    const split = this.split;
+    if (split) for (let i = 0; i < split.length; i++) colors.copyWithin(3 * (n + i), 3 * split[i], 3 * split[i] + 3);
+    attribute.needsUpdate = true;
+    this.influenceOn = true;
+    this.applyLook();
     return range;
   }
 
   hideInfluence(): void {
-    this.setVertexColors(false);
+    this.influenceOn = false;
+    this.applyLook();
+  }
+
+  /** The UV checker instead of the asset's materials (the influence view stays on top). */
+  showChecker(on: boolean): void {
+    this.checkerOn = on;
+    this.applyLook();
+  }
+
+  /** What is shown now. */
+  get mode(): MeshLookMode {
+    return this.influenceOn ? 'influence' : this.checkerOn ? 'checker' : 'asset';
+  }
+
+  private applyLook(): void {
+    const mode = this.mode;
+    const color = mode === 'influence' ? this.influence!.attribute : this.assetColor;
+    if (color) this.geometry.setAttribute('color', color);
+    else this.geometry.deleteAttribute('color');
+    if (mode === 'influence') this.object.material = this.influenceLook ??= influenceMaterial();
+    else if (mode === 'checker') this.object.material = this.checker ??= checkerMaterial();
+    else this.object.material = this.assetMaterials;
   }
 
   /** The colours shown (N×3 linear RGB), or null when the influence view is off. */
   get colors(): Float32Array | null {
-    return (this.object.material as THREE.MeshStandardMaterial).vertexColors && this.influence ? this.influence.colors : null;
-  }
-
-  private setVertexColors(on: boolean): void {
-    const material = this.object.material as THREE.MeshStandardMaterial;
-    if (material.vertexColors === on) return;
-    material.vertexColors = on;
-    material.color.set(on ? 0xffffff : PLAIN_COLOR);
-    material.needsUpdate = true;
+    return this.influenceOn && this.influence ? this.influence.colors.subarray(0, this.positions.length) : null;
   }
 
   dispose(): void {
     this.geometry.dispose();
-    (this.object.material as THREE.Material).dispose();
+    for (const m of Array.isArray(this.assetMaterials) ? this.assetMaterials : [this.assetMaterials]) m.dispose();
+    if (this.checker) disposeMaterial(this.checker);
+    this.influenceLook?.dispose();
   }
 }

@@ -16,7 +16,7 @@ export interface PanelActions {
   loadSample(id: string): void;
   openFile(role: 'mesh' | 'cage'): void;
   exportObj(kind: 'mesh' | 'cage'): void;
-  exportGlb(kind: 'animation' | 'pose'): void;
+  exportGlb(kind: 'animation' | 'pose' | 'compressed'): void;
   copyLink(): void;
   recentSessions(): void;
   generateCage(): void;
@@ -27,6 +27,7 @@ export interface PanelActions {
   coordinatesChanged(kind: CoordinateKind): void;
   weightStoreChanged(weightStore: WeightStoreChoice): void;
   influenceVisibility(visible: boolean): void;
+  uvCheckerVisibility(visible: boolean): void;
   animationSettings(change: Partial<AnimationSettings>): void;
   addKey(): void;
   togglePlay(): void;
@@ -49,6 +50,7 @@ export class Panel {
     exportCage: () => this.actions.exportObj('cage'),
     exportAnimation: () => this.actions.exportGlb('animation'),
     exportPose: () => this.actions.exportGlb('pose'),
+    exportCompressed: () => this.actions.exportGlb('compressed'),
     duration: DEFAULT_ANIMATION_SETTINGS.duration as number,
     fps: DEFAULT_ANIMATION_SETTINGS.fps as number,
     loop: DEFAULT_ANIMATION_SETTINGS.loop as boolean,
@@ -69,6 +71,7 @@ export class Panel {
     coordinates: DEFAULT_COORDINATE_KIND as CoordinateKind,
     weightStore: AUTO_WEIGHT_STORE as WeightStoreChoice,
     showInfluence: false,
+    uvChecker: false,
   };
   private readonly stretchControllers: Controller[] = [];
   private readonly report: HTMLElement;
@@ -99,6 +102,7 @@ export class Panel {
     file.add(this.values, 'exportCage').name('Export cage (OBJ)');
     file.add(this.values, 'exportAnimation').name('Export animation (GLB)');
     file.add(this.values, 'exportPose').name('Export pose (GLB)');
+    file.add(this.values, 'exportCompressed').name('Export animation (compressed GLB)');
     file.add(this.values, 'copyLink').name('Copy link');
     file.add(this.values, 'recentSessions').name('Recent sessions…');
 
@@ -147,6 +151,7 @@ export class Panel {
       .name('Precision')
       .onChange((weightStore: WeightStoreChoice) => actions.weightStoreChanged(weightStore));
     deform.add(this.values, 'showInfluence').name('Show influence').onChange((on: boolean) => actions.influenceVisibility(on));
+    deform.add(this.values, 'uvChecker').name('UV checker').onChange((on: boolean) => actions.uvCheckerVisibility(on));
     this.legend = document.createElement('div');
     this.legend.className = 'influence-legend';
     this.legend.hidden = true;

@@ -137,7 +137,7 @@ export async function bindScene(
     task.check();
     const pose = new CagePose(cage.positions);
     // The parser's indices are valid (non-negative), so the index buffer is a view of them, not a copy (24 MB at 1M vertices).
-    meshView = new MeshView(interpolator.full(pose.display), new Uint32Array(mesh.triangles.buffer, mesh.triangles.byteOffset, mesh.triangles.length));
+    meshView = new MeshView(interpolator.full(pose.display), new Uint32Array(mesh.triangles.buffer, mesh.triangles.byteOffset, mesh.triangles.length), meshDoc.look);
     cageView = new CageView(cage.positions, cage.triangles);
     status.done(`bound ${pointCount}×${cageCount}, ${COORDINATE_LABELS[kind]} (${(bytes / 2 ** 20).toFixed(1)} MiB, ${store})`, performance.now() - start);
     if (known) cage.quality = known;

@@ -1,6 +1,6 @@
 // How the shown scene is drawn beyond the mesh itself: the cage on or off, and the influence
 // view, which colours the mesh by the summed weight (MVC) or φ (Green) of the selected cage
-// vertices. The choices outlive a scene: each new scene is drawn with them (sceneShown).
+// vertices, and the UV checker. The choices outlive a scene: each new scene is drawn with them (sceneShown).
 import type { Scene } from './scene_builder';
 import type { Panel } from './panel';
 
@@ -14,6 +14,7 @@ export interface SceneDisplayHooks {
 export class SceneDisplay {
   private cageVisible = true;
   private influenceVisible = false;
+  private checkerVisible = false;
 
   constructor(private readonly hooks: SceneDisplayHooks) {}
 
@@ -29,9 +30,17 @@ export class SceneDisplay {
     this.showInfluence(this.hooks.selection());
   }
 
+  /** The UV checker instead of the mesh's own materials (under the influence view when that is on). */
+  setUvCheckerVisible(on: boolean): void {
+    this.checkerVisible = on;
+    this.hooks.scene()?.meshView.showChecker(on);
+    this.hooks.requestFrame();
+  }
+
   /** A scene was just shown: it gets the current choices. */
   sceneShown(scene: Scene): void {
     scene.cageView.visible = this.cageVisible;
+    scene.meshView.showChecker(this.checkerVisible);
     this.showInfluence(this.hooks.selection());
   }
 

@@ -103,7 +103,7 @@ export class AnimationController {
     const scene = this.hooks.scene();
     if (!scene) throw new Error('Nothing to export yet.');
     try {
-      return kind === 'pose' ? await exportPoseGlb(scene) : await exportAnimationGlb(scene, this.animator, report, pacing);
+      return kind === 'pose' ? await exportPoseGlb(scene) : await exportAnimationGlb(scene, this.animator, report, pacing, kind === 'compressed');
     } finally {
       this.hooks.requestFrame();
     }
@@ -122,7 +122,7 @@ export class AnimationController {
     if (!scene) return;
     const report: AnimationExportReport = {};
     let bytes: Uint8Array | null = null;
-    const done = await this.hooks.runTask(kind === 'animation' ? 'Exporting the animation' : 'Exporting the pose', async (task) => {
+    const done = await this.hooks.runTask(kind === 'pose' ? 'Exporting the pose' : 'Exporting the animation', async (task) => {
       const pacing: BakePacing = {
         check: () => task.check(),
         progress: (p) => task.progress(`Baking the animation for Green coordinates: ${p.samples} samples so far, ${p.evaluated} meshes evaluated`),
@@ -136,7 +136,7 @@ export class AnimationController {
       task.check();
     });
     if (!done || !bytes) return;
-    const name = derivedName(scene.mesh.mesh.name, kind === 'animation' ? 'animation' : 'pose', '.glb');
+    const name = derivedName(scene.mesh.mesh.name, { animation: 'animation', compressed: 'animation-compressed', pose: 'pose' }[kind], '.glb');
     const message = exportMessage(name, (bytes as Uint8Array).length, report);
     // A large baked file is announced before the browser is handed it.
     if (message.warn) this.hooks.warning(message.text); else this.hooks.note(message.text);

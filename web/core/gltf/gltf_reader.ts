@@ -56,6 +56,16 @@ export async function readGltfDocument(name: string, bytes: Uint8Array): Promise
 }
 
 /**
+ * The file as plain glTF (a GLB): itself when it is not meshopt- or Draco-compressed, else the
+ * file its data decodes to (for a viewer without those decoders).
+ */
+export async function plainGltf(name: string, bytes: Uint8Array): Promise<Uint8Array> {
+  const needs = needsOf(openGltfContainer(name, bytes).json.extensionsUsed);
+  if (!needs.meshoptDecoder && !needs.dracoDecoder) return bytes;
+  return (await gltfIO()).writeBinary(await readGltfDocument(name, bytes));
+}
+
+/**
  * @param name   file name, used in messages
  * @param bytes  the whole file
  * @throws MeshFormatError naming the file and the reason
