@@ -166,6 +166,27 @@ describe('compressed glTF in and out', () => {
     }
   });
 
+  it('quantization keeps every node\'s world placement: a mesh node with a child mesh node, both quantized', async () => {
+    const codecs = await io();
+    const doc = await codecs.readBinary(await texturedGlb());
+    const root = doc.getRoot();
+    const child = root.listNodes().find((n) => n.getName() === 'child')!;
+    child.setScale([2, 1, 0.5]);
+    child.addChild(doc.createNode('grandchild').setTranslation([0.5, 3, -1]).setRotation([0, 0, Math.sin(0.3), Math.cos(0.3)]).setMesh(doc.createMesh('copy').addPrimitive(root.listMeshes()[0].listPrimitives()[1].clone())));
+    const before = await codecs.writeBinary(doc);
+    const { mesh } = await readGltf('before.glb', before);
+    const anim = await animate(mesh, 2);
+    const small = (await writeAnimationGlb({ mesh, keyMeshes: anim.keyMeshes, project: anim.project, source: await readGltfDocument('before.glb', before), compressed: true })).bytes;
+    expect((await validate(small)).numErrors).toBe(0);
+    const after = await readGltf('after.glb', small);
+    expect(after.mesh.gltf!.parts.map((p) => p.name)).toEqual(['child', 'child', 'grandchild']);
+    const error = maxDiff(after.mesh.positions, mesh.positions) / anim.diagonal;
+    const played = await playError(small, mesh, anim);
+    console.log(`quantized hierarchy: rest within ${error.toExponential(2)}, played within ${played.toExponential(2)} of the diagonal`);
+    expect(error).toBeLessThan(1e-4);
+    expect(played).toBeLessThan(1e-4);
+  });
+
   it('on man with 5 keys the compressed export is at least 3× smaller and plays within 1e-4 of the diagonal', async () => {
     // man.obj through a plain GLB, so the mesh has the glTF layout the player maps by.
     const obj = parseObj('man.obj', readFileSync(fixturePath('man.obj')));

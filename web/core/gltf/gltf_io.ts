@@ -27,9 +27,21 @@ export function needsOf(extensionsUsed: unknown): IoNeeds {
 
 let draco: Promise<unknown> | null = null;
 
-/** The draco decoder module (one per thread, made on first use). */
+/**
+ * The draco decoder module (one per thread, made on first use). In Node its wasm is read from
+ * the package; in a page or worker it is fetched from the URL the bundler gives the file.
+ */
 function dracoDecoder(): Promise<unknown> {
-  draco ??= import('draco3dgltf').then((m) => (m.default ?? m).createDecoderModule({}));
+  draco ??= (async () => {
+    const module = await import('draco3dgltf');
+    const create = (module.default ?? module).createDecoderModule;
+    const node = typeof process !== 'undefined' && !!process.versions?.node;
+    if (node) return create({});
+    const url = new URL('../../../node_modules/draco3dgltf/draco_decoder_gltf.wasm', import.meta.url);
+    const response = await fetch(url);
+    if (!response.ok) throw new Error(`the Draco decoder could not be loaded (HTTP ${response.status})`);
+    return create({ wasmBinary: new Uint8Array(await response.arrayBuffer()) });
+  })();
   return draco;
 }
 

@@ -1,0 +1,150 @@
+// Real assets, dropped as a user drops them: a textured, two-material, vertex-coloured glTF with
+// a node hierarchy and a camera (built here with gltf-transform, tests/support/textured_asset.ts)
+// shows its texture and its second material's colour (pixel checks), the UV checker replaces
+// them, and the exported animation keeps the file (read back with gltf-transform: materials,
+// byte-identical image, nodes and hierarchy, camera, COLOR_0, targets on both primitives),
+// passes the Khronos validator and plays in three.js's GLTFLoader + AnimationMixer within 1e-4
+// of the diagonal of what the page shows. Meshopt- and Draco-compressed inputs open.
+import { readFileSync } from 'node:fs';
+import { expect, test, type Page } from '@playwright/test';
+import validator from 'gltf-validator';
+import { NodeIO } from '@gltf-transform/core';
+import { ALL_EXTENSIONS } from '@gltf-transform/extensions';
+import { draco, meshopt, quantize } from '@gltf-transform/functions';
+import { MeshoptDecoder, MeshoptEncoder } from 'meshoptimizer';
+import draco3d from 'draco3dgltf';
+import { openApp, positions } from './support/page';
+import { dropAs, relativeDifference } from './support/files';
+import { clickableVertices, projectCage, view } from './support/cage_gestures';
+import { SECOND_COLOR, TEXTURE_PNG, texturedGlb } from '../support/textured_asset';
+import { threePlayer } from '../support/gltf_playback';
+import { readGltf } from '../../web/core/gltf/gltf_reader';
+
+const WIDTH = 1100, HEIGHT = 750;
+
+async function codecs(): Promise<NodeIO> {
+  await MeshoptEncoder.ready;
+  await MeshoptDecoder.ready;
+  return new NodeIO().registerExtensions(ALL_EXTENSIONS).registerDependencies({
+    'meshopt.encoder': MeshoptEncoder, 'meshopt.decoder': MeshoptDecoder,
+    'draco3d.encoder': await draco3d.createEncoderModule(), 'draco3d.decoder': await draco3d.createDecoderModule(),
+  });
+}
+
+/** Drops `bytes` as the mesh and waits until the page shows it, bound and idle. */
+async function openMesh(page: Page, name: string, bytes: Uint8Array): Promise<void> {
+  await dropAs(page, name, bytes, 'mesh');
+  await page.waitForFunction((name) => { const s = window.cageApp.state(); return s.mesh?.name === name && !s.busy; }, name, { timeout: 90_000 });
+}
+
+/** Canvas pixels by colour class: the texture's four texels, the second material (magenta), grey. */
+async function colourCounts(page: Page): Promise<Record<string, number>> {
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  return page.evaluate(() => {
+    const source = document.querySelector('#viewport canvas') as HTMLCanvasElement;
+    const copy = document.createElement('canvas');
+    copy.width = source.width; copy.height = source.height;
+    const context = copy.getContext('2d')!;
+    context.drawImage(source, 0, 0);
+    const { data } = context.getImageData(0, 0, copy.width, copy.height);
+    const counts: Record<string, number> = { red: 0, green: 0, blue: 0, yellow: 0, magenta: 0, grey: 0, total: data.length / 4 };
+    for (let i = 0; i < data.length; i += 4) {
+      const r = data[i], g = data[i + 1], b = data[i + 2];
+      const hi = Math.max(r, g, b), lo = Math.min(r, g, b);
+      if (hi < 40) continue;
+      const strong = (x: number) => x > 0.6 * hi, weak = (x: number) => x < 0.25 * hi;
+      if (strong(r) && weak(g) && weak(b)) counts.red++;
+      else if (weak(r) && strong(g) && weak(b)) counts.green++;
+      else if (weak(r) && weak(g) && strong(b)) counts.blue++;
+      else if (strong(r) && strong(g) && weak(b)) counts.yellow++;
+      else if (strong(r) && weak(g) && strong(b)) counts.magenta++;
+      else if (hi - lo < 0.08 * hi) counts.grey++;
+    }
+    return counts;
+  });
+}
+
+test('a textured two-material glTF shows its texture and colours, and its exported animation keeps the file and plays in three.js', async ({ page }) => {
+  test.setTimeout(240_000);
+  await openApp(page);
+  const input = await texturedGlb();
+  await openMesh(page, 'asset.glb', input);
+  expect((await page.evaluate(() => window.cageApp.state())).error).toBeNull();
+
+  // Hide the cage so only the mesh is measured; the texture's four texels and the magenta part show.
+  await page.getByText('Show cage').click();
+  const shown = await colourCounts(page);
+  console.log('asset colours:', JSON.stringify(shown));
+  for (const c of ['red', 'green', 'blue', 'yellow', 'magenta']) expect(shown[c], c).toBeGreaterThan(0.002 * shown.total);
+  // The UV checker replaces both materials with grey squares.
+  await page.getByText('UV checker').click();
+  const checker = await colourCounts(page);
+  for (const c of ['red', 'green', 'blue', 'yellow', 'magenta']) expect(checker[c], c).toBeLessThan(0.1 * shown[c] + 10);
+  expect(checker.grey).toBeGreaterThan(shown.grey + 0.01 * shown.total);
+  await page.getByText('UV checker').click();
+  expect((await colourCounts(page)).magenta).toBeGreaterThan(0.5 * shown.magenta);
+  await page.getByText('Show cage').click();
+
+  // Two keys: the rest pose at 0 s, a dragged cage vertex at 2 s.
+  const cage0 = await positions(page, 'cage');
+  await page.evaluate(() => window.cageApp.addKey(0));
+  await page.evaluate(() => window.cageApp.setTime(2));
+  const screen = await projectCage(page);
+  const { eye } = await view(page);
+  const v = clickableVertices(cage0, screen, eye, WIDTH, HEIGHT)[0];
+  await page.mouse.move(screen[v].x, screen[v].y);
+  await page.mouse.down();
+  await page.mouse.move(screen[v].x + 50, screen[v].y - 30, { steps: 6 });
+  await page.mouse.up();
+  expect(await page.evaluate(() => window.cageApp.addKey(2))).toBe(1);
+
+  const [download] = await Promise.all([page.waitForEvent('download'), page.getByText('Export animation (GLB)', { exact: true }).click()]);
+  const bytes = new Uint8Array(readFileSync((await download.path())!));
+  const report = await validator.validateBytes(bytes);
+  expect(report.issues.messages.filter((m: { severity: number }) => m.severity === 0)).toEqual([]);
+  expect(report.issues.numErrors).toBe(0);
+
+  const doc = await new NodeIO().registerExtensions(ALL_EXTENSIONS).readBinary(bytes);
+  const root = doc.getRoot();
+  expect(root.listMaterials().map((m) => m.getName())).toEqual(['textured', 'magenta']);
+  expect(root.listMaterials()[1].getBaseColorFactor()).toEqual(SECOND_COLOR);
+  expect(Buffer.from(root.listTextures()[0].getImage()!).equals(Buffer.from(TEXTURE_PNG))).toBe(true);
+  expect(root.listNodes().map((n) => [n.getName(), n.listChildren().map((c) => c.getName())])).toEqual([['child', []], ['camera node', []], ['root', ['child']]]);
+  expect(root.listNodes()[1].getCamera()?.getName()).toBe('camera');
+  const primitives = root.listMeshes()[0].listPrimitives();
+  expect(primitives[0].getAttribute('COLOR_0')?.getCount()).toBe(150);
+  expect(primitives.map((p) => p.listTargets().length)).toEqual([2, 2]);
+
+  const { mesh } = await readGltf('asset.glb', input);
+  const player = await threePlayer(bytes, mesh.gltf!, mesh.positions.length / 3);
+  let worst = 0;
+  for (const t of [0, 0.5, 1.2, 2, 3.5]) {
+    await page.evaluate((t) => window.cageApp.setTime(t), t);
+    worst = Math.max(worst, relativeDifference(await positions(page, 'mesh'), player.at(t)));
+  }
+  console.log(`exported asset in three.js vs the page at 5 times: ${worst.toExponential(2)} of the diagonal`);
+  expect(worst).toBeLessThan(1e-4);
+
+  // The compressed export: its note gives both sizes.
+  const [small] = await Promise.all([page.waitForEvent('download'), page.getByText('Export animation (compressed GLB)').click()]);
+  const smallBytes = new Uint8Array(readFileSync((await small.path())!));
+  expect(small.suggestedFilename()).toBe('asset-animation-compressed.glb');
+  expect((await validator.validateBytes(smallBytes)).issues.numErrors).toBe(0);
+  await expect(page.locator('#status')).toContainText('uncompressed');
+});
+
+test('meshopt- and Draco-compressed glTF files open', async ({ page }) => {
+  test.setTimeout(180_000);
+  await openApp(page);
+  const io = await codecs();
+  const plain = await texturedGlb();
+  for (const [name, transforms] of [['meshopt.glb', [quantize(), meshopt({ encoder: MeshoptEncoder })]], ['draco.glb', [draco()]]] as const) {
+    const doc = await io.readBinary(plain);
+    await doc.transform(...transforms);
+    await openMesh(page, name, await io.writeBinary(doc));
+    const state = await page.evaluate(() => window.cageApp.state());
+    expect(state.error).toBeNull();
+    expect(state.mesh).toMatchObject({ name, vertexCount: 300, triangleCount: 384 });
+    await expect(page.locator('#status')).not.toContainText('could not');
+  }
+});
