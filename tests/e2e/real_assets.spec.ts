@@ -14,9 +14,9 @@ import { draco, meshopt, quantize } from '@gltf-transform/functions';
 import { MeshoptDecoder, MeshoptEncoder } from 'meshoptimizer';
 import draco3d from 'draco3dgltf';
 import { openApp, positions } from './support/page';
-import { dropAs, relativeDifference } from './support/files';
+import { dropAs, fixture, relativeDifference } from './support/files';
 import { clickableVertices, projectCage, view } from './support/cage_gestures';
-import { SECOND_COLOR, TEXTURE_PNG, texturedGlb } from '../support/textured_asset';
+import { SECOND_COLOR, TEXTURE_PNG, pngBytes, texturedGlb } from '../support/textured_asset';
 import { threePlayer } from '../support/gltf_playback';
 import { readGltf } from '../../web/core/gltf/gltf_reader';
 
@@ -70,6 +70,8 @@ test('a textured two-material glTF shows its texture and colours, and its export
   const input = await texturedGlb();
   await openMesh(page, 'asset.glb', input);
   expect((await page.evaluate(() => window.cageApp.state())).error).toBeNull();
+  // The panel says which meshes the cage deforms.
+  expect(await page.locator('body').textContent()).toContain('deformed: child (2 parts)');
 
   // Hide the cage so only the mesh is measured; the texture's four texels and the magenta part show.
   await page.getByText('Show cage').click();
@@ -117,12 +119,15 @@ test('a textured two-material glTF shows its texture and colours, and its export
 
   const { mesh } = await readGltf('asset.glb', input);
   const player = await threePlayer(bytes, mesh.gltf!, mesh.positions.length / 3);
-  let worst = 0;
+  let worst = 0, moved = 0;
   for (const t of [0, 0.5, 1.2, 2, 3.5]) {
     await page.evaluate((t) => window.cageApp.setTime(t), t);
-    worst = Math.max(worst, relativeDifference(await positions(page, 'mesh'), player.at(t)));
+    const shownMesh = await positions(page, 'mesh');
+    worst = Math.max(worst, relativeDifference(shownMesh, player.at(t)));
+    moved = Math.max(moved, relativeDifference(shownMesh, mesh.positions));
   }
-  console.log(`exported asset in three.js vs the page at 5 times: ${worst.toExponential(2)} of the diagonal`);
+  console.log(`exported asset in three.js vs the page at 5 times: ${worst.toExponential(2)} of the diagonal (the pose moves ${moved.toExponential(2)})`);
+  expect(moved).toBeGreaterThan(1e-3);
   expect(worst).toBeLessThan(1e-4);
 
   // The compressed export: its note gives both sizes.
@@ -147,4 +152,78 @@ test('meshopt- and Draco-compressed glTF files open', async ({ page }) => {
     expect(state.mesh).toMatchObject({ name, vertexCount: 300, triangleCount: 384 });
     await expect(page.locator('#status')).not.toContainText('could not');
   }
+});
+
+/** Drops several files at once (as a user drags an .obj with its .mtl and image). */
+async function dropFiles(page: Page, files: Array<{ name: string; bytes: Uint8Array }>): Promise<void> {
+  const transfer = await page.evaluateHandle((files) => {
+    const t = new DataTransfer();
+    for (const f of files) {
+      const binary = atob(f.base64);
+      const bytes = new Uint8Array(binary.length);
+      for (let i = 0; i < binary.length; i++) bytes[i] = binary.charCodeAt(i);
+      t.items.add(new File([bytes], f.name));
+    }
+    return t;
+  }, files.map((f) => ({ name: f.name, base64: Buffer.from(f.bytes).toString('base64') })));
+  await page.dispatchEvent('#viewport', 'dragenter', { dataTransfer: transfer });
+  await page.dispatchEvent('#viewport', 'drop', { dataTransfer: transfer });
+  await page.locator('dialog button[data-role="mesh"]').click();
+}
+
+/** A 64×64 PNG in four solid quadrants: red, green / blue, yellow. */
+function quadrantPng(): Uint8Array {
+  const rgba: number[] = [];
+  for (let y = 0; y < 64; y++) for (let x = 0; x < 64; x++) {
+    const q = (y < 32 ? 0 : 2) + (x < 32 ? 0 : 1);
+    rgba.push(...[[255, 0, 0], [0, 255, 0], [0, 0, 255], [255, 255, 0]][q], 255);
+  }
+  return pngBytes(64, 64, rgba);
+}
+
+test('an OBJ dropped with its .mtl and .png shows the texture, and the exported animation embeds it and plays in three.js', async ({ page }) => {
+  test.setTimeout(240_000);
+  await openApp(page);
+  const png = quadrantPng();
+  const obj = new TextEncoder().encode('mtllib hide.mtl\nusemtl hide\n' + readFileSync(fixture('spot.obj'), 'utf8'));
+  const mtl = new TextEncoder().encode('newmtl hide\nKd 1 1 1\nmap_Kd -s 1 1 1 textures/Hide.png\n');
+  await dropFiles(page, [{ name: 'hide.mtl', bytes: mtl }, { name: 'cow.obj', bytes: obj }, { name: 'Hide.png', bytes: png }]);
+  await page.waitForFunction(() => { const s = window.cageApp.state(); return s.mesh?.name === 'cow.obj' && !s.busy; }, undefined, { timeout: 90_000 });
+  await page.getByText('Show cage').click();
+  const shown = await colourCounts(page);
+  console.log('OBJ + MTL colours:', JSON.stringify(shown));
+  for (const c of ['red', 'green', 'blue', 'yellow']) expect(shown[c], c).toBeGreaterThan(0.002 * shown.total);
+  await page.getByText('Show cage').click();
+
+  const cage0 = await positions(page, 'cage');
+  await page.evaluate(() => window.cageApp.addKey(0));
+  await page.evaluate(() => window.cageApp.setTime(2));
+  const screen = await projectCage(page);
+  const { eye } = await view(page);
+  const v = clickableVertices(cage0, screen, eye, WIDTH, HEIGHT)[0];
+  await page.mouse.move(screen[v].x, screen[v].y);
+  await page.mouse.down();
+  await page.mouse.move(screen[v].x + 50, screen[v].y - 30, { steps: 6 });
+  await page.mouse.up();
+  expect(await page.evaluate(() => window.cageApp.addKey(2))).toBe(1);
+
+  const [download] = await Promise.all([page.waitForEvent('download'), page.getByText('Export animation (GLB)', { exact: true }).click()]);
+  const bytes = new Uint8Array(readFileSync((await download.path())!));
+  expect((await validator.validateBytes(bytes)).issues.numErrors).toBe(0);
+  const root = (await new NodeIO().registerExtensions(ALL_EXTENSIONS).readBinary(bytes)).getRoot();
+  expect(root.listMaterials().map((m) => m.getName())).toEqual(['hide']);
+  expect(Buffer.from(root.listMaterials()[0].getBaseColorTexture()!.getImage()!).equals(Buffer.from(png))).toBe(true);
+  const back = await readGltf('cow-animation.glb', bytes);
+  const n = back.mesh.positions.length / 3;
+  const player = await threePlayer(bytes, back.mesh.gltf!, back.mesh.gltf!.fileVertexCount);
+  let worst = 0, moved = 0;
+  for (const t of [0, 0.5, 1.2, 2, 3.5]) {
+    await page.evaluate((t) => window.cageApp.setTime(t), t);
+    const shownMesh = await positions(page, 'mesh');
+    worst = Math.max(worst, relativeDifference(shownMesh, player.at(t).subarray(0, 3 * n)));
+    moved = Math.max(moved, relativeDifference(shownMesh, back.mesh.positions));
+  }
+  console.log(`exported OBJ + MTL in three.js vs the page at 5 times: ${worst.toExponential(2)} of the diagonal (the pose moves ${moved.toExponential(2)})`);
+  expect(moved).toBeGreaterThan(1e-3);
+  expect(worst).toBeLessThan(1e-4);
 });

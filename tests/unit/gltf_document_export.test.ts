@@ -136,7 +136,7 @@ describe('export into the opened glTF', () => {
     const { mesh } = await readGltf('asset.glb', input);
     const anim = await animate(mesh, 2);
     const pose = anim.appMesh(1.3);
-    const { bytes } = await writePoseGlb(mesh, pose, await readGltfDocument('asset.glb', input));
+    const { bytes } = await writePoseGlb(mesh, pose, { source: await readGltfDocument('asset.glb', input) });
     expect((await validate(bytes)).numErrors).toBe(0);
     const back = await readGltf('pose.glb', bytes);
     expect(maxDiff(back.mesh.positions, pose) / anim.diagonal).toBeLessThan(1e-6);

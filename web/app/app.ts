@@ -25,7 +25,7 @@ import { CageCheckCache } from './cage_check_cache';
 import { meshKey, type CameraState } from './documents';
 import { SessionKeeper } from './session_keeper';
 import { RecentSessions } from './recent_sessions';
-import { cageWarnings, describeCage } from './cage_report';
+import { cageWarnings, describeCage, describeDeformedMeshes } from './cage_report';
 import { UpAxisMemory, axisVector, guessUpAxis, nearestAxis, type UpAxis } from './up_axis';
 import { AnimationController } from './animation/animation_controller';
 import type { Animator } from './animation/animator';
@@ -99,7 +99,7 @@ export class App {
     this.fileInput = new FileInput(
       {
         hasMesh: () => this.scene !== null,
-        open: (name, bytes, role) => void this.opening.loadFile(name, bytes, role),
+        open: (name, bytes, role, companions) => void this.opening.loadFile(name, bytes, role, companions),
         error: (message) => this.banner.error(message),
       },
       elements.dropHint,
@@ -269,7 +269,7 @@ export class App {
     }
     const pointCount = scene.mesh.mesh.positions.length / 3;
     this.panel.showStretch(scene.deformer.pose.stretch);
-    this.panel.showReport(describeCage(scene.cage, pointCount));
+    this.panel.showReport([describeCage(scene.cage, pointCount), describeDeformedMeshes(scene.mesh.mesh.gltf)].filter(Boolean).join('\n'));
     this.showMeshInMenu();
     this.display.sceneShown(scene);
     this.viewer.requestFrame();

@@ -1,4 +1,5 @@
 // The cage report in the panel: size, topology, enclosure, intersections, tightness, time per step.
+import type { GltfLayout } from '../core/mesh_types';
 import { describeCageSettings } from '../core/cage';
 import type { CageDocument } from './documents';
 import { formatMilliseconds } from './status_line';
@@ -45,4 +46,20 @@ export function cageWarnings(cage: CageDocument, meshVertices: number): string[]
         : `${unused} vertices of the cage ${cage.name} belong to no face: they can be dragged but move nothing.`,
     );
   return warnings;
+}
+
+/**
+ * Which of a glTF's meshes the cage deforms (every mesh node of the scene: all are bound), one
+ * entry per node with its number of parts (primitives); '' for a file with one part.
+ */
+export function describeDeformedMeshes(layout: GltfLayout | undefined): string {
+  if (!layout || layout.parts.length < 2) return '';
+  const nodes = new Map<number, { name: string; parts: number }>();
+  for (const part of layout.parts) {
+    const entry = nodes.get(part.node) ?? { name: part.name || `node ${part.node}`, parts: 0 };
+    entry.parts++;
+    nodes.set(part.node, entry);
+  }
+  const list = [...nodes.values()].map((n) => (n.parts > 1 ? `${n.name} (${n.parts} parts)` : n.name));
+  return `deformed: ${list.join(', ')} (every mesh node of the scene)`;
 }

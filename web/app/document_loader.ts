@@ -9,7 +9,7 @@ import { sha256Hex } from '../core/sha256';
 import type { ShareCageRef, ShareMeshRef } from '../core/share_link';
 import { fetchLimited } from './fetch_limited';
 import type { CageDocument, CageSource, MeshDocument } from './documents';
-import type { FileInput, FileRole } from './file_input';
+import type { CompanionFiles, FileInput, FileRole } from './file_input';
 import type { MessageBanner } from './message_banner';
 import type { StatusLine } from './status_line';
 import type { Task } from './task_runner';
@@ -38,12 +38,13 @@ export class DocumentLoader {
    * or, with `handedOver`, `bytes` themselves: the caller gives them up, and they must be a
    * whole ArrayBuffer (a saved session's, read from the store).
    */
-  async meshFile(name: string, bytes: Uint8Array, task: Task, options: { handedOver?: boolean } = {}): Promise<MeshDocument> {
+  async meshFile(name: string, bytes: Uint8Array, task: Task, options: { handedOver?: boolean; companions?: CompanionFiles } = {}): Promise<MeshDocument> {
     const mesh = await this.parse(name, bytes, task);
     const whole = bytes.byteOffset === 0 && bytes.byteLength === bytes.buffer.byteLength && bytes.buffer instanceof ArrayBuffer;
     const kept = options.handedOver && whole ? bytes : bytes.slice();
     this.rememberFile(kept); // what the document keeps: no more memory while it is shown
-    return { mesh, origin: { kind: 'file', bytes: kept.buffer as ArrayBuffer }, look: await this.look(name, kept, mesh) };
+    const companions = options.companions ?? new Map<string, Uint8Array>();
+    return { mesh, origin: { kind: 'file', bytes: kept.buffer as ArrayBuffer }, look: await this.look(name, kept, mesh, companions), companions: companions.size ? companions : undefined };
   }
 
   /** A user's cage file: checked (closed, manifold) and oriented outward. */
@@ -119,8 +120,8 @@ export class DocumentLoader {
   }
 
   /** The mesh's look (mesh_look.ts); what it cannot show is named in one warning. */
-  private async look(name: string, bytes: Uint8Array, mesh: ParsedMesh): Promise<MeshLook | undefined> {
-    const look = await lookFor(name, bytes, mesh);
+  private async look(name: string, bytes: Uint8Array, mesh: ParsedMesh, companions?: CompanionFiles): Promise<MeshLook | undefined> {
+    const look = await lookFor(name, bytes, mesh, companions);
     if (look?.notes.length) this.banner.warning(`${name} opened, but not all of it can be shown: ${look.notes.join('; ')}.`);
     return look ?? undefined;
   }

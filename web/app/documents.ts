@@ -22,6 +22,8 @@ export interface MeshDocument {
   look?: MeshLook;
   /** A URL's glTF bytes (a file's are its origin's): the export starts from them. */
   urlBytes?: ArrayBuffer;
+  /** Files given with the mesh file (an OBJ's .mtl and images), by lower-case name. */
+  companions?: Map<string, Uint8Array>;
 }
 
 /** The bytes of the glTF file the mesh was read from, when it was one. */

@@ -1,7 +1,8 @@
 // Export: the deformed mesh (original vertex order, faces and texture coordinates, normals
 // recomputed) or the posed cage, as OBJ text or a download; the animation or the pose as GLB.
 import { writeCageObj, writeObj } from '../core/obj_writer';
-import { writeAnimationGlb, writePoseGlb } from '../core/gltf/glb_writer';
+import { writeAnimationGlb, writePoseGlb, type ExportMaterial } from '../core/gltf/glb_writer';
+import { exportMaterialOf } from '../core/mtl';
 import type { Scene } from './scene_builder';
 import type { Animator } from './animation/animator';
 import { bakeSamplesAsync, type BakedSamples, type BakePacing } from '../core/gltf/bake';
@@ -20,11 +21,16 @@ async function sourceDocument(scene: Scene): Promise<Document | undefined> {
   return bytes ? readGltfDocument(scene.mesh.mesh.name, bytes) : undefined;
 }
 
+/** An OBJ's MTL material when its .mtl came with it (mtl.ts). */
+function objExportMaterial(doc: Scene['mesh']): ExportMaterial | undefined {
+  return doc.companions ? exportMaterialOf(doc.mesh, doc.companions) : undefined;
+}
+
 /** The deformed mesh shown as GLB: the opened glTF with the deformed positions, or the mesh alone. */
 export async function exportPoseGlb(scene: Scene): Promise<Uint8Array> {
   scene.deformer.flush();
   const positions = scene.meshView.current.slice();
-  return (await writePoseGlb(scene.mesh.mesh, positions, await sourceDocument(scene))).bytes;
+  return (await writePoseGlb(scene.mesh.mesh, positions, { source: await sourceDocument(scene), material: objExportMaterial(scene.mesh) })).bytes;
 }
 
 /**
@@ -48,6 +54,7 @@ export async function exportAnimationGlb(scene: Scene, animator: Animator, repor
     baked,
     source: await sourceDocument(scene),
     compressed: compress,
+    material: objExportMaterial(scene.mesh),
   });
   const result = await write(compressed);
   // The compressed file's note gives the uncompressed size beside it.

@@ -1,13 +1,26 @@
 // Files in: drag-and-drop anywhere on the page and a file picker. When a mesh is already open,
-// a dropped file could be either a new mesh or a cage for it, so the user is asked.
+// a dropped file could be either a new mesh or a cage for it, so the user is asked. Several
+// files at once (an OBJ with its .mtl and images): the mesh file is opened and the others come
+// with it as its companion files (keyed by lower-case file name).
 import { MESH_FILE_EXTENSIONS } from '../core/parse_mesh';
 
 export type FileRole = 'mesh' | 'cage';
 
+/** Files given together with a mesh (material libraries, images), by lower-case file name. */
+export type CompanionFiles = Map<string, Uint8Array>;
+
+/** The mesh file of several given together (the first with a mesh extension), and the rest. */
+function splitFiles(files: File[]): { main: File; others: File[] } | null {
+  if (files.length === 0) return null;
+  const isMesh = (f: File) => MESH_FILE_EXTENSIONS.some((e) => f.name.toLowerCase().endsWith(e));
+  const main = files.find(isMesh) ?? files[0];
+  return { main, others: files.filter((f) => f !== main) };
+}
+
 export interface FileInputOptions {
   /** Whether a mesh is open (then the role of a dropped file is asked). */
   hasMesh(): boolean;
-  open(name: string, bytes: Uint8Array, role: FileRole): void;
+  open(name: string, bytes: Uint8Array, role: FileRole, companions: CompanionFiles): void;
   /** Reports a file that could not even be read. */
   error(message: string): void;
 }
@@ -24,13 +37,14 @@ export class FileInput {
   ) {
     this.picker.type = 'file';
     this.picker.accept = MESH_FILE_EXTENSIONS.join(',');
+    this.picker.multiple = true;
     this.picker.hidden = true;
     this.picker.dataset.testid = 'file-picker';
     document.body.appendChild(this.picker);
     this.picker.addEventListener('change', () => {
-      const file = this.picker.files?.[0];
+      const files = splitFiles(Array.from(this.picker.files ?? []));
       this.picker.value = '';
-      if (file) void this.read(file, this.pickerRole);
+      if (files) void this.read(files.main, this.pickerRole, files.others);
     });
 
     let depth = 0;
@@ -51,10 +65,11 @@ export class FileInput {
       e.preventDefault();
       depth = 0;
       this.dropHint.hidden = true;
-      const file = e.dataTransfer?.files[0];
-      if (!file) return;
-      if (this.intercept || !this.options.hasMesh()) void this.read(file, 'mesh');
-      else void this.askRole(file.name).then((role) => role && this.read(file, role));
+      const files = splitFiles(Array.from(e.dataTransfer?.files ?? []));
+      if (!files) return;
+      const { main, others } = files;
+      if (this.intercept || !this.options.hasMesh()) void this.read(main, 'mesh', others);
+      else void this.askRole(main.name).then((role) => role && this.read(main, role, others));
     });
   }
 
@@ -64,16 +79,22 @@ export class FileInput {
     this.picker.click();
   }
 
-  private async read(file: File, role: FileRole) {
+  private async read(file: File, role: FileRole, others: File[] = []) {
     let bytes: Uint8Array;
+    const companions: CompanionFiles = new Map();
+    let reading = file;
     try {
       bytes = new Uint8Array(await file.arrayBuffer());
+      for (const other of others) {
+        reading = other;
+        companions.set(other.name.toLowerCase(), new Uint8Array(await other.arrayBuffer()));
+      }
     } catch (error) {
-      this.options.error(`Could not read ${file.name}: ${error instanceof Error ? error.message : String(error)}`);
+      this.options.error(`Could not read ${reading.name}: ${error instanceof Error ? error.message : String(error)}`);
       return;
     }
     if (this.intercept && (await this.intercept(file.name, bytes))) return;
-    this.options.open(file.name, bytes, role);
+    this.options.open(file.name, bytes, role, companions);
   }
 
   /** A small dialog: is the dropped file a new mesh or a cage for the current one? */

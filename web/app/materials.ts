@@ -1,10 +1,12 @@
 // Every material the dense mesh is drawn with is made here (one place for a shader hook to go):
 // - the plain material of meshes without their own (OBJ, PLY, OFF without MTL);
-// - the asset's own materials, as three.js's loaders made them (GLTFLoader, MTLLoader), copied so
-//   that vertex colours follow whether the part has COLOR_0;
+// - the asset's own materials: glTF's as three.js's GLTFLoader made them, copied so that vertex
+//   colours follow whether the part has COLOR_0; an OBJ's MTL material (core/mtl.ts) as three.js's
+//   MTLLoader makes one: a MeshPhongMaterial with Kd (sRGB) as its colour and map_Kd as its map;
 // - the UV checker (a black-and-white checker texture over the texture coordinates);
 // - the influence view (vertex colours, the influence values' colour ramp).
 import * as THREE from 'three';
+import type { MtlMaterial } from '../core/mtl';
 
 export const PLAIN_COLOR = 0xd9c9b0;
 
@@ -20,6 +22,13 @@ export function assetMaterial(source: THREE.Material, vertexColors: boolean): TH
   const material = source.clone();
   (material as THREE.MeshStandardMaterial).vertexColors = vertexColors;
   return material;
+}
+
+/** An MTL material (double-sided: scans are often open). */
+export function mtlMaterial(m: MtlMaterial, map: THREE.Texture | null): THREE.MeshPhongMaterial {
+  const color = new THREE.Color().setRGB(m.diffuse[0], m.diffuse[1], m.diffuse[2], THREE.SRGBColorSpace);
+  if (map) map.colorSpace = THREE.SRGBColorSpace;
+  return new THREE.MeshPhongMaterial({ name: m.name, color, map, transparent: m.opacity < 1, opacity: m.opacity, side: THREE.DoubleSide });
 }
 
 /** The material of the influence view: white, modulated by the per-vertex colours. */

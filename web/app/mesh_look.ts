@@ -11,6 +11,8 @@ import type * as THREE from 'three';
 import { mergedVertex, type GltfLayout, type ParsedMesh } from '../core/mesh_types';
 import { layoutForGltf } from '../core/gltf/vertex_layout';
 import { plainGltf } from '../core/gltf/gltf_reader';
+import { baseName, materialRuns, mtllibNames, parseMtl, type MtlMaterial } from '../core/mtl';
+import { mtlMaterial } from './materials';
 
 export interface LookPart {
   /** Triangles firstTriangle … + triangleCount of the merged mesh. */
@@ -125,24 +127,67 @@ function fillLook(layout: GltfLayout, vertexCount: number, objectOf: (mesh: numb
   return { parts, uv, color, notes, dispose: () => undefined };
 }
 
+/** Image types a dropped texture may have, by extension. */
+const IMAGE_TYPES: Record<string, string> = { png: 'image/png', jpg: 'image/jpeg', jpeg: 'image/jpeg', webp: 'image/webp' };
+
+/** A texture from an image file's bytes (decoded before it returns). */
+async function textureOf(name: string, bytes: Uint8Array): Promise<THREE.Texture> {
+  const { TextureLoader } = await import('three');
+  const type = IMAGE_TYPES[name.toLowerCase().split('.').pop() ?? ''] ?? 'application/octet-stream';
+  const url = URL.createObjectURL(new Blob([bytes.slice().buffer as ArrayBuffer], { type }));
+  try {
+    return await new TextureLoader().loadAsync(url);
+  } finally {
+    URL.revokeObjectURL(url);
+  }
+}
+
 /**
- * An OBJ's look: its texture coordinates, the vertices split at UV seams for the view (the
- * glTF export's layout, vertex_layout.ts), and no material of its own; null without UVs.
+ * An OBJ's look: its texture coordinates, the vertices split at UV seams for the view (the glTF
+ * export's layout, vertex_layout.ts), and, when its .mtl (and images) came with it, a material
+ * per `usemtl` run; null without UVs or materials.
+ * @param companions  files given with the OBJ (undefined for samples: nothing is asked for)
  */
-export function objLook(mesh: ParsedMesh): MeshLook | null {
-  if (!mesh.obj || mesh.obj.texcoordOffsets.length <= 1) return null;
-  const layout = layoutForGltf(mesh);
-  const uv = layout.uv!;
-  for (let i = 1; i < uv.length; i += 2) uv[i] = 1 - uv[i]; // back to OBJ's v up (three.js's textures flip)
-  return { parts: [], uv, color: null, split: { source: layout.seamSource, triangles: layout.indices }, notes: [], dispose: () => undefined };
+export async function objLook(mesh: ParsedMesh, companions?: ReadonlyMap<string, Uint8Array>): Promise<MeshLook | null> {
+  const notes: string[] = [];
+  const libraries = mtllibNames(mesh);
+  const materials = new Map<string, MtlMaterial>();
+  for (const library of libraries) {
+    const bytes = companions?.get(baseName(library).toLowerCase());
+    if (bytes) parseMtl(new TextDecoder().decode(bytes)).forEach((m) => materials.set(m.name, m));
+    else if (companions) notes.push(`its material library ${baseName(library)} was not given: drop it together with the .obj (and its images) to see its materials`);
+  }
+  const textures = new Map<string, THREE.Texture | null>();
+  for (const m of materials.values()) {
+    if (!m.diffuseMap || textures.has(m.diffuseMap)) continue;
+    const file = baseName(m.diffuseMap);
+    const bytes = companions?.get(file.toLowerCase());
+    if (!bytes) notes.push(`the image ${file} (map_Kd of ${m.name}) was not given`);
+    textures.set(m.diffuseMap, bytes ? await textureOf(file, bytes).catch(() => (notes.push(`the image ${file} could not be decoded`), null)) : null);
+  }
+  const parts: LookPart[] = materials.size === 0 ? [] : materialRuns(mesh).map((run) => {
+    const m = materials.get(run.material);
+    return { firstTriangle: run.firstTriangle, triangleCount: run.triangleCount, material: m ? mtlMaterial(m, (m.diffuseMap && textures.get(m.diffuseMap)) || null) : null, vertexColors: false };
+  });
+  const withUv = !!mesh.obj && mesh.obj.texcoordOffsets.length > 1;
+  if (!withUv && parts.length === 0 && notes.length === 0) return null;
+  const look: MeshLook = { parts, uv: null, color: null, notes, dispose: () => { parts.forEach((p) => p.material?.dispose()); textures.forEach((t) => t?.dispose()); } };
+  if (withUv) {
+    const layout = layoutForGltf(mesh);
+    const uv = layout.uv!;
+    for (let i = 1; i < uv.length; i += 2) uv[i] = 1 - uv[i]; // back to OBJ's v up (three.js's textures flip)
+    look.uv = uv;
+    look.split = { source: layout.seamSource, triangles: layout.indices };
+  }
+  return look;
 }
 
 /**
  * The look of a mesh read from `bytes`; a look that fails to load is one with a note (the mesh
  * opens plain).
  */
-export async function lookFor(name: string, bytes: Uint8Array, mesh: ParsedMesh): Promise<MeshLook | null> {
-  if (!mesh.gltf) return objLook(mesh);
+export async function lookFor(name: string, bytes: Uint8Array, mesh: ParsedMesh, companions?: ReadonlyMap<string, Uint8Array>): Promise<MeshLook | null> {
+  if (!mesh.gltf) return objLook(mesh, companions);
   try {
     return await gltfLook(await plainGltf(name, bytes), mesh);
   } catch (error) {

@@ -12,7 +12,7 @@ import { AUTO_WEIGHT_STORE, type WeightStoreChoice } from '../core/weight_store'
 import type { StatusLine } from './status_line';
 import type { MessageBanner } from './message_banner';
 import type { Panel } from './panel';
-import type { FileRole } from './file_input';
+import type { CompanionFiles, FileRole } from './file_input';
 import type { PoseEditor } from './pose_editor';
 import type { Task, TaskRunner } from './task_runner';
 import type { DocumentLoader } from './document_loader';
@@ -79,7 +79,7 @@ export class SceneOpening implements Openers {
   }
 
   /** Loads a mesh (a cage is then generated for it) or a cage for the current mesh. */
-  async loadFile(name: string, bytes: Uint8Array, role: FileRole): Promise<boolean> {
+  async loadFile(name: string, bytes: Uint8Array, role: FileRole, companions: CompanionFiles = new Map()): Promise<boolean> {
     const { loader } = this.host;
     return this.host.tasks.run('Opening ' + name, {}, async (task) => {
       if (role === 'cage') {
@@ -87,7 +87,7 @@ export class SceneOpening implements Openers {
         if (!scene) throw new Error('Open a mesh before its cage.');
         await this.install(scene.mesh, await loader.cageFile(name, bytes, task), task);
       } else {
-        const mesh = await loader.meshFile(name, bytes, task);
+        const mesh = await loader.meshFile(name, bytes, task, { companions });
         // A GLB exported by this app is also its project: its cage and keys come back.
         const project = mesh.mesh.project;
         const cage = project ? await loader.projectCage(mesh, task) : await loader.generate(mesh.mesh, this.checkedPanelSettings(), task);

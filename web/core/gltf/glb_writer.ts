@@ -47,7 +47,21 @@ export interface AnimationGlbInput {
   source?: Document;
   /** Quantized and meshopt-compressed (gltf_compress.ts). */
   compressed?: boolean;
+  /** For a mesh written anew: its material (else a plain grey one). */
+  material?: ExportMaterial;
 }
+
+/** A material for a mesh written anew (an OBJ's MTL material, mtl.ts). */
+export interface ExportMaterial {
+  name: string;
+  /** Linear RGBA. */
+  baseColor: [number, number, number, number];
+  /** The base colour texture's file, embedded as it is. */
+  image?: { bytes: Uint8Array; mimeType: string };
+}
+
+/** Options of writePoseGlb, as AnimationGlbInput's. */
+export type PoseGlbOptions = Pick<AnimationGlbInput, 'source' | 'compressed' | 'material'>;
 
 /** What an export produced. */
 export interface GlbResult {
@@ -92,7 +106,7 @@ interface Built {
 }
 
 /** Document with one node holding the mesh at `positions`. */
-function buildMesh(gltf: Library, mesh: ParsedMesh, positions: ArrayLike<number>): Built {
+function buildMesh(gltf: Library, mesh: ParsedMesh, positions: ArrayLike<number>, look?: ExportMaterial): Built {
   const n = mesh.positions.length / 3;
   checkPositions('the mesh', positions, n);
   const layout = layoutForGltf(mesh);
@@ -104,12 +118,20 @@ function buildMesh(gltf: Library, mesh: ParsedMesh, positions: ArrayLike<number>
     .setAttribute('POSITION', vec3(layoutPositions(layout, n, positions)))
     .setAttribute('NORMAL', vec3(layoutNormals(mesh, layout, positions)))
     .setIndices(document.createAccessor().setType('SCALAR').setArray(layout.indices).setBuffer(buffer))
-    .setMaterial(document.createMaterial('surface').setBaseColorFactor([0.8, 0.8, 0.8, 1]).setMetallicFactor(0).setRoughnessFactor(0.7));
+    .setMaterial(buildMaterial(document, look));
   if (layout.uv) primitive.setAttribute('TEXCOORD_0', document.createAccessor().setType('VEC2').setArray(layout.uv).setBuffer(buffer));
   const name = mesh.name.replace(/\.[^.]*$/, '') || 'mesh';
   const node = document.createNode(name).setMesh(document.createMesh(name).addPrimitive(primitive));
   document.getRoot().setDefaultScene(document.createScene(name).addChild(node));
   return { document, node, buffer, layout, vertices: n + layout.seamSource.length };
+}
+
+function buildMaterial(document: Document, look: ExportMaterial | undefined) {
+  if (!look) return document.createMaterial('surface').setBaseColorFactor([0.8, 0.8, 0.8, 1]).setMetallicFactor(0).setRoughnessFactor(0.7);
+  const material = document.createMaterial(look.name).setBaseColorFactor(look.baseColor).setMetallicFactor(0).setRoughnessFactor(0.8).setDoubleSided(true);
+  if (look.baseColor[3] < 1) material.setAlphaMode('BLEND');
+  if (look.image) material.setBaseColorTexture(document.createTexture(look.name).setImage(look.image.bytes).setMimeType(look.image.mimeType));
+  return material;
 }
 
 async function write(_gltf: Library, document: Document, compressed = false): Promise<Uint8Array> {
@@ -122,13 +144,14 @@ async function write(_gltf: Library, document: Document, compressed = false): Pr
  * @param mesh       the mesh as read (faces, UVs)
  * @param positions  3N deformed positions, source vertex order
  */
-export async function writePoseGlb(mesh: ParsedMesh, positions: ArrayLike<number>, source?: Document, compressed = false): Promise<GlbResult> {
+export async function writePoseGlb(mesh: ParsedMesh, positions: ArrayLike<number>, options: PoseGlbOptions = {}): Promise<GlbResult> {
+  const { source, compressed, material } = options;
   const gltf = await library();
   if (source && mesh.gltf) {
     setPoseInDocument(source, mesh, positions);
     return { bytes: await write(gltf, source, compressed), morphTargets: 0, vertices: mesh.gltf.fileVertexCount };
   }
-  const built = buildMesh(gltf, mesh, positions);
+  const built = buildMesh(gltf, mesh, positions, material);
   return { bytes: await write(gltf, built.document, compressed), morphTargets: 0, vertices: built.vertices };
 }
 
@@ -152,7 +175,7 @@ export async function writeAnimationGlb(input: AnimationGlbInput): Promise<GlbRe
     addAnimationToDocument({ document: input.source, mesh, targetMeshes, targetTimes, targetKind, settings, project, baked });
     return { bytes: await write(gltf, input.source, input.compressed), morphTargets: K, vertices: mesh.gltf.fileVertexCount };
   }
-  const built = buildMesh(gltf, mesh, mesh.positions);
+  const built = buildMesh(gltf, mesh, mesh.positions, input.material);
   const { document, node, buffer, layout } = built;
   const gltfMesh = node.getMesh()!;
   const primitive = gltfMesh.listPrimitives()[0];
