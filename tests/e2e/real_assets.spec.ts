@@ -152,6 +152,12 @@ test('meshopt- and Draco-compressed glTF files open', async ({ page }) => {
     expect(state.mesh).toMatchObject({ name, vertexCount: 300, triangleCount: 384 });
     await expect(page.locator('#status')).not.toContainText('could not');
   }
+  // A texture whose image is damaged: the mesh opens and one message names the texture.
+  const broken = await io.readBinary(plain);
+  broken.getRoot().listTextures()[0].setImage(new Uint8Array([0x89, 0x50, 0x4e, 0x47, 1, 2, 3, 4]));
+  await openMesh(page, 'broken.glb', await io.writeBinary(broken));
+  expect((await page.evaluate(() => window.cageApp.state())).mesh?.triangleCount).toBe(384);
+  await expect(page.locator('#message')).toContainText("broken.glb opened, but not all of it can be shown: texture 'checker' could not be loaded");
 });
 
 /** Drops several files at once (as a user drags an .obj with its .mtl and image). */

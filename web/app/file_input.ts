@@ -6,6 +6,9 @@ import { MESH_FILE_EXTENSIONS } from '../core/parse_mesh';
 
 export type FileRole = 'mesh' | 'cage';
 
+/** Files the picker also offers, to give with a mesh: an OBJ's material libraries and images. */
+const COMPANION_EXTENSIONS = ['.mtl', '.png', '.jpg', '.jpeg', '.webp'];
+
 /** Files given together with a mesh (material libraries, images), by lower-case file name. */
 export type CompanionFiles = Map<string, Uint8Array>;
 
@@ -36,7 +39,7 @@ export class FileInput {
     private readonly dropHint: HTMLElement,
   ) {
     this.picker.type = 'file';
-    this.picker.accept = MESH_FILE_EXTENSIONS.join(',');
+    this.picker.accept = [...MESH_FILE_EXTENSIONS, ...COMPANION_EXTENSIONS].join(',');
     this.picker.multiple = true;
     this.picker.hidden = true;
     this.picker.dataset.testid = 'file-picker';

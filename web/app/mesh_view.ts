@@ -20,7 +20,7 @@ export class MeshView {
   private readonly viewNormals: Float32Array;
   private readonly split: Int32Array | null;
   /** Influence values and colours, allocated on first use and reused. */
-  private influence: { values: Float32Array; colors: Float32Array; attribute: THREE.BufferAttribute } | null = null;
+  private influence: { values: Float32Array; colors: Float32Array; meshColors: Float32Array; attribute: THREE.BufferAttribute } | null = null;
   private readonly assetMaterials: THREE.Material | THREE.Material[];
   private readonly assetColor: THREE.BufferAttribute | null;
   private checker: THREE.Material | null = null;
@@ -98,7 +98,7 @@ export class MeshView {
     if (!this.influence) {
       const n = this.positions.length / 3;
       const colors = new Float32Array(this.viewPositions.length);
-      this.influence = { values: new Float32Array(n), colors, attribute: new THREE.BufferAttribute(colors, 3).setUsage(THREE.DynamicDrawUsage) };
+      this.influence = { values: new Float32Array(n), colors, meshColors: colors.subarray(0, 3 * n), attribute: new THREE.BufferAttribute(colors, 3).setUsage(THREE.DynamicDrawUsage) };
     }
     return this.influence.values;
   }
@@ -106,9 +106,9 @@ export class MeshView {
   /** Colours the mesh by influenceValues(); returns their range. */
   showInfluence(): InfluenceRange {
     const values = this.influenceValues();
-    const { colors, attribute } = this.influence!;
+    const { colors, meshColors, attribute } = this.influence!;
     const n = values.length;
-    const range = influenceColors(values, colors.subarray(0, 3 * n));
+    const range = influenceColors(values, meshColors);
     const split = this.split;
     if (split) for (let i = 0; i < split.length; i++) colors.copyWithin(3 * (n + i), 3 * split[i], 3 * split[i] + 3);
     attribute.needsUpdate = true;
@@ -145,7 +145,7 @@ export class MeshView {
 
   /** The colours shown (N×3 linear RGB), or null when the influence view is off. */
   get colors(): Float32Array | null {
-    return this.influenceOn && this.influence ? this.influence.colors.subarray(0, this.positions.length) : null;
+    return this.influenceOn && this.influence ? this.influence.meshColors : null;
   }
 
   dispose(): void {
