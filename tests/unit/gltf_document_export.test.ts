@@ -163,6 +163,11 @@ describe('compressed glTF in and out', () => {
       console.log(`${label} input (${bytes.length} bytes, plain ${plain.length}): ${read.mesh.triangles.length / 3} triangles, position error ${error.toExponential(2)}`);
       expect(read.mesh.triangles.length).toBe(mesh.triangles.length);
       expect(error).toBeLessThan(1e-3); // 14-bit quantization (meshopt) or Draco's 14 bits, over a box 2.5 wide
+      // Its export (decoded, quantized positions kept, float targets) is valid and plays the app's curve.
+      const anim = await animate(read.mesh, 2);
+      const out = await writeAnimationGlb({ mesh: read.mesh, keyMeshes: anim.keyMeshes, project: anim.project, source: await readGltfDocument(`${label}.glb`, bytes) });
+      expect((await validate(out.bytes)).numErrors).toBe(0);
+      expect(await playError(out.bytes, read.mesh, anim)).toBeLessThan(1e-4);
     }
   });
 
