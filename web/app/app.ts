@@ -25,7 +25,7 @@ import { CageCheckCache } from './cage_check_cache';
 import { meshKey, type CameraState } from './documents';
 import { SessionKeeper } from './session_keeper';
 import { RecentSessions } from './recent_sessions';
-import { cageWarnings, describeCage } from './cage_report';
+import { cageWarnings, describeCage, describeDeformedMeshes } from './cage_report';
 import { UpAxisMemory, axisVector, guessUpAxis, nearestAxis, type UpAxis } from './up_axis';
 import { AnimationController } from './animation/animation_controller';
 import type { Animator } from './animation/animator';
@@ -103,7 +103,7 @@ export class App {
     this.fileInput = new FileInput(
       {
         hasMesh: () => this.scene !== null,
-        open: (name, bytes, role) => void this.opening.loadFile(name, bytes, role),
+        open: (name, bytes, role, companions) => void this.opening.loadFile(name, bytes, role, companions),
         error: (message) => this.banner.error(message),
       },
       elements.dropHint,
@@ -245,6 +245,7 @@ export class App {
         else if (!this.cageEdit.enter()) this.panel.showEditing(false);
       },
       topologyEdit: (kind) => this.cageEdit.topologyEdit(kind),
+      uvCheckerVisibility: (on) => this.display.setUvCheckerVisible(on),
     });
   }
 
@@ -303,6 +304,7 @@ export class App {
       void this.saver.flush(); // the edits of what is replaced go to its session
       this.viewer.scene.remove(previous.meshView.object, previous.cageView.object);
       disposeScene(previous);
+      if (previous.mesh !== scene.mesh) previous.mesh.look?.dispose(); // its textures (three.js uploads them again if shown again)
     }
     this.scene = scene;
     this.panel.showCoordinates(scene.kind);
@@ -318,7 +320,7 @@ export class App {
     }
     const pointCount = scene.mesh.mesh.positions.length / 3;
     this.panel.showStretch(scene.deformer.pose.stretch);
-    this.panel.showReport(describeCage(scene.cage, pointCount));
+    this.panel.showReport([describeCage(scene.cage, pointCount), describeDeformedMeshes(scene.mesh.mesh.gltf)].filter(Boolean).join('\n'));
     this.showMeshInMenu();
     this.display.sceneShown(scene);
     this.viewer.requestFrame();

@@ -16,7 +16,7 @@ export interface PanelActions {
   loadSample(id: string): void;
   openFile(role: 'mesh' | 'cage'): void;
   exportObj(kind: 'mesh' | 'cage'): void;
-  exportGlb(kind: 'animation' | 'pose'): void;
+  exportGlb(kind: 'animation' | 'pose' | 'compressed'): void;
   copyLink(): void;
   recentSessions(): void;
   generateCage(): void;
@@ -27,6 +27,7 @@ export interface PanelActions {
   coordinatesChanged(kind: CoordinateKind): void;
   weightStoreChanged(weightStore: WeightStoreChoice): void;
   influenceVisibility(visible: boolean): void;
+  uvCheckerVisibility(visible: boolean): void;
   animationSettings(change: Partial<AnimationSettings>): void;
   addKey(): void;
   togglePlay(): void;
@@ -55,6 +56,7 @@ export class Panel {
     exportCage: () => this.actions.exportObj('cage'),
     exportAnimation: () => this.actions.exportGlb('animation'),
     exportPose: () => this.actions.exportGlb('pose'),
+    exportCompressed: () => this.actions.exportGlb('compressed'),
     duration: DEFAULT_ANIMATION_SETTINGS.duration as number,
     fps: DEFAULT_ANIMATION_SETTINGS.fps as number,
     loop: DEFAULT_ANIMATION_SETTINGS.loop as boolean,
@@ -80,6 +82,7 @@ export class Panel {
     splitEdge: () => this.actions.topologyEdit('splitEdge'),
     collapseEdge: () => this.actions.topologyEdit('collapseEdge'),
     dissolveVertex: () => this.actions.topologyEdit('dissolveVertex'),
+    uvChecker: false,
   };
   private editCageController!: Controller;
   private readonly topologyControllers: Controller[] = [];
@@ -112,6 +115,7 @@ export class Panel {
     file.add(this.values, 'exportCage').name('Export cage (OBJ)');
     file.add(this.values, 'exportAnimation').name('Export animation (GLB)');
     file.add(this.values, 'exportPose').name('Export pose (GLB)');
+    file.add(this.values, 'exportCompressed').name('Export animation (compressed GLB)');
     file.add(this.values, 'copyLink').name('Copy link');
     file.add(this.values, 'recentSessions').name('Recent sessions…');
 
@@ -168,6 +172,7 @@ export class Panel {
       .name('Precision')
       .onChange((weightStore: WeightStoreChoice) => actions.weightStoreChanged(weightStore));
     deform.add(this.values, 'showInfluence').name('Show influence').onChange((on: boolean) => actions.influenceVisibility(on));
+    deform.add(this.values, 'uvChecker').name('UV checker').onChange((on: boolean) => actions.uvCheckerVisibility(on));
     this.legend = document.createElement('div');
     this.legend.className = 'influence-legend';
     this.legend.hidden = true;

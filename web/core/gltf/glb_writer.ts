@@ -23,7 +23,10 @@ type Library = typeof import('@gltf-transform/core');
 const library = (): Promise<Library> => import('@gltf-transform/core');
 import type { ParsedMesh } from '../mesh_types';
 import { computeVertexNormals } from '../vertex_normals';
-import { basisSlopesAtKey } from '../animation/cage_curve';
+import { addWeightsAnimation } from './weights_animation';
+import { addAnimationToDocument, setPoseInDocument } from './document_export';
+import { compressDocument } from './gltf_compress';
+import { gltfIO } from './gltf_io';
 import { PROJECT_EXTRAS_KEY, projectToJson, type ProjectData } from './project_data';
 import { layoutForGltf, sourceOf, type GltfVertexLayout } from './vertex_layout';
 import type { BakedSamples } from './bake';
@@ -37,7 +40,28 @@ export interface AnimationGlbInput {
   project: ProjectData;
   /** When given, these samples are the morph targets (always spline), not the keys (bake.ts). */
   baked?: BakedSamples;
+  /**
+   * The document of the glTF file the mesh was read from (readGltfDocument): the export is
+   * that file plus the animation (document_export.ts). Without it, a new document.
+   */
+  source?: Document;
+  /** Quantized and meshopt-compressed (gltf_compress.ts). */
+  compressed?: boolean;
+  /** For a mesh written anew: its material (else a plain grey one). */
+  material?: ExportMaterial;
 }
+
+/** A material for a mesh written anew (an OBJ's MTL material, mtl.ts). */
+export interface ExportMaterial {
+  name: string;
+  /** Linear RGBA. */
+  baseColor: [number, number, number, number];
+  /** The base colour texture's file, embedded as it is. */
+  image?: { bytes: Uint8Array; mimeType: string };
+}
+
+/** Options of writePoseGlb, as AnimationGlbInput's. */
+export type PoseGlbOptions = Pick<AnimationGlbInput, 'source' | 'compressed' | 'material'>;
 
 /** What an export produced. */
 export interface GlbResult {
@@ -82,7 +106,7 @@ interface Built {
 }
 
 /** Document with one node holding the mesh at `positions`. */
-function buildMesh(gltf: Library, mesh: ParsedMesh, positions: ArrayLike<number>): Built {
+function buildMesh(gltf: Library, mesh: ParsedMesh, positions: ArrayLike<number>, look?: ExportMaterial): Built {
   const n = mesh.positions.length / 3;
   checkPositions('the mesh', positions, n);
   const layout = layoutForGltf(mesh);
@@ -94,7 +118,7 @@ function buildMesh(gltf: Library, mesh: ParsedMesh, positions: ArrayLike<number>
     .setAttribute('POSITION', vec3(layoutPositions(layout, n, positions)))
     .setAttribute('NORMAL', vec3(layoutNormals(mesh, layout, positions)))
     .setIndices(document.createAccessor().setType('SCALAR').setArray(layout.indices).setBuffer(buffer))
-    .setMaterial(document.createMaterial('surface').setBaseColorFactor([0.8, 0.8, 0.8, 1]).setMetallicFactor(0).setRoughnessFactor(0.7));
+    .setMaterial(buildMaterial(document, look));
   if (layout.uv) primitive.setAttribute('TEXCOORD_0', document.createAccessor().setType('VEC2').setArray(layout.uv).setBuffer(buffer));
   const name = mesh.name.replace(/\.[^.]*$/, '') || 'mesh';
   const node = document.createNode(name).setMesh(document.createMesh(name).addPrimitive(primitive));
@@ -102,8 +126,17 @@ function buildMesh(gltf: Library, mesh: ParsedMesh, positions: ArrayLike<number>
   return { document, node, buffer, layout, vertices: n + layout.seamSource.length };
 }
 
-function write(gltf: Library, document: Document): Promise<Uint8Array> {
-  return new gltf.WebIO().writeBinary(document);
+function buildMaterial(document: Document, look: ExportMaterial | undefined) {
+  if (!look) return document.createMaterial('surface').setBaseColorFactor([0.8, 0.8, 0.8, 1]).setMetallicFactor(0).setRoughnessFactor(0.7);
+  const material = document.createMaterial(look.name).setBaseColorFactor(look.baseColor).setMetallicFactor(0).setRoughnessFactor(0.8).setDoubleSided(true);
+  if (look.baseColor[3] < 1) material.setAlphaMode('BLEND');
+  if (look.image) material.setBaseColorTexture(document.createTexture(look.name).setImage(look.image.bytes).setMimeType(look.image.mimeType));
+  return material;
+}
+
+async function write(_gltf: Library, document: Document, compressed = false): Promise<Uint8Array> {
+  if (compressed) await compressDocument(document);
+  return (await gltfIO({ meshoptEncoder: compressed })).writeBinary(document);
 }
 
 /**
@@ -111,10 +144,15 @@ function write(gltf: Library, document: Document): Promise<Uint8Array> {
  * @param mesh       the mesh as read (faces, UVs)
  * @param positions  3N deformed positions, source vertex order
  */
-export async function writePoseGlb(mesh: ParsedMesh, positions: ArrayLike<number>): Promise<GlbResult> {
+export async function writePoseGlb(mesh: ParsedMesh, positions: ArrayLike<number>, options: PoseGlbOptions = {}): Promise<GlbResult> {
+  const { source, compressed, material } = options;
   const gltf = await library();
-  const built = buildMesh(gltf, mesh, positions);
-  return { bytes: await write(gltf, built.document), morphTargets: 0, vertices: built.vertices };
+  if (source && mesh.gltf) {
+    setPoseInDocument(source, mesh, positions);
+    return { bytes: await write(gltf, source, compressed), morphTargets: 0, vertices: mesh.gltf.fileVertexCount };
+  }
+  const built = buildMesh(gltf, mesh, positions, material);
+  return { bytes: await write(gltf, built.document, compressed), morphTargets: 0, vertices: built.vertices };
 }
 
 /**
@@ -132,7 +170,12 @@ export async function writeAnimationGlb(input: AnimationGlbInput): Promise<GlbRe
   const K = targetMeshes.length;
   const n = mesh.positions.length / 3;
   const gltf = await library();
-  const built = buildMesh(gltf, mesh, mesh.positions);
+  if (input.source && mesh.gltf) {
+    const targetKind = baked ? 'sample' : 'key';
+    addAnimationToDocument({ document: input.source, mesh, targetMeshes, targetTimes, targetKind, settings, project, baked });
+    return { bytes: await write(gltf, input.source, input.compressed), morphTargets: K, vertices: mesh.gltf.fileVertexCount };
+  }
+  const built = buildMesh(gltf, mesh, mesh.positions, input.material);
   const { document, node, buffer, layout } = built;
   const gltfMesh = node.getMesh()!;
   const primitive = gltfMesh.listPrimitives()[0];
@@ -152,38 +195,8 @@ export async function writeAnimationGlb(input: AnimationGlbInput): Promise<GlbRe
   gltfMesh.setWeights(new Array<number>(K).fill(0));
   gltfMesh.setExtras({ targetNames: targetTimes.map((t, k) => `${baked ? 'sample' : 'key'} ${k + 1} (${t.toFixed(3)} s)`) });
 
-  // Keyframes: the keys, plus holding frames at 0 and at the duration when the clip is longer.
-  const frames: { time: number; key: number; slopes: boolean }[] = [];
-  const f32 = Math.fround;
-  if (f32(targetTimes[0]) > 0) frames.push({ time: 0, key: 0, slopes: false });
-  targetTimes.forEach((time, k) => frames.push({ time, key: k, slopes: true }));
-  if (f32(settings.duration) > f32(targetTimes[K - 1])) frames.push({ time: settings.duration, key: K - 1, slopes: false });
-
-  const times = targetTimes;
-  const spline = settings.interpolation === 'spline' || baked !== undefined;
-  const perFrame = spline ? 3 * K : K;
-  const output = new Float32Array(frames.length * perFrame);
-  const slopes = new Float64Array(K);
-  frames.forEach((frame, f) => {
-    const o = f * perFrame;
-    if (!spline) { output[o + frame.key] = 1; return; }
-    // CUBICSPLINE element layout per keyframe: in-tangents, values, out-tangents.
-    if (baked && frame.slopes) {
-      const inS = baked.inSlopes[frame.key], outS = baked.outSlopes[frame.key];
-      for (let j = 0; j < K; j++) { output[o + j] = inS[j]; output[o + 2 * K + j] = outS[j]; }
-    } else {
-      if (frame.slopes) basisSlopesAtKey(times, K, frame.key, 'spline', slopes); else slopes.fill(0);
-      for (let j = 0; j < K; j++) { output[o + j] = slopes[j]; output[o + 2 * K + j] = slopes[j]; }
-    }
-    output[o + K + frame.key] = 1;
-  });
-  const sampler = document.createAnimationSampler()
-    .setInput(document.createAccessor().setType('SCALAR').setArray(Float32Array.from(frames, (f) => f.time)).setBuffer(buffer))
-    .setOutput(document.createAccessor().setType('SCALAR').setArray(output).setBuffer(buffer))
-    .setInterpolation(spline ? 'CUBICSPLINE' : 'LINEAR');
-  const channel = document.createAnimationChannel().setTargetNode(node).setTargetPath('weights').setSampler(sampler);
-  document.createAnimation('cage animation').addSampler(sampler).addChannel(channel);
+  addWeightsAnimation(document, buffer, [node], targetTimes, settings, baked);
 
   document.getRoot().setExtras({ [PROJECT_EXTRAS_KEY]: projectToJson(project, { vertexCount: n, seamSource: layout.seamSource }) });
-  return { bytes: await write(gltf, document), morphTargets: K, vertices: built.vertices };
+  return { bytes: await write(gltf, document, input.compressed), morphTargets: K, vertices: built.vertices };
 }
