@@ -1,6 +1,7 @@
 // Joint and group handles, vertex drags, box selection, undo/redo, driven with real keyboard and
 // mouse input on the default sample (Spot, 102-vertex cage). The hook is only read from (and
 // used to project cage vertices to pixels); every edit is a gesture.
+import { readFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
 import { linkNamingFile, openApp, positions } from './support/page';
 import {
@@ -323,6 +324,17 @@ test('the help overlay opens with ? or the ? button and closes with Esc', async 
   await expect(help).toBeVisible();
   await expect(help).toContainText('Hold J + click');
   await expect(help).toContainText('Ctrl+Z');
+  // The overlay's groups and rows are the README's gesture table, row for row (both come from the keymap).
+  const shown = await help.evaluate((el) =>
+    Array.from(el.querySelectorAll('h3, dt')).map((e) => (e.tagName === 'H3' ? `**${e.textContent}**` : `${e.textContent} | ${e.nextElementSibling?.textContent}`)),
+  );
+  const readme = readFileSync('README.md', 'utf8');
+  const block = readme.slice(readme.indexOf('<!-- gestures:begin -->'), readme.indexOf('<!-- gestures:end -->'));
+  const documented = block.split('\n').filter((l) => l.startsWith('| ')).slice(1)
+    .map((l) => l.split(/(?<!\\)\|/).slice(1, -1).map((c) => c.trim().replace(/\\\|/g, '|')))
+    .map(([a, b]) => (b === '' ? a : `${a} | ${b}`));
+  expect(documented.length).toBeGreaterThan(10);
+  expect(shown).toEqual(documented);
   await page.keyboard.press('Escape');
   await expect(help).toBeHidden();
   await page.locator('#help-button').click();
