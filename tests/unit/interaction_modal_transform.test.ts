@@ -18,6 +18,7 @@ function viewAxes(eye: Vec3): Vec3[] {
 }
 const eye: Vec3 = [3, -4, 2];
 const axes = viewAxes(eye);
+const xyz = (v: Vec3) => ({ x: v[0], y: v[1], z: v[2] });
 const toward = (p: Vec3): Vec3 => [p[0] - eye[0], p[1] - eye[1], p[2] - eye[2]];
 const type = (m: ModalTransform, text: string) => { for (const c of text) expect(m.typeKey(c)).toBe(true); };
 const moved = (m: ModalTransform, p: Vec3) => {
@@ -62,7 +63,7 @@ describe('ModalTransform', () => {
     fc.assert(
       fc.property(vec, vec, vec, (pivot, p, aim) => {
         const m = new ModalTransform('move', pivot, axes, eye, toward(pivot));
-        m.pointer(...eye, ...toward(aim));
+        m.pointer(xyz(eye), xyz(toward(aim)));
         m.axisKey(0, false);
         type(m, '0.1');
         const q = moved(m, p);
@@ -101,7 +102,7 @@ describe('ModalTransform', () => {
         const m = new ModalTransform('move', pivot, axes, eye, toward(pivot));
         m.axisKey(axis, false);
         const dir = toward(aim);
-        m.pointer(...eye, ...dir);
+        m.pointer(xyz(eye), xyz(dir));
         const q = moved(m, pivot);
         const l = lineParameter(pivot, [0, 1, 2].map((k) => (k === axis ? 1 : 0)), new Float64Array([...eye, ...dir]));
         fc.pre(Number.isFinite(l));
@@ -118,7 +119,7 @@ describe('ModalTransform', () => {
         // The pivot and the aimed point in front of the eye, the aim not grazing the view plane.
         fc.pre(depth(pivot) > 0.5 && depth(aim) > 0.5 * Math.hypot(...toward(aim)));
         const m = new ModalTransform('move', pivot, axes, eye, toward(pivot));
-        m.pointer(...eye, ...toward(aim));
+        m.pointer(xyz(eye), xyz(toward(aim)));
         const q = moved(m, pivot);
         // q is on the pointer ray (the ray through aim) ...
         const r = toward(aim), s = toward(q as unknown as Vec3);
@@ -135,7 +136,7 @@ describe('ModalTransform', () => {
     const pivot: Vec3 = [0, 0, 0];
     const m = new ModalTransform('rotate', pivot, axes, eye, toward([axes[0][0], axes[0][1], axes[0][2]]));
     // Pointer at pivot + up: a quarter turn from right to up, counter-clockwise seen from the eye = about −n.
-    m.pointer(...eye, ...toward(axes[1]));
+    m.pointer(xyz(eye), xyz(toward(axes[1])));
     expect(Math.abs(m.amount)).toBeCloseTo(90, 6);
     const q = moved(m, axes[0]);
     for (let k = 0; k < 3; k++) expect(q[k]).toBeCloseTo(axes[1][k], 9);

@@ -102,7 +102,7 @@ export class ModalGesture {
     const t = this.transform, target = this.target;
     if (!t || !target) return;
     const r = target.ray(x, y);
-    t.pointer(r.origin.x, r.origin.y, r.origin.z, r.direction.x, r.direction.y, r.direction.z);
+    t.pointer(r.origin, r.direction);
     this.show();
   }
 

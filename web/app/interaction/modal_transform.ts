@@ -26,6 +26,13 @@ import type { Vec3 } from './joint_group_selection';
 
 export type ModalKind = 'move' | 'rotate' | 'scale';
 
+/** A point or direction as three.js vectors have it. */
+export interface XYZ {
+  readonly x: number;
+  readonly y: number;
+  readonly z: number;
+}
+
 export interface Constraint {
   frame: 'world' | 'view';
   axis: 0 | 1 | 2;
@@ -147,10 +154,10 @@ export class ModalTransform {
     return true;
   }
 
-  /** The pointer moved: its ray (read, not kept). */
-  pointer(ox: number, oy: number, oz: number, dx: number, dy: number, dz: number): void {
+  /** The pointer moved: its ray (read, not kept; objects, so that no double is boxed per event). */
+  pointer(origin: XYZ, direction: XYZ): void {
     const r = this.ray;
-    r[0] = ox, r[1] = oy, r[2] = oz, r[3] = dx, r[4] = dy, r[5] = dz;
+    r[0] = origin.x, r[1] = origin.y, r[2] = origin.z, r[3] = direction.x, r[4] = direction.y, r[5] = direction.z;
     this.update();
   }
 

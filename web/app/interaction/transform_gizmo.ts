@@ -34,6 +34,7 @@ export class TransformGizmo {
   private edit: AffineEdit | null = null;
   private cancelled = false;
   private connected = false;
+  private snapping = false;
   private readonly start = new THREE.Matrix4();
   private readonly relative = new THREE.Matrix4();
   private readonly startPosition = new THREE.Vector3();
@@ -48,7 +49,8 @@ export class TransformGizmo {
     const coarse = typeof matchMedia === 'function' && matchMedia('(pointer: coarse)').matches;
     this.controls.setSize(coarse ? 1.8 : 1.1);
     viewer.scene.add(this.handle);
-    viewer.scene.add(this.controls.getHelper());
+    // The helper joins the scene only while the gizmo is shown: its updateMatrixWorld runs every
+    // frame whether it is visible or not.
     this.controls.addEventListener('change', () => viewer.requestFrame());
     this.controls.addEventListener('dragging-changed', (e) => (viewer.controls.enabled = !e.value));
     this.controls.addEventListener('mouseDown', () => this.begin());
@@ -69,6 +71,7 @@ export class TransformGizmo {
       if (this.connected) this.controls.disconnect();
       this.connected = false;
       this.controls.detach();
+      this.controls.getHelper().removeFromParent();
       this.host.viewer.requestFrame();
       return;
     }
@@ -81,6 +84,7 @@ export class TransformGizmo {
     this.controls.setMode(settings.gizmo);
     this.controls.setSpace(settings.gizmoSpace === 'view' ? 'local' : 'world');
     this.controls.attach(this.handle);
+    if (!this.controls.getHelper().parent) this.host.viewer.scene.add(this.controls.getHelper());
     if (!this.connected) this.controls.connect(this.host.viewer.renderer.domElement);
     this.connected = true;
     this.host.viewer.requestFrame();
@@ -97,6 +101,8 @@ export class TransformGizmo {
 
   /** Ctrl held or released: snapping on or off. */
   snap(on: boolean): void {
+    if (on === this.snapping) return; // per pointer event: nothing to do unless Ctrl changed
+    this.snapping = on;
     const s = this.host.tools.settings;
     this.controls.setTranslationSnap(on ? s.snapMove : null);
     this.controls.setRotationSnap(on ? THREE.MathUtils.degToRad(s.snapDegrees) : null);
