@@ -53,6 +53,7 @@ export class PoseToolInput {
     this.modal = new ModalGesture({ viewer, editor: host.editor, tools: this.tools, note, showRadius });
     this.gizmo = new TransformGizmo({
       viewer, editor: host.editor, tools: this.tools, note, showRadius,
+      state: () => host.handles.state(),
       target: () => {
         const state = host.handles.state();
         return state ? this.target(state) : null;

@@ -89,13 +89,20 @@ export class PoseTools {
 /**
  * The pivot of a turn or scale: the selection's centre (mean), the joint, or the active vertex
  * (the last one pressed or toggled); the centre when the chosen one is not set.
+ * @param[out] out  receives the pivot (no allocation when given)
  */
-export function pivotPoint(choice: PivotChoice, display: ArrayLike<number>, selection: ArrayLike<number>, joint: number | null, active: number | null): [number, number, number] {
-  const at = (v: number): [number, number, number] => [display[3 * v], display[3 * v + 1], display[3 * v + 2]];
-  if (choice === 'joint' && joint !== null) return at(joint);
-  if (choice === 'active' && active !== null) return at(active);
-  const c: [number, number, number] = [0, 0, 0];
-  for (let i = 0; i < selection.length; i++) for (let k = 0; k < 3; k++) c[k] += display[3 * selection[i] + k];
+export function pivotPoint(
+  choice: PivotChoice, display: ArrayLike<number>, selection: ArrayLike<number>, joint: number | null, active: number | null,
+  out: [number, number, number] = [0, 0, 0],
+): [number, number, number] {
+  const one = choice === 'joint' ? joint : choice === 'active' ? active : null;
+  if (one !== null) {
+    out[0] = display[3 * one], out[1] = display[3 * one + 1], out[2] = display[3 * one + 2];
+    return out;
+  }
+  out[0] = out[1] = out[2] = 0;
+  for (let i = 0; i < selection.length; i++) for (let k = 0; k < 3; k++) out[k] += display[3 * selection[i] + k];
   const n = Math.max(1, selection.length);
-  return [c[0] / n, c[1] / n, c[2] / n];
+  out[0] /= n, out[1] /= n, out[2] /= n;
+  return out;
 }

@@ -13,12 +13,15 @@ import { AffineEdit } from './affine_edit';
 import { identityAffine } from './modal_transform';
 import { pivotPoint, type PoseTools } from './pose_tools';
 import type { ModalTarget } from './modal_gesture';
+import type { HandleState } from './scene_handles';
 
 export interface GizmoHost {
   readonly viewer: Viewer;
   readonly editor: PoseEditor;
   readonly tools: PoseTools;
-  /** The shown scene's selection and deformer, or null. */
+  /** The shown scene's handles (no allocation: refresh runs on every stretch slider event). */
+  state(): HandleState | null;
+  /** What an edit of the shown scene's selection needs, or null. */
   target(): ModalTarget | null;
   note(text: string): void;
   showRadius(pivot: ArrayLike<number> | null, radius: number): void;
@@ -40,6 +43,7 @@ export class TransformGizmo {
   private readonly startPosition = new THREE.Vector3();
   private readonly affine = identityAffine();
   private readonly ndc = new THREE.Vector2();
+  private readonly pivot: [number, number, number] = [0, 0, 0];
 
   constructor(private readonly host: GizmoHost) {
     const viewer = host.viewer;
@@ -66,16 +70,17 @@ export class TransformGizmo {
   refresh(): void {
     if (this.edit) return;
     const settings = this.host.tools.settings;
-    const target = this.host.target();
-    if (settings.gizmo === 'off' || !target || target.selection.length === 0) {
-      if (this.connected) this.controls.disconnect();
+    const state = settings.gizmo === 'off' ? null : this.host.state();
+    if (settings.gizmo === 'off' || !state || state.selection.length === 0) {
+      if (!this.connected) return;
+      this.controls.disconnect();
       this.connected = false;
       this.controls.detach();
       this.controls.getHelper().removeFromParent();
       this.host.viewer.requestFrame();
       return;
     }
-    const p = pivotPoint(settings.pivot, target.deformer.pose.display, target.selection, target.joint, target.active);
+    const p = pivotPoint(settings.pivot, state.scene.deformer.pose.display, state.selection, state.joint, state.active, this.pivot);
     this.handle.position.set(p[0], p[1], p[2]);
     this.handle.scale.set(1, 1, 1);
     if (settings.gizmoSpace === 'view') this.handle.quaternion.copy(this.host.viewer.camera.quaternion);
