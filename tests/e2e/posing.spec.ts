@@ -46,6 +46,21 @@ async function typeNumber(page: Page, label: string, value: number) {
   await input.press('Enter');
 }
 
+/** Walks out from the pivot along the screen direction of +y until the pointer is over the gizmo's Y handle. */
+async function findYHandle(page: Page, centre: V3): Promise<{ grab: Screen; dir: Screen }> {
+  const o = await page.evaluate((c) => window.cageApp.projectPoint(c), centre);
+  const up = await page.evaluate((c) => window.cageApp.projectPoint([c[0], c[1] + 0.01, c[2]]), centre);
+  const len = Math.hypot(up.x - o.x, up.y - o.y);
+  expect(len).toBeGreaterThan(0.5); // the y axis is not pointing at the camera
+  const dir = { x: (up.x - o.x) / len, y: (up.y - o.y) / len };
+  for (let d = 10; d < 200; d += 4) {
+    const p = { x: o.x + d * dir.x, y: o.y + d * dir.y };
+    await page.mouse.move(p.x, p.y);
+    if ((await page.evaluate(() => window.cageApp.gizmoAxis())) === 'Y') return { grab: p, dir };
+  }
+  throw new Error('no Y handle found along the projected y axis');
+}
+
 test.beforeEach(async ({ page }) => {
   await openApp(page, '?sample=man');
 });
@@ -126,21 +141,9 @@ test('a gizmo drag along its y arrow changes only y, by one undo step', async ({
   await choose(page, 'Gizmo', 'Move');
   const before = await exact(page);
   const centre = [0, 1, 2].map((k) => chosen.reduce((s, v) => s + before[3 * v + k], 0) / chosen.length) as V3;
-  const o = await page.evaluate((c) => window.cageApp.projectPoint(c), centre);
-  const up = await page.evaluate((c) => window.cageApp.projectPoint([c[0], c[1] + 0.01, c[2]]), centre);
-  const len = Math.hypot(up.x - o.x, up.y - o.y);
-  expect(len).toBeGreaterThan(0.5); // the y axis is not pointing at the camera
-  const dir = { x: (up.x - o.x) / len, y: (up.y - o.y) / len };
-  // Walk out along the arrow's screen direction until the pointer is over the Y handle.
-  let grab: Screen | null = null;
-  for (let d = 10; d < 200 && !grab; d += 4) {
-    const p = { x: o.x + d * dir.x, y: o.y + d * dir.y };
-    await page.mouse.move(p.x, p.y);
-    if ((await page.evaluate(() => window.cageApp.gizmoAxis())) === 'Y') grab = p;
-  }
-  expect(grab).not.toBeNull();
+  const { grab, dir } = await findYHandle(page, centre);
   await page.mouse.down();
-  await page.mouse.move(grab!.x + 60 * dir.x + 15, grab!.y + 60 * dir.y, { steps: 6 });
+  await page.mouse.move(grab.x + 60 * dir.x + 15, grab.y + 60 * dir.y, { steps: 6 });
   await page.mouse.up();
   const after = await exact(page);
   let movedY = 0;
@@ -304,4 +307,67 @@ test('soft selection: a move of one vertex with radius r moves each vertex withi
   }
   expect(inside).toBeGreaterThan(3);
   expect(inside).toBeLessThan(before.length / 3);
+});
+
+test('Pivot "Active vertex": R Z 90 turns the selection about the vertex clicked last, which stays; the wheel during G changes the soft radius', async ({ page }) => {
+  const chosen = await selectSome(page, 3);
+  const active = chosen[chosen.length - 1];
+  await choose(page, 'Pivot', 'Active vertex');
+  const before = await exact(page);
+  const P = at(before, active);
+  await page.mouse.move(300, 380);
+  await page.keyboard.press('r');
+  await page.keyboard.press('z');
+  await page.keyboard.type('90');
+  await page.keyboard.press('Enter');
+  const after = await exact(page);
+  expect(at(after, active)).toEqual(P);
+  for (const v of chosen) {
+    const p = at(before, v), q = at(after, v);
+    expect(Math.abs(q[0] - (P[0] - (p[1] - P[1])))).toBeLessThan(1e-6);
+    expect(Math.abs(q[1] - (P[1] + (p[0] - P[0])))).toBeLessThan(1e-6);
+  }
+
+  expect((await page.evaluate(() => window.cageApp.poseTools())).softRadius).toBe(0);
+  await page.keyboard.press('g');
+  await page.mouse.wheel(0, -100);
+  const grown = (await page.evaluate(() => window.cageApp.poseTools())).softRadius;
+  expect(grown).toBeGreaterThan(0);
+  await page.mouse.wheel(0, -100);
+  const larger = (await page.evaluate(() => window.cageApp.poseTools())).softRadius;
+  expect(larger).toBeGreaterThan(grown);
+  await page.mouse.wheel(0, 100);
+  expect((await page.evaluate(() => window.cageApp.poseTools())).softRadius).toBeCloseTo(grown, 12);
+  await page.keyboard.press('Escape');
+  expect(await exact(page)).toEqual(after);
+});
+
+test.describe('on a touch screen', () => {
+  test.use({ hasTouch: true });
+
+  test('a finger drag of the gizmo\'s y arrow changes only y, as one undo step', async ({ page }) => {
+    const chosen = await selectSome(page, 2);
+    await choose(page, 'Gizmo', 'Move');
+    const before = await exact(page);
+    const centre = [0, 1, 2].map((k) => chosen.reduce((s, v) => s + before[3 * v + k], 0) / chosen.length) as V3;
+    const { grab, dir } = await findYHandle(page, centre);
+    await page.mouse.move(20, 20); // the mouse leaves; the finger must find the handle itself
+    const touch = await page.context().newCDPSession(page);
+    await touch.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: grab.x, y: grab.y, id: 1 }] });
+    for (let i = 1; i <= 6; i++)
+      await touch.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: grab.x + 10 * i * dir.x + 3 * i, y: grab.y + 10 * i * dir.y, id: 1 }] });
+    await touch.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    await expect(page.locator('#status')).toContainText('gizmo move');
+    const after = await exact(page);
+    for (let v = 0; v < before.length / 3; v++) {
+      expect(after[3 * v]).toBe(before[3 * v]);
+      expect(after[3 * v + 2]).toBe(before[3 * v + 2]);
+      if (!chosen.includes(v)) expect(after[3 * v + 1]).toBe(before[3 * v + 1]);
+    }
+    expect(Math.abs(after[3 * chosen[0] + 1] - before[3 * chosen[0] + 1])).toBeGreaterThan(1e-3);
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    await page.locator('#handle-toolbar button[aria-label^="Undo"]').tap();
+    await expect(page.locator('#status')).toContainText('Undid gizmo move.');
+    expect(await exact(page)).toEqual(before);
+  });
 });
