@@ -62,20 +62,23 @@ TEST(ScaleNormalization, ExtremeScalesGiveValidCages) {
 TEST(ScaleNormalization, CageOfScaledMeshIsScaledCage) {
   const TriangleMesh spot = testing::readObj(testing::fixturePath("spot.obj"));
   const double diagonal = boxDiagonal(spot);
-  for (int targetFaces : {0, 200}) {
+  // s_F with generator 4 (no simplification: the same cage, scaled); s_F with generator 5 and
+  // a target count (simplified: the same size and about the same tightness).
+  for (const auto& [targetFaces, version] : {std::pair{0, 4}, std::pair{0, 5}, std::pair{200, 5}}) {
     CageParams params;
     params.targetFaces = targetFaces;
+    params.generatorVersion = version;
     TriangleMesh reference;
     CageTimings timings;
     ASSERT_EQ(generateCage(spot, params, reference, timings), Status::Ok);
     CageQuality referenceQuality;
     ASSERT_EQ(evaluateCage(spot, reference, referenceQuality), Status::Ok);
     for (double s : {1e-100, 1e100}) {
-      SCOPED_TRACE(::testing::Message() << "targetFaces " << targetFaces << " scale " << s);
+      SCOPED_TRACE(::testing::Message() << "targetFaces " << targetFaces << " generator " << version << " scale " << s);
       const TriangleMesh mesh = transformed(spot, s, 0.0);
       TriangleMesh cage;
       ASSERT_EQ(generateCage(mesh, params, cage, timings), Status::Ok);
-      if (targetFaces > 0) {
+      if (version >= 5) {
         CageQuality q;
         cagedeform::testing::expectEnclosingCage(mesh, cage, &q);
         EXPECT_EQ(cage.triangleCount(), reference.triangleCount());

@@ -24,7 +24,8 @@ bool degenerateTriangle(const Triangle3& t) {
 
 Status encloseCage(const TriangleBvh& mesh, const std::vector<Vec3>& representatives, double tolerance,
                    const std::vector<std::array<int32_t, 3>>& F, const std::vector<Vec3>& P0,
-                   const std::vector<Vec3>& P1, std::vector<Vec3>& P, EncloseStats& stats, const Progress& progress) {
+                   const std::vector<Vec3>& P1, std::vector<Vec3>& P, EncloseStats& stats, const Progress& progress,
+                   const std::vector<int32_t>* partner) {
   const int n = static_cast<int>(P0.size());
   const int triangleCount = static_cast<int>(F.size());
   stats = EncloseStats();
@@ -99,6 +100,9 @@ Status encloseCage(const TriangleBvh& mesh, const std::vector<Vec3>& representat
       stats.fellBack = true;
       break;
     }
+    if (partner)  // partners back off together
+      for (int v = 0; v < n; ++v)
+        if (bad[v] == 1 && (*partner)[v] >= 0 && !bad[(*partner)[v]]) bad[(*partner)[v]] = 2;
     std::fill(dirty.begin(), dirty.end(), 0);
     dirtyList.clear();
     for (int v = 0; v < n; ++v) {

@@ -30,10 +30,14 @@ struct EncloseStats {
 // @param[in]  P0               #V voxel positions (valid cage)
 // @param[in]  P1               #V smoothed positions
 // @param[out] P                #V final positions
+// @param[in]  partner          optional, per vertex: a vertex whose blend factor it shares
+//                              (its mirror image, mirror_symmetry.h), or -1; with mirrored P0
+//                              and P1 the result is mirrored too
 // @return Ok or Cancelled
 Status encloseCage(const TriangleBvh& mesh, const std::vector<Vec3>& representatives, double tolerance,
                    const std::vector<std::array<int32_t, 3>>& F, const std::vector<Vec3>& P0,
-                   const std::vector<Vec3>& P1, std::vector<Vec3>& P, EncloseStats& stats, const Progress& progress);
+                   const std::vector<Vec3>& P1, std::vector<Vec3>& P, EncloseStats& stats, const Progress& progress,
+                   const std::vector<int32_t>* partner = nullptr);
 
 // True when the triangle's area is negligible next to its longest edge (a sliver or worse).
 bool degenerateTriangle(const Triangle3& t);

@@ -14,8 +14,15 @@ namespace cagedeform {
 // @param[in]  grid       classified grid
 // @param[out] corners    #C local-frame vertex positions (grid corners), in order of first use
 // @param[out] triangles  #F outward triangles
+// @param[in]  mirrorAxis with a grid symmetric about its centre plane normal to this axis
+//                        (mirror_symmetry.h; an even cell count there): the square faces of
+//                        the upper half are split along the reflection of their mirror face's
+//                        diagonal, so the triangulation is symmetric too; -1: checkerboard only
+// @param[out] mirror     with mirrorAxis >= 0: per corner, the corner at its reflection (itself
+//                        on the plane; -1 when the solid set is not symmetric there)
 void extractVoxelSurface(const VoxelGrid& grid, std::vector<Vec3>& corners,
-                         std::vector<std::array<int32_t, 3>>& triangles);
+                         std::vector<std::array<int32_t, 3>>& triangles, int mirrorAxis = -1,
+                         std::vector<int32_t>* mirror = nullptr);
 
 // Number of triangles extractVoxelSurface would produce.
 int64_t countVoxelSurfaceTriangles(const VoxelGrid& grid);

@@ -4,6 +4,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "cage/bridge_components.h"
@@ -12,6 +13,7 @@
 #include "cage/flood_fill.h"
 #include "cage/manifold_voxels.h"
 #include "cage/mesh_components.h"
+#include "cage/mirror_symmetry.h"
 #include "cage/normalize_coordinates.h"
 #include "cage/pca_frame.h"
 #include "cage/pull_toward_mesh.h"
@@ -41,12 +43,20 @@ struct GeneratorConstants {
   // With a target: the smoothed voxel cage is pulled toward the mesh to this fraction of its
   // mean edge before the enclosure back-off (pull_toward_mesh.h); 0: not.
   double pullClearance;
+  // Without a target, s_F only chooses the face count (that of the voxel surface at the old
+  // resolution n = sqrt(#V s_F / 6)), and the cage is made as for that target; false: the old
+  // loose pipeline (the smoothed voxel surface itself).
+  bool sparsenessAsTarget;
+  // The touch tolerance covers the rounding of mapping the cage back from the normalized frame
+  // (a mesh far from the origin: relative error of about eps * |centre| / diagonal there).
+  bool roundingTolerance;
 };
 constexpr GeneratorConstants kGenerators[] = {
-    {3, 0, 0.1, 4, 2, false, 0.0},          // version 1
-    {30, 15000, 0.02, 8, 4, false, 0.0},    // version 2
-    {30, 15000, 0.02, 8, 4, true, 0.5},     // version 3
-    {20, 10000, 0.02, 4, 4, true, 0.4},     // version 4
+    {3, 0, 0.1, 4, 2, false, 0.0, false, false},          // version 1
+    {30, 15000, 0.02, 8, 4, false, 0.0, false, false},    // version 2
+    {30, 15000, 0.02, 8, 4, true, 0.5, false, false},     // version 3
+    {20, 10000, 0.02, 4, 4, true, 0.4, false, false},     // version 4
+    {20, 10000, 0.02, 4, 4, true, 0.4, true, true},       // version 5
 };
 static_assert(sizeof(kGenerators) / sizeof(kGenerators[0]) == kCageGeneratorVersion - kCageGeneratorMinVersion + 1,
               "one set of constants per generator version");
@@ -78,6 +88,7 @@ struct VoxelInput {
   std::vector<Vec3> local;  // mesh vertices in the PCA frame
   Aabb bounds;              // their bounding box
   const std::vector<int32_t>* triangles;
+  int mirrorAxis = -1;      // >= 0: the grid and the solid are kept symmetric about x_axis = 0
 };
 
 // Steps 2-4 at resolution n: a classified grid whose solid boundary is one closed manifold.
@@ -85,7 +96,10 @@ struct VoxelInput {
 VoxelGrid buildSolid(const VoxelInput& in, int n, CageTimings& timings, Progress* progress, bool& cancelled) {
   Stopwatch clock;
   VoxelGrid grid = makeVoxelGrid(in.bounds, n, kMarginFraction, kPadding);
+  const bool mirrored = in.mirrorAxis >= 0;
+  if (mirrored) alignGridToMirror(grid, in.mirrorAxis);
   markFeatureVoxels(in.local, *in.triangles, kInflation * grid.cell, grid);
+  if (mirrored) symmetrizeVoxels(grid, in.mirrorAxis);  // the feature test is not exactly symmetric
   timings.voxelize += clock.lap();
   if (progress) {
     progress->step = kStepFloodFill;
@@ -95,6 +109,7 @@ VoxelGrid buildSolid(const VoxelInput& in, int n, CageTimings& timings, Progress
   floodFillOuter(grid);
   for (int round = 0; round < 16; ++round) {
     int64_t changed = makeVoxelSurfaceManifold(grid);
+    if (mirrored) changed += symmetrizeVoxels(grid, in.mirrorAxis);  // only grows: this ends
     changed += floodFillOuter(grid);  // filling may enclose cavities
     if (changed == 0 && bridgeSolidComponents(grid, kMaxBridges) == 0) break;
   }
@@ -138,6 +153,96 @@ Status validateParams(const CageParams& p) {
     return Status::InvalidArgument;
   if (p.targetFaces == 0 && !(std::isfinite(p.sparseness) && p.sparseness > 0.0 && p.sparseness <= 100.0))
     return Status::InvalidArgument;
+  if (p.symmetryAxis < -1 || p.symmetryAxis > 2 || (p.symmetryAxis >= 0 && p.generatorVersion < 5))
+    return Status::InvalidArgument;
+  return Status::Ok;
+}
+
+// The mesh the steps work on, in the normalized frame: with a symmetry axis, its union with
+// its reflection (mirror_symmetry.h).
+struct WorkMesh {
+  std::vector<Vec3> world;
+  std::vector<int32_t> triangles;
+  int inputVertices = 0;  // of the mesh given, before any reflection
+};
+
+WorkMesh workMesh(const TriangleMesh& mesh, int axis) {
+  WorkMesh w;
+  w.inputVertices = mesh.vertexCount();
+  w.world.resize(w.inputVertices);
+  for (int v = 0; v < w.inputVertices; ++v)
+    w.world[v] = Vec3(mesh.vertices[3 * v], mesh.vertices[3 * v + 1], mesh.vertices[3 * v + 2]);
+  w.triangles = mesh.triangles;
+  if (axis >= 0) {
+    std::vector<Vec3> V;
+    std::vector<int32_t> T;
+    mirroredUnion(w.world, w.triangles, axis, V, T);
+    w.world = std::move(V);
+    w.triangles = std::move(T);
+  }
+  return w;
+}
+
+// Steps 2-4: the classified grid, at s_F's resolution or the finest one for the target.
+// `targetFaces` is 0 for the old s_F pipeline.
+Status voxelSolid(const VoxelInput& in, int targetFaces, double sparseness, int inputVertices,
+                  const GeneratorConstants& gen, CageTimings& timings, Progress& progress, VoxelGrid& grid) {
+  bool cancelled = false;
+  if (targetFaces > 0) {
+    const int64_t oversampled = int64_t{gen.targetOversampling} * targetFaces;
+    const int64_t goal = gen.maxVoxelFaces > 0
+                             ? std::max<int64_t>(targetFaces, std::min<int64_t>(gen.maxVoxelFaces, oversampled))
+                             : oversampled;
+    resolutionForFaces(in, goal, timings, progress, grid, cancelled);
+    progress.step = kStepFloodFill;  // the search did both steps
+    if (cancelled || !progress.report(0.0)) return Status::Cancelled;
+  } else {
+    const int n = static_cast<int>(std::lround(std::sqrt(inputVertices * sparseness / 6.0)));
+    grid = buildSolid(in, std::clamp(n, 2, kMaxCageCells), timings, &progress, cancelled);
+    if (cancelled) return Status::Cancelled;
+  }
+  return progress.report(1.0) ? Status::Ok : Status::Cancelled;
+}
+
+// Generator 5's face count for s_F: that of the voxel surface at s_F's resolution.
+int facesForSparseness(const VoxelInput& in, double sparseness, int inputVertices, CageTimings& timings) {
+  const int n = static_cast<int>(std::lround(std::sqrt(inputVertices * sparseness / 6.0)));
+  bool cancelled = false;
+  const VoxelGrid grid = buildSolid(in, std::clamp(n, 2, kMaxCageCells), timings, nullptr, cancelled);
+  return static_cast<int>(std::clamp<int64_t>(countVoxelSurfaceTriangles(grid), 4, 1'000'000));
+}
+
+// Step 7: edge collapses down to the target, then the shrink-wrap.
+Status simplifyAndTighten(const TriangleBvh& meshBvh, const std::vector<Vec3>& representatives, double tolerance,
+                          int targetFaces, const GeneratorConstants& gen, std::vector<Vec3>& P,
+                          std::vector<std::array<int32_t, 3>>& F, MirrorPairs& mirror, const Progress& progress) {
+  SimplifyStats simplify;
+  Status status = simplifyCage(meshBvh, representatives, tolerance, targetFaces, P, F, simplify,
+                               progress.part(0.0, 0.7), &mirror);
+  if (status != Status::Ok) return status;
+  // Coarse cages sit a voxel or so off the mesh: shrink-wrap them, keeping a clearance of a
+  // fraction of their mean edge length.
+  TightenOptions options;
+  options.clearance = ofMeanEdge(gen.clearance, P, F);
+  options.sweeps = gen.tightenSweeps;
+  options.halvings = gen.tightenHalvings;
+  options.towardNearest = gen.towardNearest;
+  TightenStats tighten;
+  return tightenCage(meshBvh, representatives, tolerance, options, P, F, tighten, progress.part(0.7, 1.0), &mirror);
+}
+
+Status copyOut(const std::vector<Vec3>& P, const std::vector<std::array<int32_t, 3>>& F, const CoordinateFrame& unit,
+               TriangleMesh& cage) {
+  cage.vertices.resize(3 * P.size());
+  for (size_t v = 0; v < P.size(); ++v)
+    for (int k = 0; k < 3; ++k) cage.vertices[3 * v + k] = P[v][k];
+  cage.triangles.resize(3 * F.size());
+  for (size_t f = 0; f < F.size(); ++f)
+    for (int k = 0; k < 3; ++k) cage.triangles[3 * f + k] = F[f][k];
+  if (!fromFrame(unit, cage.vertices)) {  // a cage around a mesh near DBL_MAX may not fit
+    cage = TriangleMesh();
+    return Status::NonFiniteInput;
+  }
   return Status::Ok;
 }
 
@@ -158,60 +263,61 @@ Status generateCage(const TriangleMesh& input, const CageParams& params, Triangl
   CoordinateFrame unit;
   status = boundingFrame(input, unit);
   if (status != Status::Ok) return status;
-  TriangleMesh mesh;
-  if (!toFrame(input, unit, mesh)) return Status::NonFiniteInput;
+  TriangleMesh normalized;
+  if (!toFrame(input, unit, normalized)) return Status::NonFiniteInput;
   Progress progress{callback, context, kStepPca};
   const auto enter = [&](int step) {
     progress.step = step;
     return progress.report(0.0);
   };
+  MirrorPairs mirror;
+  mirror.axis = params.symmetryAxis;
 
-  // 1. PCA frame.
+  // 1. PCA frame (the world axes about a mirror plane).
   if (!enter(kStepPca)) return Status::Cancelled;
-  const int nv = mesh.vertexCount();
-  const PcaFrame frame = computePcaFrame(mesh.vertices.data(), nv);
+  const WorkMesh mesh = workMesh(normalized, mirror.axis);
+  const int nv = static_cast<int>(mesh.world.size());
+  const PcaFrame frame = mirror.active() ? PcaFrame() : computePcaFrame(normalized.vertices.data(), nv);
   VoxelInput in;
   in.triangles = &mesh.triangles;
+  in.mirrorAxis = mirror.axis;
   in.local.resize(nv);
-  std::vector<Vec3> world(nv);
   for (int v = 0; v < nv; ++v) {
-    world[v] = Vec3(mesh.vertices[3 * v], mesh.vertices[3 * v + 1], mesh.vertices[3 * v + 2]);
-    in.local[v] = frame.toLocal(world[v]);
+    in.local[v] = frame.toLocal(mesh.world[v]);
     in.bounds.extend(in.local[v]);
   }
   timings.pca = clock.lap();
 
   // 2-4. Resolution, feature voxels, flood fill and topology fixes.
   if (!enter(kStepVoxelize)) return Status::Cancelled;
+  int targetFaces = params.targetFaces;
+  if (targetFaces == 0 && gen.sparsenessAsTarget)
+    targetFaces = facesForSparseness(in, params.sparseness, mesh.inputVertices, timings);
   VoxelGrid grid;
-  if (params.targetFaces > 0) {
-    bool cancelled = false;
-    const int64_t oversampled = int64_t{gen.targetOversampling} * params.targetFaces;
-    const int64_t goal = gen.maxVoxelFaces > 0
-                             ? std::max<int64_t>(params.targetFaces, std::min<int64_t>(gen.maxVoxelFaces, oversampled))
-                             : oversampled;
-    resolutionForFaces(in, goal, timings, progress, grid, cancelled);
-    if (cancelled || !enter(kStepFloodFill)) return Status::Cancelled;  // the search did both steps
-  } else {
-    const int n = static_cast<int>(std::lround(std::sqrt(nv * params.sparseness / 6.0)));
-    bool cancelled = false;
-    grid = buildSolid(in, std::clamp(n, 2, kMaxCageCells), timings, &progress, cancelled);
-    if (cancelled) return Status::Cancelled;
-  }
-  if (!progress.report(1.0)) return Status::Cancelled;
+  status = voxelSolid(in, targetFaces, params.sparseness, mesh.inputVertices, gen, timings, progress, grid);
+  if (status != Status::Ok) return status;
   clock.lap();
 
   // 5. Voxel surface, in world coordinates from here on.
   if (!enter(kStepExtract)) return Status::Cancelled;
   std::vector<Vec3> P0;
   std::vector<std::array<int32_t, 3>> F;
-  extractVoxelSurface(grid, P0, F);
+  extractVoxelSurface(grid, P0, F, mirror.axis, &mirror.partner);
   for (Vec3& p : P0) p = frame.toWorld(p);
+  symmetrizePositions(mirror, P0);
   TriangleBvh meshBvh;
-  meshBvh.build(world, mesh.triangles);
+  meshBvh.build(mesh.world, mesh.triangles);
   std::vector<Vec3> representatives;
-  for (int32_t v : componentRepresentatives(nv, mesh.triangles)) representatives.push_back(world[v]);
-  const double tolerance = touchTolerance(mesh);
+  for (int32_t v : componentRepresentatives(nv, mesh.triangles)) representatives.push_back(mesh.world[v]);
+  TriangleMesh checked;  // what the tolerance is measured on: the mesh the steps see
+  if (mirror.active()) {
+    checked.triangles = mesh.triangles;
+    for (const Vec3& p : mesh.world) checked.vertices.insert(checked.vertices.end(), {p.x(), p.y(), p.z()});
+  }
+  double tolerance = touchTolerance(mirror.active() ? checked : normalized);
+  if (gen.roundingTolerance)
+    tolerance = std::max(tolerance, 64.0 * std::numeric_limits<double>::epsilon() *
+                                        (1.0 + unit.centre.cwiseAbs().maxCoeff() / unit.diagonal));
   timings.extract = clock.lap();
 
   // 6. Smoothing, then back-off until the cage truly encloses the mesh.
@@ -227,45 +333,24 @@ Status generateCage(const TriangleMesh& input, const CageParams& params, Triangl
   // With a target, the fine cage's vertices aim at the mesh (to a clearance), not only at
   // their smoothed positions: the simplification then starts from a surface near the mesh, so
   // its quadrics place the coarse vertices near the mesh too. The back-off below keeps it valid.
-  if (params.targetFaces > 0 && gen.pullClearance > 0.0) pullTowardMesh(meshBvh, ofMeanEdge(gen.pullClearance, P1, F), P1);
-  status = encloseCage(meshBvh, representatives, tolerance, F, P0, P1, P, enclose, progress);
+  if (targetFaces > 0 && gen.pullClearance > 0.0) pullTowardMesh(meshBvh, ofMeanEdge(gen.pullClearance, P1, F), P1);
+  symmetrizePositions(mirror, P1);
+  status = encloseCage(meshBvh, representatives, tolerance, F, P0, P1, P, enclose, progress,
+                       mirror.active() ? &mirror.partner : nullptr);
   if (status != Status::Ok) return status;
   timings.enclose = clock.lap();
 
   // 7. Simplification to the target face count.
   if (!enter(kStepSimplify)) return Status::Cancelled;
-  if (params.targetFaces > 0) {
-    SimplifyStats simplify;
-    status = simplifyCage(meshBvh, representatives, tolerance, params.targetFaces, P, F, simplify,
-                          progress.part(0.0, 0.7));
-    if (status != Status::Ok) return status;
-    // Coarse cages sit a voxel or so off the mesh: shrink-wrap them, keeping a clearance of a
-    // fraction of their mean edge length.
-    const double clearance = ofMeanEdge(gen.clearance, P, F);
-    TightenOptions options;
-    options.clearance = clearance;
-    options.sweeps = gen.tightenSweeps;
-    options.halvings = gen.tightenHalvings;
-    options.towardNearest = gen.towardNearest;
-    TightenStats tighten;
-    status = tightenCage(meshBvh, representatives, tolerance, options, P, F, tighten, progress.part(0.7, 1.0));
+  if (targetFaces > 0) {
+    status = simplifyAndTighten(meshBvh, representatives, tolerance, targetFaces, gen, P, F, mirror, progress);
     if (status != Status::Ok) return status;
   }
   timings.simplify = clock.lap();
   if (!progress.report(1.0)) return Status::Cancelled;
-
-  cage.vertices.resize(3 * P.size());
-  for (size_t v = 0; v < P.size(); ++v)
-    for (int k = 0; k < 3; ++k) cage.vertices[3 * v + k] = P[v][k];
-  cage.triangles.resize(3 * F.size());
-  for (size_t f = 0; f < F.size(); ++f)
-    for (int k = 0; k < 3; ++k) cage.triangles[3 * f + k] = F[f][k];
-  if (!fromFrame(unit, cage.vertices)) {  // a cage around a mesh near DBL_MAX may not fit
-    cage = TriangleMesh();
-    return Status::NonFiniteInput;
-  }
+  status = copyOut(P, F, unit, cage);
   timings.total = total.lap();
-  return Status::Ok;
+  return status;
 }
 
 }  // namespace cagedeform

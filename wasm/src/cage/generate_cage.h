@@ -1,6 +1,7 @@
 // Automatic coarse bounding cages (Xian, Lin, Gao 2009, "Automatic cage generation by
 // improved OBBs for mesh deformation"), made to truly enclose the mesh:
-//  1. PCA frame (pca_frame.h), box in that frame enlarged by 2 % plus 2 empty cell layers;
+//  1. PCA frame (pca_frame.h; the world axes with a symmetry axis), box in that frame
+//     enlarged by 2 % plus 2 empty cell layers;
 //  2. cubic voxel grid with n = sqrt(#V * sparseness / 6) cells across the longest side, or,
 //     for a target face count, the finest n whose voxel surface has at most 20x the target
 //     (at most 10,000 triangles; generator version 4): fine enough to follow the mesh and keep
@@ -36,8 +37,11 @@ namespace cagedeform {
 //      point before the normal (the generator of 2026-12-15 before generator 4);
 //   4: as 3 from a voxel surface of 20x the target faces (at most 10,000), pulled to 0.4 of
 //      its mean edge (about the same distance as 3's finer surface at 0.5), shrink-wrapped in
-//      4 sweeps: about as tight as 3, in about two thirds of the time.
-constexpr int kCageGeneratorVersion = 4;  // the current one, the default
+//      4 sweeps: about as tight as 3, in about two thirds of the time;
+//   5: as 4, but s_F only chooses the face count (that of the voxel surface at s_F's
+//      resolution, what versions 1-4 returned), and the cage is then made as for that target;
+//      the symmetry option (CageParams::symmetryAxis) exists from this version on.
+constexpr int kCageGeneratorVersion = 5;  // the current one, the default
 constexpr int kCageGeneratorMinVersion = 1;
 
 struct CageParams {
@@ -46,6 +50,10 @@ struct CageParams {
   int smoothIterations = 2; // implicit smoothing steps, 0..100
   double lambda = 0.5;      // smoothing step, >= 0
   int generatorVersion = kCageGeneratorVersion;  // kCageGeneratorMinVersion..kCageGeneratorVersion
+  // 0, 1, 2: a cage symmetric about the plane through the mesh's bounding-box centre normal to
+  // world axis x, y or z (mirror_symmetry.h; generator 5 on), enclosing the mesh and its
+  // reflection; -1: none.
+  int symmetryAxis = -1;
 };
 
 // Seconds per step, in this order across the C ABI. `extract` includes building the mesh BVH,

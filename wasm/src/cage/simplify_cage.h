@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "cage/mirror_symmetry.h"
 #include "cage/progress.h"
 #include "cage/triangle_bvh.h"
 #include "common/status.h"
@@ -26,9 +27,13 @@ struct SimplifyStats {
 // @param[in]     targetFaces      stop at or below this many triangles
 // @param[in,out] V                #V cage positions (compacted on return)
 // @param[in,out] F                #F cage triangles (compacted on return)
+// @param[in,out] mirror           optional pairing of a mirror-symmetric cage: each collapse
+//                                 is followed by the mirrored one (an edge touching the plane
+//                                 collapses onto it); where that is refused, the vertices
+//                                 involved lose their partner. Compacted with V.
 // @return Ok or Cancelled
 Status simplifyCage(const TriangleBvh& mesh, const std::vector<Vec3>& representatives, double tolerance,
                     int targetFaces, std::vector<Vec3>& V, std::vector<std::array<int32_t, 3>>& F,
-                    SimplifyStats& stats, const Progress& progress);
+                    SimplifyStats& stats, const Progress& progress, MirrorPairs* mirror = nullptr);
 
 }  // namespace cagedeform

@@ -9,16 +9,38 @@
 namespace cagedeform {
 namespace {
 
+// Moves v to x, and its mirror partner w (when it has one) to the reflection of x.
+bool moveWithPartner(CageEditor& editor, int32_t v, const Vec3& x, const MirrorPairs* mirror) {
+  if (!editor.moveIsValid(v, x)) return false;
+  const int32_t w = mirror ? mirror->partner[v] : -1;
+  if (w < 0 || w == v) {
+    editor.applyMove(v, x);
+    return true;
+  }
+  const Vec3 before = editor.position(v);
+  editor.applyMove(v, x);
+  if (editor.moveIsValid(w, mirror->reflect(x))) {
+    editor.applyMove(w, mirror->reflect(x));
+    return true;
+  }
+  editor.applyMove(v, before);  // the cage as it was, which was valid
+  return false;
+}
+
 // Tries p - step * away / |away|, halving the step up to `halvings` times. @return accepted
-bool tryMove(CageEditor& editor, int32_t v, const Vec3& p, const Vec3& away, double len, double step, int halvings) {
+bool tryMove(CageEditor& editor, int32_t v, const Vec3& p, const Vec3& away, double len, double step, int halvings,
+             const MirrorPairs* mirror) {
   for (int attempt = 0; attempt <= halvings; ++attempt, step *= 0.5) {
     const Vec3 x = p - (step / len) * away;
-    if (editor.moveIsValid(v, x)) {
-      editor.applyMove(v, x);
-      return true;
-    }
+    if (moveWithPartner(editor, v, x, mirror)) return true;
   }
   return false;
+}
+
+// `d` kept within the mirror plane for a vertex on it.
+Vec3 alongPlane(Vec3 d, int32_t v, const MirrorPairs* mirror) {
+  if (mirror && mirror->onPlane(v)) d[mirror->axis] = 0.0;
+  return d;
 }
 
 // Bounds of v's star (its triangles' corners).
@@ -33,8 +55,9 @@ Aabb starBounds(const CageEditor& editor, int32_t v) {
 
 Status tightenCage(const TriangleBvh& mesh, const std::vector<Vec3>& representatives, double tolerance,
                    const TightenOptions& options, std::vector<Vec3>& V, std::vector<std::array<int32_t, 3>>& F,
-                   TightenStats& stats, const Progress& progress) {
+                   TightenStats& stats, const Progress& progress, const MirrorPairs* mirror) {
   stats = TightenStats();
+  if (mirror && !mirror->active()) mirror = nullptr;
   CageEditor editor(mesh, representatives, tolerance, V, F);
   const int n = static_cast<int>(V.size());
   // A vertex whose every attempt was refused is refused again as long as no accepted move has
@@ -49,6 +72,8 @@ Status tightenCage(const TriangleBvh& mesh, const std::vector<Vec3>& representat
     if (!progress.report(static_cast<double>(sweep) / options.sweeps)) return Status::Cancelled;
     int moved = 0;
     for (int32_t v = 0; v < n; ++v) {
+      const bool paired = mirror && mirror->partner[v] >= 0 && mirror->partner[v] != v;
+      if (paired && mirror->partner[v] < v) continue;  // moved with its partner
       if (refusedAt[v] >= 0 && moves.size() - static_cast<size_t>(refusedAt[v]) <= kMaxScan) {
         bool touched = false;
         for (size_t k = static_cast<size_t>(refusedAt[v]); k < moves.size() && !touched; ++k)
@@ -69,10 +94,10 @@ Status tightenCage(const TriangleBvh& mesh, const std::vector<Vec3>& representat
       bool accepted = false;
       // Moving by s changes the distance to the mesh by at most s: s < room keeps the clearance.
       if (options.towardNearest) {
-        const Vec3 away = p - closestPointOnTriangle(p, nearest);
+        const Vec3 away = alongPlane(p - closestPointOnTriangle(p, nearest), v, mirror);
         const double len = away.norm();
         if (len > 0.0) {
-          accepted = tryMove(editor, v, p, away, len, 0.8 * room, options.halvings);
+          accepted = tryMove(editor, v, p, away, len, 0.8 * room, options.halvings, mirror);
           region.extend(p - ((0.8 * room) / len) * away);
         }
       }
@@ -82,9 +107,10 @@ Status tightenCage(const TriangleBvh& mesh, const std::vector<Vec3>& representat
           const Triangle3 t = editor.corners(f);
           normal += (t.p[1] - t.p[0]).cross(t.p[2] - t.p[0]);  // area weighted
         }
+        normal = alongPlane(normal, v, mirror);
         const double len = normal.norm();
         if (len > 0.0) {
-          accepted = tryMove(editor, v, p, normal, len, 0.8 * room, options.halvings);
+          accepted = tryMove(editor, v, p, normal, len, 0.8 * room, options.halvings, mirror);
           region.extend(p - ((0.8 * room) / len) * normal);
         }
       }
@@ -92,8 +118,13 @@ Status tightenCage(const TriangleBvh& mesh, const std::vector<Vec3>& representat
         ++moved;
         Aabb box = before;
         box.extend(starBounds(editor, v));
+        if (paired) {  // the partner's star before (the reflection of v's) and after
+          box.extend(mirror->reflect(before.lo));
+          box.extend(mirror->reflect(before.hi));
+          box.extend(starBounds(editor, mirror->partner[v]));
+        }
         moves.push_back(box);
-      } else {
+      } else if (!paired) {  // a pair's refusal also depends on the partner's region: no cache
         refusedAt[v] = static_cast<int64_t>(moves.size());
         refusedRegion[v] = region.inflated(2.0 * tolerance + 1e-12 * region.diagonal());
       }

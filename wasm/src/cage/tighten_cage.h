@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "cage/mirror_symmetry.h"
 #include "cage/progress.h"
 #include "cage/triangle_bvh.h"
 #include "common/status.h"
@@ -33,9 +34,12 @@ struct TightenStats {
 // @param[in]     tolerance        clearance (length) counted as touching in the checks
 // @param[in]     options          see TightenOptions
 // @param[in,out] V, F             the cage
+// @param[in]     mirror           optional pairing of a mirror-symmetric cage: a vertex's move
+//                                 is kept only when its partner's mirrored move is accepted too
+//                                 (vertices on the plane move within it)
 // @return Ok or Cancelled
 Status tightenCage(const TriangleBvh& mesh, const std::vector<Vec3>& representatives, double tolerance,
                    const TightenOptions& options, std::vector<Vec3>& V, std::vector<std::array<int32_t, 3>>& F,
-                   TightenStats& stats, const Progress& progress);
+                   TightenStats& stats, const Progress& progress, const MirrorPairs* mirror = nullptr);
 
 }  // namespace cagedeform
