@@ -3,9 +3,10 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import {
-  CAGE_GENERATOR_MIN_VERSION, CAGE_GENERATOR_VERSION, CAGE_SETTINGS_LIMITS, DEFAULT_CAGE_SETTINGS, cageSettingsFromLegacy,
-  cageSettingsProblem, checkCageSettings, evaluateCage, generateCage, type CageSettings,
+  CAGE_GENERATOR_MIN_VERSION, CAGE_GENERATOR_VERSION, CAGE_SETTINGS_LIMITS, DEFAULT_CAGE_SETTINGS, cageMirrorPairedFraction,
+  cageSettingsFromLegacy, cageSettingsProblem, checkCageSettings, describeCageSettings, evaluateCage, generateCage, type CageSettings,
 } from '../../web/core/cage';
+import { applyDisplacement } from '../../web/core/share_link';
 import { CoreError } from '../../web/core/status';
 import { decodeShareLink, encodeShareLink } from '../../web/core/share_link';
 import { parseObj } from '../../web/core/obj_parser';
@@ -93,7 +94,7 @@ describe('cage generator versions', () => {
     expect(q3.volumeRatio).toBeLessThan(q2.volumeRatio);
   });
 
-  it('version 3 rebuilds the cage of a link made at commit 629f6b9 exactly, version 4 (the default) that of commit 5573bff', async () => {
+  it('version 3 rebuilds the cage of a link made at commit 629f6b9 exactly, version 4 that of commit 5573bff (and 5, the default, the same for a target count)', async () => {
     // The fixtures were written by those builds (generator 3, the default at 629f6b9; generator
     // 4 at 5573bff) for { kind: 'faces', value: 300 } on spot.obj.
     const core = await loadCoreForTests();
@@ -122,7 +123,7 @@ describe('cage generator versions', () => {
       restCage: rest, cagePositions: rest,
     });
     for (const version of [1, 2] as const) {
-      for (const generator of [1, 2, 3, 4]) {
+      for (const generator of [1, 2, 3, 4, 5]) {
         const link = await decodeShareLink(await encodeShareLink(pose({ kind: 'faces', value: 300, generator }, version)));
         expect(link.cage).toEqual({ kind: 'generated', settings: { kind: 'faces', value: 300, generator } });
       }
@@ -131,6 +132,74 @@ describe('cage generator versions', () => {
     const plain = await encodeShareLink(pose({ kind: 'faces', value: 300 }, 2));
     expect(plain).toBe(await encodeShareLink(pose({ kind: 'faces', value: 300, generator: CAGE_GENERATOR_VERSION }, 2)));
     expect((await decodeShareLink(plain)).cage).toEqual({ kind: 'generated', settings: { kind: 'faces', value: 300, generator: CAGE_GENERATOR_VERSION } });
+  });
+});
+
+describe('generator 5: s_F chooses only the face count; the symmetry option', () => {
+  it('an old generator-4 s_F link (made at b890567) rebuilds its loose cage bit for bit and applies its pose', async () => {
+    const core = await loadCoreForTests();
+    const mesh = parseObj('spot.obj', readFileSync(fixturePath('spot.obj')));
+    const link = await decodeShareLink(readFileSync(fixturePath('links/v2_spot_sF05_generator4.txt'), 'utf8').trim());
+    expect(link.cage).toEqual({ kind: 'generated', settings: { kind: 'sparseness', value: 0.5, generator: 4 } });
+    if (link.cage.kind !== 'generated') throw new Error('a generated cage');
+    const rebuilt = generateCage(core, mesh.positions, mesh.triangles, link.cage.settings);
+    const reference = parseObj('ref.obj', readFileSync(fixturePath('spot_sF05_generator4_b890567.obj')));
+    expect(Array.from(rebuilt.triangles)).toEqual(Array.from(reference.triangles));
+    expect(Array.from(rebuilt.positions)).toEqual(Array.from(reference.positions));
+    // The link's pose (a stretch by 1.25 in x) lands on the rebuilt cage.
+    const posed = applyDisplacement(rebuilt.positions, link.displacement);
+    const step = link.displacement.step;
+    for (let i = 0; i < posed.length; i++) expect(Math.abs(posed[i] - rebuilt.positions[i] * (i % 3 === 0 ? 1.25 : 1))).toBeLessThanOrEqual(step);
+  });
+
+  it('today s_F gives the cage of its face count as a target, far tighter than generator 4', async () => {
+    const core = await loadCoreForTests();
+    const mesh = parseObj('cow.obj', readFileSync(fixturePath('cow.obj')));
+    const old = generateCage(core, mesh.positions, mesh.triangles, { kind: 'sparseness', value: 0.5, generator: 4 });
+    const now = generateCage(core, mesh.positions, mesh.triangles, { kind: 'sparseness', value: 0.5 });
+    const faces = old.triangles.length / 3;
+    const target = generateCage(core, mesh.positions, mesh.triangles, { kind: 'faces', value: faces });
+    expect(Array.from(now.positions)).toEqual(Array.from(target.positions));
+    expect(Array.from(now.triangles)).toEqual(Array.from(target.triangles));
+    const rate = (c: typeof old) => evaluateCage(core, mesh.positions, mesh.triangles, c.positions, c.triangles);
+    const qOld = rate(old), qNow = rate(now);
+    expect(qNow).toMatchObject({ closed: true, manifold: true, outward: true, insideFraction: 1, intersections: 0, selfIntersections: 0 });
+    expect(qNow.meanDistance).toBeLessThan(qOld.meanDistance / 4);
+    expect(qNow.volumeRatio).toBeLessThan(1.3);
+  });
+
+  it('checks the symmetry with the rest of the settings', () => {
+    for (const symmetry of ['x', 'y', 'z'] as const) expect(cageSettingsProblem({ kind: 'faces', value: 300, symmetry })).toBeNull();
+    for (const symmetry of ['w', 0, '', null]) expect(cageSettingsProblem({ kind: 'faces', value: 300, symmetry })).toBe(`the cage symmetry ${String(symmetry)} is not one of x, y, z`);
+    expect(cageSettingsProblem({ kind: 'faces', value: 300, symmetry: 'x', generator: 4 })).toBe('the cage symmetry needs generator version 5 or later (got 4)');
+    expect(describeCageSettings({ kind: 'faces', value: 300, symmetry: 'x' })).toBe('300 target faces, symmetric in x');
+  });
+
+  it('a symmetric cage pairs its vertices with their reflections, and links and sessions carry the option', async () => {
+    const core = await loadCoreForTests();
+    const mesh = parseObj('man.obj', readFileSync(fixturePath('man.obj')));
+    let lo = Infinity, hi = -Infinity;
+    for (let i = 0; i < mesh.positions.length; i += 3) { lo = Math.min(lo, mesh.positions[i]); hi = Math.max(hi, mesh.positions[i]); }
+    const settings: CageSettings = { kind: 'faces', value: 500, symmetry: 'x' };
+    const cage = generateCage(core, mesh.positions, mesh.triangles, settings);
+    const plain = generateCage(core, mesh.positions, mesh.triangles, { kind: 'faces', value: 500 });
+    const q = evaluateCage(core, mesh.positions, mesh.triangles, cage.positions, cage.triangles);
+    expect(q).toMatchObject({ closed: true, manifold: true, outward: true, insideFraction: 1, intersections: 0, selfIntersections: 0 });
+    expect(cageMirrorPairedFraction(core, cage.positions, cage.triangles, 'x', (lo + hi) / 2)).toBeGreaterThanOrEqual(0.95);
+    expect(cageMirrorPairedFraction(core, plain.positions, plain.triangles, 'x', (lo + hi) / 2)).toBeLessThan(0.5);
+    const pose = { version: 2 as const, mesh: { kind: 'sample' as const, id: 'man' }, cage: { kind: 'generated' as const, settings },
+      camera: { position: [0, 0, 3] as [number, number, number], target: [0, 0, 0] as [number, number, number] }, restCage: cage.positions, cagePositions: cage.positions };
+    const decoded = await decodeShareLink(await encodeShareLink(pose));
+    expect(decoded.cage).toEqual({ kind: 'generated', settings: { ...settings, generator: CAGE_GENERATOR_VERSION } });
+    if (decoded.cage.kind !== 'generated') throw new Error('a generated cage');
+    const again = generateCage(core, mesh.positions, mesh.triangles, decoded.cage.settings);
+    expect(Array.from(again.positions)).toEqual(Array.from(cage.positions));
+    const shown = {
+      mesh: { origin: { kind: 'sample', id: 'man' }, mesh: { name: 'man.obj' } },
+      cage: { name: 'generated cage', source: 'generated', positions: cage.positions, triangles: cage.triangles, settings },
+      pose: { positions: cage.positions }, camera: { position: [0, 0, 3], target: [0, 0, 0] }, coordinates: 'mvc',
+    } as unknown as ShownState;
+    expect(upgradeSession(sessionOf(shown))?.cage.settings).toEqual({ ...settings, generator: CAGE_GENERATOR_VERSION });
   });
 });
 

@@ -204,4 +204,30 @@ describe('cagedeform CLI', () => {
     expect(newer.code).toBe(1);
     expect(newer.stderr).toMatch(/--generator-version: the cage generator version 99 is newer than this app's/);
   });
+
+  it('cage --sparseness makes the cage --faces makes for the face count it chooses', async () => {
+    const bySparseness = await run('cage', fixturePath('cow.obj'), '--sparseness', '0.5', '--out', join(work, 'sF.obj'));
+    expect(bySparseness.code).toBe(0);
+    const sF = lastJson(bySparseness.stdout);
+    const byFaces = await run('cage', fixturePath('cow.obj'), '--faces', String(sF.faces), '--out', join(work, 'faces.obj'));
+    const faces = lastJson(byFaces.stdout);
+    for (const key of ['faces', 'vertices', 'meanDistance', 'hausdorff', 'volumeRatio'] as const) expect(sF[key]).toBe(faces[key]);
+    expect(readFileSync(join(work, 'sF.obj'), 'utf8').split('\n').slice(1)).toEqual(readFileSync(join(work, 'faces.obj'), 'utf8').split('\n').slice(1));
+    expect(sF.volumeRatio).toBeLessThan(1.3);
+  });
+
+  it('cage --symmetry x reports how many vertices pair with their reflection, and refuses an axis it does not know', async () => {
+    const out = join(work, 'cage_sym.obj');
+    const { code, stdout } = await run('cage', fixturePath('man.obj'), '--faces', '300', '--symmetry', 'x', '--out', out);
+    expect(code).toBe(0);
+    const summary = lastJson(stdout);
+    expect(summary).toMatchObject({ symmetry: 'x', closed: true, manifold: true, outward: true, inside: 1, intersections: 0, selfIntersections: 0 });
+    expect(summary.mirrorPaired).toBeGreaterThanOrEqual(0.95);
+    const bad = await run('cage', fixturePath('spot.obj'), '--symmetry', 'w', '--out', join(work, 'x.obj'));
+    expect(bad.code).toBe(1);
+    expect(bad.stderr).toMatch(/--symmetry: the cage symmetry w is not one of x, y, z/);
+    const old = await run('cage', fixturePath('spot.obj'), '--symmetry', 'x', '--generator-version', '4', '--out', join(work, 'x.obj'));
+    expect(old.code).toBe(1);
+    expect(old.stderr).toMatch(/the cage symmetry needs generator version 5 or later/);
+  });
 });

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cage/generate_cage.h"
+#include "cage/mirror_symmetry.h"
 
 namespace {
 
@@ -91,10 +92,12 @@ EMSCRIPTEN_KEEPALIVE int cd_cage_generator_version() { return cagedeform::kCageG
 
 // Generates a cage of the mesh (V: nV x 3 doubles, F: nF x 3 indices). targetFaces > 0 picks
 // the resolution for about that many faces, otherwise sparseness is Xian et al.'s s_F;
-// generatorVersion picks the pipeline (1..cd_cage_generator_version()).
-// On success *outHandle receives the result handle (free it with cd_cage_free).
+// generatorVersion picks the pipeline (1..cd_cage_generator_version()); symmetryAxis 0/1/2
+// mirrors the cage about the plane through the mesh's bbox centre normal to x/y/z (generator
+// 5 on), -1: none. On success *outHandle receives the result handle (free it with cd_cage_free).
 EMSCRIPTEN_KEEPALIVE int cd_generate_cage(const double* V, int nV, const int32_t* F, int nF, double sparseness,
-                                          int targetFaces, int generatorVersion, int32_t* outHandle) {
+                                          int targetFaces, int generatorVersion, int symmetryAxis,
+                                          int32_t* outHandle) {
   if (!outHandle) return static_cast<int>(cagedeform::Status::InvalidArgument);
   *outHandle = 0;
   if ((!V && nV > 0) || (!F && nF > 0) || nV < 0 || nF < 0)
@@ -104,6 +107,7 @@ EMSCRIPTEN_KEEPALIVE int cd_generate_cage(const double* V, int nV, const int32_t
   params.sparseness = sparseness;
   params.targetFaces = targetFaces;
   params.generatorVersion = generatorVersion;
+  params.symmetryAxis = symmetryAxis;
   auto result = std::make_unique<CageResult>();
   cagedeform::CageTimings t;
   const cagedeform::Status status = cagedeform::generateCage(mesh, params, result->cage, t, forwardProgress, nullptr);
@@ -169,6 +173,24 @@ EMSCRIPTEN_KEEPALIVE int cd_evaluate_cage(const double* meshV, int nV, const int
   if (status != cagedeform::Status::Ok) return static_cast<int>(status);
   for (int i = 0; i < kQualityCount; ++i) out[i] = kQualityFields[i].read(q);
   return 0;
+}
+
+// Fraction of the cage's vertices (V: nV x 3, F: nF x 3) whose reflection across the plane
+// coordinate `axis` = `centre` has a cage vertex within a quarter of the cage's mean edge
+// length: how many pair for mirror editing. -1 on bad arguments.
+EMSCRIPTEN_KEEPALIVE double cd_cage_mirror_paired_fraction(const double* V, int nV, const int32_t* F, int nF, int axis,
+                                                           double centre) {
+  if (!V || !F || nV <= 0 || nF <= 0 || axis < 0 || axis > 2) return -1.0;
+  std::vector<cagedeform::Vec3> P(nV);
+  for (int v = 0; v < nV; ++v) P[v] = cagedeform::Vec3(V[3 * v], V[3 * v + 1], V[3 * v + 2]);
+  double edges = 0.0;
+  for (int f = 0; f < nF; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int32_t a = F[3 * f + k], b = F[3 * f + (k + 1) % 3];
+      if (a < 0 || a >= nV || b < 0 || b >= nV) return -1.0;
+      edges += (P[a] - P[b]).norm();
+    }
+  return cagedeform::mirrorPairedFraction(P, axis, centre, 0.25 * edges / (3.0 * nF));
 }
 
 }  // extern "C"

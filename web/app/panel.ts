@@ -3,7 +3,9 @@
 import GUI, { type Controller } from 'lil-gui';
 import { SAMPLES } from './samples';
 import type { UpAxis } from './up_axis';
-import { CAGE_SETTINGS_LIMITS, DEFAULT_CAGE_SETTINGS, type CageSettings, type CageSettingsKind } from '../core/cage';
+import {
+  CAGE_SETTINGS_LIMITS, CAGE_SYMMETRY_AXES, DEFAULT_CAGE_SETTINGS, type CageSettings, type CageSettingsKind, type CageSymmetry,
+} from '../core/cage';
 import { COORDINATE_KINDS, COORDINATE_LABELS, DEFAULT_COORDINATE_KIND, type CoordinateKind } from '../core/coordinate_kind';
 import { AUTO_WEIGHT_STORE, WEIGHT_STORE_CHOICE_LABELS, type WeightStoreChoice } from '../core/weight_store';
 
@@ -60,6 +62,7 @@ export class Panel {
     cageKind: DEFAULT_CAGE_SETTINGS.kind as CageSettingsKind,
     sparseness: CAGE_SETTINGS_LIMITS.sparseness.initial as number,
     targetFaces: CAGE_SETTINGS_LIMITS.faces.initial as number,
+    cageSymmetry: 'none' as CageSymmetry | 'none',
     generate: () => this.actions.generateCage(),
     showCage: true,
     stretchX: 1,
@@ -119,6 +122,9 @@ export class Panel {
     // The chooser above its field.
     targetFaces.domElement.before(this.cageKindController.domElement);
     showKind(this.values.cageKind);
+    // A cage mirrored about the mesh's bounding-box centre plane, so mirror editing pairs its vertices.
+    cage.add(this.values, 'cageSymmetry', { None: 'none', ...Object.fromEntries(CAGE_SYMMETRY_AXES.map((a) => [`Mirror ${a.toUpperCase()}`, a])) })
+      .name('Symmetry');
     cage.add(this.values, 'generate').name('Generate cage');
     cage.add(this.values, 'showCage').name('Show cage').onChange((on: boolean) => actions.cageVisibility(on));
     this.report = document.createElement('pre');
@@ -216,9 +222,10 @@ export class Panel {
 
   /** The cage settings the panel describes (not yet checked). */
   cageSettings(): CageSettings {
-    return this.values.cageKind === 'faces'
+    const size: CageSettings = this.values.cageKind === 'faces'
       ? { kind: 'faces', value: this.values.targetFaces }
       : { kind: 'sparseness', value: this.values.sparseness };
+    return this.values.cageSymmetry === 'none' ? size : { ...size, symmetry: this.values.cageSymmetry };
   }
 
   showUpAxis(axis: UpAxis): void {

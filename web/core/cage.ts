@@ -6,9 +6,11 @@ import { check, readF64, readI32, withHeap } from './wasm_heap';
 import { abiIndex, abiNames } from './abi_names';
 
 /**
- * How coarse a generated cage is: Xian et al.'s sparseness s_F (n = sqrt(#V · s_F / 6) voxels
- * across the longest side), or a target face count (the resolution is chosen and the cage
- * simplified to about this many faces). The one description of it: the panel, the worker
+ * How coarse a generated cage is: Xian et al.'s sparseness s_F, or a target face count (the
+ * resolution is chosen and the cage simplified to about this many faces). From generator 5, s_F
+ * only chooses the face count (that of the voxel surface with n = sqrt(#V · s_F / 6) cells across
+ * the longest side) and the cage is made as for that target; before, that voxel surface smoothed
+ * was the cage. The one description of it: the panel, the worker
  * protocol, share links, saved sessions and the CLI all use this type, default and check.
  */
 export type CageSettings = ({ kind: 'sparseness'; value: number } | { kind: 'faces'; value: number }) & {
@@ -18,11 +20,21 @@ export type CageSettings = ({ kind: 'sparseness'; value: number } | { kind: 'fac
    * record it. Absent: CAGE_GENERATOR_VERSION (settings made now); formats always fill it.
    */
   generator?: number;
+  /**
+   * A cage mirrored about the plane through the mesh's bounding-box centre normal to this world
+   * axis, so that mirror editing pairs its vertices (CageParams::symmetryAxis; generator 5 on).
+   * Absent: none.
+   */
+  symmetry?: CageSymmetry;
 };
 export type CageSettingsKind = CageSettings['kind'];
+export const CAGE_SYMMETRY_AXES = ['x', 'y', 'z'] as const;
+export type CageSymmetry = (typeof CAGE_SYMMETRY_AXES)[number];
+/** The first generator version with the symmetry option. */
+export const CAGE_SYMMETRY_MIN_GENERATOR = 5;
 
 /** The generator version cages are made with by default (the wasm's cd_cage_generator_version). */
-export const CAGE_GENERATOR_VERSION = 4;
+export const CAGE_GENERATOR_VERSION = 5;
 /** The oldest version still built: 1, the generator before the tighter cages of 2026-12-15. */
 export const CAGE_GENERATOR_MIN_VERSION = 1;
 
@@ -65,6 +77,13 @@ export function cageSettingsProblem(settings: unknown): string | null {
   if (generator !== undefined && generator > CAGE_GENERATOR_VERSION) {
     return `the cage generator version ${generator} is newer than this app's (versions ${CAGE_GENERATOR_MIN_VERSION} to ${CAGE_GENERATOR_VERSION}); update the app`;
   }
+  const symmetry = (s as { symmetry?: unknown }).symmetry;
+  if (symmetry !== undefined && !(CAGE_SYMMETRY_AXES as readonly unknown[]).includes(symmetry)) {
+    return `the cage symmetry ${String(symmetry)} is not one of ${CAGE_SYMMETRY_AXES.join(', ')}`;
+  }
+  if (symmetry !== undefined && (generator ?? CAGE_GENERATOR_VERSION) < CAGE_SYMMETRY_MIN_GENERATOR) {
+    return `the cage symmetry needs generator version ${CAGE_SYMMETRY_MIN_GENERATOR} or later (got ${String(generator)})`;
+  }
   return null;
 }
 
@@ -92,7 +111,8 @@ export function withCageGenerator(settings: CageSettings, generator: number): Ca
 
 /** Short text for reports and status lines, e.g. "400 target faces" or "s_F 0.5". */
 export function describeCageSettings(settings: CageSettings): string {
-  const text = settings.kind === 'faces' ? `${settings.value} target faces` : `s_F ${settings.value}`;
+  const size = settings.kind === 'faces' ? `${settings.value} target faces` : `s_F ${settings.value}`;
+  const text = settings.symmetry ? `${size}, symmetric in ${settings.symmetry}` : size;
   const generator = cageGeneratorOf(settings);
   return generator === CAGE_GENERATOR_VERSION ? text : `${text}, generator ${generator}`;
 }
@@ -161,7 +181,8 @@ export function generateCage(
       check(
         core._cd_generate_cage(
           heap.copyIn(positions), positions.length / 3, heap.copyIn(triangles), triangles.length / 3,
-          sparseness, targetFaces, cageGeneratorOf(settings), handleSlot,
+          sparseness, targetFaces, cageGeneratorOf(settings),
+          settings.symmetry ? CAGE_SYMMETRY_AXES.indexOf(settings.symmetry) : -1, handleSlot,
         ),
         'generating a cage',
       );
@@ -185,6 +206,23 @@ export function generateCage(
   } finally {
     if (onProgress) delete hooks.onCageProgress;
   }
+}
+
+/**
+ * Fraction of the cage's vertices whose reflection across the plane `axis` = `centre` has a cage
+ * vertex within a quarter of the cage's mean edge (the pairing of mirror editing, issue 22).
+ */
+export function cageMirrorPairedFraction(
+  core: CoreModule, cagePositions: Float64Array, cageTriangles: Int32Array, axis: CageSymmetry, centre: number,
+): number {
+  return withHeap(core, (heap) => {
+    const fraction = core._cd_cage_mirror_paired_fraction(
+      heap.copyIn(cagePositions), cagePositions.length / 3, heap.copyIn(cageTriangles), cageTriangles.length / 3,
+      CAGE_SYMMETRY_AXES.indexOf(axis), centre,
+    );
+    if (fraction < 0) throw new CoreError(1, 'pairing cage vertices (not a cage)');
+    return fraction;
+  });
 }
 
 /** Topology, enclosure, intersections and tightness of any cage for a mesh. */

@@ -1,6 +1,6 @@
 // The payload's leading fields: what mesh, what cage (its reference, or the settings and
 // generator of a generated one) and the camera.
-import { cageGeneratorOf, cageSettingsFromLegacy } from '../cage';
+import { CAGE_SYMMETRY_AXES, cageGeneratorOf, cageSettingsFromLegacy, type CageSettings } from '../cage';
 import { damaged, fail } from './errors';
 import { fromHex, toHex, type ByteReader, type ByteWriter } from './bytes';
 import { IMPLIED_CAGE_GENERATOR, type ShareLinkVersion } from './formats';
@@ -30,10 +30,12 @@ export function writeCage(w: ByteWriter, cage: ShareCageRef, format: ShareLinkVe
   else if (cage.kind === 'file') { w.string(cage.name); w.bytes(fromHex(cage.sha256)); }
   else {
     const generator = cageGeneratorOf(cage.settings);
-    const flag = generator !== IMPLIED_CAGE_GENERATOR[format] ? 4 : 0;
+    const symmetry = cage.settings.symmetry;
+    const flag = (generator !== IMPLIED_CAGE_GENERATOR[format] ? 4 : 0) | (symmetry ? 8 : 0);
     if (cage.settings.kind === 'sparseness') { w.u8(1 | flag); w.f64(cage.settings.value); }
     else { w.u8(2 | flag); w.varint(cage.settings.value); }
-    if (flag) w.varint(generator);
+    if (flag & 4) w.varint(generator);
+    if (symmetry) w.u8(CAGE_SYMMETRY_AXES.indexOf(symmetry));
   }
 }
 
@@ -43,14 +45,18 @@ export function readCage(r: ByteReader, format: ShareLinkVersion): ShareCageRef 
   if (kind === 2) return { kind: 'file', name: r.string(1024, 'cage file name'), sha256: toHex(r.bytes(32)) };
   if (kind !== 1) return fail(`unknown cage kind ${kind}`);
   // Flags: 1 = a sparseness follows (f64), 2 = a target face count follows (varint), 4 = the
-  // generator version follows (varint; absent: IMPLIED_CAGE_GENERATOR). This app writes exactly
-  // one of 1 and 2; links made before CageSettings may have both or neither, read as then.
+  // generator version follows (varint; absent: IMPLIED_CAGE_GENERATOR), 8 = the symmetry axis
+  // follows (u8, the index in CAGE_SYMMETRY_AXES; absent: none, as in every link before it).
+  // This app writes exactly one of 1 and 2; links made before CageSettings may have both or
+  // neither, read as then.
   const flags = r.u8();
-  if (flags > 7) damaged('unknown cage options');
+  if (flags > 15) damaged('unknown cage options');
   const sparseness = flags & 1 ? r.f64() : undefined;
   const targetFaces = flags & 2 ? r.varint() : undefined;
   const generator = flags & 4 ? r.varint() : IMPLIED_CAGE_GENERATOR[format];
-  return { kind: 'generated', settings: { ...cageSettingsFromLegacy({ sparseness, targetFaces }), generator } };
+  const settings: CageSettings = { ...cageSettingsFromLegacy({ sparseness, targetFaces }), generator };
+  if (flags & 8) settings.symmetry = CAGE_SYMMETRY_AXES[r.u8()] ?? damaged('unknown cage symmetry axis');
+  return { kind: 'generated', settings };
 }
 
 export function writeCamera(w: ByteWriter, c: ShareCamera): void {
