@@ -1,5 +1,5 @@
 // Automatic cage generation, native: for each mesh (tests/fixtures, or every mesh of
-// ../shared/data/meshes when present) at 300 / 500 / 1000 target faces and at s_F 0.5:
+// ../shared/data/meshes when present) at 300 / 500 / 1000 target faces and at s_F 0.2 / 0.5 / 0.8:
 // cage size, seconds per step and process CPU seconds (medians of `runs` runs), enclosure, intersections and
 // tightness (evaluateCage: meanDistance, hausdorff, volumeRatio), next to the same figures
 // for the reference cages (<mesh>_cage<N>.obj by nested cages, <mesh>_lazycage<N>.obj).
@@ -105,8 +105,8 @@ int main(int argc, char** argv) {
     int targetFaces;
   };
   const Setting settings[] = {{"faces300", 0.5, 300}, {"faces500", 0.5, 500}, {"faces1000", 0.5, 1000},
-                              {"sF0.5", 0.5, 0}};
-  constexpr int kTableSettings = 3;  // the face-count settings
+                              {"sF0.2", 0.2, 0},       {"sF0.5", 0.5, 0},       {"sF0.8", 0.8, 0}};
+  constexpr int kTableSettings = 6;  // all of them
   std::vector<std::string> table;
 
   std::printf("{\n  \"bench\": \"cage\",\n  \"runs\": %d,\n  \"meshSource\": \"%s\",\n  \"meshes\": [", runs,
@@ -123,7 +123,7 @@ int main(int argc, char** argv) {
     std::printf("%s\n    {\"mesh\": \"%s\", \"vertices\": %d, \"triangles\": %d,\n     \"cages\": [", firstMesh ? "" : ",",
                 stem.c_str(), mesh.vertexCount(), mesh.triangleCount());
     firstMesh = false;
-    std::string row = "| " + stem + " |";
+    std::string row = "| " + stem + " | " + std::to_string(mesh.vertexCount()) + " |";
     bool firstSetting = true;
     for (const Setting& s : settings) {
       CageParams params;
@@ -193,8 +193,8 @@ int main(int argc, char** argv) {
   std::printf("\n  ]\n}\n");
   std::fprintf(stderr,
                "\nmean distance / Hausdorff (over the bbox diagonal) / volume ratio (faces, CPU seconds); ! = "
-               "broken promise\n| mesh | 300 faces | 500 faces | 1000 faces | nested cages | lazy cage |\n"
-               "|---|---|---|---|---|---|\n");
+               "broken promise\n| mesh | vertices | 300 faces | 500 faces | 1000 faces | s_F 0.2 | s_F 0.5 | s_F 0.8 | "
+               "nested cages | lazy cage |\n|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& line : table) std::fprintf(stderr, "%s\n", line.c_str());
   return 0;
 }

@@ -221,6 +221,65 @@ void CageEditor::applyCollapse(int32_t a, int32_t b, const Vec3& x) {
   applyMove(a, x);
 }
 
+bool CageEditor::flipQuad(int32_t a, int32_t b, int32_t& f0, int32_t& f1, int32_t& c, int32_t& d) const {
+  f0 = f1 = c = d = -1;
+  for (int32_t f : star_[a])
+    for (int k = 0; k < 3; ++k) {
+      if (F_[f][k] == a && F_[f][(k + 1) % 3] == b) {
+        f0 = f;
+        c = F_[f][(k + 2) % 3];
+      } else if (F_[f][k] == b && F_[f][(k + 1) % 3] == a) {
+        f1 = f;
+        d = F_[f][(k + 2) % 3];
+      }
+    }
+  if (f0 < 0 || f1 < 0 || c == d) return false;
+  for (int32_t f : star_[c])  // (c, d) must not be an edge already
+    for (int32_t v : F_[f])
+      if (v == d) return false;
+  return true;
+}
+
+namespace {
+double signedVolume(const Triangle3& t) { return t.p[0].dot(t.p[1].cross(t.p[2])) / 6.0; }
+}  // namespace
+
+double CageEditor::flipVolumeChange(int32_t a, int32_t b) const {
+  int32_t f0, f1, c, d;
+  if (!flipQuad(a, b, f0, f1, c, d)) return std::nan("");
+  // The tetrahedron (a, b, c, d) between the old pair of triangles and the new one; relative to
+  // a, of the four triangles' signed volumes (p0 . p1 x p2 / 6) only the new (d, b, c) is not 0.
+  return signedVolume(Triangle3{{V_[b] - V_[a], V_[c] - V_[a], V_[d] - V_[a]}});
+}
+
+bool CageEditor::flipIsValid(int32_t a, int32_t b, double minQuality, double& volumeChange) {
+  volumeChange = 0.0;
+  int32_t f0, f1, c, d;
+  if (!flipQuad(a, b, f0, f1, c, d)) return false;
+  volumeChange = flipVolumeChange(a, b);
+  patch_ = {std::min(f0, f1), std::max(f0, f1)};
+  survivor_ = {f0, f1};
+  newIdx_ = {{c, a, d}, {d, b, c}};
+  newTri_ = {Triangle3{{V_[c], V_[a], V_[d]}}, Triangle3{{V_[d], V_[b], V_[c]}}};
+  if (quality(newTri_[0]) < minQuality || quality(newTri_[1]) < minQuality) return false;
+  return replacementIsValid();
+}
+
+void CageEditor::applyFlip(int32_t a, int32_t b) {
+  int32_t f0, f1, c, d;
+  flipQuad(a, b, f0, f1, c, d);
+  F_[f0] = {c, a, d};
+  F_[f1] = {d, b, c};
+  const auto drop = [&](int32_t v, int32_t f) { star_[v].erase(std::find(star_[v].begin(), star_[v].end(), f)); };
+  const auto add = [&](int32_t v, int32_t f) { star_[v].insert(std::lower_bound(star_[v].begin(), star_[v].end(), f), f); };
+  drop(a, f1);
+  drop(b, f0);
+  add(c, f1);
+  add(d, f0);
+  touch(f0);
+  touch(f1);
+}
+
 void CageEditor::compact() {
   std::vector<int32_t> remap(V_.size(), -1);
   std::vector<Vec3> V;

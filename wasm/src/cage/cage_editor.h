@@ -48,12 +48,24 @@ class CageEditor {
   // Removes b and the two triangles on the edge; a moves to x. Only after collapseIsValid.
   void applyCollapse(int32_t a, int32_t b, const Vec3& x);
 
+  // Flipping edge (a, b), between triangles (a, b, c) and (b, a, d), to (c, d) keeps the cage
+  // valid and both new triangles have at least `minQuality` (see cage_editor.cpp's quality).
+  // @param[out] volumeChange  enclosed volume after minus before (also when refused; 0 when
+  //                           the edge cannot flip at all)
+  bool flipIsValid(int32_t a, int32_t b, double minQuality, double& volumeChange);
+  // The enclosed volume change of flipping (a, b), without any check; NaN when it cannot flip.
+  double flipVolumeChange(int32_t a, int32_t b) const;
+  // Only after flipIsValid(a, b).
+  void applyFlip(int32_t a, int32_t b);
+
   // Drops dead vertices and triangles, keeping the order of the survivors. The editor must
   // not be used afterwards.
   void compact();
 
  private:
   bool linkCondition(int32_t a, int32_t b, int32_t& shared0, int32_t& shared1);
+  // The two triangles on edge (a, b) and their third corners c (in the one with a -> b) and d.
+  bool flipQuad(int32_t a, int32_t b, int32_t& f0, int32_t& f1, int32_t& c, int32_t& d) const;
   // Patch triangles (patch_) become newTri_/newIdx_ (replacing survivor_[i]); the rest vanish.
   bool replacementIsValid();
   void touch(int32_t f);

@@ -10,6 +10,7 @@
 #include "cage/bridge_components.h"
 #include "cage/enclose_cage.h"
 #include "cage/extract_surface.h"
+#include "cage/flip_cage.h"
 #include "cage/flood_fill.h"
 #include "cage/manifold_voxels.h"
 #include "cage/mesh_components.h"
@@ -29,6 +30,7 @@ constexpr double kMarginFraction = 0.02;  // box enlargement per side, relative 
 constexpr int kPadding = 2;               // empty cell layers around the box
 constexpr double kInflation = 1e-5;       // feature test slack, relative to the cell size
 constexpr int kMaxBridges = 256;
+constexpr double kFlipMinQuality = 0.2;   // least quality of a triangle a shrinking flip makes
 
 // What differs between generator versions (see CageParams::generatorVersion).
 struct GeneratorConstants {
@@ -50,13 +52,16 @@ struct GeneratorConstants {
   // The touch tolerance covers the rounding of mapping the cage back from the normalized frame
   // (a mesh far from the origin: relative error of about eps * |centre| / diagonal there).
   bool roundingTolerance;
+  // Rounds of edge flips that shrink the coarse cage, each followed by another shrink-wrap
+  // (flip_cage.h); 0: none. Not with a symmetry axis (a flip has no mirrored partner yet).
+  int flipRounds;
 };
 constexpr GeneratorConstants kGenerators[] = {
-    {3, 0, 0.1, 4, 2, false, 0.0, false, false},          // version 1
-    {30, 15000, 0.02, 8, 4, false, 0.0, false, false},    // version 2
-    {30, 15000, 0.02, 8, 4, true, 0.5, false, false},     // version 3
-    {20, 10000, 0.02, 4, 4, true, 0.4, false, false},     // version 4
-    {20, 10000, 0.02, 4, 4, true, 0.4, true, true},       // version 5
+    {3, 0, 0.1, 4, 2, false, 0.0, false, false, 0},          // version 1
+    {30, 15000, 0.02, 8, 4, false, 0.0, false, false, 0},    // version 2
+    {30, 15000, 0.02, 8, 4, true, 0.5, false, false, 0},     // version 3
+    {20, 10000, 0.02, 4, 4, true, 0.4, false, false, 0},     // version 4
+    {20, 10000, 0.02, 4, 4, true, 0.4, true, true, 1},       // version 5
 };
 static_assert(sizeof(kGenerators) / sizeof(kGenerators[0]) == kCageGeneratorVersion - kCageGeneratorMinVersion + 1,
               "one set of constants per generator version");
@@ -228,7 +233,17 @@ Status simplifyAndTighten(const TriangleBvh& meshBvh, const std::vector<Vec3>& r
   options.halvings = gen.tightenHalvings;
   options.towardNearest = gen.towardNearest;
   TightenStats tighten;
-  return tightenCage(meshBvh, representatives, tolerance, options, P, F, tighten, progress.part(0.7, 1.0), &mirror);
+  const int rounds = mirror.active() ? 0 : gen.flipRounds;
+  const double share = 0.3 / (rounds + 1);
+  status = tightenCage(meshBvh, representatives, tolerance, options, P, F, tighten, progress.part(0.7, 0.7 + share), &mirror);
+  for (int round = 0; round < rounds && status == Status::Ok; ++round) {
+    const double from = 0.7 + share * (round + 1);
+    FlipStats flips;
+    status = flipToShrink(meshBvh, representatives, tolerance, kFlipMinQuality, 4, P, F, flips, progress.part(from, from + 0.5 * share));
+    if (status == Status::Ok)
+      status = tightenCage(meshBvh, representatives, tolerance, options, P, F, tighten, progress.part(from + 0.5 * share, from + share), &mirror);
+  }
+  return status;
 }
 
 Status copyOut(const std::vector<Vec3>& P, const std::vector<std::array<int32_t, 3>>& F, const CoordinateFrame& unit,

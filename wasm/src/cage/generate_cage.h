@@ -15,7 +15,8 @@
 //     per-vertex back-off toward the voxel positions until no cage triangle touches the mesh
 //     or another cage triangle and every mesh vertex is inside (enclose_cage.h);
 //  7. with a target, edge collapses down to it that keep all of that (simplify_cage.h), then
-//     a shrink-wrap toward the mesh under the same checks (tighten_cage.h).
+//     a shrink-wrap toward the mesh under the same checks (tighten_cage.h), from generator 5
+//     shrinking edge flips (flip_cage.h) and another shrink-wrap.
 // Deterministic: the same input gives a byte-identical cage. Timings use a steady clock and
 // never influence the result.
 #pragma once
@@ -40,7 +41,10 @@ namespace cagedeform {
 //      4 sweeps: about as tight as 3, in about two thirds of the time;
 //   5: as 4, but s_F only chooses the face count (that of the voxel surface at s_F's
 //      resolution, what versions 1-4 returned), and the cage is then made as for that target;
-//      the symmetry option (CageParams::symmetryAxis) exists from this version on.
+//      after the shrink-wrap, edge flips that shrink the cage (flip_cage.h) and one more
+//      shrink-wrap (not with a symmetry axis); the touch tolerance covers the rounding of
+//      meshes far from the origin; the symmetry option (CageParams::symmetryAxis) exists from
+//      this version on.
 constexpr int kCageGeneratorVersion = 5;  // the current one, the default
 constexpr int kCageGeneratorMinVersion = 1;
 
