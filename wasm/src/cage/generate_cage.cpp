@@ -188,6 +188,21 @@ WorkMesh workMesh(const TriangleMesh& mesh, int axis) {
   return w;
 }
 
+// The clearance counted as touching: touchTolerance of the mesh the steps see (with its
+// reflection when mirrored), with `rounding` at least the rounding of mapping back from `unit`.
+double touchToleranceOf(const WorkMesh& mesh, const TriangleMesh& normalized, bool mirrored, bool rounding,
+                        const CoordinateFrame& unit) {
+  TriangleMesh checked;
+  if (mirrored) {
+    checked.triangles = mesh.triangles;
+    for (const Vec3& p : mesh.world) checked.vertices.insert(checked.vertices.end(), {p.x(), p.y(), p.z()});
+  }
+  const double tolerance = touchTolerance(mirrored ? checked : normalized);
+  if (!rounding) return tolerance;
+  return std::max(tolerance, 64.0 * std::numeric_limits<double>::epsilon() *
+                                 (1.0 + unit.centre.cwiseAbs().maxCoeff() / unit.diagonal));
+}
+
 // Steps 2-4: the classified grid, at s_F's resolution or the finest one for the target.
 // `targetFaces` is 0 for the old s_F pipeline.
 Status voxelSolid(const VoxelInput& in, int targetFaces, double sparseness, int inputVertices,
@@ -324,15 +339,7 @@ Status generateCage(const TriangleMesh& input, const CageParams& params, Triangl
   meshBvh.build(mesh.world, mesh.triangles);
   std::vector<Vec3> representatives;
   for (int32_t v : componentRepresentatives(nv, mesh.triangles)) representatives.push_back(mesh.world[v]);
-  TriangleMesh checked;  // what the tolerance is measured on: the mesh the steps see
-  if (mirror.active()) {
-    checked.triangles = mesh.triangles;
-    for (const Vec3& p : mesh.world) checked.vertices.insert(checked.vertices.end(), {p.x(), p.y(), p.z()});
-  }
-  double tolerance = touchTolerance(mirror.active() ? checked : normalized);
-  if (gen.roundingTolerance)
-    tolerance = std::max(tolerance, 64.0 * std::numeric_limits<double>::epsilon() *
-                                        (1.0 + unit.centre.cwiseAbs().maxCoeff() / unit.diagonal));
+  const double tolerance = touchToleranceOf(mesh, normalized, mirror.active(), gen.roundingTolerance, unit);
   timings.extract = clock.lap();
 
   // 6. Smoothing, then back-off until the cage truly encloses the mesh.
