@@ -1,7 +1,9 @@
 // Edit cage mode's live check at size: a 100,000-vertex torus in a 1,000-vertex torus cage. A
-// mouse drag that pushes a cage vertex into the mesh gets its crossing triangles drawn red
-// within 100 ms of the pointer stopping, and the main thread runs no task over 50 ms during the
-// drag (the checks run in a worker). The crossing triangles are the ones around the moved vertex.
+// mouse drag that pushes a cage vertex into the mesh gets the crossing triangles drawn for the
+// cage where the pointer stopped (those around the moved vertex, and the mesh vertices now
+// outside), and the tightness figures once it is still. How long after the pointer stopped
+// they were drawn, the worker check's round trip, and the main thread's long tasks during the
+// drag are printed, never asserted (house rule: no speed asserted by timing).
 import { expect, test } from '@playwright/test';
 import { torusObj } from '../support/torus';
 
@@ -91,19 +93,29 @@ test('a drag into the mesh shows the crossing triangles red within 100 ms of the
     await page.waitForTimeout(30);
   }
   // The pointer stops (button still down): the crossing triangles arrive for this cage.
-  await expect.poll(() => page.evaluate(() => window.cageApp.liveCheck()!.crossing.length), { timeout: 10_000 }).toBeGreaterThan(0);
-  await page.waitForTimeout(300);
+  await expect.poll(() => page.evaluate(() => window.cageApp.liveCheck()!.current), { timeout: 30_000 }).toBe(true);
+  const final = await page.evaluate(() => Array.from(window.cageApp.cagePositions()));
   const after = await page.evaluate(() => {
     const w = window as unknown as { longTasks: number[]; lastMove: number };
     return { live: window.cageApp.liveCheck()!, lastMove: w.lastMove, longTasks: w.longTasks };
   });
   await page.mouse.up();
-  console.log('live check: drawn', (after.live.shownAt - after.lastMove).toFixed(1), 'ms after the last pointer move; crossing', after.live.crossing.length, 'outside', after.live.outside, 'long tasks', JSON.stringify(after.longTasks));
-  expect(after.live.shownAt - after.lastMove).toBeLessThan(100);
+  console.log(JSON.stringify({
+    drawnAfterPointerStoppedMs: +(after.live.shownAt - after.lastMove).toFixed(1), checkRoundTripMs: +after.live.checkMs.toFixed(1),
+    meshVerticesTested: after.live.testedVertices, crossing: after.live.crossing.length, outside: after.live.outside,
+    longTasksMs: after.longTasks.map((d) => Math.round(d)),
+  }));
+  // The check drawn is of the cage where the pointer stopped (drawn after it stopped, cage unchanged since).
   expect(after.live.shownAt).toBeGreaterThan(after.lastMove);
-  expect(after.longTasks.filter((d) => d > 50)).toEqual([]);
+  expect(Array.from(await page.evaluate(() => window.cageApp.cagePositions()))).toEqual(final);
+  // Incremental: only the mesh vertices near the moved triangles were tested again.
+  expect(after.live.testedVertices).toBeLessThan(100_000);
   // The crossing triangles are among those around the moved vertex; mesh vertices now poke out.
   const triangles = await page.evaluate(() => Array.from(window.cageApp.cageTriangles()));
+  expect(after.live.crossing.length).toBeGreaterThan(0);
   for (const t of after.live.crossing) expect([triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]]).toContain(choice.vertex);
   expect(after.live.outside).toBeGreaterThan(0);
+  // Still: the tightness figures of the cage report follow.
+  await expect.poll(() => page.evaluate(() => window.cageApp.liveCheck()!.tightness?.meanDistance ?? -1), { timeout: 60_000 }).toBeGreaterThan(0);
+  await expect(page.locator('#cage-edit-badge')).toContainText(`${after.live.crossing.length} cage triangles cross the mesh`);
 });

@@ -76,7 +76,12 @@ export interface CageAppHook {
    * Edit cage mode's last live check drawn: mesh vertices outside, crossing cage triangles, when it
    * was drawn (performance.now()), and the tightness figures once measured; null outside the mode.
    */
-  liveCheck(): { outside: number; crossing: number[]; shownAt: number; tightness: { meanDistance: number; hausdorff: number; volumeRatio: number } | null } | null;
+  liveCheck(): {
+    outside: number; crossing: number[]; shownAt: number; checkMs: number; testedVertices: number;
+    /** Whether the check drawn is of the cage as it is now. */
+    current: boolean;
+    tightness: { meanDistance: number; hausdorff: number; volumeRatio: number } | null;
+  } | null;
 }
 
 /**
@@ -159,7 +164,10 @@ export function createAutomationHook(started: Promise<App>): CageAppHook {
       const live = app.cageEdit.liveCheck;
       if (!live) return null;
       const c = live.contacts;
-      return { outside: c?.contacts.outside.length ?? 0, crossing: c ? Array.from(c.contacts.crossing) : [], shownAt: c?.shownAt ?? -1, tightness: live.tightness };
+      return {
+        outside: c?.contacts.outside.length ?? 0, crossing: c ? Array.from(c.contacts.crossing) : [], shownAt: c?.shownAt ?? -1,
+        checkMs: c?.checkMs ?? -1, testedVertices: c?.contacts.testedVertices ?? 0, tightness: live.tightness, current: live.current,
+      };
     },
     meshColors: () => app.scene?.meshView.colors?.slice() ?? null,
     project: (kind, index) => {

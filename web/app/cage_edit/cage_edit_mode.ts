@@ -87,9 +87,9 @@ export class CageEditMode {
   }
 
   /** The last live check drawn and the last tightness figures, or null. */
-  get liveCheck(): { contacts: LiveCheckResult | null; tightness: CageQualityReport | null } | null {
+  get liveCheck(): { contacts: LiveCheckResult | null; tightness: CageQualityReport | null; current: boolean } | null {
     const s = this.session;
-    return s && { contacts: s.contacts, tightness: s.tightness };
+    return s && { contacts: s.contacts, tightness: s.tightness, current: s.contacts?.version === s.live.version };
   }
 
   /** The edited cage was drawn moved (the app's frame, during and after a drag, undo of a move). */

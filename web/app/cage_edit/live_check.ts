@@ -20,6 +20,8 @@ export interface LiveCheckResult {
   contacts: CageContactReport;
   /** When it was drawn (performance.now()). */
   shownAt: number;
+  /** Milliseconds from the request to the answer (the worker's check and the two messages). */
+  checkMs: number;
 }
 
 export interface LiveCheckHooks {
@@ -75,6 +77,7 @@ export class LiveCheck {
     const cage = this.hooks.cage();
     if (!cage) return;
     const version = this.version;
+    const sentAt = performance.now();
     this.contactsInFlight = true;
     const payload = {
       meshId: this.meshId,
@@ -87,7 +90,8 @@ export class LiveCheck {
         this.contactsInFlight = false;
         if (this.stopped) return;
         this.checkedVersion = version;
-        this.hooks.contacts({ version, contacts, shownAt: performance.now() });
+        const now = performance.now();
+        this.hooks.contacts({ version, contacts, shownAt: now, checkMs: now - sentAt });
         this.sendContacts(); // the cage moved meanwhile
       },
       (error: unknown) => {
