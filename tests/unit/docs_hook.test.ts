@@ -1,6 +1,6 @@
 // docs/automation-hook.md documents every member of the CageAppHook interface (web/app/automation.ts)
 // and nothing that is not one: the members are read with the TypeScript compiler, the documented
-// names from the table's first column (`a()`, `a()`, `b()` rows name several).
+// names from the table's first column (`a()`, `b()` rows name several), each once.
 import { readFileSync } from 'node:fs';
 import ts from 'typescript';
 import { describe, expect, it } from 'vitest';
@@ -21,13 +21,13 @@ function hookMembers(): string[] {
 
 function documentedMembers(): string[] {
   const text = readFileSync(new URL('docs/automation-hook.md', root), 'utf8');
-  const names = new Set<string>();
+  const names: string[] = [];
   for (const line of text.split('\n')) {
     const first = /^\|([^|]*)\|/.exec(line)?.[1];
     if (!first) continue;
-    for (const m of first.matchAll(/`([A-Za-z]\w*)\(/g)) names.add(m[1]);
+    for (const m of first.matchAll(/`([A-Za-z]\w*)\(/g)) names.push(m[1]);
   }
-  return [...names].sort();
+  return names.sort();
 }
 
 describe('docs/automation-hook.md', () => {

@@ -89,7 +89,12 @@ export interface CageAppHook {
    * Edit cage mode's last live check drawn: mesh vertices outside, crossing cage triangles, when it
    * was drawn (performance.now()), and the tightness figures once measured; null outside the mode.
    */
-  liveCheck(): { outside: number; crossing: number[]; shownAt: number; tightness: { meanDistance: number; hausdorff: number; volumeRatio: number } | null } | null;
+  liveCheck(): {
+    outside: number; crossing: number[]; shownAt: number; checkMs: number; testedVertices: number;
+    /** Whether the check drawn is of the cage as it is now. */
+    current: boolean;
+    tightness: { meanDistance: number; hausdorff: number; volumeRatio: number } | null;
+  } | null;
 }
 
 /**
@@ -205,7 +210,10 @@ function toolHooks(current: () => App, started: Promise<App>): ToolHooks {
       const live = current().cageEdit.liveCheck;
       if (!live) return null;
       const c = live.contacts;
-      return { outside: c?.contacts.outside.length ?? 0, crossing: c ? Array.from(c.contacts.crossing) : [], shownAt: c?.shownAt ?? -1, tightness: live.tightness };
+      return {
+        outside: c?.contacts.outside.length ?? 0, crossing: c ? Array.from(c.contacts.crossing) : [], shownAt: c?.shownAt ?? -1,
+        checkMs: c?.checkMs ?? -1, testedVertices: c?.contacts.testedVertices ?? 0, tightness: live.tightness, current: live.current,
+      };
     },
   };
 }
