@@ -37,6 +37,21 @@ async function openMesh(page: Page, name: string, bytes: Uint8Array): Promise<vo
   await page.waitForFunction((name) => { const s = window.cageApp.state(); return s.mesh?.name === name && !s.busy; }, name, { timeout: 90_000 });
 }
 
+/** Drags the clickable cage vertex nearest to the mesh's centre (so the mesh moves visibly) 80 px. */
+async function dragNearestVertex(page: Page, cage: number[]): Promise<void> {
+  const screen = await projectCage(page);
+  const { eye } = await view(page);
+  const mesh = await positions(page, 'mesh');
+  const centre = [0, 1, 2].map((c) => mesh.filter((_, i) => i % 3 === c).reduce((a, b) => a + b, 0) / (mesh.length / 3));
+  const distance = (i: number) => Math.hypot(cage[3 * i] - centre[0], cage[3 * i + 1] - centre[1], cage[3 * i + 2] - centre[2]);
+  const v = clickableVertices(cage, screen, eye, WIDTH, HEIGHT).sort((a, b) => distance(a) - distance(b))[0];
+  await page.mouse.move(screen[v].x, screen[v].y);
+  await page.mouse.down();
+  await page.mouse.move(screen[v].x + 60, screen[v].y - 50, { steps: 8 });
+  await page.mouse.up();
+  expect(await positions(page, 'cage')).not.toEqual(cage);
+}
+
 /** Canvas pixels by colour class: the texture's four texels, the second material (magenta), grey. */
 async function colourCounts(page: Page): Promise<Record<string, number>> {
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
@@ -91,13 +106,7 @@ test('a textured two-material glTF shows its texture and colours, and its export
   const cage0 = await positions(page, 'cage');
   await page.evaluate(() => window.cageApp.addKey(0));
   await page.evaluate(() => window.cageApp.setTime(2));
-  const screen = await projectCage(page);
-  const { eye } = await view(page);
-  const v = clickableVertices(cage0, screen, eye, WIDTH, HEIGHT)[0];
-  await page.mouse.move(screen[v].x, screen[v].y);
-  await page.mouse.down();
-  await page.mouse.move(screen[v].x + 50, screen[v].y - 30, { steps: 6 });
-  await page.mouse.up();
+  await dragNearestVertex(page, cage0);
   expect(await page.evaluate(() => window.cageApp.addKey(2))).toBe(1);
 
   const [download] = await Promise.all([page.waitForEvent('download'), page.getByText('Export animation (GLB)', { exact: true }).click()]);
@@ -204,13 +213,7 @@ test('an OBJ dropped with its .mtl and .png shows the texture, and the exported 
   const cage0 = await positions(page, 'cage');
   await page.evaluate(() => window.cageApp.addKey(0));
   await page.evaluate(() => window.cageApp.setTime(2));
-  const screen = await projectCage(page);
-  const { eye } = await view(page);
-  const v = clickableVertices(cage0, screen, eye, WIDTH, HEIGHT)[0];
-  await page.mouse.move(screen[v].x, screen[v].y);
-  await page.mouse.down();
-  await page.mouse.move(screen[v].x + 50, screen[v].y - 30, { steps: 6 });
-  await page.mouse.up();
+  await dragNearestVertex(page, cage0);
   expect(await page.evaluate(() => window.cageApp.addKey(2))).toBe(1);
 
   const [download] = await Promise.all([page.waitForEvent('download'), page.getByText('Export animation (GLB)', { exact: true }).click()]);

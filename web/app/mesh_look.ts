@@ -52,7 +52,11 @@ const SHOWN_EXTENSIONS = new Set([
 /** Extensions that change nothing shown (the app's own data, metadata). */
 const INVISIBLE_EXTENSIONS = new Set(['KHR_xmp_json_ld', 'KHR_materials_variants']);
 
-type Json = { extensionsUsed?: string[]; textures?: Array<{ name?: string; extensions?: Record<string, unknown> }> };
+type Json = {
+  extensionsUsed?: string[];
+  textures?: Array<{ name?: string; source?: number; extensions?: Record<string, unknown> }>;
+  images?: Array<{ name?: string }>;
+};
 
 /**
  * @param bytes  the glTF file (plain: not meshopt- or Draco-compressed; KHR_mesh_quantization is fine)
@@ -71,7 +75,8 @@ export async function gltfLook(bytes: Uint8Array, mesh: ParsedMesh): Promise<Mes
   const others = unknown.filter((e) => e !== 'KHR_texture_basisu');
   if (others.length) notes.push(`the extension${others.length > 1 ? 's' : ''} ${others.join(', ')} ${others.length > 1 ? 'are' : 'is'} not shown (kept in the export)`);
   const textures = await Promise.all((json.textures ?? []).map((_, i) => gltf.parser.getDependency('texture', i).catch(() => null)));
-  const missing = textures.flatMap((t, i) => (t || json.textures![i].extensions?.KHR_texture_basisu ? [] : [json.textures![i].name ? `'${json.textures![i].name}'` : `${i}`]));
+  const textureName = (i: number) => json.textures![i].name ?? json.images?.[json.textures![i].source ?? -1]?.name;
+  const missing = textures.flatMap((t, i) => (t || json.textures![i].extensions?.KHR_texture_basisu ? [] : [textureName(i) ? `'${textureName(i)}'` : `${i}`]));
   if (missing.length) notes.push(`texture${missing.length > 1 ? 's' : ''} ${missing.join(', ')} could not be loaded`);
 
   const objects = new Map<string, THREE.Mesh>();
