@@ -9,6 +9,7 @@
 
 #include "common/mesh_topology.h"
 #include "common/transpose.h"
+#include "common/vertex_normals.h"
 #include "common/status.h"
 
 namespace {
@@ -68,6 +69,13 @@ EMSCRIPTEN_KEEPALIVE int cd_analyze_topology(const double* vertices, int vertexC
 // out (cols by rows) = in (rows by cols) transposed, float32 (common/transpose.h).
 EMSCRIPTEN_KEEPALIVE void cd_transpose_f32(const float* in, int rows, int cols, float* out, double inStride) {
   cagedeform::transposeFloats(in, rows, cols, out, static_cast<int64_t>(inStride));
+}
+
+// Area-weighted unit vertex normals of float32 positions and the positions' bounding box
+// (common/vertex_normals.h); scratch is vertexCount × 4 float32.
+EMSCRIPTEN_KEEPALIVE void cd_vertex_normals(const float* positions, int vertexCount, const int32_t* triangles,
+                                            int triangleCount, float* scratch, float* normals, float* bounds) {
+  cagedeform::vertexNormals(positions, vertexCount, triangles, triangleCount, scratch, normals, bounds);
 }
 
 }  // extern "C"

@@ -8,6 +8,8 @@ import type { CoreModule } from '../core/wasm_module';
 import type { CoreWorkerPool } from '../core/worker_pool';
 import { Viewer } from './viewer';
 import { StatusLine } from './status_line';
+import { FrameMeter } from './frame_meter';
+import { chooseGpuFrames, framePathChoice } from './gpu_frames';
 import { MessageBanner } from './message_banner';
 import { Panel } from './panel';
 import { FileInput } from './file_input';
@@ -204,11 +206,15 @@ export class App {
 
   /** Each frame applies the pose; a changed pose, camera or page exit saves the session. */
   private saveWhenChanged(): void {
+    const frameMeter = new FrameMeter((text) => this.status.frameTime(text), () => this.scene?.deformer.framePath ?? '');
     this.viewer.beforeRender = () => {
       const deformer = this.scene?.deformer;
-      if (!deformer) return;
-      this.animator.tick(performance.now());
-      deformer.flush();
+      if (!deformer) return frameMeter.stop();
+      const start = performance.now();
+      this.animator.tick(start);
+      const drawn = deformer.flush();
+      if (!this.animator.playing) frameMeter.stop();
+      else if (drawn) frameMeter.frame(start, performance.now() - start);
       // Saved from the deformer's flag, since a flush elsewhere (end of a drag, the hook,
       // export) may have applied the change before this frame.
       // Not while playing: each frame changes the pose; pausing saves.
@@ -255,6 +261,7 @@ export class App {
     }
     this.scene = scene;
     this.panel.showCoordinates(scene.kind);
+    scene.deformer.useGpu(chooseGpuFrames(this.viewer.renderer, scene.interpolator, framePathChoice(location.search)));
     this.editor.attach(scene.deformer);
     this.animator.attach(scene.deformer);
     this.interaction.sceneChanged();

@@ -45,6 +45,8 @@ export interface CageAppHook {
   view(): { eye: [number, number, number]; direction: [number, number, number] };
   /** The coordinates the shown mesh is bound with ('mvc' or 'green'), or null. */
   coordinates(): 'mvc' | 'green' | null;
+  /** Where full frames are computed ('GPU' or 'CPU, …', as the playback readout says), or null when nothing is shown. */
+  framePath(): string | null;
   /** The weight store the shown mesh is bound in ('float32', 'float16' or 'fixed16'), or null. */
   weightStore(): string | null;
   /**
@@ -146,6 +148,7 @@ export function createAutomationHook(started: Promise<App>): CageAppHook {
     },
     coordinates: () => app.scene?.kind ?? null,
     weightStore: () => app.scene?.interpolator.store ?? null,
+    framePath: () => app.scene?.deformer.framePath ?? null,
     coordinateValues: () => {
       const scene = app.scene;
       if (!scene) return null;

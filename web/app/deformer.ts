@@ -5,6 +5,7 @@ import type { Deformation } from '../core/deformation';
 import type { CagePose } from './cage_pose';
 import type { MeshView } from './mesh_view';
 import type { CageView } from './cage_view';
+import type { GpuFrames } from './gpu_frames';
 
 export class Deformer {
   private pendingFull = false;
@@ -14,6 +15,8 @@ export class Deformer {
   lastInterpolationMs = 0;
   /** Set when a resting state (not mid-drag) was applied and not yet saved. */
   private unsaved = false;
+  /** Full frames on the GPU (gpu_frames.ts) when set; drags stay on the CPU's moved-columns update. */
+  private gpu: GpuFrames | null = null;
 
   constructor(
     private readonly interpolator: Deformation,
@@ -21,6 +24,13 @@ export class Deformer {
     private readonly meshView: MeshView,
     private readonly cageView: CageView,
   ) {}
+
+  /** Plays full frames on the GPU from now on (null: on the CPU); the previous GPU frames are disposed. */
+  useGpu(frames: GpuFrames | null): void {
+    if (this.gpu && this.gpu !== frames) this.gpu.dispose();
+    this.gpu = frames;
+    this.pendingFull = true;
+  }
 
   /** Everything may have changed: recompute from pose and stretch on the next frame. */
   invalidate(): void {
@@ -52,6 +62,11 @@ export class Deformer {
     return unsaved;
   }
 
+  /** Where a frame's deformation runs, as the playback readout names it. */
+  get framePath(): string {
+    return this.gpu ? 'GPU' : 'CPU, 1 thread';
+  }
+
   get dragging(): boolean {
     return this.dragIndices !== null;
   }
@@ -63,7 +78,10 @@ export class Deformer {
       this.pendingFull = false;
       this.pendingDrag = false;
       this.pose.updateDisplay();
-      this.meshView.update(this.interpolator.full(this.pose.display));
+      if (this.gpu && !this.dragIndices) {
+        this.gpu.evaluate(this.pose.display);
+        this.meshView.showGpuFrame(this.gpu);
+      } else this.meshView.update(this.interpolator.full(this.pose.display));
       // A drag in progress continues from the freshly computed state.
       if (this.dragIndices) this.interpolator.beginMoved(this.pose.display);
     } else if (this.pendingDrag && this.dragIndices) {

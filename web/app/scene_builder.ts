@@ -7,6 +7,8 @@ import type { CoreWorkerPool } from '../core/worker_pool';
 import { AUTO_WEIGHT_STORE, type WeightStore, type WeightStoreChoice } from '../core/weight_store';
 import type { Deformation } from '../core/deformation';
 import { bindDeformation } from '../core/bind';
+import { HeapNormals } from '../core/heap_normals';
+import { CoreError } from '../core/status';
 import { COORDINATE_LABELS, DEFAULT_COORDINATE_KIND, chooseCoordinateStore, coordinateBytes, type CoordinateKind } from '../core/coordinate_kind';
 import { CagePose } from './cage_pose';
 import { Deformer } from './deformer';
@@ -129,7 +131,7 @@ export async function bindScene(
       status.progress(label, fraction, fraction > 0.02 ? (elapsed * (1 - fraction)) / fraction : null);
     },
   });
-  let meshView: MeshView | undefined, cageView: CageView | undefined;
+  let meshView: MeshView | undefined, cageView: CageView | undefined, normals: HeapNormals | null = null;
   try {
     // The views are built in a task of their own, not after the last block in the same one
     // (for 1M vertices that is a few hundred ms: the first full frame, normals, bounds).
@@ -137,7 +139,10 @@ export async function bindScene(
     task.check();
     const pose = new CagePose(cage.positions);
     // The parser's indices are valid (non-negative), so the index buffer is a view of them, not a copy (24 MB at 1M vertices).
-    meshView = new MeshView(interpolator.full(pose.display), new Uint32Array(mesh.triangles.buffer, mesh.triangles.byteOffset, mesh.triangles.length));
+    const meshTriangles = new Uint32Array(mesh.triangles.buffer, mesh.triangles.byteOffset, mesh.triangles.length);
+    // Its blocks first: allocating may grow the heap, which detaches the view full() returns.
+    normals = frameNormals(core, pointCount, meshTriangles);
+    meshView = new MeshView(interpolator.full(pose.display), meshTriangles, normals);
     cageView = new CageView(cage.positions, cage.triangles);
     status.done(`bound ${pointCount}×${cageCount}, ${COORDINATE_LABELS[kind]} (${(bytes / 2 ** 20).toFixed(1)} MiB, ${store})`, performance.now() - start);
     if (known) cage.quality = known;
@@ -152,13 +157,25 @@ export async function bindScene(
     return { mesh: meshDoc, cage, meshView, cageView, kind, interpolator, deformer: new Deformer(interpolator, pose, meshView, cageView) };
   } catch (error) {
     interpolator.dispose(); // the coordinates are the largest block of the heap
-    meshView?.dispose();
+    if (meshView) meshView.dispose(); // with its normals
+    else normals?.dispose();
     cageView?.dispose();
     throw error;
   }
 }
 
+/** The frames' normals in wasm, or null (then in JavaScript) when the heap cannot hold their blocks. */
+function frameNormals(core: CoreModule, vertexCount: number, triangles: Uint32Array): HeapNormals | null {
+  try {
+    return new HeapNormals(core, vertexCount, triangles);
+  } catch (error) {
+    if (error instanceof CoreError) return null;
+    throw error;
+  }
+}
+
 export function disposeScene(scene: Scene): void {
+  scene.deformer.useGpu(null);
   scene.meshView.dispose();
   scene.cageView.dispose();
   scene.interpolator.dispose();

@@ -1,11 +1,28 @@
 // The status line at the bottom: what is happening now, with a progress bar and ETA, and how
-// long each finished step took.
+// long each finished step took; during playback, a last line with the frame time (frame_meter.ts).
 export class StatusLine {
   private readonly steps: string[] = [];
   /** The last note, shown under the steps until the next reset or note (so an action's end keeps it). */
   private lastNote = '';
+  /** The frame-time line, kept below whatever else is shown while it has text. */
+  private readonly readout: HTMLElement;
 
-  constructor(private readonly element: HTMLElement) {}
+  constructor(private readonly element: HTMLElement) {
+    this.readout = element.ownerDocument.createElement('span');
+    this.readout.className = 'frame-time';
+    this.readout.dataset.testid = 'frame-time';
+  }
+
+  /** Shows (or with '' removes) the frame-time line. */
+  frameTime(text: string): void {
+    this.readout.textContent = text;
+    this.keepReadout();
+  }
+
+  private keepReadout(): void {
+    if (!this.readout.textContent) this.readout.remove();
+    else if (this.readout.parentNode !== this.element) this.element.appendChild(this.readout);
+  }
 
   /** Shows a step in progress; `fraction` in 0..1 draws a bar, `etaSeconds` a remaining time. */
   progress(what: string, fraction?: number, etaSeconds?: number | null): void {
@@ -22,6 +39,7 @@ export class StatusLine {
       if (etaSeconds != null && Number.isFinite(etaSeconds)) tail += ', ' + formatSeconds(etaSeconds) + ' left';
       this.element.appendChild(document.createTextNode(tail));
     }
+    this.keepReadout();
     this.element.dataset.state = 'busy';
   }
 
@@ -35,6 +53,7 @@ export class StatusLine {
   done(what: string, milliseconds?: number): void {
     this.steps.push(milliseconds === undefined ? what : what + ' in ' + formatMilliseconds(milliseconds));
     this.element.textContent = this.steps.join(' · ') + (this.lastNote ? '\n' + this.lastNote : '');
+    this.keepReadout();
     this.element.dataset.state = 'idle';
   }
 
@@ -42,6 +61,7 @@ export class StatusLine {
   note(text: string): void {
     this.lastNote = text;
     this.element.textContent = (this.steps.length ? this.steps.join(' · ') + '\n' : '') + text;
+    this.keepReadout();
     this.element.dataset.state = 'idle';
   }
 

@@ -134,6 +134,16 @@ export class Fixed16Rows {
     });
   }
 
+  /**
+   * The store as it lies in the heap, for a copy elsewhere (the GPU's textures): the codes of
+   * every pair (codes[q · 2N + 2p + j] is store row 2q + j), the scales (scales[b · R + r]) and
+   * store row → the owner's row (null: the same). Heap views: copy them before the next allocation.
+   */
+  storeViews(): { codes: Int16Array; scales: Float32Array; order: Int32Array | null } {
+    const { codes, scales } = this.heapViews();
+    return { codes, scales, order: this.order };
+  }
+
   /** Where a full frame puts row `row`'s vector in vectorView(). */
   fullIndex(row: number): number {
     return 3 * (this.rowOf ? this.rowOf[row] : row);

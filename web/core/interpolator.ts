@@ -116,6 +116,20 @@ export class Interpolator {
     }));
   }
 
+  /**
+   * What a copy of the deformation elsewhere (the GPU, web/app/gpu_frames.ts) needs: the rest
+   * positions and rest cage, and the fixed16 store (null for the float stores). Heap views:
+   * copy them before the next allocation in the core.
+   */
+  storeForCopy(): { rest: Float32Array; restCage: Float64Array; fixed16: ReturnType<Fixed16Rows['storeViews']> | null } {
+    this.checkReady();
+    return {
+      rest: new Float32Array(this.core.HEAPU8.buffer, this.positions.rest, 3 * this.pointCount),
+      restCage: this.restCage,
+      fixed16: this.fixed16 ? this.fixed16.storeViews() : null,
+    };
+  }
+
   /** Bytes held in the wasm heap: the weights in their store plus the position and per-frame blocks (28·C; fixed16: 52·ceil(C/2)). */
   get heapBytes(): number {
     const weights = this.fixed16 ? this.fixed16.heapBytes : weightBytes(this.pointCount, this.cageVertexCount, this.store) + 28 * this.cageVertexCount;
