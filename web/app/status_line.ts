@@ -4,22 +4,25 @@ export class StatusLine {
   private readonly steps: string[] = [];
   /** The last note, shown under the steps until the next reset or note (so an action's end keeps it). */
   private lastNote = '';
-  /** The frame-time line, kept below whatever else is shown while it has text. */
-  private readonly readout: HTMLElement;
+  /** The frame-time line (made on first use), kept below whatever else is shown while it has text. */
+  private readout: HTMLElement | null = null;
 
-  constructor(private readonly element: HTMLElement) {
-    this.readout = element.ownerDocument.createElement('span');
-    this.readout.className = 'frame-time';
-    this.readout.dataset.testid = 'frame-time';
-  }
+  constructor(private readonly element: HTMLElement) {}
 
   /** Shows (or with '' removes) the frame-time line. */
   frameTime(text: string): void {
+    if (!this.readout) {
+      if (!text) return;
+      this.readout = document.createElement('span');
+      this.readout.className = 'frame-time';
+      this.readout.dataset.testid = 'frame-time';
+    }
     this.readout.textContent = text;
     this.keepReadout();
   }
 
   private keepReadout(): void {
+    if (!this.readout) return;
     if (!this.readout.textContent) this.readout.remove();
     else if (this.readout.parentNode !== this.element) this.element.appendChild(this.readout);
   }
