@@ -3,9 +3,14 @@
 // asset's materials, one draw group per part, with its texture coordinates and vertex colours;
 // or the UV checker; or the influence view's per-vertex colours (influence.ts). Materials come
 // from materials.ts. When the look splits vertices for the view (UV seams), the view's extra
-// vertices copy their source vertex's position and normal each update.
+// vertices copy their source vertex's position and normal each update. With a HeapNormals (the
+// scene's wasm core) a frame's normals and culling sphere come from one wasm pass over positions
+// already in the heap; without one, from vertex_normals.ts and three.js. When the GPU evaluated
+// the frame (gpu_frames.ts), its positions are drawn flat-shaded and read back only on demand.
 import * as THREE from 'three';
 import { computeVertexNormals } from '../core/vertex_normals';
+import type { HeapNormals } from '../core/heap_normals';
+import type { GpuFrames } from './gpu_frames';
 import { influenceColors, type InfluenceRange } from './influence';
 import type { MeshLook } from './mesh_look';
 import { assetMaterial, checkerMaterial, disposeMaterial, influenceMaterial, plainMaterial, type MeshLookMode } from './materials';
@@ -19,6 +24,12 @@ export class MeshView {
   private readonly viewPositions: Float32Array;
   private readonly viewNormals: Float32Array;
   private readonly split: Int32Array | null;
+  /** The GPU frames whose positions are drawn (flat-shaded), until the next CPU update. */
+  private gpuShown: GpuFrames | null = null;
+  /** Whether `positions` lags what the GPU drew (read back on demand). */
+  private stale = false;
+  private flat = false;
+  private readonly cpuPositions: THREE.BufferAttribute;
   /** Influence values and colours, allocated on first use and reused. */
   private influence: { values: Float32Array; colors: Float32Array; meshColors: Float32Array; attribute: THREE.BufferAttribute } | null = null;
   private readonly assetMaterials: THREE.Material | THREE.Material[];
@@ -32,6 +43,7 @@ export class MeshView {
     positions: Float32Array,
     private readonly triangles: Uint32Array,
     private readonly look: MeshLook | null = null,
+    private readonly heapNormals: HeapNormals | null = null,
   ) {
     const n = positions.length / 3;
     this.split = look?.split?.source ?? null;
@@ -41,14 +53,16 @@ export class MeshView {
     this.positions = this.viewPositions.subarray(0, 3 * n);
     this.normals = this.viewNormals.subarray(0, 3 * n);
     this.positions.set(positions);
-    this.geometry.setAttribute('position', new THREE.BufferAttribute(this.viewPositions, 3).setUsage(THREE.DynamicDrawUsage));
+    this.cpuPositions = new THREE.BufferAttribute(this.viewPositions, 3).setUsage(THREE.DynamicDrawUsage);
+    this.geometry.setAttribute('position', this.cpuPositions);
     this.geometry.setAttribute('normal', new THREE.BufferAttribute(this.viewNormals, 3).setUsage(THREE.DynamicDrawUsage));
     this.geometry.setIndex(new THREE.BufferAttribute(look?.split?.triangles ?? triangles, 1));
     if (look?.uv) this.geometry.setAttribute('uv', new THREE.BufferAttribute(look.uv, 2));
     this.assetColor = look?.color ? new THREE.BufferAttribute(look.color, 4) : null;
     if (this.assetColor) this.geometry.setAttribute('color', this.assetColor);
     this.assetMaterials = this.makeAssetMaterials();
-    this.refreshNormals();
+    computeVertexNormals(this.positions, this.triangles, this.normals);
+    this.copySplit();
     this.geometry.computeBoundingSphere();
     this.object = new THREE.Mesh(this.geometry, this.assetMaterials);
   }
@@ -63,9 +77,29 @@ export class MeshView {
     });
   }
 
-  /** Current positions (#V×3, file order). Do not modify. */
+  /** Current positions (#V×3, file order; read back from the GPU when it drew them). Do not modify. */
   get current(): Float32Array {
+    if (this.stale) {
+      this.gpuShown!.readBack(this.positions);
+      this.stale = false;
+    }
     return this.positions;
+  }
+
+  /** Whether GPU frames can be drawn: they hold the mesh's own N vertices, so not with seam copies. */
+  get gpuDrawable(): boolean {
+    return this.split === null;
+  }
+
+  /** Draws the positions the GPU frames just wrote (no copy here; `current` reads them back when asked). */
+  showGpuFrame(frames: GpuFrames): void {
+    this.stale = true;
+    if (this.gpuShown === frames) return;
+    this.gpuShown = frames;
+    // three.js draws a GLBufferAttribute like any attribute; its types only list the CPU kinds.
+    this.geometry.setAttribute('position', frames.attribute as unknown as THREE.BufferAttribute);
+    this.object.frustumCulled = false; // no bounds known on this side
+    this.setFlatShading(true);
   }
 
   /** Whether the mesh has texture coordinates (the UV checker shows them). */
@@ -74,15 +108,32 @@ export class MeshView {
   }
 
   update(positions: Float32Array): void {
+    if (this.gpuShown) {
+      this.gpuShown = null;
+      this.stale = false;
+      this.geometry.setAttribute('position', this.cpuPositions);
+      this.object.frustumCulled = true;
+      this.setFlatShading(false);
+    }
     this.positions.set(positions);
-    this.refreshNormals();
+    if (this.heapNormals) {
+      const { normals, bounds } = this.heapNormals.compute(positions);
+      this.normals.set(normals);
+      // The box's circumscribed sphere: looser than three.js's, but it only culls.
+      const sphere = this.geometry.boundingSphere!;
+      sphere.center.set((bounds[0] + bounds[3]) / 2, (bounds[1] + bounds[4]) / 2, (bounds[2] + bounds[5]) / 2);
+      sphere.radius = Math.sqrt((bounds[3] - bounds[0]) ** 2 + (bounds[4] - bounds[1]) ** 2 + (bounds[5] - bounds[2]) ** 2) / 2;
+    } else {
+      computeVertexNormals(this.positions, this.triangles, this.normals);
+    }
+    this.copySplit();
+    if (!this.heapNormals) this.geometry.computeBoundingSphere();
     this.geometry.attributes.position.needsUpdate = true;
     this.geometry.attributes.normal.needsUpdate = true;
-    this.geometry.computeBoundingSphere();
   }
 
-  private refreshNormals(): void {
-    computeVertexNormals(this.positions, this.triangles, this.normals);
+  /** The view's seam copies take their source vertex's position and normal. */
+  private copySplit(): void {
     const split = this.split;
     if (!split) return;
     const n = this.positions.length / 3, p = this.viewPositions, q = this.viewNormals;
@@ -141,6 +192,23 @@ export class MeshView {
     if (mode === 'influence') this.object.material = this.influenceLook ??= influenceMaterial();
     else if (mode === 'checker') this.object.material = this.checker ??= checkerMaterial();
     else this.object.material = this.assetMaterials;
+    this.applyFlatShading();
+  }
+
+  private setFlatShading(on: boolean): void {
+    this.flat = on;
+    this.applyFlatShading();
+  }
+
+  /** The shown material(s) flat-shaded while GPU frames are drawn (their normals are not computed). */
+  private applyFlatShading(): void {
+    const shown = this.object.material;
+    for (const m of Array.isArray(shown) ? shown : [shown]) {
+      const material = m as THREE.MeshStandardMaterial;
+      if (material.flatShading === undefined || material.flatShading === this.flat) continue;
+      material.flatShading = this.flat;
+      material.needsUpdate = true;
+    }
   }
 
   /** The colours shown (N×3 linear RGB), or null when the influence view is off. */
@@ -149,6 +217,7 @@ export class MeshView {
   }
 
   dispose(): void {
+    this.heapNormals?.dispose();
     this.geometry.dispose();
     for (const m of Array.isArray(this.assetMaterials) ? this.assetMaterials : [this.assetMaterials]) m.dispose();
     if (this.checker) disposeMaterial(this.checker);

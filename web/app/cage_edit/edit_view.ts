@@ -23,7 +23,7 @@ class RestPositions implements Pick<Deformation, 'full' | 'beginMoved' | 'moved'
 }
 
 /** The mesh is drawn once at rest when the mode starts; a cage edit leaves it alone. */
-const KEEP_MESH = { update: () => undefined };
+const KEEP_MESH = { update: () => undefined, showGpuFrame: () => undefined };
 
 export class EditView implements EditableScene {
   readonly deformer: Deformer;
