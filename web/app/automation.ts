@@ -12,6 +12,8 @@ export interface CageAppHook {
     cage: { name: string; vertexCount: number; triangleCount: number; source: string } | null;
     busy: boolean;
     error: string | null;
+    /** Actions started so far (a drop's action has ended when this grew and busy is false). */
+    actions: number;
   };
   meshPositions(): Float32Array;
   cagePositions(): Float32Array;
@@ -122,6 +124,7 @@ export function createAutomationHook(started: Promise<App>): CageAppHook {
         },
         busy: app.busy,
         error: app.banner.lastErrorText,
+        actions: app.actionCount(),
       };
     },
     meshPositions: () => {
