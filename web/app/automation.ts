@@ -124,7 +124,7 @@ export function createAutomationHook(started: Promise<App>): CageAppHook {
         },
         busy: app.busy,
         error: app.banner.lastErrorText,
-        actions: app.actionCount(),
+        actions: app.tasks.startedCount,
       };
     },
     meshPositions: () => {
