@@ -160,3 +160,62 @@ test('File → Recent sessions lists each session with its mesh, thumbnail and t
   await expect(aRows).toHaveCount(3);
   await expect(aRows.filter({ hasText: 'man.obj' })).toContainText('open in another tab');
 });
+
+test('only the 20 most recent sessions are kept: a new session\'s first save deletes the oldest, never one a tab has open', async ({ context }) => {
+  const a = await context.newPage();
+  await openApp(a);
+  await saved(a);
+  const aId = (await a.evaluate(() => window.cageApp.saved())).sessionId!;
+  // 24 older sessions, as earlier visits left them (summaries and records; one with file bytes),
+  // and A's session made the oldest of all.
+  await a.evaluate(
+    ({ aSavedAt, aId }) =>
+      new Promise<void>((resolve, reject) => {
+        const open = indexedDB.open('cagedeform');
+        open.onerror = () => reject(open.error);
+        open.onsuccess = () => {
+          const transaction = open.result.transaction(['sessions', 'summaries', 'mesh-bytes'], 'readwrite');
+          for (let i = 0; i < 24; i++) {
+            const id = 'old-' + String(i).padStart(2, '0');
+            const savedAt = aSavedAt - 1000 * (24 - i); // old-00 is the oldest; all older than A's
+            transaction.objectStore('summaries').put({ id, meshName: `old${i}.obj`, savedAt }, id);
+            transaction.objectStore('sessions').put({ version: 4, savedAt }, id);
+            if (i === 0) transaction.objectStore('mesh-bytes').put(new ArrayBuffer(8), id);
+          }
+          const summaries = transaction.objectStore('summaries');
+          const mine = summaries.get(aId);
+          mine.onsuccess = () => summaries.put({ ...mine.result, savedAt: 1 }, aId);
+          transaction.oncomplete = () => resolve();
+          transaction.onerror = () => reject(transaction.error);
+        };
+      }),
+    { aSavedAt: Date.now() - 60_000, aId },
+  );
+  // A new session in tab B: its first save prunes to 20. A's is the oldest, but A has it open: it stays.
+  const b = await context.newPage();
+  await openApp(b, '?sample=man');
+  await saved(b);
+  const bId = (await b.evaluate(() => window.cageApp.saved())).sessionId!;
+  const stores = () =>
+    b.evaluate(
+      () =>
+        new Promise<{ summaries: string[]; sessions: string[]; bytes: string[] }>((resolve, reject) => {
+          const open = indexedDB.open('cagedeform');
+          open.onerror = () => reject(open.error);
+          open.onsuccess = () => {
+            const transaction = open.result.transaction(['sessions', 'summaries', 'mesh-bytes'], 'readonly');
+            const keys = (name: string) => transaction.objectStore(name).getAllKeys();
+            const [summaries, sessions, bytes] = [keys('summaries'), keys('sessions'), keys('mesh-bytes')];
+            transaction.oncomplete = () =>
+              resolve({ summaries: summaries.result.map(String).sort(), sessions: sessions.result.map(String).sort(), bytes: bytes.result.map(String) });
+          };
+        }),
+    );
+  await expect.poll(async () => (await stores()).summaries.length).toBe(20);
+  const kept = await stores();
+  // 26 sessions: A's, B's and the 24 old ones; the 6 oldest old ones go.
+  const expected = [aId, bId, ...Array.from({ length: 18 }, (_, i) => 'old-' + String(i + 6).padStart(2, '0'))].sort();
+  expect(kept.summaries).toEqual(expected);
+  expect(kept.sessions).toEqual(expected);
+  expect(kept.bytes).not.toContain('old-00');
+});

@@ -29,6 +29,8 @@ export interface KeeperHooks {
 const THUMBNAIL_WIDTH = 120;
 const THUMBNAIL_HEIGHT = 80;
 const MIB = 2 ** 20;
+/** Sessions kept: when a new one is first saved, the oldest beyond this that no tab has open are deleted. */
+export const KEPT_SESSIONS = 20;
 
 export class SessionKeeper {
   readonly saver = new SessionSaver();
@@ -40,6 +42,8 @@ export class SessionKeeper {
   private thumbnailCanvas: HTMLCanvasElement | null = null;
   /** Between a refused write and the next one that succeeds. */
   private failing = false;
+  /** The session whose first save pruned the list. */
+  private prunedFor: string | null = null;
   /** Other tabs' saves and deletions (the Recent sessions list listens). */
   onOtherTab: ((event: SessionEvent) => void) | null = null;
 
@@ -54,8 +58,23 @@ export class SessionKeeper {
         hooks.banner.hide();
         hooks.note('Your work is being saved in this browser again.');
       },
-      saved: (id) => this.tab.announce({ type: 'saved', id }),
+      saved: (id) => {
+        this.tab.announce({ type: 'saved', id });
+        if (id !== this.prunedFor) {
+          this.prunedFor = id;
+          void this.prune(id).catch((error) => console.warn('could not delete old sessions:', error));
+        }
+      },
     };
+  }
+
+  /** Deletes the oldest sessions beyond KEPT_SESSIONS, never this tab's (`mine`) nor one another tab has open. */
+  private async prune(mine: string): Promise<void> {
+    const [list, elsewhere] = await Promise.all([listSessions(), TabSession.openElsewhere(mine)]);
+    const excess = list.length - KEPT_SESSIONS;
+    if (excess <= 0) return;
+    const removable = list.filter((s) => s.id !== mine && !elsewhere.has(s.id)); // most recent first
+    for (const old of removable.slice(Math.max(0, removable.length - excess))) await this.remove(old.id);
   }
 
   /** The session a tab starting now reopens: its own (a reload), else the most recently saved; null if none can be read. */
