@@ -13,7 +13,7 @@ const WEB = fileURLToPath(new URL('../../web', import.meta.url));
 /** Over a limit today, by path (files) or `path name` (functions, without the line). */
 const KNOWN_OFFENDERS: Readonly<Record<'files' | 'functions', readonly string[]>> = {
   files: [],
-  functions: ['web/core/gltf/gltf_checks.ts checkGltfStructure'],
+  functions: [],
 };
 
 const LIMITS: { what: 'files' | 'functions'; most: number }[] = [

@@ -149,7 +149,49 @@ export function checkGltfStructure(name: string, { json, bin, binary }: GltfCont
   const quantized = Array.isArray(json.extensionsUsed) && json.extensionsUsed.includes('KHR_mesh_quantization');
 
   const buffers = list<{ byteLength?: unknown; uri?: unknown }>('buffers');
-  const bufferBytes = buffers.map((b, i) => {
+  const bufferBytes = checkBuffers(refuse, buffers, { bin, binary });
+  const views = list<BufferView>('bufferViews');
+  checkBufferViews(refuse, views, bufferBytes);
+  const accessors = list<Record<string, unknown>>('accessors');
+  const accessor = accessorCheck(refuse, accessors, views);
+  const meshes = list<{ name?: unknown; primitives?: Array<Record<string, unknown>> }>('meshes');
+  checkMeshes(refuse, meshes, accessors, accessor, quantized);
+  const nodes = list<Record<string, unknown>>('nodes');
+  const parent = checkNodes(refuse, nodes, meshes.length);
+
+  const scenes = list<{ nodes?: unknown }>('scenes');
+  scenes.forEach((s, i) => {
+    const roots = s?.nodes ?? [];
+    if (!Array.isArray(roots) || !roots.every((r) => isInt(r) && r < nodes.length)) refuse(`scene ${i} names a node that does not exist`);
+    if ((roots as number[]).some((r) => parent[r] !== -1)) refuse(`scene ${i} lists a node that is another node's child`);
+  });
+  if (json.scene !== undefined && (!isInt(json.scene) || json.scene >= scenes.length)) refuse(`the default scene ${String(json.scene)} does not exist`);
+
+  list<{ samplers?: Array<Record<string, unknown>>; channels?: Array<Record<string, unknown>> }>('animations').forEach((a, i) => {
+    const samplers = Array.isArray(a?.samplers) ? a.samplers : refuse(`animation ${i} has no samplers`);
+    samplers.forEach((s, j) => {
+      const frames = accessor(s?.input, `animation ${i} sampler ${j} input`, ['SCALAR'], 1_000_000);
+      accessor(s?.output, `animation ${i} sampler ${j} output`, ['SCALAR', 'VEC3', 'VEC4'], 1_000_000 * 64 * 3);
+      if (frames < 1) refuse(`animation ${i} sampler ${j} has no keyframes`);
+      if (s.interpolation !== undefined && !['LINEAR', 'STEP', 'CUBICSPLINE'].includes(s.interpolation as string)) {
+        refuse(`animation ${i} sampler ${j} has an unknown interpolation '${String(s.interpolation).slice(0, 20)}'`);
+      }
+    });
+    (Array.isArray(a.channels) ? a.channels : []).forEach((c, j) => {
+      if (!isInt(c?.sampler) || c.sampler >= samplers.length) refuse(`animation ${i} channel ${j} names a sampler that does not exist`);
+      const target = c.target as { node?: unknown } | undefined;
+      if (target?.node !== undefined && (!isInt(target.node) || target.node >= nodes.length)) refuse(`animation ${i} channel ${j} targets a node that does not exist`);
+    });
+  });
+}
+
+
+type Refuse = (why: string) => never;
+type BufferView = { buffer?: unknown; byteOffset?: unknown; byteLength?: unknown; byteStride?: unknown };
+
+/** Each buffer's byte length, once its data is known to be there (the GLB's BIN chunk or a data URI). */
+function checkBuffers(refuse: Refuse, buffers: Array<{ byteLength?: unknown; uri?: unknown }>, { bin, binary }: Pick<GltfContainer, 'bin' | 'binary'>): number[] {
+  return buffers.map((b, i) => {
     if (!isInt(b?.byteLength) || b.byteLength < 1) refuse(`buffer ${i} has no valid byteLength`);
     const length = b.byteLength as number;
     if (b.uri === undefined) {
@@ -168,9 +210,12 @@ export function checkGltfStructure(name: string, { json, bin, binary }: GltfCont
     return length;
   });
 
-  const views = list<{ buffer?: unknown; byteOffset?: unknown; byteLength?: unknown; byteStride?: unknown }>('bufferViews');
+}
+
+/** Every buffer view within its buffer, with a valid stride. */
+function checkBufferViews(refuse: Refuse, views: BufferView[], bufferBytes: number[]): void {
   views.forEach((v, i) => {
-    if (!isInt(v?.buffer) || v.buffer >= buffers.length) refuse(`buffer view ${i} names buffer ${String(v?.buffer)}, which does not exist`);
+    if (!isInt(v?.buffer) || v.buffer >= bufferBytes.length) refuse(`buffer view ${i} names buffer ${String(v?.buffer)}, which does not exist`);
     const offset = v.byteOffset ?? 0;
     if (!isInt(offset) || !isInt(v.byteLength) || v.byteLength < 1) refuse(`buffer view ${i} has an invalid byte range`);
     if ((offset as number) + (v.byteLength as number) > bufferBytes[v.buffer as number]) {
@@ -181,10 +226,14 @@ export function checkGltfStructure(name: string, { json, bin, binary }: GltfCont
     }
   });
 
-  const accessors = list<Record<string, unknown>>('accessors');
+}
+
+/** The check of accessor `i` (once each) as `what` of one of `types`, at most `maxCount` elements; it returns the count. */
+type AccessorCheck = (i: unknown, what: string, types: string[], maxCount: number) => number;
+
+function accessorCheck(refuse: Refuse, accessors: Array<Record<string, unknown>>, views: BufferView[]): AccessorCheck {
   const checked = new Set<number>();
-  /** Checks accessor `i` (once) and returns its count. */
-  const accessor = (i: unknown, what: string, types: string[], maxCount: number): number => {
+  return (i, what, types, maxCount) => {
     if (!isInt(i) || i >= accessors.length) return refuse(`${what} names accessor ${String(i)}, which does not exist`);
     const a = accessors[i];
     const count = a?.count;
@@ -210,7 +259,10 @@ export function checkGltfStructure(name: string, { json, bin, binary }: GltfCont
     return count as number;
   };
 
-  const meshes = list<{ name?: unknown; primitives?: Array<Record<string, unknown>> }>('meshes');
+}
+
+/** Every mesh's primitives: triangle lists whose attributes, indices and morph targets agree; the totals within the limits. */
+function checkMeshes(refuse: Refuse, meshes: Array<{ name?: unknown; primitives?: Array<Record<string, unknown>> }>, accessors: Array<Record<string, unknown>>, accessor: AccessorCheck, quantized: boolean): void {
   let totalVertices = 0, totalTriangles = 0;
   meshes.forEach((mesh, m) => {
     const label = `mesh ${m}${typeof mesh?.name === 'string' ? ` ('${mesh.name.slice(0, 40)}')` : ''}`;
@@ -249,10 +301,13 @@ export function checkGltfStructure(name: string, { json, bin, binary }: GltfCont
   if (totalVertices > MAX_VERTICES) refuse(`the meshes have ${totalVertices.toLocaleString('en-US')} vertices in all, more than the ${MAX_VERTICES.toLocaleString('en-US')} limit`);
   if (totalTriangles > MAX_FACES) refuse(`the meshes have ${totalTriangles.toLocaleString('en-US')} triangles in all, more than the ${MAX_FACES.toLocaleString('en-US')} limit`);
 
-  const nodes = list<Record<string, unknown>>('nodes');
+}
+
+/** The node tree (each node's mesh, children and transform); returns each node's parent (−1 for a root). */
+function checkNodes(refuse: Refuse, nodes: Array<Record<string, unknown>>, meshCount: number): Int32Array {
   const parent = new Int32Array(nodes.length).fill(-1);
   nodes.forEach((node, i) => {
-    if (node?.mesh !== undefined && (!isInt(node.mesh) || node.mesh >= meshes.length)) refuse(`node ${i} names mesh ${String(node.mesh)}, which does not exist`);
+    if (node?.mesh !== undefined && (!isInt(node.mesh) || node.mesh >= meshCount)) refuse(`node ${i} names mesh ${String(node.mesh)}, which does not exist`);
     const children = node?.children ?? [];
     if (!Array.isArray(children)) refuse(`node ${i}'s children is not a list`);
     for (const c of children as unknown[]) {
@@ -273,31 +328,7 @@ export function checkGltfStructure(name: string, { json, bin, binary }: GltfCont
     let steps = 0;
     for (let p = parent[i]; p !== -1; p = parent[p]) if (++steps > nodes.length) refuse(`node ${i} is its own ancestor (the node tree has a cycle)`);
   }
-
-  const scenes = list<{ nodes?: unknown }>('scenes');
-  scenes.forEach((s, i) => {
-    const roots = s?.nodes ?? [];
-    if (!Array.isArray(roots) || !roots.every((r) => isInt(r) && r < nodes.length)) refuse(`scene ${i} names a node that does not exist`);
-    if ((roots as number[]).some((r) => parent[r] !== -1)) refuse(`scene ${i} lists a node that is another node's child`);
-  });
-  if (json.scene !== undefined && (!isInt(json.scene) || json.scene >= scenes.length)) refuse(`the default scene ${String(json.scene)} does not exist`);
-
-  list<{ samplers?: Array<Record<string, unknown>>; channels?: Array<Record<string, unknown>> }>('animations').forEach((a, i) => {
-    const samplers = Array.isArray(a?.samplers) ? a.samplers : refuse(`animation ${i} has no samplers`);
-    samplers.forEach((s, j) => {
-      const frames = accessor(s?.input, `animation ${i} sampler ${j} input`, ['SCALAR'], 1_000_000);
-      accessor(s?.output, `animation ${i} sampler ${j} output`, ['SCALAR', 'VEC3', 'VEC4'], 1_000_000 * 64 * 3);
-      if (frames < 1) refuse(`animation ${i} sampler ${j} has no keyframes`);
-      if (s.interpolation !== undefined && !['LINEAR', 'STEP', 'CUBICSPLINE'].includes(s.interpolation as string)) {
-        refuse(`animation ${i} sampler ${j} has an unknown interpolation '${String(s.interpolation).slice(0, 20)}'`);
-      }
-    });
-    (Array.isArray(a.channels) ? a.channels : []).forEach((c, j) => {
-      if (!isInt(c?.sampler) || c.sampler >= samplers.length) refuse(`animation ${i} channel ${j} names a sampler that does not exist`);
-      const target = c.target as { node?: unknown } | undefined;
-      if (target?.node !== undefined && (!isInt(target.node) || target.node >= nodes.length)) refuse(`animation ${i} channel ${j} targets a node that does not exist`);
-    });
-  });
+  return parent;
 }
 
 /** Largest decoded size of a compressed file's data the reader accepts (1 GiB). */
