@@ -167,7 +167,29 @@ test('meshopt- and Draco-compressed glTF files open', async ({ page }) => {
   await openMesh(page, 'broken.glb', await io.writeBinary(broken));
   expect((await page.evaluate(() => window.cageApp.state())).mesh?.triangleCount).toBe(384);
   await expect(page.locator('#message')).toContainText("broken.glb opened, but not all of it can be shown: texture 'checker' could not be loaded");
+  // An extension three.js does not know (used, not required): the mesh opens with its look, and the message names it.
+  await openMesh(page, 'future.glb', withJson(plain, (json) => { json.extensionsUsed = ['EXT_future_look']; }));
+  expect((await page.evaluate(() => window.cageApp.state())).error).toBeNull();
+  await expect(page.locator('#message')).toContainText('future.glb opened, but not all of it can be shown: the extension EXT_future_look is not shown');
 });
+
+/** A GLB with its JSON chunk changed by `edit` (the BIN chunk as it was). */
+function withJson(glb: Uint8Array, edit: (json: Record<string, unknown>) => void): Uint8Array {
+  const view = Buffer.from(glb);
+  const jsonLength = view.readUInt32LE(12);
+  const json = JSON.parse(view.subarray(20, 20 + jsonLength).toString('utf8'));
+  edit(json);
+  let text = Buffer.from(JSON.stringify(json));
+  text = Buffer.concat([text, Buffer.alloc((4 - (text.length % 4)) % 4, 0x20)]);
+  const rest = view.subarray(20 + jsonLength);
+  const header = Buffer.alloc(20);
+  header.write('glTF', 0, 'latin1');
+  header.writeUInt32LE(2, 4);
+  header.writeUInt32LE(20 + text.length + rest.length, 8);
+  header.writeUInt32LE(text.length, 12);
+  header.writeUInt32LE(0x4e4f534a, 16);
+  return new Uint8Array(Buffer.concat([header, text, rest]));
+}
 
 /** Drops several files at once (as a user drags an .obj with its .mtl and image). */
 async function dropFiles(page: Page, files: Array<{ name: string; bytes: Uint8Array }>): Promise<void> {
