@@ -54,3 +54,40 @@ test('the Cage folder shows one size field, the one Cage size by chooses', async
   await expect(field('Target faces')).toBeVisible();
   await expect(field('Sparseness s_F')).toBeHidden();
 });
+
+test('Symmetry Mirror X generates a cage whose vertices are mirrored about the mesh box centre plane', async ({ page }) => {
+  await openApp(page);
+  const mesh = await positions(page, 'mesh');
+  const targetFaces = page.locator('.lil-controller', { hasText: 'Target faces' }).locator('input');
+  await targetFaces.fill('300');
+  await targetFaces.press('Enter');
+  await page.locator('.lil-controller', { hasText: 'Symmetry' }).locator('select').selectOption({ label: 'Mirror X' });
+  await page.locator('.lil-controller', { hasText: 'Generate cage' }).locator('button').click();
+  await page.waitForFunction(() => window.cageApp.state().cage?.source === 'generated');
+  await page.evaluate(() => window.cageApp.ready());
+  expect((await appState(page)).error).toBeNull();
+  const report = page.locator('.cage-report');
+  await expect(report).toContainText('300 target faces, symmetric in x');
+  await expect(report).toContainText('inside: 100.00% of 2930 mesh vertices');
+  await expect(report).toContainText('cage–mesh intersecting pairs: 0');
+  // Pairs are exact reflections across x = the centre of the mesh's box (up to rounding).
+  let lo = Infinity, hi = -Infinity, diagonal = 0;
+  const box = [0, 1, 2].map((k) => {
+    let a = Infinity, b = -Infinity;
+    for (let i = k; i < mesh.length; i += 3) { a = Math.min(a, mesh[i]); b = Math.max(b, mesh[i]); }
+    return [a, b];
+  });
+  [lo, hi] = box[0];
+  for (const [a, b] of box) diagonal += (b - a) ** 2;
+  diagonal = Math.sqrt(diagonal);
+  const cage = await positions(page, 'cage');
+  const n = cage.length / 3;
+  let paired = 0;
+  for (let v = 0; v < n; v++) {
+    const rx = lo + hi - cage[3 * v];
+    let best = Infinity;
+    for (let u = 0; u < n; u++) best = Math.min(best, Math.hypot(cage[3 * u] - rx, cage[3 * u + 1] - cage[3 * v + 1], cage[3 * u + 2] - cage[3 * v + 2]));
+    if (best <= 1e-9 * diagonal) paired++;
+  }
+  expect(paired / n).toBeGreaterThanOrEqual(0.95);
+});
