@@ -172,3 +172,20 @@ test('a link made after edits reopens the edited cage and the pose exactly', asy
   expect(Array.from(b.positions)).toEqual(Array.from(a.positions));
   expect(Array.from(b.triangles)).toEqual(Array.from(a.triangles));
 });
+
+test('Esc while the edited cage binds returns to edit mode with the edits kept; Tab binds it then', async ({ page }) => {
+  await page.keyboard.press('Tab');
+  await dragCageVertex(page, 30, 30);
+  const edited = await positions(page, 'cage');
+  await page.keyboard.press('Tab');
+  await expect.poll(() => page.evaluate(() => window.cageApp.state().busy)).toBe(true);
+  await page.keyboard.press('Escape');
+  await expect.poll(() => page.evaluate(() => window.cageApp.state().busy)).toBe(false);
+  expect(await editing(page)).toBe(true);
+  expect(await positions(page, 'cage')).toEqual(edited);
+  await expect(page.locator('#status')).toContainText('Still editing the cage; the edits are kept');
+  expect((await page.evaluate(() => window.cageApp.state())).cage?.source).toBe('sample');
+  await leaveAndBind(page);
+  expect((await page.evaluate(() => window.cageApp.state())).cage?.source).toBe('edited');
+  expect(await positions(page, 'cage')).toEqual(edited); // at rest, the pose is the edited rest cage
+});

@@ -116,6 +116,8 @@ export class CoreWorkerPool {
   private nextSlot = 0;
   /** Called after any request settles (bindChunks uses it to fill a slot that became free). */
   private readonly settledListeners = new Set<() => void>();
+  /** How each bind in progress fails: cancelAll stops a bind also while it waits for a busy worker (none of its chunks out). */
+  private readonly bindFailures = new Set<(error: Error) => void>();
   /** Called when a worker dies, with a readable reason; the pool has already replaced it. */
   onWorkerDied: ((reason: string) => void) | null = null;
 
@@ -185,9 +187,11 @@ export class CoreWorkerPool {
         if (failed) return;
         failed = true;
         this.settledListeners.delete(pump);
+        this.bindFailures.delete(fail);
         this.cancelAll('binding failed');
         reject(error);
       };
+      this.bindFailures.add(fail);
       // Only this step of the chain refers to the block, so it is garbage once consumed (for
       // 1M × 200 holding every block would be 800 MB of float32).
       const take = (chunk: BindBlock<W>) => {
@@ -202,6 +206,7 @@ export class CoreWorkerPool {
             onProgress?.(consumed / chunkCount);
             if (consumed === chunkCount) {
               this.settledListeners.delete(pump);
+              this.bindFailures.delete(fail);
               resolve();
             } else pump();
           })
@@ -228,7 +233,10 @@ export class CoreWorkerPool {
           }
         }
       };
-      if (chunkCount === 0) return resolve();
+      if (chunkCount === 0) {
+        this.bindFailures.delete(fail);
+        return resolve();
+      }
       this.settledListeners.add(pump); // a slot that was busy with something else may be free now
       pump();
     });
@@ -244,6 +252,7 @@ export class CoreWorkerPool {
   /** Stops everything in flight: the workers are terminated and replaced on next use. */
   cancelAll(reason: string): void {
     for (let i = 0; i < this.size; i++) this.retire(i, new CancelledError(reason));
+    for (const fail of [...this.bindFailures]) fail(new CancelledError(reason));
   }
 
   dispose(): void {

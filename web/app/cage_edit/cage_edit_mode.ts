@@ -122,15 +122,7 @@ export class CageEditMode {
       positions: scene.cage.positions.slice(), triangles: scene.cage.triangles,
       kept: Int32Array.from({ length: n }, (_, i) => i), parents: identityParents(n),
     };
-    const live = new LiveCheck(this.host.pool, scene.mesh.mesh, {
-      cage: () => this.editedCage(),
-      contacts: (result) => this.showContacts(result),
-      tightness: (report) => {
-        if (this.session) this.session.tightness = report;
-        this.host.changed();
-      },
-      failed: (message) => this.host.refused('The live cage check failed: ' + message),
-    });
+    const live = this.makeLiveCheck(scene);
     const session: Session = {
       scene, pose: scene.deformer.pose.snapshot(), animation: this.host.animation(), meshRest, topology, view: this.makeView(scene, meshRest, topology),
       live, outside: new OutsidePoints(meshRest), facesSince: 0, contacts: null, tightness: null,
@@ -166,9 +158,14 @@ export class CageEditMode {
       keys: s.animation.keys.map((k) => ({ ...k, pose: carryPose(cage.positions, k.pose, positions, parents) })),
     };
     this.leaving = true;
+    // The workers are the bind's: the live check waits (and starts again if the bind does not end the mode).
+    s.live.stop();
     try {
       const bound = await this.host.bind(edited, pose, animation, () => this.finish());
       if (!bound && this.session) {
+        s.live = this.makeLiveCheck(s.scene);
+        s.facesSince = 0;
+        s.live.changed();
         this.host.changed();
         this.host.note('Still editing the cage; the edits are kept. Tab binds again.');
       }
@@ -267,6 +264,18 @@ export class CageEditMode {
     s.tightness = null;
     this.host.changed();
     this.host.viewer.requestFrame();
+  }
+
+  private makeLiveCheck(scene: Scene): LiveCheck {
+    return new LiveCheck(this.host.pool, scene.mesh.mesh, {
+      cage: () => this.editedCage(),
+      contacts: (result) => this.showContacts(result),
+      tightness: (report) => {
+        if (this.session) this.session.tightness = report;
+        this.host.changed();
+      },
+      failed: (message) => this.host.refused('The live cage check failed: ' + message),
+    });
   }
 
   private showContacts(result: LiveCheckResult): void {

@@ -6,7 +6,7 @@
 //    has been still for TIGHTNESS_DELAY_MS (it costs about as much as a bind's check).
 // Results for a cage that has changed since are dropped, except contacts, which are drawn at
 // once (they are at most one check behind) and then refreshed.
-import type { CoreWorkerPool } from '../../core/worker_pool';
+import { CancelledError, type CoreWorkerPool } from '../../core/worker_pool';
 import { MESH_NEEDED, type CageContactReport } from '../../core/cage_edit/cage_contacts';
 import type { CageQualityReport } from '../../core/worker_protocol';
 import type { ParsedMesh } from '../../core/mesh_types';
@@ -98,7 +98,8 @@ export class LiveCheck {
         this.contactsInFlight = false;
         const message = error instanceof Error ? error.message : String(error);
         if (message.includes(MESH_NEEDED) && !withMesh) return this.sendContacts(true);
-        if (!this.stopped) this.hooks.failed(message);
+        // A cancel (of an action) or a replaced worker: the next change checks again.
+        if (!this.stopped && !(error instanceof CancelledError)) this.hooks.failed(message);
       },
     );
   }
@@ -120,7 +121,7 @@ export class LiveCheck {
           if (!this.stopped && version === this.version) this.hooks.tightness(report);
         },
         (error: unknown) => {
-          if (!this.stopped) this.hooks.failed(error instanceof Error ? error.message : String(error));
+          if (!this.stopped && !(error instanceof CancelledError)) this.hooks.failed(error instanceof Error ? error.message : String(error));
         },
       );
   }
