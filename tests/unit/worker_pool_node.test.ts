@@ -3,7 +3,8 @@
 // transpose of the element-major one, and a worker failure injected from the test (a dying
 // endpoint) rejecting with WorkerCrashError while the next request gets a fresh worker. Then
 // the chunk scheduling on in-process endpoints whose replies the test holds back: a worker busy
-// with another request gets no chunks, and workers get new chunks while the consumer is busy.
+// with another request gets no chunks (and a bind waiting for busy workers is stopped by a
+// cancel), and workers get new chunks while the consumer is busy.
 // A request whose arrays an earlier one transferred is refused instead of hanging.
 import { afterAll, describe, expect, it } from 'vitest';
 import { BIND_QUEUE_DEPTH, CoreWorkerPool, WorkerCrashError, type CoreEndpoint } from '../../web/core/worker_pool';
@@ -233,6 +234,22 @@ describe('chunk scheduling', () => {
     expect(free.mostInFlight()).toBe(BIND_QUEUE_DEPTH);
     busy.release(); // the check was still running all along
     expect((await check).closed).toBe(true);
+    pool.dispose();
+  });
+
+  it('stops a bind that waits for workers busy with other requests when everything is cancelled (it had no chunk out)', async () => {
+    const endpoints = [inProcessEndpoint(['evaluateCage']), inProcessEndpoint(['evaluateCage']), inProcessEndpoint(), inProcessEndpoint()];
+    const pool = new CoreWorkerPool(() => endpoints.shift()!, 2);
+    const checkOf = (slot: number) =>
+      pool.request('evaluateCage', { meshPositions: mesh.positions.slice(), meshTriangles: mesh.triangles.slice(), cagePositions: cage.positions.slice(), cageTriangles: cage.triangles.slice() }, { slot });
+    const checks = [checkOf(0), checkOf(1)];
+    let consumed = 0;
+    const bind = pool.bindChunks(points, cage.positions, cage.triangles, { chunkPoints: 100, consume: () => void consumed++ });
+    await new Promise((r) => setTimeout(r, 20));
+    pool.cancelAll('cancelled by the user');
+    await expect(bind).rejects.toThrow('cancelled by the user');
+    for (const check of checks) await expect(check).rejects.toThrow('cancelled by the user');
+    expect(consumed).toBe(0);
     pool.dispose();
   });
 
