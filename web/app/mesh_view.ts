@@ -15,6 +15,9 @@ import { influenceColors, type InfluenceRange } from './influence';
 import type { MeshLook } from './mesh_look';
 import { assetMaterial, checkerMaterial, disposeMaterial, influenceMaterial, plainMaterial, type MeshLookMode } from './materials';
 
+/** What the GPU frames' geometry takes from the CPU's: all but the positions. */
+const SHARED_ATTRIBUTES = ['normal', 'uv', 'color'] as const;
+
 export class MeshView {
   readonly object: THREE.Mesh;
   readonly geometry = new THREE.BufferGeometry();
@@ -29,6 +32,8 @@ export class MeshView {
   /** Whether `positions` lags what the GPU drew (read back on demand). */
   private stale = false;
   private flat = false;
+  /** The geometry drawn while GPU frames show: the GPU's positions, the CPU's index, groups and other attributes. */
+  private gpuGeometry: { frames: GpuFrames; geometry: THREE.BufferGeometry } | null = null;
   private readonly cpuPositions: THREE.BufferAttribute;
   /** Influence values and colours, allocated on first use and reused. */
   private influence: { values: Float32Array; colors: Float32Array; meshColors: Float32Array; attribute: THREE.BufferAttribute } | null = null;
@@ -79,11 +84,19 @@ export class MeshView {
 
   /** Current positions (#V×3, file order; read back from the GPU when it drew them). Do not modify. */
   get current(): Float32Array {
-    if (this.stale) {
-      this.gpuShown!.readBack(this.positions);
-      this.stale = false;
-    }
+    this.readBack();
     return this.positions;
+  }
+
+  /**
+   * After GPU frames: copies what the GPU drew into `geometry`'s positions (which picking's tree
+   * reads; their version moves so it refits). Nothing to do otherwise.
+   */
+  readBack(): void {
+    if (!this.stale) return;
+    this.gpuShown!.readBack(this.positions);
+    this.stale = false;
+    this.cpuPositions.needsUpdate = true;
   }
 
   /** Whether GPU frames can be drawn: they hold the mesh's own N vertices, so not with seam copies. */
@@ -94,10 +107,26 @@ export class MeshView {
   /** Draws the positions the GPU frames just wrote (no copy here; `current` reads them back when asked). */
   showGpuFrame(frames: GpuFrames): void {
     this.stale = true;
+    // A geometry of its own, made once per GPU frames and kept (disposing it would delete the
+    // buffers it shares): `geometry` keeps the CPU's positions, which picking builds on.
+    if (this.gpuGeometry?.frames !== frames) {
+      const made = new THREE.BufferGeometry();
+      made.setIndex(this.geometry.index);
+      // three.js draws a GLBufferAttribute like any attribute; its types only list the CPU kinds.
+      made.setAttribute('position', frames.attribute as unknown as THREE.BufferAttribute);
+      for (const group of this.geometry.groups) made.addGroup(group.start, group.count, group.materialIndex);
+      this.gpuGeometry = { frames, geometry: made };
+    }
+    // The look's attributes as they are now (the influence view may have changed the colours).
+    const drawn = this.gpuGeometry.geometry;
+    for (const name of SHARED_ATTRIBUTES) {
+      const attribute = this.geometry.getAttribute(name);
+      if (attribute) drawn.setAttribute(name, attribute);
+      else if (drawn.getAttribute(name)) drawn.deleteAttribute(name);
+    }
     if (this.gpuShown === frames) return;
     this.gpuShown = frames;
-    // three.js draws a GLBufferAttribute like any attribute; its types only list the CPU kinds.
-    this.geometry.setAttribute('position', frames.attribute as unknown as THREE.BufferAttribute);
+    this.object.geometry = drawn;
     this.object.frustumCulled = false; // no bounds known on this side
     this.setFlatShading(true);
   }
@@ -111,7 +140,7 @@ export class MeshView {
     if (this.gpuShown) {
       this.gpuShown = null;
       this.stale = false;
-      this.geometry.setAttribute('position', this.cpuPositions);
+      this.object.geometry = this.geometry;
       this.object.frustumCulled = true;
       this.setFlatShading(false);
     }

@@ -115,6 +115,7 @@ export class SceneHandles {
     this.idleQueued = false;
     if (this.host.gestureActive()) return; // positions change every frame while dragging; refit after
     this.current?.scene.deformer.flush();
+    this.current?.scene.meshView.readBack(); // what GPU frames drew, before the refit
     this.current?.picker.update();
   };
 
