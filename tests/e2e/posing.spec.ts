@@ -283,6 +283,75 @@ test('mirror X: an S-drag of the left side of a symmetric cage moves the right s
   expect(await exact(page)).toEqual(rest);
 });
 
+test('Cage → Symmetry "Mirror X" then Generate cage on man: at least 95 % of the cage pairs under Mirror X; an S-drag of a group on the −x arm mirrors onto the +x arm; one undo reverts both', async ({ page }) => {
+  test.setTimeout(240_000); // the generator runs in the page's worker on a shared machine
+  const mesh = readObjFaces('man.obj');
+  const xs = mesh.positions.filter((_, i) => i % 3 === 0);
+  const c = (Math.min(...xs) + Math.max(...xs)) / 2; // the man's left-right axis is x; the mirror plane is x = c
+  const targetFaces = page.locator('.lil-controller', { hasText: 'Target faces' }).locator('input');
+  await targetFaces.fill('400');
+  await targetFaces.press('Enter');
+  await choose(page, 'Symmetry', 'Mirror X');
+  await page.locator('.lil-controller', { hasText: 'Generate cage' }).locator('button').click();
+  await page.waitForFunction(() => window.cageApp.state().cage?.source === 'generated', undefined, { timeout: 120_000 });
+  await page.evaluate(() => window.cageApp.ready());
+  const faces = (await page.evaluate(() => window.cageApp.state())).cage!.triangleCount;
+
+  await choose(page, 'Mirror', 'X');
+  const rest = await exact(page);
+  const triangles = await page.evaluate(() => Array.from(window.cageApp.cageTriangles()));
+  const partners = await page.evaluate(() => Array.from(window.cageApp.mirrorPartners() ?? []));
+  expect(partners).toEqual(Array.from(referencePairs(rest, triangles, c)));
+  const count = partners.length, paired = partners.filter((m) => m >= 0).length;
+  console.log(`man, generated ${faces} faces, symmetry x: ${paired} of ${count} vertices pair`);
+  expect(paired).toBeGreaterThanOrEqual(0.95 * count);
+  await expect(page.locator('#status')).toContainText(`${paired} of ${count} cage vertices paired, ${count - paired} unpaired`);
+
+  // The arm on the −x side: the click at its clickable vertex farthest out in −x (the elbow in the
+  // default view), the joint the clickable −x vertex nearest the plane that is 0.3 half widths in and 60 px away.
+  const screen = await projectCage(page);
+  const { eye } = await view(page);
+  const half = Math.max(...xs) - c;
+  const left = clickableVertices(rest, screen, eye, WIDTH, HEIGHT).filter((v) => rest[3 * v] < c - 0.3 * half);
+  const click = left.filter((v) => partners[v] >= 0 && partners[v] !== v).sort((a, b) => rest[3 * a] - rest[3 * b])[0];
+  expect(click).toBeDefined();
+  const joint = left.filter((v) => rest[3 * v] > rest[3 * click] + 0.3 * half && Math.hypot(screen[v].x - screen[click].x, screen[v].y - screen[click].y) > 60)
+    .sort((a, b) => rest[3 * b] - rest[3 * a])[0];
+  expect(joint).toBeDefined();
+  await page.keyboard.down('j');
+  await page.mouse.click(screen[joint].x, screen[joint].y);
+  await page.keyboard.up('j');
+  await page.keyboard.down('s');
+  await page.mouse.move(screen[click].x, screen[click].y);
+  await page.mouse.down();
+  await page.mouse.move(screen[click].x + 30, screen[click].y - 40, { steps: 6 });
+  await page.mouse.up();
+  await page.keyboard.up('s');
+  const group = await selection(page);
+  expect(group.length).toBeGreaterThan(0);
+  expect(group.every((v) => rest[3 * v] < c)).toBe(true); // all of it on the left
+  const after = await exact(page);
+  const diag = diagonal(rest);
+  const inGroup = new Set(group);
+  let mirroredMoves = 0;
+  for (const v of group) {
+    const m = partners[v];
+    if (m < 0 || inGroup.has(m)) continue;
+    const d = [0, 1, 2].map((k) => after[3 * v + k] - rest[3 * v + k]);
+    const e = [0, 1, 2].map((k) => after[3 * m + k] - rest[3 * m + k]);
+    if (Math.hypot(...d) > 1e-3 * diag) mirroredMoves++;
+    expect(Math.abs(e[0] + d[0])).toBeLessThan(1e-6 * diag);
+    expect(Math.abs(e[1] - d[1])).toBeLessThan(1e-6 * diag);
+    expect(Math.abs(e[2] - d[2])).toBeLessThan(1e-6 * diag);
+  }
+  expect(mirroredMoves).toBeGreaterThan(0);
+  console.log(`S-drag of ${group.length} vertices on the −x arm, ${mirroredMoves} mirrored onto +x partners`);
+  const mirrored = new Set(group.map((v) => partners[v]).filter((m) => m >= 0));
+  for (let v = 0; v < count; v++) if (!inGroup.has(v) && !mirrored.has(v)) expect(at(after, v)).toEqual(at(rest, v));
+  await page.keyboard.press('Control+z');
+  expect(await exact(page)).toEqual(rest);
+});
+
 test('soft selection: a move of one vertex with radius r moves each vertex within r by the falloff of its distance, none beyond', async ({ page }) => {
   const [v] = await selectSome(page, 1);
   const r = 0.3;
