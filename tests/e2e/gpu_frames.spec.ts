@@ -1,4 +1,5 @@
-// GPU frames (web/app/gpu_frames.ts) in SwiftShader's WebGL2: Spot opened with ?frames=gpu, the
+// GPU frames (web/app/gpu_frames.ts) in SwiftShader's WebGL2: man (no texture coordinates, so
+// no seam copies: GPU-drawable; Spot's UV seams keep it on the CPU) opened with ?frames=gpu, the
 // Precision menu set to fixed16 (real input), two keys (the rest pose at 0 s; at 2 s the cage
 // stretched along x by the Stretch x field and one vertex dragged with the mouse). At 5 times
 // between the keys the mesh the GPU evaluated is read back (cageApp.meshPositions) and compared
@@ -19,14 +20,14 @@ const sample = (f: string) => fileURLToPath(new URL('../../public/samples/' + f,
 
 test('GPU frames read back agree with the CPU mesh within 1e-4 of the diagonal at 5 times between two keys', async ({ page }) => {
   test.setTimeout(180_000);
-  await openApp(page, '?sample=spot&frames=gpu');
+  await openApp(page, '?sample=man&frames=gpu');
   await page.locator('.lil-controller', { hasText: 'Precision' }).locator('select').selectOption({ label: 'fixed16 (2 bytes)' });
   await page.waitForFunction(() => window.cageApp.weightStore() === 'fixed16' && !window.cageApp.state().busy);
   expect(await page.evaluate(() => window.cageApp.framePath())).toBe('GPU');
 
   const core = await loadCoreModule({ wasmBinary: readFileSync(fileURLToPath(new URL('../../web/core/generated/cagedeform_core.wasm', import.meta.url))) });
-  const mesh = parseObj('spot.obj', readFileSync(sample('spot.obj')));
-  const cage = parseObj('spot_cage200.obj', readFileSync(sample('spot_cage200.obj')));
+  const mesh = parseObj('man.obj', readFileSync(sample('man.obj')));
+  const cage = parseObj('man_cage320.obj', readFileSync(sample('man_cage320.obj')));
   const n = mesh.positions.length / 3, c = cage.positions.length / 3;
   const W = computeWeights(core, mesh.positions, cage.positions, cage.triangles); // W[v * n + p]
   const diag = diagonal(mesh.positions);
