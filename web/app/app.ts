@@ -314,8 +314,8 @@ export class App {
     }
     this.scene = scene;
     this.panel.showCoordinates(scene.kind);
-    // GPU frames draw the mesh's own vertices, so not a view with seam copies (mesh_view.ts).
-    const gpu = scene.meshView.gpuDrawable ? chooseGpuFrames(this.viewer.renderer, scene.interpolator, framePathChoice(location.search)) : null;
+    // GPU frames evaluate the view's seam copies too (mesh_view.ts), so they draw any look.
+    const gpu = chooseGpuFrames(this.viewer.renderer, scene.interpolator, framePathChoice(location.search), scene.meshView.seamSources);
     scene.deformer.useGpu(gpu);
     this.editor.attach(scene.deformer);
     this.animator.attach(scene.deformer);

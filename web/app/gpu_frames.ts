@@ -13,9 +13,15 @@
 // pixel-sized, which is where this path is chosen). readBack copies the positions out on
 // demand (picking, exports, the automation hook), never per frame.
 //
+// A view that splits vertices at UV seams (mesh_view.ts) draws N + S vertices, the last S
+// copies of source(v) < N. The pass then runs over all N + S output vertices, and output v
+// evaluates point p = source(v) (an integer attribute, −1 for v < N: p = v), so every copy is
+// the same sum as its source, bit for bit; the first N outputs are the mesh in file order.
+//
 // Textures: codes as RG16I (one texel per point and row pair, both rows), in layers of
 // LAYER_SIZE² texels of a 2D array; scales as R32F (2·pairs wide, one row per block); δ as
-// RGBA32F (2·pairs wide). Memory on the GPU: the store's bytes plus 12·N (rest) + 12·N (out).
+// RGBA32F (2·pairs wide). Memory on the GPU: the store's bytes plus 24 bytes per drawn vertex
+// (rest and out, N + S) and 4 per seam copy (its source).
 import * as THREE from 'three';
 import { FIXED16_BLOCK_POINTS } from '../core/weight_store';
 import type { Interpolator } from '../core/interpolator';
@@ -34,9 +40,10 @@ uniform highp sampler2D deltas;
 uniform int pointCount;
 uniform int pairCount;
 in vec3 rest;
+in int source;
 out vec3 deformed;
 void main() {
-  int p = gl_VertexID;
+  int p = source < 0 ? gl_VertexID : source;
   int block = p / ${FIXED16_BLOCK_POINTS};
   vec3 sum = vec3(0.0);
   for (int q = 0; q < pairCount; q++) {
@@ -68,7 +75,9 @@ export function gpuFramesProblem(gl: WebGL2RenderingContext, pointCount: number,
 
 export class GpuFrames {
   readonly pointCount: number;
-  /** The mesh's positions, drawn from the GPU buffer the frames write. */
+  /** Vertices the pass writes and the mesh draws: N, plus one per seam copy. */
+  readonly viewCount: number;
+  /** The drawn view's positions (N + S), from the GPU buffer the frames write. */
   readonly attribute: THREE.GLBufferAttribute;
   private readonly gl: WebGL2RenderingContext;
   private readonly program: WebGLProgram;
@@ -76,6 +85,9 @@ export class GpuFrames {
   private readonly feedback: WebGLTransformFeedback;
   private readonly restBuffer: WebGLBuffer;
   private readonly outBuffer: WebGLBuffer;
+  /** source(v) for every output vertex (−1 for v < N), only when the view has seam copies. */
+  private readonly sourceBuffer: WebGLBuffer | null = null;
+  private readonly sourceAt: number;
   private readonly textures: WebGLTexture[] = [];
   private readonly deltaTexture: WebGLTexture;
   /** δ of every store row (RGBA, padded to 2 · pairs), filled per frame. */
@@ -86,12 +98,14 @@ export class GpuFrames {
   private disposed = false;
 
   /**
-   * Copies the interpolator's fixed16 store into textures (once).
+   * Copies the interpolator's fixed16 store into textures (once). `seamSources`: the drawn
+   * view's extra vertices' source points (mesh_view.ts), null when it has none.
    * @throws Error when the interpolator is not fixed16 or the GPU cannot hold it (gpuFramesProblem)
    */
   constructor(
     private readonly renderer: THREE.WebGLRenderer,
     interpolator: Interpolator,
+    seamSources: Int32Array | null = null,
   ) {
     const gl = (this.gl = renderer.getContext() as WebGL2RenderingContext);
     const { rest, restCage, fixed16 } = interpolator.storeForCopy();
@@ -101,6 +115,8 @@ export class GpuFrames {
     const problem = gpuFramesProblem(gl, n, rows);
     if (problem) throw new Error('GPU frames: ' + problem);
     const pairs = (this.pairCount = Math.ceil(rows / 2));
+    const views = (this.viewCount = n + (seamSources?.length ?? 0));
+    const viewRest = seamSources ? seamRest(rest, seamSources) : rest;
     this.order = fixed16.order;
     this.restCage = restCage.slice();
     this.deltas = new Float32Array(4 * 2 * pairs);
@@ -113,14 +129,23 @@ export class GpuFrames {
       this.textures.push(this.codesTexture(fixed16.codes, n, pairs), this.scalesTexture(fixed16.scales, rows, pairs, n));
       this.deltaTexture = this.texture();
       gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, 2 * pairs, 1, 0, gl.RGBA, gl.FLOAT, this.deltas);
-      this.restBuffer = this.buffer(rest, gl.STATIC_DRAW);
-      this.outBuffer = this.buffer(rest, gl.DYNAMIC_COPY);
+      this.restBuffer = this.buffer(viewRest, gl.STATIC_DRAW);
+      this.outBuffer = this.buffer(viewRest, gl.DYNAMIC_COPY);
       this.vao = gl.createVertexArray()!;
       gl.bindVertexArray(this.vao);
       gl.bindBuffer(gl.ARRAY_BUFFER, this.restBuffer);
       const at = gl.getAttribLocation(this.program, 'rest');
       gl.enableVertexAttribArray(at);
       gl.vertexAttribPointer(at, 3, gl.FLOAT, false, 0, 0);
+      this.sourceAt = gl.getAttribLocation(this.program, 'source');
+      if (seamSources) {
+        const sources = new Int32Array(views).fill(-1, 0, n);
+        sources.set(seamSources, n);
+        this.sourceBuffer = this.buffer(sources, gl.STATIC_DRAW);
+        gl.bindBuffer(gl.ARRAY_BUFFER, this.sourceBuffer);
+        gl.enableVertexAttribArray(this.sourceAt);
+        gl.vertexAttribIPointer(this.sourceAt, 1, gl.INT, 0, 0);
+      }
       gl.bindVertexArray(null);
       this.feedback = gl.createTransformFeedback()!;
       if (gl.getError() !== gl.NO_ERROR) throw new Error('GPU frames: the GPU refused the store (out of memory?)');
@@ -130,7 +155,7 @@ export class GpuFrames {
     } finally {
       renderer.resetState();
     }
-    this.attribute = new THREE.GLBufferAttribute(this.outBuffer, gl.FLOAT, 3, 4, n);
+    this.attribute = new THREE.GLBufferAttribute(this.outBuffer, gl.FLOAT, 3, 4, views);
   }
 
   /** Writes the positions for `cage` (C×3) into the drawn buffer: uploads δ only, allocates nothing. */
@@ -149,11 +174,14 @@ export class GpuFrames {
     gl.activeTexture(gl.TEXTURE1);
     gl.bindTexture(gl.TEXTURE_2D, this.textures[1]);
     gl.bindVertexArray(this.vao);
+    // Without seam copies every output is its own point: the attribute's constant −1 (context
+    // state, not the VAO's, so set on every pass in case three.js used the slot).
+    if (!this.sourceBuffer) gl.vertexAttribI4i(this.sourceAt, -1, 0, 0, 0);
     gl.bindTransformFeedback(gl.TRANSFORM_FEEDBACK, this.feedback);
     gl.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, 0, this.outBuffer);
     gl.enable(gl.RASTERIZER_DISCARD);
     gl.beginTransformFeedback(gl.POINTS);
-    gl.drawArrays(gl.POINTS, 0, this.pointCount);
+    gl.drawArrays(gl.POINTS, 0, this.viewCount);
     gl.endTransformFeedback();
     gl.disable(gl.RASTERIZER_DISCARD);
     gl.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, 0, null);
@@ -162,7 +190,7 @@ export class GpuFrames {
     this.renderer.resetState();
   }
 
-  /** Copies the last frame's positions (N×3) into `into` (waits for the GPU). */
+  /** Copies the last frame's mesh positions (the first N×3, file order) into `into` (waits for the GPU). */
   readBack(into: Float32Array): void {
     const gl = this.gl;
     gl.bindBuffer(gl.COPY_READ_BUFFER, this.outBuffer);
@@ -176,7 +204,7 @@ export class GpuFrames {
     this.disposed = true;
     const gl = this.gl;
     for (const t of [...this.textures, this.deltaTexture]) if (t) gl.deleteTexture(t);
-    for (const b of [this.restBuffer, this.outBuffer]) if (b) gl.deleteBuffer(b);
+    for (const b of [this.restBuffer, this.outBuffer, this.sourceBuffer]) if (b) gl.deleteBuffer(b);
     if (this.vao) gl.deleteVertexArray(this.vao);
     if (this.feedback) gl.deleteTransformFeedback(this.feedback);
     if (this.program) gl.deleteProgram(this.program);
@@ -190,7 +218,7 @@ export class GpuFrames {
     return t;
   }
 
-  private buffer(data: Float32Array, usage: number): WebGLBuffer {
+  private buffer(data: Float32Array | Int32Array, usage: number): WebGLBuffer {
     const gl = this.gl, b = gl.createBuffer()!;
     gl.bindBuffer(gl.ARRAY_BUFFER, b);
     gl.bufferData(gl.ARRAY_BUFFER, data, usage);
@@ -226,6 +254,14 @@ export class GpuFrames {
     gl.texImage2D(gl.TEXTURE_2D, 0, gl.R32F, width, blocks, 0, gl.RED, gl.FLOAT, padded);
     return t;
   }
+}
+
+/** The view's rest positions: the N points, then each seam copy's source point. */
+function seamRest(rest: Float32Array, sources: Int32Array): Float32Array {
+  const n = rest.length / 3, out = new Float32Array(3 * (n + sources.length));
+  out.set(rest);
+  for (let i = 0; i < sources.length; i++) out.copyWithin(3 * (n + i), 3 * sources[i], 3 * sources[i] + 3);
+  return out;
 }
 
 function linkFeedbackProgram(gl: WebGL2RenderingContext): WebGLProgram {
@@ -271,17 +307,18 @@ function softwareRenderer(gl: WebGL2RenderingContext): boolean {
 }
 
 /**
- * GPU frames for a bound mesh when `choice` and the GPU allow them, else null (the CPU plays):
+ * GPU frames for a bound mesh (drawn as a view with `seamSources`' copies, mesh_view.ts) when
+ * `choice` and the GPU allow them, else null (the CPU plays):
  * MVC weights in the fixed16 store only; 'auto' also wants GPU_FRAMES_FROM_POINTS points and a
  * hardware GPU; a GPU that refuses the textures (memory, limits) leaves the CPU path.
  */
-export function chooseGpuFrames(renderer: THREE.WebGLRenderer, deformation: unknown, choice: FramePathChoice): GpuFrames | null {
+export function chooseGpuFrames(renderer: THREE.WebGLRenderer, deformation: unknown, choice: FramePathChoice, seamSources: Int32Array | null): GpuFrames | null {
   if (choice === 'cpu' || !isFixed16Interpolator(deformation)) return null;
   const gl = renderer.getContext();
   if (!(gl instanceof WebGL2RenderingContext)) return null;
   if (choice === 'auto' && (deformation.pointCount < GPU_FRAMES_FROM_POINTS || softwareRenderer(gl))) return null;
   try {
-    return new GpuFrames(renderer, deformation);
+    return new GpuFrames(renderer, deformation, seamSources);
   } catch (error) {
     console.warn(error);
     return null;

@@ -6,7 +6,8 @@
 // vertices copy their source vertex's position and normal each update. With a HeapNormals (the
 // scene's wasm core) a frame's normals and culling sphere come from one wasm pass over positions
 // already in the heap; without one, from vertex_normals.ts and three.js. When the GPU evaluated
-// the frame (gpu_frames.ts), its positions are drawn flat-shaded and read back only on demand.
+// the frame (gpu_frames.ts), its positions (seam copies included) are drawn flat-shaded and the
+// first N read back only on demand.
 import * as THREE from 'three';
 import { computeVertexNormals } from '../core/vertex_normals';
 import type { HeapNormals } from '../core/heap_normals';
@@ -95,13 +96,14 @@ export class MeshView {
   readBack(): void {
     if (!this.stale) return;
     this.gpuShown!.readBack(this.positions);
+    this.copySplit(); // the seam copies, for picking's tree over the view
     this.stale = false;
     this.cpuPositions.needsUpdate = true;
   }
 
-  /** Whether GPU frames can be drawn: they hold the mesh's own N vertices, so not with seam copies. */
-  get gpuDrawable(): boolean {
-    return this.split === null;
+  /** The view's seam copies' source vertices (copy i is view vertex N + i), null without: GPU frames evaluate them too. */
+  get seamSources(): Int32Array | null {
+    return this.split;
   }
 
   /** Draws the positions the GPU frames just wrote (no copy here; `current` reads them back when asked). */
