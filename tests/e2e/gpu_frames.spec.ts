@@ -9,7 +9,8 @@
 // cage. Agreement within 1e-4 of the diagonal (the fixed16 store's own error is ≈ 1.4e-4 of the
 // cage's displacement); the mesh did move; the picture is drawn. For Spot the picture is also
 // compared with the same steps played on the CPU path (?frames=cpu): the covered pixels must
-// match, which fails when a seam copy is left behind (its triangles stretch to where it stays).
+// match and few pixels' shades may differ much (flat against vertex-normal shading), which
+// fails when a seam copy is left behind (its triangles stretch to where it stays).
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { expect, test, type Page } from '@playwright/test';
@@ -136,16 +137,19 @@ test('GPU frames draw a view split at UV seams (Spot): read back within 1e-4, th
     await gpuPage.evaluate((time) => window.cageApp.setTime(time), t);
     await cpuPage.evaluate((time) => window.cageApp.setTime(time), t);
     const [gpu, cpu] = [await coverage(gpuPage), await coverage(cpuPage)];
-    let covered = 0, differing = 0, shadeSum = 0, both = 0;
+    let covered = 0, differing = 0, both = 0, shadedApart = 0;
     for (let i = 0; i < cpu.length; i++) {
       if (cpu[i]) covered++;
       if (!cpu[i] !== !gpu[i]) differing++;
-      else if (cpu[i]) (both++, (shadeSum += Math.abs(cpu[i] - gpu[i])));
+      else if (cpu[i] && (both++, Math.abs(cpu[i] - gpu[i]) > 16)) shadedApart++; // luminance 32 of 255 apart
     }
-    const figures = { t, cpuCovered: covered / cpu.length, coverageMismatchOverCovered: differing / covered, meanShadeDifference: shadeSum / both };
+    const figures = { t, cpuCovered: covered / cpu.length, coverageMismatchOverCovered: differing / covered, shadedApartOverBoth: shadedApart / both };
     console.log(JSON.stringify(figures));
     expect(figures.cpuCovered).toBeGreaterThan(0.02);
     expect(figures.coverageMismatchOverCovered).toBeLessThan(0.01);
+    // Flat (GPU) against vertex-normal (CPU) shading: 0.11–0.14% of the pixels here; seam copies
+    // left at rest (the pass run over the N points only) stretch their triangles: 1.9–2.7%.
+    expect(figures.shadedApartOverBoth).toBeLessThan(0.006);
   }
   await cpuPage.close();
 });
