@@ -116,6 +116,22 @@ test('a link opens in a new tab over the most recent session; that tab\'s later 
   await expect(stretchInput(c)).toHaveValue('1.5');
 });
 
+test('a link opened again in the same tab (not a reload) opens the link, not the tab\'s later edits', async ({ page }) => {
+  await openApp(page);
+  await stretchX(page, '1.5');
+  const link = await page.evaluate(() => window.cageApp.shareLink());
+  await stretchX(page, '3');
+  await saved(page);
+  await page.goto('about:blank');
+  await page.goto(link); // as if typed or pasted: the link's pose, although this tab consumed it
+  await started(page);
+  await expect(stretchInput(page)).toHaveValue('1.5');
+  await stretchX(page, '2');
+  await saved(page);
+  await reload(page); // a reload still restores the tab's edits
+  await expect(stretchInput(page)).toHaveValue('2');
+});
+
 test('File → Recent sessions lists each session with its mesh, thumbnail and time, marks the open ones, opens and deletes', async ({ context }) => {
   const a = await context.newPage();
   await openApp(a);

@@ -2,7 +2,9 @@
 // link in the fragment opens that, and from then on the tab's edits are its session (a reload
 // restores them, not the address). A `?sample=` is removed from the address once opened; a link
 // stays in the address (to copy it again) and is remembered in sessionStorage as consumed by
-// this tab. A new tab has its own sessionStorage, so the same address there opens again.
+// this tab. A new tab has its own sessionStorage, so the same address there opens again, and
+// so does a link the user opens in this tab again (typed, pasted, clicked): only a reload (or a
+// step back or forward in history) counts as coming back to what was consumed.
 const CONSUMED_KEY = 'cagedeform-consumed-link';
 
 export interface Address {
@@ -18,14 +20,20 @@ function consumedLink(): string | null {
   }
 }
 
+/** Whether this page load came back to an address (reload, back / forward) rather than going to one. */
+function returnedToAddress(): boolean {
+  const entry = performance.getEntriesByType?.('navigation')[0] as PerformanceNavigationTiming | undefined;
+  return entry?.type === 'reload' || entry?.type === 'back_forward';
+}
+
 /**
- * What the address asks this tab to open; a link this tab already opened asks for nothing, when
- * the tab has its session to restore instead (`restorable`; else the link opens again).
+ * What the address asks this tab to open; a link this tab already opened asks for nothing on a
+ * reload, when the tab has its session to restore instead (`restorable`; else the link opens again).
  */
 export function pendingAddress(restorable: boolean): Address {
   const sample = new URLSearchParams(location.search).get('sample');
   const fragment = location.hash.slice(1);
-  return { sample, fragment: restorable && fragment && fragment === consumedLink() ? '' : fragment };
+  return { sample, fragment: restorable && fragment && fragment === consumedLink() && returnedToAddress() ? '' : fragment };
 }
 
 /** The address has been opened (or replaced by this tab's own link): a reload restores the session. */
