@@ -51,7 +51,7 @@ export class CageView {
   }
 
   update(positions: Float64Array): void {
-    for (let i = 0; i < positions.length; i++) this.positions[i] = positions[i];
+    this.positions.set(positions); // float64 → float32 inside the engine, no boxed doubles
     this.geometry.attributes.position.needsUpdate = true;
     this.geometry.computeBoundingSphere();
     this.pointGeometry.computeBoundingSphere();

@@ -71,6 +71,9 @@ export class MeshView {
     this.copySplit();
     this.geometry.computeBoundingSphere();
     this.object = new THREE.Mesh(this.geometry, this.assetMaterials);
+    // One mesh, framed in the view: culling it saves nothing, and its sphere would be one more
+    // thing to keep per frame (picking has its own tree, interaction/lazy_bvh.ts).
+    this.object.frustumCulled = heapNormals === null;
   }
 
   /** One material per part (draw groups), or the plain material. */
@@ -143,17 +146,14 @@ export class MeshView {
       this.gpuShown = null;
       this.stale = false;
       this.object.geometry = this.geometry;
-      this.object.frustumCulled = true;
+      this.object.frustumCulled = this.heapNormals === null;
       this.setFlatShading(false);
     }
     this.positions.set(positions);
     if (this.heapNormals) {
-      const { normals, bounds } = this.heapNormals.compute(positions);
-      this.normals.set(normals);
-      // The box's circumscribed sphere: looser than three.js's, but it only culls.
-      const sphere = this.geometry.boundingSphere!;
-      sphere.center.set((bounds[0] + bounds[3]) / 2, (bounds[1] + bounds[4]) / 2, (bounds[2] + bounds[5]) / 2);
-      sphere.radius = Math.sqrt((bounds[3] - bounds[0]) ** 2 + (bounds[4] - bounds[1]) ** 2 + (bounds[5] - bounds[2]) ** 2) / 2;
+      // No culling sphere is kept then (the object is never culled, see the constructor): the
+      // few float operations it takes box doubles each frame while V8 runs this code unoptimized.
+      this.normals.set(this.heapNormals.compute(positions).normals);
     } else {
       computeVertexNormals(this.positions, this.triangles, this.normals);
     }
@@ -168,10 +168,12 @@ export class MeshView {
     const split = this.split;
     if (!split) return;
     const n = this.positions.length / 3, p = this.viewPositions, q = this.viewNormals;
+    // copyWithin copies inside the engine: element loops box doubles while V8 has not yet
+    // optimized this code (it runs once per frame), which the playback allocation test sees.
     for (let i = 0; i < split.length; i++) {
       const s = 3 * split[i], d = 3 * (n + i);
-      p[d] = p[s]; p[d + 1] = p[s + 1]; p[d + 2] = p[s + 2];
-      q[d] = q[s]; q[d + 1] = q[s + 1]; q[d + 2] = q[s + 2];
+      p.copyWithin(d, s, s + 3);
+      q.copyWithin(d, s, s + 3);
     }
   }
 
