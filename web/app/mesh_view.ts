@@ -4,8 +4,9 @@
 // or the UV checker; or the influence view's per-vertex colours (influence.ts). Materials come
 // from materials.ts. When the look splits vertices for the view (UV seams), the view's extra
 // vertices copy their source vertex's position and normal each update. With a HeapNormals (the
-// scene's wasm core) a frame's normals and culling sphere come from one wasm pass over positions
-// already in the heap; without one, from vertex_normals.ts and three.js. When the GPU evaluated
+// scene's wasm core) a frame's normals come from one wasm pass over positions
+// already in the heap (and the mesh is not culled, so no sphere is kept per frame); without one,
+// from vertex_normals.ts and three.js's bounding sphere. When the GPU evaluated
 // the frame (gpu_frames.ts), its positions (seam copies included) are drawn flat-shaded and the
 // first N read back only on demand.
 import * as THREE from 'three';
