@@ -3,21 +3,11 @@
 // on reload, a new tab reopens the most recent session and says when another tab has it open,
 // and File → Recent sessions lists, opens and deletes them. Real clicks, menus and typing.
 import { expect, test, type Page } from '@playwright/test';
-import { appState, openApp, positions } from './support/page';
+import { appState, openApp, positions, stretchInput, stretchX } from './support/page';
 
 async function started(page: Page): Promise<void> {
   await page.waitForFunction(() => 'cageApp' in window);
   await page.evaluate(() => window.cageApp.ready());
-  await expect.poll(async () => (await appState(page)).busy).toBe(false);
-}
-
-function stretchInput(page: Page) {
-  return page.locator('.lil-controller', { hasText: 'Stretch x' }).locator('input');
-}
-
-async function stretchX(page: Page, value: string): Promise<void> {
-  await stretchInput(page).fill(value);
-  await stretchInput(page).press('Enter');
   await expect.poll(async () => (await appState(page)).busy).toBe(false);
 }
 

@@ -4,7 +4,7 @@
 // quota does: IDBObjectStore.put throws QuotaExceededError while the test says so.
 import { readFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
-import { appState, openApp, positions } from './support/page';
+import { appState, openApp, positions, stretchInput, stretchX } from './support/page';
 import { dropAs, fixture } from './support/files';
 
 /** Puts into the named object stores (all when empty) throw QuotaExceededError while localStorage 'test-refuse' lists them. */
@@ -23,16 +23,6 @@ async function refusableStorage(page: Page): Promise<void> {
 
 const refuse = (page: Page, stores: string) => page.evaluate((s) => localStorage.setItem('test-refuse', s), stores);
 const accept = (page: Page) => page.evaluate(() => localStorage.removeItem('test-refuse'));
-
-function stretchInput(page: Page) {
-  return page.locator('.lil-controller', { hasText: 'Stretch x' }).locator('input');
-}
-
-async function stretchX(page: Page, value: string): Promise<void> {
-  await stretchInput(page).fill(value);
-  await stretchInput(page).press('Enter');
-  await expect.poll(async () => (await appState(page)).busy).toBe(false);
-}
 
 test('storage refused: the banner says the work is not saved and Export works; once storage returns, saving resumes and a reload restores the last pose', async ({ page }) => {
   await refusableStorage(page);

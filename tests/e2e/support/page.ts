@@ -11,6 +11,18 @@ export async function openApp(page: Page, query = ''): Promise<void> {
   expect(errors, 'uncaught page errors').toEqual([]);
 }
 
+/** The panel's Stretch x number field. */
+export function stretchInput(page: Page) {
+  return page.locator('.lil-controller', { hasText: 'Stretch x' }).locator('input');
+}
+
+/** Types a Stretch x factor as a user would and waits until the page is idle again. */
+export async function stretchX(page: Page, value: string): Promise<void> {
+  await stretchInput(page).fill(value);
+  await stretchInput(page).press('Enter');
+  await expect.poll(async () => (await appState(page)).busy).toBe(false);
+}
+
 export function appState(page: Page) {
   return page.evaluate(() => window.cageApp.state());
 }
