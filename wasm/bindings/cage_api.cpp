@@ -54,13 +54,6 @@ CageResult* lookup(int32_t handle) {
   return results[handle - 1].get();
 }
 
-cagedeform::TriangleMesh copyMesh(const double* V, int nV, const int32_t* F, int nF) {
-  cagedeform::TriangleMesh mesh;
-  mesh.vertices.assign(V, V + 3 * static_cast<size_t>(nV));
-  mesh.triangles.assign(F, F + 3 * static_cast<size_t>(nF));
-  return mesh;
-}
-
 }  // namespace
 
 // Calls Module.onCageProgress(step, fraction) when the page installed it; a falsy return
@@ -102,7 +95,7 @@ EMSCRIPTEN_KEEPALIVE int cd_generate_cage(const double* V, int nV, const int32_t
   *outHandle = 0;
   if ((!V && nV > 0) || (!F && nF > 0) || nV < 0 || nF < 0)
     return static_cast<int>(cagedeform::Status::InvalidArgument);
-  const cagedeform::TriangleMesh mesh = copyMesh(V, nV, F, nF);
+  const cagedeform::TriangleMesh mesh = cagedeform::TriangleMesh::copyOf(V, nV, F, nF);
   cagedeform::CageParams params;
   params.sparseness = sparseness;
   params.targetFaces = targetFaces;
@@ -169,7 +162,7 @@ EMSCRIPTEN_KEEPALIVE int cd_evaluate_cage(const double* meshV, int nV, const int
     return static_cast<int>(cagedeform::Status::InvalidArgument);
   cagedeform::CageQuality q;
   const cagedeform::Status status =
-      cagedeform::evaluateCage(copyMesh(meshV, nV, meshF, nF), copyMesh(cageV, nCV, cageF, nCF), q);
+      cagedeform::evaluateCage(cagedeform::TriangleMesh::copyOf(meshV, nV, meshF, nF), cagedeform::TriangleMesh::copyOf(cageV, nCV, cageF, nCF), q);
   if (status != cagedeform::Status::Ok) return static_cast<int>(status);
   for (int i = 0; i < kQualityCount; ++i) out[i] = kQualityFields[i].read(q);
   return 0;

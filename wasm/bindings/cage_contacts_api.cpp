@@ -13,13 +13,6 @@ namespace {
 
 std::vector<std::unique_ptr<cagedeform::CageContacts>> contacts;  // handle h -> contacts[h - 1]
 
-cagedeform::TriangleMesh copyMesh(const double* V, int nV, const int32_t* F, int nF) {
-  cagedeform::TriangleMesh mesh;
-  mesh.vertices.assign(V, V + 3 * static_cast<size_t>(nV));
-  mesh.triangles.assign(F, F + 3 * static_cast<size_t>(nF));
-  return mesh;
-}
-
 }  // namespace
 
 extern "C" {
@@ -28,7 +21,7 @@ extern "C" {
 EMSCRIPTEN_KEEPALIVE int cd_contacts_prepare(const double* V, int nV, const int32_t* F, int nF, int32_t* handle) {
   if (!V || !F || !handle || nV < 0 || nF < 0) return static_cast<int>(cagedeform::Status::InvalidArgument);
   auto prepared = std::make_unique<cagedeform::CageContacts>();
-  const cagedeform::Status status = prepared->prepare(copyMesh(V, nV, F, nF));
+  const cagedeform::Status status = prepared->prepare(cagedeform::TriangleMesh::copyOf(V, nV, F, nF));
   if (status != cagedeform::Status::Ok) return static_cast<int>(status);
   contacts.push_back(std::move(prepared));
   *handle = static_cast<int32_t>(contacts.size());
@@ -44,7 +37,7 @@ EMSCRIPTEN_KEEPALIVE int cd_contacts_check(int32_t handle, const double* cageV, 
     return static_cast<int>(cagedeform::Status::InvalidArgument);
   std::vector<uint8_t> out, cross;
   cagedeform::CageContacts& c = *contacts[handle - 1];
-  const cagedeform::Status status = c.check(copyMesh(cageV, nCV, cageF, nCF), out, cross);
+  const cagedeform::Status status = c.check(cagedeform::TriangleMesh::copyOf(cageV, nCV, cageF, nCF), out, cross);
   if (status != cagedeform::Status::Ok) return static_cast<int>(status);
   int32_t outsideCount = 0, crossingCount = 0;
   for (size_t i = 0; i < out.size(); ++i) outsideCount += (outside[i] = out[i]);
