@@ -13,7 +13,7 @@ import { ALL_EXTENSIONS } from '@gltf-transform/extensions';
 import { draco, meshopt, quantize } from '@gltf-transform/functions';
 import { MeshoptDecoder, MeshoptEncoder } from 'meshoptimizer';
 import draco3d from 'draco3dgltf';
-import { openApp, positions } from './support/page';
+import { appStarted, openApp, positions } from './support/page';
 import { dropAs, fixture, relativeDifference } from './support/files';
 import { clickableVertices, projectCage, view } from './support/cage_gestures';
 import { SECOND_COLOR, TEXTURE_PNG, pngBytes, texturedGlb } from '../support/textured_asset';
@@ -230,6 +230,18 @@ test('an OBJ dropped with its .mtl and .png shows the texture, and the exported 
   const shown = await colourCounts(page);
   console.log('OBJ + MTL colours:', JSON.stringify(shown));
   for (const c of ['red', 'green', 'blue', 'yellow']) expect(shown[c], c).toBeGreaterThan(0.002 * shown.total);
+
+  await page.getByText('Show cage').click();
+
+  // The .mtl and the image are kept with the session: after a reload the texture is there again.
+  expect((await page.evaluate(() => window.cageApp.saved())).failing).toBe(false);
+  await page.reload();
+  await appStarted(page);
+  expect((await page.evaluate(() => window.cageApp.state())).mesh?.name).toBe('cow.obj');
+  await page.getByText('Show cage').click();
+  const restored = await colourCounts(page);
+  console.log('OBJ + MTL colours after a reload:', JSON.stringify(restored));
+  for (const c of ['red', 'green', 'blue', 'yellow']) expect(restored[c], c).toBeGreaterThan(0.002 * restored.total);
   await page.getByText('Show cage').click();
 
   const cage0 = await positions(page, 'cage');

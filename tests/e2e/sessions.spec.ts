@@ -3,18 +3,12 @@
 // on reload, a new tab reopens the most recent session and says when another tab has it open,
 // and File → Recent sessions lists, opens and deletes them. Real clicks, menus and typing.
 import { expect, test, type Page } from '@playwright/test';
-import { appState, openApp, positions, stretchInput, stretchX } from './support/page';
-
-async function started(page: Page): Promise<void> {
-  await page.waitForFunction(() => 'cageApp' in window);
-  await page.evaluate(() => window.cageApp.ready());
-  await expect.poll(async () => (await appState(page)).busy).toBe(false);
-}
+import { appStarted, appState, openApp, positions, stretchInput, stretchX } from './support/page';
 
 async function pickSample(page: Page, label: string, file: string): Promise<void> {
   await page.locator('.lil-controller', { hasText: 'Sample' }).locator('select').selectOption({ label });
   await page.waitForFunction((name) => window.cageApp.state().mesh?.name === name, file);
-  await started(page);
+  await appStarted(page);
 }
 
 /** Writes the tab's session now (instead of waiting out the 400 ms debounce). */
@@ -25,7 +19,7 @@ async function saved(page: Page): Promise<void> {
 
 async function reload(page: Page): Promise<void> {
   await page.reload();
-  await started(page);
+  await appStarted(page);
 }
 
 const MAN = 'Man (17,495 vertices)';
@@ -42,7 +36,7 @@ test('two tabs keep their own work: reloading tab A shows its posed man, not the
   // Tab B reopens the most recent session, A's man, which A has open: it says so.
   const b = await context.newPage();
   await b.goto('/');
-  await started(b);
+  await appStarted(b);
   expect((await appState(b)).mesh?.name).toBe('man.obj');
   await expect(b.locator('#message')).toContainText('is also open in another tab');
   await pickSample(b, CAMEL, 'camel.obj');
@@ -89,7 +83,7 @@ test('a link opens in a new tab over the most recent session; that tab\'s later 
 
   const b = await context.newPage();
   await b.goto(link);
-  await started(b);
+  await appStarted(b);
   await expect(stretchInput(b)).toHaveValue('1.5'); // the link, not the most recent session
   await stretchX(b, '2.5');
   const posed = await positions(b, 'cage');
@@ -102,7 +96,7 @@ test('a link opens in a new tab over the most recent session; that tab\'s later 
   // The same link in yet another tab opens the link again.
   const c = await context.newPage();
   await c.goto(link);
-  await started(c);
+  await appStarted(c);
   await expect(stretchInput(c)).toHaveValue('1.5');
 });
 
@@ -114,7 +108,7 @@ test('a link opened again in the same tab (not a reload) opens the link, not the
   await saved(page);
   await page.goto('about:blank');
   await page.goto(link); // as if typed or pasted: the link's pose, although this tab consumed it
-  await started(page);
+  await appStarted(page);
   await expect(stretchInput(page)).toHaveValue('1.5');
   await stretchX(page, '2');
   await saved(page);
@@ -160,7 +154,7 @@ test('File → Recent sessions lists each session with its mesh, thumbnail and t
   await expect(rows).toHaveCount(3);
   await rows.nth(2).getByRole('button', { name: 'Open' }).click();
   await b.waitForFunction(() => window.cageApp.state().mesh?.name === 'man.obj');
-  await started(b);
+  await appStarted(b);
   await expect(stretchInput(b)).toHaveValue('2');
   await saved(b);
   await expect(aRows).toHaveCount(3);

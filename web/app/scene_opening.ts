@@ -158,7 +158,7 @@ export class SceneOpening implements Openers {
       // saver knows they are stored, so its next save does not write them again.
       const mesh: MeshDocument =
         saved.mesh.kind === 'file'
-          ? await loader.meshFile(saved.mesh.name, new Uint8Array(saved.mesh.bytes), task, { handedOver: true })
+          ? await loader.meshFile(saved.mesh.name, new Uint8Array(saved.mesh.bytes), task, { handedOver: true, companions: saved.mesh.companions })
           : await loader.meshReference(saved.mesh, 'The saved session', task);
       task.check();
       const cage = cageOfSession(saved);

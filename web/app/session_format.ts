@@ -38,7 +38,8 @@ export interface SavedCage {
 
 export interface SavedSession {
   version: typeof SESSION_VERSION;
-  mesh: { kind: 'sample'; id: string } | { kind: 'url'; url: string } | { kind: 'file'; name: string; bytes: ArrayBuffer };
+  /** A file's companions (an OBJ's .mtl and images, keyed by lower-case name) are stored with its bytes. */
+  mesh: { kind: 'sample'; id: string } | { kind: 'url'; url: string } | { kind: 'file'; name: string; bytes: ArrayBuffer; companions?: Map<string, Uint8Array> };
   cage: SavedCage & { edit?: { base: SavedCage; keptVertices: Int32Array } };
   pose: PoseSnapshot;
   camera?: SavedCamera;
@@ -56,7 +57,9 @@ export function sessionOf(state: ShownState): SavedSession {
   const origin = mesh.origin;
   return {
     version: SESSION_VERSION,
-    mesh: origin.kind === 'file' ? { kind: 'file', name: mesh.mesh.name, bytes: origin.bytes } : origin,
+    mesh: origin.kind === 'file'
+      ? { kind: 'file', name: mesh.mesh.name, bytes: origin.bytes, ...(mesh.companions ? { companions: mesh.companions } : {}) }
+      : origin,
     // The generator version is written out: a record without it reads as generator 2.
     cage: {
       ...savedCage(cage),

@@ -2,7 +2,9 @@
 // own id, so that tabs keep their work apart (tab_session.ts says which id a tab writes).
 // Database 'cagedeform', version 2, three object stores keyed by session id:
 //   sessions    the record (SavedSession; a file mesh's bytes are stored apart, emptied here)
-//   mesh-bytes  a user's mesh file (up to 256 MiB), written only when it changes
+//   mesh-bytes  a user's mesh file (up to 256 MiB), written only when it changes: its bytes
+//               (an ArrayBuffer), or { bytes, companions } when files came with it (an OBJ's
+//               .mtl and images, a Map from lower-case name to Uint8Array)
 //   summaries   what File → Recent sessions lists: mesh name, a thumbnail, the time saved
 // Version 1 had one store 'session' with keys 'current' (the record) and 'mesh-bytes'; opening
 // the database upgrades it: that session becomes one of the sessions (its record as it was;
@@ -118,10 +120,20 @@ export async function readSession(id: string): Promise<SavedSession | null> {
   const saved = upgradeSession(stored);
   if (!saved) return null;
   if (saved.mesh.kind === 'file') {
-    if (!(bytes instanceof ArrayBuffer)) return null;
-    saved.mesh = { ...saved.mesh, bytes };
+    const file = storedFile(bytes);
+    if (!file) return null;
+    saved.mesh = { ...saved.mesh, ...file };
   }
   return saved;
+}
+
+/** The mesh-bytes value as bytes and companions, or null when it is neither form. */
+function storedFile(value: unknown): { bytes: ArrayBuffer; companions?: Map<string, Uint8Array> } | null {
+  if (value instanceof ArrayBuffer) return { bytes: value };
+  const { bytes, companions } = (value ?? {}) as { bytes?: unknown; companions?: unknown };
+  if (!(bytes instanceof ArrayBuffer) || !(companions instanceof Map)) return null;
+  for (const [name, file] of companions) if (typeof name !== 'string' || !(file instanceof Uint8Array)) return null;
+  return { bytes, companions: companions as Map<string, Uint8Array> };
 }
 
 /**
@@ -129,10 +141,12 @@ export async function readSession(id: string): Promise<SavedSession | null> {
  * given (else those stored stay), and its summary; all or nothing.
  */
 export async function writeSession(id: string, session: SavedSession, bytes: ArrayBuffer | null, thumbnail?: string): Promise<void> {
-  const record = session.mesh.kind === 'file' ? { ...session, mesh: { ...session.mesh, bytes: new ArrayBuffer(0) } } : session;
+  const mesh = session.mesh;
+  const record = mesh.kind === 'file' ? { ...session, mesh: { kind: mesh.kind, name: mesh.name, bytes: new ArrayBuffer(0) } } : session;
+  const stored = bytes && mesh.kind === 'file' && mesh.companions?.size ? { bytes, companions: mesh.companions } : bytes;
   const summary: SessionSummary = { id, meshName: meshNameOf(session), savedAt: session.savedAt, ...(thumbnail ? { thumbnail } : {}) };
   await transact('readwrite', (s) => {
-    if (bytes) s[BYTES].put(bytes, id);
+    if (stored) s[BYTES].put(stored, id);
     else if (session.mesh.kind !== 'file') s[BYTES].delete(id);
     s[SESSIONS].put(record, id);
     s[SUMMARIES].put(summary, id);

@@ -11,6 +11,13 @@ export async function openApp(page: Page, query = ''): Promise<void> {
   expect(errors, 'uncaught page errors').toEqual([]);
 }
 
+/** Waits until the page's hook answers and nothing is busy (after a load or a reload). */
+export async function appStarted(page: Page): Promise<void> {
+  await page.waitForFunction(() => 'cageApp' in window);
+  await page.evaluate(() => window.cageApp.ready());
+  await expect.poll(async () => (await appState(page)).busy).toBe(false);
+}
+
 /** The panel's Stretch x number field. */
 export function stretchInput(page: Page) {
   return page.locator('.lil-controller', { hasText: 'Stretch x' }).locator('input');
