@@ -70,6 +70,23 @@ test('a ?sample= address opens the sample once: after edits, a reload restores t
   expect(new URL(page.url()).search).toBe('');
 });
 
+test('the posing tools\' settings set in the panel come back after a reload', async ({ page }) => {
+  await openApp(page, '?sample=man');
+  const mirror = page.getByLabel('Mirror', { exact: true });
+  await mirror.selectOption({ label: 'X' });
+  await page.getByLabel('Falloff', { exact: true }).selectOption({ label: 'Linear' });
+  const radius = page.getByLabel('Soft radius (0 off)', { exact: true });
+  await radius.fill('0.3');
+  await radius.press('Enter');
+  const set = await page.evaluate(() => window.cageApp.poseTools());
+  expect(set).toMatchObject({ mirror: 'x', falloff: 'linear', softRadius: 0.3 });
+  await saved(page);
+  await reload(page);
+  expect(await page.evaluate(() => window.cageApp.poseTools())).toEqual(set);
+  await expect(radius).toHaveValue('0.3');
+  await expect(mirror.locator('option:checked')).toHaveText('X');
+});
+
 test('a link opens in a new tab over the most recent session; that tab\'s later edits survive its reload', async ({ context }) => {
   const a = await context.newPage();
   await openApp(a);

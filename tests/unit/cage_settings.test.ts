@@ -10,7 +10,7 @@ import { applyDisplacement } from '../../web/core/share_link';
 import { CoreError } from '../../web/core/status';
 import { decodeShareLink, encodeShareLink } from '../../web/core/share_link';
 import { parseObj } from '../../web/core/obj_parser';
-import { cageOfSession, sessionOf, upgradeSession } from '../../web/app/session_format';
+import { SESSION_VERSION, cageOfSession, sessionOf, upgradeSession } from '../../web/app/session_format';
 import type { ShownState } from '../../web/app/documents';
 import { fixturePath, loadCoreForTests } from './support/load_core';
 
@@ -237,7 +237,7 @@ describe('links and sessions made before CageSettings', () => {
     expect(upgradeSession(v1({ sparseness: 0.5, targetFaces: 400 }))?.cage.settings).toEqual({ kind: 'faces', value: 400, generator: 1 });
     expect(upgradeSession(v1({ sparseness: 0.3 }))?.cage.settings).toEqual({ kind: 'sparseness', value: 0.3, generator: 1 });
     const upgraded = upgradeSession(v1({ targetFaces: 200 }))!;
-    expect(upgraded.version).toBe(5);
+    expect(upgraded.version).toBe(SESSION_VERSION);
     expect(upgraded.coordinates).toBe('mvc'); // sessions before Green coordinates open as MVC
     expect(upgraded.cage).not.toHaveProperty('params');
     expect(upgraded.mesh).toEqual({ kind: 'sample', id: 'spot' });
@@ -301,7 +301,7 @@ describe('links and sessions made before CageSettings', () => {
   it('opens a version 3 session (before keys) without an animation, and keeps a version 4 one', () => {
     const v3 = { ...v1(undefined, 'sample'), version: 3, coordinates: 'mvc' };
     const opened = upgradeSession(v3)!;
-    expect(opened.version).toBe(5);
+    expect(opened.version).toBe(SESSION_VERSION);
     expect(opened.animation).toBeUndefined();
     const animation = { settings: { duration: 2, fps: 24, loop: false, interpolation: 'linear' }, playhead: 0.5, keys: [{ time: 0.5, pose: new Float64Array(12), stretch: [1, 1, 1] }] };
     expect(upgradeSession({ ...v3, version: 4, animation })?.animation).toEqual(animation);
@@ -315,7 +315,7 @@ describe('links and sessions made before CageSettings', () => {
       pose: { positions: new Float64Array(15) }, camera: { position: [0, 0, 3], target: [0, 0, 0] }, coordinates: 'mvc',
     } as unknown as ShownState;
     const saved = upgradeSession(structuredClone(sessionOf(shown)))!;
-    expect(saved.version).toBe(5);
+    expect(saved.version).toBe(SESSION_VERSION);
     const cage = cageOfSession(saved);
     expect(cage.source).toBe('edited');
     expect([...cage.positions]).toEqual([...shown.cage.positions]);

@@ -136,12 +136,14 @@ export class App {
       status: this.status, banner: this.banner, saver: this.saver, animation: this.animation,
       scene: () => this.scene, weightStore: () => this.opening.weightStore, camera: () => this.camera(),
       editedCage: () => this.cageEdit.editedCage(),
+      poseTools: () => this.interaction.tools.settings,
     });
     this.panel = this.makePanel();
     this.opening = new SceneOpening({
       core, pool, status: this.status, banner: this.banner, tasks: this.tasks, loader: this.loader, panel: this.panel, editor: this.editor,
       animation: this.animation, saver: this.saver, sessions: this.sessions, checks: new CageCheckCache(),
       scene: () => this.scene, show: (scene) => this.show(scene), setCamera: (camera) => this.setCamera(camera), showMeshInMenu: () => this.showMeshInMenu(),
+      showPoseTools: (settings) => this.interaction.setToolSettings(settings),
     });
     this.interaction = new CageInteraction({
       viewer: this.viewer,
@@ -151,7 +153,10 @@ export class App {
       selectionChanged: (selection) => {
         if (!this.cageEdit.active) this.display.showInfluence(selection);
       },
-      toolSettingsShown: () => poseTools.controllersRecursive().forEach((c) => c.updateDisplay()),
+      toolSettingsShown: () => {
+        poseTools.controllersRecursive().forEach((c) => c.updateDisplay());
+        this.recording.saveSoon();
+      },
     });
     this.cageEdit = this.makeCageEdit(new CageEditIndicator(elements.viewport, elements.status));
     this.keyboard = new Keyboard(
@@ -161,7 +166,10 @@ export class App {
         hasScene: () => this.scene !== null,
       }),
     );
-    const poseTools = addPoseToolsFolder(this.panel.gui, this.interaction.tools.settings, () => this.interaction.toolsChanged());
+    const poseTools = addPoseToolsFolder(this.panel.gui, this.interaction.tools.settings, () => {
+      this.interaction.toolsChanged();
+      this.recording.saveSoon();
+    });
     this.saveWhenChanged();
     keepViewClear(this.viewer, this.panel.gui.domElement, this.timeline.element, elements.status);
   }

@@ -1,5 +1,6 @@
 // What the app shows is made of two documents: a mesh and a cage for it. Each says where it
 // came from, so a share link or a saved session can name it again.
+import type { PoseToolSettings } from './interaction/pose_tools';
 import type { ParsedMesh } from '../core/mesh_types';
 import type { CageQualityReport } from '../core/worker_protocol';
 import type { CageSettings } from '../core/cage';
@@ -86,6 +87,8 @@ export interface ShownState {
   weightStore: WeightStoreChoice;
   /** Keys, settings and playhead, when there are keys. */
   animation?: AnimationState;
+  /** The posing tools' settings (mirror, soft selection, pivot, gizmo). Sessions record them; links do not. */
+  poseTools?: PoseToolSettings;
 }
 
 /** A mesh's identity for remembering view choices: its sample, URL, or file name and size. */

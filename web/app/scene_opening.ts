@@ -13,6 +13,7 @@ import type { StatusLine } from './status_line';
 import type { MessageBanner } from './message_banner';
 import type { Panel } from './panel';
 import type { CompanionFiles, FileRole } from './file_input';
+import type { PoseToolSettings } from './interaction/pose_tools';
 import type { PoseEditor } from './pose_editor';
 import type { Task, TaskRunner } from './task_runner';
 import type { DocumentLoader } from './document_loader';
@@ -51,6 +52,8 @@ export interface OpeningHost {
   setCamera(camera: CameraState): void;
   /** The Sample menu names what is shown. */
   showMeshInMenu(): void;
+  /** Puts a restored session's posing-tool settings in place (and in the panel). */
+  showPoseTools(settings: PoseToolSettings): void;
 }
 
 export class SceneOpening implements Openers {
@@ -175,6 +178,7 @@ export class SceneOpening implements Openers {
       if (saved.pose.pose.length === cage.positions.length) this.host.editor.show(saved.pose);
       if (saved.animation) this.host.animation.restore(saved.animation, 'The saved session');
       if (saved.camera) this.host.setCamera(saved.camera);
+      if (saved.poseTools) this.host.showPoseTools(saved.poseTools);
       await this.host.sessions.adopt(stored);
     });
   }

@@ -11,6 +11,7 @@ import { consumeAddress } from './address';
 import { sessionOf, type SavedSession } from './session_format';
 import type { SessionSaver } from './persistence';
 import { downloadObj, exportObj, type AnimationExportReport, type EditedRestCage, type ExportKind, type GlbKind } from './exporting';
+import type { PoseToolSettings } from './interaction/pose_tools';
 import type { AnimationController } from './animation/animation_controller';
 
 export interface RecordingHost {
@@ -24,6 +25,8 @@ export interface RecordingHost {
   camera(): CameraState;
   /** The rest cage being edited in edit cage mode (Export cage writes it), or null. */
   editedCage(): EditedRestCage | null;
+  /** The posing tools' settings (the interaction's own object: copied here). */
+  poseTools(): PoseToolSettings;
 }
 
 export class SceneRecording {
@@ -38,6 +41,7 @@ export class SceneRecording {
     return {
       mesh: scene.mesh, cage: scene.cage, pose: scene.deformer.pose.snapshot(), camera: this.host.camera(), coordinates: scene.kind, weightStore: this.host.weightStore(),
       animation: animation.keys.length > 0 ? animation : undefined,
+      poseTools: { ...this.host.poseTools() },
     };
   }
 

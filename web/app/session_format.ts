@@ -8,6 +8,8 @@
 //      know, open with 'auto')
 //   5: cage.edit = { base, keptVertices } (optional) for a cage edited in edit cage mode: the
 //      cage it was edited from (stored as cage is), so links made after a restore still name it
+//   6: poseTools = PoseToolSettings (optional; each field checked when read, an invalid one at
+//      its default); a file mesh's companions are stored with its bytes (session_store.ts)
 // Generated cages' settings name their generator version (CageSettings.generator); records of
 // versions 1-3 predate the tighter cages (generator 1), version 4 records without it are
 // generator 2 (records are written with it since generator 3). The cage itself is stored, so this matters for links made from a restored session.
@@ -15,10 +17,11 @@ import { CAGE_GENERATOR_VERSION, cageSettingsFromLegacy, cageSettingsProblem, wi
 import { DEFAULT_COORDINATE_KIND, isCoordinateKind, type CoordinateKind } from '../core/coordinate_kind';
 import { isWeightStoreChoice, type WeightStoreChoice } from '../core/weight_store';
 import type { PoseSnapshot } from './cage_pose';
+import { poseToolSettingsFrom, type PoseToolSettings } from './interaction/pose_tools';
 import type { CageDocument, CageSource, ShownState } from './documents';
 import type { AnimationState } from './animation/animator';
 
-export const SESSION_VERSION = 5;
+export const SESSION_VERSION = 6;
 
 export interface SavedCamera {
   position: [number, number, number];
@@ -48,6 +51,7 @@ export interface SavedSession {
   precision?: WeightStoreChoice;
   /** Keys are validated when restored (Animator.restore), like a link's. */
   animation?: AnimationState;
+  poseTools?: PoseToolSettings;
   savedAt: number;
 }
 
@@ -70,6 +74,7 @@ export function sessionOf(state: ShownState): SavedSession {
     coordinates: state.coordinates,
     precision: state.weightStore,
     animation: state.animation,
+    ...(state.poseTools ? { poseTools: state.poseTools } : {}),
     savedAt: Date.now(),
   };
 }
@@ -109,6 +114,7 @@ export function upgradeSession(stored: unknown): SavedSession | null {
     return upgradeSession({ ...upgraded, version: 4 }); // no keys then
   }
   if (record.version === 4) return upgradeSession({ ...record, version: 5 }); // no edited cages then
+  if (record.version === 5) return upgradeSession({ ...record, version: 6 }); // no tool settings then
   if (record.version !== SESSION_VERSION) return null;
   if (!isCoordinateKind((record as { coordinates?: unknown }).coordinates)) return null;
   const cage = { ...withGenerator(record.cage, 2) };
@@ -120,8 +126,12 @@ export function upgradeSession(stored: unknown): SavedSession | null {
     if (base.settings !== undefined && cageSettingsProblem(base.settings as CageSettings)) return null;
     cage.edit = { ...edit, base };
   }
-  const { precision, ...rest } = record as { precision?: unknown };
-  return { ...rest, cage, ...(isWeightStoreChoice(precision) ? { precision } : {}) } as unknown as SavedSession;
+  const { precision, poseTools, ...rest } = record as { precision?: unknown; poseTools?: unknown };
+  return {
+    ...rest, cage,
+    ...(isWeightStoreChoice(precision) ? { precision } : {}),
+    ...(poseTools !== undefined ? { poseTools: poseToolSettingsFrom(poseTools) } : {}),
+  } as unknown as SavedSession;
 }
 
 /** The stored cage with its settings' generator version filled in when absent. */

@@ -13,7 +13,7 @@ import { HandleWidgets } from './handle_widgets';
 import { PointerGestures } from './pointer_gestures';
 import { SceneHandles, type EditableScene } from './scene_handles';
 import { PoseToolInput } from './pose_tool_input';
-import type { PoseTools } from './pose_tools';
+import type { PoseToolSettings, PoseTools } from './pose_tools';
 import type { ModalKind } from './modal_transform';
 import type { KeyInput } from '../keys/chord';
 
@@ -157,6 +157,13 @@ export class CageInteraction {
   }
 
   /** The settings changed in the panel: the gizmo follows; the mirror pairing is reported. */
+  /** Replaces the posing tools' settings (a restored session's) and shows them. */
+  setToolSettings(settings: PoseToolSettings): void {
+    Object.assign(this.tools.settings, settings);
+    this.host.toolSettingsShown?.();
+    this.posing.refresh();
+  }
+
   toolsChanged(): void {
     const state = this.handles.state();
     this.posing.refresh();

@@ -1,13 +1,16 @@
 // The posing tools' settings (one owner: their type, defaults and validation are here), the
 // mirror pairs of the shown cage, and the pivot an edit turns and scales about.
-import { axisIndex, meanEdgeLength, mirrorPairs, type MirrorAxis, type MirrorPairs } from './mirror';
+import { MIRROR_AXES, axisIndex, meanEdgeLength, mirrorPairs, type MirrorAxis, type MirrorPairs } from './mirror';
 import { FALLOFFS, type Falloff } from './soft_selection';
 import { EditSpread } from './edit_spread';
 import type { Vec3 } from './joint_group_selection';
 
-export type PivotChoice = 'centre' | 'joint' | 'active';
-export type GizmoMode = 'off' | 'translate' | 'rotate' | 'scale';
-export type GizmoSpace = 'world' | 'view';
+const PIVOTS = ['centre', 'joint', 'active'] as const;
+const GIZMO_MODES = ['off', 'translate', 'rotate', 'scale'] as const;
+const GIZMO_SPACES = ['world', 'view'] as const;
+export type PivotChoice = (typeof PIVOTS)[number];
+export type GizmoMode = (typeof GIZMO_MODES)[number];
+export type GizmoSpace = (typeof GIZMO_SPACES)[number];
 
 export interface PoseToolSettings {
   mirror: MirrorAxis;
@@ -24,6 +27,28 @@ export interface PoseToolSettings {
 
 export function defaultPoseToolSettings(): PoseToolSettings {
   return { mirror: 'off', softRadius: 0, falloff: 'smooth', pivot: 'centre', gizmo: 'off', gizmoSpace: 'world', snapMove: 0.05, snapDegrees: 15 };
+}
+
+/**
+ * Settings read from a stored record (a session of any version): each valid field taken, each
+ * missing or invalid one at its default.
+ */
+export function poseToolSettingsFrom(value: unknown): PoseToolSettings {
+  const settings = defaultPoseToolSettings();
+  if (typeof value !== 'object' || value === null) return settings;
+  const v = value as Record<string, unknown>;
+  const oneOf = <T extends string>(x: unknown, allowed: readonly T[], fallback: T): T => (allowed.includes(x as T) ? (x as T) : fallback);
+  const within = (x: unknown, lo: number, hi: number, fallback: number): number =>
+    typeof x === 'number' && Number.isFinite(x) && x >= lo && x <= hi ? x : fallback;
+  settings.mirror = oneOf(v.mirror, MIRROR_AXES, settings.mirror);
+  settings.softRadius = within(v.softRadius, 0, Number.MAX_VALUE, settings.softRadius);
+  settings.falloff = oneOf(v.falloff, FALLOFFS, settings.falloff);
+  settings.pivot = oneOf(v.pivot, PIVOTS, settings.pivot);
+  settings.gizmo = oneOf(v.gizmo, GIZMO_MODES, settings.gizmo);
+  settings.gizmoSpace = oneOf(v.gizmoSpace, GIZMO_SPACES, settings.gizmoSpace);
+  settings.snapMove = within(v.snapMove, 0.001, 1, settings.snapMove);
+  settings.snapDegrees = within(v.snapDegrees, 1, 90, settings.snapDegrees);
+  return settings;
 }
 
 export const PIVOT_LABELS: Record<string, PivotChoice> = { 'Selection centre': 'centre', Joint: 'joint', 'Active vertex': 'active' };
