@@ -323,7 +323,7 @@ export class App {
     this.scene = scene;
     this.panel.showCoordinates(scene.kind);
     // GPU frames evaluate the view's seam copies too (mesh_view.ts), so they draw any look.
-    const gpu = chooseGpuFrames(this.viewer.renderer, scene.interpolator, framePathChoice(location.search), scene.meshView.seamSources);
+    const gpu = chooseGpuFrames(this.viewer.renderer, scene.interpolator, framePathChoice(location.search), scene.meshView);
     scene.deformer.useGpu(gpu);
     this.editor.attach(scene.deformer);
     this.animator.attach(scene.deformer);

@@ -16,6 +16,8 @@ export interface CageAppHook {
     actions: number;
   };
   meshPositions(): Float32Array;
+  /** Unit vertex normals of the displayed mesh (as shaded; read back from the GPU on GPU frames), file order. */
+  meshNormals(): Float32Array;
   cagePositions(): Float32Array;
   project(kind: 'mesh' | 'cage', index: number): { x: number; y: number };
   /** The page URL with the current pose in its fragment (also put in the address bar). */
@@ -132,6 +134,10 @@ export function createAutomationHook(started: Promise<App>): CageAppHook {
     meshPositions: () => {
       app.scene?.deformer.flush();
       return app.scene ? app.scene.meshView.current.slice() : new Float32Array();
+    },
+    meshNormals: () => {
+      app.scene?.deformer.flush();
+      return app.scene ? app.scene.meshView.currentNormals.slice() : new Float32Array();
     },
     cagePositions: () => {
       const deformer = (app.cageEdit.view ?? app.scene)?.deformer;

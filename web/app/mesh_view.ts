@@ -7,8 +7,8 @@
 // scene's wasm core) a frame's normals come from one wasm pass over positions
 // already in the heap (and the mesh is not culled, so no sphere is kept per frame); without one,
 // from vertex_normals.ts and three.js's bounding sphere. When the GPU evaluated
-// the frame (gpu_frames.ts), its positions (seam copies included) are drawn flat-shaded and the
-// first N read back only on demand.
+// the frame (gpu_frames.ts), its positions and normals (seam copies included) are drawn from the
+// GPU's buffers, and the first N read back only on demand.
 import * as THREE from 'three';
 import { computeVertexNormals } from '../core/vertex_normals';
 import type { HeapNormals } from '../core/heap_normals';
@@ -17,8 +17,8 @@ import { influenceColors, type InfluenceRange } from './influence';
 import type { MeshLook } from './mesh_look';
 import { assetMaterial, checkerMaterial, disposeMaterial, influenceMaterial, plainMaterial, type MeshLookMode } from './materials';
 
-/** What the GPU frames' geometry takes from the CPU's: all but the positions. */
-const SHARED_ATTRIBUTES = ['normal', 'uv', 'color'] as const;
+/** What the GPU frames' geometry takes from the CPU's: all but the positions and normals. */
+const SHARED_ATTRIBUTES = ['uv', 'color'] as const;
 
 export class MeshView {
   readonly object: THREE.Mesh;
@@ -29,11 +29,10 @@ export class MeshView {
   private readonly viewPositions: Float32Array;
   private readonly viewNormals: Float32Array;
   private readonly split: Int32Array | null;
-  /** The GPU frames whose positions are drawn (flat-shaded), until the next CPU update. */
+  /** The GPU frames whose positions and normals are drawn, until the next CPU update. */
   private gpuShown: GpuFrames | null = null;
-  /** Whether `positions` lags what the GPU drew (read back on demand). */
+  /** Whether `positions` and `normals` lag what the GPU drew (read back on demand). */
   private stale = false;
-  private flat = false;
   /** The geometry drawn while GPU frames show: the GPU's positions, the CPU's index, groups and other attributes. */
   private gpuGeometry: { frames: GpuFrames; geometry: THREE.BufferGeometry } | null = null;
   private readonly cpuPositions: THREE.BufferAttribute;
@@ -100,9 +99,21 @@ export class MeshView {
   readBack(): void {
     if (!this.stale) return;
     this.gpuShown!.readBack(this.positions);
+    this.gpuShown!.readBackNormals(this.normals);
     this.copySplit(); // the seam copies, for picking's tree over the view
     this.stale = false;
     this.cpuPositions.needsUpdate = true;
+  }
+
+  /** Current unit normals (#V×3, file order; read back from the GPU when it drew them). Do not modify. */
+  get currentNormals(): Float32Array {
+    this.readBack();
+    return this.normals;
+  }
+
+  /** The mesh's own triangles (N vertices, before any seam split): GPU frames compute normals over them. */
+  get meshTriangles(): Uint32Array {
+    return this.triangles;
   }
 
   /** The view's seam copies' source vertices (copy i is view vertex N + i), null without: GPU frames evaluate them too. */
@@ -120,6 +131,7 @@ export class MeshView {
       made.setIndex(this.geometry.index);
       // three.js draws a GLBufferAttribute like any attribute; its types only list the CPU kinds.
       made.setAttribute('position', frames.attribute as unknown as THREE.BufferAttribute);
+      made.setAttribute('normal', frames.normalAttribute as unknown as THREE.BufferAttribute);
       for (const group of this.geometry.groups) made.addGroup(group.start, group.count, group.materialIndex);
       this.gpuGeometry = { frames, geometry: made };
     }
@@ -134,7 +146,6 @@ export class MeshView {
     this.gpuShown = frames;
     this.object.geometry = drawn;
     this.object.frustumCulled = false; // no bounds known on this side
-    this.setFlatShading(true);
   }
 
   /** Whether the mesh has texture coordinates (the UV checker shows them). */
@@ -148,7 +159,6 @@ export class MeshView {
       this.stale = false;
       this.object.geometry = this.geometry;
       this.object.frustumCulled = this.heapNormals === null;
-      this.setFlatShading(false);
     }
     this.positions.set(positions);
     if (this.heapNormals) {
@@ -226,23 +236,6 @@ export class MeshView {
     if (mode === 'influence') this.object.material = this.influenceLook ??= influenceMaterial();
     else if (mode === 'checker') this.object.material = this.checker ??= checkerMaterial();
     else this.object.material = this.assetMaterials;
-    this.applyFlatShading();
-  }
-
-  private setFlatShading(on: boolean): void {
-    this.flat = on;
-    this.applyFlatShading();
-  }
-
-  /** The shown material(s) flat-shaded while GPU frames are drawn (their normals are not computed). */
-  private applyFlatShading(): void {
-    const shown = this.object.material;
-    for (const m of Array.isArray(shown) ? shown : [shown]) {
-      const material = m as THREE.MeshStandardMaterial;
-      if (material.flatShading === undefined || material.flatShading === this.flat) continue;
-      material.flatShading = this.flat;
-      material.needsUpdate = true;
-    }
   }
 
   /** The colours shown (N×3 linear RGB), or null when the influence view is off. */

@@ -24,6 +24,7 @@ import { FramePositions } from './frame_positions';
 import { PendingPoints } from './pending_points';
 import { Fixed16Rows } from './fixed16_rows';
 import { GreenFaceTerms } from './green_face_terms';
+import { cageDisplacements, type StoreCopy } from './store_copy';
 
 export class GreenFixed16Interpolator {
   readonly store = 'fixed16' as const;
@@ -116,6 +117,22 @@ export class GreenFixed16Interpolator {
     // All rows: those whose vectors are 0 (nothing of them moved) are skipped in wasm.
     this.store_.addAll(this.positions.rest, this.positions.out);
     return this.positions.shown(cage);
+  }
+
+  /** What a copy elsewhere (the GPU) needs (store_copy.ts): φ rows' vectors v' − v, ψ rows' s n' − n. */
+  storeForCopy(): StoreCopy {
+    this.checkReady();
+    const c = this.cageVertexCount, t = this.cageTriangleCount;
+    return {
+      rest: new Float32Array(this.core.HEAPU8.buffer, this.positions.rest, 3 * this.pointCount),
+      rowCount: this.rowCount,
+      rows: { kind: 'fixed16', ...this.store_.storeViews() },
+      rowVectors: (cage, into) => {
+        cageDisplacements(cage, this.restCage, into);
+        const faces = this.faceTerms.full(cage);
+        for (let i = 0; i < 3 * t; i++) into[3 * c + i] = faces[i];
+      },
+    };
   }
 
   /** Starts a drag from `cage`: the positions for it become the base of moved(). */

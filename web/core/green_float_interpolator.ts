@@ -25,6 +25,7 @@ import { Interpolator } from './interpolator';
 import { DragFrame } from './drag_frame';
 import { GreenFaceTerms } from './green_face_terms';
 import type { FloatWeightStore } from './weight_store';
+import type { StoreCopy } from './store_copy';
 
 export class GreenFloatInterpolator {
   private readonly phi: Interpolator;
@@ -168,6 +169,25 @@ export class GreenFloatInterpolator {
     const out = this.phi.moved(indices, cage);
     this.addFaceColumns(this.faceTerms.moved(frame, movedCount), out);
     return out;
+  }
+
+  /** What a copy elsewhere (the GPU) needs (store_copy.ts): the φ block, then ψ (times psiScale in float16). */
+  storeForCopy(): StoreCopy {
+    this.checkAlive();
+    const phi = this.phi.storeForCopy(), n = this.pointCount, c = this.cageVertexCount, t = this.cageTriangleCount;
+    if (phi.rows.kind === 'fixed16') throw new Error('the Green φ block is in a float store');
+    const buffer = this.core.HEAPU8.buffer;
+    const psi = this.psi16 ? new Uint16Array(buffer, this.psi, n * t) : new Float32Array(buffer, this.psi, n * t);
+    return {
+      rest: phi.rest,
+      rowCount: c + t,
+      rows: { kind: phi.rows.kind, blocks: [...phi.rows.blocks, { values: psi, rows: t, factor: this.psi16 ? this.psiScale : 1 }] },
+      rowVectors: (cage, into) => {
+        phi.rowVectors(cage, into);
+        const faces = this.faceTerms.full(cage);
+        for (let i = 0; i < 3 * t; i++) into[3 * c + i] = faces[i];
+      },
+    };
   }
 
   /** target[p] = Σ_k φ_{indices[k]}(p) (the influence view), reading only those columns. */

@@ -10,6 +10,7 @@ import { chooseCoordinateStore } from './coordinate_kind';
 import type { WeightStore, WeightStoreChoice } from './weight_store';
 import { GreenFloatInterpolator } from './green_float_interpolator';
 import { GreenFixed16Interpolator } from './green_fixed16_interpolator';
+import type { StoreCopy } from './store_copy';
 
 export interface GreenInterpolatorOptions {
   /** AUTO_WEIGHT_STORE (the default): float32, or fixed16 for large coordinate blocks (weight_store.ts). */
@@ -71,6 +72,11 @@ export class GreenInterpolator {
   /** Deformed positions for `cage` (C×3). N×3 float32 heap view (see interpolator.ts). */
   full(cage: Float64Array): Float32Array {
     return this.impl.full(cage);
+  }
+
+  /** What a copy elsewhere (the GPU, web/app/gpu_frames.ts) needs: φ then ψ rows (store_copy.ts). */
+  storeForCopy(): StoreCopy {
+    return this.impl.storeForCopy();
   }
 
   /** Starts a drag from `cage`: positions are recomputed for it and become the base. */

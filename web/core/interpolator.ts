@@ -20,7 +20,8 @@
 // them (.slice()) to keep them, and re-read them after any call.
 import type { CoreModule } from './wasm_module';
 import { blockAllocator, heapViews, withHeap, zeroNewBlock } from './wasm_heap';
-import { WEIGHT_STORES, chooseWeightStore, weightBytes, type WeightStore, type WeightStoreChoice } from './weight_store';
+import { WEIGHT_STORES, chooseWeightStore, weightBytes, type FloatWeightStore, type WeightStore, type WeightStoreChoice } from './weight_store';
+import { cageDisplacements, type StoreCopy } from './store_copy';
 import { Fixed16Rows } from './fixed16_rows';
 import type { DragFrame } from './drag_frame';
 import { FramePositions } from './frame_positions';
@@ -116,17 +117,15 @@ export class Interpolator {
     }));
   }
 
-  /**
-   * What a copy of the deformation elsewhere (the GPU, web/app/gpu_frames.ts) needs: the rest
-   * positions and rest cage, and the fixed16 store (null for the float stores). Heap views:
-   * copy them before the next allocation in the core.
-   */
-  storeForCopy(): { rest: Float32Array; restCage: Float64Array; fixed16: ReturnType<Fixed16Rows['storeViews']> | null } {
+  /** What a copy of the deformation elsewhere (the GPU, web/app/gpu_frames.ts) needs (store_copy.ts). */
+  storeForCopy(): StoreCopy {
     this.checkReady();
+    const n = this.pointCount, c = this.cageVertexCount, buffer = this.core.HEAPU8.buffer;
     return {
-      rest: new Float32Array(this.core.HEAPU8.buffer, this.positions.rest, 3 * this.pointCount),
-      restCage: this.restCage,
-      fixed16: this.fixed16 ? this.fixed16.storeViews() : null,
+      rest: new Float32Array(buffer, this.positions.rest, 3 * n),
+      rowCount: c,
+      rows: this.fixed16 ? { kind: 'fixed16', ...this.fixed16.storeViews() } : { kind: this.store as FloatWeightStore, blocks: [{ values: this.heapViews().weights, rows: c, factor: 1 }] },
+      rowVectors: (cage, into) => cageDisplacements(cage, this.restCage, into),
     };
   }
 
