@@ -19,11 +19,13 @@
 // the same way right before this one, mesh by mesh, so both see the same load on the machine.
 //
 // GPU frames (web/app/gpu_frames.ts): for --gpu-sizes (default 250k; software WebGL evaluates
-// 1M points slowly) the same page is opened with ?frames=gpu and a frame is timed as
-// setTime(t) + cagePositions() (the flush, with the GPU's pass queued) + a 1-pixel readPixels
-// (waits for the GPU) minus the same without setTime, median of GPU_FRAMES. The figure is
-// main-thread time to a finished GPU frame; whether EXT_disjoint_timer_query_webgl2 exists is
-// reported beside it (SwiftShader has none).
+// 1M points slowly) the same page is opened with ?frames=gpu and a frame (the row vectors'
+// upload, the positions pass, the normals pass) is timed two ways, median of GPU_FRAMES each:
+//  - gpuFrameMs: the GPU's own time for the commands setTime(t) + cagePositions() issue (the
+//    flush), from an EXT_disjoint_timer_query_webgl2 TIME_ELAPSED query around them, where the
+//    context has the extension (gpuFrameClock names which; SwiftShader has none: null there);
+//  - mainThreadToFinishedMs: setTime(t) + cagePositions() + a 1-pixel readPixels (waits for the
+//    GPU) minus the same without setTime: main-thread time to a finished GPU frame, everywhere.
 //
 // Prints one JSON line last: per mesh, vertices, cage size, weight store, frame ms (median, p90),
 // the frame path the page reports, load → deformable seconds and steps, long tasks while playing.
@@ -158,9 +160,11 @@ async function measureGpu(page: Page, url: string, name: string, obj: string) {
     const gl = (document.querySelector('#viewport canvas') as HTMLCanvasElement).getContext('webgl2')!;
     return gl.getExtension('EXT_disjoint_timer_query_webgl2') !== null;
   });
-  const frames: number[] = [];
+  const frames: number[] = [], gpuTimes: number[] = [];
   for (let i = 0; i <= GPU_FRAMES; i++) {
     const t = (2 * (i + 0.5)) / (GPU_FRAMES + 1);
+    const gpuMs = timerQuery ? await gpuElapsedMs(page, t) : null;
+    if (i > 0 && gpuMs !== null) gpuTimes.push(gpuMs);
     const ms = await page.evaluate((time) => {
       const gl = (document.querySelector('#viewport canvas') as HTMLCanvasElement).getContext('webgl2')!;
       const pixel = new Uint8Array(4);
@@ -176,7 +180,28 @@ async function measureGpu(page: Page, url: string, name: string, obj: string) {
     if (i > 0) frames.push(ms);
   }
   await page.unroute(`**/bench-mesh/${name}`);
-  return { path, timerQuery, frameMsMedian: round(median(frames)), frames: frames.length };
+  const gpuFrameClock = gpuTimes.length ? 'EXT_disjoint_timer_query_webgl2' : null;
+  return { path, gpuFrameClock, gpuFrameMs: gpuTimes.length ? round(median(gpuTimes)) : null, mainThreadToFinishedMs: round(median(frames)), frames: frames.length };
+}
+
+/** The GPU time of the commands one flush to `time` issues (TIME_ELAPSED query), or null when the GPU reported a disjoint interval. */
+function gpuElapsedMs(page: Page, time: number): Promise<number | null> {
+  return page.evaluate(async (t) => {
+    const gl = (document.querySelector('#viewport canvas') as HTMLCanvasElement).getContext('webgl2')!;
+    const ext = gl.getExtension('EXT_disjoint_timer_query_webgl2')!;
+    window.cageApp.cagePositions(); // anything pending goes before the query
+    const query = gl.createQuery()!;
+    gl.beginQuery(ext.TIME_ELAPSED_EXT, query);
+    window.cageApp.setTime(t);
+    window.cageApp.cagePositions();
+    gl.endQuery(ext.TIME_ELAPSED_EXT);
+    // Results arrive frames later; the page keeps drawing meanwhile.
+    for (let i = 0; i < 600 && !gl.getQueryParameter(query, gl.QUERY_RESULT_AVAILABLE); i++) await new Promise(requestAnimationFrame);
+    const ok = gl.getQueryParameter(query, gl.QUERY_RESULT_AVAILABLE) && !gl.getParameter(ext.GPU_DISJOINT_EXT);
+    const ns = ok ? (gl.getQueryParameter(query, gl.QUERY_RESULT) as number) : NaN;
+    gl.deleteQuery(query);
+    return Number.isNaN(ns) ? null : ns / 1e6;
+  }, time);
 }
 
 async function main() {

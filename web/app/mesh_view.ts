@@ -31,8 +31,9 @@ export class MeshView {
   private readonly split: Int32Array | null;
   /** The GPU frames whose positions and normals are drawn, until the next CPU update. */
   private gpuShown: GpuFrames | null = null;
-  /** Whether `positions` and `normals` lag what the GPU drew (read back on demand). */
+  /** Whether `positions` (and `normals`) lag what the GPU drew (read back on demand, each when asked for). */
   private stale = false;
+  private staleNormals = false;
   /** The geometry drawn while GPU frames show: the GPU's positions, the CPU's index, groups and other attributes. */
   private gpuGeometry: { frames: GpuFrames; geometry: THREE.BufferGeometry } | null = null;
   private readonly cpuPositions: THREE.BufferAttribute;
@@ -99,7 +100,6 @@ export class MeshView {
   readBack(): void {
     if (!this.stale) return;
     this.gpuShown!.readBack(this.positions);
-    this.gpuShown!.readBackNormals(this.normals);
     this.copySplit(); // the seam copies, for picking's tree over the view
     this.stale = false;
     this.cpuPositions.needsUpdate = true;
@@ -107,7 +107,8 @@ export class MeshView {
 
   /** Current unit normals (#V×3, file order; read back from the GPU when it drew them). Do not modify. */
   get currentNormals(): Float32Array {
-    this.readBack();
+    if (this.staleNormals) this.gpuShown!.readBackNormals(this.normals);
+    this.staleNormals = false;
     return this.normals;
   }
 
@@ -123,7 +124,7 @@ export class MeshView {
 
   /** Draws the positions the GPU frames just wrote (no copy here; `current` reads them back when asked). */
   showGpuFrame(frames: GpuFrames): void {
-    this.stale = true;
+    this.stale = this.staleNormals = true;
     // A geometry of its own, made once per GPU frames and kept (disposing it would delete the
     // buffers it shares): `geometry` keeps the CPU's positions, which picking builds on.
     if (this.gpuGeometry?.frames !== frames) {
@@ -156,7 +157,7 @@ export class MeshView {
   update(positions: Float32Array): void {
     if (this.gpuShown) {
       this.gpuShown = null;
-      this.stale = false;
+      this.stale = this.staleNormals = false;
       this.object.geometry = this.geometry;
       this.object.frustumCulled = this.heapNormals === null;
     }
