@@ -1,7 +1,8 @@
 // Playback frames allocate (almost) nothing: two keys on Spot play for 4 s of real time while
 // Chrome's sampling heap profiler records every JavaScript allocation with its call stack.
 // Measured under the deformer's flush (mesh update and normals) and under Animator.tick (the
-// curve, the shown pose, the timeline strip).
+// curve, the shown pose, the timeline strip). On both frame paths: the CPU's (the default in
+// SwiftShader) and the GPU's (?frames=gpu: row vectors, two transform-feedback passes).
 import { expect, test, type CDPSession } from '@playwright/test';
 import { openApp, positions } from './support/page';
 import { clickableVertices, projectCage, view } from './support/cage_gestures';
@@ -23,9 +24,10 @@ async function sample(cdp: CDPSession, during: () => Promise<void>): Promise<Pro
   return ((await cdp.send('HeapProfiler.stopSampling')) as unknown as { profile: { head: ProfileNode } }).profile.head;
 }
 
-test('playback frames: the mesh update and normals allocate under 64 KB in 4 s (12 MB before), the curve and the timeline little', async ({ page }) => {
+for (const frames of ['cpu', 'gpu'] as const) test(`playback frames on the ${frames.toUpperCase()} path: the mesh update and normals allocate under 64 KB in 4 s (12 MB before), the curve and the timeline little`, async ({ page }) => {
   test.setTimeout(120_000);
-  await openApp(page);
+  await openApp(page, `?frames=${frames}`);
+  expect(await page.evaluate(() => window.cageApp.framePath())).toBe(frames === 'gpu' ? 'GPU' : 'CPU, 1 thread');
   const cage = await positions(page, 'cage');
   await page.keyboard.press('k');
   const box = (await page.locator('.timeline-track').boundingBox())!;
@@ -51,7 +53,7 @@ test('playback frames: the mesh update and normals allocate under 64 KB in 4 s (
   await page.keyboard.press(' ');
   expect(await page.evaluate(() => window.cageApp.time())).not.toBe(before); // it did play
   const flush = bytesUnder(head, 'flush'), tick = bytesUnder(head, 'tick');
-  console.log(JSON.stringify({ playbackAllocation: { seconds: 4, flushBytes: flush, tickBytes: tick } }));
+  console.log(JSON.stringify({ playbackAllocation: { frames, seconds: 4, flushBytes: flush, tickBytes: tick } }));
   // Before the normals stopped calling Math.hypot: 9–12 MB under flush in 4 s. What tick still
   // shows (tens of KB) are doubles boxed by not-yet-optimized code (the curve runs a few times
   // per frame only), not arrays or strings made per frame.
