@@ -1,6 +1,7 @@
 // GPU frames (web/app/gpu_frames.ts) for every coordinate type and store besides MVC in fixed16
 // (gpu_frames.spec.ts): MVC in float32 and float16, Green in float32, float16 and fixed16, on
-// Spot (UV seams: the view has seam copies) in SwiftShader. Each opened with ?frames=gpu, the
+// Spot (UV seams: the view has seam copies) in SwiftShader; and Green in float32 on man, whose
+// 482 rows × 17,495 points span 3 texture layers (the uploads and reads across layer bounds). Each opened with ?frames=gpu, the
 // Coordinates and Precision menus set (real input), two keys (support/gpu_frames.ts). At 5 times
 // between the keys the read-back mesh is compared with one computed here in Node, in float64:
 //   MVC:   rest + Σ_c W_c (v'_c − v_c), W the wasm kernel's MVC weights of the file's points;
@@ -17,9 +18,8 @@ import { computeGreenCoordinates } from '../../web/core/green';
 import { parseObj } from '../../web/core/obj_parser';
 import { computeVertexNormals } from '../../web/core/vertex_normals';
 
-const mesh = parseObj('spot.obj', sampleBytes('spot.obj'));
-const cage = parseObj('spot_cage200.obj', sampleBytes('spot_cage200.obj'));
-const n = mesh.positions.length / 3, c = cage.positions.length / 3, faces = cage.triangles.length / 3;
+const MESHES = { spot: ['spot.obj', 'spot_cage200.obj'], man: ['man.obj', 'man_cage320.obj'] } as const;
+type Parsed = ReturnType<typeof parseObj>;
 
 type V = [number, number, number];
 const sub = (p: ArrayLike<number>, i: number, j: number): V => [p[3 * i] - p[3 * j], p[3 * i + 1] - p[3 * j + 1], p[3 * i + 2] - p[3 * j + 2]];
@@ -27,8 +27,8 @@ const dot = (a: V, b: V) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 const cross = (a: V, b: V): V => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
 
 /** s_t n'_t of every face for `posed` (outward unit normal, Lipman et al.'s stretch s), T×3. */
-function stretchedNormals(rest: ArrayLike<number>, posed: ArrayLike<number>): Float64Array {
-  const t = cage.triangles, out = new Float64Array(3 * faces);
+function stretchedNormals(cage: Parsed, rest: ArrayLike<number>, posed: ArrayLike<number>): Float64Array {
+  const t = cage.triangles, faces = t.length / 3, out = new Float64Array(3 * faces);
   let volume = 0;
   for (let f = 0; f < faces; f++) volume += dot(sub(rest, t[3 * f], 0), cross(sub(rest, t[3 * f + 1], t[3 * f]), sub(rest, t[3 * f + 2], t[3 * f])));
   const sign = volume > 0 ? 1 : -1;
@@ -43,24 +43,27 @@ function stretchedNormals(rest: ArrayLike<number>, posed: ArrayLike<number>): Fl
   return out;
 }
 
-const BINDINGS: Binding[] = [
-  { coordinates: 'MVC', precision: 'float32 (4 bytes)' },
-  { coordinates: 'MVC', precision: 'float16 (2 bytes)' },
-  { coordinates: 'Green', precision: 'float32 (4 bytes)' },
-  { coordinates: 'Green', precision: 'float16 (2 bytes)' },
-  { coordinates: 'Green', precision: 'fixed16 (2 bytes)' },
+const CASES: (Binding & { sample: keyof typeof MESHES })[] = [
+  { sample: 'spot', coordinates: 'MVC', precision: 'float32 (4 bytes)' },
+  { sample: 'spot', coordinates: 'MVC', precision: 'float16 (2 bytes)' },
+  { sample: 'spot', coordinates: 'Green', precision: 'float32 (4 bytes)' },
+  { sample: 'spot', coordinates: 'Green', precision: 'float16 (2 bytes)' },
+  { sample: 'spot', coordinates: 'Green', precision: 'fixed16 (2 bytes)' },
+  { sample: 'man', coordinates: 'Green', precision: 'float32 (4 bytes)' },
 ];
 
-for (const binding of BINDINGS) {
-  test(`GPU frames of ${binding.coordinates} in ${binding.precision.split(' ')[0]} read back within 1e-4 of the diagonal at 5 times between two keys`, async ({ page }) => {
-    test.setTimeout(180_000);
-    await openWithTwoKeys(page, 'spot', 'gpu', binding);
+for (const binding of CASES) {
+  test(`GPU frames of ${binding.coordinates} in ${binding.precision.split(' ')[0]} on ${binding.sample} read back within 1e-4 of the diagonal at 5 times between two keys`, async ({ page }) => {
+    test.setTimeout(240_000);
+    const [mesh, cage] = MESHES[binding.sample].map((f) => parseObj(f, sampleBytes(f)));
+    const n = mesh.positions.length / 3, c = cage.positions.length / 3, faces = cage.triangles.length / 3;
+    await openWithTwoKeys(page, binding.sample, 'gpu', binding);
     expect(await page.evaluate(() => window.cageApp.coordinates())).toBe(binding.coordinates.toLowerCase());
     const core = await loadCoreModule({ wasmBinary: coreWasm() });
     const green = binding.coordinates === 'Green';
     // Rows × N, element-major: MVC C weight rows; Green φ rows then ψ rows.
     const rows = green ? computeGreenCoordinates(core, mesh.positions, cage.positions, cage.triangles) : computeWeights(core, mesh.positions, cage.positions, cage.triangles);
-    const diag = diagonal(mesh.positions), restFaces = green ? stretchedNormals(cage.positions, cage.positions) : null;
+    const diag = diagonal(mesh.positions), restFaces = green ? stretchedNormals(cage, cage.positions, cage.positions) : null;
     const ofGpu = new Float32Array(3 * n);
     let movedMost = 0;
     for (const t of TIMES) {
@@ -69,7 +72,7 @@ for (const binding of BINDINGS) {
       const vectors = new Float64Array(3 * (green ? c + faces : c));
       for (let i = 0; i < 3 * c; i++) vectors[i] = posed[i] - cage.positions[i];
       if (restFaces) {
-        const now = stretchedNormals(cage.positions, posed);
+        const now = stretchedNormals(cage, cage.positions, posed);
         for (let i = 0; i < 3 * faces; i++) vectors[3 * c + i] = now[i] - restFaces[i];
       }
       let worst = 0, moved = 0;

@@ -44,9 +44,24 @@ export interface TexelSource {
 }
 
 /**
- * Writes texels [first, first + count) of the layered `texture` (bound to TEXTURE_2D_ARRAY by the
- * caller) from `source`, starting at its element (or byte) `from`: whole rows of a layer in one
- * call, the partial rows at either end in one each.
+ * The next piece of an upload of texels from `at` on, `left` of them: x, y, layer, width and
+ * height into `into` (a partial row at either end, or every whole row left in that layer), so
+ * that pieces cover the range in order, each inside one layer. Returns the piece's texel count.
+ */
+export function nextPiece(at: number, left: number, into: Int32Array): number {
+  const layer = Math.floor(at / LAYER_TEXELS), inLayer = at - layer * LAYER_TEXELS;
+  const x = inLayer % LAYER_SIZE, y = (inLayer - x) / LAYER_SIZE;
+  const rows = x === 0 ? Math.min(Math.floor(left / LAYER_SIZE), LAYER_SIZE - y) : 0;
+  const width = rows > 0 ? LAYER_SIZE : Math.min(LAYER_SIZE - x, left), height = Math.max(rows, 1);
+  into[0] = x, into[1] = y, into[2] = layer, into[3] = width, into[4] = height;
+  return width * height;
+}
+
+const piece = new Int32Array(5);
+
+/**
+ * Writes texels [first, first + count) of the layered texture bound to TEXTURE_2D_ARRAY from
+ * `source`, starting at its element (or byte) `from`, piece by piece (nextPiece).
  */
 export function uploadLayered(gl: WebGL2RenderingContext, format: number, type: number, source: TexelSource, first: number, count: number, from = 0): void {
   gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
@@ -57,14 +72,10 @@ export function uploadLayered(gl: WebGL2RenderingContext, format: number, type: 
   gl.pixelStorei(gl.UNPACK_SKIP_PIXELS, 0);
   let at = first, left = count, offset = from;
   while (left > 0) {
-    const layer = Math.floor(at / LAYER_TEXELS), inLayer = at - layer * LAYER_TEXELS;
-    const x = inLayer % LAYER_SIZE, y = (inLayer - x) / LAYER_SIZE;
-    // A partial row (at its start or end), or every whole row left in this layer.
-    const rows = x === 0 ? Math.min(Math.floor(left / LAYER_SIZE), LAYER_SIZE - y) : 0;
-    const width = rows > 0 ? LAYER_SIZE : Math.min(LAYER_SIZE - x, left), height = Math.max(rows, 1);
+    const done = nextPiece(at, left, piece);
+    const x = piece[0], y = piece[1], layer = piece[2], width = piece[3], height = piece[4];
     if (source.data) gl.texSubImage3D(gl.TEXTURE_2D_ARRAY, 0, x, y, layer, width, height, 1, format, type, source.data, offset);
     else gl.texSubImage3D(gl.TEXTURE_2D_ARRAY, 0, x, y, layer, width, height, 1, format, type, offset);
-    const done = width * height;
     at += done;
     left -= done;
     offset += done * source.perTexel;
