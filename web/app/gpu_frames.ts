@@ -24,8 +24,8 @@
 import * as THREE from 'three';
 import type { StoreCopy } from '../core/store_copy';
 import { LAYERED_GLSL, linkFeedbackProgram, setIntUniforms } from './gpu/gl_layers';
-import { GpuRows, rowsProblem } from './gpu/gpu_rows';
-import { GpuNormals, SOURCE_LOCATION, gpuNormalsProblem } from './gpu/gpu_normals';
+import { GpuRows, rowsBytes, rowsProblem } from './gpu/gpu_rows';
+import { GpuNormals, SOURCE_LOCATION, gpuNormalsProblem, normalsBytes } from './gpu/gpu_normals';
 
 const REST_LOCATION = 0;
 
@@ -60,6 +60,12 @@ export interface CopyableDeformation {
 /** Why the GPU path cannot take this mesh here, or null when it can. */
 export function gpuFramesProblem(gl: WebGL2RenderingContext, pointCount: number, copy: StoreCopy, triangleCount: number): string | null {
   return rowsProblem(gl, pointCount, copy) ?? gpuNormalsProblem(gl, pointCount, triangleCount);
+}
+
+/** GPU memory the frames of N points drawn as N + S vertices (S seam copies) with T triangles take (see the top). */
+export function gpuFramesBytes(copy: StoreCopy, pointCount: number, seamCopies: number, triangleCount: number): number {
+  const views = pointCount + seamCopies;
+  return rowsBytes(pointCount, copy) + 28 * views + 4 * seamCopies + normalsBytes(pointCount, views, triangleCount);
 }
 
 export class GpuFrames {
@@ -212,6 +218,12 @@ function seamRest(rest: Float32Array, sources: Int32Array): Float32Array {
 export type FramePathChoice = 'auto' | 'gpu' | 'cpu';
 /** 'auto' takes the GPU from this many points (below, a CPU frame takes a few ms). */
 export const GPU_FRAMES_FROM_POINTS = 200_000;
+/**
+ * …and up to this much GPU memory (gpuFramesBytes): WebGL does not say how much a GPU has, and a
+ * browser may lose the whole context rather than refuse a texture. MVC at 1M × 202 in fixed16
+ * takes 0.5 GiB; Green there (602 rows) 1.2 GiB stays on the CPU unless ?frames=gpu asks.
+ */
+export const GPU_FRAMES_AUTO_BYTES = 2 ** 30;
 
 export function framePathChoice(search: string): FramePathChoice {
   const asked = new URLSearchParams(search).get('frames');
@@ -228,7 +240,7 @@ function softwareRenderer(gl: WebGL2RenderingContext): boolean {
 /**
  * GPU frames for a bound mesh (drawn as `layout`, mesh_view.ts) when `choice` and the GPU allow
  * them, else null (the CPU plays): any coordinates and store; 'auto' also wants
- * GPU_FRAMES_FROM_POINTS points and a hardware GPU; a GPU that refuses the textures (memory,
+ * GPU_FRAMES_FROM_POINTS points, a hardware GPU and at most GPU_FRAMES_AUTO_BYTES; a GPU that refuses the textures (memory,
  * limits) leaves the CPU path.
  */
 export function chooseGpuFrames(renderer: THREE.WebGLRenderer, deformation: unknown, choice: FramePathChoice, layout: GpuMeshLayout): GpuFrames | null {
@@ -236,6 +248,8 @@ export function chooseGpuFrames(renderer: THREE.WebGLRenderer, deformation: unkn
   const gl = renderer.getContext();
   if (!(gl instanceof WebGL2RenderingContext)) return null;
   if (choice === 'auto' && (deformation.pointCount < GPU_FRAMES_FROM_POINTS || softwareRenderer(gl))) return null;
+  const bytes = gpuFramesBytes(deformation.storeForCopy(), deformation.pointCount, layout.seamSources?.length ?? 0, layout.meshTriangles.length / 3);
+  if (choice === 'auto' && bytes > GPU_FRAMES_AUTO_BYTES) return null;
   try {
     return new GpuFrames(renderer, deformation, layout);
   } catch (error) {

@@ -49,6 +49,11 @@ export function gpuNormalsProblem(gl: WebGL2RenderingContext, pointCount: number
   return layersProblem(gl, pointCount + 1, 'the mesh') ?? layersProblem(gl, 3 * triangleCount, 'the triangle list');
 }
 
+/** Bytes of GPU memory the pass takes for N points drawn as `viewCount` vertices and T triangles. */
+export function normalsBytes(pointCount: number, viewCount: number, triangleCount: number): number {
+  return 16 * pointCount + 4 * (pointCount + 1) + 24 * triangleCount + 12 * viewCount;
+}
+
 export class GpuNormals {
   /** The normals of the drawn view (N + S), the mesh's normal attribute while GPU frames show. */
   readonly buffer: WebGLBuffer;

@@ -25,6 +25,13 @@ export function rowsProblem(gl: WebGL2RenderingContext, pointCount: number, copy
   return layersProblem(gl, texels, 'the store');
 }
 
+/** Bytes of GPU memory the rows take (their textures; the per-frame vectors are a few KB more). */
+export function rowsBytes(pointCount: number, copy: StoreCopy): number {
+  const rows = copy.rowCount;
+  if (copy.rows.kind === 'fixed16') return 4 * Math.ceil(rows / 2) * pointCount + 8 * Math.ceil(rows / 2) * Math.ceil(pointCount / FIXED16_BLOCK_POINTS);
+  return (copy.rows.kind === 'float16' ? 2 : 4) * rows * pointCount;
+}
+
 export class GpuRows {
   /** Declarations and `vec3 displacement(int p)`, using `layered` (gl_layers.ts) and texture units 0–2. */
   readonly glsl: string;
