@@ -3,6 +3,7 @@
 // cd_cage_free. Statuses are cagedeform::Status as int.
 #include <emscripten/emscripten.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <utility>
@@ -10,6 +11,7 @@
 
 #include "cage/generate_cage.h"
 #include "cage/mirror_symmetry.h"
+#include "cage/shrink_region.h"
 
 namespace {
 
@@ -145,6 +147,32 @@ EMSCRIPTEN_KEEPALIVE const double* cd_cage_timings(int32_t handle) {
 
 EMSCRIPTEN_KEEPALIVE void cd_cage_free(int32_t handle) {
   if (lookup(handle)) results[handle - 1].reset();
+}
+
+// Regenerate region's shrink-wrap (cage/shrink_region.h): the cage vertices v with movable[v] != 0
+// move toward the mesh (V: nV x 3, F: nF x 3), progress through Module.onCageProgress (step
+// kStepSimplify). Writes the cage's positions to outV (nCV x 3: unchanged where not movable,
+// everywhere when refused) and counts[0] = accepted moves, counts[1] = region faces touching the
+// mesh, counts[2] = mesh pieces outside the cage (either > 0: refused, nothing moved).
+EMSCRIPTEN_KEEPALIVE int cd_shrink_region(const double* meshV, int nV, const int32_t* meshF, int nF, const double* cageV,
+                                          int nCV, const int32_t* cageF, int nCF, const uint8_t* movable,
+                                          double clearance, double* outV, int32_t* counts) {
+  if (!meshV || !meshF || !cageV || !cageF || !movable || !outV || !counts || nV < 0 || nF < 0 || nCV < 0 || nCF < 0)
+    return static_cast<int>(cagedeform::Status::InvalidArgument);
+  cagedeform::TriangleMesh cage = copyMesh(cageV, nCV, cageF, nCF);
+  cagedeform::RegionShrinkOptions options;
+  options.clearance = clearance;
+  cagedeform::RegionShrinkResult result;
+  const cagedeform::Progress progress{forwardProgress, nullptr, cagedeform::kStepSimplify};
+  const cagedeform::Status status = cagedeform::shrinkRegion(copyMesh(meshV, nV, meshF, nF),
+                                                             std::vector<uint8_t>(movable, movable + nCV), cage, options,
+                                                             result, progress);
+  if (status != cagedeform::Status::Ok) return static_cast<int>(status);
+  std::copy(cage.vertices.begin(), cage.vertices.end(), outV);
+  counts[0] = result.moves;
+  counts[1] = result.touchingFaces;
+  counts[2] = result.outsidePieces;
+  return 0;
 }
 
 EMSCRIPTEN_KEEPALIVE int cd_cage_quality_field_count() { return kQualityCount; }

@@ -185,6 +185,8 @@ export class App {
       pauseAnimation: () => this.animator.pause(),
       selection: () => this.interaction.selection,
       bind: (cage, pose, animation, beforeShow) => this.opening.bindEdited(cage, pose, animation, beforeShow),
+      run: (what, body) => this.tasks.run(what, {}, body),
+      progress: (text, fraction) => this.status.progress(text, fraction),
       note: (text) => this.status.note(text),
       refused: (text) => this.banner.warning(text),
       changed: () => {
@@ -255,6 +257,8 @@ export class App {
         else if (!this.cageEdit.enter()) this.panel.showEditing(false);
       },
       topologyEdit: (kind) => this.cageEdit.topologyEdit(kind),
+      regenerateRegion: () => void this.cageEdit.regenerateRegion(),
+      regionDensityChanged: (density) => (this.cageEdit.regionDensity = density),
       uvCheckerVisibility: (on) => this.display.setUvCheckerVisible(on),
     });
   }

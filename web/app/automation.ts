@@ -203,7 +203,7 @@ type ToolHooks = Pick<CageAppHook, 'cagePositionsExact' | 'projectPoint' | 'gizm
 function toolHooks(current: () => App, started: Promise<App>): ToolHooks {
   return {
     cagePositionsExact: () => {
-      const scene = current().scene;
+      const scene = current().cageEdit.view ?? current().scene; // in edit cage mode, the edited rest cage
       scene?.deformer.flush();
       return scene ? scene.deformer.pose.display.slice() : new Float64Array();
     },

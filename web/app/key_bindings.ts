@@ -44,6 +44,7 @@ export function keyBindings(t: KeyTargets): KeyBindings {
       splitEdge: () => cageEdit.topologyEdit('splitEdge'),
       collapseEdge: () => cageEdit.topologyEdit('collapseEdge'),
       dissolveVertex: () => cageEdit.topologyEdit('dissolveVertex'),
+      regenerateRegion: () => void cageEdit.regenerateRegion(),
     },
     conditions: {
       scene: () => t.hasScene(),

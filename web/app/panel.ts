@@ -8,6 +8,7 @@ import {
 } from '../core/cage';
 import { COORDINATE_KINDS, COORDINATE_LABELS, DEFAULT_COORDINATE_KIND, type CoordinateKind } from '../core/coordinate_kind';
 import { AUTO_WEIGHT_STORE, WEIGHT_STORE_CHOICE_LABELS, type WeightStoreChoice } from '../core/weight_store';
+import { DEFAULT_REGION_DENSITY, REGION_DENSITIES, isRegionDensity, type RegionDensity } from '../core/cage_edit/region_subdivide';
 
 /** The Precision menu: label → choice. */
 const PRECISION_LABELS = Object.fromEntries(Object.entries(WEIGHT_STORE_CHOICE_LABELS).map(([choice, label]) => [label, choice]));
@@ -36,6 +37,9 @@ export interface PanelActions {
   /** Edit cage mode on or off (Tab). */
   editCage(on: boolean): void;
   topologyEdit(kind: TopologyEditKind): void;
+  /** Regenerate region on the selected faces (W), at the density last chosen. */
+  regenerateRegion(): void;
+  regionDensityChanged(density: RegionDensity): void;
 }
 
 /** The topology edits of edit cage mode, as the panel names them. */
@@ -85,6 +89,8 @@ export class Panel {
     splitEdge: () => this.actions.topologyEdit('splitEdge'),
     collapseEdge: () => this.actions.topologyEdit('collapseEdge'),
     dissolveVertex: () => this.actions.topologyEdit('dissolveVertex'),
+    regionDensity: DEFAULT_REGION_DENSITY as number,
+    regenerateRegion: () => this.actions.regenerateRegion(),
     uvChecker: false,
   };
   private editCageController!: Controller;
@@ -150,6 +156,10 @@ export class Panel {
       cage.add(this.values, 'splitEdge').name('Split edge (E)'),
       cage.add(this.values, 'collapseEdge').name('Collapse edge (C)'),
       cage.add(this.values, 'dissolveVertex').name('Dissolve vertex (X)'),
+      cage.add(this.values, 'regionDensity', Object.fromEntries(REGION_DENSITIES.map((d) => [`×${d} faces`, d])))
+        .name('Region density')
+        .onChange((d: number) => isRegionDensity(d) && actions.regionDensityChanged(d)),
+      cage.add(this.values, 'regenerateRegion').name('Regenerate region (W)'),
     );
     this.showEditing(false);
     this.report = document.createElement('pre');

@@ -9,6 +9,7 @@ import { coordinateColumns, type CoordinateKind } from './coordinate_kind';
 import { evaluateCage, generateCage } from './cage';
 import { prepareCage } from './cage_checks';
 import { checkCageContacts } from './cage_edit/cage_contacts';
+import { shrinkRegion } from './cage_edit/shrink_region';
 import { quantizeChunk } from './cage_kernel';
 import type { WeightStore } from './weight_store';
 import { warmUpKernel } from './kernel_warm_up';
@@ -52,6 +53,11 @@ export async function handleRequest(
       return prepareCage(core, request.name, request.positions, request.triangles);
     case 'cageContacts':
       return checkCageContacts(core, request);
+    case 'shrinkRegion':
+      return shrinkRegion(core, request, (fraction) => {
+        progress({ step: 'shrink-wrap', fraction });
+        return true;
+      });
   }
 }
 

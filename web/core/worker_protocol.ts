@@ -6,6 +6,7 @@ import type { CageQuality, CageSettings, GeneratedCageResult } from './cage';
 import type { PreparedCage } from './cage_checks';
 import type { WeightStore } from './weight_store';
 import type { CageContactReport } from './cage_edit/cage_contacts';
+import type { ShrinkRegionRequest, ShrinkRegionResult } from './cage_edit/shrink_region';
 
 /** What a cage check reports and a generated cage carries (one definition, in cage.ts). */
 export type CageQualityReport = CageQuality;
@@ -54,6 +55,8 @@ export type CoreRequest =
    * named `meshId`; send the mesh arrays when it answers MESH_NEEDED.
    */
   | { type: 'cageContacts'; id: number; meshId: number; meshPositions?: Float64Array; meshTriangles?: Int32Array; cagePositions: Float64Array; cageTriangles: Int32Array }
+  /** Regenerate region's shrink-wrap of the movable vertices of an edited cage (cage_edit/shrink_region.ts). */
+  | ({ type: 'shrinkRegion'; id: number } & ShrinkRegionRequest)
   /** A user's cage: checked (refused with the reason) and oriented outward. */
   | { type: 'prepareCage'; id: number; name: string; positions: Float64Array; triangles: Int32Array };
 
@@ -70,6 +73,7 @@ export interface ResultOf {
   evaluateCage: CageQualityReport;
   prepareCage: PreparedCage;
   cageContacts: CageContactReport;
+  shrinkRegion: ShrinkRegionResult;
 }
 
 export interface ProgressInfo {

@@ -58,6 +58,8 @@ Status tightenCage(const TriangleBvh& mesh, const std::vector<Vec3>& representat
                    TightenStats& stats, const Progress& progress, const MirrorPairs* mirror) {
   stats = TightenStats();
   if (mirror && !mirror->active()) mirror = nullptr;
+  const std::vector<uint8_t>* movable = options.movable;
+  if (movable && (mirror || movable->size() != V.size())) return Status::InvalidArgument;
   CageEditor editor(mesh, representatives, tolerance, V, F);
   const int n = static_cast<int>(V.size());
   // A vertex whose every attempt was refused is refused again as long as no accepted move has
@@ -72,6 +74,7 @@ Status tightenCage(const TriangleBvh& mesh, const std::vector<Vec3>& representat
     if (!progress.report(static_cast<double>(sweep) / options.sweeps)) return Status::Cancelled;
     int moved = 0;
     for (int32_t v = 0; v < n; ++v) {
+      if (movable && !(*movable)[v]) continue;
       const bool paired = mirror && mirror->partner[v] >= 0 && mirror->partner[v] != v;
       if (paired && mirror->partner[v] < v) continue;  // moved with its partner
       if (refusedAt[v] >= 0 && moves.size() - static_cast<size_t>(refusedAt[v]) <= kMaxScan) {

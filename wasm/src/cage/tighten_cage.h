@@ -23,6 +23,9 @@ struct TightenOptions {
   // Try the straight line to the vertex's nearest mesh point before the normal: it shortens
   // the vertex's distance by the whole step, and is often free where the normal is blocked.
   bool towardNearest = false;
+  // When given (one entry per cage vertex), only vertices v with (*movable)[v] != 0 move; the
+  // others keep their positions bit for bit. Not with a mirror pairing. Null: all move.
+  const std::vector<uint8_t>* movable = nullptr;
 };
 
 struct TightenStats {
@@ -37,7 +40,7 @@ struct TightenStats {
 // @param[in]     mirror           optional pairing of a mirror-symmetric cage: a vertex's move
 //                                 is kept only when its partner's mirrored move is accepted too
 //                                 (vertices on the plane move within it)
-// @return Ok or Cancelled
+// @return Ok, Cancelled, or InvalidArgument (options.movable of the wrong size, or with `mirror`)
 Status tightenCage(const TriangleBvh& mesh, const std::vector<Vec3>& representatives, double tolerance,
                    const TightenOptions& options, std::vector<Vec3>& V, std::vector<std::array<int32_t, 3>>& F,
                    TightenStats& stats, const Progress& progress, const MirrorPairs* mirror = nullptr);

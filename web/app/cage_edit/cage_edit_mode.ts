@@ -23,6 +23,8 @@ import { OutsidePoints } from './outside_points';
 import type { CoreWorkerPool } from '../../core/worker_pool';
 import type { CageQualityReport } from '../../core/worker_protocol';
 import { editedCageDocument } from './edited_cage';
+import { regenerateRegion, type RegionWork } from './region_regenerate';
+import { DEFAULT_REGION_DENSITY, type RegionDensity } from '../../core/cage_edit/region_subdivide';
 
 /** The edited cage relative to the bound one: faces, which bound vertex each leading one is, and every vertex's parents. */
 interface EditedTopology {
@@ -49,6 +51,9 @@ export interface CageEditHost {
    * `beforeShow` just before the new scene replaces the old one. False when cancelled or failed.
    */
   bind(cage: CageDocument, pose: PoseSnapshot, animation: AnimationState, beforeShow: () => void): Promise<boolean>;
+  /** Runs an action with progress and Cancel (Regenerate region's shrink-wrap). */
+  run: RegionWork['run'];
+  progress: RegionWork['progress'];
   note(text: string): void;
   refused(text: string): void;
   /** The mode started or ended, or what is edited changed (view, panel, status line). */
@@ -74,6 +79,8 @@ interface Session {
 export class CageEditMode {
   private session: Session | null = null;
   private leaving = false;
+  /** How much denser Regenerate region makes the selected faces (the panel's Region density). */
+  regionDensity: RegionDensity = DEFAULT_REGION_DENSITY;
 
   constructor(private readonly host: CageEditHost) {}
 
@@ -207,6 +214,27 @@ export class CageEditMode {
     const selection = this.host.selection();
     if (selection.length !== 1) return this.refuse(`Dissolve vertex: select exactly one cage vertex of valence 3 (${selection.length} selected).`);
     return this.apply(dissolveVertex(this.current(s), selection[0]));
+  }
+
+  /**
+   * Regenerate region on the selected faces at regionDensity (W and the panel): one action with
+   * progress and Cancel, applied as one undoable edit if the cage did not change meanwhile.
+   */
+  async regenerateRegion(): Promise<boolean> {
+    const s = this.session;
+    if (!s) return this.refuse('Regenerate region works in edit cage mode: press Tab (or tick Edit cage) first.');
+    if (this.host.busy()) return this.refuse('Wait for the current action to finish (or cancel it) before regenerating a region.');
+    if (this.host.editor.gestureActive) return false;
+    const topology = s.topology;
+    const cage = { positions: s.view.positions().slice(), triangles: topology.triangles };
+    const faces = facesOfVertices(cage.triangles, this.host.selection());
+    const work: RegionWork = { pool: this.host.pool, run: this.host.run, progress: this.host.progress };
+    const edit = await regenerateRegion(work, s.scene.mesh.mesh, cage, faces, this.regionDensity);
+    if (!edit) return false;
+    if (!edit.ok) return this.refuse('Cannot regenerate the region: ' + edit.reason + '.');
+    if (this.session !== s || s.topology !== topology || !sameValues(s.view.positions(), cage.positions))
+      return this.refuse('The cage changed while the region was regenerated; nothing was applied (regenerate it again).');
+    return this.apply(edit);
   }
 
   private selectedPair(what: string): [number, number] | null {

@@ -37,7 +37,8 @@ export type KeyAction =
   | 'subdivideFaces'
   | 'splitEdge'
   | 'collapseEdge'
-  | 'dissolveVertex';
+  | 'dissolveVertex'
+  | 'regenerateRegion';
 
 /** When a row applies; each has one test (key_bindings.ts). A row without `when` always applies. */
 export type KeyCondition =
@@ -112,7 +113,7 @@ export const KEYMAP: readonly KeyRow[] = [
     description: 'during G / R / S: type an exact amount (units, degrees, factor; - flips the sign, Backspace deletes), shown in the status line as typed; with no axis a move goes along x',
   },
   { kind: 'press', group: 'Transform', keys: ['Enter'], action: 'applyTransform', when: 'modalTransform', description: 'apply the transform (one undo step); a left click does too' },
-  { kind: 'press', group: 'Transform', keys: ['G', 'R', 'K', 'Space', 'Delete', 'Tab', 'D', 'E', 'C'], action: 'ignoreWhileTransforming', when: 'modalTransform', description: 'during G / R / S: ignored (apply or cancel first)' },
+  { kind: 'press', group: 'Transform', keys: ['G', 'R', 'K', 'Space', 'Delete', 'Tab', 'D', 'E', 'C', 'W'], action: 'ignoreWhileTransforming', when: 'modalTransform', description: 'during G / R / S: ignored (apply or cancel first)' },
   { kind: 'press', group: 'Transform', keys: ['G'], action: 'beginMove', when: 'canTransform', description: 'move the selection, following the pointer (pointer over the view)' },
   { kind: 'press', group: 'Transform', keys: ['R'], action: 'beginTurn', when: 'canTransform', description: 'turn the selection about the pivot, following the pointer (about the view axis until X / Y / Z)' },
   { kind: 'pointer', group: 'Transform', label: 'Tap S', description: 'scale the selection about the pivot, following the pointer (S held with a click or drag is the group gesture)' },
@@ -140,6 +141,10 @@ export const KEYMAP: readonly KeyRow[] = [
   { kind: 'press', group: 'Edit cage', keys: ['E'], action: 'splitEdge', when: 'editingCage', description: 'split the edge between the two selected cage vertices at its midpoint' },
   { kind: 'press', group: 'Edit cage', keys: ['C'], action: 'collapseEdge', when: 'editingCage', description: 'collapse the edge between the two selected cage vertices (refused, with the reason, where the cage would pinch or fold)' },
   { kind: 'press', group: 'Edit cage', keys: ['X'], action: 'dissolveVertex', when: 'editingCage', description: 'dissolve the selected cage vertex of valence 3 (its three faces become one)' },
+  {
+    kind: 'press', group: 'Edit cage', keys: ['W'], action: 'regenerateRegion', when: 'editingCage',
+    description: 'regenerate the selected faces denser (Region density: ×4 or ×16 faces) and shrink-wrap them onto the mesh; the rest of the cage stays as it is (Esc cancels)',
+  },
   { kind: 'press', group: 'Undo', keys: ['Ctrl+Z'], action: 'undo', repeat: true, description: 'undo the last cage edit (drag, stretch, reset) or key edit (Cmd+Z on macOS)' },
   { kind: 'press', group: 'Undo', keys: ['Ctrl+Shift+Z', 'Ctrl+Y'], action: 'redo', repeat: true, description: 'redo what was undone' },
   { kind: 'press', group: 'Animation', keys: ['K'], action: 'addKey', when: 'scene', description: 'store the pose as a key at the playhead (an edit while the playhead is on a key updates it)' },
