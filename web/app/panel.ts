@@ -150,18 +150,7 @@ export class Panel {
       .name('Symmetry');
     cage.add(this.values, 'generate').name('Generate cage');
     cage.add(this.values, 'showCage').name('Show cage').onChange((on: boolean) => actions.cageVisibility(on));
-    this.editCageController = cage.add(this.values, 'editCage').name('Edit cage (Tab)').onChange((on: boolean) => actions.editCage(on));
-    this.topologyControllers.push(
-      cage.add(this.values, 'subdivide').name('Subdivide selected faces (D)'),
-      cage.add(this.values, 'splitEdge').name('Split edge (E)'),
-      cage.add(this.values, 'collapseEdge').name('Collapse edge (C)'),
-      cage.add(this.values, 'dissolveVertex').name('Dissolve vertex (X)'),
-      cage.add(this.values, 'regionDensity', Object.fromEntries(REGION_DENSITIES.map((d) => [`×${d} faces`, d])))
-        .name('Region density')
-        .onChange((d: number) => isRegionDensity(d) && actions.regionDensityChanged(d)),
-      cage.add(this.values, 'regenerateRegion').name('Regenerate region (W)'),
-    );
-    this.showEditing(false);
+    this.addEditCage(cage);
     this.report = document.createElement('pre');
     this.report.className = 'cage-report';
     this.report.style.cssText = 'margin:4px 8px;white-space:pre-wrap;font-size:11px;color:#bbb';
@@ -206,6 +195,23 @@ export class Panel {
     );
     animate.add(this.values, 'addKey').name('Add key (K)');
     animate.add(this.values, 'togglePlay').name('Play / pause (Space)');
+  }
+
+  /** The Edit cage toggle and the edits of the mode (shown only in it). */
+  private addEditCage(cage: GUI): void {
+    const actions = this.actions;
+    this.editCageController = cage.add(this.values, 'editCage').name('Edit cage (Tab)').onChange((on: boolean) => actions.editCage(on));
+    this.topologyControllers.push(
+      cage.add(this.values, 'subdivide').name('Subdivide selected faces (D)'),
+      cage.add(this.values, 'splitEdge').name('Split edge (E)'),
+      cage.add(this.values, 'collapseEdge').name('Collapse edge (C)'),
+      cage.add(this.values, 'dissolveVertex').name('Dissolve vertex (X)'),
+      cage.add(this.values, 'regionDensity', Object.fromEntries(REGION_DENSITIES.map((d) => [`×${d} faces`, d])))
+        .name('Region density')
+        .onChange((d: number) => isRegionDensity(d) && actions.regionDensityChanged(d)),
+      cage.add(this.values, 'regenerateRegion').name('Regenerate region (W)'),
+    );
+    this.showEditing(false);
   }
 
   /** Shows whether edit cage mode is on; its topology edits are shown only then. */
