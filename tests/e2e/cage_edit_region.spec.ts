@@ -104,7 +104,7 @@ function meanDistance(bvh: MeshBVH, c: Cage, faces: number[]): number {
   return sum / area;
 }
 
-test('Regenerate region ×16 on an arm tip: the rest of the cage stays bit for bit, the region is closer to the mesh, undo and a link restore it exactly', async ({ page, context }) => {
+test('Regenerate region ×16 on an arm tip: the rest of the cage stays bit for bit, the region is closer to the mesh, undo, a link and the session restore it exactly', async ({ page, context }) => {
   test.setTimeout(180_000);
   await openApp(page, '?sample=man');
   await page.locator('#viewport canvas').click({ position: { x: 5, y: 650 } }); // focus the view, as a user would
@@ -177,6 +177,16 @@ test('Regenerate region ×16 on an arm tip: the rest of the cage stays bit for b
   await other.locator('#viewport canvas').click({ position: { x: 5, y: 650 } });
   await other.keyboard.press('Tab');
   expect(await edited(other)).toEqual(after);
+
+  // And the tab's session: a reload reopens it exactly.
+  expect((await page.evaluate(() => window.cageApp.saved())).failing).toBe(false);
+  await page.reload();
+  await page.waitForFunction(() => 'cageApp' in window);
+  await page.evaluate(() => window.cageApp.ready());
+  expect((await page.evaluate(() => window.cageApp.state())).cage?.source).toBe('edited');
+  await page.locator('#viewport canvas').click({ position: { x: 5, y: 650 } });
+  await page.keyboard.press('Tab');
+  expect(await edited(page)).toEqual(after);
 });
 
 test('Regenerate region with no face selected is refused with the reason; Esc while it runs changes nothing', async ({ page }) => {

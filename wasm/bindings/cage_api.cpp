@@ -159,12 +159,12 @@ EMSCRIPTEN_KEEPALIVE int cd_shrink_region(const double* meshV, int nV, const int
                                           double clearance, double* outV, int32_t* counts) {
   if (!meshV || !meshF || !cageV || !cageF || !movable || !outV || !counts || nV < 0 || nF < 0 || nCV < 0 || nCF < 0)
     return static_cast<int>(cagedeform::Status::InvalidArgument);
-  cagedeform::TriangleMesh cage = copyMesh(cageV, nCV, cageF, nCF);
+  cagedeform::TriangleMesh cage = cagedeform::TriangleMesh::copyOf(cageV, nCV, cageF, nCF);
   cagedeform::RegionShrinkOptions options;
   options.clearance = clearance;
   cagedeform::RegionShrinkResult result;
   const cagedeform::Progress progress{forwardProgress, nullptr, cagedeform::kStepSimplify};
-  const cagedeform::Status status = cagedeform::shrinkRegion(copyMesh(meshV, nV, meshF, nF),
+  const cagedeform::Status status = cagedeform::shrinkRegion(cagedeform::TriangleMesh::copyOf(meshV, nV, meshF, nF),
                                                              std::vector<uint8_t>(movable, movable + nCV), cage, options,
                                                              result, progress);
   if (status != cagedeform::Status::Ok) return static_cast<int>(status);

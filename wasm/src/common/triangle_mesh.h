@@ -1,5 +1,6 @@
 // The one mesh type the core passes around: flat arrays, as they cross the C ABI.
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
