@@ -1,6 +1,6 @@
 // Regenerate region through the wasm core in Node, as a worker runs it (region_subdivide.ts, then
 // shrink_region.ts), on the sample Man and its 320-face nested cage: the vertices off the mask
-// keep their positions bit for bit, evaluateCage finds the result closed, manifold, outward,
+// keep their positions bit for bit and the faces with no masked corner their corners, evaluateCage finds the result closed, manifold, outward,
 // enclosing and free of intersections, ×16 moves inner vertices closer to the mesh, and a region
 // touching the mesh or a cage leaving the mesh outside is refused with the reason.
 import { readFileSync } from 'node:fs';
@@ -55,7 +55,12 @@ it.each([4, 16] as const)('×%i moves only the inner vertices, and the cage keep
   }
   expect(moved).toBeGreaterThan(0);
   expect(shrunk.moves).toBeGreaterThanOrEqual(moved);
-  const q = evaluateCage(core, mesh.positions, mesh.triangles, shrunk.positions, subdivided.triangles);
+  // Faces with no movable corner: the same corners in the same slot (flips only rewrite faces around movable vertices).
+  const T = subdivided.triangles;
+  expect(shrunk.triangles.length).toBe(T.length);
+  for (let t = 0; t < T.length / 3; t++)
+    if (!movable[T[3 * t]] && !movable[T[3 * t + 1]] && !movable[T[3 * t + 2]]) expect(Array.from(shrunk.triangles.subarray(3 * t, 3 * t + 3))).toEqual(Array.from(T.subarray(3 * t, 3 * t + 3)));
+  const q = evaluateCage(core, mesh.positions, mesh.triangles, shrunk.positions, shrunk.triangles);
   expect(q).toMatchObject({ closed: true, manifold: true, outward: true, insideFraction: 1, intersections: 0, selfIntersections: 0 });
 });
 

@@ -151,13 +151,14 @@ EMSCRIPTEN_KEEPALIVE void cd_cage_free(int32_t handle) {
 
 // Regenerate region's shrink-wrap (cage/shrink_region.h): the cage vertices v with movable[v] != 0
 // move toward the mesh (V: nV x 3, F: nF x 3), progress through Module.onCageProgress (step
-// kStepSimplify). Writes the cage's positions to outV (nCV x 3: unchanged where not movable,
-// everywhere when refused) and counts[0] = accepted moves, counts[1] = region faces touching the
-// mesh, counts[2] = mesh pieces outside the cage (either > 0: refused, nothing moved).
+// kStepSimplify). Writes the cage to outV (nCV x 3: unchanged where not movable, everywhere when
+// refused) and outF (nCF x 3: changed only around movable vertices, by flips), and counts[0] =
+// accepted moves, counts[1] = region faces touching the mesh, counts[2] = mesh pieces outside the
+// cage (either > 0: refused, nothing changed), counts[3] = accepted flips.
 EMSCRIPTEN_KEEPALIVE int cd_shrink_region(const double* meshV, int nV, const int32_t* meshF, int nF, const double* cageV,
                                           int nCV, const int32_t* cageF, int nCF, const uint8_t* movable,
-                                          double clearance, double* outV, int32_t* counts) {
-  if (!meshV || !meshF || !cageV || !cageF || !movable || !outV || !counts || nV < 0 || nF < 0 || nCV < 0 || nCF < 0)
+                                          double clearance, double* outV, int32_t* outF, int32_t* counts) {
+  if (!meshV || !meshF || !cageV || !cageF || !movable || !outV || !outF || !counts || nV < 0 || nF < 0 || nCV < 0 || nCF < 0)
     return static_cast<int>(cagedeform::Status::InvalidArgument);
   cagedeform::TriangleMesh cage = cagedeform::TriangleMesh::copyOf(cageV, nCV, cageF, nCF);
   cagedeform::RegionShrinkOptions options;
@@ -169,9 +170,11 @@ EMSCRIPTEN_KEEPALIVE int cd_shrink_region(const double* meshV, int nV, const int
                                                              result, progress);
   if (status != cagedeform::Status::Ok) return static_cast<int>(status);
   std::copy(cage.vertices.begin(), cage.vertices.end(), outV);
+  std::copy(cage.triangles.begin(), cage.triangles.end(), outF);
   counts[0] = result.moves;
   counts[1] = result.touchingFaces;
   counts[2] = result.outsidePieces;
+  counts[3] = result.flips;
   return 0;
 }
 

@@ -1,10 +1,12 @@
 // The masked shrink-wrap of Regenerate region (shrink_region.h) on generated cages subdivided
-// 1-to-4 everywhere: the vertices outside the mask keep their positions bit for bit, the cage
+// 1-to-4 everywhere: the vertices outside the mask keep their positions bit for bit and the faces
+// with no masked corner their corners (flips only rewrite faces around masked vertices), the cage
 // keeps every promise (closed, manifold, outward, enclosing, no intersections, checked by
 // evaluateCage), the masked vertices come closer to the mesh, and a cage whose region already
 // touches the mesh is refused with nothing moved.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -93,7 +95,12 @@ TEST_P(ShrinkRegion, MovesOnlyTheMaskedVerticesAndKeepsTheCageValid) {
   ASSERT_EQ(shrinkRegion(fx.mesh, fx.movable, fx.cage, RegionShrinkOptions(), result, Progress{}), Status::Ok);
   EXPECT_FALSE(result.refused());
   EXPECT_GT(result.moves, 0);
-  EXPECT_EQ(fx.cage.triangles, before.triangles);
+  ASSERT_EQ(fx.cage.triangles.size(), before.triangles.size());
+  for (int f = 0; f < before.triangleCount(); ++f) {  // faces with no movable corner: the same, in the same slot
+    const int32_t* t = &before.triangles[3 * f];
+    if (!fx.movable[t[0]] && !fx.movable[t[1]] && !fx.movable[t[2]])
+      EXPECT_TRUE(std::equal(t, t + 3, &fx.cage.triangles[3 * f])) << "face " << f << " has no movable corner but changed";
+  }
   int moved = 0;
   for (int v = 0; v < fx.cage.vertexCount(); ++v) {
     const bool same = std::memcmp(&fx.cage.vertices[3 * v], &before.vertices[3 * v], 3 * sizeof(double)) == 0;
@@ -104,13 +111,14 @@ TEST_P(ShrinkRegion, MovesOnlyTheMaskedVerticesAndKeepsTheCageValid) {
   testing::expectEnclosingCage(fx.mesh, fx.cage);
   const double d0 = meanDistance(fx.mesh, before, fx.movable), d1 = meanDistance(fx.mesh, fx.cage, fx.movable);
   EXPECT_LT(d1, d0);
-  std::printf("    %s: %d of %d vertices movable, %d moved, mean distance %.5f -> %.5f\n", GetParam(),
-              static_cast<int>(std::count(fx.movable.begin(), fx.movable.end(), 1)), fx.cage.vertexCount(), moved, d0, d1);
+  std::printf("    %s: %d of %d vertices movable, %d moved, %d flips, mean distance %.5f -> %.5f\n", GetParam(),
+              static_cast<int>(std::count(fx.movable.begin(), fx.movable.end(), 1)), fx.cage.vertexCount(), moved, result.flips, d0, d1);
   // Deterministic: the same input gives the same cage.
   TriangleMesh again = before;
   RegionShrinkResult second;
   ASSERT_EQ(shrinkRegion(fx.mesh, fx.movable, again, RegionShrinkOptions(), second, Progress{}), Status::Ok);
   EXPECT_EQ(again.vertices, fx.cage.vertices);
+  EXPECT_EQ(again.triangles, fx.cage.triangles);
 }
 
 TEST_P(ShrinkRegion, RefusesARegionTouchingTheMeshAndMovesNothing) {
@@ -126,6 +134,7 @@ TEST_P(ShrinkRegion, RefusesARegionTouchingTheMeshAndMovesNothing) {
   EXPECT_GT(result.touchingFaces, 0);
   EXPECT_EQ(result.moves, 0);
   EXPECT_EQ(fx.cage.vertices, before.vertices);
+  EXPECT_EQ(fx.cage.triangles, before.triangles);
 }
 
 TEST(ShrinkRegionArguments, RefusesAMaskOfTheWrongSizeAndAnOpenCage) {

@@ -10,7 +10,7 @@ namespace cagedeform {
 
 Status flipToShrink(const TriangleBvh& mesh, const std::vector<Vec3>& representatives, double tolerance,
                     double minQuality, int passes, std::vector<Vec3>& V, std::vector<std::array<int32_t, 3>>& F,
-                    FlipStats& stats, const Progress& progress) {
+                    FlipStats& stats, const Progress& progress, const std::vector<uint8_t>* movable) {
   stats = FlipStats();
   CageEditor editor(mesh, representatives, tolerance, V, F);
   // Volumes below this are rounding noise (the cage is in the unit frame, volumes ~ 1e-2).
@@ -27,6 +27,7 @@ Status flipToShrink(const TriangleBvh& mesh, const std::vector<Vec3>& representa
       for (int k = 0; k < 3; ++k) {
         const int32_t a = editor.triangle(f)[k], b = editor.triangle(f)[(k + 1) % 3];
         if (a > b) continue;  // each edge once
+        if (movable && !(*movable)[a] && !(*movable)[b]) continue;
         const double change = editor.flipVolumeChange(a, b);
         if (change < -kMinGain) candidates.push_back({change, a, b});
       }

@@ -27,9 +27,13 @@ struct FlipStats {
 // @param[in]     minQuality       least quality of a new triangle (cage_editor.cpp; 1 = equilateral)
 // @param[in]     passes           passes over the edges (fewer when one flips nothing)
 // @param[in,out] V, F             the cage
+// @param[in]     movable          optional, one entry per vertex: only an edge with an end v
+//                                 where (*movable)[v] != 0 flips, so with the vertices whose
+//                                 every face is in a region, only faces of that region change
+//                                 (in place: the same two slots of F)
 // @return Ok or Cancelled
 Status flipToShrink(const TriangleBvh& mesh, const std::vector<Vec3>& representatives, double tolerance,
                     double minQuality, int passes, std::vector<Vec3>& V, std::vector<std::array<int32_t, 3>>& F,
-                    FlipStats& stats, const Progress& progress);
+                    FlipStats& stats, const Progress& progress, const std::vector<uint8_t>* movable = nullptr);
 
 }  // namespace cagedeform

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "cage/cage_quality.h"
+#include "cage/flip_cage.h"
 #include "cage/mesh_components.h"
 #include "cage/mesh_intersection.h"
 #include "cage/tighten_cage.h"
@@ -12,6 +13,8 @@
 
 namespace cagedeform {
 namespace {
+
+constexpr double kFlipMinQuality = 0.2;  // least quality of a face a flip makes (as the generator's)
 
 // Every directed edge once and its reverse once: closed, manifold edges, one orientation.
 Status checkCageTopology(const std::vector<std::array<int32_t, 3>>& F) {
@@ -91,13 +94,27 @@ Status shrinkRegion(const TriangleMesh& mesh, const std::vector<uint8_t>& movabl
   tighten.towardNearest = true;
   tighten.movable = &movable;
   TightenStats stats;
-  status = tightenCage(meshBvh, representatives, tolerance, tighten, V, F, stats, progress);
-  if (status != Status::Ok) return status;
+  const int rounds = std::max(0, options.flipRounds);
+  const double share = 1.0 / (1 + 2 * rounds);
+  status = tightenCage(meshBvh, representatives, tolerance, tighten, V, F, stats, progress.part(0.0, share));
   result.moves = stats.moves;
+  for (int round = 0; round < rounds && status == Status::Ok; ++round) {
+    const double from = share * (1 + 2 * round);
+    FlipStats flips;
+    status = flipToShrink(meshBvh, representatives, tolerance, kFlipMinQuality, 4, V, F, flips,
+                          progress.part(from, from + share), &movable);
+    result.flips += flips.flips;
+    if (status == Status::Ok)
+      status = tightenCage(meshBvh, representatives, tolerance, tighten, V, F, stats, progress.part(from + share, from + 2 * share));
+    result.moves += stats.moves;
+  }
+  if (status != Status::Ok || !progress.report(1.0)) return status == Status::Ok ? Status::Cancelled : status;
   for (size_t v = 0; v < V.size(); ++v)
     if (movable[v])
       for (int k = 0; k < 3; ++k) cage.vertices[3 * v + k] = V[v][k];
-  return progress.report(1.0) ? Status::Ok : Status::Cancelled;
+  for (size_t f = 0; f < F.size(); ++f)
+    for (int k = 0; k < 3; ++k) cage.triangles[3 * f + k] = F[f][k];
+  return Status::Ok;
 }
 
 }  // namespace cagedeform

@@ -44,6 +44,7 @@ export async function regenerateRegion(work: RegionWork, mesh: ParsedMesh, cage:
   let moved = 0;
   for (let v = 0; v < movable.length; v++)
     if (movable[v] && [0, 1, 2].some((k) => answer.positions[3 * v + k] !== result.cage.positions[3 * v + k])) moved++;
-  const summary = `regenerated ${selected} ${selected === 1 ? 'face' : 'faces'} ×${density}: ${regionFaces.length} faces there, ${moved} of ${movable.reduce((a, b) => a + b, 0)} inner vertices moved toward the mesh`;
-  return { ok: true, result: { ...result, cage: { positions: answer.positions, triangles: result.cage.triangles }, summary } };
+  const flips = answer.flips > 0 ? `, ${answer.flips} ${answer.flips === 1 ? 'edge' : 'edges'} flipped` : '';
+  const summary = `regenerated ${selected} ${selected === 1 ? 'face' : 'faces'} ×${density}: ${regionFaces.length} faces there, ${moved} of ${movable.reduce((a, b) => a + b, 0)} inner vertices moved toward the mesh${flips}`;
+  return { ok: true, result: { ...result, cage: { positions: answer.positions, triangles: answer.triangles }, summary } };
 }

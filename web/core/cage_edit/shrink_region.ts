@@ -1,7 +1,8 @@
 // The second half of Regenerate region (region_subdivide.ts is the first): the subdivided
 // region's inner vertices shrink-wrapped toward the mesh in the wasm core
-// (wasm/src/cage/shrink_region.h), in a worker. Every vertex outside the mask keeps its position
-// bit for bit; a region that touches the mesh, or a cage that leaves part of the mesh outside,
+// (wasm/src/cage/shrink_region.h), in a worker, with edge flips around them that shrink it.
+// Every vertex outside the mask keeps its position bit for bit, every face with no movable
+// corner its corners; a region that touches the mesh, or a cage that leaves part of the mesh outside,
 // is refused with the reason and nothing moves.
 import type { CoreModule } from '../wasm_module';
 import { check, readF64, readI32, withHeap } from '../wasm_heap';
@@ -19,7 +20,8 @@ export interface ShrinkRegionRequest {
 }
 
 export type ShrinkRegionResult =
-  | { ok: true; positions: Float64Array; moves: number }
+  /** The cage after: positions (changed only where movable), triangles (changed only around movable vertices, by flips). */
+  | { ok: true; positions: Float64Array; triangles: Int32Array; moves: number; flips: number }
   | { ok: false; reason: string };
 
 type ProgressHook = { onCageProgress?: (step: number, fraction: number) => boolean };
@@ -32,21 +34,21 @@ export function shrinkRegion(core: CoreModule, request: ShrinkRegionRequest, onP
   if (onProgress) hooks.onCageProgress = (_step, fraction) => onProgress(fraction);
   try {
     return withHeap(core, (heap) => {
-      const out = heap.alloc(cagePositions.byteLength), counts = heap.alloc(12);
+      const out = heap.alloc(cagePositions.byteLength), outF = heap.alloc(cageTriangles.byteLength), counts = heap.alloc(16);
       check(
         core._cd_shrink_region(
           heap.copyIn(meshPositions), meshPositions.length / 3, heap.copyIn(meshTriangles), meshTriangles.length / 3,
           heap.copyIn(cagePositions), cagePositions.length / 3, heap.copyIn(cageTriangles), cageTriangles.length / 3,
-          heap.copyIn(movable), REGION_CLEARANCE, out, counts,
+          heap.copyIn(movable), REGION_CLEARANCE, out, outF, counts,
         ),
         'regenerating a cage region',
       );
-      const [moves, touching, outside] = readI32(core, counts, 3);
+      const [moves, touching, outside, flips] = readI32(core, counts, 4);
       if (outside > 0)
         return { ok: false, reason: `${outside === 1 ? 'a part' : outside + ' parts'} of the mesh ${outside === 1 ? 'is' : 'are'} outside the cage (drag the cage back around the mesh first)` };
       if (touching > 0)
         return { ok: false, reason: `${touching} of the region's faces touch or cross the mesh (drawn red: move them off the mesh first)` };
-      return { ok: true, positions: readF64(core, out, cagePositions.length), moves };
+      return { ok: true, positions: readF64(core, out, cagePositions.length), triangles: readI32(core, outF, cageTriangles.length), moves, flips };
     });
   } finally {
     if (onProgress) delete hooks.onCageProgress;
