@@ -4,7 +4,8 @@
 // tightness (evaluateCage: meanDistance, hausdorff, volumeRatio), next to the same figures
 // for the reference cages (<mesh>_cage<N>.obj by nested cages, <mesh>_lazycage<N>.obj).
 // Prints one JSON object on stdout and the same figures as a Markdown table on stderr.
-// Usage: bench_cage [runs] [mesh name filter...]
+// Usage: bench_cage [runs] [--generator N] [--settings faces300,sF0.5,...] [mesh name filter...]
+// (--generator: the generator version, default the current one; --settings: only those columns)
 #include <dirent.h>
 
 #include <algorithm>
@@ -79,10 +80,15 @@ std::string cell(const CageQuality& q, int faces, double seconds) {
 
 int main(int argc, char** argv) {
   int runs = 3;
+  int generator = kCageGeneratorVersion;
+  std::string only;  // comma-separated setting labels; empty: all
   std::vector<std::string> filters;
   for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
     if (a == 1 && std::atoi(argv[a]) > 0) runs = std::atoi(argv[a]);
-    else filters.push_back(argv[a]);
+    else if (arg == "--generator" && a + 1 < argc) generator = std::atoi(argv[++a]);
+    else if (arg == "--settings" && a + 1 < argc) only = "," + std::string(argv[++a]) + ",";
+    else filters.push_back(arg);
   }
   const std::string sharedMeshes = testing::sharedDataPath("meshes");
   const std::string sharedCages = testing::sharedDataPath("cages");
@@ -101,16 +107,23 @@ int main(int argc, char** argv) {
 
   struct Setting {
     const char* label;
+    const char* heading;
     double sparseness;
     int targetFaces;
   };
-  const Setting settings[] = {{"faces300", 0.5, 300}, {"faces500", 0.5, 500}, {"faces1000", 0.5, 1000},
-                              {"sF0.2", 0.2, 0},       {"sF0.5", 0.5, 0},       {"sF0.8", 0.8, 0}};
-  constexpr int kTableSettings = 6;  // all of them
+  const Setting settings[] = {{"faces300", "300 faces", 0.5, 300}, {"faces500", "500 faces", 0.5, 500},
+                              {"faces1000", "1000 faces", 0.5, 1000}, {"sF0.2", "s_F 0.2", 0.2, 0},
+                              {"sF0.5", "s_F 0.5", 0.5, 0},          {"sF0.8", "s_F 0.8", 0.8, 0}};
+  std::string heading = "| mesh | vertices |", rule = "|---|---|";
+  for (const Setting& s : settings)
+    if (only.empty() || only.find("," + std::string(s.label) + ",") != std::string::npos) {
+      heading += std::string(" ") + s.heading + " |";
+      rule += "---|";
+    }
   std::vector<std::string> table;
 
-  std::printf("{\n  \"bench\": \"cage\",\n  \"runs\": %d,\n  \"meshSource\": \"%s\",\n  \"meshes\": [", runs,
-              shared ? "../shared/data/meshes" : "tests/fixtures");
+  std::printf("{\n  \"bench\": \"cage\",\n  \"runs\": %d,\n  \"generator\": %d,\n  \"meshSource\": \"%s\",\n  \"meshes\": [",
+              runs, generator, shared ? "../shared/data/meshes" : "tests/fixtures");
   bool firstMesh = true;
   for (const std::string& name : names) {
     if (!filters.empty() && std::none_of(filters.begin(), filters.end(), [&](const std::string& f) {
@@ -126,7 +139,9 @@ int main(int argc, char** argv) {
     std::string row = "| " + stem + " | " + std::to_string(mesh.vertexCount()) + " |";
     bool firstSetting = true;
     for (const Setting& s : settings) {
+      if (!only.empty() && only.find("," + std::string(s.label) + ",") == std::string::npos) continue;
       CageParams params;
+      params.generatorVersion = generator;
       params.sparseness = s.sparseness;
       params.targetFaces = s.targetFaces;
       std::vector<std::vector<double>> steps(8);
@@ -149,15 +164,14 @@ int main(int argc, char** argv) {
       }
       std::printf("%s\n       {\"setting\": \"%s\", ", firstSetting ? "" : ",", s.label);
       firstSetting = false;
-      const bool inTable = &s - settings < kTableSettings;
       if (status != Status::Ok) {
         std::printf("\"status\": %d}", static_cast<int>(status));
-        if (inTable) row += " status " + std::to_string(static_cast<int>(status)) + " |";
+        row += " status " + std::to_string(static_cast<int>(status)) + " |";
         continue;
       }
       CageQuality q;
       evaluateCage(mesh, cage, q);
-      if (inTable) row += " " + cell(q, cage.triangleCount(), median(cpu)) + " |";
+      row += " " + cell(q, cage.triangleCount(), median(cpu)) + " |";
       const char* keys[8] = {"pca", "voxelize", "floodFill", "extract", "smooth", "enclose", "simplify", "total"};
       std::printf("\"vertices\": %d, \"faces\": %d, \"deterministic\": %s, ", cage.vertexCount(), cage.triangleCount(),
                   deterministic ? "true" : "false");
@@ -193,8 +207,7 @@ int main(int argc, char** argv) {
   std::printf("\n  ]\n}\n");
   std::fprintf(stderr,
                "\nmean distance / Hausdorff (over the bbox diagonal) / volume ratio (faces, CPU seconds); ! = "
-               "broken promise\n| mesh | vertices | 300 faces | 500 faces | 1000 faces | s_F 0.2 | s_F 0.5 | s_F 0.8 | "
-               "nested cages | lazy cage |\n|---|---|---|---|---|---|---|---|---|---|\n");
+               "broken promise\n%s nested cages | lazy cage |\n%s---|---|\n", heading.c_str(), rule.c_str());
   for (const std::string& line : table) std::fprintf(stderr, "%s\n", line.c_str());
   return 0;
 }

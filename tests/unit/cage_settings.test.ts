@@ -94,7 +94,7 @@ describe('cage generator versions', () => {
     expect(q3.volumeRatio).toBeLessThan(q2.volumeRatio);
   });
 
-  it('version 3 rebuilds the cage of a link made at commit 629f6b9 exactly, version 4 that of commit 5573bff; 5, the default, one at least as tight', async () => {
+  it('version 3 rebuilds the cage of a link made at commit 629f6b9 exactly, version 4 that of commit 5573bff; 5 one at least as tight, and 6, the default, one at least as tight as 5', async () => {
     // The fixtures were written by those builds (generator 3, the default at 629f6b9; generator
     // 4 at 5573bff) for { kind: 'faces', value: 300 } on spot.obj.
     const core = await loadCoreForTests();
@@ -110,13 +110,17 @@ describe('cage generator versions', () => {
     const [v3, v4] = cages;
     const byDefault = generateCage(core, mesh.positions, mesh.triangles, { kind: 'faces', value: 300 });
     const v5 = generateCage(core, mesh.positions, mesh.triangles, { kind: 'faces', value: 300, generator: 5 });
-    expect(Array.from(byDefault.positions)).toEqual(Array.from(v5.positions));
+    const v6 = generateCage(core, mesh.positions, mesh.triangles, { kind: 'faces', value: 300, generator: 6 });
+    expect(Array.from(byDefault.positions)).toEqual(Array.from(v6.positions));
     expect(v4.positions.length === v3.positions.length && v4.positions.every((x, i) => x === v3.positions[i])).toBe(false);
     const q4 = evaluateCage(core, mesh.positions, mesh.triangles, v4.positions, v4.triangles);
     expect(q4).toMatchObject({ closed: true, manifold: true, outward: true, insideFraction: 1, intersections: 0, selfIntersections: 0 });
     const q5 = evaluateCage(core, mesh.positions, mesh.triangles, v5.positions, v5.triangles);
     expect(q5).toMatchObject({ closed: true, manifold: true, outward: true, insideFraction: 1, intersections: 0, selfIntersections: 0 });
     expect(q5.volumeRatio).toBeLessThanOrEqual(q4.volumeRatio);
+    const q6 = evaluateCage(core, mesh.positions, mesh.triangles, v6.positions, v6.triangles);
+    expect(q6).toMatchObject({ closed: true, manifold: true, outward: true, insideFraction: 1, intersections: 0, selfIntersections: 0 });
+    expect(q6.volumeRatio).toBeLessThanOrEqual(q5.volumeRatio);
   });
 
   it('links record the version: format 2 without it means 2, with it the version written', async () => {
@@ -127,7 +131,7 @@ describe('cage generator versions', () => {
       restCage: rest, cagePositions: rest,
     });
     for (const version of [1, 2] as const) {
-      for (const generator of [1, 2, 3, 4, 5]) {
+      for (const generator of [1, 2, 3, 4, 5, 6]) {
         const link = await decodeShareLink(await encodeShareLink(pose({ kind: 'faces', value: 300, generator }, version)));
         expect(link.cage).toEqual({ kind: 'generated', settings: { kind: 'faces', value: 300, generator } });
       }

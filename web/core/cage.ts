@@ -34,7 +34,7 @@ export type CageSymmetry = (typeof CAGE_SYMMETRY_AXES)[number];
 export const CAGE_SYMMETRY_MIN_GENERATOR = 5;
 
 /** The generator version cages are made with by default (the wasm's cd_cage_generator_version). */
-export const CAGE_GENERATOR_VERSION = 5;
+export const CAGE_GENERATOR_VERSION = 6;
 /** The oldest version still built: 1, the generator before the tighter cages of 2026-12-15. */
 export const CAGE_GENERATOR_MIN_VERSION = 1;
 

@@ -212,5 +212,41 @@ TEST(TightenCage, MovesVerticesCloserButNotBelowTheClearance) {
   EXPECT_EQ(F, s.F);  // topology untouched
 }
 
+// A coarse cage shrink-wrapped for long (the steps shrink geometrically: more sweeps of the
+// plain shrink-wrap barely change it): 2 sweeps that also slide (generator 6's last
+// shrink-wrap) shrink it more than 64 more plain sweeps do, each slide having an inward
+// component along the volume's gradient, and keep every promise and the clearance.
+TEST(TightenCage, SlidesShrinkACageThePlainShrinkWrapLeftAlone) {
+  const VoxelCase s = voxelCage("camel.obj", 24);
+  std::vector<Vec3> V = s.V;
+  std::vector<std::array<int32_t, 3>> F = s.F;
+  SimplifyStats simplified;
+  ASSERT_EQ(simplifyCage(s.bvh, s.reps, s.tol, 300, V, F, simplified, Progress()), Status::Ok);
+  TightenOptions options;
+  options.clearance = 0.002 * s.bvh.bounds().diagonal();
+  options.sweeps = 64;
+  options.towardNearest = true;
+  TightenStats stats;
+  ASSERT_EQ(tightenCage(s.bvh, s.reps, s.tol, options, V, F, stats, Progress()), Status::Ok);
+  const std::vector<Vec3> wrapped = V;
+  const std::vector<std::array<int32_t, 3>> topology = F;
+  std::vector<Vec3> plain = wrapped;
+  ASSERT_EQ(tightenCage(s.bvh, s.reps, s.tol, options, plain, F, stats, Progress()), Status::Ok);
+  const CageQuality plainQuality = expectValid(s, plain, F);
+  options.slide = 0.3;
+  options.sweeps = 2;
+  ASSERT_EQ(tightenCage(s.bvh, s.reps, s.tol, options, V, F, stats, Progress()), Status::Ok);
+  EXPECT_GT(stats.moves, 0);
+  const CageQuality slid = expectValid(s, V, F);
+  EXPECT_LT(slid.volumeRatio, plainQuality.volumeRatio - 0.01);
+  for (size_t v = 0; v < V.size(); ++v)
+    if (V[v] != wrapped[v]) EXPECT_GE(std::sqrt(s.bvh.squaredDistance(V[v])), options.clearance * (1 - 1e-12)) << v;
+  EXPECT_EQ(F, topology);
+  std::vector<Vec3> again = wrapped;
+  std::vector<std::array<int32_t, 3>> F2 = topology;
+  ASSERT_EQ(tightenCage(s.bvh, s.reps, s.tol, options, again, F2, stats, Progress()), Status::Ok);
+  EXPECT_EQ(again, V);  // deterministic
+}
+
 }  // namespace
 }  // namespace cagedeform

@@ -2,7 +2,7 @@
 // settings and generator version must rebuild it bit for bit, so every old version's output
 // for fixed inputs is pinned by a hash of its bytes (FNV-1a 64 over the vertex doubles, then
 // the triangle indices). The hashes were taken from the build that introduced each version
-// (versions 1-4: before generator 5 was added; 5: when it was added); a change here means old links rebuild another
+// (versions 1-4: before generator 5 was added; 5 and 6: when each was added); a change here means old links rebuild another
 // cage. The current version is pinned too, so that changing it means adding a version.
 #include <gtest/gtest.h>
 
@@ -76,7 +76,11 @@ INSTANTIATE_TEST_SUITE_P(Pinned, GeneratorVersion,
                                            Pinned{"cow.obj", 4, 0.5, 1000, 0xc9f124101d5b217full},
                                            Pinned{"spot.obj", 5, 0.5, 300, 0x02a7687db49623deull},
                                            Pinned{"spot.obj", 5, 0.5, 0, 0x96cadbca0b3961b5ull},
-                                           Pinned{"spot.obj", 5, 0.5, 300, 0x0ef6573bd33089feull, 1}),
+                                           Pinned{"spot.obj", 5, 0.5, 300, 0x0ef6573bd33089feull, 1},
+                                           Pinned{"spot.obj", 6, 0.5, 300, 0x3d5115bf76f2b7e1ull},
+                                           Pinned{"spot.obj", 6, 0.5, 0, 0x6e11de72353a2501ull},
+                                           Pinned{"spot.obj", 6, 0.5, 300, 0xbc92039c6ba0216dull, 1},
+                                           Pinned{"cow.obj", 6, 0.5, 1000, 0x3f1ae23f97a97a28ull}),
                          pinnedName);
 
 }  // namespace

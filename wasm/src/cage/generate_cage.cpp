@@ -55,13 +55,18 @@ struct GeneratorConstants {
   // Rounds of edge flips that shrink the coarse cage, each followed by another shrink-wrap
   // (flip_cage.h); 0: none. Not with a symmetry axis (a flip has no mirrored partner yet).
   int flipRounds;
+  // > 0: the last shrink-wrap also slides vertices that cannot move inward (TightenOptions::
+  // slide, this fraction of their mean edge), in `slideSweeps` sweeps; 0: it does not.
+  double slide;
+  int slideSweeps;
 };
 constexpr GeneratorConstants kGenerators[] = {
-    {3, 0, 0.1, 4, 2, false, 0.0, false, false, 0},          // version 1
-    {30, 15000, 0.02, 8, 4, false, 0.0, false, false, 0},    // version 2
-    {30, 15000, 0.02, 8, 4, true, 0.5, false, false, 0},     // version 3
-    {20, 10000, 0.02, 4, 4, true, 0.4, false, false, 0},     // version 4
-    {20, 10000, 0.02, 4, 4, true, 0.4, true, true, 1},       // version 5
+    {3, 0, 0.1, 4, 2, false, 0.0, false, false, 0, 0.0, 0},        // version 1
+    {30, 15000, 0.02, 8, 4, false, 0.0, false, false, 0, 0.0, 0},  // version 2
+    {30, 15000, 0.02, 8, 4, true, 0.5, false, false, 0, 0.0, 0},   // version 3
+    {20, 10000, 0.02, 4, 4, true, 0.4, false, false, 0, 0.0, 0},   // version 4
+    {20, 10000, 0.02, 4, 4, true, 0.4, true, true, 1, 0.0, 0},     // version 5
+    {12, 10000, 0.02, 4, 4, true, 0.4, true, true, 1, 0.3, 2},     // version 6
 };
 static_assert(sizeof(kGenerators) / sizeof(kGenerators[0]) == kCageGeneratorVersion - kCageGeneratorMinVersion + 1,
               "one set of constants per generator version");
@@ -247,17 +252,25 @@ Status simplifyAndTighten(const TriangleBvh& meshBvh, const std::vector<Vec3>& r
   options.sweeps = gen.tightenSweeps;
   options.halvings = gen.tightenHalvings;
   options.towardNearest = gen.towardNearest;
+  // The last shrink-wrap slides too (generator 6 on): after the flips, or appended without them.
+  TightenOptions sliding = options;
+  sliding.slide = gen.slide;
+  sliding.sweeps = gen.slideSweeps;
   TightenStats tighten;
   const int rounds = mirror.active() ? 0 : gen.flipRounds;
-  const double share = 0.3 / (rounds + 1);
+  const bool appendSlide = rounds == 0 && gen.slide > 0.0;
+  const double share = 0.3 / (rounds + 1 + appendSlide);
   status = tightenCage(meshBvh, representatives, tolerance, options, P, F, tighten, progress.part(0.7, 0.7 + share), &mirror);
   for (int round = 0; round < rounds && status == Status::Ok; ++round) {
     const double from = 0.7 + share * (round + 1);
     FlipStats flips;
     status = flipToShrink(meshBvh, representatives, tolerance, kFlipMinQuality, 4, P, F, flips, progress.part(from, from + 0.5 * share));
+    const TightenOptions& last = round + 1 == rounds && gen.slide > 0.0 ? sliding : options;
     if (status == Status::Ok)
-      status = tightenCage(meshBvh, representatives, tolerance, options, P, F, tighten, progress.part(from + 0.5 * share, from + share), &mirror);
+      status = tightenCage(meshBvh, representatives, tolerance, last, P, F, tighten, progress.part(from + 0.5 * share, from + share), &mirror);
   }
+  if (appendSlide && status == Status::Ok)
+    status = tightenCage(meshBvh, representatives, tolerance, sliding, P, F, tighten, progress.part(1.0 - share, 1.0), &mirror);
   return status;
 }
 

@@ -3,9 +3,9 @@
 //  1. PCA frame (pca_frame.h; the world axes with a symmetry axis), box in that frame
 //     enlarged by 2 % plus 2 empty cell layers;
 //  2. cubic voxel grid with n = sqrt(#V * sparseness / 6) cells across the longest side, or,
-//     for a target face count, the finest n whose voxel surface has at most 20x the target
-//     (at most 10,000 triangles; generator version 4): fine enough to follow the mesh and keep
-//     limbs apart;
+//     for a target face count, the finest n whose voxel surface has at most 12x the target
+//     (at most 10,000 triangles; generator version 6; 20x in versions 4-5): fine enough to
+//     follow the mesh and keep limbs apart;
 //  3. feature cells by exact triangle/box overlap (voxelize.h);
 //  4. outer cells by flood fill, enclosed cells made solid (flood_fill.h); pinching edge or
 //     corner contacts filled (manifold_voxels.h); solid pieces joined (bridge_components.h);
@@ -16,7 +16,8 @@
 //     or another cage triangle and every mesh vertex is inside (enclose_cage.h);
 //  7. with a target, edge collapses down to it that keep all of that (simplify_cage.h), then
 //     a shrink-wrap toward the mesh under the same checks (tighten_cage.h), from generator 5
-//     shrinking edge flips (flip_cage.h) and another shrink-wrap.
+//     shrinking edge flips (flip_cage.h) and another shrink-wrap, from generator 6 one that
+//     also slides vertices along the mesh.
 // Deterministic: the same input gives a byte-identical cage. Timings use a steady clock and
 // never influence the result.
 #pragma once
@@ -45,7 +46,12 @@ namespace cagedeform {
 //      shrink-wrap (not with a symmetry axis); the touch tolerance covers the rounding of
 //      meshes far from the origin; the symmetry option (CageParams::symmetryAxis) exists from
 //      this version on.
-constexpr int kCageGeneratorVersion = 5;  // the current one, the default
+//   6: as 5 from a voxel surface of 12x the target faces (at most 10,000), and the last
+//      shrink-wrap (after the flips, or after the first one with a symmetry axis) also slides
+//      vertices that cannot move inward nearly along their tangent plane (tighten_cage.h) in 2
+//      sweeps: tighter at every size (the slides), and faster up to 800 faces (the smaller
+//      fine surface); see docs/cage-generator.md.
+constexpr int kCageGeneratorVersion = 6;  // the current one, the default
 constexpr int kCageGeneratorMinVersion = 1;
 
 struct CageParams {

@@ -27,11 +27,13 @@ bool moveWithPartner(CageEditor& editor, int32_t v, const Vec3& x, const MirrorP
   return false;
 }
 
-// Tries p - step * away / |away|, halving the step up to `halvings` times. @return accepted
+// Tries p - step * away / |away|, halving the step up to `halvings` times; with `clearance` >
+// 0, only where the new position keeps that distance from the mesh. @return accepted
 bool tryMove(CageEditor& editor, int32_t v, const Vec3& p, const Vec3& away, double len, double step, int halvings,
-             const MirrorPairs* mirror) {
+             const MirrorPairs* mirror, const TriangleBvh* mesh = nullptr, double clearance = 0.0) {
   for (int attempt = 0; attempt <= halvings; ++attempt, step *= 0.5) {
     const Vec3 x = p - (step / len) * away;
+    if (mesh && mesh->squaredDistance(x) < clearance * clearance) continue;
     if (moveWithPartner(editor, v, x, mirror)) return true;
   }
   return false;
@@ -49,6 +51,38 @@ Aabb starBounds(const CageEditor& editor, int32_t v) {
   for (int32_t f : editor.star(v))
     for (const Vec3& q : editor.corners(f).p) box.extend(q);
   return box;
+}
+
+// Mean length of the edges of v's triangles (each counted once per triangle).
+double meanStarEdge(const CageEditor& editor, int32_t v) {
+  double edges = 0.0;
+  for (int32_t f : editor.star(v)) {
+    const Triangle3 t = editor.corners(f);
+    for (int k = 0; k < 3; ++k) edges += (t.p[k] - t.p[(k + 1) % 3]).norm();
+  }
+  return edges / (3.0 * static_cast<double>(editor.star(v).size()));
+}
+
+// The slide of TightenOptions::slide from p, whose area-weighted normal is `normal` (length
+// len): kSlideDirections steps tilted kSlideTilt from -normal, in a fixed order. Extends
+// `region` by every position tried. @return accepted
+bool trySlide(CageEditor& editor, const TriangleBvh& mesh, int32_t v, const Vec3& p, const Vec3& normal, double len,
+              const TightenOptions& options, const MirrorPairs* mirror, Aabb& region) {
+  const double step = options.slide * meanStarEdge(editor, v);
+  const Vec3 n = normal / len;
+  const Vec3 t1 = (std::abs(n.x()) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)).cross(n).normalized();
+  const Vec3 t2 = n.cross(t1);
+  for (int k = 0; k < kSlideDirections; ++k) {
+    const double phi = 2.0 * M_PI * k / kSlideDirections;
+    const Vec3 tangent = std::cos(phi) * t1 + std::sin(phi) * t2;
+    // x = p - step * away: mostly along `tangent`, a little along -n.
+    const Vec3 away = alongPlane(std::cos(kSlideTilt) * n - std::sin(kSlideTilt) * tangent, v, mirror);
+    const double awayLen = away.norm();
+    if (!(awayLen > 0.0)) continue;
+    region.extend(p - (step / awayLen) * away);
+    if (tryMove(editor, v, p, away, awayLen, step, 1, mirror, &mesh, options.clearance)) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -115,6 +149,7 @@ Status tightenCage(const TriangleBvh& mesh, const std::vector<Vec3>& representat
         if (len > 0.0) {
           accepted = tryMove(editor, v, p, normal, len, 0.8 * room, options.halvings, mirror);
           region.extend(p - ((0.8 * room) / len) * normal);
+          if (!accepted && options.slide > 0.0) accepted = trySlide(editor, mesh, v, p, normal, len, options, mirror, region);
         }
       }
       if (accepted) {
