@@ -233,7 +233,7 @@ TEST(TightenCage, SlidesShrinkACageThePlainShrinkWrapLeftAlone) {
   std::vector<Vec3> plain = wrapped;
   ASSERT_EQ(tightenCage(s.bvh, s.reps, s.tol, options, plain, F, stats, Progress()), Status::Ok);
   const CageQuality plainQuality = expectValid(s, plain, F);
-  options.slide = 0.3;
+  options.slide = 0.2;
   options.sweeps = 2;
   ASSERT_EQ(tightenCage(s.bvh, s.reps, s.tol, options, V, F, stats, Progress()), Status::Ok);
   EXPECT_GT(stats.moves, 0);

@@ -77,10 +77,10 @@ INSTANTIATE_TEST_SUITE_P(Pinned, GeneratorVersion,
                                            Pinned{"spot.obj", 5, 0.5, 300, 0x02a7687db49623deull},
                                            Pinned{"spot.obj", 5, 0.5, 0, 0x96cadbca0b3961b5ull},
                                            Pinned{"spot.obj", 5, 0.5, 300, 0x0ef6573bd33089feull, 1},
-                                           Pinned{"spot.obj", 6, 0.5, 300, 0x3d5115bf76f2b7e1ull},
-                                           Pinned{"spot.obj", 6, 0.5, 0, 0x6e11de72353a2501ull},
-                                           Pinned{"spot.obj", 6, 0.5, 300, 0xbc92039c6ba0216dull, 1},
-                                           Pinned{"cow.obj", 6, 0.5, 1000, 0x3f1ae23f97a97a28ull}),
+                                           Pinned{"spot.obj", 6, 0.5, 300, 0x673afd07a007709full},
+                                           Pinned{"spot.obj", 6, 0.5, 0, 0xaabb5e97b55e7e40ull},
+                                           Pinned{"spot.obj", 6, 0.5, 300, 0x47bc5df33c2bdbebull, 1},
+                                           Pinned{"cow.obj", 6, 0.5, 1000, 0x9a25436304796b1cull}),
                          pinnedName);
 
 }  // namespace

@@ -66,7 +66,7 @@ constexpr GeneratorConstants kGenerators[] = {
     {30, 15000, 0.02, 8, 4, true, 0.5, false, false, 0, 0.0, 0},   // version 3
     {20, 10000, 0.02, 4, 4, true, 0.4, false, false, 0, 0.0, 0},   // version 4
     {20, 10000, 0.02, 4, 4, true, 0.4, true, true, 1, 0.0, 0},     // version 5
-    {12, 10000, 0.02, 4, 4, true, 0.4, true, true, 1, 0.3, 2},     // version 6
+    {12, 10000, 0.02, 4, 4, true, 0.4, true, true, 1, 0.2, 2},     // version 6
 };
 static_assert(sizeof(kGenerators) / sizeof(kGenerators[0]) == kCageGeneratorVersion - kCageGeneratorMinVersion + 1,
               "one set of constants per generator version");
