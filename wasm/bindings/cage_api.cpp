@@ -185,15 +185,18 @@ EMSCRIPTEN_KEEPALIVE const char* cd_cage_quality_field_name(int i) {
 }
 
 // Writes cd_cage_quality_field_count() doubles (booleans as 0/1), named by cd_cage_quality_field_name.
+// `parts`: 1 the cage side, 2 the mesh side, 3 both (CageQualityPart); `generated` != 0: the
+// cage is the generator's for this mesh (CageCheckOptions::generatedForMesh).
 EMSCRIPTEN_KEEPALIVE int cd_evaluate_cage(const double* meshV, int nV, const int32_t* meshF, int nF,
                                           const double* cageV, int nCV, const int32_t* cageF, int nCF,
-                                          double* out) {
+                                          int parts, int generated, double* out) {
   if (!out || (!meshV && nV > 0) || (!meshF && nF > 0) || (!cageV && nCV > 0) || (!cageF && nCF > 0) || nV < 0 ||
       nF < 0 || nCV < 0 || nCF < 0)
     return static_cast<int>(cagedeform::Status::InvalidArgument);
   cagedeform::CageQuality q;
   const cagedeform::Status status =
-      cagedeform::evaluateCage(cagedeform::TriangleMesh::copyOf(meshV, nV, meshF, nF), cagedeform::TriangleMesh::copyOf(cageV, nCV, cageF, nCF), q);
+      cagedeform::evaluateCage(cagedeform::TriangleMesh::copyOf(meshV, nV, meshF, nF),
+                               cagedeform::TriangleMesh::copyOf(cageV, nCV, cageF, nCF), q, {parts, generated != 0});
   if (status != cagedeform::Status::Ok) return static_cast<int>(status);
   for (int i = 0; i < kQualityCount; ++i) out[i] = kQualityFields[i].read(q);
   return 0;

@@ -15,6 +15,7 @@ import type { StatusLine } from './status_line';
 import type { Task } from './task_runner';
 import { sampleById, type Sample } from './samples';
 import { lookFor, type MeshLook } from './mesh_look';
+import { generatorProof } from './cage_check';
 
 export class DocumentLoader {
   constructor(
@@ -116,7 +117,8 @@ export class DocumentLoader {
     );
     task.check();
     this.status.done(`cage generated: ${result.triangles.length / 3} faces`, performance.now() - start);
-    return { name: 'generated cage', positions: result.positions, triangles: result.triangles, source: 'generated', settings, timings: result.timings };
+    const generatedFor = generatorProof(mesh, result.positions, result.triangles);
+    return { name: 'generated cage', positions: result.positions, triangles: result.triangles, source: 'generated', settings, timings: result.timings, generatedFor };
   }
 
   /** The mesh's look (mesh_look.ts); what it cannot show is named in one warning. */

@@ -45,6 +45,14 @@ export interface CageEditOrigin {
   keptVertices: Int32Array;
 }
 
+/** What a generated cage carries to prove which mesh it was made for (cage_check.ts generatedForMesh). */
+export interface GeneratorProof {
+  mesh: ParsedMesh;
+  /** Copies of the generator's output, so a cage changed since is not taken for it. */
+  positions: Float64Array;
+  triangles: Int32Array;
+}
+
 export interface CageDocument {
   name: string;
   positions: Float64Array;
@@ -60,6 +68,8 @@ export interface CageDocument {
   timings?: Record<string, number>;
   /** Set for an edited cage (source 'edited'). */
   edit?: CageEditOrigin;
+  /** Set for a cage generated here: the mesh it was made for (the check then skips what the generator guarantees: cage_check.ts). */
+  generatedFor?: GeneratorProof;
 }
 
 /** Camera placement as links and sessions record it. */

@@ -18,6 +18,7 @@ import type { CageDocument, MeshDocument } from './documents';
 import type { StatusLine } from './status_line';
 import type { Task } from './task_runner';
 import type { CageCheckCache } from './cage_check_cache';
+import { checkCage } from './cage_check';
 
 /** Coordinates above this many bytes are refused before binding: the weights (MVC) or φ and ψ
  *  (Green), all in the store chosen for the mesh (weight_store.ts, coordinateBytes). */
@@ -87,20 +88,11 @@ export async function bindScene(
   const pointCount = mesh.positions.length / 3;
   const cageCount = cage.positions.length / 3;
   const { store, bytes } = coordinateFootprint(kind, pointCount, cageCount, cage.triangles.length / 3, weightStore);
-  // The cage check runs beside the binding, in one worker (bindChunks gives that worker no
-  // chunks until it is done); binding the same mesh and cage again reuses its report.
+  // The cage check runs beside the binding, its two halves in two workers (bindChunks gives a
+  // worker no chunks until its half is done); binding the same mesh and cage again reuses its report.
   let known = checks.find(mesh, cage);
   let checkedAt = 0;
-  const quality = known
-    ? null
-    : pool
-        .request('evaluateCage', {
-          meshPositions: mesh.positions.slice(),
-          meshTriangles: mesh.triangles.slice(),
-          cagePositions: cage.positions.slice(),
-          cageTriangles: cage.triangles.slice(),
-        })
-        .then((report) => ((checkedAt = performance.now()), report));
+  const quality = known ? null : checkCage(pool, mesh, cage).then((report) => ((checkedAt = performance.now()), report));
   quality?.catch(() => undefined); // awaited below; a bind failure must not leave it unhandled
   // Checking the cage against a large mesh takes about as much worker memory as the weights
   // take here (0.5 GB each for a million vertices): then it runs first, and its worker is

@@ -225,14 +225,41 @@ export function cageMirrorPairedFraction(
   });
 }
 
-/** Topology, enclosure, intersections and tightness of any cage for a mesh. */
+/**
+ * The halves of the cage check (wasm/src/cage/cage_quality.h CageQualityPart), measured apart
+ * (on two workers) and merged by mergeCageQuality into what 'all' gives, bit for bit:
+ * 'cage' builds the mesh's tree (intersections, mean distance, cage → mesh distance, volume),
+ * 'mesh' needs only the cage's (inside fraction, mesh → cage distance).
+ */
+export type CageQualityPart = 'cage' | 'mesh' | 'all';
+const QUALITY_PARTS: Record<CageQualityPart, number> = { cage: 1, mesh: 2, all: 3 };
+
+export interface CageCheckOptions {
+  /** Which half of the report; default 'all'. */
+  part?: CageQualityPart;
+  /**
+   * The cage is generateCage's output for this very mesh (its bytes unchanged): its enclosure
+   * and the absence of intersections are the generator's guarantees, reported (inside fraction
+   * 1, no intersections) without measuring them again. Topology and tightness are measured.
+   */
+  generatedForMesh?: boolean;
+}
+
+/** The whole report from its two halves: the cage side's figures, the mesh side's inside fraction, the larger directed distance. */
+export function mergeCageQuality(cageSide: CageQuality, meshSide: CageQuality): CageQuality {
+  return { ...cageSide, insideFraction: meshSide.insideFraction, hausdorff: Math.max(cageSide.hausdorff, meshSide.hausdorff) };
+}
+
+/** Topology, enclosure, intersections and tightness of any cage for a mesh (or one half of that: CageCheckOptions). */
 export function evaluateCage(
   core: CoreModule,
   meshPositions: Float64Array,
   meshTriangles: Int32Array,
   cagePositions: Float64Array,
   cageTriangles: Int32Array,
+  options: CageCheckOptions = {},
 ): CageQuality {
+  const parts = QUALITY_PARTS[options.part ?? 'all'];
   return withHeap(core, (heap) => {
     const names = abiNames(core, 'cage_quality_field');
     const out = heap.alloc(names.length * 8);
@@ -240,7 +267,7 @@ export function evaluateCage(
       core._cd_evaluate_cage(
         heap.copyIn(meshPositions), meshPositions.length / 3, heap.copyIn(meshTriangles), meshTriangles.length / 3,
         heap.copyIn(cagePositions), cagePositions.length / 3, heap.copyIn(cageTriangles), cageTriangles.length / 3,
-        out,
+        parts, options.generatedForMesh ? 1 : 0, out,
       ),
       'evaluating a cage',
     );

@@ -48,7 +48,7 @@ export async function handleRequest(
         return true;
       });
     case 'evaluateCage':
-      return evaluateCage(core, request.meshPositions, request.meshTriangles, request.cagePositions, request.cageTriangles);
+      return evaluateCage(core, request.meshPositions, request.meshTriangles, request.cagePositions, request.cageTriangles, request.options);
     case 'prepareCage':
       return prepareCage(core, request.name, request.positions, request.triangles);
     case 'cageContacts':

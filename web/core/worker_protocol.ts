@@ -2,7 +2,7 @@
 // Requests carry `type` and `id`; every reply names the same id. Large arrays are
 // transferred, never copied.
 import type { ParsedMesh } from './mesh_types';
-import type { CageQuality, CageSettings, GeneratedCageResult } from './cage';
+import type { CageCheckOptions, CageQuality, CageSettings, GeneratedCageResult } from './cage';
 import type { PreparedCage } from './cage_checks';
 import type { WeightStore } from './weight_store';
 import type { CageContactReport } from './cage_edit/cage_contacts';
@@ -49,6 +49,8 @@ export type CoreRequest =
       meshTriangles: Int32Array;
       cagePositions: Float64Array;
       cageTriangles: Int32Array;
+      /** Which half, and whether the generator's guarantees hold (cage.ts CageCheckOptions); absent: the whole check. */
+      options?: CageCheckOptions;
     }
   /**
    * The live check of a cage being edited (cage_edit/cage_contacts.ts): the worker keeps the mesh

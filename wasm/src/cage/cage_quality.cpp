@@ -58,8 +58,20 @@ Status validateMesh(const TriangleMesh& mesh) {
   return Status::Ok;
 }
 
-Status evaluateCage(const TriangleMesh& inputMesh, const TriangleMesh& inputCage, CageQuality& quality) {
-  quality = CageQuality();
+namespace {
+
+// What both halves of the report start from: the cage in the mesh's unit frame, its topology
+// and tree, the mesh's positions in that frame.
+struct Rating {
+  TriangleMesh cage;
+  TopologyReport topo;
+  std::vector<Vec3> meshV, cageV;
+  std::vector<Triangle3> cageT;
+  TriangleBvh cageBvh;
+  double tol = 0.0, diagonal = 0.0;
+};
+
+Status prepareRating(const TriangleMesh& inputMesh, const TriangleMesh& inputCage, Rating& r) {
   Status status = validateMesh(inputMesh);
   if (status != Status::Ok) return status;
   status = validateMesh(inputCage);
@@ -70,72 +82,98 @@ Status evaluateCage(const TriangleMesh& inputMesh, const TriangleMesh& inputCage
   CoordinateFrame unit;
   status = boundingFrame(inputMesh, unit);
   if (status != Status::Ok) return status;
-  // The mesh itself is not copied: only its positions are (meshV below), as a large mesh's
-  // arrays would otherwise be held twice more.
-  TriangleMesh cage;
-  if (!toFrame(inputCage, unit, cage)) {
+  // The mesh itself is not copied: only its positions are (meshV), as a large mesh's arrays
+  // would otherwise be held twice more.
+  if (!toFrame(inputCage, unit, r.cage)) {
     unit = CoordinateFrame();
-    toFrame(inputCage, unit, cage);
+    toFrame(inputCage, unit, r.cage);
   }
+  r.topo = analyzeTopology(r.cage.vertices.data(), r.cage.vertexCount(), r.cage.triangles.data(), r.cage.triangleCount());
+  r.meshV = positionsInFrame(inputMesh, unit);
+  r.cageV = positions(r.cage);
+  r.cageT = corners(r.cage, r.cageV);
+  r.cageBvh.build(r.cageT);
+  Aabb box;
+  for (const Vec3& p : r.meshV) box.extend(p);
+  r.diagonal = box.diagonal();
+  r.tol = 1e-9 * r.diagonal;  // touchTolerance of the mesh in the unit frame
+  return Status::Ok;
+}
 
-  const TopologyReport topo =
-      analyzeTopology(cage.vertices.data(), cage.vertexCount(), cage.triangles.data(), cage.triangleCount());
-  quality.closed = topo.closed();
-  quality.manifold = topo.manifold();
-  quality.outward = topo.outward();
-
-  const std::vector<Vec3> meshV = positionsInFrame(inputMesh, unit), cageV = positions(cage);
-  const std::vector<Triangle3> cageT = corners(cage, cageV);
-  TriangleBvh meshBvh, cageBvh;
+// Intersections, mean distance, cage -> mesh distance, volume ratio: through the mesh's tree.
+void rateCageSide(const TriangleMesh& inputMesh, const Rating& r, bool generated, CageQuality& quality) {
+  const TriangleMesh& cage = r.cage;
+  TriangleBvh meshBvh;
   // The mesh's triangles live only in its tree (for a 2M-triangle mesh a second copy is 144 MB);
   // the sums and maxima below read them in the tree's order.
-  meshBvh.build(meshV, inputMesh.triangles);
-  const std::vector<Triangle3>& meshT = meshBvh.triangles();
-  cageBvh.build(cageT);
-  Aabb box;
-  for (const Vec3& p : meshV) box.extend(p);
-  const double tol = 1e-9 * box.diagonal();  // touchTolerance of the mesh in the unit frame
-
-  for (const Triangle3& t : cageT) quality.intersections += countMeshHits(meshBvh, t, tol);
-  for (int a = 0; a < cage.triangleCount(); ++a) {
-    const Aabb box = triangleBounds(cageT[a]).inflated(tol);
-    cageBvh.traverse([&](const Aabb& node) { return node.overlaps(box); },
-                     [&](int32_t b, const Triangle3& tb) {
-                       if (b > a && triangleBounds(tb).overlaps(box) &&
-                           meshTrianglesIntersect(&cage.triangles[3 * a], cageT[a], &cage.triangles[3 * b], tb, tol))
-                         ++quality.selfIntersections;
-                       return true;
-                     });
+  meshBvh.build(r.meshV, inputMesh.triangles);
+  if (!generated) {
+    for (const Triangle3& t : r.cageT) quality.intersections += countMeshHits(meshBvh, t, r.tol);
+    for (int a = 0; a < cage.triangleCount(); ++a) {
+      const Aabb box = triangleBounds(r.cageT[a]).inflated(r.tol);
+      r.cageBvh.traverse([&](const Aabb& node) { return node.overlaps(box); },
+                         [&](int32_t b, const Triangle3& tb) {
+                           if (b > a && triangleBounds(tb).overlaps(box) &&
+                               meshTrianglesIntersect(&cage.triangles[3 * a], r.cageT[a], &cage.triangles[3 * b], tb, r.tol))
+                             ++quality.selfIntersections;
+                           return true;
+                         });
+    }
   }
-
-  // A ray's signed crossing count is the winding number of any closed, oriented 2-cycle.
-  const bool cycle = topo.closed() && topo.nonManifoldEdges == 0 && topo.consistentlyOriented() &&
-                     topo.degenerateTriangles == 0;
-  std::vector<std::array<int32_t, 3>> cageF(cage.triangleCount());
-  for (int f = 0; f < cage.triangleCount(); ++f)
-    cageF[f] = {cage.triangles[3 * f], cage.triangles[3 * f + 1], cage.triangles[3 * f + 2]};
-  int inside = 0;
-  for (const Vec3& q : meshV) {
-    int winding = 0;
-    const double w = cycle && windingNumberByRay(cageBvh, q, winding) ? winding : windingNumberDirect(cageV, cageF, q);
-    inside += w >= 0.5;
-  }
-  quality.insideFraction = static_cast<double>(inside) / inputMesh.vertexCount();
-
   double sum = 0.0;
-  for (const Vec3& p : cageV) sum += std::sqrt(meshBvh.squaredDistance(p));
-  const double diagonal = box.diagonal();
-  if (diagonal > 0.0) {
-    quality.meanDistance = sum / cage.vertexCount() / diagonal;
-    const double tolerance = kHausdorffTolerance * diagonal;
-    // Mesh -> cage per mesh vertex (each measured once against the small cage tree), the
-    // triangles in the mesh tree's order as before.
-    quality.hausdorff = std::max(directedSurfaceDistance(meshV, inputMesh.triangles, meshBvh.ids(), cageBvh, tolerance),
-                                 directedSurfaceDistance(cageT, meshBvh, tolerance)) /
-                        diagonal;
+  for (const Vec3& p : r.cageV) sum += std::sqrt(meshBvh.squaredDistance(p));
+  if (r.diagonal > 0.0) {
+    quality.meanDistance = sum / cage.vertexCount() / r.diagonal;
+    quality.hausdorff = directedSurfaceDistance(r.cageT, meshBvh, kHausdorffTolerance * r.diagonal) / r.diagonal;
   }
-  const double meshVolume = std::abs(enclosedVolume(meshT));
-  quality.volumeRatio = meshVolume > 0.0 ? enclosedVolume(cageT) / meshVolume : 0.0;
+  const double meshVolume = std::abs(enclosedVolume(meshBvh.triangles()));
+  quality.volumeRatio = meshVolume > 0.0 ? enclosedVolume(r.cageT) / meshVolume : 0.0;
+}
+
+// Inside fraction and mesh -> cage distance: through the cage's tree only.
+void rateMeshSide(const TriangleMesh& inputMesh, const Rating& r, bool generated, CageQuality& quality) {
+  if (generated) {
+    quality.insideFraction = 1.0;
+  } else {
+    // A ray's signed crossing count is the winding number of any closed, oriented 2-cycle.
+    const TopologyReport& topo = r.topo;
+    const bool cycle = topo.closed() && topo.nonManifoldEdges == 0 && topo.consistentlyOriented() &&
+                       topo.degenerateTriangles == 0;
+    std::vector<std::array<int32_t, 3>> cageF(r.cage.triangleCount());
+    for (int f = 0; f < r.cage.triangleCount(); ++f)
+      cageF[f] = {r.cage.triangles[3 * f], r.cage.triangles[3 * f + 1], r.cage.triangles[3 * f + 2]};
+    int inside = 0;
+    for (const Vec3& q : r.meshV) {
+      int winding = 0;
+      const double w = cycle && windingNumberByRay(r.cageBvh, q, winding) ? winding : windingNumberDirect(r.cageV, cageF, q);
+      inside += w >= 0.5;
+    }
+    quality.insideFraction = static_cast<double>(inside) / inputMesh.vertexCount();
+  }
+  // Per mesh vertex, each measured once against the small cage tree, the triangles in input order.
+  if (r.diagonal > 0.0)
+    quality.hausdorff =
+        directedSurfaceDistance(r.meshV, inputMesh.triangles, {}, r.cageBvh, kHausdorffTolerance * r.diagonal) / r.diagonal;
+}
+
+}  // namespace
+
+Status evaluateCage(const TriangleMesh& inputMesh, const TriangleMesh& inputCage, CageQuality& quality,
+                    const CageCheckOptions& options) {
+  quality = CageQuality();
+  if (options.parts < 1 || options.parts > kCageQualityAll) return Status::InvalidArgument;
+  Rating r;
+  const Status status = prepareRating(inputMesh, inputCage, r);
+  if (status != Status::Ok) return status;
+  quality.closed = r.topo.closed();
+  quality.manifold = r.topo.manifold();
+  quality.outward = r.topo.outward();
+  CageQuality cageSide = quality, meshSide = quality;
+  if (options.parts & kCageQualityCageSide) rateCageSide(inputMesh, r, options.generatedForMesh, cageSide);
+  if (options.parts & kCageQualityMeshSide) rateMeshSide(inputMesh, r, options.generatedForMesh, meshSide);
+  quality = cageSide;
+  quality.insideFraction = meshSide.insideFraction;
+  quality.hausdorff = std::max(cageSide.hausdorff, meshSide.hausdorff);
   return Status::Ok;
 }
 

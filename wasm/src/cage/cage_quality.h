@@ -34,15 +34,34 @@ double touchTolerance(const TriangleMesh& mesh);
 // @return Ok, InvalidArgument (bad sizes or indices), NonFiniteInput or EmptyMesh
 Status validateMesh(const TriangleMesh& mesh);
 
+// The two halves of the report, which can be measured apart (e.g. on two threads) and merged
+// (web/core/cage.ts mergeCageQuality: the cage side's figures, the mesh side's inside fraction,
+// the larger `hausdorff`): each figure is then what one evaluation of both gives, bit for bit.
+//   kCageQualityCageSide: topology, cage/mesh and cage/cage intersections, mean distance, the
+//     cage -> mesh distance (as `hausdorff`), volume ratio: these build the mesh's BVH;
+//   kCageQualityMeshSide: topology, inside fraction, the mesh -> cage distance (as `hausdorff`):
+//     these need only the cage's BVH and the mesh's positions.
+enum CageQualityPart : int { kCageQualityCageSide = 1, kCageQualityMeshSide = 2, kCageQualityAll = 3 };
+
+struct CageCheckOptions {
+  int parts = kCageQualityAll;  // a CageQualityPart or both; the other half's figures stay at their defaults
+  // The cage is generateCage's output for this very mesh, which guarantees (generate_cage.h) that
+  // it encloses every mesh vertex and touches neither the mesh nor itself: insideFraction is
+  // then 1 and both intersection counts 0 without measuring them (the ray casts and the
+  // triangle pair tests). Topology and tightness are measured as always.
+  bool generatedForMesh = false;
+};
+
 // Winding numbers by ray crossings through a BVH when the cage is closed and consistently
 // oriented, by summing solid angles otherwise; intersections through a BVH of the mesh.
 // @param[in]  mesh     the enclosed mesh
 // @param[in]  cage     the cage to rate
-// @param[out] quality  the figures above
+// @param[out] quality  the figures above (those of options.parts)
 // Both are rated after translating by the mesh's bounding-box centre and scaling by 1 / its
 // diagonal, so the figures do not depend on the magnitude of the coordinates.
-// @return Ok, the validation status of mesh or cage, or NonFiniteInput when the mesh's
-//         bounding box does not fit in a double
-Status evaluateCage(const TriangleMesh& mesh, const TriangleMesh& cage, CageQuality& quality);
+// @return Ok, the validation status of mesh or cage, NonFiniteInput when the mesh's bounding
+//         box does not fit in a double, or InvalidArgument for parts outside kCageQualityAll
+Status evaluateCage(const TriangleMesh& mesh, const TriangleMesh& cage, CageQuality& quality,
+                    const CageCheckOptions& options = {});
 
 }  // namespace cagedeform

@@ -22,13 +22,16 @@ struct Piece {
   int depth;
 };
 
-// Every point of the piece is within this distance of the target.
-double upperBound(const Piece& t) {
+// Every point of the piece is within this distance of the target. Stops at the first bound
+// within `enough` (no piece below it is split, so its exact value does not matter): the
+// Lipschitz bound alone settles most pieces of a fine mesh, without a distance to a triangle.
+double upperBound(const Piece& t, double enough) {
   double bound = std::numeric_limits<double>::infinity();
   for (int i = 0; i < 3; ++i) {
     const double reach = std::max((t.s[i].p - t.s[(i + 1) % 3].p).norm(), (t.s[i].p - t.s[(i + 2) % 3].p).norm());
     bound = std::min(bound, t.s[i].d + reach);
   }
+  if (bound <= enough) return bound;
   for (int j = 0; j < 3; ++j) {
     double worst = t.s[j].d;
     for (int i = 0; i < 3 && worst < bound; ++i)
@@ -53,7 +56,7 @@ void refine(const Piece& root, const TriangleBvh& to, double tolerance, double& 
   while (!stack.empty()) {
     const Piece t = stack.back();
     stack.pop_back();
-    if (upperBound(t) <= best + tolerance || t.depth >= kMaxDepth) continue;
+    if (upperBound(t, best + tolerance) <= best + tolerance || t.depth >= kMaxDepth) continue;
     Sample m[3];
     for (int k = 0; k < 3; ++k) m[k] = measure(0.5 * (t.s[k].p + t.s[(k + 1) % 3].p), to, best);  // midpoint of edge k -> k+1
     const int depth = t.depth + 1;
