@@ -253,6 +253,30 @@ describe('chunk scheduling', () => {
     pool.dispose();
   });
 
+  it('stops a worker whose request asked for release once it is idle; the next request gets a fresh one', async () => {
+    const made: ReturnType<typeof inProcessEndpoint>[] = [];
+    let terminated = 0;
+    const pool = new CoreWorkerPool(() => {
+      const endpoint = inProcessEndpoint();
+      endpoint.terminate = () => void terminated++;
+      made.push(endpoint);
+      return endpoint;
+    }, 1);
+    const prepare = () => pool.request('prepareCage', { name: 'cage', positions: cage.positions.slice(), triangles: cage.triangles.slice() });
+    await prepare();
+    expect([made.length, terminated]).toEqual([1, 0]); // a small heap is kept
+    const released = pool.request('prepareCage', { name: 'cage', positions: cage.positions.slice(), triangles: cage.triangles.slice() }, { release: true });
+    const queued = prepare(); // behind it on the same worker: the worker is stopped only after both
+    await released;
+    expect(terminated).toBe(0);
+    await queued;
+    expect([made.length, terminated]).toEqual([1, 1]);
+    expect((await prepare()).unusedVertices).toBe(0);
+    expect(made.length).toBe(2);
+    expect(made[1].received.map((r) => r.type)).toEqual(['prepareCage']);
+    pool.dispose();
+  });
+
   it('sends workers their next chunks while the consumer is still busy, up to 4 × workers ahead of it', async () => {
     const endpoints = [inProcessEndpoint(), inProcessEndpoint()];
     const all = [...endpoints];

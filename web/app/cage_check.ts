@@ -22,17 +22,25 @@ export function generatedForMesh(mesh: ParsedMesh, cage: Pick<CageDocument, 'pos
   return !!proof && proof.mesh === mesh && sameValues(proof.positions, cage.positions) && sameValues(proof.triangles, cage.triangles);
 }
 
-/** Checks `cage` against `mesh` in the pool's workers: both halves at once, merged. */
-export async function checkCage(pool: CoreWorkerPool, mesh: ParsedMesh, cage: CageDocument): Promise<CageQualityReport> {
+/**
+ * Checks `cage` against `mesh` in the pool's workers: both halves at once, merged. With
+ * `release`, both workers are stopped once done, so their heaps (a mesh copy each, and the
+ * mesh's tree: 0.1 and 0.4 GB for a million vertices) are not held through what follows.
+ */
+export async function checkCage(pool: CoreWorkerPool, mesh: ParsedMesh, cage: CageDocument, release = false): Promise<CageQualityReport> {
   const generated = generatedForMesh(mesh, cage);
   const half = (part: CageQualityPart) =>
-    pool.request('evaluateCage', {
-      meshPositions: mesh.positions.slice(),
-      meshTriangles: mesh.triangles.slice(),
-      cagePositions: cage.positions.slice(),
-      cageTriangles: cage.triangles.slice(),
-      options: { part, generatedForMesh: generated },
-    });
+    pool.request(
+      'evaluateCage',
+      {
+        meshPositions: mesh.positions.slice(),
+        meshTriangles: mesh.triangles.slice(),
+        cagePositions: cage.positions.slice(),
+        cageTriangles: cage.triangles.slice(),
+        options: { part, generatedForMesh: generated },
+      },
+      { release },
+    );
   const [cageSide, meshSide] = await Promise.all([half('cage'), half('mesh')]);
   return mergeCageQuality(cageSide, meshSide);
 }

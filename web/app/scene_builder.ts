@@ -92,13 +92,14 @@ export async function bindScene(
   // worker no chunks until its half is done); binding the same mesh and cage again reuses its report.
   let known = checks.find(mesh, cage);
   let checkedAt = 0;
-  const quality = known ? null : checkCage(pool, mesh, cage).then((report) => ((checkedAt = performance.now()), report));
+  const checkFirst = bytes > CHECK_FIRST_ABOVE_BYTES;
+  const quality = known ? null : checkCage(pool, mesh, cage, checkFirst).then((report) => ((checkedAt = performance.now()), report));
   quality?.catch(() => undefined); // awaited below; a bind failure must not leave it unhandled
   // Checking the cage against a large mesh takes about as much worker memory as the weights
-  // take here (0.5 GB each for a million vertices): then it runs first, and its worker is
-  // replaced before the weights are allocated (the pool recycles large heaps), so the two
-  // never sit in memory together.
-  if (quality && bytes > CHECK_FIRST_ABOVE_BYTES) {
+  // take here (0.5 GB each for a million vertices): then it runs first, and its workers are
+  // replaced before the weights are allocated (checkCage's release), so the two never sit in
+  // memory together.
+  if (quality && checkFirst) {
     const checkStart = performance.now();
     status.progress(`Checking the cage against ${pointCount.toLocaleString('en')} vertices…`);
     known = await quality;

@@ -27,6 +27,8 @@ interface Pending {
   resolve(value: unknown): void;
   reject(error: Error): void;
   onProgress?: (progress: ProgressInfo) => void;
+  /** Stop the worker once it is idle after this reply (CoreWorkerPool.request). */
+  release?: boolean;
 }
 
 /** Whether `buffer` was transferred away (Node 20 has no ArrayBuffer.prototype.detached). */
@@ -60,6 +62,8 @@ interface Slot {
   pending: Map<number, Pending>;
   /** The worker's wasm heap as its last reply gave it (0 before its first reply). */
   heapBytes: number;
+  /** A request with `release` was answered: the worker is stopped once idle. */
+  releaseWhenIdle?: boolean;
 }
 
 /** A bind block's values: float32, the float16 store's codes, or a chunk of the fixed16 store (weight_store.ts). */
@@ -128,11 +132,15 @@ export class CoreWorkerPool {
     this.slots = new Array(size).fill(null);
   }
 
-  /** Sends one request to a worker (round robin unless `slot` is given). */
+  /**
+   * Sends one request to a worker (round robin unless `slot` is given). With `release`, the
+   * worker is stopped once it has answered and is idle, whatever its heap (the next request
+   * starts a fresh one): for a request whose memory must not be held through what follows.
+   */
   request<T extends RequestType>(
     type: T,
     payload: Payload<T>,
-    options: { onProgress?: (progress: ProgressInfo) => void; slot?: number } = {},
+    options: { onProgress?: (progress: ProgressInfo) => void; slot?: number; release?: boolean } = {},
   ): Promise<ResultOf[T]> {
     const transfer = transferablesOf(payload);
     if (transfer.some(isDetached)) {
@@ -145,7 +153,7 @@ export class CoreWorkerPool {
     const id = this.nextId++;
     const message = { ...payload, type, id } as Extract<CoreRequest, { type: T }>;
     return new Promise<ResultOf[T]>((resolve, reject) => {
-      slot.pending.set(id, { resolve: resolve as (v: unknown) => void, reject, onProgress: options.onProgress });
+      slot.pending.set(id, { resolve: resolve as (v: unknown) => void, reject, onProgress: options.onProgress, release: options.release });
       try {
         slot.worker.postMessage(message, transfer);
       } catch (error) {
@@ -297,6 +305,7 @@ export class CoreWorkerPool {
       return;
     }
     slot.pending.delete(reply.id);
+    if (pending.release) slot.releaseWhenIdle = true;
     if (reply.type === 'result') {
       pending.resolve(reply.value);
       this.recycleIfLarge(index, slot);
@@ -307,6 +316,7 @@ export class CoreWorkerPool {
       const error = new Error(reply.message);
       error.name = reply.name;
       pending.reject(error);
+      this.recycleIfLarge(index, slot);
     }
     for (const listener of [...this.settledListeners]) listener();
   }
@@ -314,10 +324,11 @@ export class CoreWorkerPool {
   /**
    * A wasm heap never shrinks: a worker that grew past RECYCLE_HEAP_BYTES (a cage generated or
    * checked for a million-vertex mesh takes 0.5–0.7 GB) is stopped once idle, and the next
-   * request starts a fresh one, so the memory is not held through the binding that follows.
+   * request starts a fresh one, so the memory is not held through the binding that follows;
+   * so is one that answered a request with `release` (Slot.releaseWhenIdle).
    */
   private recycleIfLarge(index: number, slot: Slot) {
-    if (slot.heapBytes <= RECYCLE_HEAP_BYTES || slot.pending.size > 0 || this.slots[index] !== slot) return;
+    if ((!slot.releaseWhenIdle && slot.heapBytes <= RECYCLE_HEAP_BYTES) || slot.pending.size > 0 || this.slots[index] !== slot) return;
     this.slots[index] = null;
     slot.worker.terminate();
   }
