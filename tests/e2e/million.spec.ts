@@ -9,7 +9,8 @@
 // counts the page's and workers' JavaScript heaps but not wasm memories, so the wasm heaps the
 // page reports are added).
 //
-// Printed as JSON, never asserted: load → deformable seconds, the page's step times, the
+// Printed as JSON, never asserted: load → deformable seconds (from the fetch, and from the
+// file handed to the page), the page's step times, the
 // memory breakdown, and the main thread's long tasks while binding. Software-rendered headless
 // chromium on 2 cores draws 1M vertices in about a second, hence the long timeout and the few
 // drag steps; drawing is not what this test is about.
@@ -85,11 +86,14 @@ test('a 1M-vertex mesh loads, gets a cage, binds and follows a mouse drag; peak 
 
   const start = Date.now();
   // Handed over through the hook, as the 250k test does: this measures loading, not input.
-  const ok = await page.evaluate(async () => {
+  // fileToDeformableSeconds leaves out the fetch (Playwright hands the route's 72 MB over slowly).
+  const { ok, fileToDeformableSeconds } = await page.evaluate(async () => {
     const bytes = new Uint8Array(await (await fetch('/scale-test/torus1m.obj')).arrayBuffer());
-    return window.cageApp.loadFile('torus1m.obj', bytes, 'mesh');
+    const given = performance.now();
+    const loaded = await window.cageApp.loadFile('torus1m.obj', bytes, 'mesh');
+    await window.cageApp.ready();
+    return { ok: loaded, fileToDeformableSeconds: (performance.now() - given) / 1000 };
   });
-  await page.evaluate(() => window.cageApp.ready());
   const loadToDeformableSeconds = (Date.now() - start) / 1000;
   const state = await page.evaluate(() => window.cageApp.state());
   expect(ok, state.error ?? '').toBe(true);
@@ -198,6 +202,7 @@ test('a 1M-vertex mesh loads, gets a cage, binds and follows a mouse drag; peak 
     JSON.stringify({
       million: { vertices: N, cageVertices: state.cage!.vertexCount, cageTriangles: state.cage!.triangleCount, fileMiB: mib(obj.length) },
       loadToDeformableSeconds,
+      fileToDeformableSeconds,
       stepSeconds: steps,
       bindSeconds: (bind.end - bind.start) / 1000,
       longTasksWhileBinding: { count: whileBinding.length, maxMs: Math.round(Math.max(0, ...whileBinding.map(([, d]) => d))), durationsMs: whileBinding.map(([, d]) => Math.round(d)) },
