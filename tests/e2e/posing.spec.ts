@@ -308,15 +308,17 @@ test('Cage → Symmetry "Mirror X" then Generate cage on man: at least 95 % of t
   await expect(page.locator('#status')).toContainText(`${paired} of ${count} cage vertices paired, ${count - paired} unpaired`);
 
   // The arm on the −x side: the click at its clickable vertex farthest out in −x (the elbow in the
-  // default view), the joint the clickable −x vertex nearest the plane that is 0.3 half widths in and 60 px away.
+  // default view), the joint the clickable −x vertex nearest the click that is 60 px away, with
+  // the ball of radius |click − joint| about the click (where the group grows) clear of the plane.
   const screen = await projectCage(page);
   const { eye } = await view(page);
   const half = Math.max(...xs) - c;
   const left = clickableVertices(rest, screen, eye, WIDTH, HEIGHT).filter((v) => rest[3 * v] < c - 0.3 * half);
   const click = left.filter((v) => partners[v] >= 0 && partners[v] !== v).sort((a, b) => rest[3 * a] - rest[3 * b])[0];
   expect(click).toBeDefined();
-  const joint = left.filter((v) => rest[3 * v] > rest[3 * click] + 0.3 * half && Math.hypot(screen[v].x - screen[click].x, screen[v].y - screen[click].y) > 60)
-    .sort((a, b) => rest[3 * b] - rest[3 * a])[0];
+  const distance = (v: number) => Math.hypot(rest[3 * v] - rest[3 * click], rest[3 * v + 1] - rest[3 * click + 1], rest[3 * v + 2] - rest[3 * click + 2]);
+  const joint = left.filter((v) => rest[3 * click] + distance(v) < c - 0.2 * half && Math.hypot(screen[v].x - screen[click].x, screen[v].y - screen[click].y) > 60)
+    .sort((a, b) => distance(a) - distance(b))[0];
   expect(joint).toBeDefined();
   await page.keyboard.down('j');
   await page.mouse.click(screen[joint].x, screen[joint].y);
