@@ -49,6 +49,9 @@ export default defineConfig({
     emptyOutDir: true,
     target: 'es2022',
     chunkSizeWarningLimit: 1024,
+    // The threaded core's files stay files (web/core/wasm_module.ts): its pthread worker script,
+    // 2 KB, would otherwise become a data: URL, which a Worker cannot import the glue from.
+    assetsInlineLimit: (file) => (file.includes('/generated/') ? false : undefined),
   },
   worker: { format: 'es' },
   server: { headers: isolation },

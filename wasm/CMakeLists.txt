@@ -15,6 +15,7 @@ if(CAGEDEFORM_NATIVE_ARCH)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
 
 # One library per module folder, so each can be built and tested on its own.
 file(GLOB COMMON_SOURCES CONFIGURE_DEPENDS src/common/*.cpp)
@@ -24,7 +25,7 @@ file(GLOB GREEN_SOURCES CONFIGURE_DEPENDS src/green/*.cpp)
 
 add_library(cd_common STATIC ${COMMON_SOURCES} src/common/status.h)
 target_include_directories(cd_common PUBLIC src)
-target_link_libraries(cd_common PUBLIC Eigen3::Eigen)
+target_link_libraries(cd_common PUBLIC Eigen3::Eigen Threads::Threads)
 target_compile_options(cd_common PRIVATE -Wall -Wextra)
 
 add_library(cd_mvc STATIC ${MVC_SOURCES})

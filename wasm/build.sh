@@ -8,7 +8,7 @@ out="$here/../web/core/generated"
 mkdir -p "$out"
 
 sources=$(find "$here/src" "$here/bindings" -name '*.cpp' | sort)
-if [[ "${1:-}" != "--force" && -f "$out/cagedeform_core.wasm" ]]; then
+if [[ "${1:-}" != "--force" && -f "$out/cagedeform_core.wasm" && -f "$out/cagedeform_core_threads.wasm" ]]; then
   # -quit, not `| head -n 1`: under pipefail find's SIGPIPE (several newer files) ended the script with 141.
   newest=$(find "$here/src" "$here/bindings" "$here/build.sh" -newer "$out/cagedeform_core.wasm" -type f -print -quit)
   if [[ -z "$newest" ]]; then
@@ -30,23 +30,39 @@ fi
 export NODE_PATH="${NODE_PATH:+$NODE_PATH:}/usr/share/nodejs"
 
 start=$(date +%s%N)
-# Compile the sources in parallel (one job per core), then link once.
+# Two modules from the same sources: the one-thread core (every worker, Node, pages without
+# cross-origin isolation) and the threaded core (-pthread: shared memory, parallel_for.h's
+# workers as Emscripten pthreads), which the page loads when it is cross-origin isolated
+# (web/core/threaded_core.ts). Both object sets compile in parallel (one job per core), then
+# both link at once.
 objects="$here/../build/wasm-objects"
 rm -rf "$objects"
-mkdir -p "$objects"
+mkdir -p "$objects/single" "$objects/threads"
 compile_flags="-std=c++17 -O3 -msimd128 -DNDEBUG -DEIGEN_NO_DEBUG -I$here/src -I/usr/include/eigen3 -fno-exceptions"
 export compile_flags objects
-printf '%s\n' $sources | xargs -P "$(nproc)" -I{} sh -c \
-  'emcc $compile_flags -c "$1" -o "$objects/$(echo "$1" | tr / _).o"' _ {}
-# shellcheck disable=SC2046
-emcc $(find "$objects" -name '*.o' | sort) \
-  -O3 -msimd128 -fno-exceptions \
-  -sMODULARIZE -sEXPORT_ES6 -sEXPORT_NAME=createCoreModule -sENVIRONMENT=web,worker \
-  -sALLOW_MEMORY_GROWTH -sMAXIMUM_MEMORY=4GB -sTOTAL_STACK=1MB \
-  -sEXPORTED_RUNTIME_METHODS=HEAPU8,HEAP32,HEAPF32,HEAPF64 \
-  -sEXPORTED_FUNCTIONS=_malloc,_free \
-  -sFILESYSTEM=0 -sASSERTIONS=0 \
-  -o "$out/cagedeform_core.mjs"
+{
+  printf 'single %s\n' $sources
+  printf 'threads %s\n' $sources
+} | xargs -P "$(nproc)" -L 1 sh -c \
+  'extra=""; [ "$1" = threads ] && extra=-pthread; emcc $compile_flags $extra -c "$2" -o "$objects/$1/$(echo "$2" | tr / _).o"' _
+link_flags="-O3 -msimd128 -fno-exceptions -sMODULARIZE -sEXPORT_ES6 -sEXPORT_NAME=createCoreModule
+  -sENVIRONMENT=web,worker -sALLOW_MEMORY_GROWTH -sMAXIMUM_MEMORY=4GB -sTOTAL_STACK=1MB
+  -sEXPORTED_RUNTIME_METHODS=HEAPU8,HEAP32,HEAPF32,HEAPF64 -sEXPORTED_FUNCTIONS=_malloc,_free
+  -sFILESYSTEM=0 -sASSERTIONS=0"
+# shellcheck disable=SC2046,SC2086
+emcc $(find "$objects/single" -name '*.o' | sort) $link_flags -o "$out/cagedeform_core.mjs" &
+single=$!
+# The threaded glue finds its .wasm and pthread worker script through locateFile and the module
+# URL the loader passes (USE_ES6_IMPORT_META=0: no import.meta URLs for a bundler to rewrite);
+# it starts Module.threadWorkers pthreads while it loads. Memory growth with shared memory is
+# the documented slow path for JS heap access only (-Wno-pthreads-mem-growth); the kernels run in wasm.
+# shellcheck disable=SC2046,SC2086
+emcc $(find "$objects/threads" -name '*.o' | sort) $link_flags -pthread -Wno-pthreads-mem-growth \
+  -sUSE_ES6_IMPORT_META=0 '-sPTHREAD_POOL_SIZE=Module.threadWorkers||0' -sDEFAULT_PTHREAD_STACK_SIZE=1MB \
+  -o "$out/cagedeform_core_threads.mjs"
+wait "$single"
 end=$(date +%s%N)
-printf 'wasm: built %s (%s bytes) in %.1f s\n' "$out/cagedeform_core.wasm" \
-  "$(stat -c %s "$out/cagedeform_core.wasm")" "$(( (end - start) / 100000000 ))e-1"
+for name in cagedeform_core cagedeform_core_threads; do
+  printf 'wasm: built %s (%s bytes)\n' "$out/$name.wasm" "$(stat -c %s "$out/$name.wasm")"
+done
+printf 'wasm: both modules in %.1f s\n' "$(( (end - start) / 100000000 ))e-1"

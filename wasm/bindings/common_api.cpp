@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "common/mesh_topology.h"
+#include "common/parallel_for.h"
 #include "common/transpose.h"
 #include "common/vertex_normals.h"
 #include "common/status.h"
@@ -77,5 +78,24 @@ EMSCRIPTEN_KEEPALIVE void cd_vertex_normals(const float* positions, int vertexCo
                                             int triangleCount, float* scratch, float* normals, float* bounds) {
   cagedeform::vertexNormals(positions, vertexCount, triangles, triangleCount, scratch, normals, bounds);
 }
+
+// Each vertex's triangles, ascending (common/vertex_normals.h): offsets vertexCount + 1, faces 3 · triangleCount.
+EMSCRIPTEN_KEEPALIVE void cd_vertex_face_incidence(const int32_t* triangles, int triangleCount, int vertexCount,
+                                                   int32_t* offsets, int32_t* faces) {
+  cagedeform::vertexFaceIncidence(triangles, triangleCount, vertexCount, offsets, faces);
+}
+
+// cd_vertex_normals' results, bit for bit, split across the threads (faceNormals: triangleCount × 4 float32).
+EMSCRIPTEN_KEEPALIVE void cd_vertex_normals_gathered(const float* positions, int vertexCount, const int32_t* triangles,
+                                                     int triangleCount, const int32_t* offsets, const int32_t* faces,
+                                                     float* faceNormals, float* normals, float* bounds) {
+  cagedeform::vertexNormalsGathered(positions, vertexCount, triangles, triangleCount, offsets, faces, faceNormals,
+                                    normals, bounds);
+}
+
+// Threads of the per-frame passes (common/parallel_for.h), the caller included; returns the count in use
+// (always 1 in the one-thread build).
+EMSCRIPTEN_KEEPALIVE int cd_set_thread_count(int n) { return cagedeform::setThreadCount(n); }
+EMSCRIPTEN_KEEPALIVE int cd_thread_count() { return cagedeform::threadCount(); }
 
 }  // extern "C"

@@ -1,4 +1,5 @@
-// Page entry: loads the wasm core on the main thread (for per-frame interpolation), starts the
+// Page entry: loads the wasm core on the main thread (for per-frame interpolation; the threaded
+// build where the page is cross-origin isolated), starts the
 // worker pool, installs the automation hook and opens the default sample.
 import { loadCoreModule } from '../core/wasm_module';
 import { CoreWorkerPool, defaultPoolSize } from '../core/worker_pool';
@@ -22,7 +23,8 @@ function element(id: string): HTMLElement {
 }
 
 async function start(): Promise<App> {
-  const core = await loadCoreModule();
+  // Per-frame passes on every core where the page is cross-origin isolated (wasm_module.ts).
+  const core = await loadCoreModule({ threads: defaultPoolSize() });
   const pool = new CoreWorkerPool(
     () => new Worker(new URL('../core/core.worker.ts', import.meta.url), { type: 'module', name: 'cagedeform-core' }),
     defaultPoolSize(),

@@ -30,5 +30,6 @@ function cString(core: CoreModule, pointer: number): string {
   const heap = core.HEAPU8;
   let end = pointer >>> 0;
   while (heap[end] !== 0) end++;
-  return new TextDecoder().decode(heap.subarray(pointer >>> 0, end));
+  // slice, not subarray: TextDecoder refuses views of a SharedArrayBuffer (the threaded core's heap).
+  return new TextDecoder().decode(heap.slice(pointer >>> 0, end));
 }

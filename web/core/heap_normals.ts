@@ -6,8 +6,14 @@
 // Memory: 12·T for the triangles, 28·N for the sums and the normals, 12·N more only if a frame's
 // positions come from outside the heap (copied in). Frames allocate nothing (no malloc, so the
 // heap never grows under a frame and views taken before one stay valid).
+//
+// On the threaded core (wasm_module.ts) the pass is the gather of vertex_normals.h, split across
+// its threads and equal bit for bit: face normals, then each vertex sums its faces' over an
+// incidence list built once here. It holds 4·(N + 1) + 12·T for the incidence and 16·T for the
+// face normals instead of the 16·N sums.
 import type { CoreModule } from './wasm_module';
 import { blockAllocator } from './wasm_heap';
+import { coreThreadCount } from './wasm_module';
 
 export interface NormalsResult {
   /** N×3 unit normals, a heap view: overwritten by the next frame; copy it out. */
@@ -20,7 +26,11 @@ export class HeapNormals {
   readonly vertexCount: number;
   private readonly triangleCount: number;
   private readonly triangles: number;
+  /** The sums (one thread), or the face normals (gather). */
   private readonly scratch: number;
+  /** The gather's incidence (vertex_normals.h vertexFaceIncidence), or 0 on one thread. */
+  private readonly offsets: number = 0;
+  private readonly faces: number = 0;
   private readonly normals: number;
   private readonly bounds: number;
   private copied = 0;
@@ -46,11 +56,17 @@ export class HeapNormals {
       this.blocks.push(p);
       return p;
     };
+    const gather = coreThreadCount(core) > 1;
     this.triangles = this.alloc(4 * triangles.length);
-    this.scratch = this.alloc(16 * vertexCount);
+    this.scratch = this.alloc(16 * (gather ? this.triangleCount : vertexCount));
     this.normals = this.alloc(12 * vertexCount);
     this.bounds = this.alloc(24);
+    if (gather) {
+      this.offsets = this.alloc(4 * (vertexCount + 1));
+      this.faces = this.alloc(4 * triangles.length);
+    }
     new Uint32Array(core.HEAPU8.buffer, this.triangles, triangles.length).set(triangles);
+    if (gather) core._cd_vertex_face_incidence(this.triangles, this.triangleCount, vertexCount, this.offsets, this.faces);
   }
 
   /** Normals and bounds of `positions` (N×3; a heap view is read in place, anything else is copied in first). */
@@ -64,7 +80,11 @@ export class HeapNormals {
       new Float32Array(this.core.HEAPU8.buffer, this.copied, 3 * n).set(positions);
       at = this.copied;
     }
-    this.core._cd_vertex_normals(at, n, this.triangles, this.triangleCount, this.scratch, this.normals, this.bounds);
+    if (this.offsets) {
+      this.core._cd_vertex_normals_gathered(at, n, this.triangles, this.triangleCount, this.offsets, this.faces, this.scratch, this.normals, this.bounds);
+    } else {
+      this.core._cd_vertex_normals(at, n, this.triangles, this.triangleCount, this.scratch, this.normals, this.bounds);
+    }
     return this.result();
   }
 

@@ -23,4 +23,20 @@ namespace cagedeform {
 void vertexNormals(const float* positions, int vertexCount, const int32_t* triangles, int triangleCount,
                    float* scratch, float* normals, float* bounds);
 
+// Each vertex's triangles in ascending order (a triangle naming v twice is listed twice):
+// faces[offsets[v] .. offsets[v + 1]). The gather below reads it; computed once per topology.
+// @param offsets  vertexCount + 1 int32 out
+// @param faces    3 · triangleCount int32 out
+void vertexFaceIncidence(const int32_t* triangles, int triangleCount, int vertexCount, int32_t* offsets,
+                         int32_t* faces);
+
+// vertexNormals' normals and bounds, bit for bit, in two passes that split across the threads of
+// parallel_for.h without write races: every face's cross product into faceNormals, then every
+// vertex sums its faces' in ascending face order — the order in which vertexNormals' scatter
+// adds them — and normalizes.
+// @param faceNormals  triangleCount × 4 float32, overwritten
+void vertexNormalsGathered(const float* positions, int vertexCount, const int32_t* triangles, int triangleCount,
+                           const int32_t* offsets, const int32_t* faces, float* faceNormals, float* normals,
+                           float* bounds);
+
 }  // namespace cagedeform

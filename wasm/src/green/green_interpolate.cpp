@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "common/parallel_for.h"
 #include "mvc/float16_weights.h"
 #include "mvc/simd.h"
 
@@ -77,8 +78,10 @@ template <typename Row>
 void addRows(const Row* psi, int pointCount, const int32_t* faces, int faceCount, const double* vectors, double scale,
              float* out) {
   if (pointCount <= 0 || faceCount <= 0) return;
-  alignas(16) float ax[kBlock], ay[kBlock], az[kBlock];
-  for (int first = 0; first < pointCount; first += kBlock) {
+  // The point blocks are independent (parallel_for.h): any thread count gives the same bits.
+  parallelFor((pointCount + kBlock - 1) / kBlock, [&](int block) {
+    alignas(16) float ax[kBlock], ay[kBlock], az[kBlock];
+    const int first = block * kBlock;
     const int count = std::min(kBlock, pointCount - first);
     std::fill(ax, ax + count, 0.0f), std::fill(ay, ay + count, 0.0f), std::fill(az, az + count, 0.0f);
     int k = 0;
@@ -101,7 +104,7 @@ void addRows(const Row* psi, int pointCount, const int32_t* faces, int faceCount
     while (k < faceCount) pass(std::integral_constant<int, 1>{});
     float* o = out + 3 * static_cast<size_t>(first);
     for (int i = 0; i < count; ++i) o[3 * i] += ax[i], o[3 * i + 1] += ay[i], o[3 * i + 2] += az[i];
-  }
+  });
 }
 
 }  // namespace

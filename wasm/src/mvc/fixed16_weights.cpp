@@ -7,6 +7,7 @@
 #include <cstring>
 #include <utility>
 
+#include "common/parallel_for.h"
 #include "mvc/simd.h"
 
 namespace cagedeform {
@@ -171,8 +172,10 @@ void addFixed16Pairs(const int16_t* codes, const float* scales, int pointCount, 
                      int pairCount, const double* vectors, const float* base, float* out) {
   if (pointCount <= 0) return;
   const size_t rowLength = 2 * static_cast<size_t>(pointCount);
-  alignas(16) float ax[kFixed16BlockPoints], ay[kFixed16BlockPoints], az[kFixed16BlockPoints];
-  for (int first = 0; first < pointCount; first += kFixed16BlockPoints) {
+  // The point blocks are independent (parallel_for.h): any thread count gives the same bits.
+  parallelFor((pointCount + kFixed16BlockPoints - 1) / kFixed16BlockPoints, [&](int block) {
+    alignas(16) float ax[kFixed16BlockPoints], ay[kFixed16BlockPoints], az[kFixed16BlockPoints];
+    const int first = block * kFixed16BlockPoints;
     const int count = std::min(kFixed16BlockPoints, pointCount - first);
     const float* blockScales = scales + static_cast<size_t>(first / kFixed16BlockPoints) * rowCount;
     bool touched = false;
@@ -221,10 +224,10 @@ void addFixed16Pairs(const int16_t* codes, const float* scales, int pointCount, 
     float* o = out + 3 * static_cast<size_t>(first);
     if (!touched) {
       if (o != b) std::memcpy(o, b, 3 * sizeof(float) * static_cast<size_t>(count));
-      continue;
+      return;
     }
     for (int i = 0; i < count; ++i) o[3 * i] = b[3 * i] + ax[i], o[3 * i + 1] = b[3 * i + 1] + ay[i], o[3 * i + 2] = b[3 * i + 2] + az[i];
-  }
+  });
 }
 
 }  // namespace cagedeform

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <type_traits>
 
+#include "common/parallel_for.h"
 #include "mvc/float16_weights.h"
 #include "mvc/simd.h"
 
@@ -88,7 +89,9 @@ void accumulateColumns(int columnCount, Column column, int count, float* ax, flo
   while (c < columnCount) pass(std::integral_constant<int, 1>{});
 }
 
-// out = base + Σ over `columnCount` columns chosen by pick(k) → column index, vector pointer.
+// out = base + Σ over `columnCount` columns chosen by pick(k, cursor) → column index, vector
+// pointer; `cursor` is the block's own (0 at its first column), so blocks run on any thread.
+// The point blocks are independent (parallel_for.h): any thread count gives the same bits.
 template <class Store, class Pick>
 void accumulate(const typename Store::Code* weights, int pointCount, int columnCount, Pick pick, const float* base, float* out) {
   if (pointCount <= 0) return;
@@ -96,12 +99,14 @@ void accumulate(const typename Store::Code* weights, int pointCount, int columnC
     if (out != base) std::memcpy(out, base, 3 * sizeof(float) * static_cast<size_t>(pointCount));
     return;
   }
-  alignas(16) float ax[kBlock], ay[kBlock], az[kBlock];
-  for (int first = 0; first < pointCount; first += kBlock) {
+  parallelFor((pointCount + kBlock - 1) / kBlock, [&](int block) {
+    alignas(16) float ax[kBlock], ay[kBlock], az[kBlock];
+    const int first = block * kBlock;
     const int count = std::min(kBlock, pointCount - first);
+    int cursor = 0;
     auto column = [&](int k, float& x, float& y, float& z) {
       const double* v;
-      const int c = pick(k, v);
+      const int c = pick(k, v, cursor);
       x = static_cast<float>(v[0] / Store::scale);
       y = static_cast<float>(v[1] / Store::scale);
       z = static_cast<float>(v[2] / Store::scale);
@@ -115,7 +120,7 @@ void accumulate(const typename Store::Code* weights, int pointCount, int columnC
       o[3 * i + 1] = b[3 * i + 1] + ay[i];
       o[3 * i + 2] = b[3 * i + 2] + az[i];
     }
-  }
+  });
 }
 
 inline bool isZero(const double* v) { return v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0; }
@@ -124,11 +129,9 @@ template <class Store>
 void full(const typename Store::Code* weights, int pointCount, int columnCount, const double* vectors, const float* base, float* out) {
   int nonZero = 0;
   for (int c = 0; c < columnCount; ++c) nonZero += !isZero(vectors + 3 * c);
-  // pick(k) is called with k = 0, 1, 2, … within each point block: a cursor walks to the
-  // next non-zero column without a scratch list.
-  int cursor = 0;
-  auto pick = [&](int k, const double*& v) {
-    if (k == 0) cursor = 0;
+  // pick(k) is called with k = 0, 1, 2, … within each point block: the block's cursor walks
+  // to the next non-zero column without a scratch list.
+  auto pick = [&](int, const double*& v, int& cursor) {
     while (isZero(vectors + 3 * cursor)) ++cursor;
     v = vectors + 3 * cursor;
     return cursor++;
@@ -139,7 +142,7 @@ void full(const typename Store::Code* weights, int pointCount, int columnCount, 
 template <class Store>
 void moved(const typename Store::Code* weights, int pointCount, const int32_t* columns, int movedCount, const double* vectors,
            const float* base, float* out) {
-  auto pick = [&](int k, const double*& v) {
+  auto pick = [&](int k, const double*& v, int&) {
     v = vectors + 3 * k;
     return static_cast<int>(columns[k]);
   };
