@@ -4,7 +4,7 @@
 // curve, the shown pose, the timeline strip). On both frame paths: the CPU's (the default in
 // SwiftShader) and the GPU's (?frames=gpu: row vectors, two transform-feedback passes).
 import { expect, test, type CDPSession } from '@playwright/test';
-import { openApp, positions } from './support/page';
+import { cpuFramePath, openApp, positions } from './support/page';
 import { clickableVertices, projectCage, view } from './support/cage_gestures';
 
 interface ProfileNode {
@@ -27,7 +27,7 @@ async function sample(cdp: CDPSession, during: () => Promise<void>): Promise<Pro
 for (const frames of ['cpu', 'gpu'] as const) test(`playback frames on the ${frames.toUpperCase()} path: the mesh update and normals allocate under 64 KB in 4 s (12 MB before), the curve and the timeline little`, async ({ page }) => {
   test.setTimeout(120_000);
   await openApp(page, `?frames=${frames}`);
-  expect(await page.evaluate(() => window.cageApp.framePath())).toBe(frames === 'gpu' ? 'GPU' : 'CPU, 1 thread');
+  expect(await page.evaluate(() => window.cageApp.framePath())).toBe(frames === 'gpu' ? 'GPU' : await cpuFramePath(page));
   const cage = await positions(page, 'cage');
   await page.keyboard.press('k');
   const box = (await page.locator('.timeline-track').boundingBox())!;

@@ -5,7 +5,7 @@
 import { expect, test } from '@playwright/test';
 import { openApp } from './support/page';
 
-const READOUT = /^Playback: ([\d.]+) ms per frame \(CPU, 1 thread\)(?:, ([\d.]+) frames\/s)?$/;
+const READOUT = /^Playback: ([\d.]+) ms per frame \(CPU, (?:1 thread|[2-8] threads)\)(?:, ([\d.]+) frames\/s)?$/;
 
 test('playing shows the frame time in the status line; it goes when playback stops and the view changes', async ({ page }) => {
   test.setTimeout(120_000);
@@ -31,6 +31,8 @@ test('playing shows the frame time in the status line; it goes when playback sto
   await page.waitForTimeout(1500);
   const text = (await readout.textContent())!;
   const [, ms, rate] = READOUT.exec(text)!;
+  // The path named is the page's own: one thread per core where the page is isolated (vite preview).
+  expect(text).toContain(`(${await page.evaluate(() => window.cageApp.framePath())})`);
   expect(Number(ms)).toBeGreaterThan(0);
   expect(Number.isFinite(Number(ms))).toBe(true);
   expect(rate).toBeDefined(); // after 1.5 s of playing there are intervals between frames

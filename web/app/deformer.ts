@@ -25,6 +25,8 @@ export class Deformer {
     /** Where the deformed mesh goes (a MeshView; edit cage mode passes one that keeps the mesh at rest). */
     private readonly meshView: Pick<MeshView, 'update' | 'showGpuFrame'>,
     private readonly cageView: CageView,
+    /** Threads the core's full frames run on (wasm_module.ts coreThreadCount), for the readout. */
+    private readonly cpuThreads = 1,
   ) {}
 
   /** Plays full frames on the GPU from now on (null: on the CPU); the previous GPU frames are disposed. */
@@ -66,7 +68,7 @@ export class Deformer {
 
   /** Where a frame's deformation runs, as the playback readout names it. */
   get framePath(): string {
-    return this.gpu ? 'GPU' : 'CPU, 1 thread';
+    return this.gpu ? 'GPU' : `CPU, ${this.cpuThreads} thread${this.cpuThreads === 1 ? '' : 's'}`;
   }
 
   get dragging(): boolean {

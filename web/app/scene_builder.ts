@@ -2,7 +2,7 @@
 // bindDeformation, web/core/bind.ts, the cage checked beside it, views built). Nothing is shown
 // until the scene is complete, so a failure or a cancel leaves the current scene as it was.
 // Every bind of the page goes through bindScene.
-import type { CoreModule } from '../core/wasm_module';
+import { coreThreadCount, type CoreModule } from '../core/wasm_module';
 import type { CoreWorkerPool } from '../core/worker_pool';
 import { AUTO_WEIGHT_STORE, type WeightStore, type WeightStoreChoice } from '../core/weight_store';
 import type { Deformation } from '../core/deformation';
@@ -147,7 +147,7 @@ export async function bindScene(
       checks.remember(mesh, cage, report);
       cage.quality = report;
     }
-    return { mesh: meshDoc, cage, meshView, cageView, kind, interpolator, deformer: new Deformer(interpolator, pose, meshView, cageView) };
+    return { mesh: meshDoc, cage, meshView, cageView, kind, interpolator, deformer: new Deformer(interpolator, pose, meshView, cageView, coreThreadCount(core)) };
   } catch (error) {
     interpolator.dispose(); // the coordinates are the largest block of the heap
     if (meshView) meshView.dispose(); // with its normals

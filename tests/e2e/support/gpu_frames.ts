@@ -4,7 +4,7 @@
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { expect, type Page } from '@playwright/test';
-import { openApp } from './page';
+import { cpuFramePath, openApp } from './page';
 import { clickableVertices, projectCage, view } from './cage_gestures';
 
 export const sample = (f: string) => fileURLToPath(new URL('../../../public/samples/' + f, import.meta.url));
@@ -36,7 +36,7 @@ export async function openWithTwoKeys(page: Page, sampleId: string, frames: 'gpu
   const store = binding.precision.split(' ')[0];
   await controller(page, 'Precision').locator('select').selectOption({ label: binding.precision });
   await page.waitForFunction((s) => window.cageApp.weightStore() === s && !window.cageApp.state().busy, store);
-  expect(await page.evaluate(() => window.cageApp.framePath())).toBe(frames === 'gpu' ? 'GPU' : 'CPU, 1 thread');
+  expect(await page.evaluate(() => window.cageApp.framePath())).toBe(frames === 'gpu' ? 'GPU' : await cpuFramePath(page));
   const rest = await page.evaluate(() => Array.from(window.cageApp.meshPositions()));
   await page.mouse.move(20, 20);
   await page.keyboard.press('k');

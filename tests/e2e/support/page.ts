@@ -18,6 +18,16 @@ export async function appStarted(page: Page): Promise<void> {
   await expect.poll(async () => (await appState(page)).busy).toBe(false);
 }
 
+/**
+ * The CPU frame path as the page names it (framePath(), the playback readout): its core's
+ * threads, one per core (at most 8) where the page is cross-origin isolated, else one
+ * (web/core/wasm_module.ts).
+ */
+export async function cpuFramePath(page: Page): Promise<string> {
+  const threads = await page.evaluate(() => (crossOriginIsolated ? Math.min(8, navigator.hardwareConcurrency || 2) : 1));
+  return threads === 1 ? 'CPU, 1 thread' : `CPU, ${threads} threads`;
+}
+
 /** The panel's Stretch x number field. */
 export function stretchInput(page: Page) {
   return page.locator('.lil-controller', { hasText: 'Stretch x' }).locator('input');
