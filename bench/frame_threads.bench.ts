@@ -4,7 +4,8 @@
 //
 //   single    the one-thread core (cagedeform_core.wasm): fixed16 pass + scatter normals
 //   threads1  the threaded core (-pthread) at 1 thread: fixed16 pass + scatter normals
-//   threadsN  the threaded core at N = defaultPoolSize() threads: fixed16 pass + gathered normals
+//   threadsN  the threaded core at N = defaultPoolSize() threads: fixed16 pass + split normals
+//             (4 face ranges per thread, as web/core/heap_normals.ts plans them)
 //
 // Sizes: 1,048,576 points × 202 rows (101 fixed16 pairs, every pair non-zero: a full frame of
 // the playback bench's 1M sphere), normals of a 1024 × 1024 grid (2,093,058 triangles).
@@ -43,10 +44,10 @@ async function timePasses({ side, rows, reps, threads, assets }: Sizes): Promise
     locateFile: (f: string) => new URL(f.endsWith('.wasm') ? assets.wasm : assets.worker, location.href).href,
   });
   const n = side * side, pairs = Math.ceil(rows / 2), triangleCount = 2 * (side - 1) * (side - 1);
-  const setUp = (core: Core, gather: boolean) => {
+  const setUp = (core: Core, split: boolean) => {
     const at = (bytes: number) => core._malloc(bytes) >>> 0;
     const b = { codes: at(4 * pairs * n), scales: at(4 * Math.ceil(n / 1024) * rows), vectors: at(48 * pairs), base: at(12 * n), out: at(12 * n),
-      triangles: at(12 * triangleCount), scratch: at(16 * Math.max(n, triangleCount)), normals: at(12 * n), bounds: at(24), offsets: gather ? at(4 * n + 4) : 0, faces: gather ? at(12 * triangleCount) : 0 };
+      triangles: at(12 * triangleCount), scratch: at(16 * n), normals: at(12 * n), bounds: at(24), firstFace: split ? at(4 * n) : 0, deferred: split ? at(4 * triangleCount) : 0, deferredCount: 0 };
     const codes = new Int16Array(core.HEAPU8.buffer, b.codes, 2 * pairs * n);
     for (let i = 0; i < codes.length; i++) codes[i] = ((i * 2654435761) >>> 16) % 20000 - 10000;
     new Float32Array(core.HEAPU8.buffer, b.scales, Math.ceil(n / 1024) * rows).fill(1e-5);
@@ -61,15 +62,15 @@ async function timePasses({ side, rows, reps, threads, assets }: Sizes): Promise
         t.set([a, a + 1, a + side + 1, a, a + side + 1, a + side], k);
         k += 6;
       }
-    if (gather) core._cd_vertex_face_incidence(b.triangles, triangleCount, n, b.offsets, b.faces);
+    if (split) b.deferredCount = core._cd_plan_split_normals(b.triangles, triangleCount, n, 4 * threads, b.firstFace, b.deferred);
     return b;
   };
   const s = setUp(single, false), m = setUp(threaded, true);
-  const frame = (core: Core, b: typeof s, gather: boolean) => {
+  const frame = (core: Core, b: typeof s, split: boolean) => {
     const t0 = performance.now();
     core._cd_fixed16_add_pairs(b.codes, b.scales, n, rows, 0, pairs, b.vectors, b.base, b.out);
     const t1 = performance.now();
-    if (gather) core._cd_vertex_normals_gathered(b.out, n, b.triangles, triangleCount, b.offsets, b.faces, b.scratch, b.normals, b.bounds);
+    if (split) core._cd_vertex_normals_split(b.out, n, b.triangles, triangleCount, 4 * threads, b.firstFace, b.deferred, b.deferredCount, b.scratch, b.normals, b.bounds);
     else core._cd_vertex_normals(b.out, n, b.triangles, triangleCount, b.scratch, b.normals, b.bounds);
     return [t1 - t0, performance.now() - t1];
   };
@@ -106,6 +107,7 @@ async function main() {
         route.fulfill({ body: readFileSync(generated(file)), contentType: file.endsWith('.wasm') ? 'application/wasm' : 'text/javascript', headers: { 'Cross-Origin-Resource-Policy': 'same-origin' } }),
       );
     await page.goto(url + '/?sample=spot');
+    await page.evaluate('globalThis.__name = (f) => f'); // tsx keeps function names with a helper the page lacks
     const threads = defaultPoolSize(await page.evaluate(() => navigator.hardwareConcurrency));
     const times = await page.evaluate(timePasses, { side: 1024, rows: 202, reps, threads, assets });
     const medians = Object.fromEntries(Object.entries(times).map(([k, v]) => [k, round(median(v))]));

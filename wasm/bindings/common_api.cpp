@@ -79,18 +79,20 @@ EMSCRIPTEN_KEEPALIVE void cd_vertex_normals(const float* positions, int vertexCo
   cagedeform::vertexNormals(positions, vertexCount, triangles, triangleCount, scratch, normals, bounds);
 }
 
-// Each vertex's triangles, ascending (common/vertex_normals.h): offsets vertexCount + 1, faces 3 · triangleCount.
-EMSCRIPTEN_KEEPALIVE void cd_vertex_face_incidence(const int32_t* triangles, int triangleCount, int vertexCount,
-                                                   int32_t* offsets, int32_t* faces) {
-  cagedeform::vertexFaceIncidence(triangles, triangleCount, vertexCount, offsets, faces);
+// The split scatter's plan (common/vertex_normals.h): firstFace vertexCount int32, deferred up to
+// triangleCount int32; returns the deferred count.
+EMSCRIPTEN_KEEPALIVE int cd_plan_split_normals(const int32_t* triangles, int triangleCount, int vertexCount, int units,
+                                               int32_t* firstFace, int32_t* deferred) {
+  return cagedeform::planSplitNormals(triangles, triangleCount, vertexCount, units, firstFace, deferred);
 }
 
-// cd_vertex_normals' results, bit for bit, split across the threads (faceNormals: triangleCount × 4 float32).
-EMSCRIPTEN_KEEPALIVE void cd_vertex_normals_gathered(const float* positions, int vertexCount, const int32_t* triangles,
-                                                     int triangleCount, const int32_t* offsets, const int32_t* faces,
-                                                     float* faceNormals, float* normals, float* bounds) {
-  cagedeform::vertexNormalsGathered(positions, vertexCount, triangles, triangleCount, offsets, faces, faceNormals,
-                                    normals, bounds);
+// cd_vertex_normals' results, bit for bit, split across the threads.
+EMSCRIPTEN_KEEPALIVE void cd_vertex_normals_split(const float* positions, int vertexCount, const int32_t* triangles,
+                                                  int triangleCount, int units, const int32_t* firstFace,
+                                                  const int32_t* deferred, int deferredCount, float* scratch,
+                                                  float* normals, float* bounds) {
+  cagedeform::vertexNormalsSplit(positions, vertexCount, triangles, triangleCount, units, firstFace, deferred,
+                                 deferredCount, scratch, normals, bounds);
 }
 
 // Threads of the per-frame passes (common/parallel_for.h), the caller included; returns the count in use

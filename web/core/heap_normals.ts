@@ -7,13 +7,15 @@
 // positions come from outside the heap (copied in). Frames allocate nothing (no malloc, so the
 // heap never grows under a frame and views taken before one stay valid).
 //
-// On the threaded core (wasm_module.ts) the pass is the gather of vertex_normals.h, split across
-// its threads and equal bit for bit: face normals, then each vertex sums its faces' over an
-// incidence list built once here. It holds 4·(N + 1) + 12·T for the incidence and 16·T for the
-// face normals instead of the 16·N sums.
+// On the threaded core (wasm_module.ts) the pass is vertex_normals.h's split scatter, across its
+// threads and equal bit for bit: SPLIT_UNITS_PER_THREAD face ranges per thread, planned once
+// here (4·N for each vertex's first face, 4·T reserved for the faces the ranges defer).
 import type { CoreModule } from './wasm_module';
 import { blockAllocator } from './wasm_heap';
 import { coreThreadCount } from './wasm_module';
+
+/** Face ranges of the split pass per thread: more than one, so a thread slowed by the machine's other work holds back less. */
+const SPLIT_UNITS_PER_THREAD = 4;
 
 export interface NormalsResult {
   /** N×3 unit normals, a heap view: overwritten by the next frame; copy it out. */
@@ -26,11 +28,12 @@ export class HeapNormals {
   readonly vertexCount: number;
   private readonly triangleCount: number;
   private readonly triangles: number;
-  /** The sums (one thread), or the face normals (gather). */
   private readonly scratch: number;
-  /** The gather's incidence (vertex_normals.h vertexFaceIncidence), or 0 on one thread. */
-  private readonly offsets: number = 0;
-  private readonly faces: number = 0;
+  /** The split pass's plan (vertex_normals.h planSplitNormals): 0 units on one thread. */
+  private readonly units: number = 0;
+  private readonly firstFace: number = 0;
+  private readonly deferred: number = 0;
+  private readonly deferredCount: number = 0;
   private readonly normals: number;
   private readonly bounds: number;
   private copied = 0;
@@ -56,17 +59,20 @@ export class HeapNormals {
       this.blocks.push(p);
       return p;
     };
-    const gather = coreThreadCount(core) > 1;
+    const threads = coreThreadCount(core);
     this.triangles = this.alloc(4 * triangles.length);
-    this.scratch = this.alloc(16 * (gather ? this.triangleCount : vertexCount));
+    this.scratch = this.alloc(16 * vertexCount);
     this.normals = this.alloc(12 * vertexCount);
     this.bounds = this.alloc(24);
-    if (gather) {
-      this.offsets = this.alloc(4 * (vertexCount + 1));
-      this.faces = this.alloc(4 * triangles.length);
+    if (threads > 1) {
+      this.units = SPLIT_UNITS_PER_THREAD * threads;
+      this.firstFace = this.alloc(4 * vertexCount);
+      this.deferred = this.alloc(4 * this.triangleCount);
     }
     new Uint32Array(core.HEAPU8.buffer, this.triangles, triangles.length).set(triangles);
-    if (gather) core._cd_vertex_face_incidence(this.triangles, this.triangleCount, vertexCount, this.offsets, this.faces);
+    if (this.units) {
+      this.deferredCount = core._cd_plan_split_normals(this.triangles, this.triangleCount, vertexCount, this.units, this.firstFace, this.deferred);
+    }
   }
 
   /** Normals and bounds of `positions` (N×3; a heap view is read in place, anything else is copied in first). */
@@ -80,8 +86,9 @@ export class HeapNormals {
       new Float32Array(this.core.HEAPU8.buffer, this.copied, 3 * n).set(positions);
       at = this.copied;
     }
-    if (this.offsets) {
-      this.core._cd_vertex_normals_gathered(at, n, this.triangles, this.triangleCount, this.offsets, this.faces, this.scratch, this.normals, this.bounds);
+    if (this.units) {
+      const { triangles, triangleCount, units, firstFace, deferred, deferredCount } = this;
+      this.core._cd_vertex_normals_split(at, n, triangles, triangleCount, units, firstFace, deferred, deferredCount, this.scratch, this.normals, this.bounds);
     } else {
       this.core._cd_vertex_normals(at, n, this.triangles, this.triangleCount, this.scratch, this.normals, this.bounds);
     }

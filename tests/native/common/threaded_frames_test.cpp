@@ -1,6 +1,6 @@
 // The per-frame passes split across parallel_for.h's threads give the one-thread bits exactly:
 // MVC interpolation (float32 and float16 stores, full frames with zero columns and moved
-// columns), the fixed16 pass, Green's ψ pass (float32 and 16-bit), and the gathered vertex
+// columns), the fixed16 pass, Green's ψ pass (float32 and 16-bit), and the split vertex
 // normals against the scatter of vertexNormals (one thread, the definition the page had).
 // Sizes are not multiples of the blocks, so the last block of each pass is partial.
 #include <gtest/gtest.h>
@@ -96,7 +96,7 @@ TEST(ThreadedFrames, GreenPsiPassIsBitIdentical) {
 }
 
 // A jittered grid of quads split into triangles (irregular areas), a vertex no face uses, a
-// triangle that names a vertex twice, and more vertices than one gather unit.
+// triangle that names a vertex twice, and more vertices than one vertex unit of the split pass.
 struct Mesh {
   std::vector<float> positions;
   std::vector<int32_t> triangles;
@@ -120,30 +120,52 @@ Mesh grid(int side) {
   return m;
 }
 
-TEST(ThreadedFrames, GatheredNormalsEqualTheScatterBitForBit) {
-  const Mesh m = grid(230);  // 52,900 vertices, 104,978 triangles: 13 face units, 13 vertex units
+// The split scatter against the one-thread scatter on `m`, for several unit and thread counts;
+// returns the deferred counts (per unit count).
+std::vector<int> expectSplitNormalsEqualTheScatter(const Mesh& m) {
   const int n = m.vertexCount(), t = m.triangleCount();
   std::vector<float> scratch(4 * n), expected(3 * n), expectedBounds(6);
   setThreadCount(1);
   vertexNormals(m.positions.data(), n, m.triangles.data(), t, scratch.data(), expected.data(), expectedBounds.data());
-  std::vector<int32_t> offsets(n + 1), faces(3 * t);
-  vertexFaceIncidence(m.triangles.data(), t, n, offsets.data(), faces.data());
-  ASSERT_EQ(offsets[n], 3 * t);
-  for (int v = 0; v < n; ++v)
-    for (int i = offsets[v] + 1; i < offsets[v + 1]; ++i) ASSERT_LE(faces[i - 1], faces[i]) << "vertex " << v;
-  std::vector<float> faceNormals(4 * t);
-  for (int threads : {1, 2, 3, 8}) {
-    ASSERT_EQ(setThreadCount(threads), threads);
-    std::vector<float> normals(3 * n, -3.0f), bounds(6, -3.0f);
-    vertexNormalsGathered(m.positions.data(), n, m.triangles.data(), t, offsets.data(), faces.data(), faceNormals.data(),
-                          normals.data(), bounds.data());
-    ASSERT_EQ(std::memcmp(normals.data(), expected.data(), normals.size() * sizeof(float)), 0) << threads << " threads";
-    ASSERT_EQ(bounds, expectedBounds) << threads << " threads";
+  std::vector<int> deferredCounts;
+  for (int units : {1, 2, 7, 64}) {
+    std::vector<int32_t> firstFace(n), deferred(t);
+    const int deferredCount = planSplitNormals(m.triangles.data(), t, n, units, firstFace.data(), deferred.data());
+    deferredCounts.push_back(deferredCount);
+    for (int threads : {1, 2, 3, 8}) {
+      EXPECT_EQ(setThreadCount(threads), threads);
+      std::vector<float> normals(3 * n, -3.0f), bounds(6, -3.0f), sums(4 * n, 99.0f);  // garbage sums: must be cleared
+      vertexNormalsSplit(m.positions.data(), n, m.triangles.data(), t, units, firstFace.data(), deferred.data(),
+                         deferredCount, sums.data(), normals.data(), bounds.data());
+      EXPECT_EQ(std::memcmp(normals.data(), expected.data(), normals.size() * sizeof(float)), 0)
+          << units << " units, " << threads << " threads";
+      EXPECT_EQ(bounds, expectedBounds) << units << " units, " << threads << " threads";
+    }
   }
   setThreadCount(1);
-  EXPECT_GT(expectedBounds[3], 228.0f);  // the box spans the grid
-  EXPECT_EQ(expectedBounds[0], -50.0f);  // and the unused vertex
+  EXPECT_EQ(expectedBounds[0], -50.0f);  // the box holds the unused vertex
   for (int k = 0; k < 3; ++k) EXPECT_EQ(expected[3 * (n - 1) + k], 0.0f);
+  return deferredCounts;
+}
+
+TEST(ThreadedFrames, SplitNormalsEqualTheScatterBitForBit) {
+  // 52,901 vertices, 104,883 triangles: 13 vertex units; the grid's rows are spatially coherent.
+  const Mesh m = grid(230);
+  const std::vector<int> deferred = expectSplitNormalsEqualTheScatter(m);
+  EXPECT_EQ(deferred[0], 0);                     // one range defers nothing
+  EXPECT_GT(deferred[1], 0);                     // a boundary defers its faces...
+  EXPECT_LT(deferred[2], m.triangleCount() / 10);  // ...and 6 boundaries of a coherent mesh few of them
+}
+
+TEST(ThreadedFrames, SplitNormalsOfShuffledFacesEqualTheScatterToo) {
+  Mesh m = grid(120);
+  std::mt19937 random(5);
+  const int t = m.triangleCount();
+  for (int i = t - 1; i > 0; --i) {
+    const int j = std::uniform_int_distribution<int>(0, i)(random);
+    for (int k = 0; k < 3; ++k) std::swap(m.triangles[3 * i + k], m.triangles[3 * j + k]);
+  }
+  expectSplitNormalsEqualTheScatter(m);
 }
 
 }  // namespace

@@ -16,8 +16,8 @@ namespace cagedeform {
 namespace {
 
 // One face's (p_b − p_a) × (p_c − p_a) into n[0..3] (n[3] = 0), and n added to a sum: the same
-// operations in the scatter (vertexNormals) and the gather (vertexNormalsGathered), so both
-// give the same bits.
+// operations in the one-thread scatter (vertexNormals) and the split one (vertexNormalsSplit),
+// so both give the same bits.
 #if defined(__wasm_simd128__)
 
 inline v128_t loadPoint(const float* p) { return wasm_f32x4_make(p[0], p[1], p[2], 0.0f); }
@@ -81,10 +81,14 @@ inline void normalize(const float* s, const float* p, float* out, float* lo, flo
   }
 }
 
-// Units of the gather's passes: faces and vertices per unit, and at most this many vertex units
-// (each keeps its own box on the stack).
-constexpr int kFacesPerUnit = 8192;
+// At most this many vertex units in the split pass (each keeps its own box on the stack).
 constexpr int kMaxVertexUnits = 256;
+
+// Faces per range of the split pass: `units` ranges (at least 1) cover the triangles.
+inline int splitUnitFaces(int triangleCount, int units) {
+  const int n = std::max(1, std::min(units, triangleCount));
+  return std::max(1, (triangleCount + n - 1) / n);
+}
 
 }  // namespace
 
@@ -102,46 +106,68 @@ void vertexNormals(const float* positions, int vertexCount, const int32_t* trian
   }
 }
 
-void vertexFaceIncidence(const int32_t* triangles, int triangleCount, int vertexCount, int32_t* offsets,
-                         int32_t* faces) {
-  std::fill(offsets, offsets + vertexCount + 1, 0);
-  for (int i = 0; i < 3 * triangleCount; ++i) ++offsets[triangles[i] + 1];
-  for (int v = 0; v < vertexCount; ++v) offsets[v + 1] += offsets[v];
-  // Fill in ascending face order, with offsets[v] as the cursor of v; then shift back.
-  for (int t = 0; t < triangleCount; ++t)
-    for (int k = 0; k < 3; ++k) faces[offsets[triangles[3 * t + k]]++] = t;
-  for (int v = vertexCount; v > 0; --v) offsets[v] = offsets[v - 1];
-  offsets[0] = 0;
+int planSplitNormals(const int32_t* triangles, int triangleCount, int vertexCount, int units, int32_t* firstFace,
+                     int32_t* deferred) {
+  std::fill(firstFace, firstFace + vertexCount, std::numeric_limits<int32_t>::max());
+  for (int t = triangleCount - 1; t >= 0; --t)
+    for (int k = 0; k < 3; ++k) firstFace[triangles[3 * t + k]] = t;
+  const int perUnit = splitUnitFaces(triangleCount, units);
+  int count = 0;
+  for (int t = perUnit; t < triangleCount; ++t) {
+    const int start = t / perUnit * perUnit;
+    bool later = false;
+    for (int k = 0; k < 3; ++k) later |= firstFace[triangles[3 * t + k]] < start;
+    if (later) deferred[count++] = t;
+  }
+  return count;
 }
 
-void vertexNormalsGathered(const float* positions, int vertexCount, const int32_t* triangles, int triangleCount,
-                           const int32_t* offsets, const int32_t* faces, float* faceNormals, float* normals,
-                           float* bounds) {
+void vertexNormalsSplit(const float* positions, int vertexCount, const int32_t* triangles, int triangleCount, int units,
+                        const int32_t* firstFace, const int32_t* deferred, int deferredCount, float* scratch,
+                        float* normals, float* bounds) {
   if (vertexCount <= 0) return;
-  parallelFor((triangleCount + kFacesPerUnit - 1) / kFacesPerUnit, [&](int unit) {
-    const int end = std::min(triangleCount, (unit + 1) * kFacesPerUnit);
-    for (int t = unit * kFacesPerUnit; t < end; ++t) storeFaceNormal(positions, triangles + 3 * t, faceNormals + 4 * t);
+  const int vertexUnits = std::min(kMaxVertexUnits, (vertexCount + 4095) / 4096);
+  const int perVertexUnit = (vertexCount + vertexUnits - 1) / vertexUnits;
+  parallelFor(vertexUnits, [&](int unit) {
+    const int first = unit * perVertexUnit, last = std::min(vertexCount, first + perVertexUnit);
+    if (first < last) std::memset(scratch + 4 * static_cast<size_t>(first), 0, sizeof(float) * 4 * static_cast<size_t>(last - first));
   });
-  const int units = std::min(kMaxVertexUnits, (vertexCount + 4095) / 4096);
-  const int perUnit = (vertexCount + units - 1) / units;
+  // Each face range adds into the vertices whose first face it holds (no other range writes them).
+  const int perUnit = splitUnitFaces(triangleCount, units);
+  parallelFor((triangleCount + perUnit - 1) / perUnit, [&](int unit) {
+    const int start = unit * perUnit, end = std::min(triangleCount, start + perUnit);
+    for (int t = start; t < end; ++t) {
+      const int32_t* corners = triangles + 3 * t;
+      alignas(16) float n[4];
+      storeFaceNormal(positions, corners, n);
+      for (int k = 0; k < 3; ++k)
+        if (firstFace[corners[k]] >= start) addTo(scratch + 4 * corners[k], n);
+    }
+  });
+  // Then, in face order, what later ranges add to earlier ranges' vertices: every vertex's sum
+  // has taken its faces in ascending order, as vertexNormals' scatter does.
+  for (int i = 0; i < deferredCount; ++i) {
+    const int t = deferred[i], start = t / perUnit * perUnit;
+    const int32_t* corners = triangles + 3 * t;
+    alignas(16) float n[4];
+    storeFaceNormal(positions, corners, n);
+    for (int k = 0; k < 3; ++k)
+      if (firstFace[corners[k]] < start) addTo(scratch + 4 * corners[k], n);
+  }
   float boxes[kMaxVertexUnits][6];
-  parallelFor(units, [&](int unit) {
+  parallelFor(vertexUnits, [&](int unit) {
     // The first unit starts its box at the first position (as vertexNormals does), the others
     // empty: merged in unit order with the same comparisons, the box is vertexNormals' bit for bit.
     constexpr float inf = std::numeric_limits<float>::infinity();
     float lo[3] = {inf, inf, inf}, hi[3] = {-inf, -inf, -inf};
     if (unit == 0) std::copy(positions, positions + 3, lo), std::copy(positions, positions + 3, hi);
-    const int first = unit * perUnit, last = std::min(vertexCount, first + perUnit);
-    for (int v = first; v < last; ++v) {
-      alignas(16) float sum[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-      for (int i = offsets[v]; i < offsets[v + 1]; ++i) addTo(sum, faceNormals + 4 * faces[i]);
-      normalize(sum, positions + 3 * v, normals + 3 * v, lo, hi);
-    }
+    const int first = unit * perVertexUnit, last = std::min(vertexCount, first + perVertexUnit);
+    for (int v = first; v < last; ++v) normalize(scratch + 4 * v, positions + 3 * v, normals + 3 * v, lo, hi);
     std::copy(lo, lo + 3, boxes[unit]), std::copy(hi, hi + 3, boxes[unit] + 3);
   });
   for (int k = 0; k < 3; ++k) {
     float lo = boxes[0][k], hi = boxes[0][3 + k];
-    for (int u = 1; u < units; ++u) {
+    for (int u = 1; u < vertexUnits; ++u) {
       lo = boxes[u][k] < lo ? boxes[u][k] : lo;
       hi = boxes[u][3 + k] > hi ? boxes[u][3 + k] : hi;
     }

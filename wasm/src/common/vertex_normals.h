@@ -23,20 +23,21 @@ namespace cagedeform {
 void vertexNormals(const float* positions, int vertexCount, const int32_t* triangles, int triangleCount,
                    float* scratch, float* normals, float* bounds);
 
-// Each vertex's triangles in ascending order (a triangle naming v twice is listed twice):
-// faces[offsets[v] .. offsets[v + 1]). The gather below reads it; computed once per topology.
-// @param offsets  vertexCount + 1 int32 out
-// @param faces    3 · triangleCount int32 out
-void vertexFaceIncidence(const int32_t* triangles, int triangleCount, int vertexCount, int32_t* offsets,
-                         int32_t* faces);
-
-// vertexNormals' normals and bounds, bit for bit, in two passes that split across the threads of
-// parallel_for.h without write races: every face's cross product into faceNormals, then every
-// vertex sums its faces' in ascending face order — the order in which vertexNormals' scatter
-// adds them — and normalizes.
-// @param faceNormals  triangleCount × 4 float32, overwritten
-void vertexNormalsGathered(const float* positions, int vertexCount, const int32_t* triangles, int triangleCount,
-                           const int32_t* offsets, const int32_t* faces, float* faceNormals, float* normals,
-                           float* bounds);
+// The same scatter split across the threads of parallel_for.h, bit for bit. The triangles go in
+// `units` contiguous ranges; a vertex belongs to the range of its first (lowest) face. Each
+// range adds its faces into the vertices it owns, all ranges at once (no two write one vertex);
+// then, one thread, the faces that touch an earlier range's vertex add to those, in face order.
+// So every vertex sums its faces in ascending order, as vertexNormals does. The deferred faces
+// are those along range boundaries: few where the triangle order is spatially coherent (a
+// scanned or generated mesh's), all faces of a shuffled one (then the pass is serial, not wrong).
+//
+// planSplitNormals, once per topology and unit count: firstFace (vertexCount int32 out; INT32_MAX
+// for an unused vertex) and the deferred faces (up to triangleCount int32 out); returns their count.
+int planSplitNormals(const int32_t* triangles, int triangleCount, int vertexCount, int units, int32_t* firstFace,
+                     int32_t* deferred);
+// @param scratch  vertexCount × 4 float32, overwritten (the sums)
+void vertexNormalsSplit(const float* positions, int vertexCount, const int32_t* triangles, int triangleCount, int units,
+                        const int32_t* firstFace, const int32_t* deferred, int deferredCount, float* scratch,
+                        float* normals, float* bounds);
 
 }  // namespace cagedeform
