@@ -4,6 +4,7 @@
 //
 //   single    the one-thread core (cagedeform_core.wasm): fixed16 pass + scatter normals
 //   threads1  the threaded core (-pthread) at 1 thread: fixed16 pass + scatter normals
+//   threads1split  the same with the split normals (their cost without a second thread)
 //   threadsN  the threaded core at N = defaultPoolSize() threads: fixed16 pass + split normals
 //             (4 face ranges per thread, as web/core/heap_normals.ts plans them)
 //
@@ -85,10 +86,11 @@ async function timePasses({ side, rows, reps, threads, assets }: Sizes): Promise
     const one = frame(single, s, false);
     threaded._cd_set_thread_count(1);
     const t1 = frame(threaded, m, false);
+    const t1s = frame(threaded, m, true);
     threaded._cd_set_thread_count(threads);
     const tn = frame(threaded, m, true);
     if (first) continue;
-    record('single', one), record('threads1', t1), record(`threads${threads}`, tn);
+    record('single', one), record('threads1', t1), record('threads1split', t1s), record(`threads${threads}`, tn);
   }
   return out;
 }

@@ -134,14 +134,18 @@ void vertexNormalsSplit(const float* positions, int vertexCount, const int32_t* 
   });
   // Each face range adds into the vertices whose first face it holds (no other range writes them).
   const int perUnit = splitUnitFaces(triangleCount, units);
+  // Only the range's deferred faces (a sorted list: a cursor walks it) check their corners' owners.
   parallelFor((triangleCount + perUnit - 1) / perUnit, [&](int unit) {
     const int start = unit * perUnit, end = std::min(triangleCount, start + perUnit);
+    const int32_t* next = std::lower_bound(deferred, deferred + deferredCount, start);
     for (int t = start; t < end; ++t) {
       const int32_t* corners = triangles + 3 * t;
       alignas(16) float n[4];
       storeFaceNormal(positions, corners, n);
+      const bool checked = next < deferred + deferredCount && *next == t;
+      next += checked;
       for (int k = 0; k < 3; ++k)
-        if (firstFace[corners[k]] >= start) addTo(scratch + 4 * corners[k], n);
+        if (!checked || firstFace[corners[k]] >= start) addTo(scratch + 4 * corners[k], n);
     }
   });
   // Then, in face order, what later ranges add to earlier ranges' vertices: every vertex's sum
