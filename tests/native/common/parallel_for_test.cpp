@@ -56,6 +56,18 @@ TEST_P(ParallelFor, UsesTheWorkersWhenUnitsWait) {
   EXPECT_LE(static_cast<int>(seen.size()), GetParam());
 }
 
+TEST_P(ParallelFor, IdleWorkersEndAndTheNextCallStartsThemAgain) {
+  parallelFor(8, [](int) {});
+  EXPECT_LE(runningWorkers(), GetParam() - 1);
+  for (int waited = 0; runningWorkers() > 0 && waited < 100; ++waited) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_EQ(runningWorkers(), 0);  // idle for 250 ms: ended
+  std::vector<std::atomic<int>> runs(500);
+  for (auto& r : runs) r.store(0);
+  parallelFor(500, [&](int u) { runs[u].fetch_add(1); });
+  EXPECT_EQ(runningWorkers(), GetParam() - 1);  // started again
+  for (int u = 0; u < 500; ++u) ASSERT_EQ(runs[u].load(), 1) << u;
+}
+
 INSTANTIATE_TEST_SUITE_P(Threads, ParallelFor, ::testing::Values(1, 2, 3, 8));
 
 TEST(ParallelForCount, IsClampedAndReported) {

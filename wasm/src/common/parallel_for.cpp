@@ -1,11 +1,11 @@
 #include "common/parallel_for.h"
 
 #include <algorithm>
+#include <chrono>
 #include <atomic>
 #include <condition_variable>
 #include <mutex>
 #include <thread>
-#include <vector>
 
 #if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
 #define CAGEDEFORM_NO_THREADS 1
@@ -17,6 +17,7 @@ namespace cagedeform {
 
 int setThreadCount(int) { return 1; }
 int threadCount() { return 1; }
+int runningWorkers() { return 0; }
 namespace detail {
 void parallelUnits(int units, UnitBody body, const void* context) {
   for (int u = 0; u < units; ++u) body(context, u);
@@ -27,12 +28,19 @@ void parallelUnits(int units, UnitBody body, const void* context) {
 
 namespace {
 
+// A worker idle this long ends (parallelUnits starts it again when work comes): a thread parked
+// in a futex wait keeps its browser Worker's event loop from running, and some browser
+// machinery waits on every worker of the page (performance.measureUserAgentSpecificMemory never
+// resolves while one is parked). Playback and drags call far more often than this.
+constexpr auto kIdleExit = std::chrono::milliseconds(250);
+
 // One call's work. `next` packs the call's generation (high 32 bits) with the next unclaimed
 // unit (low 32 bits), so a worker that wakes after its call ended claims nothing of the next one.
 struct Pool {
   std::mutex mutex;
   std::condition_variable wake;
-  std::vector<std::thread> workers;
+  int wanted = 1;   // threads, the caller included (under mutex)
+  int live = 0;     // workers running (under mutex); detached, each ends on its own
   bool stopping = false;
   uint32_t generation = 0;  // under mutex; the current call's
   detail::UnitBody body = nullptr;
@@ -53,54 +61,68 @@ struct Pool {
     }
   }
 
+  // A worker: joins every call published after it started (or the one current when it starts,
+  // whose units may all be taken) and ends when stopped or idle for kIdleExit.
   void workerLoop() {
     uint32_t seenGeneration = 0;
+    std::unique_lock<std::mutex> lock(mutex);
     for (;;) {
-      detail::UnitBody run;
-      const void* with;
-      int count;
-      uint32_t call;
-      {
-        std::unique_lock<std::mutex> lock(mutex);
-        wake.wait(lock, [&] { return stopping || generation != seenGeneration; });
-        if (stopping) return;
-        seenGeneration = call = generation;
-        run = body, with = context, count = units;
+      const bool called = wake.wait_for(lock, kIdleExit, [&] { return stopping || generation != seenGeneration; });
+      if (!called || stopping) {
+        --live;
+        return;
       }
+      const uint32_t call = seenGeneration = generation;
+      const detail::UnitBody run = body;
+      const void* with = context;
+      const int count = units;
+      lock.unlock();
       work(call, run, with, count);
+      lock.lock();
     }
   }
 
-  void stopWorkers() {
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      stopping = true;
-    }
-    wake.notify_all();
-    for (auto& w : workers) w.join();
-    workers.clear();
-    stopping = false;
+  // Under mutex: starts the workers that are missing.
+  void startWorkers() {
+    for (; live < wanted - 1; ++live) std::thread([this] { workerLoop(); }).detach();
   }
 };
 
 Pool& pool() {
-  static Pool instance;  // never destroyed: workers may outlive static destruction order otherwise
-  return instance;
+  static Pool* instance = new Pool;  // never destroyed: detached workers may still use it at exit
+  return *instance;
 }
 
 }  // namespace
 
 int setThreadCount(int n) {
   Pool& p = pool();
-  const int wanted = std::clamp(n, 1, kMaxThreads);
-  if (wanted == threadCount()) return wanted;
-  p.stopWorkers();
-  p.workers.reserve(wanted - 1);
-  for (int i = 0; i + 1 < wanted; ++i) p.workers.emplace_back([&p] { p.workerLoop(); });
-  return threadCount();
+  std::unique_lock<std::mutex> lock(p.mutex);
+  p.wanted = std::clamp(n, 1, kMaxThreads);
+  // Stop the running workers (the next call starts as many as wanted).
+  p.stopping = true;
+  p.wake.notify_all();
+  while (p.live > 0) {
+    lock.unlock();
+    std::this_thread::yield();
+    lock.lock();
+  }
+  p.stopping = false;
+  p.startWorkers();
+  return p.wanted;
 }
 
-int threadCount() { return 1 + static_cast<int>(pool().workers.size()); }
+int threadCount() {
+  Pool& p = pool();
+  std::lock_guard<std::mutex> lock(p.mutex);
+  return p.wanted;
+}
+
+int runningWorkers() {
+  Pool& p = pool();
+  std::lock_guard<std::mutex> lock(p.mutex);
+  return p.live;
+}
 
 namespace detail {
 
@@ -109,6 +131,7 @@ void parallelUnits(int units, UnitBody body, const void* context) {
   uint32_t call;
   {
     std::lock_guard<std::mutex> lock(p.mutex);
+    p.startWorkers();
     call = ++p.generation;
     p.body = body, p.context = context, p.units = units;
     p.finished.store(0, std::memory_order_relaxed);

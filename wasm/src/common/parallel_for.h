@@ -7,8 +7,8 @@
 // whose units write disjoint outputs (the per-frame passes: point blocks, vertex ranges) gives
 // the same bits on any number of threads. The caller returns when every unit has finished.
 //
-// Workers wait on a condition variable between calls; the calling thread never blocks on
-// one: it takes units like a worker, then spins until the last unit claimed by a worker ends
+// Workers wait on a condition variable between calls and end after a quarter second without
+// one (the next call starts them again); the calling thread never blocks on one: it takes units like a worker, then spins until the last unit claimed by a worker ends
 // (a browser's main thread may not wait on a futex, and the wait is one unit long). A call
 // allocates nothing (body is a reference to the caller's callable). Calls are not re-entrant:
 // one thread at a time calls parallelFor (the page's main thread), and body must not call it.
@@ -25,6 +25,8 @@ namespace cagedeform {
 int setThreadCount(int n);
 int threadCount();
 constexpr int kMaxThreads = 16;
+// Workers running now (idle ones end on their own); for tests.
+int runningWorkers();
 
 namespace detail {
 using UnitBody = void (*)(const void* context, int unit);
