@@ -24,6 +24,7 @@ import { loadCoreModule } from '../../web/core/wasm_module';
 import { computeWeights } from '../../web/core/mvc';
 import { parseObj } from '../../web/core/obj_parser';
 import { at, clickableVertices, diagonal, norm, projectCage, sub, view, type V3 } from './support/cage_gestures';
+import { cpuFramePath } from './support/page';
 
 const AROUND = 1000, TUBE = 1000;
 const N = AROUND * TUBE;
@@ -62,8 +63,12 @@ test('a 1M-vertex mesh loads, gets a cage, binds and follows a mouse drag; peak 
   await page.evaluate(() => window.cageApp.ready());
   expect(await page.evaluate(() => crossOriginIsolated)).toBe(true);
 
-  // Long tasks and memory, recorded by the page from now on.
-  await page.evaluate(() => {
+  // Long tasks and memory, recorded by the page from now on. The threaded core's heap is a
+  // SharedArrayBuffer, which measureUserAgentSpecificMemory counts in the page and again in each
+  // pthread worker holding it (web/core/wasm_module.ts); it is taken out of those figures here,
+  // then counted once with the wasm heaps.
+  const sharedHeap = (await cpuFramePath(page)) !== 'CPU, 1 thread';
+  await page.evaluate((shared) => {
     const w = window as unknown as { longTasks: [number, number][]; memorySamples: Sample[]; stopSampling: () => void };
     w.longTasks = [];
     new PerformanceObserver((list) => {
@@ -72,17 +77,20 @@ test('a 1M-vertex mesh loads, gets a cage, binds and follows a mouse drag; peak 
     w.memorySamples = [];
     let running = true;
     w.stopSampling = () => (running = false);
-    const measure = (performance as unknown as { measureUserAgentSpecificMemory(): Promise<{ bytes: number }> }).measureUserAgentSpecificMemory.bind(performance);
+    type Measured = { bytes: number; breakdown: { bytes: number; attribution: { url: string }[] }[] };
+    const measure = (performance as unknown as { measureUserAgentSpecificMemory(): Promise<Measured> }).measureUserAgentSpecificMemory.bind(performance);
     void (async () => {
       while (running) {
         const t = performance.now();
-        const { bytes } = await measure();
+        const { bytes, breakdown } = await measure();
         const { pageWasmBytes, workerWasmBytes } = window.cageApp.memory().current;
-        w.memorySamples.push({ t, uaBytes: bytes, wasm: pageWasmBytes + workerWasmBytes.reduce((a, b) => a + b, 0) });
+        const pthreads = breakdown.filter((b) => b.attribution.some((a) => a.url.includes('cagedeform_core_threads.worker'))).length;
+        const sharedCounted = shared ? 1 + pthreads : 0;
+        w.memorySamples.push({ t, uaBytes: bytes - sharedCounted * pageWasmBytes, wasm: pageWasmBytes + workerWasmBytes.reduce((a, b) => a + b, 0) });
         await new Promise((r) => setTimeout(r, 1000));
       }
     })();
-  });
+  }, sharedHeap);
 
   const start = Date.now();
   // Handed over through the hook, as the 250k test does: this measures loading, not input.
