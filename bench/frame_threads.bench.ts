@@ -84,10 +84,14 @@ async function timePasses({ side, rows, reps, threads, assets }: Sizes): Promise
   for (let rep = 0; rep <= reps; rep++) {
     const first = rep === 0; // warm-up
     const one = frame(single, s, false);
+    // Stopped pthreads give their Worker back when this thread next runs its event loop.
+    const settle = () => new Promise((r) => setTimeout(r, 30));
     threaded._cd_set_thread_count(1);
+    await settle();
     const t1 = frame(threaded, m, false);
     const t1s = frame(threaded, m, true);
     threaded._cd_set_thread_count(threads);
+    await settle();
     const tn = frame(threaded, m, true);
     if (first) continue;
     record('single', one), record('threads1', t1), record('threads1split', t1s), record(`threads${threads}`, tn);
