@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "common/mesh_topology.h"
+#include "common/parallel_for.h"
 #include "common/transpose.h"
 #include "common/vertex_normals.h"
 #include "common/status.h"
@@ -77,5 +78,26 @@ EMSCRIPTEN_KEEPALIVE void cd_vertex_normals(const float* positions, int vertexCo
                                             int triangleCount, float* scratch, float* normals, float* bounds) {
   cagedeform::vertexNormals(positions, vertexCount, triangles, triangleCount, scratch, normals, bounds);
 }
+
+// The split scatter's plan (common/vertex_normals.h): firstFace vertexCount int32, deferred up to
+// triangleCount int32; returns the deferred count.
+EMSCRIPTEN_KEEPALIVE int cd_plan_split_normals(const int32_t* triangles, int triangleCount, int vertexCount, int units,
+                                               int32_t* firstFace, int32_t* deferred) {
+  return cagedeform::planSplitNormals(triangles, triangleCount, vertexCount, units, firstFace, deferred);
+}
+
+// cd_vertex_normals' results, bit for bit, split across the threads.
+EMSCRIPTEN_KEEPALIVE void cd_vertex_normals_split(const float* positions, int vertexCount, const int32_t* triangles,
+                                                  int triangleCount, int units, const int32_t* firstFace,
+                                                  const int32_t* deferred, int deferredCount, float* scratch,
+                                                  float* normals, float* bounds) {
+  cagedeform::vertexNormalsSplit(positions, vertexCount, triangles, triangleCount, units, firstFace, deferred,
+                                 deferredCount, scratch, normals, bounds);
+}
+
+// Threads of the per-frame passes (common/parallel_for.h), the caller included; returns the count in use
+// (always 1 in the one-thread build).
+EMSCRIPTEN_KEEPALIVE int cd_set_thread_count(int n) { return cagedeform::setThreadCount(n); }
+EMSCRIPTEN_KEEPALIVE int cd_thread_count() { return cagedeform::threadCount(); }
 
 }  // extern "C"

@@ -6,8 +6,16 @@
 // Memory: 12·T for the triangles, 28·N for the sums and the normals, 12·N more only if a frame's
 // positions come from outside the heap (copied in). Frames allocate nothing (no malloc, so the
 // heap never grows under a frame and views taken before one stay valid).
+//
+// On the threaded core (wasm_module.ts) the pass is vertex_normals.h's split scatter, across its
+// threads and equal bit for bit: SPLIT_UNITS_PER_THREAD face ranges per thread, planned once
+// here (4·N for each vertex's first face, 4·T reserved for the faces the ranges defer).
 import type { CoreModule } from './wasm_module';
 import { blockAllocator } from './wasm_heap';
+import { coreThreadCount } from './wasm_module';
+
+/** Face ranges of the split pass per thread: more than one, so a thread slowed by the machine's other work holds back less. */
+const SPLIT_UNITS_PER_THREAD = 4;
 
 export interface NormalsResult {
   /** N×3 unit normals, a heap view: overwritten by the next frame; copy it out. */
@@ -21,6 +29,11 @@ export class HeapNormals {
   private readonly triangleCount: number;
   private readonly triangles: number;
   private readonly scratch: number;
+  /** The split pass's plan (vertex_normals.h planSplitNormals): 0 units on one thread. */
+  private readonly units: number = 0;
+  private readonly firstFace: number = 0;
+  private readonly deferred: number = 0;
+  private readonly deferredCount: number = 0;
   private readonly normals: number;
   private readonly bounds: number;
   private copied = 0;
@@ -46,11 +59,20 @@ export class HeapNormals {
       this.blocks.push(p);
       return p;
     };
+    const threads = coreThreadCount(core);
     this.triangles = this.alloc(4 * triangles.length);
     this.scratch = this.alloc(16 * vertexCount);
     this.normals = this.alloc(12 * vertexCount);
     this.bounds = this.alloc(24);
+    if (threads > 1) {
+      this.units = SPLIT_UNITS_PER_THREAD * threads;
+      this.firstFace = this.alloc(4 * vertexCount);
+      this.deferred = this.alloc(4 * this.triangleCount);
+    }
     new Uint32Array(core.HEAPU8.buffer, this.triangles, triangles.length).set(triangles);
+    if (this.units) {
+      this.deferredCount = core._cd_plan_split_normals(this.triangles, this.triangleCount, vertexCount, this.units, this.firstFace, this.deferred);
+    }
   }
 
   /** Normals and bounds of `positions` (N×3; a heap view is read in place, anything else is copied in first). */
@@ -64,7 +86,12 @@ export class HeapNormals {
       new Float32Array(this.core.HEAPU8.buffer, this.copied, 3 * n).set(positions);
       at = this.copied;
     }
-    this.core._cd_vertex_normals(at, n, this.triangles, this.triangleCount, this.scratch, this.normals, this.bounds);
+    if (this.units) {
+      const { triangles, triangleCount, units, firstFace, deferred, deferredCount } = this;
+      this.core._cd_vertex_normals_split(at, n, triangles, triangleCount, units, firstFace, deferred, deferredCount, this.scratch, this.normals, this.bounds);
+    } else {
+      this.core._cd_vertex_normals(at, n, this.triangles, this.triangleCount, this.scratch, this.normals, this.bounds);
+    }
     return this.result();
   }
 
