@@ -13,9 +13,18 @@ interface ProfileNode {
   children: ProfileNode[];
 }
 
+/** Bytes allocated under a function called `name` (or `Class.name`, as minified code names methods). */
 function bytesUnder(node: ProfileNode, name: string, inside = false): number {
-  const here = inside || node.callFrame.functionName === name;
+  const f = node.callFrame.functionName;
+  const here = inside || f === name || f.endsWith('.' + name);
   return (here ? node.selfSize : 0) + node.children.reduce((sum, child) => sum + bytesUnder(child, name, here), 0);
+}
+
+/** Bytes allocated under `inner` where it runs under `outer`. */
+function bytesUnderBoth(node: ProfileNode, outer: string, inner: string): number {
+  const f = node.callFrame.functionName;
+  if (f === outer || f.endsWith('.' + outer)) return bytesUnder(node, inner);
+  return node.children.reduce((sum, child) => sum + bytesUnderBoth(child, outer, inner), 0);
 }
 
 async function sample(cdp: CDPSession, during: () => Promise<void>): Promise<ProfileNode> {
@@ -52,11 +61,14 @@ for (const frames of ['cpu', 'gpu'] as const) test(`playback frames on the ${fra
   const head = await sample(cdp, () => page.waitForTimeout(4000));
   await page.keyboard.press(' ');
   expect(await page.evaluate(() => window.cageApp.time())).not.toBe(before); // it did play
-  const flush = bytesUnder(head, 'flush'), tick = bytesUnder(head, 'tick');
-  console.log(JSON.stringify({ playbackAllocation: { frames, seconds: 4, flushBytes: flush, tickBytes: tick } }));
+  // three.js's resetState (required after the GPU path's own GL calls, once per frame) makes a
+  // few small objects each time (state maps): counted apart, so the limit is on our own code.
+  const reset = bytesUnderBoth(head, 'flush', 'resetState'), flush = bytesUnder(head, 'flush') - reset, tick = bytesUnder(head, 'tick');
+  console.log(JSON.stringify({ playbackAllocation: { frames, seconds: 4, flushBytes: flush, resetStateBytes: reset, tickBytes: tick } }));
   // Before the normals stopped calling Math.hypot: 9–12 MB under flush in 4 s. What tick still
   // shows (tens of KB) are doubles boxed by not-yet-optimized code (the curve runs a few times
   // per frame only), not arrays or strings made per frame.
   expect(flush).toBeLessThan(64 * 1024);
+  expect(reset).toBeLessThan(128 * 1024); // about 190 bytes a frame at 60 frames a second
   expect(tick).toBeLessThan(512 * 1024);
 });

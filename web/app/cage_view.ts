@@ -46,6 +46,10 @@ export class CageView {
     points.renderOrder = 4;
 
     this.object.add(this.faces, edges, points);
+    // Never culled (the cage is what the user works on, framed in the view), so no bounding
+    // sphere is kept per frame: recomputing three of them boxed doubles in every frame. The
+    // rest-pose sphere only orders the transparent parts, which renderOrder already does.
+    for (const part of [this.faces, edges, points]) part.frustumCulled = false;
     this.highlight(null, []);
     this.geometry.computeBoundingSphere();
   }
@@ -53,9 +57,6 @@ export class CageView {
   update(positions: Float64Array): void {
     this.positions.set(positions); // float64 → float32 inside the engine, no boxed doubles
     this.geometry.attributes.position.needsUpdate = true;
-    this.geometry.computeBoundingSphere();
-    this.pointGeometry.computeBoundingSphere();
-    this.edgeGeometry.computeBoundingSphere();
   }
 
   /** Colours the joint blue and the selected vertices green. */
@@ -78,6 +79,7 @@ export class CageView {
         new THREE.MeshBasicMaterial({ color: CROSSING, transparent: true, opacity: 0.6, depthTest: false, side: THREE.DoubleSide }),
       );
       this.crossing.renderOrder = 5;
+      this.crossing.frustumCulled = false; // as the cage's parts: it moves with them
       this.object.add(this.crossing);
     }
     const index = new Uint32Array(3 * triangles.length);

@@ -138,7 +138,9 @@ export class MeshView {
     }
     // The look's attributes as they are now (the influence view may have changed the colours).
     const drawn = this.gpuGeometry.geometry;
-    for (const name of SHARED_ATTRIBUTES) {
+    // An index loop: for…of makes an iterator per frame while V8 runs this code unoptimized.
+    for (let a = 0; a < SHARED_ATTRIBUTES.length; a++) {
+      const name = SHARED_ATTRIBUTES[a];
       const attribute = this.geometry.getAttribute(name);
       if (attribute) drawn.setAttribute(name, attribute);
       else if (drawn.getAttribute(name)) drawn.deleteAttribute(name);
