@@ -2,8 +2,8 @@
 // mouse drag that pushes a cage vertex into the mesh gets the crossing triangles drawn for the
 // cage where the pointer stopped (those around the moved vertex, and the mesh vertices now
 // outside), and the tightness figures once it is still. How long after the pointer stopped
-// they were drawn, the worker check's round trip, and the main thread's long tasks during the
-// drag are printed, never asserted (house rule: no speed asserted by timing).
+// they were drawn, the worker check's round trip and its time in the worker, and the main
+// thread's long tasks during the drag are printed, never asserted (house rule: no speed asserted by timing).
 import { expect, test } from '@playwright/test';
 import { torusObj } from '../support/torus';
 
@@ -102,6 +102,7 @@ test('a drag into the mesh draws the crossing triangles and the outside vertices
   await page.mouse.up();
   console.log(JSON.stringify({
     drawnAfterPointerStoppedMs: +(after.live.shownAt - after.lastMove).toFixed(1), checkRoundTripMs: +after.live.checkMs.toFixed(1),
+    checkInWorkerMs: +after.live.computeMs.toFixed(1),
     meshVerticesTested: after.live.testedVertices, crossing: after.live.crossing.length, outside: after.live.outside,
     longTasksMs: after.longTasks.map((d) => Math.round(d)),
   }));

@@ -96,7 +96,7 @@ export interface CageAppHook {
    * was drawn (performance.now()), and the tightness figures once measured; null outside the mode.
    */
   liveCheck(): {
-    outside: number; crossing: number[]; shownAt: number; checkMs: number; testedVertices: number;
+    outside: number; crossing: number[]; shownAt: number; checkMs: number; computeMs: number; testedVertices: number;
     /** Whether the check drawn is of the cage as it is now. */
     current: boolean;
     tightness: { meanDistance: number; hausdorff: number; volumeRatio: number } | null;
@@ -224,7 +224,7 @@ function toolHooks(current: () => App, started: Promise<App>): ToolHooks {
       const c = live.contacts;
       return {
         outside: c?.contacts.outside.length ?? 0, crossing: c ? Array.from(c.contacts.crossing) : [], shownAt: c?.shownAt ?? -1,
-        checkMs: c?.checkMs ?? -1, testedVertices: c?.contacts.testedVertices ?? 0, tightness: live.tightness, current: live.current,
+        checkMs: c?.checkMs ?? -1, computeMs: c?.contacts.computeMs ?? -1, testedVertices: c?.contacts.testedVertices ?? 0, tightness: live.tightness, current: live.current,
       };
     },
   };

@@ -14,6 +14,8 @@ export interface CageContactReport {
   crossing: Int32Array;
   /** Mesh vertices whose winding number was computed (fewer when only part of the cage moved). */
   testedVertices: number;
+  /** Milliseconds the check took where it ran (the worker), without the messages or waiting for them. */
+  computeMs: number;
 }
 
 export const MESH_NEEDED = 'the live cage check needs the mesh first';
@@ -34,6 +36,7 @@ export class CageContactChecker {
   check(cagePositions: Float64Array, cageTriangles: Int32Array): CageContactReport {
     const core = this.core;
     const triangles = cageTriangles.length / 3;
+    const start = performance.now();
     return withHeap(core, (heap) => {
       const outside = heap.alloc(this.meshVertices), crossing = heap.alloc(triangles), counts = heap.alloc(12);
       check(
@@ -42,7 +45,8 @@ export class CageContactChecker {
       );
       const tested = readI32(core, counts, 3)[2];
       // The heap view is read after the call: the call may have grown the heap.
-      return { outside: indicesOf(core.HEAPU8, outside, this.meshVertices), crossing: indicesOf(core.HEAPU8, crossing, triangles), testedVertices: tested };
+      const found = { outside: indicesOf(core.HEAPU8, outside, this.meshVertices), crossing: indicesOf(core.HEAPU8, crossing, triangles) };
+      return { ...found, testedVertices: tested, computeMs: performance.now() - start };
     });
   }
 
