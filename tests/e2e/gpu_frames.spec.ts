@@ -15,9 +15,9 @@
 // each path's own normals: the covered pixels and their colours must match, which fails with
 // flat shading (0.11% of the pixels 32 of 255 apart) and when a seam copy is left behind.
 import { expect, test, type Page } from '@playwright/test';
-import { nonBackgroundFraction } from './support/page';
+import { canvasPixels, isBackground, nonBackgroundFraction } from './support/page';
 import { diagonal, maxAbsDiff } from './support/cage_gestures';
-import { TIMES, canvasPixels, coreWasm, frameAt, maxNormalAngle, openWithTwoKeys, sampleBytes } from './support/gpu_frames';
+import { TIMES, coreWasm, frameAt, maxNormalAngle, openWithTwoKeys, sampleBytes } from './support/gpu_frames';
 import { loadCoreModule } from '../../web/core/wasm_module';
 import { computeWeights } from '../../web/core/mvc';
 import { parseObj } from '../../web/core/obj_parser';
@@ -92,10 +92,9 @@ test('GPU frames draw a view split at UV seams (Spot): read back within 1e-4, li
     expect(meshes.positionsApartOverDiagonal).toBeLessThan(1e-4);
     expect(meshes.normalsApartRad).toBeLessThan(5e-4); // measured ≤ 8.6e-5
     const [gpu, cpu] = [await canvasPixels(gpuPage), await canvasPixels(cpuPage)];
-    const background = (d: Uint8Array, i: number) => Math.abs(d[i] - d[0]) + Math.abs(d[i + 1] - d[1]) + Math.abs(d[i + 2] - d[2]) <= 24;
     let covered = 0, differing = 0, both = 0, apart = 0, worst = 0;
     for (let i = 0; i < cpu.length; i += 4) {
-      const inCpu = !background(cpu, i), inGpu = !background(gpu, i);
+      const inCpu = !isBackground(cpu, i), inGpu = !isBackground(gpu, i);
       if (inCpu) covered++;
       if (inCpu !== inGpu) differing++;
       else if (inCpu) {

@@ -13,7 +13,7 @@ import { ALL_EXTENSIONS } from '@gltf-transform/extensions';
 import { draco, meshopt, quantize } from '@gltf-transform/functions';
 import { MeshoptDecoder, MeshoptEncoder } from 'meshoptimizer';
 import draco3d from 'draco3dgltf';
-import { appStarted, openApp, positions } from './support/page';
+import { appStarted, canvasPixels, openApp, positions } from './support/page';
 import { dropAs, fixture, relativeDifference } from './support/files';
 import { clickableVertices, projectCage, view } from './support/cage_gestures';
 import { SECOND_COLOR, TEXTURE_PNG, pngBytes, texturedGlb } from '../support/textured_asset';
@@ -54,29 +54,21 @@ async function dragNearestVertex(page: Page, cage: number[]): Promise<void> {
 
 /** Canvas pixels by colour class: the texture's four texels, the second material (magenta), grey. */
 async function colourCounts(page: Page): Promise<Record<string, number>> {
-  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-  return page.evaluate(() => {
-    const source = document.querySelector('#viewport canvas') as HTMLCanvasElement;
-    const copy = document.createElement('canvas');
-    copy.width = source.width; copy.height = source.height;
-    const context = copy.getContext('2d')!;
-    context.drawImage(source, 0, 0);
-    const { data } = context.getImageData(0, 0, copy.width, copy.height);
-    const counts: Record<string, number> = { red: 0, green: 0, blue: 0, yellow: 0, magenta: 0, grey: 0, total: data.length / 4 };
-    for (let i = 0; i < data.length; i += 4) {
-      const r = data[i], g = data[i + 1], b = data[i + 2];
-      const hi = Math.max(r, g, b), lo = Math.min(r, g, b);
-      if (hi < 40) continue;
-      const strong = (x: number) => x > 0.6 * hi, weak = (x: number) => x < 0.25 * hi;
-      if (strong(r) && weak(g) && weak(b)) counts.red++;
-      else if (weak(r) && strong(g) && weak(b)) counts.green++;
-      else if (weak(r) && weak(g) && strong(b)) counts.blue++;
-      else if (strong(r) && strong(g) && weak(b)) counts.yellow++;
-      else if (strong(r) && weak(g) && strong(b)) counts.magenta++;
-      else if (hi - lo < 0.08 * hi) counts.grey++;
-    }
-    return counts;
-  });
+  const data = await canvasPixels(page);
+  const counts: Record<string, number> = { red: 0, green: 0, blue: 0, yellow: 0, magenta: 0, grey: 0, total: data.length / 4 };
+  for (let i = 0; i < data.length; i += 4) {
+    const r = data[i], g = data[i + 1], b = data[i + 2];
+    const hi = Math.max(r, g, b), lo = Math.min(r, g, b);
+    if (hi < 40) continue;
+    const strong = (x: number) => x > 0.6 * hi, weak = (x: number) => x < 0.25 * hi;
+    if (strong(r) && weak(g) && weak(b)) counts.red++;
+    else if (weak(r) && strong(g) && weak(b)) counts.green++;
+    else if (weak(r) && weak(g) && strong(b)) counts.blue++;
+    else if (strong(r) && strong(g) && weak(b)) counts.yellow++;
+    else if (strong(r) && weak(g) && strong(b)) counts.magenta++;
+    else if (hi - lo < 0.08 * hi) counts.grey++;
+  }
+  return counts;
 }
 
 test('a textured two-material glTF shows its texture and colours, and its exported animation keeps the file and plays in three.js', async ({ page }) => {

@@ -89,21 +89,3 @@ export function maxNormalAngle(a: ArrayLike<number>, b: ArrayLike<number>): numb
   }
   return worst;
 }
-
-/** The canvas after two frames, RGB bytes of every pixel, and the background's (the corner's). */
-export async function canvasPixels(page: Page): Promise<Uint8Array> {
-  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-  const base64 = await page.evaluate(() => {
-    const source = document.querySelector('#viewport canvas') as HTMLCanvasElement;
-    const copy = document.createElement('canvas');
-    copy.width = source.width;
-    copy.height = source.height;
-    const context = copy.getContext('2d')!;
-    context.drawImage(source, 0, 0);
-    const { data } = context.getImageData(0, 0, copy.width, copy.height);
-    let text = '';
-    for (let i = 0; i < data.length; i += 0x8000) text += String.fromCharCode(...data.subarray(i, i + 0x8000));
-    return btoa(text);
-  });
-  return new Uint8Array(Buffer.from(base64, 'base64'));
-}

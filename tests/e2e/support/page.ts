@@ -48,9 +48,10 @@ export async function positions(page: Page, kind: 'mesh' | 'cage'): Promise<numb
   return page.evaluate((k) => Array.from(k === 'mesh' ? window.cageApp.meshPositions() : window.cageApp.cagePositions()), kind);
 }
 
-/** Fraction of canvas pixels that differ from the background colour. */
-export async function nonBackgroundFraction(page: Page): Promise<number> {
-  return page.evaluate(() => {
+/** The view's canvas after two more frames: RGBA bytes of every pixel, row by row. */
+export async function canvasPixels(page: Page): Promise<Uint8Array> {
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  const base64 = await page.evaluate(() => {
     const source = document.querySelector('#viewport canvas') as HTMLCanvasElement;
     const copy = document.createElement('canvas');
     copy.width = source.width;
@@ -58,13 +59,24 @@ export async function nonBackgroundFraction(page: Page): Promise<number> {
     const context = copy.getContext('2d')!;
     context.drawImage(source, 0, 0);
     const { data } = context.getImageData(0, 0, copy.width, copy.height);
-    const [r0, g0, b0] = [data[0], data[1], data[2]];
-    let differing = 0;
-    for (let i = 0; i < data.length; i += 4) {
-      if (Math.abs(data[i] - r0) + Math.abs(data[i + 1] - g0) + Math.abs(data[i + 2] - b0) > 24) differing++;
-    }
-    return differing / (data.length / 4);
+    let text = '';
+    for (let i = 0; i < data.length; i += 0x8000) text += String.fromCharCode(...data.subarray(i, i + 0x8000));
+    return btoa(text);
   });
+  return new Uint8Array(Buffer.from(base64, 'base64'));
+}
+
+/** Whether pixel `i` (its byte offset) of `data` has the background colour (the first pixel's, within 24 summed levels). */
+export function isBackground(data: Uint8Array, i: number): boolean {
+  return Math.abs(data[i] - data[0]) + Math.abs(data[i + 1] - data[1]) + Math.abs(data[i + 2] - data[2]) <= 24;
+}
+
+/** Fraction of canvas pixels that differ from the background colour. */
+export async function nonBackgroundFraction(page: Page): Promise<number> {
+  const data = await canvasPixels(page);
+  let differing = 0;
+  for (let i = 0; i < data.length; i += 4) if (!isBackground(data, i)) differing++;
+  return differing / (data.length / 4);
 }
 
 /** Makes every worker stall for `ms` on each progress message, so a click lands mid-binding. */
