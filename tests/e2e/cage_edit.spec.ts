@@ -189,3 +189,24 @@ test('Esc while the edited cage binds returns to edit mode with the edits kept; 
   expect((await page.evaluate(() => window.cageApp.state())).cage?.source).toBe('edited');
   expect(await positions(page, 'cage')).toEqual(edited); // at rest, the pose is the edited rest cage
 });
+
+test('edits not yet bound survive a reload: the session records the edited cage, which the reload binds', async ({ page }) => {
+  const before = await page.evaluate(() => Array.from(window.cageApp.cagePositionsExact()));
+  await page.locator('#viewport canvas').click({ position: { x: 5, y: HEIGHT - 100 } });
+  await page.keyboard.press('Tab');
+  expect(await editing(page)).toBe(true);
+  const v = await dragCageVertex(page, 40, -25);
+  const edited = await page.evaluate(() => Array.from(window.cageApp.cagePositionsExact())); // the edited rest cage
+  const triangles = await page.evaluate(() => Array.from(window.cageApp.cageTriangles()));
+  expect(edited.slice(3 * v, 3 * v + 3)).not.toEqual(before.slice(3 * v, 3 * v + 3));
+  expect((await page.evaluate(() => window.cageApp.saved())).failing).toBe(false);
+  await page.reload();
+  await page.waitForFunction(() => 'cageApp' in window);
+  await page.evaluate(() => window.cageApp.ready());
+  await expect.poll(() => page.evaluate(() => window.cageApp.state().busy)).toBe(false);
+  expect(await editing(page)).toBe(false);
+  const state = await page.evaluate(() => window.cageApp.state());
+  expect(state.cage?.source).toBe('edited');
+  expect(await page.evaluate(() => Array.from(window.cageApp.cagePositionsExact()))).toEqual(edited);
+  expect(await page.evaluate(() => Array.from(window.cageApp.cageTriangles()))).toEqual(triangles);
+});

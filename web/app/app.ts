@@ -137,6 +137,7 @@ export class App {
       scene: () => this.scene, weightStore: () => this.opening.weightStore, camera: () => this.camera(),
       editedCage: () => this.cageEdit.editedCage(),
       poseTools: () => this.interaction.tools.settings,
+      pendingEdit: () => this.cageEdit.pendingBind(),
     });
     this.panel = this.makePanel();
     this.opening = new SceneOpening({
@@ -193,6 +194,7 @@ export class App {
         this.panel.showEditing(mode.active);
         indicator.show(mode.active, describeEditedCage(mode));
         this.interaction.sceneChanged();
+        this.recording.saveSoon();
       },
     });
     return mode;
@@ -269,7 +271,10 @@ export class App {
     this.viewer.beforeRender = () => {
       const editing = this.cageEdit.view;
       if (editing) {
-        if (editing.deformer.flush()) this.cageEdit.cageMoved();
+        if (editing.deformer.flush()) {
+          this.cageEdit.cageMoved();
+          this.recording.saveSoon(); // the session records the edits before they are bound
+        }
         return;
       }
       const deformer = this.scene?.deformer;

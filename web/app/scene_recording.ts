@@ -4,7 +4,9 @@
 import type { StatusLine } from './status_line';
 import type { MessageBanner } from './message_banner';
 import type { Scene } from './scene_builder';
-import type { CameraState, ShownState } from './documents';
+import type { CageDocument, CameraState, ShownState } from './documents';
+import type { PoseSnapshot } from './cage_pose';
+import type { AnimationState } from './animation/animator';
 import type { WeightStoreChoice } from '../core/weight_store';
 import { copyToClipboard, shareFragment } from './sharing';
 import { consumeAddress } from './address';
@@ -27,6 +29,8 @@ export interface RecordingHost {
   editedCage(): EditedRestCage | null;
   /** The posing tools' settings (the interaction's own object: copied here). */
   poseTools(): PoseToolSettings;
+  /** In edit cage mode with edits: what leaving the mode would bind (recorded instead of the bound cage). */
+  pendingEdit(): { cage: CageDocument; pose: PoseSnapshot; animation: AnimationState } | null;
 }
 
 export class SceneRecording {
@@ -37,9 +41,11 @@ export class SceneRecording {
     const scene = this.host.scene();
     if (!scene) return null;
     scene.deformer.flush();
-    const animation = this.host.animation.animator.state();
+    const pending = this.host.pendingEdit();
+    const animation = pending?.animation ?? this.host.animation.animator.state();
     return {
-      mesh: scene.mesh, cage: scene.cage, pose: scene.deformer.pose.snapshot(), camera: this.host.camera(), coordinates: scene.kind, weightStore: this.host.weightStore(),
+      mesh: scene.mesh, cage: pending?.cage ?? scene.cage, pose: pending?.pose ?? scene.deformer.pose.snapshot(), camera: this.host.camera(),
+      coordinates: scene.kind, weightStore: this.host.weightStore(),
       animation: animation.keys.length > 0 ? animation : undefined,
       poseTools: { ...this.host.poseTools() },
     };
@@ -74,8 +80,11 @@ export class SceneRecording {
     return state && sessionOf(state);
   }
 
+  /** Made once: saveSoon runs in frames (edit cage mode's drags), which allocate nothing. */
+  private readonly sessionNow = (): SavedSession | null => this.sessionState();
+
   saveSoon(): void {
-    this.host.saver.schedule(() => this.sessionState());
+    this.host.saver.schedule(this.sessionNow);
   }
 
   /** OBJ text of the deformed mesh (original order, faces and texture coordinates) or the cage. */

@@ -150,20 +150,13 @@ export class CageEditMode {
     const s = this.session;
     if (!s || this.leaving) return false;
     if (this.host.editor.gestureActive) return false;
-    const positions = s.view.positions().slice();
-    const { triangles, kept, parents } = s.topology;
-    const cage = s.scene.cage;
-    if (triangles === cage.triangles && sameValues(positions, cage.positions)) {
+    const carried = this.carried(s);
+    if (!carried) {
       this.restore(s);
       this.host.note('Left edit cage mode; the cage is unchanged.');
       return true;
     }
-    const edited = editedCageDocument(cage, positions, triangles, kept);
-    const pose = { pose: carryPose(cage.positions, s.pose.pose, positions, parents), stretch: s.pose.stretch };
-    const animation = {
-      ...s.animation,
-      keys: s.animation.keys.map((k) => ({ ...k, pose: carryPose(cage.positions, k.pose, positions, parents) })),
-    };
+    const { cage: edited, pose, animation } = carried;
     this.leaving = true;
     // The workers are the bind's: the live check waits (and starts again if the bind does not end the mode).
     s.live.stop();
@@ -180,6 +173,27 @@ export class CageEditMode {
     } finally {
       this.leaving = false;
     }
+  }
+
+  /**
+   * What leaving the mode would bind now: the edited cage with the pose and keys carried to it;
+   * null outside the mode or while the cage is unchanged. Sessions and links record this, so
+   * edits not yet bound survive a reload (which binds them).
+   */
+  pendingBind(): { cage: CageDocument; pose: PoseSnapshot; animation: AnimationState } | null {
+    return this.session && this.carried(this.session);
+  }
+
+  private carried(s: Session): { cage: CageDocument; pose: PoseSnapshot; animation: AnimationState } | null {
+    const positions = s.view.positions().slice();
+    const { triangles, kept, parents } = s.topology;
+    const cage = s.scene.cage;
+    if (triangles === cage.triangles && sameValues(positions, cage.positions)) return null;
+    return {
+      cage: editedCageDocument(cage, positions, triangles, kept),
+      pose: { pose: carryPose(cage.positions, s.pose.pose, positions, parents), stretch: s.pose.stretch },
+      animation: { ...s.animation, keys: s.animation.keys.map((k) => ({ ...k, pose: carryPose(cage.positions, k.pose, positions, parents) })) },
+    };
   }
 
   /** A topology edit on the selection (the keys and the panel); refused with the reason outside the mode. */
