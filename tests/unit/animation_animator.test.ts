@@ -10,7 +10,7 @@ const rest = Float64Array.of(0, 0, 0, 2, 0, 0, 0, 2, 0, 0, 0, 2);
 
 function setup() {
   const pose = new CagePose(rest);
-  const deformer = { pose, invalidate: vi.fn() } as unknown as Deformer;
+  const deformer = { pose, invalidate: vi.fn(), showKeyBlend: vi.fn() } as unknown as Deformer;
   const errors: string[] = [];
   let animator!: Animator;
   const editor = new PoseEditor({ shown: () => undefined, changed: () => undefined, note: () => undefined, poseEdited: (b, a) => animator.poseEdited(b, a) });

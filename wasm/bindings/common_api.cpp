@@ -7,6 +7,7 @@
 
 #include <cstdint>
 
+#include "common/blend_positions.h"
 #include "common/mesh_topology.h"
 #include "common/parallel_for.h"
 #include "common/transpose.h"
@@ -93,6 +94,20 @@ EMSCRIPTEN_KEEPALIVE void cd_vertex_normals_split(const float* positions, int ve
                                                   float* normals, float* bounds) {
   cagedeform::vertexNormalsSplit(positions, vertexCount, triangles, triangleCount, units, firstFace, deferred,
                                  deferredCount, scratch, normals, bounds);
+}
+
+// out = a blend of count float32 arrays of valueCount values (common/blend_positions.h): sources holds
+// their heap addresses, weights count float64 (weights[0] is implied by a sum of 1). Returns 1 on bad arguments.
+EMSCRIPTEN_KEEPALIVE int cd_blend_positions(const uint32_t* sources, const double* weights, int count, int valueCount,
+                                            float* out) {
+  if (!sources || !weights || !out || count < 1 || count > cagedeform::kMaxBlendSources || valueCount < 0) return 1;
+  const float* pointers[cagedeform::kMaxBlendSources];
+  for (int j = 0; j < count; ++j) {
+    if (sources[j] == 0) return 1;
+    pointers[j] = reinterpret_cast<const float*>(static_cast<uintptr_t>(sources[j]));
+  }
+  cagedeform::blendPositions(pointers, weights, count, static_cast<size_t>(valueCount), out);
+  return 0;
 }
 
 // Threads of the per-frame passes (common/parallel_for.h), the caller included; returns the count in use

@@ -1,11 +1,15 @@
 // Drives the dense mesh from the cage every frame: a full W·cage when everything may have
 // moved, or the moved-columns update during a drag (cost follows the moved count). A drag
 // ends with a full recompute, so every resting state is exactly W·cage and undo is exact.
+// Between keys of an animation, a scene with mean value coordinates blends the keys' meshes
+// instead (web/core/animation/key_meshes.ts: the same mesh up to float32 rounding, a tenth of
+// the memory read); on a key that is the key's full frame.
 import type { Deformation } from '../core/deformation';
 import type { CagePose } from './cage_pose';
 import type { MeshView } from './mesh_view';
 import type { CageView } from './cage_view';
 import type { GpuFrames } from './gpu_frames';
+import type { KeyBlend, KeyMeshes } from '../core/animation/key_meshes';
 
 export class Deformer {
   private pendingFull = false;
@@ -17,6 +21,8 @@ export class Deformer {
   private unsaved = false;
   /** Full frames on the GPU (gpu_frames.ts) when set; drags stay on the CPU's moved-columns update. */
   private gpu: GpuFrames | null = null;
+  /** The blend of key meshes the next full frame shows (showKeyBlend), else null. */
+  private blendRequest: KeyBlend | null = null;
 
   constructor(
     /** What moves the mesh (edit cage mode passes one that keeps it at rest). */
@@ -27,6 +33,8 @@ export class Deformer {
     private readonly cageView: CageView,
     /** Threads the core's full frames run on (wasm_module.ts coreThreadCount), for the readout. */
     private readonly cpuThreads = 1,
+    /** The keys' meshes (scenes whose mesh is affine in the cage: MVC), else null. */
+    private readonly keyMeshes: KeyMeshes | null = null,
   ) {}
 
   /** Plays full frames on the GPU from now on (null: on the CPU); the previous GPU frames are disposed. */
@@ -39,6 +47,22 @@ export class Deformer {
   /** Everything may have changed: recompute from pose and stretch on the next frame. */
   invalidate(): void {
     this.pendingFull = true;
+    this.blendRequest = null;
+  }
+
+  /**
+   * The pose was set to the curve's cage Σ value[i] · keys[index[i]] (an animation frame): the
+   * next frame may show the same blend of the keys' meshes (kept by the caller, read then).
+   */
+  showKeyBlend(blend: KeyBlend): void {
+    this.pendingFull = true;
+    this.blendRequest = blend;
+  }
+
+  /** Frees the GPU frames and the key meshes. */
+  dispose(): void {
+    this.useGpu(null);
+    this.keyMeshes?.dispose();
   }
 
   beginDrag(indices: Iterable<number>): void {
@@ -82,10 +106,15 @@ export class Deformer {
       this.pendingFull = false;
       this.pendingDrag = false;
       this.pose.updateDisplay();
+      const blend = this.blendRequest;
+      this.blendRequest = null;
       if (this.gpu && !this.dragIndices) {
         this.gpu.evaluate(this.pose.display);
         this.meshView.showGpuFrame(this.gpu);
-      } else this.meshView.update(this.interpolator.full(this.pose.display));
+      } else {
+        const blended = blend && !this.dragIndices ? this.keyMeshes?.blend(blend) : null;
+        this.meshView.update(blended ?? this.interpolator.full(this.pose.display));
+      }
       // A drag in progress continues from the freshly computed state.
       if (this.dragIndices) this.interpolator.beginMoved(this.pose.display);
     } else if (this.pendingDrag && this.dragIndices) {

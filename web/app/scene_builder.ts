@@ -9,6 +9,8 @@ import type { Deformation } from '../core/deformation';
 import { bindDeformation } from '../core/bind';
 import { HeapNormals } from '../core/heap_normals';
 import { CoreError } from '../core/status';
+import { KeyMeshes } from '../core/animation/key_meshes';
+import { ANIMATION_LIMITS } from '../core/animation/key_track';
 import { COORDINATE_LABELS, DEFAULT_COORDINATE_KIND, chooseCoordinateStore, coordinateBytes, type CoordinateKind } from '../core/coordinate_kind';
 import { CagePose } from './cage_pose';
 import { Deformer } from './deformer';
@@ -147,7 +149,7 @@ export async function bindScene(
       checks.remember(mesh, cage, report);
       cage.quality = report;
     }
-    return { mesh: meshDoc, cage, meshView, cageView, kind, interpolator, deformer: new Deformer(interpolator, pose, meshView, cageView, coreThreadCount(core)) };
+    return { mesh: meshDoc, cage, meshView, cageView, kind, interpolator, deformer: new Deformer(interpolator, pose, meshView, cageView, coreThreadCount(core), keyMeshesFor(core, kind, interpolator)) };
   } catch (error) {
     interpolator.dispose(); // the coordinates are the largest block of the heap
     if (meshView) meshView.dispose(); // with its normals
@@ -167,8 +169,13 @@ function frameNormals(core: CoreModule, vertexCount: number, triangles: Uint32Ar
   }
 }
 
+/** The keys' meshes for playback where the mesh is affine in the cage (MVC; not Green: key_meshes.ts). */
+function keyMeshesFor(core: CoreModule, kind: CoordinateKind, deformation: Deformation): KeyMeshes | null {
+  return kind === 'mvc' ? new KeyMeshes(core, deformation.pointCount, (cage) => deformation.full(cage), ANIMATION_LIMITS.maxKeys) : null;
+}
+
 export function disposeScene(scene: Scene): void {
-  scene.deformer.useGpu(null);
+  scene.deformer.dispose();
   scene.meshView.dispose();
   scene.cageView.dispose();
   scene.interpolator.dispose();

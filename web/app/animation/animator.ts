@@ -4,14 +4,16 @@
 // (Deformer → Interpolator.full), so nothing is rebound.
 //
 // A playback frame evaluates the curve into a buffer allocated when the scene was attached,
-// writes it into the pose in place and lets the Deformer run the interpolation kernel: no
-// allocation per frame. Key edits (add, remove, retime, and a pose edit while the playhead sits
+// writes it into the pose in place and hands the Deformer the curve's blend of the keys, which
+// it shows as the same blend of the keys' meshes where the scene allows (key_meshes.ts), else
+// by the interpolation kernel: no allocation per frame. Key edits (add, remove, retime, and a pose edit while the playhead sits
 // on a key) are recorded in the pose editor's history, so Ctrl+Z undoes them like any edit.
 import {
   ANIMATION_LIMITS, AnimationError, DEFAULT_ANIMATION_SETTINGS, KeyTrack, checkAnimationSettings,
   type AnimationSettings, type KeyData,
 } from '../../core/animation/key_track';
-import { CurveEvaluator } from '../../core/animation/cage_curve';
+import { CurveEvaluator, basisAt } from '../../core/animation/cage_curve';
+import type { KeyBlend } from '../../core/animation/key_meshes';
 import type { Stretch } from '../../core/animation/cage_stretch';
 import type { Edit } from '../edit_history';
 import type { PoseEditor } from '../pose_editor';
@@ -50,6 +52,8 @@ export class Animator {
   /** Per-axis stretch of every key, for the curve (rebuilt when the keys change). */
   private readonly keyStretch = [0, 1, 2].map(() => new Float64Array(ANIMATION_LIMITS.maxKeys));
   private stretchRevision = -1;
+  /** The curve's blend of the keys at the frame shown (handed to the Deformer, reused). */
+  private readonly blend: KeyBlend = { revision: -1, keys: [], index: new Int32Array(4), value: new Float64Array(4), count: 0 };
 
   constructor(
     private readonly editor: PoseEditor,
@@ -275,7 +279,7 @@ export class Animator {
   private showCurve(t: number, final: boolean): void {
     const track = this.track, deformer = this.deformer;
     if (!track || !deformer || track.length === 0) return;
-    const pose = deformer.pose;
+    const pose = deformer.pose, blend = this.blend;
     const k = track.indexAt(t);
     if (k >= 0 && track.keys[k].time === t) {
       // On a key: its own pose and stretch, bit for bit.
@@ -283,14 +287,20 @@ export class Animator {
       pose.pose.set(key.pose);
       for (let a = 0; a < 3; a++) pose.stretch[a] = key.stretch[a];
       pose.updateDisplay();
+      blend.index[0] = k;
+      blend.value[0] = 1;
+      blend.count = 1;
     } else {
       this.updateKeyStretch(track);
       const n = track.length, interpolation = this.settings.interpolation;
       this.curve.evaluate(track.times, track.displayed, interpolation, t, this.frameDisplay);
       for (let a = 0; a < 3; a++) this.frameStretch[a] = this.curve.scalar(track.times, this.keyStretch[a], n, interpolation, t);
       pose.showDisplayed(this.frameDisplay, this.frameStretch);
+      blend.count = basisAt(track.times, n, interpolation, t, blend.index, blend.value);
     }
-    deformer.invalidate();
+    blend.revision = track.revision;
+    blend.keys = track.displayed;
+    deformer.showKeyBlend(blend);
     if (final) this.events.showStretch(pose.stretch);
     this.events.requestFrame();
   }
