@@ -1,4 +1,4 @@
-// A CPU playback frame's two wasm passes on one thread and on every core, side by side in one
+// A CPU playback frame's wasm passes on one thread and on every core, side by side in one
 // headless-chromium page (the built site under `vite preview`, cross-origin isolated), so that
 // each variant sees the same load on the machine:
 //
@@ -7,6 +7,10 @@
 //   threads1split  the same with the split normals (their cost without a second thread)
 //   threadsN  the threaded core at N = defaultPoolSize() threads: fixed16 pass + split normals
 //             (4 face ranges per thread, as web/core/heap_normals.ts plans them)
+//
+// Each variant also times the pass a frame between two keys runs instead of the fixed16 pass
+// (web/core/animation/key_meshes.ts): `blend2`, the blend of two keys' meshes
+// (wasm/src/common/blend_positions.h), and `blendFrame` = blend2 + normals.
 //
 // Sizes: 1,048,576 points × 202 rows (101 fixed16 pairs, every pair non-zero: a full frame of
 // the playback bench's 1M sphere), normals of a 1024 × 1024 grid (2,093,058 triangles).
@@ -48,7 +52,7 @@ async function timePasses({ side, rows, reps, threads, assets }: Sizes): Promise
   const setUp = (core: Core, split: boolean) => {
     const at = (bytes: number) => core._malloc(bytes) >>> 0;
     const b = { codes: at(4 * pairs * n), scales: at(4 * Math.ceil(n / 1024) * rows), vectors: at(48 * pairs), base: at(12 * n), out: at(12 * n),
-      triangles: at(12 * triangleCount), scratch: at(16 * n), normals: at(12 * n), bounds: at(24), firstFace: split ? at(4 * n) : 0, deferred: split ? at(4 * triangleCount) : 0, deferredCount: 0 };
+      blendSources: at(8), blendWeights: at(16), blendOut: at(12 * n), triangles: at(12 * triangleCount), scratch: at(16 * n), normals: at(12 * n), bounds: at(24), firstFace: split ? at(4 * n) : 0, deferred: split ? at(4 * triangleCount) : 0, deferredCount: 0 };
     const codes = new Int16Array(core.HEAPU8.buffer, b.codes, 2 * pairs * n);
     for (let i = 0; i < codes.length; i++) codes[i] = ((i * 2654435761) >>> 16) % 20000 - 10000;
     new Float32Array(core.HEAPU8.buffer, b.scales, Math.ceil(n / 1024) * rows).fill(1e-5);
@@ -63,6 +67,8 @@ async function timePasses({ side, rows, reps, threads, assets }: Sizes): Promise
         t.set([a, a + 1, a + side + 1, a, a + side + 1, a + side], k);
         k += 6;
       }
+    new Uint32Array(core.HEAPU8.buffer, b.blendSources, 2).set([b.base, b.out]);
+    new Float64Array(core.HEAPU8.buffer, b.blendWeights, 2).set([0.4, 0.6]);
     if (split) b.deferredCount = core._cd_plan_split_normals(b.triangles, triangleCount, n, 4 * threads, b.firstFace, b.deferred);
     return b;
   };
@@ -73,13 +79,17 @@ async function timePasses({ side, rows, reps, threads, assets }: Sizes): Promise
     const t1 = performance.now();
     if (split) core._cd_vertex_normals_split(b.out, n, b.triangles, triangleCount, 4 * threads, b.firstFace, b.deferred, b.deferredCount, b.scratch, b.normals, b.bounds);
     else core._cd_vertex_normals(b.out, n, b.triangles, triangleCount, b.scratch, b.normals, b.bounds);
-    return [t1 - t0, performance.now() - t1];
+    const t2 = performance.now();
+    core._cd_blend_positions(b.blendSources, b.blendWeights, 2, 3 * n, b.blendOut);
+    return [t1 - t0, t2 - t1, performance.now() - t2];
   };
   const out: Record<string, number[]> = {};
-  const record = (name: string, [a, b]: number[]) => {
+  const record = (name: string, [a, b, c]: number[]) => {
     (out[name + ' fixed16'] ??= []).push(a);
     (out[name + ' normals'] ??= []).push(b);
     (out[name + ' frame'] ??= []).push(a + b);
+    (out[name + ' blend2'] ??= []).push(c);
+    (out[name + ' blendFrame'] ??= []).push(c + b);
   };
   for (let rep = 0; rep <= reps; rep++) {
     const first = rep === 0; // warm-up

@@ -82,3 +82,42 @@ test('dragging the Stretch x slider is one undoable edit', async ({ page }) => {
   expect(await positions(page, 'mesh')).toEqual(rest);
   await expect(page.locator('#status')).toContainText('Nothing to undo');
 });
+
+test('while the slider moves the mesh is a scale of the mesh it started from; the release is the full frame', async ({ page }) => {
+  const rest = await positions(page, 'mesh');
+  const diag = diagonal(rest);
+  const field = controller(page, 'Stretch x').locator('input');
+  const typeValue = async (value: number) => {
+    await field.fill(String(value));
+    await field.press('Enter');
+  };
+  const slider = controller(page, 'Stretch x').locator('.lil-slider');
+  const box = (await slider.boundingBox())!;
+  const xAt = (value: number) => box.x + ((value - 0.25) / (4 - 0.25)) * box.width;
+  await page.mouse.move(xAt(1), box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(xAt(1.9), box.y + box.height / 2, { steps: 4 });
+  // Mid-drag: the frame the page shows (stretch_preview.ts), at the slider's value now.
+  const midValue = Number(await field.inputValue());
+  const preview = await positions(page, 'mesh');
+  await page.mouse.move(xAt(2.6), box.y + box.height / 2, { steps: 4 });
+  await page.mouse.up();
+  const value = Number(await field.inputValue());
+  expect(midValue).toBeGreaterThan(1.3);
+  expect(value).toBeGreaterThan(midValue);
+  const released = await positions(page, 'mesh');
+
+  // The release is the full frame: the same value reached by typing (1 first, so the mesh
+  // really is recomputed) gives the same bits.
+  await typeValue(1);
+  await typeValue(value);
+  expect(await positions(page, 'mesh')).toEqual(released);
+  // The mid-drag frame was the scaled mesh, not the full frame: rounding apart, no more.
+  await typeValue(midValue);
+  const full = await positions(page, 'mesh');
+  let apart = 0;
+  for (let i = 0; i < full.length; i++) apart = Math.max(apart, Math.abs(full[i] - preview[i]));
+  console.log(JSON.stringify({ stretchPreview: { midValue, apartOverDiagonal: apart / diag } }));
+  expect(apart).toBeGreaterThan(0);
+  expect(apart).toBeLessThan(1e-5 * diag);
+});

@@ -1,15 +1,27 @@
 // Drives the dense mesh from the cage every frame: a full W·cage when everything may have
 // moved, or the moved-columns update during a drag (cost follows the moved count). A drag
 // ends with a full recompute, so every resting state is exactly W·cage and undo is exact.
-// Between keys of an animation, a scene with mean value coordinates blends the keys' meshes
-// instead (web/core/animation/key_meshes.ts: the same mesh up to float32 rounding, a tenth of
-// the memory read); on a key that is the key's full frame.
+// Where the mesh is affine in the cage (mean value coordinates), two kinds of frame skip the pass
+// over the weights: between keys of an animation the keys' meshes are blended
+// (web/core/animation/key_meshes.ts; on a key that is the key's full frame), and while a stretch
+// slider moves the mesh shown when it started is scaled (web/core/stretch_preview.ts; its
+// release runs the full frame).
 import type { Deformation } from '../core/deformation';
 import type { CagePose } from './cage_pose';
 import type { MeshView } from './mesh_view';
 import type { CageView } from './cage_view';
 import type { GpuFrames } from './gpu_frames';
 import type { KeyBlend, KeyMeshes } from '../core/animation/key_meshes';
+import type { StretchPreview } from '../core/stretch_preview';
+import type { Stretch } from '../core/animation/cage_stretch';
+
+/** What a scene whose mesh is affine in the cage (MVC) adds: frames that skip the weights. */
+export interface AffineFrames {
+  keyMeshes: KeyMeshes;
+  stretch: StretchPreview;
+  /** The mesh shown now (MeshView.current): the stretch preview's base. */
+  shown(): Float32Array;
+}
 
 export class Deformer {
   private pendingFull = false;
@@ -23,6 +35,10 @@ export class Deformer {
   private gpu: GpuFrames | null = null;
   /** The blend of key meshes the next full frame shows (showKeyBlend), else null. */
   private blendRequest: KeyBlend | null = null;
+  /** The next full frame may scale the stretch preview's base (previewStretch). */
+  private stretchRequest = false;
+  /** The stretch the mesh shown was computed for. */
+  private readonly shownStretch: Stretch = [1, 1, 1];
 
   constructor(
     /** What moves the mesh (edit cage mode passes one that keeps it at rest). */
@@ -33,8 +49,8 @@ export class Deformer {
     private readonly cageView: CageView,
     /** Threads the core's full frames run on (wasm_module.ts coreThreadCount), for the readout. */
     private readonly cpuThreads = 1,
-    /** The keys' meshes (scenes whose mesh is affine in the cage: MVC), else null. */
-    private readonly keyMeshes: KeyMeshes | null = null,
+    /** Scenes whose mesh is affine in the cage (MVC): key blends and stretch previews; else null. */
+    private readonly affine: AffineFrames | null = null,
   ) {}
 
   /** Plays full frames on the GPU from now on (null: on the CPU); the previous GPU frames are disposed. */
@@ -48,6 +64,15 @@ export class Deformer {
   invalidate(): void {
     this.pendingFull = true;
     this.blendRequest = null;
+    this.stretchRequest = false;
+    this.affine?.stretch.end();
+  }
+
+  /** Only the stretch changed, and a slider still moves it: the next frame may scale the mesh (stretch_preview.ts). */
+  previewStretch(): void {
+    this.pendingFull = true;
+    this.blendRequest = null;
+    this.stretchRequest = true;
   }
 
   /**
@@ -55,14 +80,14 @@ export class Deformer {
    * next frame may show the same blend of the keys' meshes (kept by the caller, read then).
    */
   showKeyBlend(blend: KeyBlend): void {
-    this.pendingFull = true;
+    this.invalidate();
     this.blendRequest = blend;
   }
 
   /** Frees the GPU frames and the key meshes. */
   dispose(): void {
     this.useGpu(null);
-    this.keyMeshes?.dispose();
+    this.affine?.keyMeshes.dispose();
   }
 
   beginDrag(indices: Iterable<number>): void {
@@ -106,15 +131,13 @@ export class Deformer {
       this.pendingFull = false;
       this.pendingDrag = false;
       this.pose.updateDisplay();
-      const blend = this.blendRequest;
-      this.blendRequest = null;
       if (this.gpu && !this.dragIndices) {
         this.gpu.evaluate(this.pose.display);
         this.meshView.showGpuFrame(this.gpu);
-      } else {
-        const blended = blend && !this.dragIndices ? this.keyMeshes?.blend(blend) : null;
-        this.meshView.update(blended ?? this.interpolator.full(this.pose.display));
-      }
+      } else this.meshView.update(this.affineFrame() ?? this.interpolator.full(this.pose.display));
+      this.blendRequest = null;
+      this.stretchRequest = false;
+      for (let k = 0; k < 3; k++) this.shownStretch[k] = this.pose.stretch[k];
       // A drag in progress continues from the freshly computed state.
       if (this.dragIndices) this.interpolator.beginMoved(this.pose.display);
     } else if (this.pendingDrag && this.dragIndices) {
@@ -127,5 +150,15 @@ export class Deformer {
     if (!this.dragIndices) this.unsaved = true;
     this.lastInterpolationMs = performance.now() - start;
     return true;
+  }
+
+  /** The frame asked for as a key blend or a stretch preview, where this scene allows it; else null (a full frame). */
+  private affineFrame(): Float32Array | null {
+    const affine = this.affine;
+    if (!affine || this.dragIndices) return null;
+    if (this.blendRequest) return affine.keyMeshes.blend(this.blendRequest);
+    if (!this.stretchRequest) return null;
+    if (!affine.stretch.started) affine.stretch.begin(affine.shown(), this.shownStretch);
+    return affine.stretch.frame(this.pose.stretch, this.pose.barycentre);
   }
 }

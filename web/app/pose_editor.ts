@@ -10,6 +10,8 @@ export interface PoseTarget {
   readonly pose: CagePose;
   /** Everything may have changed: recompute from pose and stretch on the next frame. */
   invalidate(): void;
+  /** Only the stretch changed, and a slider still moves it (a frame that may be cheaper; the release invalidates). */
+  previewStretch?(): void;
 }
 
 export interface PoseEditorEvents {
@@ -87,7 +89,8 @@ export class PoseEditor {
     if (!target || !(value > 0)) return;
     this.stretchBefore ??= target.pose.snapshot();
     target.pose.stretch[axis] = value;
-    target.invalidate();
+    if (!final && target.previewStretch) target.previewStretch();
+    else target.invalidate();
     this.events.changed();
     if (final && this.commitStretch('stretch ' + 'xyz'[axis])) this.events.note(`Stretch ${'xyz'[axis]} ×${value} (Ctrl+Z to undo).`);
   }

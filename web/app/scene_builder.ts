@@ -13,7 +13,8 @@ import { KeyMeshes } from '../core/animation/key_meshes';
 import { ANIMATION_LIMITS } from '../core/animation/key_track';
 import { COORDINATE_LABELS, DEFAULT_COORDINATE_KIND, chooseCoordinateStore, coordinateBytes, type CoordinateKind } from '../core/coordinate_kind';
 import { CagePose } from './cage_pose';
-import { Deformer } from './deformer';
+import { Deformer, type AffineFrames } from './deformer';
+import { StretchPreview } from '../core/stretch_preview';
 import { MeshView } from './mesh_view';
 import { CageView } from './cage_view';
 import type { CageDocument, MeshDocument } from './documents';
@@ -149,7 +150,7 @@ export async function bindScene(
       checks.remember(mesh, cage, report);
       cage.quality = report;
     }
-    return { mesh: meshDoc, cage, meshView, cageView, kind, interpolator, deformer: new Deformer(interpolator, pose, meshView, cageView, coreThreadCount(core), keyMeshesFor(core, kind, interpolator)) };
+    return { mesh: meshDoc, cage, meshView, cageView, kind, interpolator, deformer: new Deformer(interpolator, pose, meshView, cageView, coreThreadCount(core), affineFrames(core, kind, interpolator, meshView)) };
   } catch (error) {
     interpolator.dispose(); // the coordinates are the largest block of the heap
     if (meshView) meshView.dispose(); // with its normals
@@ -169,9 +170,11 @@ function frameNormals(core: CoreModule, vertexCount: number, triangles: Uint32Ar
   }
 }
 
-/** The keys' meshes for playback where the mesh is affine in the cage (MVC; not Green: key_meshes.ts). */
-function keyMeshesFor(core: CoreModule, kind: CoordinateKind, deformation: Deformation): KeyMeshes | null {
-  return kind === 'mvc' ? new KeyMeshes(core, deformation.pointCount, (cage) => deformation.full(cage), ANIMATION_LIMITS.maxKeys) : null;
+/** Frames that skip the weights where the mesh is affine in the cage (MVC; not Green: key_meshes.ts). */
+function affineFrames(core: CoreModule, kind: CoordinateKind, deformation: Deformation, meshView: MeshView): AffineFrames | null {
+  if (kind !== 'mvc') return null;
+  const keyMeshes = new KeyMeshes(core, deformation.pointCount, (cage) => deformation.full(cage), ANIMATION_LIMITS.maxKeys);
+  return { keyMeshes, stretch: new StretchPreview(), shown: () => meshView.current };
 }
 
 export function disposeScene(scene: Scene): void {
