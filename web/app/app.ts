@@ -185,7 +185,7 @@ export class App {
       animation: () => this.animator.state(),
       pauseAnimation: () => this.animator.pause(),
       selection: () => this.interaction.selection,
-      bind: (cage, pose, animation, beforeShow) => this.opening.bindEdited(cage, pose, animation, beforeShow),
+      bind: (cage, pose, animation, beforeShow, action) => this.opening.bindEdited(cage, pose, animation, beforeShow, action),
       run: (what, body) => this.tasks.run(what, {}, body),
       progress: (text, fraction) => this.status.progress(text, fraction),
       note: (text) => this.status.note(text),

@@ -28,7 +28,11 @@ export interface PoseEditorEvents {
 }
 
 export class PoseEditor {
-  readonly history = new EditHistory();
+  private edits = new EditHistory();
+  /** The history set aside while a nested one (edit cage mode's) is in use, or null. */
+  private outer: EditHistory | null = null;
+  /** Set when the scene about to be attached is one a step of this history binds: its history stays. */
+  private keepOnAttach = false;
   private target: PoseTarget | null = null;
   /** The pose before a stretch slider started moving; recorded when it is released. */
   private stretchBefore: PoseSnapshot | null = null;
@@ -37,12 +41,48 @@ export class PoseEditor {
 
   constructor(private readonly events: PoseEditorEvents) {}
 
-  /** A new scene is edited (or none): its history starts empty. */
+  /** The history in use (edit cage mode's own while the mode is on). */
+  get history(): EditHistory {
+    return this.edits;
+  }
+
+  /**
+   * A new scene is edited (or none): its history starts empty, unless keepHistoryOnAttach was
+   * called (a scene bound by leaving edit cage mode, or by undoing or redoing that step).
+   */
   attach(target: PoseTarget | null): void {
     this.target = target;
-    this.history.clear();
+    if (this.keepOnAttach) this.keepOnAttach = false;
+    else {
+      this.edits = this.outer ?? this.edits;
+      this.edits.clear();
+      this.outer = null;
+    }
     this.stretchBefore = null;
     this.gestureActive = false;
+  }
+
+  /** The next attach keeps the history: the scene it shows is the one a step of it binds. */
+  keepHistoryOnAttach(): void {
+    this.keepOnAttach = true;
+  }
+
+  /**
+   * Edit cage mode begins: `target` is edited with a history of its own; the one in use is set
+   * aside, unchanged, until endNested.
+   */
+  beginNested(target: PoseTarget): void {
+    this.commitStretch();
+    if (!this.outer) this.outer = this.edits;
+    this.edits = new EditHistory();
+    this.target = target;
+  }
+
+  /** Edit cage mode ends: the history set aside is in use again (its steps as they were). */
+  endNested(): void {
+    this.commitStretch();
+    if (this.outer) this.edits = this.outer;
+    this.outer = null;
   }
 
   /**
@@ -69,7 +109,7 @@ export class PoseEditor {
     if (samePose(before, after)) return false;
     const from = copy(before), to = copy(after);
     const linked = this.events.poseEdited?.(from, to) ?? null;
-    this.history.record({
+    this.edits.record({
       label: linked ? `${label} (${linked.label})` : label,
       undo: () => { linked?.undo(); this.show(from); },
       redo: () => { linked?.redo(); this.show(to); },
@@ -80,7 +120,7 @@ export class PoseEditor {
   /** Records another kind of edit, already made, in the same history. */
   record(edit: Edit): void {
     this.commitStretch();
-    this.history.record(edit);
+    this.edits.record(edit);
   }
 
   /** A stretch slider moved; the edit is recorded once the slider is released (`final`). */
@@ -106,18 +146,33 @@ export class PoseEditor {
   }
 
   undo(): boolean {
-    if (!this.target || this.gestureActive) return false;
+    if (!this.target || this.gestureActive || this.waiting()) return false;
     this.commitStretch();
-    const edit = this.history.undo();
-    this.events.note(edit ? 'Undid ' + edit.label + '.' : 'Nothing to undo.');
+    const edit = this.edits.undo();
+    if (edit) this.noteStep('Undid ', 'Undo', edit);
+    else this.events.note(this.outer ? 'Nothing to undo in edit cage mode; the steps before it can be undone once you leave it (Tab).' : 'Nothing to undo.');
     return edit !== null;
   }
 
   redo(): boolean {
-    if (!this.target || this.gestureActive) return false;
-    const edit = this.history.redo();
-    this.events.note(edit ? 'Redid ' + edit.label + '.' : 'Nothing to redo.');
+    if (!this.target || this.gestureActive || this.waiting()) return false;
+    const edit = this.edits.redo();
+    if (edit) this.noteStep('Redid ', 'Redo', edit);
+    else this.events.note('Nothing to redo.');
     return edit !== null;
+  }
+
+  /** True (with a note) while an undo or redo that binds a cage is still running. */
+  private waiting(): boolean {
+    if (this.edits.pending) this.events.note('Wait for the undo or redo in progress to finish (Esc cancels it).');
+    return this.edits.pending !== null;
+  }
+
+  /** Says what an undo or redo did, once it has (a step that binds a cage says so when it ends). */
+  private noteStep(done: string, what: string, edit: Edit): void {
+    const pending = this.edits.pending;
+    if (!pending) return this.events.note(done + edit.label + '.');
+    void pending.then((ok) => this.events.note(ok ? done + edit.label + '.' : `${what} of ${edit.label} cancelled; nothing changed.`));
   }
 
   /** Records the stretch made since the slider started moving; false when there was none. */

@@ -247,16 +247,17 @@ export class SceneOpening implements Openers {
 
   /**
    * Binds the cage edited in edit cage mode (progress, Cancel) and shows it with the pose and
-   * keys carried to it; `beforeShow` runs just before it replaces the shown scene.
+   * keys carried to it; `beforeShow` runs just before it replaces the shown scene. The undo and
+   * redo of that step bind through here too (`action` names them).
    */
-  async bindEdited(cage: CageDocument, pose: PoseSnapshot, animation: AnimationState, beforeShow: () => void): Promise<boolean> {
+  async bindEdited(cage: CageDocument, pose: PoseSnapshot, animation: AnimationState, beforeShow: () => void, action = 'Binding the edited cage'): Promise<boolean> {
     const current = this.host.scene();
     if (!current) return false;
-    return this.host.tasks.run('Binding the edited cage', {}, async (task) => {
+    return this.host.tasks.run(action, {}, async (task) => {
       await this.install(current.mesh, cage, task, current.kind, beforeShow);
       this.host.editor.show(pose);
       this.host.animation.restore(animation, 'The animation');
-      this.host.status.note(`Bound the edited cage (${cage.positions.length / 3} vertices, ${cage.triangles.length / 3} triangles); the pose and keys followed it.`);
+      this.host.status.note(`Bound the ${cage.edit ? 'edited ' : ''}cage (${cage.positions.length / 3} vertices, ${cage.triangles.length / 3} triangles); the pose and keys followed it.`);
     });
   }
 

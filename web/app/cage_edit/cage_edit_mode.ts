@@ -5,8 +5,11 @@
 // the edited cage as displacements from the rest cage (vertex_parents.ts carryPose): a vertex
 // only moved in the rest cage keeps its displacement, a new one gets its parents' blend.
 //
-// Undo covers every edit in the mode: moves go into the pose editor's history as in posing,
-// topology edits as edits that swap the whole edited cage (positions, faces, parents).
+// Undo covers every edit in the mode: moves go into the mode's own history (PoseEditor's nested
+// one) as in posing, topology edits as edits that swap the whole edited cage (positions, faces,
+// parents). The posing history is set aside meanwhile; leaving with a bind ends the mode's
+// history and records one step "edit cage" over the posing steps (cage_edit_step.ts), whose undo
+// binds the cage from before the mode again.
 import { carryPose, composeKept, composeParents, identityParents, type VertexParents } from '../../core/cage_edit/vertex_parents';
 import { collapseEdge, dissolveVertex, facesOfVertices, splitEdge, subdivideFaces, type TopologyEdit } from '../../core/cage_edit/cage_topology_edit';
 import { sameValues } from '../../core/same_values';
@@ -25,6 +28,7 @@ import type { CageQualityReport } from '../../core/worker_protocol';
 import { editedCageDocument } from './edited_cage';
 import { regenerateRegion, type RegionWork } from './region_regenerate';
 import { DEFAULT_REGION_DENSITY, type RegionDensity } from '../../core/cage_edit/region_subdivide';
+import { cageEditStep, type BoundCage } from './cage_edit_step';
 
 /** The edited cage relative to the bound one: faces, which bound vertex each leading one is, and every vertex's parents. */
 interface EditedTopology {
@@ -47,10 +51,11 @@ export interface CageEditHost {
   /** Selected cage vertices of what is edited. */
   selection(): number[];
   /**
-   * Binds the mesh to `cage` (progress, Cancel), then shows `pose` and `animation`; calls
-   * `beforeShow` just before the new scene replaces the old one. False when cancelled or failed.
+   * Binds the mesh to `cage` (progress, Cancel; `action` names it, default: binding the edited
+   * cage), then shows `pose` and `animation`; calls `beforeShow` just before the new scene
+   * replaces the old one. False when cancelled or failed.
    */
-  bind(cage: CageDocument, pose: PoseSnapshot, animation: AnimationState, beforeShow: () => void): Promise<boolean>;
+  bind(cage: CageDocument, pose: PoseSnapshot, animation: AnimationState, beforeShow: () => void, action?: string): Promise<boolean>;
   /** Runs an action with progress and Cancel (Regenerate region's shrink-wrap). */
   run: RegionWork['run'];
   progress: RegionWork['progress'];
@@ -139,7 +144,7 @@ export class CageEditMode {
     this.host.viewer.scene.remove(scene.cageView.object);
     this.host.viewer.scene.add(session.view.cageView.object, session.outside.object);
     live.changed();
-    this.host.editor.attach(session.view.deformer);
+    this.host.editor.beginNested(session.view.deformer);
     this.host.changed();
     this.host.note('Editing the rest cage: drags and the posing tools move it, the mesh stays. Tab binds the edited cage and returns to posing.');
     return true;
@@ -161,7 +166,7 @@ export class CageEditMode {
     // The workers are the bind's: the live check waits (and starts again if the bind does not end the mode).
     s.live.stop();
     try {
-      const bound = await this.host.bind(edited, pose, animation, () => this.finish());
+      const bound = await this.host.bind(edited, pose, animation, () => this.finishBound(s, carried));
       if (!bound && this.session) {
         s.live = this.makeLiveCheck(s.scene);
         s.facesSince = 0;
@@ -335,12 +340,35 @@ export class CageEditMode {
     return new EditView(scene.meshView, meshRest, t.positions, t.triangles);
   }
 
-  /** Back to posing the bound cage, unchanged. */
+  /** Back to posing the bound cage, unchanged, with the posing history as it was. */
   private restore(s: Session): void {
     this.finish();
     this.host.viewer.scene.add(s.scene.cageView.object);
-    this.host.editor.attach(s.scene.deformer);
+    this.host.editor.endNested();
+    this.host.editor.retarget(s.scene.deformer);
     this.host.editor.show(s.pose);
+  }
+
+  /**
+   * The edited cage is bound and about to be shown: the mode ends, the posing history is in use
+   * again and gets the step "edit cage" (from the cage, pose and keys when the mode began to
+   * `after`), and keeps it through the scene's attach.
+   */
+  private finishBound(s: Session, after: BoundCage): void {
+    this.finish();
+    const editor = this.host.editor;
+    editor.endNested();
+    const before: BoundCage = { cage: s.scene.cage, pose: s.pose, animation: s.animation };
+    const binder = {
+      bind: (state: BoundCage, action: string, beforeShow: () => void) => {
+        if (!this.host.busy() && !this.session) return this.host.bind(state.cage, state.pose, state.animation, beforeShow, action);
+        this.host.refused('Wait for the current action to finish (or cancel it), and leave edit cage mode, before undoing or redoing edit cage.');
+        return Promise.resolve(false);
+      },
+      keepHistory: () => editor.keepHistoryOnAttach(),
+    };
+    editor.record(cageEditStep(binder, before, after));
+    editor.keepHistoryOnAttach();
   }
 
   /** Ends the mode (the edited cage is about to be shown bound, or the bound one again). */
