@@ -165,3 +165,50 @@ describe('the keyboard listener', () => {
     expect(h.calls).toEqual(['addKey']);
   });
 });
+
+describe('Tab over panel controls (edit cage mode, as in Blender)', () => {
+  /** A harness whose events' target is a form control: tag, and `type` for an input. */
+  const on = (tagName: string, type?: string) => {
+    const h = harness({ scene: true });
+    Object.assign(h.target, { tagName, ...(type === undefined ? {} : { type }) });
+    return h;
+  };
+
+  it('toggles edit cage mode from a focused button, checkbox, colour well, slider or list', () => {
+    for (const [tag, type] of [['BUTTON'], ['INPUT', 'checkbox'], ['INPUT', 'color'], ['INPUT', 'range'], ['SELECT'], ['A']] as [string, string?][]) {
+      const h = on(tag, type);
+      expect(h.send('keydown', { key: 'Tab' }), `${tag} ${type ?? ''}`).toBe(true); // the focus does not move
+      expect(h.calls).toEqual(['toggleEditCage']);
+    }
+  });
+
+  it('leaves Tab to a text or number field (the focus moves to the next field), and Shift+Tab everywhere', () => {
+    for (const [tag, type] of [['INPUT', 'text'], ['INPUT', 'number'], ['INPUT', ''], ['INPUT', 'search'], ['TEXTAREA']] as [string, string?][]) {
+      const h = on(tag, type);
+      expect(h.send('keydown', { key: 'Tab' }), `${tag} ${type ?? ''}`).toBe(false);
+      expect(h.calls).toEqual([]);
+    }
+    const h = on('INPUT', 'checkbox');
+    expect(h.send('keydown', { key: 'Tab', shiftKey: true })).toBe(false);
+    expect(h.calls).toEqual([]);
+  });
+
+  it('only Tab is taken over controls: other keys on a checkbox or list stay theirs, Space on a button presses it', () => {
+    expect(on('INPUT', 'checkbox').send('keydown', { key: 'k' })).toBe(false);
+    expect(on('SELECT').send('keydown', { key: ' ' })).toBe(false);
+    expect(on('BUTTON').send('keydown', { key: ' ' })).toBe(false);
+    expect(KEYMAP.filter((row) => row.kind === 'press' && row.overControls).map((row) => row.kind === 'press' && row.action)).toEqual(['toggleEditCage']);
+  });
+
+  it('a Tab row without overControls (during G / R / S) still leaves the focus to move from a control', () => {
+    const h = harness({ scene: true, modalTransform: true });
+    Object.assign(h.target, { tagName: 'INPUT', type: 'checkbox' });
+    expect(h.send('keydown', { key: 'Tab' })).toBe(false);
+    expect(h.calls).toEqual([]);
+  });
+
+  it('a contenteditable element and an open dialog keep Tab', () => {
+    expect(belongsElsewhere({ target: { tagName: 'DIV', isContentEditable: true } as unknown as EventTarget, key: 'Tab' }, true)).toBe(true);
+    expect(belongsElsewhere({ target: { tagName: 'CANVAS' } as unknown as EventTarget, key: 'Tab' }, true)).toBe(false);
+  });
+});

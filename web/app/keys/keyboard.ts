@@ -1,8 +1,11 @@
 // The page's one keyboard listener: every keydown and keyup of the window goes through here and
 // is dispatched from the keymap (keymap.ts, key_table.ts) to the handlers in key_bindings.ts.
 // One rule for keys that belong elsewhere: a key typed into a form field or pressed in a modal
-// dialog is left alone, and so are Space and Enter on a focused button (they press it). Key-ups are always seen, so a held key is released even if its key-down
-// was typed in a field.
+// dialog is left alone, and so are Space, Enter and Tab on a focused button (they press it, or
+// move the focus on). A row marked `overControls` (Tab: edit cage mode, as in Blender) is taken
+// over every control but a text field: on a focused button, checkbox or list it is the row's,
+// while typing in a text or number field it stays the field's (Tab moves to the next field).
+// Key-ups are always seen, so a held key is released even if its key-down was typed in a field.
 import type { KeyAction, KeyCondition, HeldMode, KeyRow } from './keymap';
 import { KeyTable, heldKeyOf } from './key_table';
 import type { KeyInput } from './chord';
@@ -43,9 +46,8 @@ export class Keyboard {
   }
 
   private readonly onKeyDown = (e: KeyboardEvent) => {
-    if (belongsElsewhere(e)) return;
     const row = this.table.match(e, this.holds);
-    if (!row) return;
+    if (!row || belongsElsewhere(e, row.kind === 'press' && row.overControls === true)) return;
     e.preventDefault();
     if (row.kind === 'hold') {
       const key = heldKeyOf(e);
@@ -80,10 +82,25 @@ export class Keyboard {
 /**
  * Keys typed into form fields (the panel's number boxes, selects, checkboxes) or pressed in a
  * modal dialog (the file-role question) are theirs; Space and Enter are a focused button's, and
- * so is Tab (it moves the focus on from a button, as keyboard users expect).
+ * so is Tab (it moves the focus on from a button, as keyboard users expect). For a row taken
+ * `overControls`, only a field that takes typing (and a dialog) keeps the key.
  */
-export function belongsElsewhere(e: { readonly target: EventTarget | null; readonly key: string }): boolean {
-  return isTextEntry(e.target) || inDialog(e.target) || ((e.key === ' ' || e.key === 'Enter' || e.key === 'Tab') && isButton(e.target));
+export function belongsElsewhere(e: { readonly target: EventTarget | null; readonly key: string }, overControls = false): boolean {
+  if (inDialog(e.target)) return true;
+  if (overControls) return isTyping(e.target);
+  return isTextEntry(e.target) || ((e.key === ' ' || e.key === 'Enter' || e.key === 'Tab') && isButton(e.target));
+}
+
+/** Input types that do not take typed text (the panel's checkboxes, colour wells, sliders, buttons). */
+const UNTYPED_INPUTS = new Set(['checkbox', 'radio', 'range', 'color', 'button', 'submit', 'reset', 'file', 'image']);
+
+/** A field that text is typed into: a text-like input (text, number, search…), a textarea, contenteditable. */
+export function isTyping(target: EventTarget | null): boolean {
+  const element = target as HTMLElement | null;
+  if (!element || typeof element.tagName !== 'string') return false;
+  const tag = element.tagName.toLowerCase();
+  if (tag === 'input') return !UNTYPED_INPUTS.has(String((element as HTMLInputElement).type ?? 'text').toLowerCase());
+  return tag === 'textarea' || element.isContentEditable === true;
 }
 
 function isButton(target: EventTarget | null): boolean {

@@ -81,6 +81,12 @@ export interface PressRow extends RowText {
   readonly when?: KeyCondition;
   /** Whether a key held down (auto-repeat) runs the action again (default: no). */
   readonly repeat?: boolean;
+  /**
+   * Whether the row takes the key while a panel control that is not a text field has the focus
+   * (a button, checkbox or list: the control clicked last); in a text or number field the key
+   * stays the field's (default: no, every form control keeps its keys).
+   */
+  readonly overControls?: boolean;
 }
 
 export interface HoldRow extends RowText {
@@ -134,8 +140,8 @@ export const KEYMAP: readonly KeyRow[] = [
   { kind: 'pointer', group: 'Selection', label: 'Shift + drag', description: 'add the cage vertices inside the rectangle to the selection' },
   { kind: 'pointer', group: 'Selection', label: 'Shift + click', description: 'add or remove one cage vertex' },
   {
-    kind: 'press', group: 'Edit cage', keys: ['Tab'], action: 'toggleEditCage', when: 'scene',
-    description: 'edit the rest cage (drags and the posing tools move it, the mesh stays) / bind the edited cage and pose again; the pose and keys follow as displacements from the rest cage',
+    kind: 'press', group: 'Edit cage', keys: ['Tab'], action: 'toggleEditCage', when: 'scene', overControls: true,
+    description: 'edit the rest cage (drags and the posing tools move it, the mesh stays) / bind the edited cage and pose again; the pose and keys follow as displacements from the rest cage. Works with a panel button, checkbox or list focused; in a text or number field Tab moves to the next field',
   },
   { kind: 'press', group: 'Edit cage', keys: ['D'], action: 'subdivideFaces', when: 'editingCage', description: 'subdivide the selected faces (those with all three corners selected); neighbours are split to stay conforming' },
   { kind: 'press', group: 'Edit cage', keys: ['E'], action: 'splitEdge', when: 'editingCage', description: 'split the edge between the two selected cage vertices at its midpoint' },
@@ -145,7 +151,7 @@ export const KEYMAP: readonly KeyRow[] = [
     kind: 'press', group: 'Edit cage', keys: ['W'], action: 'regenerateRegion', when: 'editingCage',
     description: 'regenerate the selected faces denser (Region density: ×4 or ×16 faces) and shrink-wrap them onto the mesh; the rest of the cage stays as it is (Esc cancels)',
   },
-  { kind: 'press', group: 'Undo', keys: ['Ctrl+Z'], action: 'undo', repeat: true, description: 'undo the last cage edit (drag, stretch, reset) or key edit (Cmd+Z on macOS)' },
+  { kind: 'press', group: 'Undo', keys: ['Ctrl+Z'], action: 'undo', repeat: true, description: 'undo the last cage edit (drag, stretch, reset, topology edit; after leaving edit cage mode, the whole edit: the cage from before is bound again) or key edit (Cmd+Z on macOS)' },
   { kind: 'press', group: 'Undo', keys: ['Ctrl+Shift+Z', 'Ctrl+Y'], action: 'redo', repeat: true, description: 'redo what was undone' },
   { kind: 'press', group: 'Animation', keys: ['K'], action: 'addKey', when: 'scene', description: 'store the pose as a key at the playhead (an edit while the playhead is on a key updates it)' },
   { kind: 'press', group: 'Animation', keys: ['Space'], action: 'togglePlay', when: 'scene', description: 'play / pause the animation' },
