@@ -13,7 +13,7 @@ import { parseObj } from '../../web/core/obj_parser';
 import { analyzeTopology } from '../../web/core/topology';
 import { loadCoreModule } from '../../web/core/wasm_module';
 import { openApp, positions } from './support/page';
-import { clickableVertices, diagonal, projectCage, view } from './support/cage_gestures';
+import { diagonal, dragCageVertex } from './support/cage_gestures';
 
 const WIDTH = 1100, HEIGHT = 750;
 const ROOT = fileURLToPath(new URL('../../', import.meta.url));
@@ -29,20 +29,6 @@ function cli(args: string[]): Promise<string> {
 
 const editing = (page: Page) => page.evaluate(() => window.cageApp.cageEditing());
 const exportObj = (page: Page, kind: 'mesh' | 'cage') => page.evaluate((k) => window.cageApp.exportObj(k), kind);
-
-/** Drags a clickable cage vertex by (dx, dy) pixels with the mouse; returns its index. */
-async function dragCageVertex(page: Page, dx: number, dy: number): Promise<number> {
-  const cage = await positions(page, 'cage');
-  const screen = await projectCage(page);
-  const { eye } = await view(page);
-  const v = clickableVertices(cage, screen, eye, WIDTH, HEIGHT)[0];
-  const p = screen[v];
-  await page.mouse.move(p.x, p.y);
-  await page.mouse.down();
-  for (let i = 1; i <= 8; i++) await page.mouse.move(p.x + (dx * i) / 8, p.y + (dy * i) / 8);
-  await page.mouse.up();
-  return v;
-}
 
 async function leaveAndBind(page: Page): Promise<void> {
   await page.keyboard.press('Tab');

@@ -120,3 +120,21 @@ export function clickableVertices(cage: ArrayLike<number>, screen: Screen[], eye
   }
   return out.sort((a, b) => norm(sub(at(cage, a), eye)) - norm(sub(at(cage, b), eye)));
 }
+
+/**
+ * Drags the first clickable cage vertex by (dx, dy) pixels with the mouse, in eight steps, on a
+ * width × height view; returns its index. What it moves is what the page edits (the pose, or
+ * the rest cage in edit cage mode).
+ */
+export async function dragCageVertex(page: Page, dx: number, dy: number, width = 1100, height = 750): Promise<number> {
+  const cage = await page.evaluate(() => Array.from(window.cageApp.cagePositions()));
+  const screen = await projectCage(page);
+  const { eye } = await view(page);
+  const v = clickableVertices(cage, screen, eye, width, height)[0];
+  const p = screen[v];
+  await page.mouse.move(p.x, p.y);
+  await page.mouse.down();
+  for (let i = 1; i <= 8; i++) await page.mouse.move(p.x + (dx * i) / 8, p.y + (dy * i) / 8);
+  await page.mouse.up();
+  return v;
+}

@@ -1,0 +1,147 @@
+// One undo history across edit cage mode, with real input on the sample Man (17,495 vertices,
+// 162-vertex cage): a mouse drag poses the cage, Tab enters the mode, a drag moves the rest
+// cage, Tab binds it; then Ctrl+Z binds the cage from before again (the posed mesh and cage
+// back bit for bit), Ctrl+Z undoes the pose drag (the mesh at rest bit for bit), and two redos
+// bring the edited cage with its pose back bit for bit. Plus Tab while panel controls have the
+// focus (edit cage mode toggles, as in Blender; a text or number field keeps Tab).
+import { expect, test, type Page } from '@playwright/test';
+import { openApp } from './support/page';
+import { dragCageVertex } from './support/cage_gestures';
+
+const HEIGHT = 750;
+
+/** What the page shows, exactly: the mesh as drawn, the cage (Float64), its faces and where it came from. */
+async function shown(page: Page) {
+  return page.evaluate(() => {
+    const app = window.cageApp;
+    return {
+      mesh: Array.from(app.meshPositions()),
+      cage: Array.from(app.cagePositionsExact()),
+      triangles: Array.from(app.cageTriangles()),
+      source: app.state().cage?.source,
+    };
+  });
+}
+
+const editing = (page: Page) => page.evaluate(() => window.cageApp.cageEditing());
+const busy = (page: Page) => page.evaluate(() => window.cageApp.state().busy);
+
+/** Presses `keys` and waits for the bind it starts (or none) to end. */
+async function pressAndSettle(page: Page, keys: string): Promise<void> {
+  await page.keyboard.press(keys);
+  await expect.poll(() => busy(page)).toBe(false);
+  await page.evaluate(() => window.cageApp.ready());
+}
+
+test.beforeEach(async ({ page }) => {
+  await openApp(page, '?sample=man');
+});
+
+test('Ctrl+Z after leaving edit cage mode binds the cage from before with the pose; again undoes the pose drag; redo twice brings the edited cage back', async ({ page }) => {
+  const atRest = await shown(page);
+  await page.locator('#viewport canvas').click({ position: { x: 5, y: HEIGHT - 100 } }); // focus the view, as a user would
+  await dragCageVertex(page, 40, -25); // a pose
+  const posed = await shown(page);
+  expect(posed.cage).not.toEqual(atRest.cage);
+  expect(posed.mesh).not.toEqual(atRest.mesh);
+
+  await page.keyboard.press('Tab');
+  expect(await editing(page)).toBe(true);
+  await dragCageVertex(page, -30, 20); // the rest cage
+  await pressAndSettle(page, 'Tab');
+  expect(await editing(page)).toBe(false);
+  const edited = await shown(page);
+  expect(edited.source).toBe('edited');
+  expect(edited.cage).not.toEqual(posed.cage);
+
+  // Undo the whole edit: the cage from before is bound again, the posed mesh back bit for bit.
+  await pressAndSettle(page, 'Control+z');
+  await expect(page.locator('#status')).toContainText('Undid edit cage');
+  const undone = await shown(page);
+  expect(undone.source).toBe('sample');
+  expect(undone.triangles).toEqual(posed.triangles);
+  expect(undone.cage).toEqual(posed.cage);
+  expect(undone.mesh).toEqual(posed.mesh);
+
+  // The posing step from before the mode is still there.
+  await pressAndSettle(page, 'Control+z');
+  expect(await shown(page)).toEqual(atRest);
+
+  await pressAndSettle(page, 'Control+Shift+z');
+  expect(await shown(page)).toEqual(posed);
+  await pressAndSettle(page, 'Control+y');
+  await expect(page.locator('#status')).toContainText('Redid edit cage');
+  expect(await shown(page)).toEqual(edited);
+  expect((await page.evaluate(() => window.cageApp.state())).error).toBeNull();
+});
+
+test('Esc while an undo of edit cage binds leaves everything as it was; Ctrl+Z then binds the cage from before', async ({ page }) => {
+  await page.keyboard.press('Tab');
+  await dragCageVertex(page, 30, 30);
+  await pressAndSettle(page, 'Tab');
+  const edited = await shown(page);
+  expect(edited.source).toBe('edited');
+  await page.keyboard.press('Control+z');
+  await expect.poll(() => busy(page)).toBe(true);
+  await page.keyboard.press('Escape');
+  await expect.poll(() => busy(page)).toBe(false);
+  await expect(page.locator('#status')).toContainText('Undo of edit cage cancelled; nothing changed');
+  expect(await shown(page)).toEqual(edited);
+  await pressAndSettle(page, 'Control+z');
+  expect((await shown(page)).source).toBe('sample');
+  // Nothing is left below the step: the history before the mode was empty.
+  await page.keyboard.press('Control+z');
+  await expect(page.locator('#status')).toContainText('Nothing to undo');
+});
+
+test('inside edit cage mode Ctrl+Z undoes the mode\'s own steps only; leaving unchanged gives the posing history back', async ({ page }) => {
+  await page.locator('#viewport canvas').click({ position: { x: 5, y: HEIGHT - 100 } });
+  await dragCageVertex(page, 40, -25);
+  const posed = await shown(page);
+  await page.keyboard.press('Tab');
+  const rest = await shown(page);
+  await dragCageVertex(page, -30, 20);
+  await page.keyboard.press('Control+z');
+  expect((await shown(page)).cage).toEqual(rest.cage);
+  await page.keyboard.press('Control+z');
+  await expect(page.locator('#status')).toContainText('Nothing to undo in edit cage mode');
+  await pressAndSettle(page, 'Tab'); // the cage is unchanged: no bind
+  expect(await editing(page)).toBe(false);
+  expect(await shown(page)).toEqual(posed);
+  await page.keyboard.press('Control+z');
+  expect((await shown(page)).mesh).not.toEqual(posed.mesh);
+  expect((await shown(page)).cage).toEqual(rest.cage); // the pose drag undone: the cage at rest
+});
+
+test('Tab toggles edit cage mode while a panel checkbox or button has the focus; in a number field it moves the focus on', async ({ page }) => {
+  const focused = () => page.evaluate(() => {
+    const e = document.activeElement as HTMLInputElement | null;
+    return e ? `${e.tagName}:${e.type ?? ''}:${e.closest('.lil-controller')?.textContent?.trim() ?? ''}` : '';
+  });
+  const checkbox = page.locator('.lil-controller', { hasText: 'Edit cage (Tab)' }).locator('input');
+  await checkbox.click();
+  expect(await editing(page)).toBe(true);
+  const onCheckbox = await focused();
+  expect(onCheckbox).toMatch(/^INPUT:checkbox:Edit cage/);
+  await pressAndSettle(page, 'Tab');
+  expect(await editing(page)).toBe(false); // left (nothing changed, so no bind)
+  expect(await focused()).toBe(onCheckbox); // the focus did not move
+  await expect(checkbox).not.toBeChecked();
+  await pressAndSettle(page, 'Tab');
+  expect(await editing(page)).toBe(true);
+  await expect(checkbox).toBeChecked();
+  await pressAndSettle(page, 'Tab');
+
+  await page.locator('.lil-controller', { hasText: 'Reset pose' }).locator('button').click();
+  await page.keyboard.press('Tab');
+  expect(await editing(page)).toBe(true);
+  await pressAndSettle(page, 'Tab');
+
+  const field = page.locator('.lil-controller', { hasText: 'Stretch x' }).locator('input');
+  await field.click();
+  const inField = await focused();
+  expect(inField).toMatch(/Stretch x/);
+  await page.keyboard.press('Tab');
+  expect(await editing(page)).toBe(false);
+  expect(await focused()).not.toBe(inField); // keyboard navigation of the fields still works
+});
