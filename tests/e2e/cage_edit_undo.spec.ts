@@ -75,21 +75,33 @@ test('Ctrl+Z after leaving edit cage mode binds the cage from before with the po
   expect((await page.evaluate(() => window.cageApp.state())).error).toBeNull();
 });
 
-test('Esc while an undo of edit cage binds leaves everything as it was; Ctrl+Z then binds the cage from before', async ({ page }) => {
+test('Esc while an undo of edit cage binds leaves everything as it was; Ctrl+Z then brings back the cage, pose and keys from before (the link says so)', async ({ page }) => {
+  const link = () => page.evaluate(() => window.cageApp.shareLink()); // mesh, cage, pose, keys, camera
+  await page.locator('#viewport canvas').click({ position: { x: 5, y: HEIGHT - 100 } });
+  await dragCageVertex(page, 40, -25);
+  await page.keyboard.press('k'); // a key of the pose
+  await expect.poll(() => page.evaluate(() => window.cageApp.keys().length)).toBe(1);
+  const before = { shown: await shown(page), link: await link() };
   await page.keyboard.press('Tab');
   await dragCageVertex(page, 30, 30);
   await pressAndSettle(page, 'Tab');
-  const edited = await shown(page);
-  expect(edited.source).toBe('edited');
+  const edited = { shown: await shown(page), link: await link() };
+  expect(edited.shown.source).toBe('edited');
+  expect(edited.link).not.toBe(before.link);
   await page.keyboard.press('Control+z');
   await expect.poll(() => busy(page)).toBe(true);
   await page.keyboard.press('Escape');
   await expect.poll(() => busy(page)).toBe(false);
   await expect(page.locator('#status')).toContainText('Undo of edit cage cancelled; nothing changed');
-  expect(await shown(page)).toEqual(edited);
+  expect({ shown: await shown(page), link: await link() }).toEqual(edited);
   await pressAndSettle(page, 'Control+z');
-  expect((await shown(page)).source).toBe('sample');
-  // Nothing is left below the step: the history before the mode was empty.
+  expect({ shown: await shown(page), link: await link() }).toEqual(before);
+  expect(await page.evaluate(() => window.cageApp.keys().length)).toBe(1);
+  // Below the step: the key, then the pose drag, then nothing.
+  await page.keyboard.press('Control+z');
+  await expect(page.locator('#status')).toContainText('Undid add key');
+  await page.keyboard.press('Control+z');
+  await expect(page.locator('#status')).toContainText('Undid vertex drag');
   await page.keyboard.press('Control+z');
   await expect(page.locator('#status')).toContainText('Nothing to undo');
 });
