@@ -92,7 +92,7 @@ test('Esc while an undo of edit cage binds leaves everything as it was; Ctrl+Z t
   await expect.poll(() => busy(page)).toBe(true);
   await page.keyboard.press('Escape');
   await expect.poll(() => busy(page)).toBe(false);
-  await expect(page.locator('#status')).toContainText('Undo of edit cage cancelled; nothing changed');
+  await expect(page.locator('#status')).toContainText('Undo of edit cage did not finish (cancelled or failed); nothing changed');
   expect({ shown: await shown(page), link: await link() }).toEqual(edited);
   await pressAndSettle(page, 'Control+z');
   expect({ shown: await shown(page), link: await link() }).toEqual(before);

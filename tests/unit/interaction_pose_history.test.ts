@@ -261,7 +261,7 @@ describe('PoseEditor nested history (edit cage mode)', () => {
     slow.settle(false);
     await editor.history.pending;
     await Promise.resolve();
-    expect(notes.at(-1)).toBe('Undo of edit cage cancelled; nothing changed.');
+    expect(notes.at(-1)).toBe('Undo of edit cage did not finish (cancelled or failed); nothing changed.');
     editor.undo();
     slow.settle(true);
     await editor.history.pending;

@@ -30,7 +30,10 @@ export interface CageAppHook {
   joint(): number | null;
   /** Selected cage vertices (S+click group, box selection), ascending. */
   selection(): number[];
-  /** Undo / redo the last cage edit (drag, stretch, reset) like Ctrl+Z / Ctrl+Shift+Z; false when there is none. */
+  /**
+   * Undo / redo the last cage edit (drag, stretch, reset, edit cage) like Ctrl+Z / Ctrl+Shift+Z; false when
+   * there is none or one still runs. Edit cage binds a cage: it has happened once ready() resolves.
+   */
   undo(): boolean;
   redo(): boolean;
   /** Reset pose, as an undoable edit (like the Reset pose button). */

@@ -172,7 +172,7 @@ export class PoseEditor {
   private noteStep(done: string, what: string, edit: Edit): void {
     const pending = this.edits.pending;
     if (!pending) return this.events.note(done + edit.label + '.');
-    void pending.then((ok) => this.events.note(ok ? done + edit.label + '.' : `${what} of ${edit.label} cancelled; nothing changed.`));
+    void pending.then((ok) => this.events.note(ok ? done + edit.label + '.' : `${what} of ${edit.label} did not finish (cancelled or failed); nothing changed.`));
   }
 
   /** Records the stretch made since the slider started moving; false when there was none. */
