@@ -1,7 +1,9 @@
 // Edits of the cage pose and their history: drags (recorded by the interaction), stretch
 // sliders, reset, undo and redo. The one place that shows a whole pose (cage, mesh, sliders),
 // whether it comes from undo, a link or a saved session. Other undoable edits (e.g. animation
-// keys) go into the same history with record().
+// keys, the step "edit cage") go into the same history with record(). Edit cage mode edits with
+// a nested history over the posing one (beginNested / endNested), and a scene bound by a step of
+// the history keeps it (keepHistoryOnAttach); any other new scene starts an empty one.
 import { samePose, type CagePose, type PoseSnapshot, type Stretch } from './cage_pose';
 import { EditHistory, type Edit } from './edit_history';
 
