@@ -3,9 +3,10 @@
 // cage, Tab binds it; then Ctrl+Z binds the cage from before again (the posed mesh and cage
 // back bit for bit), Ctrl+Z undoes the pose drag (the mesh at rest bit for bit), and two redos
 // bring the edited cage with its pose back bit for bit. Plus Tab while panel controls have the
-// focus (edit cage mode toggles, as in Blender; a text or number field keeps Tab).
+// focus (edit cage mode toggles, as in Blender; a text or number field keeps Tab). Sessions and
+// links record what is shown: after the undo, the cage from before.
 import { expect, test, type Page } from '@playwright/test';
-import { openApp } from './support/page';
+import { appStarted, openApp } from './support/page';
 import { dragCageVertex } from './support/cage_gestures';
 
 const HEIGHT = 750;
@@ -73,6 +74,17 @@ test('Ctrl+Z after leaving edit cage mode binds the cage from before with the po
   await expect(page.locator('#status')).toContainText('Redid edit cage');
   expect(await shown(page)).toEqual(edited);
   expect((await page.evaluate(() => window.cageApp.state())).error).toBeNull();
+
+  // The session records what is shown: after undoing edit cage again, a reload brings the cage from before, posed.
+  await pressAndSettle(page, 'Control+z');
+  expect((await page.evaluate(() => window.cageApp.saved())).failing).toBe(false);
+  await page.reload();
+  await appStarted(page);
+  const reloaded = await shown(page);
+  expect(reloaded.source).toBe('sample');
+  expect(reloaded.cage).toEqual(posed.cage);
+  expect(reloaded.triangles).toEqual(posed.triangles);
+  expect(reloaded.mesh).toEqual(posed.mesh);
 });
 
 test('Esc while an undo of edit cage binds leaves everything as it was; Ctrl+Z then brings back the cage, pose and keys from before (the link says so)', async ({ page }) => {
