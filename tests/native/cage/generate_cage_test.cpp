@@ -213,7 +213,7 @@ TEST(GenerateCage, RefusesBadInput) {
   for (const CageParams& p : {CageParams{0.0, 0, 2, 0.5}, CageParams{-1.0, 0, 2, 0.5},
                               CageParams{std::numeric_limits<double>::quiet_NaN(), 0, 2, 0.5},
                               CageParams{0.5, -5, 2, 0.5}, CageParams{0.5, 0, -1, 0.5},
-                              CageParams{0.5, 300, 2, 0.5, 0}, CageParams{0.5, 300, 2, 0.5, kCageGeneratorVersion + 1},
+                              CageParams{0.5, 300, 2, 0.5, 0}, CageParams{0.5, 300, 2, 0.5, kCageGeneratorMaxVersion + 1},
                               CageParams{0.5, 0, 2, -1.0}})
     EXPECT_EQ(generateCage(mesh, p, cage, t), Status::InvalidArgument);
   EXPECT_TRUE(cage.vertices.empty());

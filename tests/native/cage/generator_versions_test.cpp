@@ -2,7 +2,7 @@
 // settings and generator version must rebuild it bit for bit, so every old version's output
 // for fixed inputs is pinned by a hash of its bytes (FNV-1a 64 over the vertex doubles, then
 // the triangle indices). The hashes were taken from the build that introduced each version
-// (versions 1-4: before generator 5 was added; 5 and 6: when each was added); a change here means old links rebuild another
+// (versions 1-4: before generator 5 was added; 5, 6 and 7: when each was added); a change here means old links rebuild another
 // cage. The current version is pinned too, so that changing it means adding a version.
 #include <gtest/gtest.h>
 
@@ -80,7 +80,11 @@ INSTANTIATE_TEST_SUITE_P(Pinned, GeneratorVersion,
                                            Pinned{"spot.obj", 6, 0.5, 300, 0x673afd07a007709full},
                                            Pinned{"spot.obj", 6, 0.5, 0, 0xaabb5e97b55e7e40ull},
                                            Pinned{"spot.obj", 6, 0.5, 300, 0x47bc5df33c2bdbebull, 1},
-                                           Pinned{"cow.obj", 6, 0.5, 1000, 0x9a25436304796b1cull}),
+                                           Pinned{"cow.obj", 6, 0.5, 1000, 0x9a25436304796b1cull},
+                                           Pinned{"spot.obj", 7, 0.5, 300, 0x75c543150406a7c7ull},
+                                           Pinned{"spot.obj", 7, 0.5, 0, 0x80a547623912d03bull},
+                                           Pinned{"spot.obj", 7, 0.5, 300, 0x47bc5df33c2bdbebull, 1},  // as 6: no redistribution with symmetry
+                                           Pinned{"cow.obj", 7, 0.5, 1000, 0x0725ad375f0884adull}),
                          pinnedName);
 
 }  // namespace

@@ -12,12 +12,14 @@
 #include "cage/extract_surface.h"
 #include "cage/flip_cage.h"
 #include "cage/flood_fill.h"
+#include "cage/generator_constants.h"
 #include "cage/manifold_voxels.h"
 #include "cage/mesh_components.h"
 #include "cage/mirror_symmetry.h"
 #include "cage/normalize_coordinates.h"
 #include "cage/pca_frame.h"
 #include "cage/pull_toward_mesh.h"
+#include "cage/redistribute_cage.h"
 #include "cage/simplify_cage.h"
 #include "cage/smooth_cage.h"
 #include "cage/tighten_cage.h"
@@ -31,45 +33,6 @@ constexpr int kPadding = 2;               // empty cell layers around the box
 constexpr double kInflation = 1e-5;       // feature test slack, relative to the cell size
 constexpr int kMaxBridges = 256;
 constexpr double kFlipMinQuality = 0.2;   // least quality of a triangle a shrinking flip makes
-
-// What differs between generator versions (see CageParams::generatorVersion).
-struct GeneratorConstants {
-  // Voxel cage faces per target face before simplifying, up to a cap (0: none): a fine voxel
-  // surface follows the mesh closely and keeps limbs apart; the simplification's cost grows with it.
-  int targetOversampling;
-  int64_t maxVoxelFaces;
-  double clearance;  // shrink-wrap clearance, relative to the mean cage edge
-  int tightenSweeps;
-  int tightenHalvings;  // times a refused shrink-wrap step is halved and retried
-  bool towardNearest;   // the shrink-wrap tries the straight line to the nearest mesh point first
-  // With a target: the smoothed voxel cage is pulled toward the mesh to this fraction of its
-  // mean edge before the enclosure back-off (pull_toward_mesh.h); 0: not.
-  double pullClearance;
-  // Without a target, s_F only chooses the face count (that of the voxel surface at the old
-  // resolution n = sqrt(#V s_F / 6)), and the cage is made as for that target; false: the old
-  // loose pipeline (the smoothed voxel surface itself).
-  bool sparsenessAsTarget;
-  // The touch tolerance covers the rounding of mapping the cage back from the normalized frame
-  // (a mesh far from the origin: relative error of about eps * |centre| / diagonal there).
-  bool roundingTolerance;
-  // Rounds of edge flips that shrink the coarse cage, each followed by another shrink-wrap
-  // (flip_cage.h); 0: none. Not with a symmetry axis (a flip has no mirrored partner yet).
-  int flipRounds;
-  // > 0: the last shrink-wrap also slides vertices that cannot move inward (TightenOptions::
-  // slide, this fraction of their mean edge), in `slideSweeps` sweeps; 0: it does not.
-  double slide;
-  int slideSweeps;
-};
-constexpr GeneratorConstants kGenerators[] = {
-    {3, 0, 0.1, 4, 2, false, 0.0, false, false, 0, 0.0, 0},        // version 1
-    {30, 15000, 0.02, 8, 4, false, 0.0, false, false, 0, 0.0, 0},  // version 2
-    {30, 15000, 0.02, 8, 4, true, 0.5, false, false, 0, 0.0, 0},   // version 3
-    {20, 10000, 0.02, 4, 4, true, 0.4, false, false, 0, 0.0, 0},   // version 4
-    {20, 10000, 0.02, 4, 4, true, 0.4, true, true, 1, 0.0, 0},     // version 5
-    {12, 10000, 0.02, 4, 4, true, 0.4, true, true, 1, 0.2, 2},     // version 6
-};
-static_assert(sizeof(kGenerators) / sizeof(kGenerators[0]) == kCageGeneratorVersion - kCageGeneratorMinVersion + 1,
-              "one set of constants per generator version");
 
 // `fraction` of the cage's mean edge length (each edge counted once per triangle side),
 // evaluated as versions 1 and 2 always did, so that their cages stay bit for bit the same.
@@ -159,7 +122,7 @@ int resolutionForFaces(const VoxelInput& in, int64_t goal, CageTimings& timings,
 Status validateParams(const CageParams& p) {
   if (p.targetFaces < 0 || p.smoothIterations < 0 || p.smoothIterations > 100) return Status::InvalidArgument;
   if (!std::isfinite(p.lambda) || p.lambda < 0.0) return Status::InvalidArgument;
-  if (p.generatorVersion < kCageGeneratorMinVersion || p.generatorVersion > kCageGeneratorVersion)
+  if (p.generatorVersion < kCageGeneratorMinVersion || p.generatorVersion > kCageGeneratorMaxVersion)
     return Status::InvalidArgument;
   if (p.targetFaces == 0 && !(std::isfinite(p.sparseness) && p.sparseness > 0.0 && p.sparseness <= 100.0))
     return Status::InvalidArgument;
@@ -237,10 +200,14 @@ int facesForSparseness(const VoxelInput& in, double sparseness, int inputVertice
   return static_cast<int>(std::clamp<int64_t>(countVoxelSurfaceTriangles(grid), 4, 1'000'000));
 }
 
-// Step 7: edge collapses down to the target, then the shrink-wrap.
+// Step 7: edge collapses down to the target, then the shrink-wrap (and from generator 7 the
+// redistribution of the face budget).
 Status simplifyAndTighten(const TriangleBvh& meshBvh, const std::vector<Vec3>& representatives, double tolerance,
                           int targetFaces, const GeneratorConstants& gen, std::vector<Vec3>& P,
-                          std::vector<std::array<int32_t, 3>>& F, MirrorPairs& mirror, const Progress& progress) {
+                          std::vector<std::array<int32_t, 3>>& F, MirrorPairs& mirror, const Progress& whole) {
+  // From generator 7 the faces are redistributed at the end, in the last fifth of the progress.
+  const bool redistributes = gen.redistributeRounds > 0 && !mirror.active();
+  const Progress progress = redistributes ? whole.part(0.0, 0.8) : whole;
   SimplifyStats simplify;
   Status status = simplifyCage(meshBvh, representatives, tolerance, targetFaces, P, F, simplify,
                                progress.part(0.0, 0.7), &mirror);
@@ -271,7 +238,14 @@ Status simplifyAndTighten(const TriangleBvh& meshBvh, const std::vector<Vec3>& r
   }
   if (appendSlide && status == Status::Ok)
     status = tightenCage(meshBvh, representatives, tolerance, sliding, P, F, tighten, progress.part(1.0 - share, 1.0), &mirror);
-  return status;
+  if (status != Status::Ok || !redistributes) return status;
+  RedistributeOptions redistribute;
+  redistribute.rounds = gen.redistributeRounds;
+  redistribute.splitFraction = gen.redistributeSplit;
+  redistribute.flipMinQuality = kFlipMinQuality;
+  redistribute.tighten = sliding;
+  RedistributeStats stats;
+  return redistributeFaces(meshBvh, representatives, tolerance, targetFaces, redistribute, P, F, stats, whole.part(0.8, 1.0));
 }
 
 Status copyOut(const std::vector<Vec3>& P, const std::vector<std::array<int32_t, 3>>& F, const CoordinateFrame& unit,

@@ -17,7 +17,8 @@
 //  7. with a target, edge collapses down to it that keep all of that (simplify_cage.h), then
 //     a shrink-wrap toward the mesh under the same checks (tighten_cage.h), from generator 5
 //     shrinking edge flips (flip_cage.h) and another shrink-wrap, from generator 6 one that
-//     also slides vertices along the mesh.
+//     also slides vertices along the mesh, from generator 7 rounds that move faces to where
+//     the gap to the mesh is largest (redistribute_cage.h).
 // Deterministic: the same input gives a byte-identical cage. Timings use a steady clock and
 // never influence the result.
 #pragma once
@@ -51,7 +52,14 @@ namespace cagedeform {
 //      vertices that cannot move inward nearly along their tangent plane (tighten_cage.h) in 2
 //      sweeps: tighter at every size (the slides), and faster up to 800 faces (the smaller
 //      fine surface); see docs/cage-generator.md.
-constexpr int kCageGeneratorVersion = 6;  // the current one, the default
+//   7: as 6, then up to 2 rounds that redistribute the face budget (redistribute_cage.h:
+//      split the 5 % of edges with the largest gap, shrink-wrap, flip, collapse back to the
+//      target, shrink-wrap; a round is kept only when the volume went down), not with a
+//      symmetry axis. Selectable, not the default: at 300 faces it is tighter on most meshes
+//      (armadillo volume ratio 1.36 -> 1.31) but takes about twice as long and does not bring
+//      knight under 1.30 (docs/cage-generator.md).
+constexpr int kCageGeneratorVersion = 6;     // the default
+constexpr int kCageGeneratorMaxVersion = 7;  // the newest one
 constexpr int kCageGeneratorMinVersion = 1;
 
 struct CageParams {
@@ -59,7 +67,7 @@ struct CageParams {
   int targetFaces = 0;      // > 0: aim for this many cage triangles (e.g. 300-2000)
   int smoothIterations = 2; // implicit smoothing steps, 0..100
   double lambda = 0.5;      // smoothing step, >= 0
-  int generatorVersion = kCageGeneratorVersion;  // kCageGeneratorMinVersion..kCageGeneratorVersion
+  int generatorVersion = kCageGeneratorVersion;  // kCageGeneratorMinVersion..kCageGeneratorMaxVersion
   // 0, 1, 2: a cage symmetric about the plane through the mesh's bounding-box centre normal to
   // world axis x, y or z (mirror_symmetry.h; generator 5 on), enclosing the mesh and its
   // reflection; -1: none.
