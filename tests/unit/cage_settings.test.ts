@@ -3,7 +3,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import {
-  CAGE_GENERATOR_MIN_VERSION, CAGE_GENERATOR_VERSION, CAGE_SETTINGS_LIMITS, DEFAULT_CAGE_SETTINGS, cageMirrorPairedFraction,
+  CAGE_GENERATOR_MAX_VERSION, CAGE_GENERATOR_MIN_VERSION, CAGE_GENERATOR_VERSION, CAGE_SETTINGS_LIMITS, DEFAULT_CAGE_SETTINGS, cageMirrorPairedFraction,
   cageSettingsFromLegacy, cageSettingsProblem, checkCageSettings, describeCageSettings, evaluateCage, generateCage, type CageSettings,
 } from '../../web/core/cage';
 import { applyDisplacement } from '../../web/core/share_link';
@@ -52,15 +52,33 @@ describe('cage settings', () => {
 });
 
 describe('cage generator versions', () => {
-  it('accepts versions 1 to the current one, refuses others with a reason', () => {
-    for (const generator of [CAGE_GENERATOR_MIN_VERSION, CAGE_GENERATOR_VERSION]) expect(cageSettingsProblem({ kind: 'faces', value: 300, generator })).toBeNull();
+  it('accepts versions 1 to the newest one, refuses others with a reason', () => {
+    for (const generator of [CAGE_GENERATOR_MIN_VERSION, CAGE_GENERATOR_VERSION, CAGE_GENERATOR_MAX_VERSION]) expect(cageSettingsProblem({ kind: 'faces', value: 300, generator })).toBeNull();
     for (const generator of [0, 1.5, NaN, '1']) expect(cageSettingsProblem({ kind: 'faces', value: 300, generator })).toMatch(/generator version .* is not a whole number/);
-    expect(cageSettingsProblem({ kind: 'faces', value: 300, generator: CAGE_GENERATOR_VERSION + 1 })).toMatch(new RegExp(`generator version ${CAGE_GENERATOR_VERSION + 1} is newer than this app's .*update the app`));
+    expect(cageSettingsProblem({ kind: 'faces', value: 300, generator: CAGE_GENERATOR_MAX_VERSION + 1 })).toMatch(new RegExp(`generator version ${CAGE_GENERATOR_MAX_VERSION + 1} is newer than this app's .*update the app`));
   });
 
-  it('the current version is the wasm core\'s default', async () => {
+  it('the default and the newest version are the wasm core\'s', async () => {
+    const core = (await loadCoreForTests()) as unknown as { _cd_cage_generator_version(): number; _cd_cage_generator_max_version(): number };
+    expect(core._cd_cage_generator_version()).toBe(CAGE_GENERATOR_VERSION);
+    expect(core._cd_cage_generator_max_version()).toBe(CAGE_GENERATOR_MAX_VERSION);
+    expect(CAGE_GENERATOR_MAX_VERSION).toBeGreaterThanOrEqual(CAGE_GENERATOR_VERSION);
+  });
+
+  it('generator 7, chosen by name, redistributes faces: another cage than 6, valid, no larger; the default stays 6', async () => {
     const core = await loadCoreForTests();
-    expect((core as unknown as { _cd_cage_generator_version(): number })._cd_cage_generator_version()).toBe(CAGE_GENERATOR_VERSION);
+    const mesh = parseObj('man.obj', readFileSync(fixturePath('man.obj')));
+    const v6 = generateCage(core, mesh.positions, mesh.triangles, { kind: 'faces', value: 300, generator: 6 });
+    const v7 = generateCage(core, mesh.positions, mesh.triangles, { kind: 'faces', value: 300, generator: 7 });
+    const byDefault = generateCage(core, mesh.positions, mesh.triangles, { kind: 'faces', value: 300 });
+    expect(Array.from(byDefault.positions)).toEqual(Array.from(v6.positions));
+    expect(v7.triangles.length / 3).toBeLessThanOrEqual(300);
+    expect(v7.positions.length === v6.positions.length && v7.positions.every((x, i) => x === v6.positions[i])).toBe(false);
+    const q6 = evaluateCage(core, mesh.positions, mesh.triangles, v6.positions, v6.triangles);
+    const q7 = evaluateCage(core, mesh.positions, mesh.triangles, v7.positions, v7.triangles);
+    expect(q7).toMatchObject({ closed: true, manifold: true, outward: true, insideFraction: 1, intersections: 0, selfIntersections: 0 });
+    expect(q7.volumeRatio).toBeLessThan(q6.volumeRatio);
+    expect(describeCageSettings({ kind: 'faces', value: 300, generator: 7 })).toBe('300 target faces, generator 7');
   });
 
   it('version 1 rebuilds the cage of the old spot link exactly as commit f09d58e made it', async () => {

@@ -85,9 +85,12 @@ EMSCRIPTEN_KEEPALIVE const char* cd_cage_timing_name(int i) { return i >= 0 && i
 // The generator version a cage is made with by default (CageParams::generatorVersion).
 EMSCRIPTEN_KEEPALIVE int cd_cage_generator_version() { return cagedeform::kCageGeneratorVersion; }
 
+// The newest generator version this core builds (CageParams::generatorVersion at most this).
+EMSCRIPTEN_KEEPALIVE int cd_cage_generator_max_version() { return cagedeform::kCageGeneratorMaxVersion; }
+
 // Generates a cage of the mesh (V: nV x 3 doubles, F: nF x 3 indices). targetFaces > 0 picks
 // the resolution for about that many faces, otherwise sparseness is Xian et al.'s s_F;
-// generatorVersion picks the pipeline (1..cd_cage_generator_version()); symmetryAxis 0/1/2
+// generatorVersion picks the pipeline (1..cd_cage_generator_max_version()); symmetryAxis 0/1/2
 // mirrors the cage about the plane through the mesh's bbox centre normal to x/y/z (generator
 // 5 on), -1: none. On success *outHandle receives the result handle (free it with cd_cage_free).
 EMSCRIPTEN_KEEPALIVE int cd_generate_cage(const double* V, int nV, const int32_t* F, int nF, double sparseness,

@@ -35,6 +35,12 @@ export const CAGE_SYMMETRY_MIN_GENERATOR = 5;
 
 /** The generator version cages are made with by default (the wasm's cd_cage_generator_version). */
 export const CAGE_GENERATOR_VERSION = 6;
+/**
+ * The newest generator version this app builds (the wasm's cd_cage_generator_max_version): 7
+ * redistributes the faces after 6's pipeline, a little tighter and about twice as slow, chosen
+ * with `generator: 7` (docs/cage-generator.md). Newer versions are refused ("update the app").
+ */
+export const CAGE_GENERATOR_MAX_VERSION = 7;
 /** The oldest version still built: 1, the generator before the tighter cages of 2026-12-15. */
 export const CAGE_GENERATOR_MIN_VERSION = 1;
 
@@ -74,8 +80,8 @@ export function cageSettingsProblem(settings: unknown): string | null {
   if (generator !== undefined && (typeof generator !== 'number' || !Number.isInteger(generator) || generator < CAGE_GENERATOR_MIN_VERSION)) {
     return `the cage generator version ${String(generator)} is not a whole number from ${CAGE_GENERATOR_MIN_VERSION}`;
   }
-  if (generator !== undefined && generator > CAGE_GENERATOR_VERSION) {
-    return `the cage generator version ${generator} is newer than this app's (versions ${CAGE_GENERATOR_MIN_VERSION} to ${CAGE_GENERATOR_VERSION}); update the app`;
+  if (generator !== undefined && generator > CAGE_GENERATOR_MAX_VERSION) {
+    return `the cage generator version ${generator} is newer than this app's (versions ${CAGE_GENERATOR_MIN_VERSION} to ${CAGE_GENERATOR_MAX_VERSION}); update the app`;
   }
   const symmetry = (s as { symmetry?: unknown }).symmetry;
   if (symmetry !== undefined && !(CAGE_SYMMETRY_AXES as readonly unknown[]).includes(symmetry)) {
