@@ -169,3 +169,35 @@ test('Tab toggles edit cage mode while a panel checkbox or button has the focus;
   expect(await editing(page)).toBe(false);
   expect(await focused()).not.toBe(inField); // keyboard navigation of the fields still works
 });
+
+test('opening another sample while editing the cage ends the mode: the new mesh shows its own cage, posable and editable; the old session keeps the edits', async ({ page }) => {
+  await page.locator('#viewport canvas').click({ position: { x: 5, y: HEIGHT - 100 } });
+  await page.keyboard.press('Tab');
+  expect(await editing(page)).toBe(true);
+  await dragCageVertex(page, -30, 20); // an edit of Man's rest cage, not bound
+  const editedMan = await page.evaluate(() => Array.from(window.cageApp.cagePositionsExact()));
+  await page.locator('.lil-controller', { hasText: 'Sample' }).locator('select').selectOption({ label: 'Spot the cow (2,930 vertices)' });
+  await expect.poll(async () => (await page.evaluate(() => window.cageApp.state())).mesh?.name).toContain('spot');
+  await page.evaluate(() => window.cageApp.ready());
+  expect(await editing(page)).toBe(false);
+  await expect(page.locator('.lil-controller', { hasText: 'Edit cage' }).locator('input[type=checkbox]')).not.toBeChecked();
+  await expect(page.locator('#status')).toContainText('Left edit cage mode');
+  const spot = await shown(page);
+  expect(spot.source).toBe('sample');
+  // Posing works on Spot's cage (a drag moves its mesh), and the mode starts on it again.
+  await page.locator('#viewport canvas').click({ position: { x: 5, y: HEIGHT - 100 } });
+  await dragCageVertex(page, 30, -20);
+  expect((await shown(page)).mesh).not.toEqual(spot.mesh);
+  await page.keyboard.press('Tab');
+  expect(await editing(page)).toBe(true);
+  expect(await page.evaluate(() => window.cageApp.cageTriangles().length)).toBe(spot.triangles.length);
+  await pressAndSettle(page, 'Tab');
+  // Man's session kept the edits that were not bound: reopening it binds the edited cage.
+  await page.locator('.lil-controller', { hasText: 'Recent sessions' }).locator('button').click();
+  await page.locator('dialog.recent-sessions li', { hasText: 'man.obj' }).getByRole('button', { name: 'Open' }).click();
+  await page.waitForFunction(() => window.cageApp.state().mesh?.name === 'man.obj');
+  await page.evaluate(() => window.cageApp.ready());
+  const man = await shown(page);
+  expect(man.source).toBe('edited');
+  expect(man.cage).toEqual(editedMan);
+});

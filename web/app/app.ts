@@ -325,6 +325,7 @@ export class App {
     const previous = this.scene;
     if (previous) {
       void this.saver.flush(); // the edits of what is replaced go to its session
+      this.cageEdit.abandon(); // a mode still on edits the scene replaced (its edits were just recorded)
       this.viewer.scene.remove(previous.meshView.object, previous.cageView.object);
       disposeScene(previous);
       if (previous.mesh !== scene.mesh) previous.mesh.look?.dispose(); // its textures (three.js uploads them again if shown again)

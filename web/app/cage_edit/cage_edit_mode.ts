@@ -181,6 +181,18 @@ export class CageEditMode {
   }
 
   /**
+   * Another scene replaces the one being edited (a file, a sample, a link or a session opened):
+   * the mode ends without binding. The replaced scene's session recorded the edits (pendingBind)
+   * just before, so where the new scene starts a session of its own, reopening the old one binds them.
+   */
+  abandon(): void {
+    if (!this.session) return;
+    this.finish();
+    this.host.editor.endNested();
+    this.host.note('Left edit cage mode: another mesh or cage was opened before the edited cage was bound.');
+  }
+
+  /**
    * What leaving the mode would bind now: the edited cage with the pose and keys carried to it;
    * null outside the mode or while the cage is unchanged. Sessions and links record this, so
    * edits not yet bound survive a reload (which binds them).
