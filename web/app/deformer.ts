@@ -13,7 +13,6 @@ import type { CageView } from './cage_view';
 import type { GpuFrames } from './gpu_frames';
 import type { KeyBlend, KeyMeshes } from '../core/animation/key_meshes';
 import type { StretchPreview } from '../core/stretch_preview';
-import type { Stretch } from '../core/animation/cage_stretch';
 
 /** What a scene whose mesh is affine in the cage (MVC) adds: frames that skip the weights. */
 export interface AffineFrames {
@@ -38,7 +37,7 @@ export class Deformer {
   /** The next full frame may scale the stretch preview's base (previewStretch). */
   private stretchRequest = false;
   /** The stretch the mesh shown was computed for. */
-  private readonly shownStretch: Stretch = [1, 1, 1];
+  private readonly shownStretch = Float64Array.of(1, 1, 1);
 
   constructor(
     /** What moves the mesh (edit cage mode passes one that keeps it at rest). */

@@ -30,7 +30,7 @@ export class StretchPreview {
    * @param mesh     N×3 positions (copied)
    * @param stretch  the stretch S₀ of that mesh
    */
-  begin(mesh: Float32Array, stretch: Readonly<Stretch>): void {
+  begin(mesh: Float32Array, stretch: ArrayLike<number>): void {
     if (!this.base || this.base.length !== mesh.length) {
       this.base = new Float32Array(mesh.length);
       this.out = new Float32Array(mesh.length);

@@ -64,7 +64,9 @@ export class KeyMeshes {
   private blends = 0;
   private heapFull = false; // set once a slot could not be allocated: no further one is tried
   private disposed = false;
-  private readonly chosen: Slot[] = [];
+  /** The slots the blend in progress reads (the first chosenCount entries; fixed length, so a blend allocates nothing). */
+  private readonly chosen: (Slot | null)[] = [null, null, null, null];
+  private chosenCount = 0;
   private readonly views: () => { out: Float32Array; sources: Uint32Array; weights: Float64Array; heap: ArrayBufferLike };
 
   /**
@@ -101,20 +103,20 @@ export class KeyMeshes {
     const count = blend.count;
     if (count < 1 || count > MIN_SLOTS || !this.allocated()) return null;
     this.blends++;
-    this.chosen.length = 0;
+    this.chosenCount = 0;
     for (let i = 0; i < count; i++) {
       const slot = this.slotFor(blend, blend.index[i]);
       if (!slot) return null;
-      this.chosen.push(slot);
+      this.chosen[this.chosenCount++] = slot;
     }
     const views = this.views();
     if (count === 1) {
-      const slot = this.chosen[0];
+      const slot = this.chosen[0]!;
       if (slot.view?.buffer !== views.heap) slot.view = new Float32Array(views.heap, slot.block, 3 * this.pointCount);
       return slot.view;
     }
     for (let i = 0; i < count; i++) {
-      views.sources[i] = this.chosen[i].block;
+      views.sources[i] = this.chosen[i]!.block;
       views.weights[i] = blend.value[i];
     }
     this.core._cd_blend_positions(this.scratch, this.scratch + 16, count, 3 * this.pointCount, this.out);
@@ -136,12 +138,14 @@ export class KeyMeshes {
    */
   private slotFor(blend: KeyBlend, key: number): Slot | null {
     let stale: Slot | null = null, oldest: Slot | null = null;
-    for (const slot of this.slots) {
+    // Indexed loops: an iterator allocates in code V8 has not optimized yet (a few calls a frame).
+    for (let i = 0; i < this.slots.length; i++) {
+      const slot = this.slots[i];
       if (slot.revision === blend.revision && slot.key === key) {
         slot.used = this.blends;
         return slot;
       }
-      if (this.chosen.includes(slot)) continue;
+      if (this.isChosen(slot)) continue;
       if (slot.revision !== blend.revision) stale ??= slot;
       else if (!oldest || slot.used < oldest.used) oldest = slot;
     }
@@ -153,6 +157,11 @@ export class KeyMeshes {
     target.revision = blend.revision;
     target.used = this.blends;
     return target;
+  }
+
+  private isChosen(slot: Slot): boolean {
+    for (let i = 0; i < this.chosenCount; i++) if (this.chosen[i] === slot) return true;
+    return false;
   }
 
   /** A new slot while the capacity and the heap allow, else null. */
