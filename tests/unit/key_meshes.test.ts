@@ -7,38 +7,15 @@
 // slots evicts and recomputes without changing any result. With Green coordinates the identity
 // fails (the reason the page gives Green scenes no key meshes): shown here by how far it misses.
 import { describe, expect, it } from 'vitest';
-import { createDeformation } from '../../web/core/bind';
-import { computeGreenCoordinates } from '../../web/core/green';
-import { computeWeights } from '../../web/core/mvc';
-import { pairedRowOrder } from '../../web/core/row_pairing';
 import { basisAt, CurveEvaluator, type Interpolation } from '../../web/core/animation/cage_curve';
 import { KeyMeshes, type KeyBlend } from '../../web/core/animation/key_meshes';
 import { KeyTrack } from '../../web/core/animation/key_track';
-import type { Deformation } from '../../web/core/deformation';
-import type { CoordinateKind } from '../../web/core/coordinate_kind';
-import type { WeightStore } from '../../web/core/weight_store';
-import { fixturePath, loadCoreForTests } from './support/load_core';
-import { readMeshFile } from '../support/read_mesh';
+import { loadCoreForTests } from './support/load_core';
+import { diagonal } from './support/random_meshes';
+import { boundSpot as deformation, spot as mesh, spotCage as cage } from './support/bound_spot';
 
-const mesh = readMeshFile(fixturePath('spot.obj'));
-const cage = readMeshFile(fixturePath('spot_cage200.obj'));
 const c = cage.positions.length / 3;
-
-function diagonal(p: ArrayLike<number>): number {
-  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
-  for (let i = 0; i < p.length; i++) { lo[i % 3] = Math.min(lo[i % 3], p[i]); hi[i % 3] = Math.max(hi[i % 3], p[i]); }
-  return Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
-}
 const meshDiagonal = diagonal(mesh.positions);
-
-async function deformation(kind: CoordinateKind, weightStore: WeightStore): Promise<Deformation> {
-  const core = await loadCoreForTests();
-  const rowOrder = weightStore === 'fixed16' ? pairedRowOrder(c, cage.triangles, kind === 'green') : undefined;
-  const d = createDeformation(core, kind, mesh.positions, cage, { weightStore, rowOrder });
-  const compute = kind === 'green' ? computeGreenCoordinates : computeWeights;
-  d.setCoordinateColumns(0, compute(core, mesh.positions, cage.positions, cage.triangles), mesh.positions.length / 3);
-  return d;
-}
 
 /** `count` keys 0.5 s apart: the rest cage bent, twisted and stretched a little more at each. */
 function track(count: number): KeyTrack {

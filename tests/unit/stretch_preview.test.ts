@@ -5,25 +5,14 @@
 // bit for bit. And the PoseEditor asks for a preview only while the slider moves: its release
 // asks for the full frame.
 import { describe, expect, it } from 'vitest';
-import { createDeformation } from '../../web/core/bind';
-import { computeWeights } from '../../web/core/mvc';
-import { pairedRowOrder } from '../../web/core/row_pairing';
 import { StretchPreview } from '../../web/core/stretch_preview';
 import { applyStretch, cageBarycentre, type Stretch } from '../../web/core/animation/cage_stretch';
 import { PoseEditor } from '../../web/app/pose_editor';
 import { CagePose } from '../../web/app/cage_pose';
-import { fixturePath, loadCoreForTests } from './support/load_core';
-import { readMeshFile } from '../support/read_mesh';
+import { diagonal } from './support/random_meshes';
+import { boundSpot, spot as mesh, spotCage as cage } from './support/bound_spot';
 
-const mesh = readMeshFile(fixturePath('spot.obj'));
-const cage = readMeshFile(fixturePath('spot_cage200.obj'));
 const c = cage.positions.length / 3;
-
-function diagonal(p: ArrayLike<number>): number {
-  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
-  for (let i = 0; i < p.length; i++) { lo[i % 3] = Math.min(lo[i % 3], p[i]); hi[i % 3] = Math.max(hi[i % 3], p[i]); }
-  return Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
-}
 
 describe('StretchPreview', () => {
   // Each store's error per unit of cage displacement from the rest cage (weight_store.ts: float16
@@ -32,10 +21,7 @@ describe('StretchPreview', () => {
   const perDisplacement = { float32: 2 ** -20, float16: 2 ** -11, fixed16: 1.4e-4 } as const;
   for (const store of ['float32', 'float16', 'fixed16'] as const) {
     it(`MVC ${store}: scaling the mesh for S₀ gives the full frame for S`, async () => {
-      const core = await loadCoreForTests();
-      const rowOrder = store === 'fixed16' ? pairedRowOrder(c, cage.triangles, false) : undefined;
-      const d = createDeformation(core, 'mvc', mesh.positions, cage, { weightStore: store, rowOrder });
-      d.setCoordinateColumns(0, computeWeights(core, mesh.positions, cage.positions, cage.triangles), mesh.positions.length / 3);
+      const d = await boundSpot('mvc', store);
       // A posed cage (not the rest), so the identity is tested away from the rest pose.
       const pose = cage.positions.map((x, i) => x + 0.03 * Math.sin(i));
       const b = cageBarycentre(cage.positions), display = new Float64Array(3 * c), scale = diagonal(mesh.positions);
