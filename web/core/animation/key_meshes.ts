@@ -120,7 +120,7 @@ export class KeyMeshes {
       views.weights[i] = blend.value[i];
     }
     this.core._cd_blend_positions(this.scratch, this.scratch + 16, count, 3 * this.pointCount, this.out);
-    return this.views().out;
+    return views.out;
   }
 
   dispose(): void {
