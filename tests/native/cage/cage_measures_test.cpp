@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <random>
 #include <utility>
 #include <vector>
@@ -127,6 +128,64 @@ TEST(DirectedSurfaceDistance, IndexedSurfaceMatchesTheTriangleListBitForBit) {
       EXPECT_EQ(directedSurfaceDistance(points, from->triangles, {}, bvh, tol),
                 directedSurfaceDistance(listOf(natural), bvh, tol))
           << meshName;
+    }
+  }
+}
+
+// Each triangle split into four at its edge midpoints (shared midpoints once).
+TriangleMesh subdivided(const TriangleMesh& m) {
+  TriangleMesh out = m;
+  out.triangles.clear();
+  std::map<std::pair<int32_t, int32_t>, int32_t> midpoint;
+  const auto mid = [&](int32_t a, int32_t b) {
+    const auto key = std::minmax(a, b);
+    const auto found = midpoint.find(key);
+    if (found != midpoint.end()) return found->second;
+    const int32_t id = out.vertexCount();
+    for (int k = 0; k < 3; ++k) out.vertices.push_back(0.5 * (m.vertices[3 * a + k] + m.vertices[3 * b + k]));
+    midpoint.emplace(key, id);
+    return id;
+  };
+  for (int f = 0; f < m.triangleCount(); ++f) {
+    const int32_t a = m.triangles[3 * f], b = m.triangles[3 * f + 1], c = m.triangles[3 * f + 2];
+    const int32_t ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
+    out.triangles.insert(out.triangles.end(), {a, ab, ca, ab, b, bc, ca, bc, c, ab, bc, ca});
+  }
+  return out;
+}
+
+// A dense mesh against its cage, where almost every vertex is settled by a target triangle
+// within the bound (its edges are far shorter than the tolerance) instead of an exact search:
+// still the triangle-list result bit for bit, in input order and in a shuffled order.
+TEST(DirectedSurfaceDistance, DenseMeshSettledByBoundsMatchesTheTriangleListBitForBit) {
+  const TriangleMesh mesh = subdivided(subdivided(testing::readObj(testing::fixturePath("spot.obj"))));
+  const TriangleMesh cage = testing::readObj(testing::fixturePath("spot_cage200.obj"));
+  ASSERT_GT(mesh.vertexCount(), 40000);
+  std::vector<Vec3> points(mesh.vertexCount());
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+    points[v] = Vec3(mesh.vertices[3 * v], mesh.vertices[3 * v + 1], mesh.vertices[3 * v + 2]);
+  std::vector<Triangle3> target;
+  for (int f = 0; f < cage.triangleCount(); ++f) {
+    Triangle3 t;
+    for (int c = 0; c < 3; ++c) {
+      const int v = cage.triangles[3 * f + c];
+      t.p[c] = Vec3(cage.vertices[3 * v], cage.vertices[3 * v + 1], cage.vertices[3 * v + 2]);
+    }
+    target.push_back(t);
+  }
+  const TriangleBvh bvh = bvhOf(target);
+  std::vector<int32_t> order(mesh.triangleCount());
+  for (int f = 0; f < mesh.triangleCount(); ++f) order[f] = f;
+  std::mt19937 rng(5);
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 1) std::shuffle(order.begin(), order.end(), rng);
+    std::vector<Triangle3> list;
+    for (const int32_t f : order) list.push_back({{points[mesh.triangles[3 * f]], points[mesh.triangles[3 * f + 1]], points[mesh.triangles[3 * f + 2]]}});
+    for (const double tol : {1e-3, 1e-4}) {
+      const double t = tol * bvh.bounds().diagonal();
+      const double expected = directedSurfaceDistance(list, bvh, t);
+      EXPECT_GT(expected, 0.0);
+      EXPECT_EQ(directedSurfaceDistance(points, mesh.triangles, order, bvh, t), expected) << "pass " << pass << ", tolerance " << tol;
     }
   }
 }

@@ -90,14 +90,58 @@ double directedSurfaceDistance(const std::vector<Vec3>& points, const std::vecto
                                const std::vector<int32_t>& order, const TriangleBvh& to, double tolerance) {
   // Each used point is measured once (a mesh vertex is a corner of ~6 triangles), keeping its
   // distance and nearest target slot: 12 bytes a point instead of a ~100-byte sample.
-  std::vector<double> distance(points.size(), -1.0);
+  //
+  // Most points need no exact distance. A point whose search finds a target triangle within
+  // e = min(best, best + tolerance − reach) (reach: its longest edge) cannot raise the maximum,
+  // and every piece with it as a corner passes refine's first (Lipschitz) bound whether its
+  // distance is that triangle's or the exact one: d + reach ≤ u + reach ≤ best + tolerance. So
+  // the search stops there (nearestWithin), the point keeps u and that triangle, and refine
+  // makes the same decisions and measurements as with every distance exact: the same result
+  // bit for bit. A strided first pass raises `best` early so that most searches stop soon.
+  std::vector<double> distance(points.size(), -1.0), reach(points.size(), 0.0);
   std::vector<int32_t> nearest(points.size(), -1);
-  double best = 0.0;
-  for (const int32_t v : triangles)
-    if (distance[v] < 0.0) {
-      distance[v] = std::sqrt(to.nearestSlot(points[v], nearest[v]));
-      best = std::max(best, distance[v]);
+  for (size_t i = 0; i < triangles.size(); i += 3)
+    for (int c = 0; c < 3; ++c) {
+      const Vec3& p = points[triangles[i + c]];
+      const double r = std::max((p - points[triangles[i + (c + 1) % 3]]).norm(), (p - points[triangles[i + (c + 2) % 3]]).norm());
+      reach[triangles[i + c]] = std::max(reach[triangles[i + c]], r);
     }
+  double best = 0.0;
+  const auto measureExactly = [&](int32_t v) {
+    distance[v] = std::sqrt(to.nearestSlot(points[v], nearest[v]));
+    best = std::max(best, distance[v]);
+  };
+  constexpr size_t kStride = 61;  // corners of every 61st triangle (a prime: no alignment with grid meshes)
+  for (size_t i = 0; i < triangles.size(); i += 3 * kStride)
+    for (int c = 0; c < 3; ++c)
+      if (distance[triangles[i + c]] < 0.0) measureExactly(triangles[i + c]);
+  // The triangle that settled the previous point is tried first: neighbouring vertices come one
+  // after another in the triangle list, and one distance then usually settles the point.
+  int32_t last = -1;
+  const auto settles = [&](double u, int32_t v) { return u <= best && u + reach[v] <= best + tolerance; };
+  for (const int32_t v : triangles) {
+    if (distance[v] >= 0.0) continue;
+    if (last >= 0) {
+      const double u = std::sqrt(pointTriangleSquaredDistance(points[v], to.triangles()[last]));
+      if (settles(u, v)) {
+        distance[v] = u, nearest[v] = last;
+        continue;
+      }
+    }
+    const double enough = std::min(best, best + tolerance - reach[v]);
+    bool settled = false;
+    if (enough > 0.0) {
+      const double u = std::sqrt(to.nearestWithin(points[v], enough * enough, nearest[v], settled));
+      // The condition refine relies on, as it computes it (rounding in the squares or in
+      // `enough` may miss it by an ulp: then the point is measured exactly).
+      if (settled && settles(u, v)) {
+        distance[v] = u, last = nearest[v];
+        continue;
+      }
+    }
+    measureExactly(v);
+    last = nearest[v];
+  }
   std::vector<Piece> stack;
   const size_t count = triangles.size() / 3;
   for (size_t k = 0; k < count; ++k) {

@@ -184,9 +184,10 @@ double TriangleBvh::squaredDistance(const Vec3& q, Triangle3& closest) const {
   return d;
 }
 
-double TriangleBvh::nearest(const Vec3& q, int32_t& slot) const {
+double TriangleBvh::nearest(const Vec3& q, int32_t& slot, double enough, bool* settled) const {
   double best = std::numeric_limits<double>::infinity();
   slot = -1;
+  if (settled) *settled = false;
   if (nodes_.empty() || triangles_.empty()) return best;
   // Nearest-child-first traversal with pruning by box distance.
   int32_t stack[128];
@@ -202,6 +203,10 @@ double TriangleBvh::nearest(const Vec3& q, int32_t& slot) const {
           best = d;
           slot = k;
         }
+      }
+      if (best <= enough) {
+        *settled = true;
+        return best;
       }
       continue;
     }

@@ -77,9 +77,15 @@ class TriangleBvh {
   double squaredDistance(const Vec3& q, Triangle3& closest) const;
   // The same, giving the nearest triangle's slot in triangles() (-1 when empty).
   double nearestSlot(const Vec3& q, int32_t& slot) const { return nearest(q, slot); }
+  // nearestSlot's traversal, stopped at the first triangle within squared distance `enough`:
+  // returns its squared distance and slot with `settled` = true (an upper bound of the
+  // nearest's), else the nearest's exactly (then above `enough`) with `settled` = false.
+  double nearestWithin(const Vec3& q, double enough, int32_t& slot, bool& settled) const {
+    return nearest(q, slot, enough, &settled);
+  }
 
  private:
-  double nearest(const Vec3& q, int32_t& slot) const;
+  double nearest(const Vec3& q, int32_t& slot, double enough = -1.0, bool* settled = nullptr) const;
   void computeBoxes();
 
   std::vector<Node> nodes_;
