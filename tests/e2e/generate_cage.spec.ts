@@ -1,5 +1,10 @@
 import { expect, test } from '@playwright/test';
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
 import { appState, openApp, positions } from './support/page';
+import { loadCoreModule } from '../../web/core/wasm_module';
+import { evaluateCage, generateCage } from '../../web/core/cage';
+import { readMeshFile } from '../support/read_mesh';
 
 test('Generate cage builds an enclosing cage, binds it, and the mesh deforms with it', async ({ page }) => {
   await openApp(page);
@@ -28,6 +33,14 @@ test('Generate cage builds an enclosing cage, binds it, and the mesh deforms wit
   expect(mean).toBeGreaterThan(0);
   expect(hausdorff).toBeGreaterThan(mean);
   expect(volume).toBeGreaterThan(1);
+  // The figures are those of the whole check, measured here in Node on the same mesh and cage
+  // (the page takes the cage side from the generator's own measure and runs only the mesh side).
+  const core = await loadCoreModule({ wasmBinary: readFileSync(fileURLToPath(new URL('../../web/core/generated/cagedeform_core.wasm', import.meta.url))) });
+  const mesh = readMeshFile(fileURLToPath(new URL('../fixtures/spot.obj', import.meta.url)));
+  const generated = generateCage(core, mesh.positions, mesh.triangles, { kind: 'faces', value: 300 });
+  expect(Array.from(generated.positions)).toEqual(await page.evaluate(() => Array.from(window.cageApp.cagePositionsExact())));
+  const whole = evaluateCage(core, mesh.positions, mesh.triangles, generated.positions, generated.triangles);
+  expect([mean.toFixed(4), hausdorff.toFixed(4), volume.toFixed(2)]).toEqual([whole.meanDistance.toFixed(4), whole.hausdorff.toFixed(4), whole.volumeRatio.toFixed(2)]);
 
   // At rest the new binding reproduces the mesh; a stretch then moves it.
   const bound = await positions(page, 'mesh');

@@ -2,7 +2,7 @@
 // against the one whole evaluation, and the generator's shortcut against measuring everything.
 import { describe, expect, it } from 'vitest';
 import { evaluateCage, generateCage, mergeCageQuality, type CageCheckOptions } from '../../web/core/cage';
-import { generatedForMesh, generatorProof } from '../../web/app/cage_check';
+import { checkIsMeshSideOnly, generatedForMesh, generatorProof } from '../../web/app/cage_check';
 import { fixturePath, loadCoreForTests } from './support/load_core';
 import { readFileSync } from 'node:fs';
 import { parseMeshFile } from '../../web/core/parse_mesh';
@@ -55,6 +55,13 @@ describe('the cage check in halves', () => {
       expect(measured).toMatchObject({ insideFraction: 1, intersections: 0, selfIntersections: 0 });
       expect(rate({ generatedForMesh: true })).toEqual(measured);
       expect(mergeCageQuality(rate({ part: 'cage', generatedForMesh: true }), rate({ part: 'mesh', generatedForMesh: true }))).toEqual(measured);
+      // The generator's own measure of the cage side (through its tree of the mesh) is that half, and asking for it changes no byte of the cage.
+      const rated = generateCage(core, mesh.positions, mesh.triangles, settings, undefined, true);
+      expect(rated.positions).toEqual(cage.positions);
+      expect(rated.triangles).toEqual(cage.triangles);
+      expect(cage.cageSide).toBeUndefined();
+      expect(rated.cageSide).toEqual(rate({ part: 'cage', generatedForMesh: true }));
+      expect(mergeCageQuality(rated.cageSide!, rate({ part: 'mesh', generatedForMesh: true }))).toEqual(measured);
     }
   });
 });
@@ -79,5 +86,20 @@ describe('generatedForMesh', () => {
     // The proof is a copy: changing the cage in place afterwards does not change what it proves.
     cage.positions[0] += 1;
     expect(generatedForMesh(mesh, cage)).toBe(false);
+  });
+
+  it("is the mesh side alone only for the generator's own cage with the cage side it measured", async () => {
+    const core = await loadCoreForTests();
+    const mesh = parsed('spot.obj');
+    const result = generateCage(core, mesh.positions, mesh.triangles, { kind: 'faces', value: 200 }, undefined, true);
+    const doc = (proof = generatorProof(mesh, result.positions, result.triangles, result.cageSide)) => ({
+      name: 'generated cage', positions: result.positions.slice(), triangles: result.triangles.slice(), source: 'generated' as const, generatedFor: proof,
+    });
+    expect(checkIsMeshSideOnly(mesh, doc())).toBe(true);
+    expect(checkIsMeshSideOnly(mesh, doc(generatorProof(mesh, result.positions, result.triangles)))).toBe(false);
+    expect(checkIsMeshSideOnly(parsed('spot.obj'), doc())).toBe(false);
+    const moved = doc();
+    moved.positions[4] += 1e-9;
+    expect(checkIsMeshSideOnly(mesh, moved)).toBe(false);
   });
 });

@@ -47,6 +47,8 @@ constexpr int kQualityCount = static_cast<int>(sizeof(kQualityFields) / sizeof(k
 struct CageResult {
   cagedeform::TriangleMesh cage;
   double timings[kTimingCount];
+  bool rated = false;  // cageSide holds the cage side of the check (cd_generate_cage's rateCageSide)
+  double cageSide[kQualityCount];
 };
 
 std::vector<std::unique_ptr<CageResult>> results;  // handle h -> results[h - 1]
@@ -92,10 +94,12 @@ EMSCRIPTEN_KEEPALIVE int cd_cage_generator_max_version() { return cagedeform::kC
 // the resolution for about that many faces, otherwise sparseness is Xian et al.'s s_F;
 // generatorVersion picks the pipeline (1..cd_cage_generator_max_version()); symmetryAxis 0/1/2
 // mirrors the cage about the plane through the mesh's bbox centre normal to x/y/z (generator
-// 5 on), -1: none. On success *outHandle receives the result handle (free it with cd_cage_free).
+// 5 on), -1: none. rateCageSide != 0: the cage side of the check of the result is measured too,
+// through the generator's tree (cd_cage_side_quality). On success *outHandle receives the result
+// handle (free it with cd_cage_free).
 EMSCRIPTEN_KEEPALIVE int cd_generate_cage(const double* V, int nV, const int32_t* F, int nF, double sparseness,
                                           int targetFaces, int generatorVersion, int symmetryAxis,
-                                          int32_t* outHandle) {
+                                          int rateCageSide, int32_t* outHandle) {
   if (!outHandle) return static_cast<int>(cagedeform::Status::InvalidArgument);
   *outHandle = 0;
   if ((!V && nV > 0) || (!F && nF > 0) || nV < 0 || nF < 0)
@@ -108,8 +112,12 @@ EMSCRIPTEN_KEEPALIVE int cd_generate_cage(const double* V, int nV, const int32_t
   params.symmetryAxis = symmetryAxis;
   auto result = std::make_unique<CageResult>();
   cagedeform::CageTimings t;
-  const cagedeform::Status status = cagedeform::generateCage(mesh, params, result->cage, t, forwardProgress, nullptr);
+  cagedeform::CageQuality cageSide;
+  const cagedeform::Status status =
+      cagedeform::generateCage(mesh, params, result->cage, t, forwardProgress, nullptr, rateCageSide ? &cageSide : nullptr);
   if (status != cagedeform::Status::Ok) return static_cast<int>(status);
+  result->rated = rateCageSide != 0;
+  for (int i = 0; i < kQualityCount; ++i) result->cageSide[i] = kQualityFields[i].read(cageSide);
   for (int k = 0; k < kTimingCount; ++k) result->timings[k] = t.*kTimingFields[k].second;
   for (size_t h = 0; h < results.size(); ++h)
     if (!results[h]) {
@@ -146,6 +154,13 @@ EMSCRIPTEN_KEEPALIVE const int32_t* cd_cage_triangles(int32_t handle) {
 EMSCRIPTEN_KEEPALIVE const double* cd_cage_timings(int32_t handle) {
   const CageResult* r = lookup(handle);
   return r ? r->timings : nullptr;
+}
+
+// The cage side of the check of the result (cd_cage_quality_field_count() doubles, as
+// cd_evaluate_cage with parts 1 and generated 1 writes them), or null when not measured.
+EMSCRIPTEN_KEEPALIVE const double* cd_cage_side_quality(int32_t handle) {
+  const CageResult* r = lookup(handle);
+  return r && r->rated ? r->cageSide : nullptr;
 }
 
 EMSCRIPTEN_KEEPALIVE void cd_cage_free(int32_t handle) {

@@ -3,7 +3,10 @@
 // report one evaluation gives (mergeCageQuality: the same figures, bit for bit). A cage the
 // generator made for this very mesh, its bytes unchanged, is not tested again for what the
 // generator guarantees (enclosure, no intersections: CageCheckOptions.generatedForMesh); any
-// other cage (a file, a sample, a saved session's, an edited one) is checked in full.
+// other cage (a file, a sample, a saved session's, an edited one) is checked in full. The
+// generator also measures the cage side itself, through the tree of the mesh it already has
+// (the same figures bit for bit: wasm/src/cage/generate_cage.h), so for its cage only the mesh
+// side runs here: one worker, no tree of the mesh (0.14 GB and ~0.2 s at a million vertices).
 import type { ParsedMesh } from '../core/mesh_types';
 import type { CoreWorkerPool } from '../core/worker_pool';
 import type { CageQualityReport } from '../core/worker_protocol';
@@ -11,9 +14,14 @@ import { mergeCageQuality, type CageQualityPart } from '../core/cage';
 import { sameValues } from '../core/same_values';
 import type { CageDocument, GeneratorProof } from './documents';
 
-/** The proof for a cage just generated for `mesh` (copies of its arrays). */
-export function generatorProof(mesh: ParsedMesh, positions: Float64Array, triangles: Int32Array): GeneratorProof {
-  return { mesh, positions: positions.slice(), triangles: triangles.slice() };
+/** The proof for a cage just generated for `mesh` (copies of its arrays), with the cage side of its check when the generator measured it. */
+export function generatorProof(mesh: ParsedMesh, positions: Float64Array, triangles: Int32Array, cageSide?: CageQualityReport): GeneratorProof {
+  return { mesh, positions: positions.slice(), triangles: triangles.slice(), cageSide };
+}
+
+/** Whether checking `cage` against `mesh` is only the mesh side (the generator measured the cage side): no tree of the mesh is built. */
+export function checkIsMeshSideOnly(mesh: ParsedMesh, cage: CageDocument): boolean {
+  return generatedForMesh(mesh, cage) && !!cage.generatedFor!.cageSide;
 }
 
 /** Whether `cage` is, byte for byte, what the generator made for this very `mesh`. */
@@ -29,6 +37,7 @@ export function generatedForMesh(mesh: ParsedMesh, cage: Pick<CageDocument, 'pos
  */
 export async function checkCage(pool: CoreWorkerPool, mesh: ParsedMesh, cage: CageDocument, release = false): Promise<CageQualityReport> {
   const generated = generatedForMesh(mesh, cage);
+  const measured = generated ? cage.generatedFor!.cageSide : undefined;
   const half = (part: CageQualityPart) =>
     pool.request(
       'evaluateCage',
@@ -41,6 +50,6 @@ export async function checkCage(pool: CoreWorkerPool, mesh: ParsedMesh, cage: Ca
       },
       { release },
     );
-  const [cageSide, meshSide] = await Promise.all([half('cage'), half('mesh')]);
+  const [cageSide, meshSide] = await Promise.all([measured ?? half('cage'), half('mesh')]);
   return mergeCageQuality(cageSide, meshSide);
 }

@@ -112,12 +112,13 @@ export class DocumentLoader {
     const start = performance.now();
     const result = await this.pool.request(
       'generateCage',
-      { positions: mesh.positions.slice(), triangles: mesh.triangles.slice(), settings },
+      // The generator measures the check's cage side with its own tree of the mesh (cage_check.ts).
+      { positions: mesh.positions.slice(), triangles: mesh.triangles.slice(), settings, rateCageSide: true },
       { onProgress: (p) => this.status.progress('Generating cage' + (p.step ? ' (' + p.step + ')' : ''), p.fraction) },
     );
     task.check();
     this.status.done(`cage generated: ${result.triangles.length / 3} faces`, performance.now() - start);
-    const generatedFor = generatorProof(mesh, result.positions, result.triangles);
+    const generatedFor = generatorProof(mesh, result.positions, result.triangles, result.cageSide);
     return { name: 'generated cage', positions: result.positions, triangles: result.triangles, source: 'generated', settings, timings: result.timings, generatedFor };
   }
 

@@ -51,6 +51,8 @@ export interface GeneratorProof {
   /** Copies of the generator's output, so a cage changed since is not taken for it. */
   positions: Float64Array;
   triangles: Int32Array;
+  /** The cage side of the check, measured by the generator through its own tree (GeneratedCageResult.cageSide). */
+  cageSide?: CageQualityReport;
 }
 
 export interface CageDocument {

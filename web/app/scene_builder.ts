@@ -21,7 +21,7 @@ import type { CageDocument, MeshDocument } from './documents';
 import type { StatusLine } from './status_line';
 import type { Task } from './task_runner';
 import type { CageCheckCache } from './cage_check_cache';
-import { checkCage } from './cage_check';
+import { checkCage, checkIsMeshSideOnly } from './cage_check';
 
 /** Coordinates above this many bytes are refused before binding: the weights (MVC) or φ and ψ
  *  (Green), all in the store chosen for the mesh (weight_store.ts, coordinateBytes). */
@@ -52,7 +52,7 @@ export function coordinateFootprint(
   return { store, bytes };
 }
 
-/** Weights above this wait for the cage check to finish before they are allocated (bindScene). */
+/** Weights above this wait for the cage check to finish before they are allocated, unless the check is its mesh side alone (bindScene). */
 export const CHECK_FIRST_ABOVE_BYTES = 256 * 2 ** 20;
 
 /** The bind's progress bar is redrawn at most this often. */
@@ -95,7 +95,9 @@ export async function bindScene(
   // worker no chunks until its half is done); binding the same mesh and cage again reuses its report.
   let known = checks.find(mesh, cage);
   let checkedAt = 0;
-  const checkFirst = bytes > CHECK_FIRST_ABOVE_BYTES;
+  // Only the cage side builds the mesh's tree; a check that is the mesh side alone (the
+  // generator measured the other) holds ~0.14 GB at a million vertices and runs beside.
+  const checkFirst = bytes > CHECK_FIRST_ABOVE_BYTES && !checkIsMeshSideOnly(mesh, cage);
   const quality = known ? null : checkCage(pool, mesh, cage, checkFirst).then((report) => ((checkedAt = performance.now()), report));
   quality?.catch(() => undefined); // awaited below; a bind failure must not leave it unhandled
   // Checking the cage against a large mesh takes about as much worker memory as the weights

@@ -128,6 +128,12 @@ export interface GeneratedCageResult {
   triangles: Int32Array;
   /** Seconds per step, keys as the wasm names them (cd_cage_timing_name: the steps, then 'total'). */
   timings: Record<string, number>;
+  /**
+   * With `rateCageSide`: the cage side of the check of this cage, what evaluateCage(…, { part:
+   * 'cage', generatedForMesh: true }) gives bit for bit, measured through the generator's own
+   * tree of the mesh (the check then runs only its mesh side: cage_check.ts).
+   */
+  cageSide?: CageQuality;
 }
 
 export interface CageQuality {
@@ -170,6 +176,7 @@ export function generateCage(
   triangles: Int32Array,
   settings: CageSettings = DEFAULT_CAGE_SETTINGS,
   onProgress?: (step: string, fraction: number) => boolean,
+  rateCageSide = false,
 ): GeneratedCageResult {
   checkCageSettings(settings);
   // The C ABI's two parameters: a target face count > 0 wins over the sparseness.
@@ -188,7 +195,7 @@ export function generateCage(
         core._cd_generate_cage(
           heap.copyIn(positions), positions.length / 3, heap.copyIn(triangles), triangles.length / 3,
           sparseness, targetFaces, cageGeneratorOf(settings),
-          settings.symmetry ? CAGE_SYMMETRY_AXES.indexOf(settings.symmetry) : -1, handleSlot,
+          settings.symmetry ? CAGE_SYMMETRY_AXES.indexOf(settings.symmetry) : -1, rateCageSide ? 1 : 0, handleSlot,
         ),
         'generating a cage',
       );
@@ -200,11 +207,13 @@ export function generateCage(
         const seconds = readF64(core, core._cd_cage_timings(handle), keys.length);
         const timings: Record<string, number> = {};
         keys.forEach((key, k) => (timings[key] = seconds[k]));
-        return {
+        const result: GeneratedCageResult = {
           positions: readF64(core, core._cd_cage_vertices(handle), 3 * vertexCount),
           triangles: readI32(core, core._cd_cage_triangles(handle), 3 * triangleCount),
           timings,
         };
+        if (rateCageSide) result.cageSide = readQuality(core, readF64(core, core._cd_cage_side_quality(handle), abiNames(core, 'cage_quality_field').length));
+        return result;
       } finally {
         core._cd_cage_free(handle);
       }
@@ -277,11 +286,15 @@ export function evaluateCage(
       ),
       'evaluating a cage',
     );
-    const r = readF64(core, out, names.length);
-    const field = (name: string) => r[abiIndex(core, 'cage_quality_field', name)];
-    const quality = {} as Record<string, number | boolean>;
-    for (const name of QUALITY_FLAGS) quality[name] = field(name) !== 0;
-    for (const name of QUALITY_NUMBERS) quality[name] = field(name);
-    return quality as unknown as CageQuality;
+    return readQuality(core, readF64(core, out, names.length));
   });
+}
+
+/** A report from the doubles the wasm writes (cd_cage_quality_field_name names them). */
+function readQuality(core: CoreModule, r: Float64Array): CageQuality {
+  const field = (name: string) => r[abiIndex(core, 'cage_quality_field', name)];
+  const quality = {} as Record<string, number | boolean>;
+  for (const name of QUALITY_FLAGS) quality[name] = field(name) !== 0;
+  for (const name of QUALITY_NUMBERS) quality[name] = field(name);
+  return quality as unknown as CageQuality;
 }

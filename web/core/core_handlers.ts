@@ -43,10 +43,14 @@ export async function handleRequest(
       warmUpKernel(core, 'green');
       return bindPoints(core, request.points, request.cageVertices, request.cageTriangles, progress, 'green', request.order, BIND_SLICE_POINTS, request.store, request.into, request.rowOrder);
     case 'generateCage':
-      return generateCage(core, request.positions, request.triangles, request.settings, (step, fraction) => {
-        progress({ step, fraction });
-        return true;
-      });
+      return generateCage(
+        core, request.positions, request.triangles, request.settings,
+        (step, fraction) => {
+          progress({ step, fraction });
+          return true;
+        },
+        request.rateCageSide,
+      );
     case 'evaluateCage':
       return evaluateCage(core, request.meshPositions, request.meshTriangles, request.cagePositions, request.cageTriangles, request.options);
     case 'prepareCage':

@@ -41,7 +41,7 @@ export type CoreRequest =
    */
   | { type: 'mvc'; id: number; points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array; order?: BlockOrder; output?: BlockOutput; store?: WeightStore; rowOrder?: Int32Array; into?: ArrayBuffer }
   | { type: 'green'; id: number; points: Float64Array; cageVertices: Float64Array; cageTriangles: Int32Array; order?: BlockOrder; output?: BlockOutput; store?: 'float32' | 'fixed16'; rowOrder?: Int32Array; into?: ArrayBuffer }
-  | { type: 'generateCage'; id: number; positions: Float64Array; triangles: Int32Array; settings: CageSettings }
+  | { type: 'generateCage'; id: number; positions: Float64Array; triangles: Int32Array; settings: CageSettings; rateCageSide?: boolean }
   | {
       type: 'evaluateCage';
       id: number;

@@ -69,6 +69,7 @@ struct Rating {
   std::vector<Triangle3> cageT;
   TriangleBvh cageBvh;
   double tol = 0.0, diagonal = 0.0;
+  bool inUnitFrame = true;  // false: a cage too large for the mesh's unit frame, rated in place
 };
 
 Status prepareRating(const TriangleMesh& inputMesh, const TriangleMesh& inputCage, Rating& r) {
@@ -85,6 +86,7 @@ Status prepareRating(const TriangleMesh& inputMesh, const TriangleMesh& inputCag
   // The mesh itself is not copied: only its positions are (meshV), as a large mesh's arrays
   // would otherwise be held twice more.
   if (!toFrame(inputCage, unit, r.cage)) {
+    r.inUnitFrame = false;
     unit = CoordinateFrame();
     toFrame(inputCage, unit, r.cage);
   }
@@ -101,12 +103,10 @@ Status prepareRating(const TriangleMesh& inputMesh, const TriangleMesh& inputCag
 }
 
 // Intersections, mean distance, cage -> mesh distance, volume ratio: through the mesh's tree.
-void rateCageSide(const TriangleMesh& inputMesh, const Rating& r, bool generated, CageQuality& quality) {
+// The mesh's triangles live only in its tree (for a 2M-triangle mesh a second copy is 144 MB);
+// the sums and maxima below read them in the tree's order.
+void rateCageSide(const TriangleBvh& meshBvh, const Rating& r, bool generated, CageQuality& quality) {
   const TriangleMesh& cage = r.cage;
-  TriangleBvh meshBvh;
-  // The mesh's triangles live only in its tree (for a 2M-triangle mesh a second copy is 144 MB);
-  // the sums and maxima below read them in the tree's order.
-  meshBvh.build(r.meshV, inputMesh.triangles);
   if (!generated) {
     for (const Triangle3& t : r.cageT) quality.intersections += countMeshHits(meshBvh, t, r.tol);
     for (int a = 0; a < cage.triangleCount(); ++a) {
@@ -169,11 +169,34 @@ Status evaluateCage(const TriangleMesh& inputMesh, const TriangleMesh& inputCage
   quality.manifold = r.topo.manifold();
   quality.outward = r.topo.outward();
   CageQuality cageSide = quality, meshSide = quality;
-  if (options.parts & kCageQualityCageSide) rateCageSide(inputMesh, r, options.generatedForMesh, cageSide);
+  if (options.parts & kCageQualityCageSide) {
+    TriangleBvh meshBvh;
+    meshBvh.build(r.meshV, inputMesh.triangles);
+    rateCageSide(meshBvh, r, options.generatedForMesh, cageSide);
+  }
   if (options.parts & kCageQualityMeshSide) rateMeshSide(inputMesh, r, options.generatedForMesh, meshSide);
   quality = cageSide;
   quality.insideFraction = meshSide.insideFraction;
   quality.hausdorff = std::max(cageSide.hausdorff, meshSide.hausdorff);
+  return Status::Ok;
+}
+
+Status evaluateCageSide(const TriangleMesh& mesh, const TriangleMesh& cage, const TriangleBvh& meshTree,
+                        bool generatedForMesh, CageQuality& quality) {
+  quality = CageQuality();
+  Rating r;
+  const Status status = prepareRating(mesh, cage, r);
+  if (status != Status::Ok) return status;
+  quality.closed = r.topo.closed();
+  quality.manifold = r.topo.manifold();
+  quality.outward = r.topo.outward();
+  if (r.inUnitFrame) {
+    rateCageSide(meshTree, r, generatedForMesh, quality);
+  } else {  // `meshTree` is in the unit frame, the rating is not
+    TriangleBvh meshBvh;
+    meshBvh.build(r.meshV, mesh.triangles);
+    rateCageSide(meshBvh, r, generatedForMesh, quality);
+  }
   return Status::Ok;
 }
 

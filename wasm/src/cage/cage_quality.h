@@ -64,4 +64,13 @@ struct CageCheckOptions {
 Status evaluateCage(const TriangleMesh& mesh, const TriangleMesh& cage, CageQuality& quality,
                     const CageCheckOptions& options = {});
 
+class TriangleBvh;
+
+// evaluateCage(mesh, cage, quality, {kCageQualityCageSide, generatedForMesh}) with the mesh's
+// tree given instead of built: `meshTree` must be the tree that half builds (the mesh's
+// triangles over its positions in the unit frame of boundingFrame(mesh), as generateCage
+// builds it for a mesh without a mirror), and then the result is the same bit for bit.
+Status evaluateCageSide(const TriangleMesh& mesh, const TriangleMesh& cage, const TriangleBvh& meshTree,
+                        bool generatedForMesh, CageQuality& quality);
+
 }  // namespace cagedeform

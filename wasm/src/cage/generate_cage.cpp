@@ -266,7 +266,7 @@ Status copyOut(const std::vector<Vec3>& P, const std::vector<std::array<int32_t,
 }  // namespace
 
 Status generateCage(const TriangleMesh& input, const CageParams& params, TriangleMesh& cage, CageTimings& timings,
-                    ProgressCallback callback, void* context) {
+                    ProgressCallback callback, void* context, CageQuality* cageSide) {
   timings = CageTimings();
   cage = TriangleMesh();
   Status status = validateMesh(input);
@@ -358,6 +358,11 @@ Status generateCage(const TriangleMesh& input, const CageParams& params, Triangl
   timings.simplify = clock.lap();
   if (!progress.report(1.0)) return Status::Cancelled;
   status = copyOut(P, F, unit, cage);
+  // The tree was built over the normalized mesh, which is the check's unit frame; with a
+  // mirror it holds the reflection too, so the check's own tree is built then.
+  if (status == Status::Ok && cageSide)
+    status = mirror.active() ? evaluateCage(input, cage, *cageSide, {kCageQualityCageSide, true})
+                             : evaluateCageSide(input, cage, meshBvh, true, *cageSide);
   timings.total = total.lap();
   return status;
 }

@@ -106,10 +106,14 @@ constexpr int kMaxCageCells = 256;
 //                       neither the mesh nor itself
 // @param[out] timings   seconds per step
 // @param[in]  progress  optional; returning false cancels
+// @param[out] cageSide  optional: the cage side of the cage check of the result, what
+//                       evaluateCage(mesh, cage, *cageSide, {kCageQualityCageSide, true}) gives
+//                       bit for bit, measured through the generator's own tree of the mesh (so
+//                       the check need not build it again: for 2M triangles ~0.4 GB and 0.35 s)
 // @return Ok, EmptyMesh, NonFiniteInput (also when the bounding box or the cage around it does
 //         not fit in a double), InvalidArgument (bad indices or parameters),
 //         Cancelled, or InternalError (a factorization failed)
 Status generateCage(const TriangleMesh& mesh, const CageParams& params, TriangleMesh& cage, CageTimings& timings,
-                    ProgressCallback progress = nullptr, void* context = nullptr);
+                    ProgressCallback progress = nullptr, void* context = nullptr, CageQuality* cageSide = nullptr);
 
 }  // namespace cagedeform
