@@ -142,6 +142,16 @@ describe('parseObj: golden cases', () => {
     expect(Array.from(r.cornerNormal)).toEqual([0, 0, 0, 0, 0, 0, -1, -1, -1, -1, -1, -1]);
   });
 
+  it('gives corners before the first texture coordinate or normal -1, and all corners -1 when there are none', () => {
+    const text = ['v 0 0 0', 'v 1 0 0', 'v 1 1 0', 'v 0 1 0', 'vt 0 0', 'vn 0 0 1', 'f 1 2 3', 'f 1 3 4', 'f 1/1 2/1 3/1', 'f 1//1 3//1 4//1'].join('\n');
+    const r = parseObj('late.obj', text).obj!;
+    expect(Array.from(r.cornerTexcoord)).toEqual([-1, -1, -1, -1, -1, -1, 0, 0, 0, -1, -1, -1]);
+    expect(Array.from(r.cornerNormal)).toEqual([-1, -1, -1, -1, -1, -1, -1, -1, -1, 0, 0, 0]);
+    const plain = parseObj('plain.obj', 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 3 2 1\n').obj!;
+    expect(Array.from(plain.cornerTexcoord)).toEqual([-1, -1, -1, -1, -1, -1]);
+    expect(Array.from(plain.cornerNormal)).toEqual([-1, -1, -1, -1, -1, -1]);
+  });
+
   it('copes with CRLF, lone CR, tabs, runs of spaces, comments, continuations and no final newline', () => {
     const text = '# header\r\nv\t0  0\t 0 # a comment\r\nv 1 0 \\\r\n 0\rv 0 1 0\n\n   \nf 1 \\\n 2 3';
     const m = parseObj('messy.obj', text);

@@ -37,6 +37,13 @@ class Grow<A extends Float64Array | Int32Array> {
 const growF64 = () => new Grow((n) => new Float64Array(n));
 const growI32 = () => new Grow((n) => new Int32Array(n));
 
+/** A growable Int32Array holding `count` times -1. */
+function minusOnes(count: number): Grow<Int32Array> {
+  const grow = growI32();
+  for (let i = 0; i < count; i++) grow.push(-1);
+  return grow;
+}
+
 /** Highest positive index a kind of reference used, with the line, checked at the end of the file. */
 interface MaxRef { index: number; line: number }
 
@@ -68,8 +75,10 @@ class ObjReader {
   private readonly texcoords = growF64();
   private readonly texcoordOffsets = growI32();
   private readonly cornerVertex = growI32();
-  private readonly cornerTexcoord = growI32();
-  private readonly cornerNormal = growI32();
+  // Made on the first corner that has one (then -1 for the corners before): most dense meshes
+  // have neither, and a million-vertex file would push 12 million -1s into them.
+  private cornerTexcoord: Grow<Int32Array> | null = null;
+  private cornerNormal: Grow<Int32Array> | null = null;
   private readonly faceOffsets = growI32();
   private readonly statements: ObjStatement[] = [];
   private vertexCount = 0;
@@ -155,9 +164,12 @@ class ObjReader {
       s.pos = cornerStart;
       s.fail(`cannot read the face corner '${s.tokenText()}' (expected v, v/vt, v//vn or v/vt/vn indices)`);
     }
+    const corner = this.cornerVertex.length;
     this.cornerVertex.push(resolveIndex(s, rv, this.vertexCount, this.maxV, 'face', line));
-    this.cornerTexcoord.push(hasT ? resolveIndex(s, rt, this.texcoordCount, this.maxVt, 'texture coordinate', line) : -1);
-    this.cornerNormal.push(hasN ? resolveIndex(s, rn, this.normalCount, this.maxVn, 'normal', line) : -1);
+    if (hasT) (this.cornerTexcoord ??= minusOnes(corner)).push(resolveIndex(s, rt, this.texcoordCount, this.maxVt, 'texture coordinate', line));
+    else this.cornerTexcoord?.push(-1);
+    if (hasN) (this.cornerNormal ??= minusOnes(corner)).push(resolveIndex(s, rn, this.normalCount, this.maxVn, 'normal', line));
+    else this.cornerNormal?.push(-1);
   }
 
   /**
@@ -213,8 +225,8 @@ class ObjReader {
       normalCount,
       faceOffsets: offsets,
       cornerVertex: corners,
-      cornerTexcoord: this.cornerTexcoord.trimmed(),
-      cornerNormal: this.cornerNormal.trimmed(),
+      cornerTexcoord: this.cornerTexcoord?.trimmed() ?? new Int32Array(corners.length).fill(-1),
+      cornerNormal: this.cornerNormal?.trimmed() ?? new Int32Array(corners.length).fill(-1),
       statements: this.statements,
     };
     return { name: s.name, positions: P, triangles, polygonCount: faceCount, obj };
