@@ -104,3 +104,23 @@ test('Symmetry Mirror X generates a cage whose vertices are mirrored about the m
   }
   expect(paired / n).toBeGreaterThanOrEqual(0.95);
 });
+
+test('the Generator list picks the version the next Generate cage uses: 7 gives generator 7 cage, bit for bit', async ({ page }) => {
+  await openApp(page);
+  const targetFaces = page.locator('.lil-controller', { hasText: 'Target faces' }).locator('input');
+  await targetFaces.fill('300');
+  await targetFaces.press('Enter');
+  const generator = page.locator('.lil-controller', { hasText: 'Generator' }).locator('select');
+  await expect(generator.locator('option:checked')).toHaveText('6 (standard)');
+  await generator.selectOption({ label: '7 (tighter, about 2× slower)' });
+  await page.locator('.lil-controller', { hasText: 'Generate cage' }).locator('button').click();
+  await page.waitForFunction(() => window.cageApp.state().cage?.source === 'generated');
+  await page.evaluate(() => window.cageApp.ready());
+  expect((await appState(page)).error).toBeNull();
+  await expect(page.locator('.cage-report')).toContainText('300 target faces, generator 7');
+  const core = await loadCoreModule({ wasmBinary: readFileSync(fileURLToPath(new URL('../../web/core/generated/cagedeform_core.wasm', import.meta.url))) });
+  const mesh = readMeshFile(fileURLToPath(new URL('../fixtures/spot.obj', import.meta.url)));
+  const page7 = await page.evaluate(() => Array.from(window.cageApp.cagePositionsExact()));
+  expect(page7).toEqual(Array.from(generateCage(core, mesh.positions, mesh.triangles, { kind: 'faces', value: 300, generator: 7 }).positions));
+  expect(page7).not.toEqual(Array.from(generateCage(core, mesh.positions, mesh.triangles, { kind: 'faces', value: 300 }).positions));
+});

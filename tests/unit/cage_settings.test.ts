@@ -3,7 +3,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import {
-  CAGE_GENERATOR_MAX_VERSION, CAGE_GENERATOR_MIN_VERSION, CAGE_GENERATOR_VERSION, CAGE_SETTINGS_LIMITS, DEFAULT_CAGE_SETTINGS, cageMirrorPairedFraction,
+  CAGE_GENERATOR_CHOICES, CAGE_GENERATOR_MAX_VERSION, CAGE_GENERATOR_MIN_VERSION, CAGE_GENERATOR_VERSION, CAGE_SETTINGS_LIMITS, DEFAULT_CAGE_SETTINGS, cageMirrorPairedFraction,
   cageSettingsFromLegacy, cageSettingsProblem, checkCageSettings, describeCageSettings, evaluateCage, generateCage, type CageSettings,
 } from '../../web/core/cage';
 import { applyDisplacement } from '../../web/core/share_link';
@@ -56,6 +56,16 @@ describe('cage generator versions', () => {
     for (const generator of [CAGE_GENERATOR_MIN_VERSION, CAGE_GENERATOR_VERSION, CAGE_GENERATOR_MAX_VERSION]) expect(cageSettingsProblem({ kind: 'faces', value: 300, generator })).toBeNull();
     for (const generator of [0, 1.5, NaN, '1']) expect(cageSettingsProblem({ kind: 'faces', value: 300, generator })).toMatch(/generator version .* is not a whole number/);
     expect(cageSettingsProblem({ kind: 'faces', value: 300, generator: CAGE_GENERATOR_MAX_VERSION + 1 })).toMatch(new RegExp(`generator version ${CAGE_GENERATOR_MAX_VERSION + 1} is newer than this app's .*update the app`));
+  });
+
+  it('offers the default and the newer versions to choose from, each accepted, and no older one', () => {
+    const offered = Object.keys(CAGE_GENERATOR_CHOICES).map(Number);
+    expect(offered).toContain(CAGE_GENERATOR_VERSION);
+    expect(offered).toContain(CAGE_GENERATOR_MAX_VERSION);
+    for (const generator of offered) {
+      expect(generator).toBeGreaterThanOrEqual(CAGE_GENERATOR_VERSION);
+      expect(cageSettingsProblem({ kind: 'faces', value: 300, generator })).toBeNull();
+    }
   });
 
   it('the default and the newest version are the wasm core\'s', async () => {

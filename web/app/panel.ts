@@ -4,7 +4,7 @@ import GUI, { type Controller } from 'lil-gui';
 import { SAMPLES } from './samples';
 import type { UpAxis } from './up_axis';
 import {
-  CAGE_SETTINGS_LIMITS, CAGE_SYMMETRY_AXES, DEFAULT_CAGE_SETTINGS, type CageSettings, type CageSettingsKind, type CageSymmetry,
+  CAGE_GENERATOR_CHOICES, CAGE_GENERATOR_VERSION, CAGE_SETTINGS_LIMITS, CAGE_SYMMETRY_AXES, DEFAULT_CAGE_SETTINGS, type CageSettings, type CageSettingsKind, type CageSymmetry,
 } from '../core/cage';
 import { COORDINATE_KINDS, COORDINATE_LABELS, DEFAULT_COORDINATE_KIND, type CoordinateKind } from '../core/coordinate_kind';
 import { AUTO_WEIGHT_STORE, WEIGHT_STORE_CHOICE_LABELS, type WeightStoreChoice } from '../core/weight_store';
@@ -75,6 +75,7 @@ export class Panel {
     sparseness: CAGE_SETTINGS_LIMITS.sparseness.initial as number,
     targetFaces: CAGE_SETTINGS_LIMITS.faces.initial as number,
     cageSymmetry: 'none' as CageSymmetry | 'none',
+    cageGenerator: CAGE_GENERATOR_VERSION as number,
     generate: () => this.actions.generateCage(),
     showCage: true,
     stretchX: 1,
@@ -148,6 +149,8 @@ export class Panel {
     // A cage mirrored about the mesh's bounding-box centre plane, so mirror editing pairs its vertices.
     cage.add(this.values, 'cageSymmetry', { None: 'none', ...Object.fromEntries(CAGE_SYMMETRY_AXES.map((a) => [`Mirror ${a.toUpperCase()}`, a])) })
       .name('Symmetry');
+    const generators = Object.fromEntries(Object.entries(CAGE_GENERATOR_CHOICES).map(([v, note]) => [`${v} (${note})`, Number(v)]));
+    cage.add(this.values, 'cageGenerator', generators).name('Generator');
     cage.add(this.values, 'generate').name('Generate cage');
     cage.add(this.values, 'showCage').name('Show cage').onChange((on: boolean) => actions.cageVisibility(on));
     this.addEditCage(cage);
@@ -274,7 +277,9 @@ export class Panel {
     const size: CageSettings = this.values.cageKind === 'faces'
       ? { kind: 'faces', value: this.values.targetFaces }
       : { kind: 'sparseness', value: this.values.sparseness };
-    return this.values.cageSymmetry === 'none' ? size : { ...size, symmetry: this.values.cageSymmetry };
+    const generator = Number(this.values.cageGenerator);
+    const versioned = generator === CAGE_GENERATOR_VERSION ? size : { ...size, generator };
+    return this.values.cageSymmetry === 'none' ? versioned : { ...versioned, symmetry: this.values.cageSymmetry };
   }
 
   showUpAxis(axis: UpAxis): void {

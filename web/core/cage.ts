@@ -44,6 +44,15 @@ export const CAGE_GENERATOR_MAX_VERSION = 7;
 /** The oldest version still built: 1, the generator before the tighter cages of 2026-12-15. */
 export const CAGE_GENERATOR_MIN_VERSION = 1;
 
+/**
+ * The versions a user chooses between when generating (older ones are built for old links and
+ * files only), each with what it gives, for the page's Generator list and the CLI's help.
+ */
+export const CAGE_GENERATOR_CHOICES: Readonly<Record<number, string>> = {
+  6: 'standard',
+  7: 'tighter, about 2× slower',
+};
+
 /** The generator version `settings` names. */
 export function cageGeneratorOf(settings: CageSettings): number {
   return settings.generator ?? CAGE_GENERATOR_VERSION;
