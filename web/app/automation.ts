@@ -78,6 +78,11 @@ export interface CageAppHook {
   /** The playhead, in seconds. */
   time(): number;
   /**
+   * The key meshes playback blends (key_meshes.ts): how many of the current keys are held, and the
+   * full frames run so far inside playback frames and ahead in idle time; null without (Green, GPU frames).
+   */
+  keyMeshes(): { held: number; framesInBlends: number; framesAhead: number } | null;
+  /**
    * The page's memory footprint now (page wasm heap, each worker's wasm heap, page JS heap when
    * the browser measures it) and the largest sampled during the last action (memory_meter.ts).
    */
@@ -162,6 +167,10 @@ export function createAutomationHook(started: Promise<App>): CageAppHook {
     play: () => app.animator.play(),
     pause: () => app.animator.pause(),
     time: () => app.animator.time,
+    keyMeshes: () => {
+      const meshes = app.scene?.deformer.keyMeshes;
+      return meshes ? { held: meshes.heldCount(app.animator.revision), framesInBlends: meshes.framesInBlends, framesAhead: meshes.framesAhead } : null;
+    },
     exportGlb: async (kind) => (await started).recording.exportGlb(kind),
     saved: async () => {
       const a = await started;

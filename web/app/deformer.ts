@@ -114,6 +114,11 @@ export class Deformer {
     return unsaved;
   }
 
+  /** The key meshes this scene's frames blend (MVC on the CPU), or null (Green; GPU frames). */
+  get keyMeshes(): KeyMeshes | null {
+    return this.gpu ? null : this.affine?.keyMeshes ?? null;
+  }
+
   /** Where a frame's deformation runs, as the playback readout names it. */
   get framePath(): string {
     return this.gpu ? 'GPU' : `CPU, ${this.cpuThreads} thread${this.cpuThreads === 1 ? '' : 's'}`;

@@ -43,7 +43,9 @@ export async function exportAnimationGlb(scene: Scene, animator: Animator, repor
   const state = animator.state();
   if (state.keys.length === 0) throw new Error('the animation has no keys yet: press K (or + Key) to store poses first');
   scene.deformer.flush();
-  const keyMeshes = animator.keyDisplays().map((display) => scene.interpolator.full(display).slice());
+  // The meshes computed ahead for playback where they are held (the same full frames: the same bits).
+  const held = scene.deformer.keyMeshes, revision = animator.revision;
+  const keyMeshes = animator.keyDisplays().map((display, k) => held?.heldMesh(revision, k)?.slice() ?? scene.interpolator.full(display).slice());
   scene.deformer.invalidate(); // the interpolator's output is the shown pose's again on the next frame
   // MVC is linear in the cage, so the keys are exact morph targets; Green is not: baked samples.
   const baked = LINEAR_IN_CAGE[scene.kind] ? undefined : await bakeScene(scene, animator.frozenCurve(), state.settings, pacing, state.keys.map((k) => k.time));

@@ -11,6 +11,7 @@ import { exportAnimationGlb, exportMessage, exportPoseGlb, type AnimationExportR
 import { derivedName, downloadBytes } from '../download';
 import type { BakePacing } from '../../core/gltf/bake';
 import { CancelledError } from '../../core/worker_pool';
+import { KeyMeshAhead } from './key_mesh_ahead';
 
 export interface AnimationHooks {
   scene(): Scene | null;
@@ -40,6 +41,8 @@ export interface ExportTask {
 export class AnimationController {
   readonly animator: Animator;
   readonly timeline: TimelineView;
+  /** The keys' meshes computed in idle time (key_mesh_ahead.ts). */
+  readonly ahead: KeyMeshAhead;
   /** One state object, refilled on every change (a playback frame allocates none). */
   private readonly timelineState: TimelineState = { revision: 0, duration: 1, time: 0, playing: false, keys: [], selected: -1, onKey: false };
 
@@ -51,6 +54,10 @@ export class AnimationController {
       note: (text) => hooks.note(text),
       error: (text) => hooks.error(text),
     }));
+    this.ahead = new KeyMeshAhead(animator, {
+      keyMeshes: () => hooks.scene()?.deformer.keyMeshes ?? null,
+      threadNeeded: () => editor.gestureActive || hooks.busy() || (hooks.scene()?.deformer.dragging ?? false),
+    });
     this.timeline = new TimelineView(document.body, {
       togglePlay: () => animator.togglePlay(),
       addKey: () => void animator.addKey(),
@@ -95,6 +102,7 @@ export class AnimationController {
     state.selected = a.selectedKey;
     state.onKey = a.keyAtPlayhead >= 0;
     this.timeline.render(state);
+    this.ahead.poke();
     if (!a.playing) this.hooks.saveSoon();
   }
 

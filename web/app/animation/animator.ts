@@ -27,6 +27,8 @@ export interface AnimationState {
   keys: KeyData[];
 }
 
+const NO_TIMES = new Float64Array(0);
+
 export interface AnimatorEvents {
   /** Keys, settings, playhead or playing changed: redraw the timeline, save soon. */
   changed(): void;
@@ -73,6 +75,11 @@ export class Animator {
 
   get keys(): readonly { time: number }[] {
     return this.track?.keys ?? [];
+  }
+
+  /** The keys' times, ascending (the first keys.length entries; a buffer, not a copy). */
+  get keyTimes(): Float64Array {
+    return this.track?.times ?? NO_TIMES;
   }
 
   /** Changes whenever the keys change. */

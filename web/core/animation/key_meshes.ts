@@ -24,6 +24,12 @@
 // in KEY_MESH_BYTES), plus 48 bytes. A block that cannot be allocated ends the growth, and a blend
 // that cannot hold its keys returns null (the caller then runs the full frame).
 // Blends allocate nothing once their slots exist.
+//
+// Ahead of use. computeAhead fills a free or stale slot with one key's mesh (the page calls it in
+// idle time, web/app/animation/key_mesh_ahead.ts), never evicting a mesh of the current revision,
+// so a later blend finds the key held and runs no full frame; `framesInBlends` and `framesAhead`
+// count where each full frame ran. heldMesh hands a held mesh to the glTF export (the same full
+// frame of the same cage: the same bits).
 import type { CoreModule } from '../wasm_module';
 import { heapViews } from '../wasm_heap';
 
@@ -57,7 +63,11 @@ interface Slot {
 
 export class KeyMeshes {
   private readonly slots: Slot[] = [];
-  private readonly capacity: number;
+  /** The most meshes kept at once. */
+  readonly capacity: number;
+  /** Full frames run inside blend() (a frame needed a key not held) and by computeAhead(). */
+  framesInBlends = 0;
+  framesAhead = 0;
   /** The blend's source addresses (4 uint32) and weights (4 float64), and its out block: 0 until the first blend. */
   private scratch = 0;
   private out = 0;
@@ -123,6 +133,44 @@ export class KeyMeshes {
     return views.out;
   }
 
+  /** Whether mesh(keys[key]) of this revision is held. */
+  holds(revision: number, key: number): boolean {
+    return this.held(revision, key) !== null;
+  }
+
+  /** How many meshes of this revision are held. */
+  heldCount(revision: number): number {
+    let count = 0;
+    for (let i = 0; i < this.slots.length; i++) if (this.slots[i].revision === revision) count++;
+    return count;
+  }
+
+  /** The held mesh(keys[key]) of this revision (a heap view, detached when the heap grows), or null. */
+  heldMesh(revision: number, key: number): Float32Array | null {
+    if (this.disposed) return null;
+    const slot = this.held(revision, key);
+    if (!slot) return null;
+    const heap = this.core.HEAPU8.buffer;
+    if (slot.view?.buffer !== heap) slot.view = new Float32Array(heap, slot.block, 3 * this.pointCount);
+    return slot.view;
+  }
+
+  /**
+   * Computes mesh(keys[key]) for `revision` now (one full frame) into a new slot or one of an
+   * earlier revision; never evicts a mesh of this revision. @returns false when it is held
+   * already or no slot is free (the capacity or the heap is spent)
+   */
+  computeAhead(revision: number, keys: readonly Float64Array[], key: number): boolean {
+    if (this.disposed || this.holds(revision, key) || !this.allocated()) return false;
+    let target: Slot | null = null;
+    for (let i = 0; i < this.slots.length && !target; i++) if (this.slots[i].revision !== revision) target = this.slots[i];
+    target ??= this.newSlot();
+    if (!target) return false;
+    this.framesAhead++;
+    this.fill(target, keys, key, revision);
+    return true;
+  }
+
   dispose(): void {
     if (this.disposed) return;
     this.disposed = true;
@@ -151,12 +199,26 @@ export class KeyMeshes {
     }
     const target = stale ?? this.newSlot() ?? oldest;
     if (!target) return null;
-    const mesh = this.frame(blend.keys[key]);
+    this.framesInBlends++;
+    this.fill(target, blend.keys, key, blend.revision);
+    return target;
+  }
+
+  /** One full frame of keys[key] into `target`'s block. */
+  private fill(target: Slot, keys: readonly Float64Array[], key: number, revision: number): void {
+    const mesh = this.frame(keys[key]);
     this.core.HEAPU8.copyWithin(target.block, mesh.byteOffset, mesh.byteOffset + mesh.byteLength);
     target.key = key;
-    target.revision = blend.revision;
+    target.revision = revision;
     target.used = this.blends;
-    return target;
+  }
+
+  private held(revision: number, key: number): Slot | null {
+    for (let i = 0; i < this.slots.length; i++) {
+      const slot = this.slots[i];
+      if (slot.revision === revision && slot.key === key) return slot;
+    }
+    return null;
   }
 
   private isChosen(slot: Slot): boolean {
