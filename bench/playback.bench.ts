@@ -9,8 +9,9 @@
 //
 // (the second call only copies the mesh out, so the copy is not counted): the curve, the
 // interpolation and the normals of one frame before drawing, median of 19 times between the
-// keys. Then real playback (Space) for a few seconds: the page's own frame-time readout
-// (status line), the main thread's long tasks (PerformanceObserver 'longtask') and the longest
+// keys (and before those, the first frame between the keys once the page was idle for 2 s:
+// firstFrameMs, with the hook's key mesh counts where the page has them). Then real playback
+// (Space) for a few seconds: the page's own frame-time readout (status line), the main thread's long tasks (PerformanceObserver 'longtask') and the longest
 // deformation step of a frame (Animator.tick + Deformer.flush, timed around the viewer's hook).
 //
 //   npx tsx bench/playback.bench.ts [--sizes 250k,1m] [--port 4302] [--build no] [--play 6] [--baseline URL]
@@ -42,6 +43,8 @@ const playSeconds = Number(args.get('play') ?? 6);
 const TARGET_FACES = 400;
 const FRAMES = 19;
 const GPU_FRAMES = 7;
+/** How long the page is left idle after the keys are made, before the first frame between them is timed. */
+const IDLE_MS = 2000;
 const gpuSizes = (args.get('gpu-sizes') ?? '250k').split(',').filter(Boolean);
 /** UV spheres: rings × segments (+ 2 poles). */
 const SIZES: Record<string, [number, number]> = { '250k': [479, 525], '1m': [958, 1045] };
@@ -94,6 +97,19 @@ async function measure(page: Page, url: string, name: string, obj: string) {
   const keys = await page.evaluate(() => window.cageApp.keys().length);
   if (keys !== 2) throw new Error(`expected 2 keys, got ${keys}`);
 
+  // The first frame between the keys after the page was idle for IDLE_MS (the keys' meshes
+  // computed ahead where the page does that, else inside this frame), timed the same way.
+  await page.waitForTimeout(IDLE_MS);
+  const firstFrameMs = await page.evaluate(() => {
+    const t0 = performance.now();
+    window.cageApp.setTime(1);
+    window.cageApp.meshPositions();
+    const t1 = performance.now();
+    window.cageApp.meshPositions();
+    return t1 - t0 - (performance.now() - t1);
+  });
+  const keyMeshes = await page.evaluate(() => (window.cageApp.keyMeshes ? window.cageApp.keyMeshes() : undefined));
+
   // The issue's measurement: curve + interpolation + normals of one frame, the copy subtracted.
   const frames: number[] = [];
   for (let i = 0; i <= FRAMES; i++) {
@@ -129,6 +145,8 @@ async function measure(page: Page, url: string, name: string, obj: string) {
     cageVertices: state.cage!.vertexCount,
     cageFaces: state.cage!.triangleCount,
     store,
+    firstFrameMs: round(firstFrameMs),
+    keyMeshes,
     frameMsMedian: round(median(frames)),
     frameMsP90: round(quantile(frames, 0.9)),
     loadToDeformableSeconds: round(loadSeconds),
