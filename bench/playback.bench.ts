@@ -45,6 +45,7 @@ const FRAMES = 19;
 const GPU_FRAMES = 7;
 /** How long the page is left idle after the keys are made, before the first frame between them is timed. */
 const IDLE_MS = 2000;
+const IDLE_WAIT_MS = 20_000;
 const gpuSizes = (args.get('gpu-sizes') ?? '250k').split(',').filter(Boolean);
 /** UV spheres: rings × segments (+ 2 poles). */
 const SIZES: Record<string, [number, number]> = { '250k': [479, 525], '1m': [958, 1045] };
@@ -100,6 +101,10 @@ async function measure(page: Page, url: string, name: string, obj: string) {
   // The first frame between the keys after the page was idle for IDLE_MS (the keys' meshes
   // computed ahead where the page does that, else inside this frame), timed the same way.
   await page.waitForTimeout(IDLE_MS);
+  // Where the page computes them ahead: until it holds both (a loaded machine's idle time comes late), at most IDLE_WAIT_MS more.
+  const waitStart = Date.now();
+  const keysHeldAfterMs = await page.waitForFunction(() => !window.cageApp.keyMeshes || (window.cageApp.keyMeshes()?.held ?? 2) >= 2, undefined, { timeout: IDLE_WAIT_MS, polling: 250 }) // not every frame: a pending frame shortens idle periods
+    .then(() => IDLE_MS + Date.now() - waitStart, (error: Error) => (console.error('key meshes not held:', error.message), null));
   const firstFrameMs = await page.evaluate(() => {
     const t0 = performance.now();
     window.cageApp.setTime(1);
@@ -147,6 +152,7 @@ async function measure(page: Page, url: string, name: string, obj: string) {
     store,
     firstFrameMs: round(firstFrameMs),
     keyMeshes,
+    keysHeldAfterMs,
     frameMsMedian: round(median(frames)),
     frameMsP90: round(quantile(frames, 0.9)),
     loadToDeformableSeconds: round(loadSeconds),
