@@ -5,9 +5,10 @@
 // stays as it was), and every mesh shown during playback is, bit for bit, the mesh the same times
 // give when the key meshes are computed inside the frames instead (the keys taken out and put back
 // with undo: a new revision, nothing held). The GLB export is byte-identical whether it reuses
-// the held key meshes or computes them.
+// the held key meshes or computes them, and a reload (the tab's session, keys included) computes
+// the key meshes ahead again.
 import { expect, test } from '@playwright/test';
-import { cpuFramePath, openApp, stretchX } from './support/page';
+import { appStarted, cpuFramePath, openApp, stretchX } from './support/page';
 import { uvSphereObj, uvSphereVertexCount } from '../support/sphere';
 
 const RINGS = 300, SEGMENTS = 334; // 100,202 vertices
@@ -42,15 +43,18 @@ test('key meshes computed in idle time: playback runs no full frame and shows th
   const idle = await counts(page);
   expect(idle.framesAhead).toBeGreaterThanOrEqual(3);
 
-  // Play from 0 s and keep what a few frames showed (in the page, as float32 bits).
+  // Play from 0 s and keep what frames at a few times showed (in the page, as float32 bits).
   const sampled = await page.evaluate(async () => {
     const w = window as unknown as { shown: { t: number; mesh: Float32Array }[] };
     w.shown = [];
     window.cageApp.play();
     const start = performance.now();
-    while (performance.now() - start < 3000) {
+    // Until frames at three times between the keys were seen (software drawing is slow on a loaded machine).
+    const between = (t: number) => t > 0 && t < 2 && t !== 1;
+    while (performance.now() - start < 30_000 && w.shown.filter((s) => between(s.t)).length < 3) {
       await new Promise((r) => setTimeout(r, 250));
-      w.shown.push({ t: window.cageApp.time(), mesh: window.cageApp.meshPositions() });
+      const t = window.cageApp.time();
+      if (!w.shown.some((s) => s.t === t)) w.shown.push({ t, mesh: window.cageApp.meshPositions() });
     }
     window.cageApp.pause();
     return w.shown.map((s) => s.t);
@@ -95,5 +99,17 @@ test('key meshes computed in idle time: playback runs no full frame and shows th
   });
   expect(exported).toMatchObject({ heldA: 3, heldB: 0, same: true });
   expect(exported.bytes).toBeGreaterThan(3 * 12 * uvSphereVertexCount(RINGS, SEGMENTS));
-  console.log(JSON.stringify({ keyMeshesAhead: { idle, played, replay: replay.after, exportBytes: exported.bytes } }));
+
+  // The tab's session opened again (a reload) with its keys and the playhead on key 0 (the frame
+  // shown computes that key's mesh): the page computes the other two ahead.
+  await page.evaluate(() => window.cageApp.setTime(0));
+  expect((await page.evaluate(() => window.cageApp.saved())).failing).toBe(false);
+  await page.reload();
+  await appStarted(page);
+  expect(await page.evaluate(() => window.cageApp.keys().length)).toBe(3);
+  await expect.poll(async () => (await counts(page)).held, { timeout: 60_000 }).toBe(3);
+  const reopened = await counts(page);
+  expect(reopened.framesInBlends).toBeLessThanOrEqual(1);
+  expect(reopened.framesAhead).toBeGreaterThanOrEqual(2);
+  console.log(JSON.stringify({ keyMeshesAhead: { idle, played, replay: replay.after, exportBytes: exported.bytes, reopened } }));
 });
