@@ -68,9 +68,13 @@ export class MeshView {
     this.assetColor = look?.color ? new THREE.BufferAttribute(look.color, 4) : null;
     if (this.assetColor) this.geometry.setAttribute('color', this.assetColor);
     this.assetMaterials = this.makeAssetMaterials();
-    computeVertexNormals(this.positions, this.triangles, this.normals);
+    // As update() computes them: in wasm where the heap holds the normals' blocks, without a
+    // culling sphere (1M vertices in Node: 81 ms against the script's 206 + 97 ms with its
+    // sphere, docs/performance.md; the largest cost of showing a bound scene).
+    if (heapNormals) this.normals.set(heapNormals.compute(this.positions).normals);
+    else computeVertexNormals(this.positions, this.triangles, this.normals);
     this.copySplit();
-    this.geometry.computeBoundingSphere();
+    if (!heapNormals) this.geometry.computeBoundingSphere();
     this.object = new THREE.Mesh(this.geometry, this.assetMaterials);
     // One mesh, framed in the view: culling it saves nothing, and its sphere would be one more
     // thing to keep per frame (picking has its own tree, interaction/lazy_bvh.ts).
