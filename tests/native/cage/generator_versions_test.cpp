@@ -2,7 +2,7 @@
 // settings and generator version must rebuild it bit for bit, so every old version's output
 // for fixed inputs is pinned by a hash of its bytes (FNV-1a 64 over the vertex doubles, then
 // the triangle indices). The hashes were taken from the build that introduced each version
-// (versions 1-4: before generator 5 was added; 5, 6 and 7: when each was added); a change here means old links rebuild another
+// (versions 1-4: before generator 5 was added; 5, 6, 7 and 8: when each was added); a change here means old links rebuild another
 // cage. The current version is pinned too, so that changing it means adding a version.
 #include <gtest/gtest.h>
 
@@ -84,7 +84,11 @@ INSTANTIATE_TEST_SUITE_P(Pinned, GeneratorVersion,
                                            Pinned{"spot.obj", 7, 0.5, 300, 0x75c543150406a7c7ull},
                                            Pinned{"spot.obj", 7, 0.5, 0, 0x80a547623912d03bull},
                                            Pinned{"spot.obj", 7, 0.5, 300, 0x47bc5df33c2bdbebull, 1},  // as 6: no redistribution with symmetry
-                                           Pinned{"cow.obj", 7, 0.5, 1000, 0x0725ad375f0884adull}),
+                                           Pinned{"cow.obj", 7, 0.5, 1000, 0x0725ad375f0884adull},
+                                           Pinned{"spot.obj", 8, 0.5, 300, 0xe555a8f86744d34dull},
+                                           Pinned{"spot.obj", 8, 0.5, 0, 0x75641d86375d713bull},
+                                           Pinned{"spot.obj", 8, 0.5, 300, 0x47bc5df33c2bdbebull, 1},  // as 6: no redistribution nor optimisation with symmetry
+                                           Pinned{"cow.obj", 8, 0.5, 1000, 0x842a4be01540564full}),
                          pinnedName);
 
 }  // namespace

@@ -9,18 +9,12 @@
 #include "cage/winding_number.h"
 
 namespace cagedeform {
-namespace {
-
-constexpr double kMinQuality = 0.03;  // 4 sqrt(3) area / sum of squared edges; 1 = equilateral
-
-double quality(const Triangle3& t) {
+double triangleQuality(const Triangle3& t) {
   const double area2 = (t.p[1] - t.p[0]).cross(t.p[2] - t.p[0]).norm();  // twice the area
   const double edges = (t.p[1] - t.p[0]).squaredNorm() + (t.p[2] - t.p[1]).squaredNorm() +
                        (t.p[0] - t.p[2]).squaredNorm();
   return edges > 0.0 ? 2.0 * std::sqrt(3.0) * area2 / edges : 0.0;
 }
-
-}  // namespace
 
 CageEditor::CageEditor(const TriangleBvh& mesh, const std::vector<Vec3>& representatives, double tolerance,
                        std::vector<Vec3>& V, std::vector<std::array<int32_t, 3>>& F)
@@ -71,7 +65,7 @@ bool CageEditor::replacementIsValid() {
     const Triangle3& after = newTri_[i];
     const Vec3 nOld = (before.p[1] - before.p[0]).cross(before.p[2] - before.p[0]);
     const Vec3 nNew = (after.p[1] - after.p[0]).cross(after.p[2] - after.p[0]);
-    if (!(nNew.dot(nOld) > 0.0) || degenerateTriangle(after) || quality(after) < kMinQuality) return false;
+    if (!(nNew.dot(nOld) > 0.0) || degenerateTriangle(after) || triangleQuality(after) < kMinTriangleQuality) return false;
   }
   // The triangle that last touched the mesh first: a refused move is usually retried with a
   // smaller step, and a query that finds a contact stops early while one that does not visits
@@ -261,7 +255,7 @@ bool CageEditor::flipIsValid(int32_t a, int32_t b, double minQuality, double& vo
   survivor_ = {f0, f1};
   newIdx_ = {{c, a, d}, {d, b, c}};
   newTri_ = {Triangle3{{V_[c], V_[a], V_[d]}}, Triangle3{{V_[d], V_[b], V_[c]}}};
-  if (quality(newTri_[0]) < minQuality || quality(newTri_[1]) < minQuality) return false;
+  if (triangleQuality(newTri_[0]) < minQuality || triangleQuality(newTri_[1]) < minQuality) return false;
   return replacementIsValid();
 }
 

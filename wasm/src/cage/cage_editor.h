@@ -17,6 +17,11 @@
 
 namespace cagedeform {
 
+// 4 sqrt(3) area / sum of squared edges: 1 for an equilateral triangle, 0 for a degenerate one.
+double triangleQuality(const Triangle3& t);
+// The least quality of a triangle an edit may leave.
+constexpr double kMinTriangleQuality = 0.03;
+
 class CageEditor {
  public:
   // @param[in]     mesh             BVH of the mesh triangles
@@ -49,7 +54,7 @@ class CageEditor {
   void applyCollapse(int32_t a, int32_t b, const Vec3& x);
 
   // Flipping edge (a, b), between triangles (a, b, c) and (b, a, d), to (c, d) keeps the cage
-  // valid and both new triangles have at least `minQuality` (see cage_editor.cpp's quality).
+  // valid and both new triangles have at least `minQuality` (see triangleQuality).
   // @param[out] volumeChange  enclosed volume after minus before (also when refused; 0 when
   //                           the edge cannot flip at all)
   bool flipIsValid(int32_t a, int32_t b, double minQuality, double& volumeChange);

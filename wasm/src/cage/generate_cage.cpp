@@ -17,6 +17,7 @@
 #include "cage/mesh_components.h"
 #include "cage/mirror_symmetry.h"
 #include "cage/normalize_coordinates.h"
+#include "cage/optimize_cage.h"
 #include "cage/pca_frame.h"
 #include "cage/pull_toward_mesh.h"
 #include "cage/redistribute_cage.h"
@@ -205,9 +206,11 @@ int facesForSparseness(const VoxelInput& in, double sparseness, int inputVertice
 Status simplifyAndTighten(const TriangleBvh& meshBvh, const std::vector<Vec3>& representatives, double tolerance,
                           int targetFaces, const GeneratorConstants& gen, std::vector<Vec3>& P,
                           std::vector<std::array<int32_t, 3>>& F, MirrorPairs& mirror, const Progress& whole) {
-  // From generator 7 the faces are redistributed at the end, in the last fifth of the progress.
+  // From generator 7 the faces are redistributed at the end, from generator 8 the vertex
+  // positions are also optimised jointly: in the last fifth of the progress.
   const bool redistributes = gen.redistributeRounds > 0 && !mirror.active();
-  const Progress progress = redistributes ? whole.part(0.0, 0.8) : whole;
+  const bool optimizes = gen.optimizeIterations > 0 && !mirror.active();
+  const Progress progress = redistributes || optimizes ? whole.part(0.0, 0.8) : whole;
   SimplifyStats simplify;
   Status status = simplifyCage(meshBvh, representatives, tolerance, targetFaces, P, F, simplify,
                                progress.part(0.0, 0.7), &mirror);
@@ -238,14 +241,27 @@ Status simplifyAndTighten(const TriangleBvh& meshBvh, const std::vector<Vec3>& r
   }
   if (appendSlide && status == Status::Ok)
     status = tightenCage(meshBvh, representatives, tolerance, sliding, P, F, tighten, progress.part(1.0 - share, 1.0), &mirror);
-  if (status != Status::Ok || !redistributes) return status;
-  RedistributeOptions redistribute;
-  redistribute.rounds = gen.redistributeRounds;
-  redistribute.splitFraction = gen.redistributeSplit;
-  redistribute.flipMinQuality = kFlipMinQuality;
-  redistribute.tighten = sliding;
-  RedistributeStats stats;
-  return redistributeFaces(meshBvh, representatives, tolerance, targetFaces, redistribute, P, F, stats, whole.part(0.8, 1.0));
+  if (status != Status::Ok) return status;
+  if (redistributes) {
+    RedistributeOptions redistribute;
+    redistribute.rounds = gen.redistributeRounds;
+    redistribute.splitFraction = gen.redistributeSplit;
+    redistribute.flipMinQuality = kFlipMinQuality;
+    redistribute.tighten = sliding;
+    RedistributeStats stats;
+    status = redistributeFaces(meshBvh, representatives, tolerance, targetFaces, redistribute, P, F, stats,
+                               whole.part(0.8, optimizes ? 0.9 : 1.0));
+  }
+  if (status != Status::Ok || !optimizes) return status;
+  // Generator 8: the joint optimisation moves triangles off the mesh points that held them,
+  // and a last sliding shrink-wrap moves single vertices in where that made room.
+  OptimizeOptions optimize;
+  optimize.iterations = gen.optimizeIterations;
+  optimize.clearance = options.clearance;
+  OptimizeStats stats;
+  status = optimizeCage(meshBvh, representatives, tolerance, optimize, P, F, stats, whole.part(0.9, 0.97));
+  if (status != Status::Ok) return status;
+  return tightenCage(meshBvh, representatives, tolerance, sliding, P, F, tighten, whole.part(0.97, 1.0));
 }
 
 Status copyOut(const std::vector<Vec3>& P, const std::vector<std::array<int32_t, 3>>& F, const CoordinateFrame& unit,

@@ -18,7 +18,8 @@
 //     a shrink-wrap toward the mesh under the same checks (tighten_cage.h), from generator 5
 //     shrinking edge flips (flip_cage.h) and another shrink-wrap, from generator 6 one that
 //     also slides vertices along the mesh, from generator 7 rounds that move faces to where
-//     the gap to the mesh is largest (redistribute_cage.h).
+//     the gap to the mesh is largest (redistribute_cage.h), from generator 8 a joint
+//     optimisation of all vertex positions (optimize_cage.h) and a last sliding shrink-wrap.
 // Deterministic: the same input gives a byte-identical cage. Timings use a steady clock and
 // never influence the result.
 #pragma once
@@ -58,8 +59,13 @@ namespace cagedeform {
 //      symmetry axis. Selectable, not the default: at 300 faces it is tighter on most meshes
 //      (armadillo volume ratio 1.36 -> 1.31) but takes about twice as long and does not bring
 //      knight under 1.30 (docs/cage-generator.md).
+//   8: as 7, then up to 10 iterations of a joint optimisation of the vertex positions
+//      (optimize_cage.h: descent steps on the volume projected onto the linearised clearance
+//      to the mesh, validated exactly with backtracking) and one more sliding shrink-wrap, not
+//      with a symmetry axis. Selectable, not the default: tighter than 7 at every size
+//      (armadillo at 300 faces 1.30), but about 3 times as slow as 6 (docs/cage-generator.md).
 constexpr int kCageGeneratorVersion = 6;     // the default
-constexpr int kCageGeneratorMaxVersion = 7;  // the newest one
+constexpr int kCageGeneratorMaxVersion = 8;  // the newest one
 constexpr int kCageGeneratorMinVersion = 1;
 
 struct CageParams {

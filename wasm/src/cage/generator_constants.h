@@ -38,15 +38,20 @@ struct GeneratorConstants {
   // splitting this fraction of the target count of edges; 0: none. Not with a symmetry axis.
   int redistributeRounds;
   double redistributeSplit;
+  // Iterations of the joint optimisation of the vertex positions after everything else
+  // (optimize_cage.h), followed by one more sliding shrink-wrap; 0: none. Not with a
+  // symmetry axis.
+  int optimizeIterations;
 };
 inline constexpr GeneratorConstants kGenerators[] = {
-    {3, 0, 0.1, 4, 2, false, 0.0, false, false, 0, 0.0, 0, 0, 0.0},        // version 1
-    {30, 15000, 0.02, 8, 4, false, 0.0, false, false, 0, 0.0, 0, 0, 0.0},  // version 2
-    {30, 15000, 0.02, 8, 4, true, 0.5, false, false, 0, 0.0, 0, 0, 0.0},   // version 3
-    {20, 10000, 0.02, 4, 4, true, 0.4, false, false, 0, 0.0, 0, 0, 0.0},   // version 4
-    {20, 10000, 0.02, 4, 4, true, 0.4, true, true, 1, 0.0, 0, 0, 0.0},     // version 5
-    {12, 10000, 0.02, 4, 4, true, 0.4, true, true, 1, 0.2, 2, 0, 0.0},     // version 6
-    {12, 10000, 0.02, 4, 4, true, 0.4, true, true, 1, 0.2, 2, 2, 0.05},    // version 7
+    {3, 0, 0.1, 4, 2, false, 0.0, false, false, 0, 0.0, 0, 0, 0.0, 0},        // version 1
+    {30, 15000, 0.02, 8, 4, false, 0.0, false, false, 0, 0.0, 0, 0, 0.0, 0},  // version 2
+    {30, 15000, 0.02, 8, 4, true, 0.5, false, false, 0, 0.0, 0, 0, 0.0, 0},   // version 3
+    {20, 10000, 0.02, 4, 4, true, 0.4, false, false, 0, 0.0, 0, 0, 0.0, 0},   // version 4
+    {20, 10000, 0.02, 4, 4, true, 0.4, true, true, 1, 0.0, 0, 0, 0.0, 0},     // version 5
+    {12, 10000, 0.02, 4, 4, true, 0.4, true, true, 1, 0.2, 2, 0, 0.0, 0},     // version 6
+    {12, 10000, 0.02, 4, 4, true, 0.4, true, true, 1, 0.2, 2, 2, 0.05, 0},  // version 7
+    {12, 10000, 0.02, 4, 4, true, 0.4, true, true, 1, 0.2, 2, 2, 0.05, 10},  // version 8
 };
 static_assert(sizeof(kGenerators) / sizeof(kGenerators[0]) == kCageGeneratorMaxVersion - kCageGeneratorMinVersion + 1,
               "one set of constants per generator version");
