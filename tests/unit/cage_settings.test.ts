@@ -81,6 +81,23 @@ describe('cage generator versions', () => {
     expect(describeCageSettings({ kind: 'faces', value: 300, generator: 7 })).toBe('300 target faces, generator 7');
   });
 
+  it('generator 8, chosen by name, optimises the vertices jointly after 7: same faces, valid, smaller than 6 and no larger than 7', async () => {
+    const core = await loadCoreForTests();
+    const mesh = parseObj('man.obj', readFileSync(fixturePath('man.obj')));
+    const v6 = generateCage(core, mesh.positions, mesh.triangles, { kind: 'faces', value: 300, generator: 6 });
+    const v7 = generateCage(core, mesh.positions, mesh.triangles, { kind: 'faces', value: 300, generator: 7 });
+    const v8 = generateCage(core, mesh.positions, mesh.triangles, { kind: 'faces', value: 300, generator: 8 });
+    expect(Array.from(v8.triangles)).toEqual(Array.from(v7.triangles)); // only the positions move
+    expect(v8.positions.every((x, i) => x === v7.positions[i])).toBe(false);
+    const q6 = evaluateCage(core, mesh.positions, mesh.triangles, v6.positions, v6.triangles);
+    const q7 = evaluateCage(core, mesh.positions, mesh.triangles, v7.positions, v7.triangles);
+    const q8 = evaluateCage(core, mesh.positions, mesh.triangles, v8.positions, v8.triangles);
+    expect(q8).toMatchObject({ closed: true, manifold: true, outward: true, insideFraction: 1, intersections: 0, selfIntersections: 0 });
+    expect(q8.volumeRatio).toBeLessThan(q6.volumeRatio);
+    expect(q8.volumeRatio).toBeLessThanOrEqual(q7.volumeRatio);
+    expect(describeCageSettings({ kind: 'faces', value: 300, generator: 8 })).toBe('300 target faces, generator 8');
+  });
+
   it('version 1 rebuilds the cage of the old spot link exactly as commit f09d58e made it', async () => {
     // The fixture was written by the f09d58e build for { sparseness: 0.5, targetFaces: 300 } on
     // samples/spot.obj, the settings of the old link in tests/e2e/old_formats.spec.ts.

@@ -200,9 +200,11 @@ describe('cagedeform CLI', () => {
     let worst = 0;
     for (let i = 0; i < reference.positions.length; i++) worst = Math.max(worst, Math.abs(written.positions[i] - reference.positions[i]));
     expect(worst).toBeLessThan(1e-9); // the OBJ writer's rounding
-    const newest = await run('cage', fixturePath('spot.obj'), '--faces', '300', '--generator-version', '7', '--out', join(work, 'cage_v7.obj'));
-    expect(newest.code).toBe(0);
-    expect(lastJson(newest.stdout)).toMatchObject({ generatorVersion: 7, closed: true, manifold: true, inside: 1, intersections: 0 });
+    for (const version of [7, 8]) {
+      const newest = await run('cage', fixturePath('spot.obj'), '--faces', '300', '--generator-version', String(version), '--out', join(work, `cage_v${version}.obj`));
+      expect(newest.code).toBe(0);
+      expect(lastJson(newest.stdout)).toMatchObject({ generatorVersion: version, closed: true, manifold: true, inside: 1, intersections: 0 });
+    }
     const newer = await run('cage', fixturePath('spot.obj'), '--generator-version', '99', '--out', join(work, 'x.obj'));
     expect(newer.code).toBe(1);
     expect(newer.stderr).toMatch(/--generator-version: the cage generator version 99 is newer than this app's/);

@@ -37,10 +37,12 @@ export const CAGE_SYMMETRY_MIN_GENERATOR = 5;
 export const CAGE_GENERATOR_VERSION = 6;
 /**
  * The newest generator version this app builds (the wasm's cd_cage_generator_max_version): 7
- * redistributes the faces after 6's pipeline, a little tighter and about twice as slow, chosen
- * with `generator: 7` (docs/cage-generator.md). Newer versions are refused ("update the app").
+ * redistributes the faces after 6's pipeline, a little tighter and about twice as slow; 8 then
+ * optimises the cage's vertices jointly, tighter still and about three times as slow as 6;
+ * each is chosen with `generator: N` (docs/cage-generator.md). Newer versions are refused
+ * ("update the app").
  */
-export const CAGE_GENERATOR_MAX_VERSION = 7;
+export const CAGE_GENERATOR_MAX_VERSION = 8;
 /** The oldest version still built: 1, the generator before the tighter cages of 2026-12-15. */
 export const CAGE_GENERATOR_MIN_VERSION = 1;
 
