@@ -38,7 +38,7 @@ export const CAGE_GENERATOR_VERSION = 6;
 /**
  * The newest generator version this app builds (the wasm's cd_cage_generator_max_version): 7
  * redistributes the faces after 6's pipeline, a little tighter and about twice as slow; 8 then
- * optimises the cage's vertices jointly, tighter still and about three times as slow as 6;
+ * optimises the cage's vertices jointly, tighter still and nearly four times as slow as 6;
  * each is chosen with `generator: N` (docs/cage-generator.md). Newer versions are refused
  * ("update the app").
  */

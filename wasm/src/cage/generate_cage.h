@@ -63,7 +63,7 @@ namespace cagedeform {
 //      (optimize_cage.h: descent steps on the volume projected onto the linearised clearance
 //      to the mesh, validated exactly with backtracking) and one more sliding shrink-wrap, not
 //      with a symmetry axis. Selectable, not the default: tighter than 7 at every size
-//      (armadillo at 300 faces 1.30), but about 3 times as slow as 6 (docs/cage-generator.md).
+//      (armadillo at 300 faces 1.30), but about 3.7 times as slow as 6 (docs/cage-generator.md).
 constexpr int kCageGeneratorVersion = 6;     // the default
 constexpr int kCageGeneratorMaxVersion = 8;  // the newest one
 constexpr int kCageGeneratorMinVersion = 1;
