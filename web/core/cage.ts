@@ -53,6 +53,7 @@ export const CAGE_GENERATOR_MIN_VERSION = 1;
 export const CAGE_GENERATOR_CHOICES: Readonly<Record<number, string>> = {
   6: 'standard',
   7: 'tighter, about 2× slower',
+  8: 'tightest, about 4× slower',
 };
 
 /** The generator version `settings` names. */
