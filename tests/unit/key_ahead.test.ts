@@ -10,7 +10,7 @@ import { idleLongEnough, LONG_IDLE_MS, nextKeyAhead } from '../../web/core/anima
 import { KeyMeshes, type KeyBlend } from '../../web/core/animation/key_meshes';
 import { KeyTrack } from '../../web/core/animation/key_track';
 import { basisAt } from '../../web/core/animation/cage_curve';
-import { KeyMeshAhead, RETRY_MS, type AheadAnimation, type IdleStep } from '../../web/app/animation/key_mesh_ahead';
+import { IDLE_TIMEOUT_MS, KeyMeshAhead, RETRY_MS, whenIdle, type AheadAnimation, type IdleStep } from '../../web/app/animation/key_mesh_ahead';
 import { loadCoreForTests } from './support/load_core';
 import { boundSpot, spotCage as cage } from './support/bound_spot';
 
@@ -150,6 +150,24 @@ describe('KeyMeshAhead', () => {
     expect([0, 1, 2, 3, 4, 5, 6, 7].filter((k) => meshes.holds(tr.revision, k))).toEqual([3, 4, 5, 6]); // 1.5, 2, 2.5, 3 s
     ahead.poke();
     expect(q.steps.length).toBe(0);
+    meshes.dispose(); d.dispose();
+  });
+
+  it('a step that waited IDLE_TIMEOUT_MS for idle time computes anyway, and whenIdle asks the browser for that timeout', async () => {
+    const { d, meshes } = await scene();
+    const tr = track(3), anim = animation(tr, 0), q = queue();
+    const ahead = new KeyMeshAhead(anim, { keyMeshes: () => meshes, threadNeeded: () => false }, q.schedule);
+    ahead.poke();
+    q.runOne(); // measures the frame's cost
+    expect(meshes.framesAhead).toBe(1);
+    // A page that never idles: no time left, but the wait timed out.
+    q.steps.shift()!({ timeRemaining: () => 0, didTimeout: true });
+    expect(meshes.framesAhead).toBe(2);
+    const asked: unknown[] = [];
+    vi.stubGlobal('requestIdleCallback', (_step: IdleStep, options: unknown) => void asked.push(options));
+    whenIdle(() => undefined);
+    vi.unstubAllGlobals();
+    expect(asked).toEqual([{ timeout: IDLE_TIMEOUT_MS }]);
     meshes.dispose(); d.dispose();
   });
 });

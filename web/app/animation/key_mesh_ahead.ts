@@ -10,7 +10,7 @@
 //  - while the thread is needed (a drag or a gesture, an action running): it looks again after
 //    RETRY_MS,
 //  - in an idle period shorter than the last frame took (a frame is pending: an orbit, a scrub):
-//    it looks again after RETRY_MS.
+//    it looks again after RETRY_MS; a step that waited IDLE_TIMEOUT_MS for idle time runs anyway.
 // Each step reads the keys' revision afresh, so a change of the keys between steps is followed at
 // once (the meshes of the earlier revision are overwritten first). Green scenes and GPU frames
 // have no key meshes (Deformer.keyMeshes is null): nothing is computed for them.
@@ -40,9 +40,17 @@ export type IdleStep = (deadline?: { timeRemaining(): number; didTimeout: boolea
 /** How long a step that found the thread needed waits before looking again. */
 export const RETRY_MS = 200;
 
-/** requestIdleCallback where the browser has it, else setTimeout 0. */
+/**
+ * A step waits at most this long for an idle period: a page that never idles (frames drawn back
+ * to back, each longer than a display frame, as software WebGL draws a large mesh) would
+ * otherwise never get its key meshes; the step then runs anyway (didTimeout), one frame long.
+ */
+export const IDLE_TIMEOUT_MS = 1000;
+const IDLE_OPTIONS = { timeout: IDLE_TIMEOUT_MS };
+
+/** requestIdleCallback (at most IDLE_TIMEOUT_MS later) where the browser has it, else setTimeout 0. */
 export function whenIdle(step: IdleStep): void {
-  if (typeof requestIdleCallback === 'function') requestIdleCallback(step);
+  if (typeof requestIdleCallback === 'function') requestIdleCallback(step, IDLE_OPTIONS);
   else setTimeout(step, 0);
 }
 
