@@ -15,38 +15,14 @@
 #include "cage/mesh_components.h"
 #include "cage/redistribute_cage.h"
 #include "cage_expectations.h"
+#include "generated_cage_fixture.h"
 #include "test_support.h"
 
 namespace cagedeform {
 namespace {
 
-struct Generated {
-  TriangleMesh mesh, cage;
-  std::vector<Vec3> V;
-  std::vector<std::array<int32_t, 3>> F;
-  TriangleBvh bvh;
-  std::vector<Vec3> reps;
-};
-
-Generated generated(const char* name, int faces) {
-  Generated g;
-  g.mesh = testing::readObj(testing::fixturePath(name));
-  CageParams params;
-  params.targetFaces = faces;
-  params.generatorVersion = 6;
-  CageTimings timings;
-  EXPECT_EQ(generateCage(g.mesh, params, g.cage, timings), Status::Ok);
-  std::vector<Vec3> points(g.mesh.vertexCount());
-  for (int v = 0; v < g.mesh.vertexCount(); ++v)
-    points[v] = Vec3(g.mesh.vertices[3 * v], g.mesh.vertices[3 * v + 1], g.mesh.vertices[3 * v + 2]);
-  for (int v = 0; v < g.cage.vertexCount(); ++v)
-    g.V.emplace_back(g.cage.vertices[3 * v], g.cage.vertices[3 * v + 1], g.cage.vertices[3 * v + 2]);
-  for (int f = 0; f < g.cage.triangleCount(); ++f)
-    g.F.push_back({g.cage.triangles[3 * f], g.cage.triangles[3 * f + 1], g.cage.triangles[3 * f + 2]});
-  g.bvh.build(points, g.mesh.triangles);
-  for (int32_t v : componentRepresentatives(g.mesh.vertexCount(), g.mesh.triangles)) g.reps.push_back(points[v]);
-  return g;
-}
+using Generated = testing::GeneratedCage;
+const auto generated = testing::generatedCage;
 
 TriangleMesh asMesh(const std::vector<Vec3>& V, const std::vector<std::array<int32_t, 3>>& F) {
   TriangleMesh m;

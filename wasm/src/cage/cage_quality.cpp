@@ -156,10 +156,10 @@ void rateMeshSide(const TriangleMesh& inputMesh, const Rating& r, bool generated
         directedSurfaceDistance(r.meshV, inputMesh.triangles, {}, r.cageBvh, kHausdorffTolerance * r.diagonal) / r.diagonal;
 }
 
-}  // namespace
-
-Status evaluateCage(const TriangleMesh& inputMesh, const TriangleMesh& inputCage, CageQuality& quality,
-                    const CageCheckOptions& options) {
+// evaluateCage, with the cage side through `meshTree` when it is given and the rating is in the
+// unit frame that tree was built in (else through a tree built here).
+Status evaluate(const TriangleMesh& inputMesh, const TriangleMesh& inputCage, CageQuality& quality,
+                const CageCheckOptions& options, const TriangleBvh* meshTree) {
   quality = CageQuality();
   if (options.parts < 1 || options.parts > kCageQualityAll) return Status::InvalidArgument;
   Rating r;
@@ -170,9 +170,9 @@ Status evaluateCage(const TriangleMesh& inputMesh, const TriangleMesh& inputCage
   quality.outward = r.topo.outward();
   CageQuality cageSide = quality, meshSide = quality;
   if (options.parts & kCageQualityCageSide) {
-    TriangleBvh meshBvh;
-    meshBvh.build(r.meshV, inputMesh.triangles);
-    rateCageSide(meshBvh, r, options.generatedForMesh, cageSide);
+    TriangleBvh built;
+    if (!meshTree || !r.inUnitFrame) built.build(r.meshV, inputMesh.triangles);
+    rateCageSide(meshTree && r.inUnitFrame ? *meshTree : built, r, options.generatedForMesh, cageSide);
   }
   if (options.parts & kCageQualityMeshSide) rateMeshSide(inputMesh, r, options.generatedForMesh, meshSide);
   quality = cageSide;
@@ -181,23 +181,16 @@ Status evaluateCage(const TriangleMesh& inputMesh, const TriangleMesh& inputCage
   return Status::Ok;
 }
 
+}  // namespace
+
+Status evaluateCage(const TriangleMesh& inputMesh, const TriangleMesh& inputCage, CageQuality& quality,
+                    const CageCheckOptions& options) {
+  return evaluate(inputMesh, inputCage, quality, options, nullptr);
+}
+
 Status evaluateCageSide(const TriangleMesh& mesh, const TriangleMesh& cage, const TriangleBvh& meshTree,
                         bool generatedForMesh, CageQuality& quality) {
-  quality = CageQuality();
-  Rating r;
-  const Status status = prepareRating(mesh, cage, r);
-  if (status != Status::Ok) return status;
-  quality.closed = r.topo.closed();
-  quality.manifold = r.topo.manifold();
-  quality.outward = r.topo.outward();
-  if (r.inUnitFrame) {
-    rateCageSide(meshTree, r, generatedForMesh, quality);
-  } else {  // `meshTree` is in the unit frame, the rating is not
-    TriangleBvh meshBvh;
-    meshBvh.build(r.meshV, mesh.triangles);
-    rateCageSide(meshBvh, r, generatedForMesh, quality);
-  }
-  return Status::Ok;
+  return evaluate(mesh, cage, quality, {kCageQualityCageSide, generatedForMesh}, &meshTree);
 }
 
 }  // namespace cagedeform
