@@ -1,6 +1,8 @@
 #include "test_support.h"
 
+#include <algorithm>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -38,5 +40,26 @@ TriangleMesh readObj(const std::string& path) {
 std::string fixturePath(const std::string& name) { return std::string(CD_FIXTURES) + "/" + name; }
 std::string sharedDataPath(const std::string& name) { return std::string(CD_SHARED_DATA) + "/" + name; }
 bool fileExists(const std::string& path) { return std::ifstream(path).good(); }
+
+TriangleMesh subdivided(const TriangleMesh& m) {
+  TriangleMesh out = m;
+  out.triangles.clear();
+  std::map<std::pair<int32_t, int32_t>, int32_t> midpoint;
+  const auto mid = [&](int32_t a, int32_t b) {
+    const auto key = std::minmax(a, b);
+    const auto found = midpoint.find(key);
+    if (found != midpoint.end()) return found->second;
+    const int32_t id = out.vertexCount();
+    for (int k = 0; k < 3; ++k) out.vertices.push_back(0.5 * (m.vertices[3 * a + k] + m.vertices[3 * b + k]));
+    midpoint.emplace(key, id);
+    return id;
+  };
+  for (int f = 0; f < m.triangleCount(); ++f) {
+    const int32_t a = m.triangles[3 * f], b = m.triangles[3 * f + 1], c = m.triangles[3 * f + 2];
+    const int32_t ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
+    out.triangles.insert(out.triangles.end(), {a, ab, ca, ab, b, bc, ca, bc, c, ab, bc, ca});
+  }
+  return out;
+}
 
 }  // namespace cagedeform::testing

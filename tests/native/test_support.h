@@ -15,4 +15,8 @@ std::string fixturePath(const std::string& name);     // tests/fixtures/<name>
 std::string sharedDataPath(const std::string& name);  // ../shared/data/<name>
 bool fileExists(const std::string& path);
 
+// Every triangle split into four at its edge midpoints, each shared midpoint made once (a
+// closed mesh stays closed and conforming); the old vertices keep their indices.
+TriangleMesh subdivided(const TriangleMesh& mesh);
+
 }  // namespace cagedeform::testing

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <random>
 #include <utility>
 #include <vector>
@@ -132,33 +131,11 @@ TEST(DirectedSurfaceDistance, IndexedSurfaceMatchesTheTriangleListBitForBit) {
   }
 }
 
-// Each triangle split into four at its edge midpoints (shared midpoints once).
-TriangleMesh subdivided(const TriangleMesh& m) {
-  TriangleMesh out = m;
-  out.triangles.clear();
-  std::map<std::pair<int32_t, int32_t>, int32_t> midpoint;
-  const auto mid = [&](int32_t a, int32_t b) {
-    const auto key = std::minmax(a, b);
-    const auto found = midpoint.find(key);
-    if (found != midpoint.end()) return found->second;
-    const int32_t id = out.vertexCount();
-    for (int k = 0; k < 3; ++k) out.vertices.push_back(0.5 * (m.vertices[3 * a + k] + m.vertices[3 * b + k]));
-    midpoint.emplace(key, id);
-    return id;
-  };
-  for (int f = 0; f < m.triangleCount(); ++f) {
-    const int32_t a = m.triangles[3 * f], b = m.triangles[3 * f + 1], c = m.triangles[3 * f + 2];
-    const int32_t ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
-    out.triangles.insert(out.triangles.end(), {a, ab, ca, ab, b, bc, ca, bc, c, ab, bc, ca});
-  }
-  return out;
-}
-
 // A dense mesh against its cage, where almost every vertex is settled by a target triangle
 // within the bound (its edges are far shorter than the tolerance) instead of an exact search:
 // still the triangle-list result bit for bit, in input order and in a shuffled order.
 TEST(DirectedSurfaceDistance, DenseMeshSettledByBoundsMatchesTheTriangleListBitForBit) {
-  const TriangleMesh mesh = subdivided(subdivided(testing::readObj(testing::fixturePath("spot.obj"))));
+  const TriangleMesh mesh = testing::subdivided(testing::subdivided(testing::readObj(testing::fixturePath("spot.obj"))));
   const TriangleMesh cage = testing::readObj(testing::fixturePath("spot_cage200.obj"));
   ASSERT_GT(mesh.vertexCount(), 40000);
   std::vector<Vec3> points(mesh.vertexCount());

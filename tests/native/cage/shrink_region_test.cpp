@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
-#include <map>
 #include <vector>
 
 #include "cage/cage_quality.h"
@@ -21,28 +20,6 @@
 
 namespace cagedeform {
 namespace {
-
-// Every triangle split at its edge midpoints into four (the whole cage: conforming).
-TriangleMesh subdivideAll(const TriangleMesh& cage) {
-  TriangleMesh out = cage;
-  out.triangles.clear();
-  std::map<std::pair<int32_t, int32_t>, int32_t> midpoints;
-  const auto mid = [&](int32_t a, int32_t b) {
-    const auto key = std::make_pair(std::min(a, b), std::max(a, b));
-    auto it = midpoints.find(key);
-    if (it != midpoints.end()) return it->second;
-    const int32_t m = out.vertexCount();
-    for (int k = 0; k < 3; ++k) out.vertices.push_back((cage.vertices[3 * key.first + k] + cage.vertices[3 * key.second + k]) / 2);
-    midpoints.emplace(key, m);
-    return m;
-  };
-  for (int f = 0; f < cage.triangleCount(); ++f) {
-    const int32_t a = cage.triangles[3 * f], b = cage.triangles[3 * f + 1], c = cage.triangles[3 * f + 2];
-    const int32_t ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
-    out.triangles.insert(out.triangles.end(), {a, ab, ca, ab, b, bc, ca, bc, c, ab, bc, ca});
-  }
-  return out;
-}
 
 struct Fixture {
   TriangleMesh mesh, cage;
@@ -58,7 +35,7 @@ Fixture makeFixture(const char* name) {
   TriangleMesh coarse;
   CageTimings timings;
   EXPECT_EQ(generateCage(fx.mesh, params, coarse, timings), Status::Ok);
-  fx.cage = subdivideAll(coarse);
+  fx.cage = testing::subdivided(coarse);  // the whole cage: conforming
   double lo = 1e300, hi = -1e300;
   for (int v = 0; v < fx.cage.vertexCount(); ++v) {
     lo = std::min(lo, fx.cage.vertices[3 * v]);
