@@ -48,7 +48,7 @@ export const CAGE_GENERATOR_MIN_VERSION = 1;
 
 /**
  * The versions a user chooses between when generating (older ones are built for old links and
- * files only), each with what it gives, for the page's Generator list and the CLI's help.
+ * files only), each with what it gives: the page's Generator list.
  */
 export const CAGE_GENERATOR_CHOICES: Readonly<Record<number, string>> = {
   6: 'standard',
